@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(femxdem VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O2 rather than CMake's default -O3 for Release: the project promises -O2.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(FEMXDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(FEMXDEM_BUILD_GUI "Build the desktop explorer (needs GLFW + Dear ImGui)" ON)
+option(FEMXDEM_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# Determinism: no fused multiply-add contraction, so results do not depend on
+# how the compiler schedules arithmetic (same rule as Box2D v3).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(FEMXDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+enable_testing()
+
+add_subdirectory(engine)
+add_subdirectory(headless)
+if(FEMXDEM_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
+add_subdirectory(bench)
+if(FEMXDEM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+# The engine: DEM volume element, FEM, coupling, analysis and frame data.
+# No GL, no GUI: everything here is testable headless.
+file(GLOB_RECURSE FEMXDEM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(femxdem_engine STATIC ${FEMXDEM_ENGINE_SOURCES})
+target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# Default scene embedded at build time so the program runs with no file.
+set(FEMXDEM_EMBED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${FEMXDEM_EMBED_DIR})
+file(GLOB FEMXDEM_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
+add_custom_command(
+  OUTPUT ${FEMXDEM_EMBED_DIR}/embedded_scenes.inc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${FEMXDEM_EMBED_DIR}/embedded_scenes.inc
+          -DSCENE_DIR=${PROJECT_SOURCE_DIR}/assets/scenes
+          -P ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
+  DEPENDS ${FEMXDEM_SCENE_FILES} ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
+  COMMENT "Embedding scenes")
+add_custom_target(femxdem_embedded_scenes DEPENDS ${FEMXDEM_EMBED_DIR}/embedded_scenes.inc)
+add_dependencies(femxdem_engine femxdem_embedded_scenes)
+target_include_directories(femxdem_engine PRIVATE ${FEMXDEM_EMBED_DIR})
+target_compile_definitions(femxdem_engine PUBLIC FEMXDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
