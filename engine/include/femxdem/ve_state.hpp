@@ -72,7 +72,7 @@ struct VeState {
   ContactArrays contacts;
   NeighborReference neighbor_ref;
   Mat2 stress = Mat2::Zero();     // Love–Weber Cauchy stress of the last step, tension > 0 [Pa]
-  Mat2 affine_stiffness = Mat2::Zero();  // (1/A)Σ kn·n_a²·b_a² per axis, for the stress servo
+  Mat2 affine_stiffness = Mat2::Zero();  // (1/A)Σ kn·n_a²·b_b²: (0,0), (1,1) normal, (0,1) shear; for the servo
   std::int64_t step = 0;          // DEM steps taken since the packing was made
   std::int64_t rebuilds = 0;      // neighbour-list rebuilds (a performance counter)
 

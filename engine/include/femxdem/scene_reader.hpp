@@ -1,0 +1,48 @@
+#pragma once
+// Reading a JSON scene with validation: every key has a default and an
+// allowed range; a value out of range, of the wrong type, or a key nobody
+// asked for is an InputError naming the full key ("contact.friction") and
+// what is allowed.
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace femxdem {
+
+class SceneReader {
+ public:
+  // `where` prefixes messages (a file name); `path` is the key prefix.
+  SceneReader(const nlohmann::json& node, std::string where, std::string path = "");
+
+  double number(const std::string& key, double fallback, double lo, double hi,
+                bool lo_open = false);
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::vector<double> number_list(const std::string& key, const std::vector<double>& fallback,
+                                  double lo, double hi);
+  bool has(const std::string& key) const;
+  SceneReader object(const std::string& key);  // a missing object reads as empty
+  // Throws on keys that were never read.
+  void finish() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  const nlohmann::json* get(const std::string& key);
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  nlohmann::json node_;
+  std::string where_, path_;
+  std::set<std::string> read_;
+};
+
+// Applies "a.b.c=value" overrides (value parsed as JSON, else taken as a string).
+void apply_override(nlohmann::json& scene, const std::string& assignment);
+
+// Parses JSON text; syntax errors become InputError with the position.
+nlohmann::json parse_json_text(const std::string& text, const std::string& where);
+
+}  // namespace femxdem

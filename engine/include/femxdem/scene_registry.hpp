@@ -1,0 +1,24 @@
+#pragma once
+// The scenes shipped in assets/scenes/, embedded at build time so the
+// program runs with no file; one registry for the CLI, GUI, tests and benches.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace femxdem {
+
+struct LoadedScene {
+  nlohmann::json json;
+  std::string name;    // file stem, e.g. "cgm2-ve"
+  std::string where;   // for messages: a path, or "embedded:NAME.json"
+  std::string folder;  // where relative paths in the scene are resolved
+};
+
+std::vector<std::string> embedded_scene_names();
+const char* default_scene_name();  // the main job's scene
+
+// A path to a .json file, or the name of an embedded scene ("cgm2-ve" or
+// "cgm2-ve.json"). Throws InputError if neither exists or the JSON is malformed.
+LoadedScene load_scene(const std::string& path_or_name);
+
+}  // namespace femxdem

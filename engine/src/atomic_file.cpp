@@ -1,0 +1,36 @@
+#include "femxdem/atomic_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include "femxdem/error.hpp"
+
+namespace femxdem {
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), tmp_(path_ + ".tmp" + std::to_string(::getpid())) {
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw InputError("cannot write " + path_ + " (is the folder writable?)");
+  out_.precision(17);
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw InputError("failed while writing " + path_);
+  out_.close();
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw InputError("cannot rename " + tmp_ + " to " + path_ + ": " + ec.message());
+  committed_ = true;
+}
+
+}  // namespace femxdem

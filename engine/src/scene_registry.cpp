@@ -1,0 +1,67 @@
+#include "femxdem/scene_registry.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "femxdem/error.hpp"
+#include "femxdem/scene_reader.hpp"
+
+namespace femxdem {
+namespace {
+
+struct EmbeddedScene {
+  const char* file;
+  const char* text;
+};
+const EmbeddedScene kScenes[] = {
+#include "embedded_scenes.inc"
+};
+
+}  // namespace
+
+std::vector<std::string> embedded_scene_names() {
+  std::vector<std::string> names;
+  for (const auto& s : kScenes) {
+    std::string f = s.file;
+    names.push_back(f.substr(0, f.size() - 5));
+  }
+  return names;
+}
+
+const char* default_scene_name() { return "cgm2-ve"; }
+
+LoadedScene load_scene(const std::string& arg) {
+  namespace fs = std::filesystem;
+  LoadedScene out;
+  std::error_code ec;
+  if (fs::is_regular_file(arg, ec)) {
+    std::ifstream in(arg);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in) throw InputError(arg + ": cannot be read");
+    out.where = arg;
+    out.name = fs::path(arg).stem().string();
+    out.folder = fs::absolute(fs::path(arg)).parent_path().string();
+    out.json = parse_json_text(text.str(), arg);
+    return out;
+  }
+  std::string name = arg;
+  if (name.size() > 5 && name.substr(name.size() - 5) == ".json") name.resize(name.size() - 5);
+  for (const auto& s : kScenes) {
+    std::string f = s.file;
+    if (f.substr(0, f.size() - 5) == name) {
+      out.where = "embedded:" + f;
+      out.name = name;
+      out.folder = fs::current_path().string();
+      out.json = parse_json_text(s.text, out.where);
+      return out;
+    }
+  }
+  std::string known;
+  for (const auto& n : embedded_scene_names()) known += " " + n;
+  throw InputError("scene " + arg + ": no such file, and no embedded scene of that name (embedded:" +
+                   known + ")");
+}
+
+}  // namespace femxdem

@@ -1,0 +1,138 @@
+#include "femxdem/ve_scene.hpp"
+
+#include <filesystem>
+
+#include "femxdem/error.hpp"
+#include "femxdem/packing_io.hpp"
+#include "femxdem/scene_reader.hpp"
+#include "femxdem/ve_forces.hpp"
+
+namespace femxdem {
+namespace {
+
+void read_packing(SceneReader r, VeScene& s, const LoadedScene& scene) {
+  PackingSettings& p = s.packing;
+  p.discs = r.integer("discs", p.discs, 2, 100000);
+  p.radius_ratio = r.number("radius_ratio", p.radius_ratio, 1.0, 10.0);
+  p.mean_diameter = r.number("mean_diameter", p.mean_diameter, 0, 1e3, true);
+  p.initial_packing_fraction = r.number("initial_packing_fraction", p.initial_packing_fraction, 0.01, 0.5, true);
+  p.max_compression_steps = r.integer("max_compression_steps", static_cast<int>(p.max_compression_steps), 1000, 100000000);
+  const std::string file = r.text("packing_file", "");
+  if (!file.empty()) {
+    std::filesystem::path path(file);
+    if (path.is_relative()) path = std::filesystem::path(scene.folder) / path;
+    s.packing_file = path.string();
+  }
+  r.finish();
+}
+
+void read_bonds(SceneReader r, VeScene& s) {
+  BondSettings& b = s.bonds;
+  const std::string layout =
+      r.choice("layout", "meso-grains", {"none", "uniform-weak", "uniform-strong", "meso-grains"});
+  b.layout = layout == "none"             ? BondLayout::none
+             : layout == "uniform-weak"   ? BondLayout::uniform_weak
+             : layout == "uniform-strong" ? BondLayout::uniform_strong
+                                          : BondLayout::meso_grains;
+  b.weak_pstar = r.number("weak_pstar", b.weak_pstar, 0, 1e9);
+  b.strong_pstar = r.number("strong_pstar", b.strong_pstar, 0, 1e9);
+  b.clusters = r.integer("clusters", b.clusters, 0, 100000);
+  b.cluster_size = r.integer("cluster_size", b.cluster_size, 1, 100000);
+  b.max_weak_in_cluster = r.integer("max_weak_in_cluster", b.max_weak_in_cluster, 0, 1000);
+  r.finish();
+}
+
+void read_contact(SceneReader r, VeScene& s) {
+  DemSettings& d = s.dem;
+  d.stiffness_level = r.number("stiffness_level", d.stiffness_level, 1, 1e9);
+  d.kt_over_kn = r.number("kt_over_kn", d.kt_over_kn, 0, 100);
+  d.friction = r.number("friction", d.friction, 0, 100);
+  d.rolling = r.boolean("rolling", d.rolling);
+  d.rolling_length_factor = r.number("rolling_length_factor", d.rolling_length_factor, 0, 1);
+  d.bonds = r.boolean("bonds", d.bonds);
+  d.lambda = r.number("lambda", d.lambda, 1, 10);
+  d.alpha = r.number("alpha", d.alpha, 0, 1e6, true);
+  r.finish();
+}
+
+void read_dem(SceneReader r, VeScene& s) {
+  DemSettings& d = s.dem;
+  d.density = r.number("density", d.density, 0, 1e9, true);
+  d.local_damping = r.number("local_damping", d.local_damping, 0, 0.99);
+  d.time_step_factor = r.number("time_step_factor", d.time_step_factor, 0, 10, true);
+  d.skin_factor = r.number("skin_factor", d.skin_factor, 0.01, 2);
+  d.max_overlap_ratio = r.number("max_overlap_ratio", d.max_overlap_ratio, 0.01, 1);
+  r.finish();
+}
+
+void read_driver(SceneReader r, VeScene& s) {
+  DriverSettings& d = s.driver;
+  d.inertial_number = r.number("inertial_number", d.inertial_number, 0, 1, true);
+  d.min_ramp_steps = r.integer("min_ramp_steps", d.min_ramp_steps, 1, 100000000);
+  d.max_relax_steps = r.integer("max_relax_steps", d.max_relax_steps, 1, 100000000);
+  d.check_every = r.integer("check_every", d.check_every, 1, 100000);
+  d.max_unbalanced = r.number("max_unbalanced", d.max_unbalanced, 0, 1, true);
+  d.max_stress_change = r.number("max_stress_change", d.max_stress_change, 0, 1, true);
+  d.servo_tolerance = r.number("servo_tolerance", d.servo_tolerance, 0, 1, true);
+  d.servo_gain = r.number("servo_gain", d.servo_gain, 0, 10, true);
+  d.max_servo_strain_rate = r.number("max_servo_strain_rate", d.max_servo_strain_rate, 0, 0.01, true);
+  r.finish();
+}
+
+void read_test(SceneReader r, VeScene& s) {
+  BiaxialSettings& t = s.test;
+  t.axial_strain = r.number("axial_strain", t.axial_strain, 0, 0.5, true);
+  t.strain_increment = r.number("strain_increment", t.strain_increment, 0, 0.05, true);
+  t.output_every = r.integer("output_every", t.output_every, 1, 1000000);
+  t.snapshot_strains = r.number_list("snapshots", {0.003, 0.0115, 0.06}, 0, 0.5);
+  r.finish();
+}
+
+}  // namespace
+
+VeScene parse_ve_scene(const LoadedScene& scene) {
+  SceneReader r(scene.json, scene.where);
+  VeScene s;
+  s.name = scene.name;
+  r.choice("kind", "ve-biaxial", {"ve-biaxial"});
+  r.text("description", "");
+  s.packing.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+  s.dem.sigma3 = r.number("sigma3", s.dem.sigma3, 0, 1e12, true);
+  read_packing(r.object("ve"), s, scene);
+  read_bonds(r.object("bonds"), s);
+  read_contact(r.object("contact"), s);
+  read_dem(r.object("dem"), s);
+  read_driver(r.object("driver"), s);
+  read_test(r.object("test"), s);
+  r.finish();
+  // Consistency that no single key can check, reported with the keys involved.
+  if (s.test.strain_increment > s.test.axial_strain) {
+    r.fail("test.strain_increment", "must not exceed test.axial_strain");
+  }
+  if (!s.packing_file.empty() && !std::filesystem::is_regular_file(s.packing_file)) {
+    r.fail("ve.packing_file", "= \"" + s.packing_file + "\": no such file");
+  }
+  // The DEM ranges that depend on the packing (time step) are checked when
+  // the model is made; check the packing-independent ones now.
+  VeState probe;
+  probe.discs.resize(2);
+  probe.discs.r = {s.packing.mean_diameter / (1 + s.packing.radius_ratio),
+                   s.packing.radius_ratio * s.packing.mean_diameter / (1 + s.packing.radius_ratio)};
+  if (s.packing_file.empty()) (void)make_ve_model(s.dem, probe.discs);
+  return s;
+}
+
+VeState make_ve_state(const VeScene& scene, PreparationReport* report) {
+  if (scene.packing_file.empty()) {
+    return prepare_ve(scene.packing, scene.bonds, scene.dem, scene.driver, report);
+  }
+  VeState st = load_packing(scene.packing_file);
+  assign_disc_masses(st.discs, scene.dem.density);
+  const VeModel model = make_ve_model(scene.dem, st.discs);
+  VeWorkspace ws;
+  rebuild_neighbors(model, st, ws);
+  compute_forces(model, st, false);
+  return st;
+}
+
+}  // namespace femxdem

@@ -1,0 +1,84 @@
+// `femxdem bench dem`: DEM steps per second of the prepared CGM2 VE being
+// sheared, on one thread; the full contact law against what a scene can
+// switch off, measured side by side in one run.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "commands.hpp"
+#include "femxdem/ve_scene.hpp"
+#include "femxdem/ve_step.hpp"
+
+namespace femxdem::cli {
+namespace {
+
+struct BenchResult {
+  double steps_per_second = 0;
+  double pairs_per_second = 0;
+  double contacts_per_second = 0;
+};
+
+BenchResult time_shearing(const VeModel& model, VeState state, const DriverSettings& driver,
+                          int steps) {
+  // Pure shear at the scene's inertial number: the VE deforms, contacts
+  // open and close, bonds break, the neighbour list is rebuilt as it must.
+  const double strain_per_step = driver.inertial_number * model.dt /
+                                 (model.mean_diameter * std::sqrt(model.density / model.sigma3));
+  CellMotion motion;
+  motion.E = Mat2::Identity();
+  motion.E(0, 0) = 1.0 + strain_per_step;
+  motion.E(1, 1) = 1.0 - strain_per_step;
+  VeWorkspace ws;
+  for (int k = 0; k < 200; ++k) ve_step(model, state, ws, motion);  // warm caches
+  double pairs = 0, contacts = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) {
+    ve_step(model, state, ws, motion);
+    if ((k & 63) == 0) {
+      pairs += 64.0 * static_cast<double>(state.contacts.size());
+      double active = 0;
+      for (auto a : state.contacts.active) active += a;
+      contacts += 64.0 * active;
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {steps / seconds, pairs / seconds, contacts / seconds};
+}
+
+}  // namespace
+
+int bench_dem_command(const BenchDemOptions& o) {
+  LoadedScene loaded = load_scene("cgm2-ve");
+  loaded.json["ve"]["discs"] = o.discs;
+  loaded.json["bonds"]["clusters"] = std::max(1, o.discs * 12 / 400);
+  VeScene scene = parse_ve_scene(loaded);
+  std::fprintf(stderr, "bench dem: preparing the CGM2 VE with %d discs\n", o.discs);
+  const VeState prepared = make_ve_state(scene);
+  std::printf("# bench dem: %d discs, %zu bonds, %d timed steps, one thread, pure shear at I = %g\n",
+              o.discs, prepared.bonds.size(), o.steps, scene.driver.inertial_number);
+  std::printf("%-28s %14s %18s %18s\n", "contact law", "steps/s", "pair checks/s", "contact updates/s");
+  struct Variant {
+    const char* name;
+    bool rolling, bonds;
+  };
+  const Variant variants[] = {{"no rolling, no bonds", false, false},
+                              {"bonds, no rolling", false, true},
+                              {"rolling, no bonds", true, false},
+                              {"full (rolling + bonds)", true, true}};
+  BenchResult full;
+  for (const auto& v : variants) {
+    DemSettings dem = scene.dem;
+    dem.rolling = v.rolling;
+    dem.bonds = v.bonds;
+    const VeModel model = make_ve_model(dem, prepared.discs);
+    const BenchResult r = time_shearing(model, prepared, scene.driver, o.steps);
+    std::printf("%-28s %14.0f %18.3g %18.3g\n", v.name, r.steps_per_second, r.pairs_per_second,
+                r.contacts_per_second);
+    if (v.rolling && v.bonds) full = r;
+  }
+  std::printf("contact_updates_per_second %.0f\n", full.contacts_per_second);
+  std::printf("dem_steps_per_second %.0f\n", full.steps_per_second);
+  return 0;
+}
+
+}  // namespace femxdem::cli

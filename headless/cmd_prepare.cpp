@@ -1,0 +1,22 @@
+// `femxdem prepare`: writes the scene's prepared VE as a packing file.
+#include <cstdio>
+
+#include "commands.hpp"
+#include "femxdem/packing_io.hpp"
+#include "femxdem/ve_scene.hpp"
+#include "scene_input.hpp"
+
+namespace femxdem::cli {
+
+int prepare_command(const PrepareOptions& o) {
+  const VeScene scene = parse_ve_scene(load_scene_with_overrides(o.scene, o.sets));
+  PreparationReport rep;
+  const VeState state = make_ve_state(scene, &rep);
+  save_packing(state, o.out);
+  std::printf("packing: %s (%zu discs, %zu bonds, stress %.6g %.6g %.6g Pa)\n", o.out.c_str(),
+              state.discs.size(), state.bonds.size(), state.stress(0, 0), state.stress(1, 1),
+              0.5 * (state.stress(0, 1) + state.stress(1, 0)));
+  return 0;
+}
+
+}  // namespace femxdem::cli

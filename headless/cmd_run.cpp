@@ -1,0 +1,95 @@
+// `femxdem run`: runs a scene and writes its outputs atomically.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+#include "commands.hpp"
+#include "femxdem/atomic_file.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/packing_io.hpp"
+#include "femxdem/ve_scene.hpp"
+#include "progress.hpp"
+#include "scene_input.hpp"
+
+namespace femxdem::cli {
+namespace {
+
+std::string snapshot_name(double eps) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "ve_eps%.4f.txt", eps);
+  return buf;
+}
+
+int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
+  const VeScene scene = parse_ve_scene(loaded);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "femxdem: %s: preparing the VE (%d discs)\n", scene.name.c_str(),
+               scene.packing.discs);
+  PreparationReport prep;
+  VeState state = make_ve_state(scene, &prep);
+  const VeModel model = make_ve_model(scene.dem, state.discs);
+  if (prep.capped) {
+    std::fprintf(stderr, "femxdem: warning: an isotropic compression of the preparation stopped "
+                         "at ve.max_compression_steps before equilibrium\n");
+  }
+
+  std::vector<std::string> rows;
+  std::vector<std::pair<double, VeState>> snapshots;
+  Progress progress("biaxial");
+  BiaxialCallbacks cb;
+  cb.row = [&](const BiaxialRow& r) { rows.push_back(ve_csv_row(r)); };
+  cb.snapshot = [&](double eps, const VeState& st) { snapshots.emplace_back(eps, st); };
+  cb.progress = [&](double f, const BiaxialRow& r) {
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "eps=%.2f%% q/s3=%.3f", 100 * r.eps_axial, r.q_over_sigma3);
+    progress.update(f, detail);
+  };
+  const int capped = run_ve_biaxial(model, state, scene.driver, scene.test, cb);
+  progress.finish();
+
+  // Everything is computed: only now does anything appear on disk.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(out_dir) / "snapshots", ec);
+  if (ec) throw InputError("--out " + out_dir + ": cannot create the folder: " + ec.message());
+  for (const auto& [eps, st] : snapshots) {
+    save_snapshot(st, (fs::path(out_dir) / "snapshots" / snapshot_name(eps)).string());
+  }
+  {
+    AtomicFile scene_copy((fs::path(out_dir) / "scene.json").string());
+    scene_copy.stream() << loaded.json.dump(2) << '\n';
+    scene_copy.commit();
+  }
+  AtomicFile csv((fs::path(out_dir) / "ve.csv").string());
+  csv.stream() << ve_csv_header() << '\n';
+  for (const auto& r : rows) csv.stream() << r << '\n';
+  csv.commit();
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (capped > 0) {
+    std::fprintf(stderr, "femxdem: warning: %d increments reached driver.max_relax_steps before "
+                         "equilibrium (flagged in the relax_capped column)\n", capped);
+  }
+  std::printf("femxdem: %s done in %.1f s (%lld DEM steps)\n", scene.name.c_str(), wall,
+              static_cast<long long>(state.step));
+  std::printf("output: %s\n", (fs::path(out_dir) / "ve.csv").string().c_str());
+  std::printf("snapshots: %s (%zu files)\n", (fs::path(out_dir) / "snapshots").string().c_str(),
+              snapshots.size());
+  return 0;
+}
+
+}  // namespace
+
+int run_command(const RunOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const LoadedScene loaded = load_scene_with_overrides(o.scene, o.sets);
+  const std::string out = o.out.empty() ? "out/" + loaded.name : o.out;
+  const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
+  if (kind == "ve-biaxial") return run_ve_scene(loaded, out);
+  throw InputError(loaded.where + ": kind = \"" + kind + "\" is not one of \"ve-biaxial\"");
+}
+
+}  // namespace femxdem::cli

@@ -1,0 +1,54 @@
+// femxdem: the batch runner. Subcommands: run, prepare, bench, scenes.
+// Exit codes: 0 success, 1 usage, 2 bad input, 3 numerical failure.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "commands.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/scene_registry.hpp"
+
+int main(int argc, char** argv) {
+  using namespace femxdem;
+  CLI::App app{"femxdem: FEM×DEM multi-scale simulator of cemented granular materials"};
+  app.require_subcommand(0, 1);
+
+  cli::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scene (default: the embedded default scene)");
+  run_cmd->add_option("scene", run.scene, "Scene file (.json) or embedded scene name");
+  run_cmd->add_option("--out", run.out, "Output folder (default: out/<scene name>)");
+  run_cmd->add_option("--set", run.sets, "Override a scene key: key=value (repeatable)");
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")
+      ->check(CLI::Range(1, 1024));
+
+  cli::PrepareOptions prep;
+  auto* prep_cmd = app.add_subcommand("prepare", "Prepare the scene's VE and write the packing");
+  prep_cmd->add_option("scene", prep.scene, "Scene file or embedded name")->required();
+  prep_cmd->add_option("--out", prep.out, "Packing file to write")->required();
+  prep_cmd->add_option("--set", prep.sets, "Override a scene key: key=value (repeatable)");
+
+  auto* bench_cmd = app.add_subcommand("bench", "Benchmarks");
+  bench_cmd->require_subcommand(1);
+  cli::BenchDemOptions bench_dem;
+  auto* dem_cmd = bench_cmd->add_subcommand("dem", "DEM steps per second of the CGM2 VE, one thread");
+  dem_cmd->add_option("--discs", bench_dem.discs, "Discs in the VE")->check(CLI::Range(10, 100000));
+  dem_cmd->add_option("--steps", bench_dem.steps, "Timed DEM steps")->check(CLI::Range(100, 100000000));
+
+  auto* scenes_cmd = app.add_subcommand("scenes", "List the embedded scenes");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*prep_cmd) return cli::prepare_command(prep);
+    if (*dem_cmd) return cli::bench_dem_command(bench_dem);
+    if (*scenes_cmd) {
+      for (const auto& n : embedded_scene_names()) std::printf("%s\n", n.c_str());
+      return 0;
+    }
+    return cli::run_command(run);  // `femxdem` alone runs the default scene
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "femxdem: error: %s\n", e.what());
+    return 2;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "femxdem: simulation failed: %s\n", e.what());
+    return 3;
+  }
+}

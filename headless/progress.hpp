@@ -1,0 +1,22 @@
+#pragma once
+// Progress on stderr for runs longer than a second: a redrawn bar on a
+// terminal, a line every 10 % otherwise (so CI logs stay short).
+#include <chrono>
+#include <string>
+
+namespace femxdem::cli {
+
+class Progress {
+ public:
+  explicit Progress(std::string label);
+  void update(double fraction, const std::string& detail);
+  void finish();
+
+ private:
+  std::string label_;
+  std::chrono::steady_clock::time_point start_, last_;
+  bool tty_ = false, shown_ = false;
+  int last_decile_ = -1;
+};
+
+}  // namespace femxdem::cli
