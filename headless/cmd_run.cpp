@@ -26,8 +26,13 @@ std::string snapshot_name(double eps) {
 int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
   const VeScene scene = parse_ve_scene(loaded);
   const auto t0 = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "femxdem: %s: preparing the VE (%d discs)\n", scene.name.c_str(),
-               scene.packing.discs);
+  if (scene.packing_file.empty()) {
+    std::fprintf(stderr, "femxdem: %s: preparing the VE (%d discs)\n", scene.name.c_str(),
+                 scene.packing.discs);
+  } else {
+    std::fprintf(stderr, "femxdem: %s: loading the VE from %s\n", scene.name.c_str(),
+                 scene.packing_file.c_str());
+  }
   PreparationReport prep;
   VeState state = make_ve_state(scene, &prep);
   const VeModel model = make_ve_model(scene.dem, state.discs);
