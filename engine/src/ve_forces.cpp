@@ -16,7 +16,28 @@ void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) 
   ContactArrays& c = st.contacts;
   BondArrays& b = st.bonds;
   const std::size_t n = d.size();
-  for (std::size_t i = 0; i < n; ++i) d.fx[i] = d.fy[i] = d.torque[i] = 0.0;
+  // Raw restrict pointers: the vectors cannot alias each other, and saying
+  // so lets the compiler keep their addresses in registers.
+  const double* __restrict sx = d.sx.data();
+  const double* __restrict sy = d.sy.data();
+  const double* __restrict rad = d.r.data();
+  const double* __restrict dtheta = d.dtheta.data();
+  double* __restrict fx = d.fx.data();
+  double* __restrict fy = d.fy.data();
+  double* __restrict torque = d.torque.data();
+  const std::int32_t* __restrict ci = c.i.data();
+  const std::int32_t* __restrict cj = c.j.data();
+  const std::int32_t* __restrict shx = c.shx.data();
+  const std::int32_t* __restrict shy = c.shy.data();
+  std::int32_t* __restrict cbond = c.bond.data();
+  std::uint8_t* __restrict active = c.active.data();
+  double* __restrict cft = c.ft.data();
+  double* __restrict cm = c.m.data();
+  double* __restrict cfn = c.fn.data();
+  double* __restrict cbx = c.bx.data();
+  double* __restrict cby = c.by.data();
+  const double* __restrict pstar = b.pstar.data();
+  for (std::size_t i = 0; i < n; ++i) fx[i] = fy[i] = torque[i] = 0.0;
 
   const double h00 = st.h(0, 0), h01 = st.h(0, 1), h10 = st.h(1, 0), h11 = st.h(1, 1);
   const ContactParams& p = model.contact;
@@ -27,22 +48,22 @@ void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) 
 
   const std::size_t nc = c.size();
   for (std::size_t k = 0; k < nc; ++k) {
-    const std::int32_t i = c.i[k], j = c.j[k];
-    const double dsx = d.sx[j] + c.shx[k] - d.sx[i];
-    const double dsy = d.sy[j] + c.shy[k] - d.sy[i];
+    const std::int32_t i = ci[k], j = cj[k];
+    const double dsx = sx[j] + shx[k] - sx[i];
+    const double dsy = sy[j] + shy[k] - sy[i];
     const double bx = h00 * dsx + h01 * dsy;
     const double by = h10 * dsx + h11 * dsy;
-    const double dbx = bx - c.bx[k], dby = by - c.by[k];
-    c.bx[k] = bx;
-    c.by[k] = by;
-    const double ri = d.r[i], rj = d.r[j];
+    const double dbx = bx - cbx[k], dby = by - cby[k];
+    cbx[k] = bx;
+    cby[k] = by;
+    const double ri = rad[i], rj = rad[j];
     const double rsum = ri + rj;
     const double dist2 = bx * bx + by * by;
-    const std::int32_t bond = Bonds ? c.bond[k] : -1;
+    const std::int32_t bond = Bonds ? cbond[k] : -1;
     if (bond < 0 && dist2 >= rsum * rsum) {
-      if (c.active[k]) {
-        c.active[k] = 0;
-        c.ft[k] = c.m[k] = c.fn[k] = 0.0;
+      if (active[k]) {
+        active[k] = 0;
+        cft[k] = cm[k] = cfn[k] = 0.0;
       }
       continue;
     }
@@ -55,38 +76,38 @@ void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) 
     // the pair produces exactly zero tangential slip.
     const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
     double dut = 0.0, dtheta_r = 0.0;
-    if (with_increments && c.active[k]) {
-      dut = (nx * dby - ny * dbx) - (ai * d.dtheta[i] + aj * d.dtheta[j]);
-      if constexpr (Rolling) dtheta_r = d.dtheta[j] - d.dtheta[i];
+    if (with_increments && active[k]) {
+      dut = (nx * dby - ny * dbx) - (ai * dtheta[i] + aj * dtheta[j]);
+      if constexpr (Rolling) dtheta_r = dtheta[j] - dtheta[i];
     }
-    ContactHistory hist{c.ft[k], c.m[k]};
-    const double strength = bond >= 0 ? b.pstar[bond] * strength_scale : -1.0;
+    ContactHistory hist{cft[k], cm[k]};
+    const double strength = bond >= 0 ? pstar[bond] * strength_scale : -1.0;
     const ContactOutcome out = contact_update<Rolling>(p, overlap, dut, dtheta_r, strength, hist);
     if constexpr (Bonds) {
       if (out.broke) {
-        b.broken[bond] = 1;
-        b.broken_step[bond] = static_cast<std::int32_t>(st.step);
-        c.bond[k] = -1;
+        b.broken[static_cast<std::size_t>(bond)] = 1;
+        b.broken_step[static_cast<std::size_t>(bond)] = static_cast<std::int32_t>(st.step);
+        cbond[k] = -1;
         if (overlap <= 0) {
-          c.active[k] = 0;
-          c.ft[k] = c.m[k] = c.fn[k] = 0.0;
+          active[k] = 0;
+          cft[k] = cm[k] = cfn[k] = 0.0;
           continue;
         }
       }
     }
-    c.active[k] = 1;
-    c.ft[k] = hist.ft;
-    c.m[k] = hist.m;
-    c.fn[k] = out.fn;
+    active[k] = 1;
+    cft[k] = hist.ft;
+    cm[k] = hist.m;
+    cfn[k] = out.fn;
     // Force on i: −fn·n + ft·t with t = (−ny, nx); j gets the opposite.
     const double fix = -out.fn * nx - hist.ft * ny;
     const double fiy = -out.fn * ny + hist.ft * nx;
-    d.fx[i] += fix;
-    d.fy[i] += fiy;
-    d.fx[j] -= fix;
-    d.fy[j] -= fiy;
-    d.torque[i] += ai * hist.ft + hist.m;
-    d.torque[j] += aj * hist.ft - hist.m;
+    fx[i] += fix;
+    fy[i] += fiy;
+    fx[j] -= fix;
+    fy[j] -= fiy;
+    torque[i] += ai * hist.ft + hist.m;
+    torque[j] += aj * hist.ft - hist.m;
     sxx += fix * bx;
     sxy += fix * by;
     syx += fiy * bx;

@@ -215,6 +215,7 @@ VeState prepare_ve(const PackingSettings& packing, const BondSettings& bonds,
   DemSettings loose = dem;
   loose.friction = 0.0;
   loose.bonds = false;
+  loose.rolling = false;  // μr = μ·l = 0: rolling resistance would carry nothing
   const VeModel loose_model = make_ve_model(loose, st.discs);
   rebuild_neighbors(loose_model, st, ws);
   auto r1 = relax_to_stress(loose_model, st, ws, driver, iso, packing.max_compression_steps);

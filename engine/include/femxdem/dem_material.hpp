@@ -1,0 +1,65 @@
+#pragma once
+// The FEM×DEM coupling: a DEM Volume Element at every Gauss point, as a
+// fem::Material. All points start as copies of one prepared VE (paper §3.1).
+// A trial copies the committed VE, applies ΔF with the quasi-static driver
+// and returns its Love–Weber stress (symmetric part); commit() swaps in the
+// end state of the matching unperturbed trial, so no VE is computed twice.
+#include <cstdint>
+#include <vector>
+
+#include "femxdem/fem/material.hpp"
+#include "femxdem/ve_driver.hpp"
+#include "femxdem/ve_model.hpp"
+
+namespace femxdem {
+
+struct DemMaterialStats {
+  std::int64_t ve_calls = 0;       // VE increments computed (trials)
+  std::int64_t dem_steps = 0;      // DEM steps in those calls
+  std::int64_t capped_calls = 0;   // increments whose relaxation hit max_relax_steps
+};
+
+class DemMaterial final : public fem::Material {
+ public:
+  // `weak_pstar_factor` scales every bond's p* in the imperfection element
+  // (the documented trigger for localisation; 1 = no imperfection).
+  DemMaterial(VeModel model, VeState prepared, DriverSettings driver, double weak_pstar_factor);
+
+  std::string name() const override { return "dem_ve"; }
+  void allocate(const std::vector<fem::PointInfo>& points) override;
+  void trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) override;
+  void commit(std::span<const Mat2> dF) override;
+  void committed_stress(std::span<Mat2> sigma) const override;
+
+  // Contact-stiffness operator of the committed VE: the affine (Voigt)
+  // stiffness (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying
+  // contacts, C_ijkl = ∂σ_ij/∂ΔF_kl if every contact followed the mean field.
+  bool has_elastic_operator() const override { return true; }
+  void elastic_operator(std::span<fem::Tangent4> C) const override;
+
+  std::vector<std::string> scalar_names() const override;
+  void committed_scalars(int point, std::span<double> out) const override;
+
+  const VeState& committed(int point) const { return committed_[static_cast<std::size_t>(point)]; }
+  const VeModel& model() const { return model_; }
+  DemMaterialStats stats() const;
+
+ private:
+  struct TrialResult {
+    Mat2 dF;
+    VeState state;
+  };
+  VeModel model_;
+  VeState prepared_;
+  DriverSettings driver_;
+  double weak_factor_;
+  std::vector<VeState> committed_;
+  std::vector<std::vector<TrialResult>> last_trials_;  // per point, the last batch's end states
+  std::vector<DemMaterialStats> stats_;                // per request slot of the last batch
+  DemMaterialStats total_;
+};
+
+// The contact-stiffness operator of one VE (see DemMaterial::elastic_operator).
+fem::Tangent4 contact_stiffness_operator(const VeModel& model, const VeState& state);
+
+}  // namespace femxdem

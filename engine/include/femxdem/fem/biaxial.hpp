@@ -1,0 +1,117 @@
+#pragma once
+// The biaxial test of paper §3.1 on the macro mesh, generic over the material.
+//
+// Axes: x (index 1 of tensor components in files) is horizontal/lateral, y
+// (index 2) is vertical. The paper's axial direction "1" is y: eps11 in
+// macro.csv is the axial strain along y, while s11/e11 in gauss.csv are xx
+// Cartesian components and s22/e22 are yy.
+//
+// Boundary conditions:
+//  * base: uy = 0 on all base nodes (smooth), ux = 0 at the middle base node
+//    (x = W/2, mesh_base_anchor) to remove the rigid translation while
+//    keeping a homogeneous solution symmetric;
+//  * top platen: uy = −ε11·H0 on all top nodes (displacement control,
+//    compression positive); top_platen "smooth": ux free; "rough": ux = 0 on
+//    all top nodes (a platen that neither slides nor lets the top move
+//    sideways);
+//  * left and right sides: pressure σ3 on the current configuration
+//    (follower load, constant).
+// Axial force F_top = −Σ_top (f_int − f_ext)_y, the reaction of the top
+// nodes (compression positive); width_current = x(top-right) − x(top-left),
+// the current width of the top edge; q/σ3 = (F_top/width_current − σ3)/σ3.
+// Volumetric strain εv = −(A − A0)/A0, A the current area of the mesh
+// (exact for its quadratic edges): contraction positive.
+//
+// Imperfection: weak_element = id (1-based) marks its 4 Gauss points weak
+// (PointInfo::weak); the material applies its own weakening.
+#include <string>
+#include <vector>
+
+#include "femxdem/fem/step_control.hpp"
+
+namespace femxdem::fem {
+
+enum class TopPlaten { Smooth, Rough };
+const char* top_platen_name(TopPlaten t);
+TopPlaten parse_top_platen(const std::string& s);  // "smooth" | "rough", else InputError
+
+struct BiaxialConfig {
+  double width = 1.0;                 // W [m], > 0
+  double height = 2.0;                // H [m], > 0 (paper: H = 2W)
+  int nx = 5, ny = 10;                // elements, [1, 1000] (paper: 5 × 10)
+  double sigma3 = 1.0;                // confining pressure [Pa], compression positive, > 0
+  double axial_strain_target = 0.1;   // final ε11 (fraction), in (0, 0.5]
+  double load_step = 1e-3;            // ε11 increment per nominal step, in (0, axial_strain_target]
+  TopPlaten top_platen = TopPlaten::Smooth;
+  int weak_element = 0;               // imperfection element id in [1, nx·ny], 0 = none
+  int output_every = 1;               // Gauss/VTK output every this many steps, ≥ 1
+  NewtonSettings newton;
+  TangentSettings tangent;
+};
+
+void validate(const BiaxialConfig& c);
+
+// One row of macro.csv (one committed step or sub-step).
+struct MacroRecord {
+  int step = 0;               // committed steps so far (0 = initial state)
+  double eps11 = 0;           // axial strain, compression positive (fraction)
+  double q_over_sigma3 = 0;   // (σ1 − σ3)/σ3 from the top reaction
+  double eps_v = 0;           // volumetric strain, contraction positive
+  int newton_iterations = 0;
+  std::string op = "none";    // operator name (cto/aeo/elastic/analytic), "none" at step 0
+  bool converged = true;
+  double load_step = 0;       // ε11 increment of this step
+  double wall_s = 0;          // wall time of this step incl. failed attempts [s]
+  double force_ratio = 0;     // final FNORM/RNORM
+  double disp_ratio = 0;      // final UNORM/DNORM
+  int cuts = 0;               // load-step halvings in effect
+  double axial_force = 0;     // F_top [N per unit thickness]
+  double width_top = 0;       // current top width [m]
+};
+
+// One row of gauss.csv.
+struct GaussRecord {
+  int step = 0, element = 0, gp = 0;  // element 1-based, gp 1 … 4
+  double x = 0, y = 0;                // current position [m]
+  double e11 = 0, e22 = 0, e12 = 0;   // total strain ½(H + Hᵀ), H = ∂u/∂X0 (strain_measures.hpp)
+  double eps_invariant = 0;           // √(⅔ e:e), deviatoric, plane strain
+  double s11 = 0, s22 = 0, s12 = 0;   // Cauchy stress, tension positive [Pa]
+  double de11 = 0, de22 = 0, de12 = 0;// strain increment of the last step: ½(ΔF + ΔFᵀ)
+  double ds11 = 0, ds22 = 0, ds12 = 0;// Cauchy stress change over the last step [Pa]
+  std::vector<double> scalars;        // Material::scalar_names() values
+};
+
+// Everything that changes during a run (the config is copied in).
+struct BiaxialRun {
+  BiaxialConfig config;
+  Problem problem;
+  DofMap dofs;
+  FemState fem;
+  TangentState tangent;
+  PointGeometrySet initial_geometry;  // on x0, for total strains
+  double area0 = 0;                   // initial mesh area [m²]
+  int nominal_steps_done = 0;
+  int nominal_steps_total = 0;
+  int peak_step = 0;                  // step at which q first dropped, 0 = not yet
+  std::vector<MacroRecord> history;   // step 0 first
+};
+
+// Problem of the biaxial test (mesh, fixed DOFs, loads, weak points).
+Problem make_biaxial_problem(const BiaxialConfig& c);
+
+// Validates, allocates the material and records step 0.
+BiaxialRun biaxial_start(const BiaxialConfig& c, Material& material);
+bool biaxial_finished(const BiaxialRun& run);
+// One nominal load step (one or more history rows if it was cut). Throws
+// SimulationError if it cannot converge (see step_control.hpp).
+void biaxial_advance(BiaxialRun& run, Material& material);
+// Observables of the committed state (used for every history row).
+MacroRecord biaxial_observe(const BiaxialRun& run);
+std::vector<GaussRecord> biaxial_gauss_records(const BiaxialRun& run, const Material& material);
+
+// Runs to the target, writing into output_dir (created if needed; empty =
+// no files): macro.csv, gauss.csv, vtk/mesh_NNNNNN.vtu, vtk/gauss_NNNNNN.vtu
+// and biaxial.pvd (see output_csv.hpp, output_vtk.hpp).
+void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir);
+
+}  // namespace femxdem::fem

@@ -1,0 +1,99 @@
+#pragma once
+// The material-point interface: what the macro solver asks of whatever
+// computes the stress at a Gauss point (a DEM Volume Element, or a closed-form
+// law for tests). It is shaped for an expensive, stateful point:
+//
+//  * The material owns the committed state of every Gauss point. The solver
+//    never copies or restores it; it only asks for *trials* and *commits*.
+//  * trial() evaluates stresses for a whole batch of (point, ΔF) requests from
+//    the committed states, without changing them. The same point may appear
+//    several times in a batch (the 4 perturbations of the CTO), and the same
+//    request may be sent again in a later iteration: every request starts from
+//    the committed state, so re-running gives the same answer.
+//  * commit() is called once per converged macro step, with the ΔF of every
+//    point. The call just before it is always a trial() batch with exactly
+//    one request per point, in point order, with bitwise the same ΔF (the
+//    last residual evaluation), so an implementation may keep the end
+//    states of such a batch and swap them in instead of recomputing.
+//
+// Kinematics: ΔF = ∂Δu/∂x_n, the gradient of the displacement since the last
+// committed configuration x_n with respect to x_n, so F_step = I + ΔF and a
+// DEM cell is deformed as h ← (I + ΔF)·h_committed (physics.md). Stress is
+// Cauchy, tension positive, on the current configuration, in-plane 2×2.
+//
+// Threads and determinism: the solver sends all requests of an evaluation in
+// one call so an implementation can run them with OpenMP (static schedule),
+// each request writing only its own output slot. Results must be
+// bit-identical for any thread count and any order of requests.
+//
+// Errors: an inadmissible ΔF (e.g. det(I + ΔF) ≤ 0) may throw
+// SimulationError; the solver then counts the Newton attempt as failed and
+// cuts the load step. Anything else must be reported, never absorbed.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "femxdem/linalg.hpp"
+
+namespace femxdem::fem {
+
+// A fourth-order 2D tensor as a 4×4 matrix: T(2i + j, 2k + l) = T_ijkl with
+// 0-based i, j, k, l; rows/columns 0, 1, 2, 3 are the paper's 11, 12, 21, 22.
+// For material tangents T_ijkl = ∂σ_ij/∂ΔF_kl (eq. 1: C = ∂σ/∂F).
+using Tangent4 = Eigen::Matrix4d;
+constexpr int pair_index(int i, int j) { return 2 * i + j; }
+
+// What the solver tells a material about each Gauss point, once.
+struct PointInfo {
+  int element = 0;     // 0-based element index (files use element + 1)
+  int gp = 0;          // local Gauss point 0 … 3 (q8.hpp order)
+  Vec2 x0 = Vec2::Zero();  // initial position [m]
+  bool weak = false;   // inside the imperfection element: the material applies
+                       // its own, documented weakening (e.g. E·weak_factor)
+};
+
+struct TrialRequest {
+  int point = 0;            // global Gauss-point index p = 4·element + gp
+  Mat2 dF = Mat2::Zero();   // ΔF = ∂Δu/∂x_n (dimensionless)
+};
+
+class Material {
+ public:
+  virtual ~Material() = default;
+
+  // Short name for logs and files, e.g. "linear_elastic".
+  virtual std::string name() const = 0;
+
+  // Called once before anything else, one entry per Gauss point in point
+  // order. Creates every committed state (for a DEM VE: a copy of the
+  // prepared VE, weakened if info.weak).
+  virtual void allocate(const std::vector<PointInfo>& points) = 0;
+
+  // sigma[r] = Cauchy stress after applying requests[r].dF to the committed
+  // state of point requests[r].point. sigma.size() == requests.size().
+  virtual void trial(std::span<const TrialRequest> requests, std::span<Mat2> sigma) = 0;
+
+  // Makes the state after dF[p] the committed state of every point p
+  // (dF.size() == number of points).
+  virtual void commit(std::span<const Mat2> dF) = 0;
+
+  // Cauchy stress of the committed states, one per point. Before the first
+  // commit this is the initial stress (for a prepared VE: isotropic −σ3·I).
+  virtual void committed_stress(std::span<Mat2> sigma) const = 0;
+
+  // Optional: exact ∂σ/∂ΔF at each request (the "analytic" operator).
+  virtual bool has_analytic_tangent() const { return false; }
+  virtual void analytic_tangent(std::span<const TrialRequest> requests, std::span<Tangent4> C);
+
+  // Optional: an elastic operator from the committed state, one per point
+  // (the "elastic" operator; for a DEM VE a contact-stiffness operator).
+  virtual bool has_elastic_operator() const { return false; }
+  virtual void elastic_operator(std::span<Tangent4> C) const;
+
+  // Optional per-point scalars of the committed state for output: column
+  // names, and the values of one point (out.size() == scalar_names().size()).
+  virtual std::vector<std::string> scalar_names() const { return {}; }
+  virtual void committed_scalars(int point, std::span<double> out) const;
+};
+
+}  // namespace femxdem::fem

@@ -1,0 +1,79 @@
+#pragma once
+// Newton–Raphson for one load step of the updated-Lagrangian problem, from
+// the committed state, without committing anything (the caller commits).
+//
+// Iteration k = 1 linearises at the committed state (Δu = 0, σ = σ_n) and
+// applies the prescribed increment on the fixed DOFs through the tangent
+// (K_ff δu_f = −R_f − K_fd δu_d), so the material is first evaluated at a
+// kinematically smooth predictor rather than with the whole increment in the
+// boundary elements. Later iterations correct the free DOFs only.
+//
+// Convergence (paper §2.1), after each correction:
+//   FNORM = ‖R‖ on free DOFs (out-of-balance), RNORM = ‖R‖ on fixed DOFs
+//   (reactions; if it is 0, ‖f_ext‖ is used), UNORM = ‖δu‖ (this
+//   iteration's correction), DNORM = ‖Δu‖ (since the start of the step);
+//   converged when FNORM/RNORM ≤ tol_force and UNORM/DNORM ≤ tol_disp.
+// So a linear problem takes 2 iterations: the second confirms UNORM ≈ 0.
+//
+// Linear solver: SparseLU (COLAMD ordering). The perturbation CTO and the
+// follower-pressure stiffness make the tangent non-symmetric, so a Cholesky
+// (LDLᵀ) factorisation would solve the wrong system; LU is exact for all
+// operators and deterministic.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "femxdem/fem/problem.hpp"
+#include "femxdem/fem/tangent.hpp"
+
+namespace femxdem::fem {
+
+// Defaults are our choice (the paper gives no values); all are scene keys.
+struct NewtonSettings {
+  double tol_force = 1e-3;        // FNORM/RNORM tolerance, in (0, 1)
+  double tol_disp = 1e-3;         // UNORM/DNORM tolerance, in (0, 1)
+  int max_iterations = 20;        // per attempt, in [1, 1000]
+  int max_cuts = 4;               // halvings of a load step, in [0, 30]
+  bool accept_unconverged = false;// after the last cut: accept and flag (never silently)
+};
+
+void validate(const NewtonSettings& s);
+
+struct IterationNorms {
+  Operator op = Operator::Cto;  // operator used for this iteration's correction
+  double fnorm = 0, rnorm = 0, unorm = 0, dnorm = 0;
+  double force_ratio = 0, disp_ratio = 0;  // FNORM/RNORM, UNORM/DNORM
+};
+
+struct StepReport {
+  bool converged = false;
+  int iterations = 0;          // linear solves
+  Operator op = Operator::Cto; // operator of the last iteration
+  double force_ratio = std::numeric_limits<double>::quiet_NaN();  // final
+  double disp_ratio = std::numeric_limits<double>::quiet_NaN();
+  std::vector<IterationNorms> history;
+  std::string failure;         // why it did not converge (empty if it did)
+  bool usable = false;         // the last iterate is finite and evaluated
+};
+
+// The last iterate of an attempt.
+struct StepSolution {
+  Eigen::VectorXd du;        // [dofs] Δu since x_n [m]
+  std::vector<Mat2> dF;      // [points] ΔF = ∂Δu/∂x_n
+  std::vector<Mat2> sigma;   // [points] trial Cauchy stress at dF [Pa]
+  Eigen::VectorXd residual;  // [dofs] f_int − f_ext
+};
+
+// du_fixed: the prescribed increment of each fixed DOF, in the order of
+// problem.fixed_dofs. Numerical trouble (material SimulationError, inverted
+// Gauss point, singular tangent, non-finite norms) ends the attempt with
+// converged = false and the reason in failure.
+StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                             const TangentSettings& ts, TangentState& tangent, Material& material,
+                             const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol);
+
+// Accepts a solved step: x_{n+1} = x_n + Δu, u += Δu, material commit,
+// committed stresses and residual/reactions refreshed, step counter + 1.
+void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol);
+
+}  // namespace femxdem::fem

@@ -1,0 +1,56 @@
+#pragma once
+// A macro boundary-value problem (what does not change during a run) and the
+// mutable state of its solution (MuJoCo's model/data split).
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "femxdem/fem/kinematics.hpp"
+#include "femxdem/fem/mesh.hpp"
+
+namespace femxdem::fem {
+
+struct Problem {
+  Mesh mesh;
+  // DOFs with prescribed displacement (sorted, unique). Their increments are
+  // given per step; every other DOF is free.
+  std::vector<int> fixed_dofs;
+  // Boundary edges loaded by a follower pressure on the current
+  // configuration, in counter-clockwise order (outward normal (dy, −dx)).
+  std::vector<Edge3> pressure_edges;
+  double pressure = 0;  // [Pa], compression positive (traction −p·n), constant
+  // Optional body force per unit volume of Ω_n at x_n, fixed within a step
+  // (a dead load for manufactured-solution tests; 3×3 Gauss rule).
+  std::function<Vec2(const Vec2&)> body_force;
+  // Gauss points handed to the material as weak (imperfection), [points].
+  std::vector<std::uint8_t> weak_points;
+};
+
+// The material-point descriptions the solver gives Material::allocate.
+std::vector<PointInfo> point_infos(const Problem& problem);
+
+// Index of every DOF among the free DOFs (−1 for fixed), and the count.
+struct DofMap {
+  std::vector<int> free_index;   // [dofs] position among free DOFs or −1
+  std::vector<int> fixed_index;  // [dofs] position among fixed DOFs or −1
+  int free_count = 0;
+};
+DofMap make_dof_map(const Problem& problem);
+
+struct FemState {
+  int step = 0;                 // converged steps so far
+  std::vector<Vec2> x;          // [nodes] committed coordinates x_n [m]
+  Eigen::VectorXd u;            // [dofs] total displacement since x0 [m]
+  Eigen::VectorXd du_last;      // [dofs] displacement increment of the last step
+  std::vector<Mat2> sigma;      // [points] committed Cauchy stress [Pa]
+  std::vector<Mat2> dF_last;    // [points] ΔF of the last step (on its x_n)
+  std::vector<Mat2> dsigma_last;// [points] stress change over the last step
+  Eigen::VectorXd residual;     // [dofs] f_int − f_ext at the committed state (reactions on fixed DOFs)
+  PointGeometrySet geometry;    // geometry of x_n, recomputed at each commit
+};
+
+// Initial state: x = x0, zero displacement, the material's initial stress
+// (allocates the material).
+FemState make_fem_state(const Problem& problem, Material& material);
+
+}  // namespace femxdem::fem

@@ -1,0 +1,30 @@
+#pragma once
+// Load stepping with cuts. One nominal load step (a prescribed increment of
+// the fixed DOFs) is tried whole; if Newton fails, the step size is halved
+// and the attempt restarts from the committed state (materials are only ever
+// trial-evaluated, so nothing needs restoring). Sub-steps that converge are
+// committed one by one, keeping the reduced size until the nominal step is
+// complete; the next nominal step starts again at full size. After
+// max_cuts halvings a failure throws SimulationError, unless
+// accept_unconverged is set: then the last iterate is committed and reported
+// with converged = false. A non-converged step is never accepted silently.
+#include <functional>
+
+#include "femxdem/fem/newton.hpp"
+
+namespace femxdem::fem {
+
+struct SubstepInfo {
+  double fraction = 1;  // this sub-step's share of the nominal load step
+  int cuts = 0;         // halvings in effect (fraction = 2^−cuts)
+  double wall_s = 0;    // wall time since the previous committed sub-step [s]
+};
+
+// Called after each committed sub-step (state and material already updated).
+using SubstepCallback = std::function<void(const StepReport&, const SubstepInfo&)>;
+
+void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                       const TangentSettings& ts, TangentState& tangent, Material& material, FemState& state,
+                       const Eigen::VectorXd& du_fixed, const SubstepCallback& on_substep);
+
+}  // namespace femxdem::fem

@@ -1,0 +1,82 @@
+#pragma once
+// Which material operator C = ∂σ/∂F the Newton iterations use (paper §2.1,
+// eqs. 1–3), and the state needed to build the Auxiliary Elastic Operator.
+//
+// Operators (names written in macro.csv):
+//   cto       forward-difference perturbation of eq. (3) at the current ΔF:
+//             C_ijkl = [σ_ij(ΔF + ε E_kl) − σ_ij(ΔF)]/ε, E_kl the unit tensor
+//             with a 1 in position kl: 5 material evaluations per Gauss point
+//             (the unperturbed one is shared with the residual when the
+//             iterate has been evaluated already).
+//   aeo       a frozen per-point operator (below).
+//   elastic   the material's elastic operator from the committed state.
+//   analytic  the material's exact ∂σ/∂ΔF at the current ΔF.
+//
+// Strategies (scene key tangent.operator):
+//   cto_aeo   the paper: CTO while hardening; from the peak on the AEO, frozen.
+//             AEO of a point = arithmetic mean of all CTOs of that point (one
+//             per Newton iteration) over the converged steps of the hardening
+//             regime. The peak is the first converged step whose q/σ3 drops
+//             below the previous step's value by more than peak_drop·|q/σ3|;
+//             that step's own CTOs are not averaged in. Each Gauss point has
+//             its own AEO (the VEs drift apart once deformation localises).
+//   cto, elastic, analytic   that operator throughout.
+//   aeo       the AEO from the start: the CTO of the first Newton iteration of
+//             the first step, frozen for the whole run.
+#include <string>
+#include <vector>
+
+#include "femxdem/fem/material.hpp"
+
+namespace femxdem::fem {
+
+enum class Operator { Cto, Aeo, Elastic, Analytic };
+enum class TangentStrategy { CtoThenAeo, Cto, Aeo, Elastic, Analytic };
+
+const char* operator_name(Operator op);            // "cto", "aeo", "elastic", "analytic"
+const char* strategy_name(TangentStrategy s);      // "cto_aeo", "cto", "aeo", "elastic", "analytic"
+TangentStrategy parse_strategy(const std::string& s);  // InputError on anything else
+
+struct TangentSettings {
+  TangentStrategy strategy = TangentStrategy::CtoThenAeo;
+  double epsilon = 1e-6;    // perturbation ε of eq. (3) on ΔF components, in (0, 0.01]
+  double peak_drop = 0.0;   // relative drop of q/σ3 that marks the peak, in [0, 1)
+};
+
+void validate(const TangentSettings& s);
+
+// Checks that the material provides what the strategy needs (InputError).
+void check_material_supports(const TangentSettings& s, const Material& m);
+
+struct TangentState {
+  bool frozen = false;                  // the AEO is in use from now on
+  std::vector<Tangent4> aeo;            // [points] the frozen AEO (once frozen)
+  std::vector<Tangent4> hardening_sum;  // [points] Σ CTO over converged hardening steps
+  long hardening_count = 0;             // number of CTOs in hardening_sum
+  std::vector<Tangent4> attempt_sum;    // [points] Σ CTO of the current step attempt
+  long attempt_count = 0;
+};
+
+TangentState make_tangent_state(int points);
+
+// The operator the next iteration uses.
+Operator current_operator(const TangentSettings& s, const TangentState& t);
+
+// Computes C at every point for the iterate dF (one per point). base_sigma is
+// the unperturbed trial stress at dF, or empty if the iterate has not been
+// evaluated (then the CTO runs the 5th evaluation itself). Records CTOs in
+// the attempt sum; in strategy aeo, freezes the first CTO.
+void compute_operator(const TangentSettings& s, TangentState& t, Material& m, std::span<const Mat2> dF,
+                      std::span<const Mat2> base_sigma, std::vector<Tangent4>& C);
+
+// The CTO alone (eq. 3), for tests and for compute_operator.
+void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat2> base_sigma, double epsilon,
+                      std::vector<Tangent4>& C);
+
+// A new attempt at a step starts: forget the CTOs of a failed attempt.
+void begin_attempt(TangentState& t);
+
+// A step converged and was committed; peak_passed says whether q dropped.
+void end_step(const TangentSettings& s, TangentState& t, bool peak_passed);
+
+}  // namespace femxdem::fem

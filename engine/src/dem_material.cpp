@@ -1,0 +1,138 @@
+#include "femxdem/dem_material.hpp"
+
+#include <cstring>
+#include <exception>
+
+#include "femxdem/ve_measures.hpp"
+
+namespace femxdem {
+namespace {
+
+Mat2 symmetric(const Mat2& s) { return 0.5 * (s + s.transpose()); }
+
+bool same_bits(const Mat2& a, const Mat2& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0; }
+
+}  // namespace
+
+DemMaterial::DemMaterial(VeModel model, VeState prepared, DriverSettings driver,
+                         double weak_pstar_factor)
+    : model_(std::move(model)), prepared_(std::move(prepared)), driver_(driver),
+      weak_factor_(weak_pstar_factor) {}
+
+void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
+  committed_.assign(points.size(), prepared_);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (!points[p].weak) continue;
+    for (double& ps : committed_[p].bonds.pstar) ps *= weak_factor_;
+  }
+  last_trials_.assign(points.size(), {});
+}
+
+void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
+  const auto n = static_cast<std::int64_t>(requests.size());
+  std::vector<VeState> results(requests.size());
+  stats_.assign(requests.size(), DemMaterialStats{});
+  // Each request computes its own VE from its point's committed state and
+  // writes only its own slots: the result does not depend on the threads.
+  // Exceptions may not leave an OpenMP region: each slot keeps its own and
+  // the first (in request order, so deterministically) is rethrown after.
+  std::vector<std::exception_ptr> errors(requests.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t r = 0; r < n; ++r) {
+    const auto k = static_cast<std::size_t>(r);
+    try {
+      const auto& req = requests[k];
+      VeState st = committed_[static_cast<std::size_t>(req.point)];
+      VeWorkspace ws;
+      const IncrementReport rep = apply_increment(model_, st, ws, req.dF, driver_);
+      sigma[k] = symmetric(st.stress);
+      stats_[k].ve_calls = 1;
+      stats_[k].dem_steps = rep.ramp_steps + rep.relax_steps;
+      stats_[k].capped_calls = rep.capped ? 1 : 0;
+      results[k] = std::move(st);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  for (auto& v : last_trials_) v.clear();
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back({requests[k].dF, std::move(results[k])});
+  }
+  for (const auto& s : stats_) {
+    total_.ve_calls += s.ve_calls;
+    total_.dem_steps += s.dem_steps;
+    total_.capped_calls += s.capped_calls;
+  }
+}
+
+void DemMaterial::commit(std::span<const Mat2> dF) {
+  const auto n = static_cast<std::int64_t>(committed_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t p = 0; p < n; ++p) {
+    const auto k = static_cast<std::size_t>(p);
+    bool found = false;
+    for (auto& t : last_trials_[k]) {
+      if (same_bits(t.dF, dF[k])) {
+        committed_[k] = std::move(t.state);
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      // No trial ran this ΔF (a solver that commits without a final trial):
+      // compute it now. The solver only commits admissible ΔF it has seen work.
+      VeWorkspace ws;
+      apply_increment(model_, committed_[k], ws, dF[k], driver_);
+    }
+  }
+  for (auto& v : last_trials_) v.clear();
+}
+
+void DemMaterial::committed_stress(std::span<Mat2> sigma) const {
+  for (std::size_t p = 0; p < committed_.size(); ++p) sigma[p] = symmetric(committed_[p].stress);
+}
+
+fem::Tangent4 contact_stiffness_operator(const VeModel& model, const VeState& st) {
+  fem::Tangent4 C = fem::Tangent4::Zero();
+  const ContactArrays& c = st.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.active[k]) continue;
+    const Vec2 l(c.bx[k], c.by[k]);
+    const Vec2 n = l.normalized();
+    const Vec2 t(-n.y(), n.x());
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        for (int kk = 0; kk < 2; ++kk)
+          for (int ll = 0; ll < 2; ++ll) {
+            C(fem::pair_index(i, j), fem::pair_index(kk, ll)) +=
+                (model.contact.kn * n[i] * n[kk] + model.contact.kt * t[i] * t[kk]) * l[j] * l[ll];
+          }
+  }
+  return C / st.area();
+}
+
+void DemMaterial::elastic_operator(std::span<fem::Tangent4> C) const {
+  for (std::size_t p = 0; p < committed_.size(); ++p) C[p] = contact_stiffness_operator(model_, committed_[p]);
+}
+
+std::vector<std::string> DemMaterial::scalar_names() const {
+  return {"void_ratio", "contacts", "strong_bonds", "weak_bonds", "unbonded", "broken_inter",
+          "broken_intra", "fragments", "released"};
+}
+
+void DemMaterial::committed_scalars(int point, std::span<double> out) const {
+  const VeState& st = committed_[static_cast<std::size_t>(point)];
+  const ContactCounts n = count_contacts(st);
+  const Fragmentation f = fragmentation(st);
+  const double v[] = {void_ratio(st), double(n.contacts), double(n.strong_bonds), double(n.weak_bonds),
+                      double(n.unbonded), double(n.broken_inter), double(n.broken_intra),
+                      double(f.fragments), double(f.released)};
+  for (std::size_t k = 0; k < out.size() && k < 9; ++k) out[k] = v[k];
+}
+
+DemMaterialStats DemMaterial::stats() const { return total_; }
+
+}  // namespace femxdem

@@ -1,0 +1,167 @@
+#include "femxdem/fem/biaxial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "femxdem/error.hpp"
+#include "femxdem/fem/assembly.hpp"
+#include "femxdem/fem/strain_measures.hpp"
+
+namespace femxdem::fem {
+
+const char* top_platen_name(TopPlaten t) { return t == TopPlaten::Rough ? "rough" : "smooth"; }
+
+TopPlaten parse_top_platen(const std::string& s) {
+  if (s == "smooth") return TopPlaten::Smooth;
+  if (s == "rough") return TopPlaten::Rough;
+  throw InputError("top_platen must be \"smooth\" or \"rough\", got \"" + s + "\"");
+}
+
+void validate(const BiaxialConfig& c) {
+  if (!(c.width > 0) || !std::isfinite(c.width)) throw InputError("width must be finite and > 0 [m]");
+  if (!(c.height > 0) || !std::isfinite(c.height)) throw InputError("height must be finite and > 0 [m]");
+  if (c.nx < 1 || c.nx > 1000) throw InputError("nx must be in [1, 1000], got " + std::to_string(c.nx));
+  if (c.ny < 1 || c.ny > 1000) throw InputError("ny must be in [1, 1000], got " + std::to_string(c.ny));
+  if (!(c.sigma3 > 0) || !std::isfinite(c.sigma3))
+    throw InputError("sigma3 must be finite and > 0 [Pa], got " + std::to_string(c.sigma3));
+  if (!(c.axial_strain_target > 0 && c.axial_strain_target <= 0.5))
+    throw InputError("axial_strain_target must be in (0, 0.5], got " + std::to_string(c.axial_strain_target));
+  if (!(c.load_step > 0 && c.load_step <= c.axial_strain_target))
+    throw InputError("load_step must be in (0, axial_strain_target], got " + std::to_string(c.load_step));
+  if (c.weak_element < 0 || c.weak_element > c.nx * c.ny)
+    throw InputError("weak_element must be 0 (none) or an element id in [1, nx*ny = " +
+                     std::to_string(c.nx * c.ny) + "], got " + std::to_string(c.weak_element));
+  if (c.output_every < 1) throw InputError("output_every must be >= 1, got " + std::to_string(c.output_every));
+  validate(c.newton);
+  validate(c.tangent);
+}
+
+Problem make_biaxial_problem(const BiaxialConfig& c) {
+  validate(c);
+  Problem pb;
+  pb.mesh = make_structured_mesh(c.width, c.height, c.nx, c.ny);
+  const Mesh& m = pb.mesh;
+  std::vector<int>& fixed = pb.fixed_dofs;
+  for (int n : m.base) fixed.push_back(2 * n + 1);
+  fixed.push_back(2 * mesh_base_anchor(m));
+  for (int n : m.top) {
+    fixed.push_back(2 * n + 1);
+    if (c.top_platen == TopPlaten::Rough) fixed.push_back(2 * n);
+  }
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  pb.pressure_edges = m.left_edges;
+  pb.pressure_edges.insert(pb.pressure_edges.end(), m.right_edges.begin(), m.right_edges.end());
+  pb.pressure = c.sigma3;
+  pb.weak_points.assign(m.gauss_count(), 0);
+  if (c.weak_element > 0)
+    for (int g = 0; g < 4; ++g) pb.weak_points[4 * (c.weak_element - 1) + g] = 1;
+  return pb;
+}
+
+MacroRecord biaxial_observe(const BiaxialRun& run) {
+  const Mesh& m = run.problem.mesh;
+  const FemState& s = run.fem;
+  MacroRecord r;
+  r.step = s.step;
+  r.eps11 = 0.0 - s.u(2 * m.top.front() + 1) / m.height;  // 0 − x: no "-0" in files
+  double fy = 0;
+  for (int n : m.top) fy += s.residual(2 * n + 1);
+  r.axial_force = 0.0 - fy;
+  r.width_top = s.x[m.top.back()].x() - s.x[m.top.front()].x();
+  const double sigma3 = run.config.sigma3;
+  r.q_over_sigma3 = (r.axial_force / r.width_top - sigma3) / sigma3;
+  r.eps_v = (run.area0 - mesh_area(m, s.x)) / run.area0;
+  return r;
+}
+
+BiaxialRun biaxial_start(const BiaxialConfig& c, Material& material) {
+  BiaxialRun run;
+  run.config = c;
+  run.problem = make_biaxial_problem(c);
+  check_material_supports(c.tangent, material);
+  run.dofs = make_dof_map(run.problem);
+  run.fem = make_fem_state(run.problem, material);
+  run.tangent = make_tangent_state(run.problem.mesh.gauss_count());
+  run.initial_geometry = point_geometry(run.problem.mesh, run.problem.mesh.x0);
+  run.area0 = mesh_area(run.problem.mesh, run.problem.mesh.x0);
+  run.nominal_steps_total =
+      static_cast<int>(std::ceil(c.axial_strain_target / c.load_step - 1e-9));
+  run.history.push_back(biaxial_observe(run));
+  return run;
+}
+
+bool biaxial_finished(const BiaxialRun& run) { return run.nominal_steps_done >= run.nominal_steps_total; }
+
+void biaxial_advance(BiaxialRun& run, Material& material) {
+  if (biaxial_finished(run)) return;
+  const BiaxialConfig& c = run.config;
+  // The last nominal step ends exactly on the target.
+  const double start = c.load_step * run.nominal_steps_done;
+  const double deps = std::min(c.load_step, c.axial_strain_target - start);
+  Eigen::VectorXd du_fixed = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(run.problem.fixed_dofs.size()));
+  for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
+    const int d = run.problem.fixed_dofs[k];
+    const bool top_uy = d % 2 == 1 && std::binary_search(run.problem.mesh.top.begin(), run.problem.mesh.top.end(), d / 2);
+    if (top_uy) du_fixed(static_cast<Eigen::Index>(k)) = -deps * c.height;
+  }
+  auto on_substep = [&](const StepReport& rep, const SubstepInfo& info) {
+    MacroRecord r = biaxial_observe(run);
+    r.newton_iterations = rep.iterations;
+    r.op = operator_name(rep.op);
+    r.converged = rep.converged;
+    r.load_step = deps * info.fraction;
+    r.wall_s = info.wall_s;
+    r.force_ratio = rep.force_ratio;
+    r.disp_ratio = rep.disp_ratio;
+    r.cuts = info.cuts;
+    const double q_prev = run.history.back().q_over_sigma3;
+    const bool dropped = r.q_over_sigma3 < q_prev - c.tangent.peak_drop * std::fabs(q_prev);
+    if (dropped && run.peak_step == 0) run.peak_step = run.fem.step;
+    end_step(c.tangent, run.tangent, run.peak_step != 0);
+    run.history.push_back(r);
+  };
+  advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem, du_fixed,
+                    on_substep);
+  ++run.nominal_steps_done;
+}
+
+std::vector<GaussRecord> biaxial_gauss_records(const BiaxialRun& run, const Material& material) {
+  const Mesh& m = run.problem.mesh;
+  const FemState& s = run.fem;
+  const std::size_t nscalar = material.scalar_names().size();
+  std::vector<GaussRecord> out(m.gauss_count());
+  for (int e = 0; e < m.element_count(); ++e) {
+    const Eigen::Matrix<double, 8, 2> ue = element_values(s.u, m.elements[e]);
+    for (int q = 0; q < 4; ++q) {
+      const int p = 4 * e + q;
+      GaussRecord& g = out[p];
+      g.step = s.step;
+      g.element = e + 1;
+      g.gp = q + 1;
+      g.x = s.geometry.x[p].x();
+      g.y = s.geometry.x[p].y();
+      const Mat2 eps = small_strain(ue.transpose() * run.initial_geometry.dNdX[p]);
+      g.e11 = eps(0, 0);
+      g.e22 = eps(1, 1);
+      g.e12 = eps(0, 1);
+      g.eps_invariant = equivalent_deviatoric_strain(eps);
+      g.s11 = s.sigma[p](0, 0);
+      g.s22 = s.sigma[p](1, 1);
+      g.s12 = 0.5 * (s.sigma[p](0, 1) + s.sigma[p](1, 0));
+      const Mat2 de = small_strain(s.dF_last[p]);
+      g.de11 = de(0, 0);
+      g.de22 = de(1, 1);
+      g.de12 = de(0, 1);
+      g.ds11 = s.dsigma_last[p](0, 0);
+      g.ds22 = s.dsigma_last[p](1, 1);
+      g.ds12 = 0.5 * (s.dsigma_last[p](0, 1) + s.dsigma_last[p](1, 0));
+      g.scalars.resize(nscalar);
+      if (nscalar) material.committed_scalars(p, g.scalars);
+    }
+  }
+  return out;
+}
+
+}  // namespace femxdem::fem

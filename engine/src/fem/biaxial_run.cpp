@@ -1,0 +1,131 @@
+// biaxial_run: the step loop with its files (CSV, VTK, PVD).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "femxdem/atomic_file.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/output_csv.hpp"
+#include "femxdem/fem/output_vtk.hpp"
+
+namespace femxdem::fem {
+
+namespace {
+
+// Gauss-point fields, in gauss.csv order, as name + value getter.
+struct GaussColumn {
+  const char* name;
+  double GaussRecord::*field;
+};
+constexpr GaussColumn kGaussColumns[] = {
+    {"e11", &GaussRecord::e11},   {"e22", &GaussRecord::e22},   {"e12", &GaussRecord::e12},
+    {"eps_invariant", &GaussRecord::eps_invariant},
+    {"s11", &GaussRecord::s11},   {"s22", &GaussRecord::s22},   {"s12", &GaussRecord::s12},
+    {"de11", &GaussRecord::de11}, {"de22", &GaussRecord::de22}, {"de12", &GaussRecord::de12},
+    {"ds11", &GaussRecord::ds11}, {"ds22", &GaussRecord::ds22}, {"ds12", &GaussRecord::ds12}};
+
+std::string numbered(const char* stem, int step) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s_%06d.vtu", stem, step);
+  return buf;
+}
+
+// One output step: the mesh with element averages, and the Gauss points.
+void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g, const std::vector<std::string>& names,
+                    const std::filesystem::path& dir) {
+  const Mesh& m = run.problem.mesh;
+  const int ne = m.element_count(), np = m.gauss_count();
+  VtkField disp{"displacement", 3, std::vector<double>(3 * m.node_count(), 0.0)};
+  for (int n = 0; n < m.node_count(); ++n) {
+    disp.values[3 * n] = run.fem.u(2 * n);
+    disp.values[3 * n + 1] = run.fem.u(2 * n + 1);
+  }
+  std::vector<VtkField> cells, points;
+  VtkField id{"element", 1, {}};
+  for (int e = 0; e < ne; ++e) id.values.push_back(e + 1);
+  cells.push_back(id);
+  auto add = [&](const std::string& name, auto value_of) {
+    VtkField c{name, 1, std::vector<double>(ne, 0.0)}, p{name, 1, std::vector<double>(np, 0.0)};
+    for (int k = 0; k < np; ++k) {
+      p.values[k] = value_of(g[k]);
+      c.values[k / 4] += 0.25 * p.values[k];  // element average of its 4 Gauss points
+    }
+    cells.push_back(std::move(c));
+    points.push_back(std::move(p));
+  };
+  for (const GaussColumn& col : kGaussColumns) add(col.name, [&](const GaussRecord& r) { return r.*col.field; });
+  for (std::size_t s = 0; s < names.size(); ++s) add(names[s], [&](const GaussRecord& r) { return r.scalars[s]; });
+  VtkField gp_id{"element", 1, {}}, gp_local{"gp", 1, {}};
+  for (const GaussRecord& r : g) {
+    gp_id.values.push_back(r.element);
+    gp_local.values.push_back(r.gp);
+  }
+  points.push_back(gp_id);
+  points.push_back(gp_local);
+  std::vector<Vec2> xg;
+  for (const GaussRecord& r : g) xg.emplace_back(r.x, r.y);
+  write_mesh_vtu((dir / "vtk" / numbered("mesh", run.fem.step)).string(), m, run.fem.x, {disp}, cells);
+  write_points_vtu((dir / "vtk" / numbered("gauss", run.fem.step)).string(), xg, points);
+}
+
+}  // namespace
+
+void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir) {
+  if (output_dir.empty()) {
+    while (!biaxial_finished(run)) biaxial_advance(run, material);
+    return;
+  }
+  const std::filesystem::path dir(output_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "vtk", ec);
+  if (ec) throw InputError("cannot create output directory '" + (dir / "vtk").string() + "': " + ec.message());
+
+  const std::vector<std::string> names = material.scalar_names();
+  AtomicFile macro((dir / "macro.csv").string()), gauss((dir / "gauss.csv").string());
+  macro.stream().precision(12);
+  gauss.stream().precision(12);
+  macro.stream() << macro_csv_header();
+  gauss.stream() << gauss_csv_header(names);
+  std::vector<std::pair<double, std::string>> mesh_series, gauss_series;
+  std::size_t rows_written = 0;
+  int last_output = -1;
+
+  auto output = [&]() {
+    for (; rows_written < run.history.size(); ++rows_written) write_macro_row(macro.stream(), run.history[rows_written]);
+    macro.stream().flush();
+    const int step = run.fem.step;
+    if (step != last_output && (step - std::max(last_output, 0) >= run.config.output_every || step == 0 ||
+                                biaxial_finished(run))) {
+      const std::vector<GaussRecord> g = biaxial_gauss_records(run, material);
+      write_gauss_rows(gauss.stream(), g);
+      gauss.stream().flush();
+      write_vtk_step(run, g, names, dir);
+      const double eps11 = run.history.back().eps11;
+      mesh_series.emplace_back(eps11, "vtk/" + numbered("mesh", step));
+      gauss_series.emplace_back(eps11, "vtk/" + numbered("gauss", step));
+      write_pvd((dir / "mesh.pvd").string(), mesh_series);
+      write_pvd((dir / "gauss_points.pvd").string(), gauss_series);
+      last_output = step;
+    }
+  };
+  output();
+  while (!biaxial_finished(run)) {
+    try {
+      biaxial_advance(run, material);
+    } catch (...) {
+      // Keep every step committed before the failure: the CSV files are
+      // completed (renamed) before the error goes on.
+      for (; rows_written < run.history.size(); ++rows_written)
+        write_macro_row(macro.stream(), run.history[rows_written]);
+      macro.commit();
+      gauss.commit();
+      throw;
+    }
+    output();
+  }
+  macro.commit();
+  gauss.commit();
+}
+
+}  // namespace femxdem::fem

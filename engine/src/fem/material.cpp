@@ -1,0 +1,21 @@
+#include "femxdem/fem/material.hpp"
+
+#include "femxdem/error.hpp"
+
+namespace femxdem::fem {
+
+// The optional operators throw if called on a material that lacks them: the
+// solver checks has_*() when the run starts, so reaching these is a bug.
+void Material::analytic_tangent(std::span<const TrialRequest>, std::span<Tangent4>) {
+  throw SimulationError("material '" + name() + "' has no analytic tangent");
+}
+
+void Material::elastic_operator(std::span<Tangent4>) const {
+  throw SimulationError("material '" + name() + "' has no elastic operator");
+}
+
+void Material::committed_scalars(int, std::span<double> out) const {
+  if (!out.empty()) throw SimulationError("material '" + name() + "' has no output scalars");
+}
+
+}  // namespace femxdem::fem

@@ -1,0 +1,168 @@
+#include "femxdem/fem/newton.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/SparseLU>
+
+#include "femxdem/error.hpp"
+#include "femxdem/fem/assembly.hpp"
+
+namespace femxdem::fem {
+
+void validate(const NewtonSettings& s) {
+  if (!(s.tol_force > 0 && s.tol_force < 1))
+    throw InputError("newton.tol_force must be in (0, 1), got " + std::to_string(s.tol_force));
+  if (!(s.tol_disp > 0 && s.tol_disp < 1))
+    throw InputError("newton.tol_disp must be in (0, 1), got " + std::to_string(s.tol_disp));
+  if (s.max_iterations < 1 || s.max_iterations > 1000)
+    throw InputError("newton.max_iterations must be in [1, 1000], got " + std::to_string(s.max_iterations));
+  if (s.max_cuts < 0 || s.max_cuts > 30)
+    throw InputError("newton.max_cuts must be in [0, 30], got " + std::to_string(s.max_cuts));
+}
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// Splits the full tangent into the free–free and free–fixed blocks.
+void split_tangent(const std::vector<Triplet>& t, const DofMap& dofs, int nfixed, SpMat& Kff, SpMat& Kfd) {
+  std::vector<Triplet> ff, fd;
+  ff.reserve(t.size());
+  for (const Triplet& x : t) {
+    const int r = dofs.free_index[x.row()];
+    if (r < 0) continue;
+    const int cf = dofs.free_index[x.col()];
+    if (cf >= 0) ff.emplace_back(r, cf, x.value());
+    else fd.emplace_back(r, dofs.fixed_index[x.col()], x.value());
+  }
+  Kff.resize(dofs.free_count, dofs.free_count);
+  Kff.setFromTriplets(ff.begin(), ff.end());  // duplicates summed in triplet order
+  Kfd.resize(dofs.free_count, nfixed);
+  Kfd.setFromTriplets(fd.begin(), fd.end());
+}
+
+double ratio(double num, double den) {
+  if (num == 0) return 0;
+  return den > 0 ? num / den : std::numeric_limits<double>::infinity();
+}
+
+// Index of the first Gauss point whose F = I + ΔF has det ≤ 0, or −1.
+int first_inverted(const std::vector<Mat2>& dF) {
+  for (std::size_t p = 0; p < dF.size(); ++p)
+    if (!((Mat2::Identity() + dF[p]).determinant() > 0)) return static_cast<int>(p);
+  return -1;
+}
+
+}  // namespace
+
+StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                             const TangentSettings& ts, TangentState& tangent, Material& material,
+                             const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol) {
+  const int ndof = pb.mesh.dof_count(), np = pb.mesh.gauss_count();
+  const int nfixed = static_cast<int>(pb.fixed_dofs.size());
+  if (du_fixed.size() != nfixed) throw InputError("newton: du_fixed must have one entry per fixed DOF");
+
+  StepReport rep;
+  sol.du = Eigen::VectorXd::Zero(ndof);
+  sol.dF.assign(np, Mat2::Zero());
+  sol.sigma = state.sigma;
+  sol.residual = state.residual;
+  bool evaluated = false;  // sol.sigma is a trial at sol.dF (not the committed stress)
+  std::vector<Tangent4> C, A(np);
+  SpMat Kff, Kfd;
+
+  try {
+    for (int k = 1; k <= ns.max_iterations; ++k) {
+      IterationNorms it;
+      it.op = current_operator(ts, tangent);
+      compute_operator(ts, tangent, material, sol.dF,
+                       evaluated ? std::span<const Mat2>(sol.sigma) : std::span<const Mat2>(), C);
+      for (int p = 0; p < np; ++p) A[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
+      split_tangent(tangent_triplets(pb, state.geometry, A), dofs, nfixed, Kff, Kfd);
+
+      Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
+      for (int d = 0; d < ndof; ++d)
+        if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
+      if (k == 1) {
+        delta_d = du_fixed;
+        rhs -= Kfd * delta_d;
+      }
+      Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
+      lu.compute(Kff);
+      if (lu.info() != Eigen::Success) {
+        rep.failure = "the tangent matrix is singular (" + lu.lastErrorMessage() + ")";
+        rep.usable = false;  // a CTO batch ran after the last residual evaluation
+        return rep;
+      }
+      const Eigen::VectorXd delta_f = lu.solve(rhs);
+      Eigen::VectorXd delta(ndof);
+      for (int d = 0; d < ndof; ++d)
+        delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+      sol.du += delta;
+      rep.iterations = k;
+      rep.op = it.op;
+      rep.usable = false;
+
+      displacement_gradients(pb.mesh, state.geometry, sol.du, sol.dF);
+      if (const int p = first_inverted(sol.dF); p >= 0) {
+        rep.failure = "det F <= 0 at Gauss point " + std::to_string(p % 4 + 1) + " of element " +
+                      std::to_string(p / 4 + 1) + " (iteration " + std::to_string(k) + ")";
+        return rep;
+      }
+      std::vector<TrialRequest> req(np);
+      for (int p = 0; p < np; ++p) req[p] = TrialRequest{p, sol.dF[p]};
+      material.trial(req, sol.sigma);
+      evaluated = true;
+      const Eigen::VectorXd fext = external_force(pb, state.x, sol.du);
+      sol.residual = internal_force(pb, state.geometry, sol.dF, sol.sigma) - fext;
+
+      double f2 = 0, r2 = 0;
+      for (int d = 0; d < ndof; ++d) (dofs.free_index[d] >= 0 ? f2 : r2) += sol.residual(d) * sol.residual(d);
+      it.fnorm = std::sqrt(f2);
+      it.rnorm = std::sqrt(r2);
+      it.unorm = delta.norm();
+      it.dnorm = sol.du.norm();
+      it.force_ratio = ratio(it.fnorm, it.rnorm > 0 ? it.rnorm : fext.norm());
+      it.disp_ratio = ratio(it.unorm, it.dnorm);
+      rep.history.push_back(it);
+      rep.force_ratio = it.force_ratio;
+      rep.disp_ratio = it.disp_ratio;
+      if (!std::isfinite(it.fnorm) || !std::isfinite(it.dnorm) || !std::isfinite(it.rnorm)) {
+        rep.failure = "non-finite norms at iteration " + std::to_string(k);
+        return rep;
+      }
+      rep.usable = true;
+      if (it.force_ratio <= ns.tol_force && it.disp_ratio <= ns.tol_disp) {
+        rep.converged = true;
+        return rep;
+      }
+    }
+  } catch (const SimulationError& e) {
+    rep.usable = false;
+    rep.failure = e.what();
+    return rep;
+  }
+  std::ostringstream msg;
+  msg << "no convergence in " << ns.max_iterations << " iterations (FNORM/RNORM = " << rep.force_ratio
+      << " vs tol " << ns.tol_force << ", UNORM/DNORM = " << rep.disp_ratio << " vs tol " << ns.tol_disp << ")";
+  rep.failure = msg.str();
+  return rep;
+}
+
+void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol) {
+  for (int n = 0; n < pb.mesh.node_count(); ++n) state.x[n] += Vec2(sol.du(2 * n), sol.du(2 * n + 1));
+  state.u += sol.du;
+  state.du_last = sol.du;
+  state.dF_last = sol.dF;
+  material.commit(sol.dF);
+  std::vector<Mat2> sigma(state.sigma.size());
+  material.committed_stress(sigma);
+  for (std::size_t p = 0; p < sigma.size(); ++p) state.dsigma_last[p] = sigma[p] - state.sigma[p];
+  state.sigma = std::move(sigma);
+  state.geometry = point_geometry(pb.mesh, state.x);
+  state.residual = residual_at_committed(pb, state);
+  ++state.step;
+}
+
+}  // namespace femxdem::fem

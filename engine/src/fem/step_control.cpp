@@ -1,0 +1,51 @@
+#include "femxdem/fem/step_control.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <sstream>
+
+#include "femxdem/error.hpp"
+
+namespace femxdem::fem {
+
+void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                       const TangentSettings& ts, TangentState& tangent, Material& material, FemState& state,
+                       const Eigen::VectorXd& du_fixed, const SubstepCallback& on_substep) {
+  using Clock = std::chrono::steady_clock;
+  // Integer bookkeeping in units of 2^−max_cuts of the nominal step, so the
+  // sub-steps add up to exactly one nominal step.
+  const std::int64_t total = std::int64_t{1} << ns.max_cuts;
+  std::int64_t done = 0, size = total;
+  int cuts = 0;
+  auto t0 = Clock::now();
+  StepSolution sol;
+  while (done < total) {
+    if (size > total - done) size = total - done;
+    const double fraction = static_cast<double>(size) / static_cast<double>(total);
+    begin_attempt(tangent);
+    const Eigen::VectorXd du = du_fixed * fraction;
+    StepReport rep = newton_solve_step(pb, dofs, ns, ts, tangent, material, state, du, sol);
+    if (!rep.converged && size > 1) {
+      size /= 2;
+      ++cuts;
+      continue;
+    }
+    if (!rep.converged && !(ns.accept_unconverged && rep.usable)) {
+      std::ostringstream msg;
+      msg << "macro step " << state.step + 1 << ": Newton-Raphson failed with the load step cut " << cuts
+          << " time(s) (newton.max_cuts = " << ns.max_cuts << ", sub-step = " << fraction
+          << " of the nominal load step): " << rep.failure
+          << ". Reduce load_step, raise newton.max_iterations or newton.max_cuts, change tangent.operator, "
+             "or set newton.accept_unconverged to accept and flag such steps.";
+      throw SimulationError(msg.str());
+    }
+    commit_step(pb, material, state, sol);
+    const auto t1 = Clock::now();
+    SubstepInfo info{fraction, cuts, std::chrono::duration<double>(t1 - t0).count()};
+    t0 = t1;
+    done += size;
+    if (on_substep) on_substep(rep, info);
+  }
+}
+
+}  // namespace femxdem::fem

@@ -1,0 +1,157 @@
+#include "femxdem/fem/tangent.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "femxdem/error.hpp"
+
+namespace femxdem::fem {
+
+const char* operator_name(Operator op) {
+  switch (op) {
+    case Operator::Cto: return "cto";
+    case Operator::Aeo: return "aeo";
+    case Operator::Elastic: return "elastic";
+    case Operator::Analytic: return "analytic";
+  }
+  return "?";
+}
+
+const char* strategy_name(TangentStrategy s) {
+  switch (s) {
+    case TangentStrategy::CtoThenAeo: return "cto_aeo";
+    case TangentStrategy::Cto: return "cto";
+    case TangentStrategy::Aeo: return "aeo";
+    case TangentStrategy::Elastic: return "elastic";
+    case TangentStrategy::Analytic: return "analytic";
+  }
+  return "?";
+}
+
+TangentStrategy parse_strategy(const std::string& s) {
+  for (TangentStrategy t : {TangentStrategy::CtoThenAeo, TangentStrategy::Cto, TangentStrategy::Aeo,
+                            TangentStrategy::Elastic, TangentStrategy::Analytic})
+    if (s == strategy_name(t)) return t;
+  throw InputError("tangent.operator must be one of cto_aeo, cto, aeo, elastic, analytic; got '" + s + "'");
+}
+
+void validate(const TangentSettings& s) {
+  if (!(s.epsilon > 0 && s.epsilon <= 0.01))
+    throw InputError("tangent.epsilon must be in (0, 0.01], got " + std::to_string(s.epsilon));
+  if (!(s.peak_drop >= 0 && s.peak_drop < 1))
+    throw InputError("tangent.peak_drop must be in [0, 1), got " + std::to_string(s.peak_drop));
+}
+
+void check_material_supports(const TangentSettings& s, const Material& m) {
+  if (s.strategy == TangentStrategy::Analytic && !m.has_analytic_tangent())
+    throw InputError("tangent.operator 'analytic' needs a material with an analytic tangent; '" + m.name() +
+                     "' has none (use cto_aeo, cto, aeo or elastic)");
+  if (s.strategy == TangentStrategy::Elastic && !m.has_elastic_operator())
+    throw InputError("tangent.operator 'elastic' needs a material with an elastic operator; '" + m.name() +
+                     "' has none (use cto_aeo, cto, aeo or analytic)");
+}
+
+TangentState make_tangent_state(int points) {
+  TangentState t;
+  t.hardening_sum.assign(points, Tangent4::Zero());
+  t.attempt_sum.assign(points, Tangent4::Zero());
+  return t;
+}
+
+Operator current_operator(const TangentSettings& s, const TangentState& t) {
+  switch (s.strategy) {
+    case TangentStrategy::CtoThenAeo: return t.frozen ? Operator::Aeo : Operator::Cto;
+    case TangentStrategy::Cto: return Operator::Cto;
+    case TangentStrategy::Aeo: return Operator::Aeo;
+    case TangentStrategy::Elastic: return Operator::Elastic;
+    case TangentStrategy::Analytic: return Operator::Analytic;
+  }
+  return Operator::Cto;
+}
+
+void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat2> base_sigma, double epsilon,
+                      std::vector<Tangent4>& C) {
+  const std::size_t n = dF.size();
+  const bool need_base = base_sigma.empty();
+  const std::size_t per = need_base ? 5 : 4;
+  // One batch with every evaluation, point-major: [base,] 11, 12, 21, 22.
+  std::vector<TrialRequest> req(per * n);
+  for (std::size_t p = 0; p < n; ++p) {
+    std::size_t r = per * p;
+    if (need_base) req[r++] = TrialRequest{static_cast<int>(p), dF[p]};
+    for (int kl = 0; kl < 4; ++kl) {
+      Mat2 d = dF[p];
+      d(kl / 2, kl % 2) += epsilon;
+      req[r++] = TrialRequest{static_cast<int>(p), d};
+    }
+  }
+  std::vector<Mat2> s(req.size());
+  m.trial(req, s);
+  C.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Mat2& s0 = need_base ? s[per * p] : base_sigma[p];
+    const std::size_t first = per * p + (need_base ? 1 : 0);
+    for (int kl = 0; kl < 4; ++kl) {
+      const Mat2 d = (s[first + kl] - s0) / epsilon;
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) C[p](pair_index(i, j), kl) = d(i, j);
+    }
+  }
+}
+
+void compute_operator(const TangentSettings& s, TangentState& t, Material& m, std::span<const Mat2> dF,
+                      std::span<const Mat2> base_sigma, std::vector<Tangent4>& C) {
+  const std::size_t n = dF.size();
+  switch (current_operator(s, t)) {
+    case Operator::Aeo:
+      if (t.frozen) {
+        C = t.aeo;
+        return;
+      }
+      // strategy aeo, first call of the run: the first CTO becomes the AEO.
+      perturbation_cto(m, dF, base_sigma, s.epsilon, C);
+      t.aeo = C;
+      t.frozen = true;
+      return;
+    case Operator::Cto:
+      perturbation_cto(m, dF, base_sigma, s.epsilon, C);
+      for (std::size_t p = 0; p < n; ++p) t.attempt_sum[p] += C[p];
+      ++t.attempt_count;
+      return;
+    case Operator::Elastic:
+      C.resize(n);
+      m.elastic_operator(C);
+      return;
+    case Operator::Analytic: {
+      std::vector<TrialRequest> req(n);
+      for (std::size_t p = 0; p < n; ++p) req[p] = TrialRequest{static_cast<int>(p), dF[p]};
+      C.resize(n);
+      m.analytic_tangent(req, C);
+      return;
+    }
+  }
+}
+
+void begin_attempt(TangentState& t) {
+  for (auto& c : t.attempt_sum) c.setZero();
+  t.attempt_count = 0;
+}
+
+void end_step(const TangentSettings& s, TangentState& t, bool peak_passed) {
+  if (s.strategy != TangentStrategy::CtoThenAeo || t.frozen) return;
+  if (!peak_passed) {
+    for (std::size_t p = 0; p < t.attempt_sum.size(); ++p) t.hardening_sum[p] += t.attempt_sum[p];
+    t.hardening_count += t.attempt_count;
+    return;
+  }
+  // Peak: freeze the mean of the hardening CTOs. If the very first step
+  // already softens there is no hardening CTO; the CTOs of that step stand in.
+  const bool have = t.hardening_count > 0;
+  const auto& sum = have ? t.hardening_sum : t.attempt_sum;
+  const double count = static_cast<double>(have ? t.hardening_count : t.attempt_count);
+  t.aeo.resize(sum.size());
+  for (std::size_t p = 0; p < sum.size(); ++p) t.aeo[p] = sum[p] / count;
+  t.frozen = true;
+}
+
+}  // namespace femxdem::fem

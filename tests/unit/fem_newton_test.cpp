@@ -1,0 +1,125 @@
+// Newton–Raphson: quadratic convergence with the exact tangent on a
+// non-homogeneous neo-Hookean problem, and load-step cutting.
+#include <catch2/catch.hpp>
+
+#include "femxdem/error.hpp"
+#include "femxdem/fem/biaxial.hpp"
+#include "fem_test_helpers.hpp"
+
+using namespace femxdem;
+using namespace femxdem::fem;
+using fem_test::tight_config;
+
+namespace {
+
+// Rough top (non-homogeneous field), lateral pressure 5 % of E, 4 % axial
+// strain in one step: a moderately non-linear step.
+BiaxialConfig neo_hookean_config(TangentStrategy strategy) {
+  BiaxialConfig c = tight_config(3, 6, 0.04, 0.04);
+  c.sigma3 = 5.0;
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.strategy = strategy;
+  c.tangent.epsilon = 1e-8;
+  c.newton.tol_force = 1e-12;
+  c.newton.tol_disp = 1e-12;
+  return c;
+}
+
+// Runs one step and returns its report by re-solving from the initial state.
+StepReport first_step_report(const BiaxialConfig& c) {
+  NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
+  BiaxialRun run = biaxial_start(c, mat);
+  Eigen::VectorXd du(run.problem.fixed_dofs.size());
+  for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
+    const int d = run.problem.fixed_dofs[k];
+    du(k) = (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
+  }
+  StepSolution sol;
+  return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem, du, sol);
+}
+
+}  // namespace
+
+TEST_CASE("Newton converges quadratically with the analytic neo-Hookean tangent", "[fem]") {
+  const StepReport rep = first_step_report(neo_hookean_config(TangentStrategy::Analytic));
+  REQUIRE(rep.converged);
+  std::vector<double> e;
+  for (const IterationNorms& it : rep.history) e.push_back(it.force_ratio);
+  CAPTURE(e);
+  CHECK(rep.iterations <= 6);
+  // Quadratic: once in the asymptotic range (e_k < 5e-2), e_{k+1} ≤ C·e_k²
+  // with C of order one; a linearly converging method would give C → ∞.
+  int checked = 0;
+  for (std::size_t k = 0; k + 1 < e.size(); ++k) {
+    if (e[k] > 5e-2 || e[k + 1] < 1e-13) continue;  // pre-asymptotic, or at round-off
+    CHECK(e[k + 1] / (e[k] * e[k]) < 10.0);
+    ++checked;
+  }
+  CHECK(checked >= 1);
+  // The last useful iterations gain much more than 1e-3 each.
+  REQUIRE(e.size() >= 3);
+  CHECK(e[e.size() - 2] / e[e.size() - 3] < 1e-3);
+}
+
+TEST_CASE("the perturbation CTO reaches the same solution at nearly the same rate", "[fem]") {
+  const StepReport exact = first_step_report(neo_hookean_config(TangentStrategy::Analytic));
+  const StepReport cto = first_step_report(neo_hookean_config(TangentStrategy::Cto));
+  REQUIRE(cto.converged);
+  CHECK(cto.iterations <= exact.iterations + 1);
+}
+
+TEST_CASE("a too-large load step is recovered by cutting it", "[fem]") {
+  // 15 % axial strain in one step with the elastic operator (a modified
+  // Newton method: linear convergence, slow when the step is very
+  // non-linear) and only 8 iterations allowed.
+  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
+  c.axial_strain_target = 0.15;
+  c.load_step = 0.15;
+  c.newton.tol_force = 1e-8;
+  c.newton.tol_disp = 1e-8;
+  c.newton.max_iterations = 8;
+  c.newton.max_cuts = 5;
+  NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
+  BiaxialRun run = biaxial_start(c, mat);
+  biaxial_advance(run, mat);
+  REQUIRE(biaxial_finished(run));
+  const MacroRecord& last = run.history.back();
+  CHECK(last.eps11 == Approx(0.15).epsilon(1e-12));
+  CHECK(run.history.size() > 2);  // sub-steps were recorded
+  double total = 0;
+  for (std::size_t s = 1; s < run.history.size(); ++s) {
+    CHECK(run.history[s].converged);
+    CHECK(run.history[s].cuts >= 1);
+    CHECK(run.history[s].newton_iterations <= 8);
+    CHECK(run.history[s].load_step == Approx(0.15 * std::pow(0.5, run.history[s].cuts)).epsilon(1e-12));
+    total += run.history[s].load_step;
+  }
+  CHECK(total == Approx(0.15).epsilon(1e-12));
+}
+
+TEST_CASE("a step that still fails after the last cut stops with a clear error", "[fem]") {
+  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
+  c.axial_strain_target = 0.15;
+  c.load_step = 0.15;
+  c.newton.tol_force = 1e-8;
+  c.newton.tol_disp = 1e-8;
+  c.newton.max_iterations = 8;
+  c.newton.max_cuts = 1;
+  NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
+  BiaxialRun run = biaxial_start(c, mat);
+  CHECK_THROWS_AS(biaxial_advance(run, mat), SimulationError);
+  BiaxialRun again = biaxial_start(c, mat);
+  CHECK_THROWS_WITH(biaxial_advance(again, mat),
+                    Catch::Contains("macro step 1") && Catch::Contains("no convergence in 8 iterations") &&
+                        Catch::Contains("newton.max_cuts = 1"));
+  CHECK(again.history.size() == 1);  // nothing was committed
+
+  // Only with accept_unconverged is such a step taken, and it is flagged.
+  c.newton.accept_unconverged = true;
+  c.newton.max_cuts = 0;
+  BiaxialRun flagged = biaxial_start(c, mat);
+  biaxial_advance(flagged, mat);
+  REQUIRE(flagged.history.size() == 2);
+  CHECK_FALSE(flagged.history.back().converged);
+  CHECK(flagged.history.back().force_ratio > c.newton.tol_force);
+}

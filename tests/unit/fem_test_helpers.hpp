@@ -1,0 +1,74 @@
+#pragma once
+// Shared inputs for the [fem] tests: a biaxial configuration for the
+// closed-form materials, and a toy softening material to exercise the AEO.
+#include <cmath>
+#include <vector>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/linear_elastic.hpp"
+#include "femxdem/fem/neo_hookean.hpp"
+
+namespace fem_test {
+
+using femxdem::Mat2;
+using femxdem::Vec2;
+namespace fem = femxdem::fem;
+
+// Tight tolerances: the closed-form materials converge to round-off.
+inline fem::BiaxialConfig tight_config(int nx, int ny, double target, double step) {
+  fem::BiaxialConfig c;
+  c.width = 1.0;
+  c.height = 2.0;
+  c.nx = nx;
+  c.ny = ny;
+  c.sigma3 = 1.0;
+  c.axial_strain_target = target;
+  c.load_step = step;
+  c.newton.tol_force = 1e-10;
+  c.newton.tol_disp = 1e-10;
+  c.newton.max_iterations = 25;
+  c.newton.max_cuts = 0;
+  return c;
+}
+
+// Linear elastic in total small strain ε = sym(F − I) (F the total gradient,
+// kept per point), with the axial stress softening past a compressive axial
+// strain e_p: σ = −p0·I + D:ε + t(e)·(e_y ⊗ e_y), e = −ε_yy,
+// t(e) = (E' + k)(e − e_p) for e > e_p, else 0, E' = E/(1 − ν²).
+// With the lateral stress fixed (σ_xx = −p0 = −σ3) the axial compressive
+// stress is then p0 + E'·e before e_p and falls with slope k after it.
+class SofteningToy final : public fem::Material {
+ public:
+  SofteningToy(double E, double nu, double p0, double e_p, double k)
+      : D_(fem::linear_elastic_tangent(E, nu)), Ep_(E / (1 - nu * nu)), p0_(p0), ep_(e_p), k_(k) {}
+  std::string name() const override { return "softening_toy"; }
+  void allocate(const std::vector<fem::PointInfo>& points) override { F_.assign(points.size(), Mat2::Identity()); }
+  void trial(std::span<const fem::TrialRequest> req, std::span<Mat2> sigma) override {
+    for (std::size_t r = 0; r < req.size(); ++r) sigma[r] = stress((Mat2::Identity() + req[r].dF) * F_[req[r].point]);
+  }
+  void commit(std::span<const Mat2> dF) override {
+    for (std::size_t p = 0; p < F_.size(); ++p) F_[p] = (Mat2::Identity() + dF[p]) * F_[p];
+  }
+  void committed_stress(std::span<Mat2> sigma) const override {
+    for (std::size_t p = 0; p < F_.size(); ++p) sigma[p] = stress(F_[p]);
+  }
+  const fem::Tangent4& elastic() const { return D_; }
+
+ private:
+  Mat2 stress(const Mat2& F) const {
+    const Mat2 H = F - Mat2::Identity();
+    const Mat2 eps = 0.5 * (H + H.transpose());
+    const Eigen::Vector4d e(eps(0, 0), eps(0, 1), eps(1, 0), eps(1, 1));
+    const Eigen::Vector4d s = D_ * e;
+    Mat2 sig;
+    sig << s(0) - p0_, s(1), s(2), s(3) - p0_;
+    const double ec = -eps(1, 1);
+    if (ec > ep_) sig(1, 1) += (Ep_ + k_) * (ec - ep_);
+    return sig;
+  }
+  fem::Tangent4 D_;
+  double Ep_, p0_, ep_, k_;
+  std::vector<Mat2> F_;
+};
+
+}  // namespace fem_test
