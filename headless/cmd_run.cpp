@@ -94,7 +94,8 @@ int run_command(const RunOptions& o) {
   const std::string out = o.out.empty() ? "out/" + loaded.name : o.out;
   const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
   if (kind == "ve-biaxial") return run_ve_scene(loaded, out);
-  throw InputError(loaded.where + ": kind = \"" + kind + "\" is not one of \"ve-biaxial\"");
+  if (kind == "fem-biaxial") return run_macro_scene(loaded, out);
+  throw InputError(loaded.where + ": kind = \"" + kind + "\" is not one of \"ve-biaxial\", \"fem-biaxial\"");
 }
 
 }  // namespace femxdem::cli

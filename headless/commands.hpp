@@ -13,6 +13,17 @@ struct RunOptions {
 };
 int run_command(const RunOptions& options);
 
+}  // namespace femxdem::cli
+
+namespace femxdem {
+struct LoadedScene;
+}
+
+namespace femxdem::cli {
+
+// Macro (FEM) scenes, called by run_command.
+int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir);
+
 struct PrepareOptions {
   std::string scene;
   std::string out;  // packing file

@@ -78,6 +78,13 @@ class LineReader {
   int number_ = 0;
 };
 
+// Fields beyond the expected ones (or the fraction of a count read as an
+// integer) are errors, not silently dropped.
+void expect_end(LineReader& rd, std::istringstream& line) {
+  std::string extra;
+  if (line >> extra) rd.fail("unexpected '" + extra + "' after the expected fields");
+}
+
 void expect_keyword(LineReader& rd, std::istringstream& line, const char* keyword) {
   std::string word;
   line >> word;
@@ -96,6 +103,7 @@ VeState load_packing(const std::string& path) {
     expect_keyword(rd, line, "cell");
     double a, b, c, d;
     if (!(line >> a >> b >> c >> d)) rd.fail("cell needs four numbers h00 h01 h10 h11");
+    expect_end(rd, line);
     st.h << a, b, c, d;
     if (!st.h.allFinite() || st.h.determinant() <= 0) {
       rd.fail("cell matrix must be finite with a positive determinant");
@@ -106,6 +114,7 @@ VeState load_packing(const std::string& path) {
     auto line = rd.next("'discs N'");
     expect_keyword(rd, line, "discs");
     if (!(line >> n) || n < 2 || n > 100000) rd.fail("discs N: N out of range [2, 100000]");
+    expect_end(rd, line);
   }
   st.discs.resize(static_cast<std::size_t>(n));
   const Mat2 g = st.h.inverse();
@@ -114,6 +123,7 @@ VeState load_packing(const std::string& path) {
     double x, y, r;
     int cluster;
     if (!(line >> x >> y >> r >> cluster)) rd.fail("disc line needs 'x y r cluster'");
+    expect_end(rd, line);
     if (!std::isfinite(x) || !std::isfinite(y)) rd.fail("disc position must be finite");
     if (!(r > 0) || !std::isfinite(r)) rd.fail("disc radius must be in (0, inf)");
     if (cluster < -1) rd.fail("cluster id must be -1 (single disc) or >= 0");
@@ -129,6 +139,7 @@ VeState load_packing(const std::string& path) {
     auto line = rd.next("'bonds B'");
     expect_keyword(rd, line, "bonds");
     if (!(line >> nb) || nb < 0) rd.fail("bonds B: B must be >= 0");
+    expect_end(rd, line);
   }
   std::int64_t last_key = -1;
   for (long k = 0; k < nb; ++k) {
@@ -139,6 +150,7 @@ VeState load_packing(const std::string& path) {
     if (!(line >> i >> j >> p >> kind >> status)) {
       rd.fail("bond line needs 'i j pstar weak|strong intact|broken'");
     }
+    expect_end(rd, line);
     if (i < 0 || j < 0 || i >= n || j >= n || i >= j) rd.fail("bond needs 0 <= i < j < N");
     if (!(p >= 0) || !std::isfinite(p)) rd.fail("bond pstar must be in [0, inf)");
     if (kind != "weak" && kind != "strong") rd.fail("bond class must be 'weak' or 'strong'");

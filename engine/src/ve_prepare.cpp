@@ -54,7 +54,9 @@ void grow_meso_grains(VeState& st, const BondSettings& b, Rng& rng) {
       if (cluster[i] >= 0) continue;
       bool touches_grain = false;
       for (auto j : adj[i]) touches_grain |= cluster[static_cast<std::size_t>(j)] >= 0;
-      if (!touches_grain) free.push_back(static_cast<std::int32_t>(i));
+      // A disc without contacts (a rattler) cannot seed a grain: it would
+      // stay a lone, unbonded "meso-grain" counted as released from the start.
+      if (!touches_grain && !adj[i].empty()) free.push_back(static_cast<std::int32_t>(i));
     }
     if (free.empty()) break;
     const std::int32_t seed = free[rng.below(free.size())];
@@ -80,6 +82,13 @@ void grow_meso_grains(VeState& st, const BondSettings& b, Rng& rng) {
       members[c].push_back(pick);
       grew = true;
     }
+  }
+  // A seed whose neighbours were all taken stays alone: dissolve such grains
+  // and renumber the rest so grain ids stay contiguous.
+  std::int32_t next = 0;
+  for (const auto& m : members) {
+    const std::int32_t id = m.size() >= 2 ? next++ : -1;
+    for (auto i : m) cluster[static_cast<std::size_t>(i)] = id;
   }
 }
 

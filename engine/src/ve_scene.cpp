@@ -90,12 +90,8 @@ void read_test(SceneReader r, VeScene& s) {
 
 }  // namespace
 
-VeScene parse_ve_scene(const LoadedScene& scene) {
-  SceneReader r(scene.json, scene.where);
-  VeScene s;
+void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {
   s.name = scene.name;
-  r.choice("kind", "ve-biaxial", {"ve-biaxial"});
-  r.text("description", "");
   s.packing.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
   s.dem.sigma3 = r.number("sigma3", s.dem.sigma3, 0, 1e12, true);
   read_packing(r.object("ve"), s, scene);
@@ -103,12 +99,25 @@ VeScene parse_ve_scene(const LoadedScene& scene) {
   read_contact(r.object("contact"), s);
   read_dem(r.object("dem"), s);
   read_driver(r.object("driver"), s);
+}
+
+VeScene parse_ve_scene(const LoadedScene& scene) {
+  SceneReader r(scene.json, scene.where);
+  VeScene s;
+  r.choice("kind", "ve-biaxial", {"ve-biaxial"});
+  r.text("description", "");
+  read_ve_sections(r, scene, s);
   read_test(r.object("test"), s);
   r.finish();
   // Consistency that no single key can check, reported with the keys involved.
   if (s.test.strain_increment > s.test.axial_strain) {
     r.fail("test.strain_increment", "must not exceed test.axial_strain");
   }
+  check_ve_sections(r, s);
+  return s;
+}
+
+void check_ve_sections(const SceneReader& r, const VeScene& s) {
   if (!s.packing_file.empty() && !std::filesystem::is_regular_file(s.packing_file)) {
     r.fail("ve.packing_file", "= \"" + s.packing_file + "\": no such file");
   }
@@ -119,7 +128,6 @@ VeScene parse_ve_scene(const LoadedScene& scene) {
   probe.discs.r = {s.packing.mean_diameter / (1 + s.packing.radius_ratio),
                    s.packing.radius_ratio * s.packing.mean_diameter / (1 + s.packing.radius_ratio)};
   if (s.packing_file.empty()) (void)make_ve_model(s.dem, probe.discs);
-  return s;
 }
 
 VeState make_ve_state(const VeScene& scene, PreparationReport* report) {

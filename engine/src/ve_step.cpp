@@ -51,11 +51,24 @@ bool neighbor_list_expired(const VeModel& model, const VeState& st) {
 }  // namespace
 
 void ve_evaluate_forces(const VeModel& model, VeState& state) {
-  if (neighbor_list_expired(model, state)) {
+  // Evaluated on a copy: the force pass also updates the increment bases
+  // (branch vectors), limits and bonds, and observing a run must not change it.
+  VeState probe = state;
+  if (neighbor_list_expired(model, probe)) {
     VeWorkspace ws;
-    rebuild_neighbors(model, state, ws);
+    rebuild_neighbors(model, probe, ws);
   }
-  compute_forces(model, state, false);
+  compute_forces(model, probe, false);
+  state.discs.fx = probe.discs.fx;
+  state.discs.fy = probe.discs.fy;
+  state.discs.torque = probe.discs.torque;
+  state.stress = probe.stress;
+  state.affine_stiffness = probe.affine_stiffness;
+  if (probe.contacts.size() == state.contacts.size()) {
+    for (std::size_t k = 0; k < state.contacts.size(); ++k) {
+      if (state.contacts.active[k] && probe.contacts.active[k]) state.contacts.fn[k] = probe.contacts.fn[k];
+    }
+  }
 }
 
 void ve_step(const VeModel& model, VeState& st, VeWorkspace& ws, const CellMotion& motion) {

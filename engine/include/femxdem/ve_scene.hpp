@@ -22,6 +22,13 @@ struct VeScene {
 // Validates everything; throws InputError naming the key and the range.
 VeScene parse_ve_scene(const LoadedScene& scene);
 
+// Reads the keys that describe a VE (seed, sigma3, ve, bonds, contact, dem,
+// driver) into `out`, for scenes that embed VEs (the macro scenes).
+class SceneReader;
+void read_ve_sections(SceneReader& reader, const LoadedScene& scene, VeScene& out);
+// Checks that need several keys or the file system (after read_ve_sections).
+void check_ve_sections(const SceneReader& reader, const VeScene& s);
+
 // Prepares the VE, or loads it from the packing file and sets its masses.
 VeState make_ve_state(const VeScene& scene, PreparationReport* report = nullptr);
 

@@ -32,9 +32,9 @@ void ve_step(const VeModel& model, VeState& state, VeWorkspace& ws, const CellMo
 // list could have become invalid; public for preparation and tests.
 void rebuild_neighbors(const VeModel& model, VeState& state, VeWorkspace& ws);
 
-// Evaluates forces for the current configuration without moving anything
-// (fills discs.fx/fy/torque, contacts.fn and state.stress). Increments are
-// taken as zero, so the history is unchanged.
+// Observes the forces of the current configuration without changing the
+// state's future: fills discs.fx/fy/torque, state.stress and the normal force
+// of contacts that stay active (computed on a copy, increments taken as zero).
 void ve_evaluate_forces(const VeModel& model, VeState& state);
 
 // Unbalanced-force ratio: mean |resultant force on a disc| / mean |contact

@@ -71,9 +71,13 @@ void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g, co
 
 }  // namespace
 
-void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir) {
+void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir,
+                 const std::function<void(const BiaxialRun&)>& after_step) {
   if (output_dir.empty()) {
-    while (!biaxial_finished(run)) biaxial_advance(run, material);
+    while (!biaxial_finished(run)) {
+      biaxial_advance(run, material);
+      if (after_step) after_step(run);
+    }
     return;
   }
   const std::filesystem::path dir(output_dir);
@@ -123,6 +127,7 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
       throw;
     }
     output();
+    if (after_step) after_step(run);
   }
   macro.commit();
   gauss.commit();

@@ -24,6 +24,7 @@
 //
 // Imperfection: weak_element = id (1-based) marks its 4 Gauss points weak
 // (PointInfo::weak); the material applies its own weakening.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,8 @@ std::vector<GaussRecord> biaxial_gauss_records(const BiaxialRun& run, const Mate
 // Runs to the target, writing into output_dir (created if needed; empty =
 // no files): macro.csv, gauss.csv, vtk/mesh_NNNNNN.vtu, vtk/gauss_NNNNNN.vtu
 // and biaxial.pvd (see output_csv.hpp, output_vtk.hpp).
-void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir);
+// `after_step`, if set, is called after every committed nominal step (progress).
+void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir,
+                 const std::function<void(const BiaxialRun&)>& after_step = {});
 
 }  // namespace femxdem::fem

@@ -1,0 +1,78 @@
+#pragma once
+// Frame data of the macro view: the deformed Q8 mesh coloured by a field,
+// its element edges, the Gauss points and the loading arrows. Built from plain
+// arrays so it does not depend on the FEM solver's types.
+#include <string>
+#include <vector>
+
+#include "femxdem/frame/q8.hpp"
+#include "femxdem/frame/types.hpp"
+#include "femxdem/linalg.hpp"
+
+namespace femxdem::frame {
+
+enum class FieldLocation : std::uint8_t { Node, Gauss };
+
+struct MacroField {
+  std::string name;                 // colour-bar label, e.g. "second strain invariant"
+  FieldLocation location = FieldLocation::Node;
+  std::vector<double> values;       // [nodes] or [gauss points]
+  ColorMap map = ColorMap::Viridis;
+  bool fixed_range = false;         // use lo/hi instead of the data range
+  double lo = 0, hi = 1;
+};
+
+struct MacroInput {
+  std::vector<Vec2> nodes;                  // [nn] current (deformed) positions [m]
+  std::vector<Q8Connectivity> elements;     // [ne] 8 node ids (see q8.hpp)
+  // [ne·ngp] Gauss-point positions, element e owning [e·ngp, (e+1)·ngp).
+  // Any order inside an element: fields at Gauss points are drawn on the
+  // quadrant of the element nearest to each point.
+  std::vector<Vec2> gauss_points;
+  MacroField field;
+  std::vector<Arrow> arrows;                // loading arrows (world)
+  std::int32_t selected_gp = -1;            // global Gauss-point index, −1 none
+  std::string title;
+};
+
+// Unindexed triangles, 3 vertices each, with a scalar per vertex.
+struct ScalarTriangles {
+  std::vector<V2> pos;
+  std::vector<float> value;
+  std::size_t triangles() const { return pos.size() / 3; }
+};
+
+struct ColorBar {
+  std::string label;
+  ColorMap map = ColorMap::Viridis;
+  double lo = 0, hi = 1;
+  std::vector<Tick> ticks;
+};
+
+struct MacroFrame {
+  Bounds bounds;                  // world box to show (mesh and arrows)
+  ScalarTriangles field;          // 8 triangles per element
+  ColorBar colorbar;
+  std::vector<LineStrip> edges;   // one closed strip per element through mid-side nodes
+  std::vector<Marker> gauss;      // one per Gauss point; the selected one last, highlighted
+  std::vector<Arrow> arrows;
+  std::string title;
+};
+
+// Throws femxdem::InputError on inconsistent sizes or node ids.
+MacroFrame build_macro_frame(const MacroInput& in);
+
+// Arrows of a biaxial test on the mesh's bounding box: confining pressure on
+// both sides (inwards), imposed displacement on top (downwards).
+std::vector<Arrow> biaxial_arrows(const std::vector<Vec2>& nodes, int per_side = 5);
+
+// Where the macro view puts things in a width × height image.
+struct MacroLayout {
+  Rect title;      // top strip for the title
+  Rect mesh;       // area the mesh is fitted into
+  Rect colorbar;   // the colour gradient itself (labels to its right)
+  ViewTransform xf;
+};
+MacroLayout macro_layout(const MacroFrame& f, int width, int height);
+
+}  // namespace femxdem::frame

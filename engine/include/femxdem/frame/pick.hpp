@@ -1,0 +1,28 @@
+#pragma once
+// Picking a Gauss point: a CPU query in world coordinates (Polyscope style),
+// deterministic and testable without GL.
+#include <vector>
+
+#include "femxdem/frame/q8.hpp"
+#include "femxdem/linalg.hpp"
+
+namespace femxdem::frame {
+
+struct PickResult {
+  bool hit = false;
+  std::int32_t element = -1;      // element containing the point
+  std::int32_t gauss_point = -1;  // global Gauss-point index (element·ngp + local)
+  std::int32_t local_gp = -1;     // index inside the element
+  Vec2 world = Vec2::Zero();      // the queried point
+  Vec2 gp_world = Vec2::Zero();   // position of the picked Gauss point
+  double xi = 0, eta = 0;         // reference coordinates of the point in the element
+};
+
+// Element containing `p` (inverse isoparametric mapping; lowest element id
+// wins on shared edges), then the nearest of its Gauss points. gauss_points
+// holds ne·ngp positions, element e owning [e·ngp, (e+1)·ngp).
+PickResult pick_gauss_point(const std::vector<Vec2>& nodes,
+                            const std::vector<Q8Connectivity>& elements,
+                            const std::vector<Vec2>& gauss_points, const Vec2& p);
+
+}  // namespace femxdem::frame

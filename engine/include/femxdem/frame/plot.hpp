@@ -1,0 +1,36 @@
+#pragma once
+// Frame data of a 2D line plot: x/y polylines, axis ranges, ticks, labels,
+// a legend and a marker at the current step.
+#include <string>
+#include <vector>
+
+#include "femxdem/frame/types.hpp"
+
+namespace femxdem::frame {
+
+struct PlotSeries {
+  std::string label;
+  Rgba color = colors::ink;
+  std::vector<double> x, y;
+  int current = -1;   // index of the current step, −1 none
+};
+
+struct PlotFrame {
+  std::string title, xlabel, ylabel;
+  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  std::vector<Tick> xticks, yticks;
+  std::vector<PlotSeries> series;
+};
+
+// Ranges from the data (NaN and inf skipped), widened to tick multiples.
+PlotFrame make_plot(std::string title, std::string xlabel, std::string ylabel,
+                    std::vector<PlotSeries> series);
+
+struct PlotLayout {
+  Rect title;
+  Rect axes;          // the data rectangle
+  ViewTransform xf;   // data → pixel (non-uniform)
+};
+PlotLayout plot_layout(const PlotFrame& f, int width, int height);
+
+}  // namespace femxdem::frame

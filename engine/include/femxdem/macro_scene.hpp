@@ -1,0 +1,34 @@
+#pragma once
+// A macro (FEM) biaxial scene: the FEM problem under "macro", the material
+// under "material", and — for a DEM material — the VE keys shared with the
+// single-VE scenes (seed, sigma3, ve, bonds, contact, dem, driver). Keys,
+// defaults and ranges: docs/scenes.md.
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/material.hpp"
+#include "femxdem/ve_scene.hpp"
+
+namespace femxdem {
+
+struct MacroScene {
+  std::string name;
+  fem::BiaxialConfig config;
+  std::string material_type;        // "dem_ve", "linear_elastic", "neo_hookean"
+  nlohmann::json material_json;     // the "material" object (closed-form laws read it)
+  double weak_pstar_factor = 1.0;   // dem_ve: p* scale in the imperfection element
+  VeScene ve;                       // dem_ve: how every Gauss point's VE is made
+  std::string where;
+  bool uses_dem() const { return material_type == "dem_ve"; }
+};
+
+MacroScene parse_macro_scene(const LoadedScene& scene);
+
+// Builds the material; for dem_ve, prepares (or loads) the one VE that every
+// Gauss point starts from.
+std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
+                                                   PreparationReport* report = nullptr);
+
+}  // namespace femxdem

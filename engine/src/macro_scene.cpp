@@ -1,0 +1,56 @@
+#include "femxdem/macro_scene.hpp"
+
+#include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/fem/config_json.hpp"
+#include "femxdem/scene_reader.hpp"
+
+namespace femxdem {
+
+MacroScene parse_macro_scene(const LoadedScene& scene) {
+  SceneReader r(scene.json, scene.where);
+  MacroScene s;
+  s.name = scene.name;
+  s.where = scene.where;
+  r.choice("kind", "fem-biaxial", {"fem-biaxial"});
+  r.text("description", "");
+
+  SceneReader material = r.object("material");
+  s.material_type = material.choice("type", "dem_ve", {"dem_ve", "linear_elastic", "neo_hookean"});
+  s.material_json = scene.json.value("material", nlohmann::json::object());
+  if (s.uses_dem()) {
+    s.weak_pstar_factor = material.number("weak_pstar_factor", 1.0, 0, 1);
+    material.finish();
+    read_ve_sections(r, scene, s.ve);
+  } else {
+    // Closed-form laws: their keys are read (and checked) by the FEM side;
+    // the VE sections make no sense here and are refused by finish().
+    s.ve.dem.sigma3 = r.number("sigma3", s.ve.dem.sigma3, 0, 1e12, true);
+    (void)fem::closed_form_material_from_json(s.material_json, scene.where, "material");
+  }
+
+  nlohmann::json macro = scene.json.value("macro", nlohmann::json::object());
+  if (!macro.is_object()) r.fail("macro", "must be a JSON object");
+  if (macro.contains("sigma3")) {
+    r.fail("macro.sigma3", "is not a key here: the confining pressure is the top-level sigma3");
+  }
+  macro["sigma3"] = s.ve.dem.sigma3;
+  (void)r.object("macro");
+  s.config = fem::biaxial_config_from_json(macro, scene.where, "macro");
+  r.finish();
+  if (s.uses_dem()) check_ve_sections(r, s.ve);
+  return s;
+}
+
+std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
+                                                   PreparationReport* report) {
+  if (!scene.uses_dem()) {
+    return fem::closed_form_material_from_json(scene.material_json, scene.where, "material");
+  }
+  VeState prepared = make_ve_state(scene.ve, report);
+  const VeModel model = make_ve_model(scene.ve.dem, prepared.discs);
+  return std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
+                                       scene.weak_pstar_factor);
+}
+
+}  // namespace femxdem

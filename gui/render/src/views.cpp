@@ -1,0 +1,178 @@
+// The three views, drawn from frame data with the primitives of renderer.cpp.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "femxdem/render/gl.hpp"
+#include "femxdem/render/renderer.hpp"
+
+namespace femxdem::render {
+
+using frame::Rgba;
+using frame::V2;
+namespace colors = frame::colors;
+
+namespace {
+
+// Crisp one-pixel lines: axis-aligned edges on pixel centres.
+float px(float v) { return std::floor(v) + 0.5f; }
+
+constexpr Rgba kGrid{225, 225, 225, 255};
+
+void draw_colorbar(Renderer& r, const frame::ColorBar& cb, const frame::Rect& bar) {
+  // Gradient: the same colour table and quantisation as the mesh, lo at the bottom.
+  const float x0 = std::round(bar.x0), x1 = std::round(bar.x1);
+  const float y0 = std::round(bar.y0), y1 = std::round(bar.y1);
+  const auto lo = static_cast<float>(cb.lo), hi = static_cast<float>(cb.hi);
+  r.field_triangles({{x0, y1}, {x1, y1}, {x1, y0}, {x0, y1}, {x1, y0}, {x0, y0}},
+                    {lo, lo, hi, lo, hi, hi}, cb.map, cb.lo, cb.hi);
+  std::vector<ColorVertex> v;
+  Renderer::add_polyline(v, {{x0 - 0.5f, y0 - 0.5f}, {x1 + 0.5f, y0 - 0.5f}, {x1 + 0.5f, y1 + 0.5f},
+                             {x0 - 0.5f, y1 + 0.5f}},
+                         true, 1, colors::ink);
+  const float th = Renderer::text_height();
+  for (const auto& t : cb.ticks) {
+    const double u = (t.value - cb.lo) / (cb.hi - cb.lo);
+    const float y = px(y1 - static_cast<float>(u) * (y1 - y0));
+    Renderer::add_segment(v, {x1, y}, {x1 + 4, y}, 1, colors::ink, false);
+    r.text(x1 + 7, y - 0.5f * th, t.label);
+  }
+  r.triangles(v);
+  r.text(x1 + 60, y0 - th - 3, cb.label, colors::ink, Renderer::Align::Right);
+}
+
+}  // namespace
+
+void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
+  text_enabled_ = s.text;
+  begin(t);
+  const auto l = frame::macro_layout(f, t.width(), t.height());
+  // Field.
+  std::vector<V2> pos(f.field.pos.size());
+  for (std::size_t k = 0; k < pos.size(); ++k) pos[k] = l.xf.to_pixel(f.field.pos[k]);
+  field_triangles(pos, f.field.value, f.colorbar.map, f.colorbar.lo, f.colorbar.hi);
+  // Edges, arrows, Gauss points (in that order, selected point last).
+  std::vector<ColorVertex> v;
+  if (s.edges)
+    for (const auto& e : f.edges) {
+      std::vector<V2> p(e.points.size());
+      for (std::size_t k = 0; k < p.size(); ++k) p[k] = l.xf.to_pixel(e.points[k]);
+      add_polyline(v, p, e.closed, e.width_px, e.color, e.dash_px);
+    }
+  for (const auto& a : f.arrows)
+    add_arrow(v, l.xf.to_pixel(a.tail), l.xf.to_pixel(a.tip), a.width_px, a.head_px, a.color);
+  if (s.gauss_points)
+    for (const auto& g : f.gauss) {
+      const V2 p = l.xf.to_pixel(g.pos);
+      if (g.color == colors::gauss_selected)  // dark rim around the highlight
+        add_marker(v, p, g.size_px + 4, g.shape, colors::ink);
+      add_marker(v, p, g.size_px, g.shape, g.color);
+    }
+  triangles(v);
+  draw_colorbar(*this, f.colorbar, l.colorbar);
+  text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
+  end();
+}
+
+void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
+  text_enabled_ = s.text;
+  begin(t);
+  const auto l = frame::ve_layout(f, t.width(), t.height());
+  const auto scale = static_cast<float>(l.xf.pixels_per_unit());
+  std::vector<DiscInstance> d;
+  d.reserve(f.discs.size());
+  for (const auto& disc : f.discs) {
+    const V2 c = l.xf.to_pixel(disc.c);
+    d.push_back({c.x, c.y, disc.r * scale, disc.fill, disc.outline, 1.0f});
+  }
+  discs(d);
+  std::vector<ColorVertex> v;
+  for (const auto& c : f.contacts)
+    add_segment(v, l.xf.to_pixel(c.a), l.xf.to_pixel(c.b), std::max(c.width * scale, s.min_contact_px),
+                c.color, false);
+  for (const auto& m : f.broken) add_marker(v, l.xf.to_pixel(m.pos), m.size_px, m.shape, m.color);
+  {
+    std::vector<V2> p;
+    for (const auto& q : f.cell.points) p.push_back(l.xf.to_pixel(q));
+    add_polyline(v, p, f.cell.closed, f.cell.width_px, f.cell.color, f.cell.dash_px);
+  }
+  triangles(v);
+  text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "strong %d  weak %d  cohesionless %d  broken %d", f.counts.strong,
+                f.counts.weak, f.counts.cohesionless, f.counts.broken);
+  text(6, t.height() - text_height() - 3, buf);
+  end();
+}
+
+void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
+  text_enabled_ = s.text;
+  begin(t);
+  const auto l = frame::plot_layout(f, t.width(), t.height());
+  const frame::Rect a = l.axes;
+  const float ax0 = px(a.x0), ax1 = px(a.x1), ay0 = px(a.y0), ay1 = px(a.y1);
+  const float th = text_height();
+  std::vector<ColorVertex> v;
+  // Grid and ticks.
+  for (const auto& tk : f.xticks) {
+    const float x = px(l.xf.to_pixel(tk.value, 0).x);
+    add_segment(v, {x, ay0}, {x, ay1}, 1, kGrid, false);
+    add_segment(v, {x, ay1}, {x, ay1 + 4}, 1, colors::ink, false);
+    text(x, ay1 + 6, tk.label, colors::ink, Align::Center);
+  }
+  for (const auto& tk : f.yticks) {
+    const float y = px(l.xf.to_pixel(0, tk.value).y);
+    add_segment(v, {ax0, y}, {ax1, y}, 1, kGrid, false);
+    add_segment(v, {ax0 - 4, y}, {ax0, y}, 1, colors::ink, false);
+    text(ax0 - 6, y - 0.5f * th, tk.label, colors::ink, Align::Right);
+  }
+  add_polyline(v, {{ax0, ay0}, {ax1, ay0}, {ax1, ay1}, {ax0, ay1}}, true, 1, colors::ink);
+  triangles(v);
+  // Series, clipped to the axes.
+  v.clear();
+  std::vector<DiscInstance> marks;
+  for (const auto& se : f.series) {
+    const std::size_t n = std::min(se.x.size(), se.y.size());
+    std::vector<V2> p;
+    auto flush = [&] {
+      add_polyline(v, p, false, 2, se.color);
+      p.clear();
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(se.x[k]) || !std::isfinite(se.y[k])) {
+        flush();
+        continue;
+      }
+      p.push_back(l.xf.to_pixel(se.x[k], se.y[k]));
+    }
+    flush();
+    if (se.current >= 0 && static_cast<std::size_t>(se.current) < n) {
+      const V2 c = l.xf.to_pixel(se.x[static_cast<std::size_t>(se.current)],
+                                 se.y[static_cast<std::size_t>(se.current)]);
+      marks.push_back({c.x, c.y, 4.5f, colors::current_step, colors::ink, 1.0f});
+    }
+  }
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(static_cast<GLint>(a.x0), t.height() - static_cast<GLint>(a.y1),
+            static_cast<GLsizei>(a.width() + 1), static_cast<GLsizei>(a.height() + 1));
+  triangles(v);
+  glDisable(GL_SCISSOR_TEST);
+  discs(marks);
+  // Legend (text only), title and axis labels.
+  float ly = ay0 + 4;
+  v.clear();
+  if (s.text)
+    for (const auto& se : f.series) {
+      if (se.label.empty()) continue;
+      add_segment(v, {ax0 + 8, ly + 0.5f * th}, {ax0 + 26, ly + 0.5f * th}, 2, se.color, false);
+      text(ax0 + 30, ly, se.label);
+      ly += th + 2;
+    }
+  triangles(v);
+  text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
+  text(ax0 - 6, ay0 - th - 4, f.ylabel, colors::ink, Align::Left);
+  text(0.5f * (ax0 + ax1), ay1 + 8 + th, f.xlabel, colors::ink, Align::Center);
+  end();
+}
+
+}  // namespace femxdem::render

@@ -1,0 +1,31 @@
+# Pixel tests of the renderer under a headless context, and the desktop
+# end-to-end test under Xvfb. A separate executable: it links OSMesa/EGL
+# (femxdem_offscreen), which the plain unit tests must not.
+if(NOT TARGET femxdem_offscreen)
+  message(STATUS "tests/render: no renderer (FEMXDEM_BUILD_GUI=OFF), pixel tests skipped")
+  return()
+endif()
+
+file(GLOB FEMXDEM_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(femxdem_render_tests ${FEMXDEM_RENDER_TESTS})
+target_link_libraries(femxdem_render_tests PRIVATE femxdem_offscreen femxdem_demo_data femxdem_catch_main)
+target_compile_definitions(femxdem_render_tests PRIVATE
+  FEMXDEM_REF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/ref"
+  FEMXDEM_DIFF_DIR="${CMAKE_CURRENT_BINARY_DIR}/diff")
+# llvmpipe pinned: softpipe rasterises differently and the references are llvmpipe's.
+catch_discover_tests(femxdem_render_tests TEST_PREFIX "render."
+  PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
+
+if(TARGET femxdem-explorer)
+  find_program(FEMXDEM_XVFB_RUN xvfb-run)
+  find_program(FEMXDEM_XDOTOOL xdotool)
+  if(FEMXDEM_XVFB_RUN AND FEMXDEM_XDOTOOL)
+    add_test(NAME render.gui_click
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_click.sh $<TARGET_FILE:femxdem-explorer>
+              ${CMAKE_CURRENT_BINARY_DIR}/gui_click)
+    set_tests_properties(render.gui_click PROPERTIES
+      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
+  else()
+    message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
+  endif()
+endif()

@@ -1,0 +1,218 @@
+// Preparation of a VE (paper §3.1): isotropic state at σ3, bonds on the
+// contacts present, meso-grain layout of CGM2, uniform layouts of CGM1/CGM3,
+// and reproducibility from the seed.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "dem_test_helpers.hpp"
+#include "femxdem/ve_measures.hpp"
+#include "femxdem/ve_prepare.hpp"
+
+using namespace femxdem;
+using namespace dem_test;
+
+namespace {
+
+PackingSettings small_packing(std::uint64_t seed) {
+  PackingSettings p;
+  p.discs = 120;  // ~0.2 s per preparation
+  p.seed = seed;
+  return p;
+}
+
+BondSettings grains(int clusters, int size, int max_weak) {
+  BondSettings b;
+  b.layout = BondLayout::meso_grains;
+  b.clusters = clusters;
+  b.cluster_size = size;
+  b.max_weak_in_cluster = max_weak;
+  return b;
+}
+
+// The isotropic state reached: σ = −σ3·I within the servo tolerance (5e-3
+// of σ3 by default), checked against 1% of σ3 as required.
+void check_isotropic(const VeState& st, const DemSettings& dem, const PreparationReport& rep) {
+  CHECK_FALSE(rep.capped);
+  const double s3 = dem.sigma3;
+  CAPTURE(st.stress(0, 0) / s3, st.stress(1, 1) / s3, st.stress(0, 1) / s3);
+  CHECK(std::fabs(st.stress(0, 0) + s3) <= 0.01 * s3);
+  CHECK(std::fabs(st.stress(1, 1) + s3) <= 0.01 * s3);
+  CHECK(std::fabs(st.stress(0, 0) - st.stress(1, 1)) <= 0.01 * s3);
+  CHECK(std::fabs(0.5 * (st.stress(0, 1) + st.stress(1, 0))) <= 0.01 * s3);
+  CHECK(std::fabs(st.stress(0, 1)) <= 0.01 * s3);
+  // At rest: the velocities are zeroed and h_origin is the final cell.
+  CHECK(same_bits(st.h, st.h_origin));
+  for (std::size_t i = 0; i < st.discs.size(); ++i) {
+    REQUIRE(st.discs.vx[i] == 0.0);
+    REQUIRE(st.discs.vy[i] == 0.0);
+    REQUIRE(st.discs.omega[i] == 0.0);
+  }
+}
+
+// Every bond joins discs that were touching when it was made: an intact
+// bond's overlap is > −|fn0|/kn = −p*·ā/κ (else ζ ≥ 0 would have broken it),
+// and the pair is listed with that bond.
+void check_bonds_on_contacts(const VeState& st, const DemSettings& dem) {
+  const double abar = mean_diameter(st.discs);
+  for (std::size_t k = 0; k < st.bonds.size(); ++k) {
+    const int i = st.bonds.i[k], j = st.bonds.j[k];
+    INFO("bond " << k << ": " << i << "-" << j);
+    REQUIRE(i < j);
+    if (k > 0) {
+      REQUIRE((st.bonds.i[k - 1] < i || (st.bonds.i[k - 1] == i && st.bonds.j[k - 1] < j)));
+    }
+    const int c = find_contact(st, i, j);
+    REQUIRE(c >= 0);
+    CHECK(st.contacts.bond[c] == static_cast<int>(k));
+    const double dist = branch(st, static_cast<std::size_t>(c)).norm();
+    const double overlap = st.discs.r[i] + st.discs.r[j] - dist;
+    CHECK(overlap > -st.bonds.pstar[k] * abar / dem.stiffness_level);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("prepare_ve: CGM2 meso-grains reach sigma3 with the asked layout", "[dem][prepare]") {
+  // Seed 5 puts a meso-grain seed on a rattler (a disc without contacts).
+  const std::uint64_t seed = GENERATE(1, 3, 5);
+  const int clusters = 4, size = 10, max_weak = 2;
+  CAPTURE(seed);
+  DemSettings dem;
+  PreparationReport rep;
+  const VeState st = prepare_ve(small_packing(seed), grains(clusters, size, max_weak), dem,
+                                DriverSettings{}, &rep);
+  check_isotropic(st, dem, rep);
+  check_bonds_on_contacts(st, dem);
+  CHECK(rep.bonds == static_cast<int>(st.bonds.size()));
+  CHECK(rep.bonds > 0);
+
+  // Meso-grains: ids 0..clusters−1, each of 2..cluster_size discs.
+  std::map<int, int> sizes;
+  for (int c : st.discs.cluster) {
+    REQUIRE(c >= -1);
+    REQUIRE(c < clusters);
+    if (c >= 0) ++sizes[c];
+  }
+  CHECK(static_cast<int>(sizes.size()) == clusters);
+  for (auto [c, n] : sizes) {
+    INFO("meso-grain " << c << " has " << n << " discs");
+    CHECK(n <= size);
+    CHECK(n >= 2);  // a meso-grain is discs linked by bonds, not a lone disc
+  }
+  // Strong bonds (p* 2) only inside a meso-grain; every bond elsewhere is
+  // weak (p* 0.5); 0..max_weak weak bonds inside each meso-grain.
+  std::map<int, int> weak_inside;
+  for (std::size_t k = 0; k < st.bonds.size(); ++k) {
+    const int ci = st.discs.cluster[static_cast<std::size_t>(st.bonds.i[k])];
+    const int cj = st.discs.cluster[static_cast<std::size_t>(st.bonds.j[k])];
+    const bool inside = ci >= 0 && ci == cj;
+    INFO("bond " << st.bonds.i[k] << "-" << st.bonds.j[k] << " clusters " << ci << "," << cj);
+    CHECK(bond_is_intra(st, k) == inside);
+    CHECK(st.bonds.pstar[k] == (st.bonds.strong[k] ? 2.0 : 0.5));
+    if (st.bonds.strong[k]) CHECK(inside);
+    if (inside && !st.bonds.strong[k]) ++weak_inside[ci];
+  }
+  for (auto [c, n] : weak_inside) {
+    INFO("meso-grain " << c);
+    CHECK(n <= max_weak);
+  }
+  // Each meso-grain is initially one piece through its strong bonds.
+  const Fragmentation f = fragmentation(st);
+  CHECK(f.meso_grains == clusters);
+  CHECK(f.fragments == clusters);
+  CHECK(f.released == 0);
+  // No bond broke during the second (isotropic) compression.
+  const ContactCounts n = count_contacts(st);
+  CHECK(n.broken_inter + n.broken_intra == 0);
+}
+
+TEST_CASE("prepare_ve: CGM1 all weak, CGM3 all strong", "[dem][prepare]") {
+  const auto [layout, strong, pstar] = GENERATE(table<BondLayout, int, double>({
+      {BondLayout::uniform_weak, 0, 0.5}, {BondLayout::uniform_strong, 1, 2.0}}));
+  CAPTURE(static_cast<int>(layout));
+  BondSettings b;
+  b.layout = layout;
+  DemSettings dem;
+  PreparationReport rep;
+  const VeState st = prepare_ve(small_packing(11), b, dem, DriverSettings{}, &rep);
+  check_isotropic(st, dem, rep);
+  check_bonds_on_contacts(st, dem);
+  REQUIRE(st.bonds.size() > 0);
+  for (std::size_t k = 0; k < st.bonds.size(); ++k) {
+    INFO("bond " << k);
+    CHECK(st.bonds.strong[k] == strong);
+    CHECK(st.bonds.pstar[k] == pstar);
+    CHECK(st.bonds.broken[k] == 0);
+  }
+  for (int c : st.discs.cluster) REQUIRE(c == -1);  // no meso-grains
+  const Fragmentation f = fragmentation(st);
+  CHECK(f.meso_grains == 0);
+  CHECK(f.fragments == 0);
+}
+
+TEST_CASE("assign_bonds bonds exactly the touching pairs", "[dem][prepare]") {
+  // Five discs in a row: 0–1 and 1–2 overlap, 2–3 is within the skin but
+  // apart, 3–4 far apart. Only the touching pairs get bonds.
+  const double r = 0.5e-3;
+  VeState st = make_state(mat(10e-3, 0, 0, 5e-3), {{1e-3, 2.5e-3, r},
+                                                   {2e-3 - 1e-6, 2.5e-3, r},
+                                                   {3e-3 - 2e-6, 2.5e-3, r},
+                                                   {4e-3 + 5e-5, 2.5e-3, r},
+                                                   {7e-3, 2.5e-3, r}});
+  const VeModel model = make_ve_model(DemSettings{}, st.discs);
+  rebuild(model, st);
+  compute_forces(model, st, false);
+  REQUIRE(find_contact(st, 2, 3) >= 0);  // listed candidate
+  Rng rng(1);
+  BondSettings b;
+  b.layout = GENERATE(BondLayout::uniform_weak, BondLayout::uniform_strong);
+  assign_bonds(st, b, rng);
+  REQUIRE(st.bonds.size() == 2);
+  CHECK(st.bonds.i[0] == 0);
+  CHECK(st.bonds.j[0] == 1);
+  CHECK(st.bonds.i[1] == 1);
+  CHECK(st.bonds.j[1] == 2);
+  CHECK(st.contacts.bond[find_contact(st, 0, 1)] == 0);
+  CHECK(st.contacts.bond[find_contact(st, 1, 2)] == 1);
+  CHECK(st.contacts.bond[find_contact(st, 2, 3)] == -1);
+}
+
+TEST_CASE("prepare_ve is reproducible from its seed", "[dem][prepare][determinism]") {
+  const BondSettings b = grains(4, 10, 2);
+  const DemSettings dem;
+  const VeState a = prepare_ve(small_packing(21), b, dem, DriverSettings{});
+  const VeState again = prepare_ve(small_packing(21), b, dem, DriverSettings{});
+  const VeState other = prepare_ve(small_packing(22), b, dem, DriverSettings{});
+  const std::string diff = state_differences(a, again);
+  INFO("differing fields: " << diff);
+  CHECK(diff.empty());
+  CHECK_FALSE(same_bits(a.discs.r, other.discs.r));
+  CHECK_FALSE(same_bits(a.discs.sx, other.discs.sx));
+  CHECK_FALSE(state_differences(a, other).empty());
+}
+
+TEST_CASE("assign_bonds: a disc without contacts never becomes a meso-grain", "[dem][prepare]") {
+  // Discs 0–1 touch, disc 2 touches nothing (a rattler). Asked for two
+  // meso-grains, the only possible one is {0, 1}: a meso-grain is discs
+  // linked by strong bonds, and a lone disc would count as a "released
+  // grain" (a fragment of one disc) before any loading.
+  const double r = 0.5e-3;
+  VeState st = make_state(mat(6e-3, 0, 0, 6e-3),
+                          {{1e-3, 1e-3, r}, {2e-3 - 1e-6, 1e-3, r}, {4e-3, 4e-3, r}});
+  const VeModel model = make_ve_model(DemSettings{}, st.discs);
+  rebuild(model, st);
+  compute_forces(model, st, false);
+  REQUIRE(active_contacts(st) == 1);
+  const std::uint64_t seed = GENERATE(1, 2, 3, 4);
+  CAPTURE(seed);
+  Rng rng(seed);
+  assign_bonds(st, grains(2, 5, 0), rng);
+  CHECK(st.discs.cluster[2] == -1);
+  const Fragmentation f = fragmentation(st);
+  CHECK(f.released == 0);
+  CHECK(f.fragments == f.meso_grains);
+  CHECK(f.meso_grains == 1);
+}

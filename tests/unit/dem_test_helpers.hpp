@@ -1,0 +1,183 @@
+#pragma once
+// Hand-built Volume Element states for the DEM unit tests (tests/unit/dem_*.cpp).
+// Everything is built from the public engine API: VeState + DiscArrays::resize,
+// assign_disc_masses, make_ve_model, rebuild_neighbors, compute_forces.
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "femxdem/ve_forces.hpp"
+#include "femxdem/ve_model.hpp"
+#include "femxdem/ve_state.hpp"
+#include "femxdem/ve_step.hpp"
+
+namespace dem_test {
+
+using femxdem::Mat2;
+using femxdem::Vec2;
+using femxdem::VeState;
+
+constexpr double pi = std::numbers::pi;
+
+struct DiscSpec {
+  double x = 0, y = 0;  // real position [m]
+  double r = 0;         // radius [m]
+  int cluster = -1;
+};
+
+inline Mat2 mat(double a00, double a01, double a10, double a11) {
+  Mat2 m;
+  m << a00, a01, a10, a11;
+  return m;
+}
+
+inline Mat2 rotation(double theta) {
+  return mat(std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta));
+}
+
+// A state with discs at the given real positions (s = h⁻¹·x), solid masses.
+inline VeState make_state(const Mat2& h, const std::vector<DiscSpec>& discs,
+                          double density = 2650) {
+  VeState st;
+  st.h = h;
+  st.h_origin = h;
+  st.discs.resize(discs.size());
+  const Mat2 g = h.inverse();
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const Vec2 s = g * Vec2(discs[i].x, discs[i].y);
+    st.discs.sx[i] = s.x();
+    st.discs.sy[i] = s.y();
+    st.discs.r[i] = discs[i].r;
+    st.discs.cluster[i] = discs[i].cluster;
+  }
+  femxdem::assign_disc_masses(st.discs, density);
+  return st;
+}
+
+// Sets disc i at reduced coordinates (sx, sy).
+inline void place(VeState& st, std::size_t i, double sx, double sy) {
+  st.discs.sx[i] = sx;
+  st.discs.sy[i] = sy;
+}
+
+// Regular triangular lattice of nx × ny sites (ny even, so the rectangular
+// cell nx·a × ny·(√3/2)·a is exactly periodic), discs of radius r at spacing a,
+// the whole cell then mapped by `pre` (e.g. a rotation).
+inline VeState hex_lattice(int nx, int ny, double a, double r, const Mat2& pre = Mat2::Identity(),
+                           double density = 2650) {
+  VeState st;
+  const Mat2 h0 = mat(nx * a, 0.0, 0.0, ny * a * std::sqrt(3.0) / 2.0);
+  st.h = pre * h0;
+  st.h_origin = st.h;
+  st.discs.resize(static_cast<std::size_t>(nx * ny));
+  std::size_t k = 0;
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix, ++k) {
+      st.discs.sx[k] = (ix + 0.5 * (iy % 2) + 0.25) / nx;
+      st.discs.sy[k] = (iy + 0.5) / ny;
+      st.discs.r[k] = r;
+    }
+  }
+  femxdem::assign_disc_masses(st.discs, density);
+  return st;
+}
+
+inline void rebuild(const femxdem::VeModel& model, VeState& st) {
+  femxdem::VeWorkspace ws;
+  femxdem::rebuild_neighbors(model, st, ws);
+}
+
+// Index of the listed pair (i, j) in the contact arrays, −1 if not listed.
+inline int find_contact(const VeState& st, int i, int j) {
+  if (i > j) std::swap(i, j);
+  for (std::size_t k = 0; k < st.contacts.size(); ++k) {
+    if (st.contacts.i[k] == i && st.contacts.j[k] == j) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+inline int active_contacts(const VeState& st) {
+  int n = 0;
+  for (auto a : st.contacts.active) n += a;
+  return n;
+}
+
+// Real branch vector of listed pair k: h·(s_j + (shx, shy) − s_i).
+inline Vec2 branch(const VeState& st, std::size_t k) {
+  const auto i = static_cast<std::size_t>(st.contacts.i[k]);
+  const auto j = static_cast<std::size_t>(st.contacts.j[k]);
+  return st.h * Vec2(st.discs.sx[j] + st.contacts.shx[k] - st.discs.sx[i],
+                     st.discs.sy[j] + st.contacts.shy[k] - st.discs.sy[i]);
+}
+
+// ---- bit-for-bit comparison of states -------------------------------------
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+inline bool same_bits(const Mat2& a, const Mat2& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+}
+
+// Empty string when every field of the two states is bit-identical; else the
+// names of the fields that differ.
+inline std::string state_differences(const VeState& a, const VeState& b) {
+  std::ostringstream out;
+  auto check = [&](bool same, const char* name) {
+    if (!same) out << name << ' ';
+  };
+  const auto &da = a.discs, &db = b.discs;
+  check(same_bits(da.sx, db.sx), "discs.sx");
+  check(same_bits(da.sy, db.sy), "discs.sy");
+  check(same_bits(da.vx, db.vx), "discs.vx");
+  check(same_bits(da.vy, db.vy), "discs.vy");
+  check(same_bits(da.omega, db.omega), "discs.omega");
+  check(same_bits(da.theta, db.theta), "discs.theta");
+  check(same_bits(da.dtheta, db.dtheta), "discs.dtheta");
+  check(same_bits(da.r, db.r), "discs.r");
+  check(same_bits(da.inv_mass, db.inv_mass), "discs.inv_mass");
+  check(same_bits(da.inv_inertia, db.inv_inertia), "discs.inv_inertia");
+  check(same_bits(da.fx, db.fx), "discs.fx");
+  check(same_bits(da.fy, db.fy), "discs.fy");
+  check(same_bits(da.torque, db.torque), "discs.torque");
+  check(same_bits(da.cluster, db.cluster), "discs.cluster");
+  const auto &ba = a.bonds, &bb = b.bonds;
+  check(same_bits(ba.i, bb.i), "bonds.i");
+  check(same_bits(ba.j, bb.j), "bonds.j");
+  check(same_bits(ba.pstar, bb.pstar), "bonds.pstar");
+  check(same_bits(ba.strong, bb.strong), "bonds.strong");
+  check(same_bits(ba.broken, bb.broken), "bonds.broken");
+  check(same_bits(ba.broken_step, bb.broken_step), "bonds.broken_step");
+  const auto &ca = a.contacts, &cb = b.contacts;
+  check(same_bits(ca.i, cb.i), "contacts.i");
+  check(same_bits(ca.j, cb.j), "contacts.j");
+  check(same_bits(ca.shx, cb.shx), "contacts.shx");
+  check(same_bits(ca.shy, cb.shy), "contacts.shy");
+  check(same_bits(ca.bond, cb.bond), "contacts.bond");
+  check(same_bits(ca.active, cb.active), "contacts.active");
+  check(same_bits(ca.ft, cb.ft), "contacts.ft");
+  check(same_bits(ca.m, cb.m), "contacts.m");
+  check(same_bits(ca.fn, cb.fn), "contacts.fn");
+  check(same_bits(ca.bx, cb.bx), "contacts.bx");
+  check(same_bits(ca.by, cb.by), "contacts.by");
+  check(same_bits(a.neighbor_ref.sx, b.neighbor_ref.sx), "neighbor_ref.sx");
+  check(same_bits(a.neighbor_ref.sy, b.neighbor_ref.sy), "neighbor_ref.sy");
+  check(same_bits(a.neighbor_ref.h, b.neighbor_ref.h), "neighbor_ref.h");
+  check(std::memcmp(&a.neighbor_ref.skin, &b.neighbor_ref.skin, sizeof(double)) == 0,
+        "neighbor_ref.skin");
+  check(same_bits(a.h, b.h), "h");
+  check(same_bits(a.h_origin, b.h_origin), "h_origin");
+  check(same_bits(a.stress, b.stress), "stress");
+  check(same_bits(a.affine_stiffness, b.affine_stiffness), "affine_stiffness");
+  check(a.step == b.step, "step");
+  check(a.rebuilds == b.rebuilds, "rebuilds");
+  return out.str();
+}
+
+}  // namespace dem_test

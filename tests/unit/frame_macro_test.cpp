@@ -1,0 +1,134 @@
+// Macro-view frame data: triangles, values, edges, Gauss markers, arrows.
+#include <catch2/catch.hpp>
+
+#include "femxdem/error.hpp"
+#include "femxdem/frame/macro.hpp"
+#include "frame_test_helpers.hpp"
+
+using namespace femxdem;
+using namespace femxdem::frame;
+
+namespace {
+MacroInput one_element_input() {
+  const auto m = frame_test::structured_mesh(1, 1, 2.0, 2.0);
+  MacroInput in;
+  in.nodes = m.nodes;
+  in.elements = m.elements;
+  in.gauss_points = m.gauss;
+  return in;
+}
+}  // namespace
+
+TEST_CASE("a Q8 element becomes 8 triangles through its mid-side nodes", "[frame]") {
+  MacroInput in = one_element_input();
+  in.field.name = std::string("position x");
+  for (const auto& p : in.nodes) in.field.values.push_back(p.x());
+  const MacroFrame f = build_macro_frame(in);
+  REQUIRE(f.field.triangles() == 8);
+  REQUIRE(f.field.value.size() == 24);
+  // A nodal field linear in x is reproduced at every vertex, the centre included.
+  for (std::size_t k = 0; k < f.field.pos.size(); ++k) {
+    CAPTURE(k);
+    CHECK(f.field.value[k] == Approx(f.field.pos[k].x).margin(1e-6));
+  }
+  // First fan triangle: centre, corner 0, mid-side 4.
+  CHECK(f.field.pos[0].x == Approx(1));
+  CHECK(f.field.pos[0].y == Approx(1));
+  CHECK(f.field.pos[1].x == Approx(0));
+  CHECK(f.field.pos[2].x == Approx(1));
+  CHECK(f.field.pos[2].y == Approx(0));
+  // Edges: one closed strip through the 8 nodes, corner / mid-side alternating.
+  REQUIRE(f.edges.size() == 1);
+  CHECK(f.edges[0].closed);
+  REQUIRE(f.edges[0].points.size() == 8);
+  CHECK(f.edges[0].points[1].x == Approx(1));
+  CHECK(f.edges[0].points[1].y == Approx(0));
+  // Colour bar spans the data.
+  CHECK(f.colorbar.lo == Approx(0));
+  CHECK(f.colorbar.hi == Approx(2));
+  CHECK(f.colorbar.label == "position x");
+  REQUIRE_FALSE(f.colorbar.ticks.empty());
+  CHECK(f.colorbar.ticks.front().value == Approx(0));
+  CHECK(f.colorbar.ticks.back().value == Approx(2));
+  CHECK(f.bounds.xmin == 0);
+  CHECK(f.bounds.xmax == 2);
+}
+
+TEST_CASE("Gauss-point values colour the quadrant nearest to each point", "[frame]") {
+  MacroInput in = one_element_input();
+  // Scramble the Gauss-point order: the builder must go by position.
+  std::swap(in.gauss_points[0], in.gauss_points[3]);
+  in.field.location = FieldLocation::Gauss;
+  in.field.values = {10, 20, 30, 40};
+  const MacroFrame f = build_macro_frame(in);
+  // Gauss point 0 now sits at (+,+): the quadrant of corner 2 (triangles 3 and 4).
+  for (int t : {3, 4})
+    for (int j = 0; j < 3; ++j) CHECK(f.field.value[3 * t + j] == 10.f);
+  // Gauss point 3 sits at (−,−): corner 0, triangles 7 and 0.
+  for (int t : {7, 0})
+    for (int j = 0; j < 3; ++j) CHECK(f.field.value[3 * t + j] == 40.f);
+  // Gauss point 1 at (+,−): corner 1, triangles 1 and 2.
+  for (int t : {1, 2}) CHECK(f.field.value[3 * t] == 20.f);
+}
+
+TEST_CASE("Gauss markers: the selected one is last, larger and magenta", "[frame]") {
+  MacroInput in = one_element_input();
+  in.selected_gp = 2;
+  const MacroFrame f = build_macro_frame(in);
+  REQUIRE(f.gauss.size() == 4);
+  CHECK(f.gauss.back().color == colors::gauss_selected);
+  CHECK(f.gauss.back().pos.x == Approx(in.gauss_points[2].x()));
+  CHECK(f.gauss.back().size_px > f.gauss.front().size_px);
+  for (int k = 0; k < 3; ++k) CHECK(f.gauss[k].color == colors::gauss_point);
+}
+
+TEST_CASE("biaxial arrows point inwards on the sides and down on top", "[frame]") {
+  MacroInput in = one_element_input();
+  in.arrows = biaxial_arrows(in.nodes, 3);
+  const MacroFrame f = build_macro_frame(in);
+  REQUIRE(f.arrows.size() == 3 * 2 + 1);
+  int left = 0, right = 0, top = 0;
+  for (const auto& a : f.arrows) {
+    if (a.tip.x > a.tail.x) {
+      ++left;
+      CHECK(a.tip.x < 0);
+    }
+    if (a.tip.x < a.tail.x) {
+      ++right;
+      CHECK(a.tip.x > 2);
+    }
+    if (a.tip.y < a.tail.y) {
+      ++top;
+      CHECK(a.tip.y > 2);
+    }
+  }
+  CHECK(left == 3);
+  CHECK(right == 3);
+  CHECK(top == 1);
+  CHECK(f.bounds.xmin < 0);  // arrows are inside the shown box
+  CHECK(f.bounds.ymax > 2);
+}
+
+TEST_CASE("macro frame rejects inconsistent input with a clear message", "[frame]") {
+  MacroInput in = one_element_input();
+  in.elements[0][5] = 99;
+  CHECK_THROWS_AS(build_macro_frame(in), InputError);
+  in = one_element_input();
+  in.field.values = {1, 2, 3};
+  CHECK_THROWS_WITH(build_macro_frame(in), Catch::Contains("one per node"));
+}
+
+TEST_CASE("macro layout maps the mesh inside the mesh area, y up", "[frame]") {
+  MacroInput in = one_element_input();
+  const MacroFrame f = build_macro_frame(in);
+  const MacroLayout l = macro_layout(f, 300, 400);
+  const V2 a = l.xf.to_pixel(0, 0), b = l.xf.to_pixel(2, 2);
+  CHECK(a.y > b.y);
+  CHECK(a.x >= l.mesh.x0 - 1e-3f);
+  CHECK(b.x <= l.mesh.x1 + 1e-3f);
+  CHECK(l.colorbar.x0 >= l.mesh.x1);
+  double x, y;
+  l.xf.to_world(b.x, b.y, x, y);
+  CHECK(x == Approx(2));
+  CHECK(y == Approx(2));
+}

@@ -1,0 +1,82 @@
+#pragma once
+// Small hand-made inputs for the frame-data tests (no engine calls).
+#include <cmath>
+#include <vector>
+
+#include "femxdem/frame/q8.hpp"
+#include "femxdem/ve_state.hpp"
+
+namespace frame_test {
+
+using femxdem::Vec2;
+using femxdem::frame::Q8Connectivity;
+
+// A structured nx × ny mesh of Q8 elements on [0, w] × [0, h], node ids laid
+// out on a (2nx+1) × (2ny+1) grid (the grid's cell centres are unused), and
+// 2×2 Gauss points per element in tensor order.
+struct Mesh {
+  std::vector<Vec2> nodes;
+  std::vector<Q8Connectivity> elements;
+  std::vector<Vec2> gauss;
+};
+
+inline Mesh structured_mesh(int nx, int ny, double w, double h) {
+  Mesh m;
+  const int gx = 2 * nx + 1, gy = 2 * ny + 1;
+  for (int j = 0; j < gy; ++j)
+    for (int i = 0; i < gx; ++i) m.nodes.emplace_back(w * i / (gx - 1), h * j / (gy - 1));
+  auto id = [gx](int i, int j) { return static_cast<std::int32_t>(j * gx + i); };
+  const double g = 1 / std::sqrt(3.0);
+  for (int ey = 0; ey < ny; ++ey)
+    for (int ex = 0; ex < nx; ++ex) {
+      const int i = 2 * ex, j = 2 * ey;
+      m.elements.push_back({id(i, j), id(i + 2, j), id(i + 2, j + 2), id(i, j + 2),
+                            id(i + 1, j), id(i + 2, j + 1), id(i + 1, j + 2), id(i, j + 1)});
+      const double cx = w * (ex + 0.5) / nx, cy = h * (ey + 0.5) / ny;
+      const double hx = 0.5 * w / nx, hy = 0.5 * h / ny;
+      for (double b : {-g, g})
+        for (double a : {-g, g}) m.gauss.emplace_back(cx + a * hx, cy + b * hy);
+    }
+  return m;
+}
+
+// Pushes one disc without calling the engine's resize helpers.
+inline void add_disc(femxdem::VeState& s, double sx, double sy, double r, int cluster = -1) {
+  auto& d = s.discs;
+  d.sx.push_back(sx);
+  d.sy.push_back(sy);
+  d.r.push_back(r);
+  d.cluster.push_back(cluster);
+  for (auto* v : {&d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.inv_mass, &d.inv_inertia, &d.fx,
+                  &d.fy, &d.torque})
+    v->push_back(0);
+}
+
+inline int add_bond(femxdem::VeState& s, int i, int j, bool strong, bool broken) {
+  auto& b = s.bonds;
+  b.i.push_back(i);
+  b.j.push_back(j);
+  b.pstar.push_back(strong ? 2.0 : 0.5);
+  b.strong.push_back(strong ? 1 : 0);
+  b.broken.push_back(broken ? 1 : 0);
+  b.broken_step.push_back(broken ? 10 : -1);
+  return static_cast<int>(b.i.size()) - 1;
+}
+
+inline void add_contact(femxdem::VeState& s, int i, int j, int shx, int shy, int bond, bool active,
+                        double fn) {
+  auto& c = s.contacts;
+  c.i.push_back(i);
+  c.j.push_back(j);
+  c.shx.push_back(shx);
+  c.shy.push_back(shy);
+  c.bond.push_back(bond);
+  c.active.push_back(active ? 1 : 0);
+  c.fn.push_back(fn);
+  c.ft.push_back(0);
+  c.m.push_back(0);
+  c.bx.push_back(0);
+  c.by.push_back(0);
+}
+
+}  // namespace frame_test
