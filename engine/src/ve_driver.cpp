@@ -77,6 +77,11 @@ void relax(const VeModel& model, VeState& st, VeWorkspace& ws, const DriverSetti
     const bool at_rest = report.unbalanced <= s.max_unbalanced &&
                          report.stress_change <= s.max_stress_change &&
                          report.servo_error <= s.servo_tolerance;
+    if (s.fixed_relax_steps > 0) {
+      if (steps < s.fixed_relax_steps) continue;
+      report.capped = !at_rest;
+      break;
+    }
     if (at_rest) break;
     if (steps >= max_steps) {
       report.capped = true;

@@ -208,8 +208,11 @@ void assign_bonds(VeState& st, const BondSettings& b, Rng& rng) {
 }
 
 VeState prepare_ve(const PackingSettings& packing, const BondSettings& bonds,
-                   const DemSettings& dem, const DriverSettings& driver,
+                   const DemSettings& dem, const DriverSettings& loading_driver,
                    PreparationReport* report) {
+  // The compressions always run to equilibrium, whatever the loading does.
+  DriverSettings driver = loading_driver;
+  driver.fixed_relax_steps = 0;
   Rng rng(packing.seed);
   VeState st = place_discs(packing, rng);
   assign_disc_masses(st.discs, dem.density);

@@ -70,6 +70,7 @@ void read_driver(SceneReader r, VeScene& s) {
   d.inertial_number = r.number("inertial_number", d.inertial_number, 0, 1, true);
   d.min_ramp_steps = r.integer("min_ramp_steps", d.min_ramp_steps, 1, 100000000);
   d.max_relax_steps = r.integer("max_relax_steps", d.max_relax_steps, 1, 100000000);
+  d.fixed_relax_steps = r.integer("fixed_relax_steps", d.fixed_relax_steps, 0, 100000000);
   d.check_every = r.integer("check_every", d.check_every, 1, 100000);
   d.max_unbalanced = r.number("max_unbalanced", d.max_unbalanced, 0, 1, true);
   d.max_stress_change = r.number("max_stress_change", d.max_stress_change, 0, 1, true);
