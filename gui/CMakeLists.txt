@@ -1,5 +1,5 @@
 # The explorer's graphics: one renderer (render/), the headless context that
-# drives it (../headless/offscreen/), a demo data source and PNG tool (demo/),
+# drives it (../headless/offscreen/), the renderer's test data and PNG tool (demo/),
 # and the desktop GUI (explorer/). The engine itself never touches GL.
 
 # Dear ImGui from Debian's libimgui-dev (static library, no CMake package).

@@ -91,10 +91,21 @@ int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
 int run_command(const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const LoadedScene loaded = load_scene_with_overrides(o.scene, o.sets);
-  const std::string out = o.out.empty() ? "out/" + loaded.name : o.out;
+  // A resumed run continues in the folder of its checkpoint unless told otherwise.
+  std::string out = o.out;
+  if (out.empty() && !o.resume.empty()) {
+    out = std::filesystem::path(o.resume).parent_path().string();
+    if (out.empty()) out = ".";
+  }
+  if (out.empty()) out = "out/" + loaded.name;
   const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
-  if (kind == "ve-biaxial") return run_ve_scene(loaded, out);
-  if (kind == "fem-biaxial") return run_macro_scene(loaded, out);
+  if (kind == "ve-biaxial") {
+    if (o.checkpoint_every > 0 || !o.resume.empty())
+      throw InputError(loaded.where + ": --checkpoint-every and --resume are for \"fem-biaxial\" scenes; "
+                       "this one is \"ve-biaxial\"");
+    return run_ve_scene(loaded, out);
+  }
+  if (kind == "fem-biaxial") return run_macro_scene(loaded, out, o);
   throw InputError(loaded.where + ": kind = \"" + kind + "\" is not one of \"ve-biaxial\", \"fem-biaxial\"");
 }
 

@@ -1,21 +1,78 @@
 // `femxdem run` for macro (FEM) scenes: the biaxial test on the mesh, with a
 // closed-form material or a DEM Volume Element at every Gauss point.
+// Checkpoint and restart (docs/checkpoint.md): --checkpoint-every N writes
+// OUT/checkpoint.bin every N load steps; --resume FILE continues from one.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <regex>
 
 #include "commands.hpp"
 #include "femxdem/atomic_file.hpp"
+#include "femxdem/checkpoint.hpp"
 #include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
 #include "femxdem/macro_scene.hpp"
 #include "progress.hpp"
 
 namespace femxdem::cli {
+namespace {
 
-int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir) {
+namespace fs = std::filesystem;
+
+// Temporary files (NAME.tmpPID, atomic_file.hpp) left by a killed run in the
+// output folder: removed on resume so the folder ends up as if the run had
+// never stopped.
+void remove_stale_temporaries(const fs::path& dir) {
+  const std::regex tmp(R"(.*\.tmp([0-9]+))");
+  const std::string own = std::to_string(::getpid());
+  for (const fs::path& d : {dir, dir / "vtk"}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
+      std::smatch m;
+      const std::string name = it->path().filename().string();
+      if (it->is_regular_file() && std::regex_match(name, m, tmp) && m[1].str() != own) {
+        std::error_code rm;
+        fs::remove(it->path(), rm);
+      }
+    }
+  }
+}
+
+// The .vtu files of the steps before the checkpoint must be in the output
+// folder; when resuming into another folder they are copied from the
+// checkpoint's folder.
+void ensure_earlier_vtk(const fem::BiaxialOutputLog& log, const fs::path& out, const fs::path& ckpt_dir) {
+  for (const auto* series : {&log.mesh_series, &log.gauss_series}) {
+    for (const auto& [eps, file] : *series) {
+      const fs::path target = out / file;
+      if (fs::exists(target)) continue;
+      const fs::path source = ckpt_dir / file;
+      std::error_code ec;
+      if (fs::exists(source)) fs::copy_file(source, target, ec);
+      if (!fs::exists(source) || ec)
+        throw InputError("--resume: " + target.string() + " (written before the checkpoint) is missing and " +
+                         "cannot be copied from " + source.string() +
+                         "; resume into the folder the checkpoint was written in");
+    }
+  }
+}
+
+}  // namespace
+
+int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& o) {
   const MacroScene scene = parse_macro_scene(loaded);
   const auto t0 = std::chrono::steady_clock::now();
   const fem::BiaxialConfig& c = scene.config;
+  const std::uint64_t fingerprint = scene_fingerprint(loaded.json);
+  // A bad checkpoint is refused before anything is computed or written.
+  std::optional<CheckpointFile> checkpoint;
+  if (!o.resume.empty()) checkpoint = read_checkpoint(o.resume, fingerprint, scene.name);
+
   std::fprintf(stderr, "femxdem: %s: %d x %d Q8 mesh, %d Gauss points, material %s\n",
                scene.name.c_str(), c.nx, c.ny, 4 * c.nx * c.ny, scene.material_type.c_str());
   PreparationReport prep;
@@ -25,6 +82,41 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir) {
                          "ve.max_compression_steps before equilibrium\n");
   }
   fem::BiaxialRun run = fem::biaxial_start(c, *material);
+  if (checkpoint) {
+    restore_checkpoint(*checkpoint, run, *material);
+    std::fprintf(stderr, "femxdem: resuming from %s at step %d (%d of %d load steps done)\n",
+                 o.resume.c_str(), run.fem.step, run.nominal_steps_done, run.nominal_steps_total);
+  } else if (o.checkpoint_every > 0) {
+    checkpoint_payload(scene.name, run, *material);  // fails now, not after N steps, if it cannot
+  }
+
+  const fs::path out(out_dir);
+  std::filesystem::create_directories(out);
+  if (checkpoint) {
+    remove_stale_temporaries(out);
+    std::filesystem::create_directories(out / "vtk");
+    ensure_earlier_vtk(run.output, out, fs::path(o.resume).parent_path());
+  }
+  {
+    AtomicFile scene_copy((out / "scene.json").string());
+    scene_copy.stream() << loaded.json.dump(2) << '\n';
+    scene_copy.commit();
+  }
+
+  const std::string checkpoint_path = (out / "checkpoint.bin").string();
+  // --stop-after-steps (testing): leave exactly as `kill -9` would, with no
+  // clean-up, once that many load steps are done and checkpointed.
+  auto maybe_stop = [&](const fem::BiaxialRun& r) {
+    if (o.stop_after_steps > 0 && r.nominal_steps_done >= o.stop_after_steps) {
+      std::fprintf(stderr, "\nfemxdem: --stop-after-steps %d: stopping abruptly\n", o.stop_after_steps);
+      std::fflush(stderr);
+      std::_Exit(137);
+    }
+  };
+  auto checkpoint_due = [&](const fem::BiaxialRun& r) {
+    return o.checkpoint_every > 0 && r.nominal_steps_done % o.checkpoint_every == 0;
+  };
+
   Progress progress("biaxial");
   auto after_step = [&](const fem::BiaxialRun& r) {
     const fem::MacroRecord& last = r.history.back();
@@ -33,15 +125,18 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir) {
                   last.step, 100 * last.eps11, last.q_over_sigma3, last.newton_iterations,
                   last.op.c_str(), last.wall_s);
     progress.update(static_cast<double>(r.nominal_steps_done) / r.nominal_steps_total, detail);
+    if (!checkpoint_due(r)) maybe_stop(r);
   };
-  std::filesystem::create_directories(out_dir);
-  fem::biaxial_run(run, *material, out_dir, after_step);
-  progress.finish();
-  {
-    AtomicFile scene_copy((std::filesystem::path(out_dir) / "scene.json").string());
-    scene_copy.stream() << loaded.json.dump(2) << '\n';
-    scene_copy.commit();
+  fem::BiaxialRunOptions run_options;
+  if (o.checkpoint_every > 0) {
+    run_options.checkpoint_every = o.checkpoint_every;
+    run_options.checkpoint = [&](const fem::BiaxialRun& r) {
+      write_checkpoint(checkpoint_path, fingerprint, scene.name, r, *material);
+      maybe_stop(r);
+    };
   }
+  fem::biaxial_run(run, *material, out_dir, after_step, run_options);
+  progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("femxdem: %s done in %.1f s (%d steps)\n", scene.name.c_str(), wall, run.fem.step);
   if (const auto* dem = dynamic_cast<const DemMaterial*>(material.get())) {
@@ -50,7 +145,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir) {
                 static_cast<long long>(st.ve_calls), static_cast<long long>(st.dem_steps),
                 static_cast<long long>(st.capped_calls));
   }
-  std::printf("output: %s\n", (std::filesystem::path(out_dir) / "macro.csv").string().c_str());
+  std::printf("output: %s\n", (out / "macro.csv").string().c_str());
+  if (o.checkpoint_every > 0) std::printf("checkpoint: %s\n", checkpoint_path.c_str());
   return 0;
 }
 

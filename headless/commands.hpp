@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "frames_options.hpp"
+
 namespace femxdem::cli {
 
 struct RunOptions {
@@ -10,6 +12,10 @@ struct RunOptions {
   std::string out;                 // output folder; empty = out/<scene name>
   std::vector<std::string> sets;   // key=value overrides
   int threads = 0;                 // 0 = OpenMP default
+  int checkpoint_every = 0;        // fem-biaxial: write OUT/checkpoint.bin every N steps (0 = never)
+  std::string resume;              // fem-biaxial: continue from this checkpoint file
+  int stop_after_steps = 0;        // testing: exit abruptly (code 137, like a kill) after N steps
+  FramesOptions frames;            // fem-biaxial: --frames … (frames.hpp)
 };
 int run_command(const RunOptions& options);
 
@@ -21,8 +27,8 @@ struct LoadedScene;
 
 namespace femxdem::cli {
 
-// Macro (FEM) scenes, called by run_command.
-int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir);
+// Macro (FEM) scenes, called by run_command (uses the checkpoint options).
+int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& options);
 
 struct PrepareOptions {
   std::string scene;

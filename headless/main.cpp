@@ -19,6 +19,30 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "Override a scene key: key=value (repeatable)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
+  run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
+                      "fem-biaxial: write OUT/checkpoint.bin every N committed load steps")
+      ->check(CLI::Range(1, 100000000));
+  run_cmd->add_option("--resume", run.resume,
+                      "fem-biaxial: continue from a checkpoint file (same scene and --set; "
+                      "--out defaults to the checkpoint's folder)");
+  // Testing only (hidden): exit abruptly with code 137, as `kill -9` would,
+  // once N load steps are done (after that step's checkpoint, if any).
+  run_cmd->add_option("--stop-after-steps", run.stop_after_steps, "")
+      ->check(CLI::Range(1, 100000000))
+      ->group("");
+
+  run_cmd->add_option("--frames", run.frames.eps,
+                      "fem-biaxial: write PNG frames of the explorer's views at these e11 [%] "
+                      "(comma-separated) into OUT/frames/")
+      ->delimiter(',');
+  run_cmd->add_option("--frame-size", run.frames.size, "Frame size WxH in pixels (default 1600x500)");
+  run_cmd->add_option("--frame-gauss", run.frames.gauss,
+                      "Gauss points whose VE the frames show, ELEMENT:GP (gauss.csv numbering), "
+                      "comma-separated (default: the most strained point)")
+      ->delimiter(',');
+  run_cmd->add_option("--frame-field", run.frames.field,
+                      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12");
+  run_cmd->add_option("--frame-views", run.frames.views, "Views in a frame: any of macro,ve,plots (default all)");
 
   cli::PrepareOptions prep;
   auto* prep_cmd = app.add_subcommand("prepare", "Prepare the scene's VE and write the packing");

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <exception>
 
+#include "femxdem/checkpoint.hpp"
 #include "femxdem/ve_measures.hpp"
 
 namespace femxdem {
@@ -134,5 +135,36 @@ void DemMaterial::committed_scalars(int point, std::span<double> out) const {
 }
 
 DemMaterialStats DemMaterial::stats() const { return total_; }
+
+void DemMaterial::save(CheckpointWriter& w) const {
+  w.section("DEMM");
+  w.i64(total_.ve_calls);
+  w.i64(total_.dem_steps);
+  w.i64(total_.capped_calls);
+  w.u64(committed_.size());
+  for (const VeState& st : committed_) save_ve_state(w, st);
+}
+
+void DemMaterial::load(CheckpointReader& r) {
+  r.section("DEMM");
+  DemMaterialStats total;
+  total.ve_calls = r.i64();
+  total.dem_steps = r.i64();
+  total.capped_calls = r.i64();
+  const std::uint64_t n = r.u64();
+  if (n != committed_.size())
+    r.fail("holds " + std::to_string(n) + " DEM Gauss points, the scene has " + std::to_string(committed_.size()));
+  std::vector<VeState> states(committed_.size());
+  for (VeState& st : states) {
+    load_ve_state(r, st);
+    if (st.discs.size() != prepared_.discs.size())
+      r.fail("holds VEs of " + std::to_string(st.discs.size()) + " discs, the scene's VE has " +
+             std::to_string(prepared_.discs.size()));
+  }
+  committed_ = std::move(states);
+  for (auto& v : last_trials_) v.clear();
+  stats_.clear();
+  total_ = total;
+}
 
 }  // namespace femxdem

@@ -1,5 +1,5 @@
-# TEMPORARY demo data (see include/femxdem/demo/demo_data.hpp) and the
-# headless PNG demo tool.
+# Test data for the renderer (see include/femxdem/demo/demo_data.hpp: not
+# physics, used by the pixel tests) and the headless PNG demo tool.
 add_library(femxdem_demo_data STATIC src/demo_data.cpp)
 target_include_directories(femxdem_demo_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(femxdem_demo_data PUBLIC femxdem_engine)

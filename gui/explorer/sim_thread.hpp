@@ -8,6 +8,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "sim_source.hpp"
@@ -33,7 +34,9 @@ class SimThread {
 
  private:
   void run();
-  void publish();
+  void publish(const std::string& error = {});
+  template <class F>
+  bool guarded(F&& f);
   std::unique_ptr<SimulationSource> src_;
   std::string name_;
   std::thread thread_;
@@ -44,7 +47,10 @@ class SimThread {
   SimSnapshot shared_;
   std::uint64_t version_ = 0;
   std::atomic<bool> playing_{false}, quit_{false};
-  double run_to_ = -1;
+  double run_to_ = -1;   // touched by the simulation thread only
+  bool broken_ = false;
+  int pending_steps_ = 0;     // StepOnce requests not done yet
+  double last_eps11_ = 0;     // of the last published snapshot  // a source call threw: no stepping until a reset
 };
 
 }  // namespace femxdem::explorer

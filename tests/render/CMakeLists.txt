@@ -16,6 +16,17 @@ target_compile_definitions(femxdem_render_tests PRIVATE
 catch_discover_tests(femxdem_render_tests TEST_PREFIX "render."
   PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
 
+# The comparison of the pixel tests as a tool, for the shell tests.
+add_executable(femxdem_image_compare image_compare.cpp)
+target_link_libraries(femxdem_image_compare PRIVATE femxdem_render)
+
+if(TARGET femxdem_explorer_core)
+  # The explorer's simulation side (MacroSource, SimThread), no window, no GL.
+  add_executable(femxdem_explorer_tests explorer_source.cpp)
+  target_link_libraries(femxdem_explorer_tests PRIVATE femxdem_explorer_core femxdem_catch_main)
+  catch_discover_tests(femxdem_explorer_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60)
+endif()
+
 if(TARGET femxdem-explorer)
   find_program(FEMXDEM_XVFB_RUN xvfb-run)
   find_program(FEMXDEM_XDOTOOL xdotool)
@@ -24,6 +35,13 @@ if(TARGET femxdem-explorer)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_click.sh $<TARGET_FILE:femxdem-explorer>
               ${CMAKE_CURRENT_BINARY_DIR}/gui_click)
     set_tests_properties(render.gui_click PROPERTIES
+      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
+    # The GUI's macro view and `femxdem run --frames` of the same state agree.
+    add_test(NAME render.gui_pixels
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_pixels.sh $<TARGET_FILE:femxdem-explorer>
+              $<TARGET_FILE:femxdem> $<TARGET_FILE:femxdem_image_compare>
+              ${CMAKE_CURRENT_BINARY_DIR}/gui_pixels)
+    set_tests_properties(render.gui_pixels PROPERTIES
       ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Desktop end-to-end test: start femxdem-explorer under its own Xvfb, click
-# Gauss point 5 with xdotool (real X input events), and check from the
-# program's event log that the point was picked and its VE panel shown.
+# Desktop end-to-end test on the real coupled run: start femxdem-explorer on
+# femxdem-tiny under its own Xvfb, click Gauss point 9 (element 3, gp 2) with
+# xdotool (real X input events), and check from the program's event log that
+# the point was picked and the VE panel shows that point's VE of 60 discs.
 #   gui_click.sh EXPLORER WORKDIR
 set -euo pipefail
 if [ "${1:-}" != "--inner" ]; then
@@ -15,8 +16,9 @@ log="$work/events.log"
 shot="$work/after_click.png"
 rm -f "$log" "$shot"
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
+point=9  # element 3, gp 2 (4·(3−1) + (2−1))
 
-"$exe" --size 900x600 --event-log "$log" --quit-after 30 --screenshot "$shot" &
+"$exe" --scene femxdem-tiny --size 900x600 --event-log "$log" --quit-after 18 --screenshot "$shot" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 
@@ -29,15 +31,16 @@ wait_for() {  # PATTERN TENTHS
   echo "timed out waiting for '$1'"; cat "$log" 2>/dev/null; return 1
 }
 
-wait_for '^gp 5 at ' 100
-read -r x y < <(awk '$1 == "gp" && $2 == "5" {print $4, $5; exit}' "$log")
+wait_for '^ready scene=femxdem-tiny gauss=32$' 100
+wait_for "^gp $point at " 50
+read -r x y < <(awk -v p=$point '$1 == "gp" && $2 == p {print $4, $5; exit}' "$log")
 wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
-echo "clicking gp 5 at window pixel ($x, $y) of window $wid"
+echo "clicking point $point at window pixel ($x, $y) of window $wid"
 xdotool mousemove --window "$wid" "$x" "$y"
 sleep 0.3
 xdotool click 1
-wait_for '^select element 1 gp 5$' 50
-wait_for '^ve panel gp 5 ' 50
+wait_for "^select element 3 gp 2 point $point\$" 50
+wait_for "^ve panel point $point element 3 gp 2 discs 60 contacts [0-9]*\$" 50
 kill -TERM $pid
 wait $pid
 trap - EXIT

@@ -86,3 +86,23 @@ TEST_CASE("a frame set lays its views out in equal integer columns", "[frame]") 
   CHECK(r[1].x1 == 200);
   CHECK(r[2].x1 == 301);
 }
+
+TEST_CASE("a frame set stacks its plots plot_rows per column", "[frame]") {
+  FrameSet f;
+  f.macro = MacroFrame{};
+  f.ve.resize(1);
+  f.plots.resize(3);
+  f.plot_rows = 2;
+  const auto r = frame_set_layout(f, 400, 101);
+  REQUIRE(r.size() == 5);  // columns: macro, VE, 2 plots, 1 plot
+  CHECK(r[1].x1 == 200);
+  CHECK(r[2].x0 == 200);
+  CHECK(r[2].y0 == 0);
+  CHECK(r[2].y1 == 50);
+  CHECK(r[3].x0 == 200);
+  CHECK(r[3].y0 == 50);
+  CHECK(r[3].y1 == 101);
+  CHECK(r[4].x0 == 300);  // a last column with one plot takes the full height
+  CHECK(r[4].y0 == 0);
+  CHECK(r[4].y1 == 101);
+}

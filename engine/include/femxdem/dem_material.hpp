@@ -40,6 +40,10 @@ class DemMaterial final : public fem::Material {
   std::vector<std::string> scalar_names() const override;
   void committed_scalars(int point, std::span<double> out) const override;
 
+  // Checkpoint: every committed VeState (all arrays bit-exact) and the stats.
+  void save(CheckpointWriter& w) const override;
+  void load(CheckpointReader& r) override;
+
   const VeState& committed(int point) const { return committed_[static_cast<std::size_t>(point)]; }
   const VeModel& model() const { return model_; }
   DemMaterialStats stats() const;

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "femxdem/atomic_file.hpp"
 #include "femxdem/error.hpp"
@@ -72,11 +73,16 @@ void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g, co
 }  // namespace
 
 void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir,
-                 const std::function<void(const BiaxialRun&)>& after_step) {
+                 const std::function<void(const BiaxialRun&)>& after_step, const BiaxialRunOptions& options) {
+  auto checkpoint_due = [&]() {
+    return options.checkpoint_every > 0 && options.checkpoint &&
+           run.nominal_steps_done % options.checkpoint_every == 0;
+  };
   if (output_dir.empty()) {
     while (!biaxial_finished(run)) {
       biaxial_advance(run, material);
       if (after_step) after_step(run);
+      if (checkpoint_due()) options.checkpoint(run);
     }
     return;
   }
@@ -86,31 +92,38 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
   if (ec) throw InputError("cannot create output directory '" + (dir / "vtk").string() + "': " + ec.message());
 
   const std::vector<std::string> names = material.scalar_names();
-  AtomicFile macro((dir / "macro.csv").string()), gauss((dir / "gauss.csv").string());
-  macro.stream().precision(12);
-  gauss.stream().precision(12);
-  macro.stream() << macro_csv_header();
-  gauss.stream() << gauss_csv_header(names);
-  std::vector<std::pair<double, std::string>> mesh_series, gauss_series;
-  std::size_t rows_written = 0;
-  int last_output = -1;
+  BiaxialOutputLog& log = run.output;
+
+  // The CSV files are rewritten whole from what the run carries (history,
+  // log.gauss_rows): a run restored from a checkpoint writes the same bytes
+  // as one that never stopped.
+  auto write_csv = [&]() {
+    AtomicFile macro((dir / "macro.csv").string()), gauss((dir / "gauss.csv").string());
+    macro.stream().precision(12);
+    macro.stream() << macro_csv_header();
+    for (const MacroRecord& r : run.history) write_macro_row(macro.stream(), r);
+    gauss.stream() << gauss_csv_header(names) << log.gauss_rows;
+    macro.commit();
+    gauss.commit();
+  };
 
   auto output = [&]() {
-    for (; rows_written < run.history.size(); ++rows_written) write_macro_row(macro.stream(), run.history[rows_written]);
-    macro.stream().flush();
     const int step = run.fem.step;
+    const int last_output = log.last_output;
     if (step != last_output && (step - std::max(last_output, 0) >= run.config.output_every || step == 0 ||
                                 biaxial_finished(run))) {
       const std::vector<GaussRecord> g = biaxial_gauss_records(run, material);
-      write_gauss_rows(gauss.stream(), g);
-      gauss.stream().flush();
+      std::ostringstream rows;
+      rows.precision(12);
+      write_gauss_rows(rows, g);
+      log.gauss_rows += rows.str();
       write_vtk_step(run, g, names, dir);
       const double eps11 = run.history.back().eps11;
-      mesh_series.emplace_back(eps11, "vtk/" + numbered("mesh", step));
-      gauss_series.emplace_back(eps11, "vtk/" + numbered("gauss", step));
-      write_pvd((dir / "mesh.pvd").string(), mesh_series);
-      write_pvd((dir / "gauss_points.pvd").string(), gauss_series);
-      last_output = step;
+      log.mesh_series.emplace_back(eps11, "vtk/" + numbered("mesh", step));
+      log.gauss_series.emplace_back(eps11, "vtk/" + numbered("gauss", step));
+      write_pvd((dir / "mesh.pvd").string(), log.mesh_series);
+      write_pvd((dir / "gauss_points.pvd").string(), log.gauss_series);
+      log.last_output = step;
     }
   };
   output();
@@ -120,17 +133,17 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
     } catch (...) {
       // Keep every step committed before the failure: the CSV files are
       // completed (renamed) before the error goes on.
-      for (; rows_written < run.history.size(); ++rows_written)
-        write_macro_row(macro.stream(), run.history[rows_written]);
-      macro.commit();
-      gauss.commit();
+      write_csv();
       throw;
     }
     output();
     if (after_step) after_step(run);
+    if (checkpoint_due()) {
+      write_csv();
+      options.checkpoint(run);
+    }
   }
-  macro.commit();
-  gauss.commit();
+  write_csv();
 }
 
 }  // namespace femxdem::fem

@@ -31,6 +31,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.max_iterations = n.integer("max_iterations", c.newton.max_iterations, 1, 1000);
   c.newton.max_cuts = n.integer("max_cuts", c.newton.max_cuts, 0, 30);
   c.newton.accept_unconverged = n.boolean("accept_unconverged", c.newton.accept_unconverged);
+  c.newton.max_correction_ratio = n.number("max_correction_ratio", c.newton.max_correction_ratio, 0, 1e6);
   n.finish();
 
   SceneReader t = r.object("tangent");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
 
 namespace femxdem::fem {
@@ -72,6 +73,20 @@ void LinearElastic::analytic_tangent(std::span<const TrialRequest> requests, std
 
 void LinearElastic::elastic_operator(std::span<Tangent4> C) const {
   for (std::size_t p = 0; p < D_.size(); ++p) C[p] = D_[p];
+}
+
+void LinearElastic::save(CheckpointWriter& w) const {
+  w.section("LINE");
+  w.matrices(sigma_);
+}
+
+void LinearElastic::load(CheckpointReader& r) {
+  r.section("LINE");
+  std::vector<Mat2> v;
+  r.matrices(v);
+  if (v.size() != sigma_.size())
+    r.fail("holds " + std::to_string(v.size()) + " Gauss points, the scene has " + std::to_string(sigma_.size()));
+  sigma_ = std::move(v);
 }
 
 }  // namespace femxdem::fem

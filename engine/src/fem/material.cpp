@@ -14,6 +14,14 @@ void Material::elastic_operator(std::span<Tangent4>) const {
   throw SimulationError("material '" + name() + "' has no elastic operator");
 }
 
+void Material::save(CheckpointWriter&) const {
+  throw InputError("material " + name() + " cannot be checkpointed");
+}
+
+void Material::load(CheckpointReader&) {
+  throw InputError("material " + name() + " cannot be checkpointed");
+}
+
 void Material::committed_scalars(int, std::span<double> out) const {
   if (!out.empty()) throw SimulationError("material '" + name() + "' has no output scalars");
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
 
 namespace femxdem::fem {
@@ -118,6 +119,20 @@ void NeoHookean::committed_stress(std::span<Mat2> sigma) const {
 
 void NeoHookean::committed_scalars(int point, std::span<double> out) const {
   out[0] = F_[point].determinant();
+}
+
+void NeoHookean::save(CheckpointWriter& w) const {
+  w.section("NEOH");
+  w.matrices(F_);
+}
+
+void NeoHookean::load(CheckpointReader& r) {
+  r.section("NEOH");
+  std::vector<Mat2> v;
+  r.matrices(v);
+  if (v.size() != F_.size())
+    r.fail("holds " + std::to_string(v.size()) + " Gauss points, the scene has " + std::to_string(F_.size()));
+  F_ = std::move(v);
 }
 
 }  // namespace femxdem::fem

@@ -69,6 +69,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   sol.sigma = state.sigma;
   sol.residual = state.residual;
   bool evaluated = false;  // sol.sigma is a trial at sol.dF (not the committed stress)
+  double first_norm = 0;   // size of the first iteration's displacement
   std::vector<Tangent4> C, A(np);
   SpMat Kff, Kfd;
 
@@ -99,6 +100,12 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       Eigen::VectorXd delta(ndof);
       for (int d = 0; d < ndof; ++d)
         delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+      if (k == 1) {
+        first_norm = delta.norm();
+      } else if (ns.max_correction_ratio > 0) {
+        const double limit = ns.max_correction_ratio * first_norm, size = delta.norm();
+        if (size > limit && size > 0) delta *= limit / size;
+      }
       sol.du += delta;
       rep.iterations = k;
       rep.op = it.op;

@@ -89,7 +89,10 @@ MacroFrame build_macro_frame(const MacroInput& in) {
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     if (!(hi >= lo)) lo = 0, hi = 1;
   }
-  if (!(hi > lo)) {
+  // A constant field (or one varying only by round-off, as a homogeneous
+  // elastic state does) gets a range of ±1 % around its value.
+  if (!(hi - lo > 1e-9 * std::max(std::fabs(lo), std::fabs(hi)))) {
+    lo = hi = 0.5 * (lo + hi);
     const double d = std::max(std::fabs(lo) * 0.01, 1e-12);
     lo -= d;
     hi += d;

@@ -26,6 +26,7 @@
 // (PointInfo::weak); the material applies its own weakening.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "femxdem/fem/step_control.hpp"
@@ -82,6 +83,16 @@ struct GaussRecord {
   std::vector<double> scalars;        // Material::scalar_names() values
 };
 
+// What biaxial_run has put in its output files so far, kept with the run so
+// that a run resumed from a checkpoint rewrites exactly the same files:
+// macro.csv is written from `history`, gauss.csv from `gauss_rows`, the .pvd
+// files from the two series (the .vtu files of earlier steps are on disk).
+struct BiaxialOutputLog {
+  std::string gauss_rows;  // gauss.csv without its header, as written
+  std::vector<std::pair<double, std::string>> mesh_series, gauss_series;  // (ε11, vtk/… file)
+  int last_output = -1;    // step of the last Gauss/VTK output, −1 = none yet
+};
+
 // Everything that changes during a run (the config is copied in).
 struct BiaxialRun {
   BiaxialConfig config;
@@ -95,6 +106,7 @@ struct BiaxialRun {
   int nominal_steps_total = 0;
   int peak_step = 0;                  // step at which q first dropped, 0 = not yet
   std::vector<MacroRecord> history;   // step 0 first
+  BiaxialOutputLog output;            // filled by biaxial_run when it writes files
 };
 
 // Problem of the biaxial test (mesh, fixed DOFs, loads, weak points).
@@ -110,11 +122,25 @@ void biaxial_advance(BiaxialRun& run, Material& material);
 MacroRecord biaxial_observe(const BiaxialRun& run);
 std::vector<GaussRecord> biaxial_gauss_records(const BiaxialRun& run, const Material& material);
 
+struct BiaxialRunOptions {
+  // Every this many committed nominal steps (0 = never): macro.csv and
+  // gauss.csv are rewritten whole (atomically) for the steps so far, and then
+  // `checkpoint` is called (it writes the checkpoint file). The files on disk
+  // then match the checkpoint: a run resumed from it rewrites them the same.
+  int checkpoint_every = 0;
+  std::function<void(const BiaxialRun&)> checkpoint;
+};
+
 // Runs to the target, writing into output_dir (created if needed; empty =
-// no files): macro.csv, gauss.csv, vtk/mesh_NNNNNN.vtu, vtk/gauss_NNNNNN.vtu
-// and biaxial.pvd (see output_csv.hpp, output_vtk.hpp).
-// `after_step`, if set, is called after every committed nominal step (progress).
+// no files): macro.csv, gauss.csv, vtk/mesh_NNNNNN.vtu, vtk/gauss_NNNNNN.vtu,
+// mesh.pvd and gauss_points.pvd (see output_csv.hpp, output_vtk.hpp). The CSV
+// files appear (atomically) at the end, when the run fails, and at every
+// checkpoint. `run` may be a fresh biaxial_start or a run restored from a
+// checkpoint (then it continues, and the files come out as if it had never
+// stopped). `after_step`, if set, is called after every committed nominal
+// step (progress, frames), before that step's checkpoint.
 void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir,
-                 const std::function<void(const BiaxialRun&)>& after_step = {});
+                 const std::function<void(const BiaxialRun&)>& after_step = {},
+                 const BiaxialRunOptions& options = {});
 
 }  // namespace femxdem::fem

@@ -46,6 +46,8 @@ class LinearElastic final : public Material {
   void analytic_tangent(std::span<const TrialRequest> requests, std::span<Tangent4> C) override;
   bool has_elastic_operator() const override { return true; }
   void elastic_operator(std::span<Tangent4> C) const override;
+  void save(CheckpointWriter& w) const override;  // the committed state, bit-exact
+  void load(CheckpointReader& r) override;
 
  private:
   Mat2 stress_after(int point, const Mat2& dF) const;

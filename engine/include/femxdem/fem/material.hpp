@@ -35,6 +35,11 @@
 
 #include "femxdem/linalg.hpp"
 
+namespace femxdem {
+class CheckpointWriter;
+class CheckpointReader;
+}  // namespace femxdem
+
 namespace femxdem::fem {
 
 // A fourth-order 2D tensor as a 4×4 matrix: T(2i + j, 2k + l) = T_ijkl with
@@ -94,6 +99,17 @@ class Material {
   // names, and the values of one point (out.size() == scalar_names().size()).
   virtual std::vector<std::string> scalar_names() const { return {}; }
   virtual void committed_scalars(int point, std::span<double> out) const;
+
+  // Checkpoint and restart (checkpoint.hpp, docs/checkpoint.md): save()
+  // writes the committed state of every point (and any counters that reach
+  // the output), bit-exact; load() reads it back into a material built from
+  // the same scene and allocate()d for the same points, after which trials
+  // and commits give bit-identical results to the material that was saved.
+  // Only called between steps (after a commit, never between trial and
+  // commit). The default throws InputError("material X cannot be
+  // checkpointed").
+  virtual void save(CheckpointWriter& w) const;
+  virtual void load(CheckpointReader& r);
 };
 
 }  // namespace femxdem::fem

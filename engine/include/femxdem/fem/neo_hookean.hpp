@@ -47,6 +47,8 @@ class NeoHookean final : public Material {
   void analytic_tangent(std::span<const TrialRequest> requests, std::span<Tangent4> C) override;
   bool has_elastic_operator() const override { return true; }
   void elastic_operator(std::span<Tangent4> C) const override;
+  void save(CheckpointWriter& w) const override;  // the committed state, bit-exact
+  void load(CheckpointReader& r) override;
   std::vector<std::string> scalar_names() const override { return {"J"}; }
   void committed_scalars(int point, std::span<double> out) const override;
 

@@ -35,6 +35,11 @@ struct NewtonSettings {
   int max_iterations = 20;        // per attempt, in [1, 1000]
   int max_cuts = 4;               // halvings of a load step, in [0, 30]
   bool accept_unconverged = false;// after the last cut: accept and flag (never silently)
+  // If > 0, a correction after the first iteration is scaled down to at most
+  // this multiple of the first iteration's displacement: with a noisy
+  // operator (DEM perturbation tangents of small VEs) one wild iterate would
+  // otherwise ask the VEs for a strain they cannot take. 0 = off (pure Newton).
+  double max_correction_ratio = 0;
 };
 
 void validate(const NewtonSettings& s);

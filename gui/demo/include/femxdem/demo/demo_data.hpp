@@ -1,11 +1,12 @@
 #pragma once
-// TEMPORARY demo data, standing in for the coupled FEM×DEM stepping API that
-// does not exist yet: a constructed Q8 mesh that deforms into a 45° band and a
-// constructed VE (triangular packing of discs with meso-grains and bonds)
-// whose cell shears and whose bonds break as a parameter t goes from 0 to 1.
-// Nothing here is physics; it exercises every feature of the views. Used by
-// the explorer's DemoSource, femxdem_render_demo and the pixel tests (whose
-// reference images depend on it: change it and regenerate tests/data/ref).
+// TEST DATA for the renderer, not physics: a constructed Q8 mesh that deforms
+// into a 45° band and a constructed VE (triangular packing of discs with
+// meso-grains and bonds) whose cell shears and whose bonds break as a
+// parameter t goes from 0 to 1. It exercises every feature of the views with
+// fixed, GL-independent input. Used by the pixel tests (whose reference images
+// depend on it: change it and regenerate tests/data/ref) and
+// femxdem_render_demo. The explorer and `femxdem run --frames` show the real
+// coupled run (femxdem/frame/run_view.hpp), never this.
 #include <vector>
 
 #include "femxdem/frame/frame_set.hpp"

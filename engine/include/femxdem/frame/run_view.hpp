@@ -1,0 +1,139 @@
+#pragma once
+// What the explorer shows of a macro (FEM×DEM) biaxial run, taken between two
+// steps as plain data (RunSnapshot), and the views built from it. One code
+// path for the desktop GUI and for `femxdem run --frames`: both record the run
+// with a RunRecorder, fill a RunSnapshot and turn it into frame data with the
+// run_* functions below, so a view at a given size and state is the same.
+//
+// Gauss points: global index p = 4·e + g (e the 0-based element, g = 0 … 3,
+// mesh.hpp); files and labels use element e + 1 and gp g + 1 (gauss.csv).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/frame/frame_set.hpp"
+#include "femxdem/frame/macro.hpp"
+#include "femxdem/frame/plot.hpp"
+#include "femxdem/frame/ve.hpp"
+#include "femxdem/ve_state.hpp"
+
+namespace femxdem::frame {
+
+struct PlotData {
+  std::string title, xlabel, ylabel;
+  std::vector<PlotSeries> series;
+};
+
+// Per-Gauss-point scalars kept at every committed step (the point's history).
+// Columns a material does not provide are NaN.
+enum PointColumn : int {
+  kColS11,          // Cauchy stress, tension positive [Pa]
+  kColS22,
+  kColS12,
+  kColEpsInvariant, // √(⅔ e:e) of the total strain
+  kColVoidRatio,
+  kColContacts,     // force-carrying contacts
+  kColStrongBonds,  // intact strong bonds
+  kColWeakBonds,    // intact weak bonds
+  kColUnbonded,     // touching pairs without an intact bond
+  kColBrokenInter,  // broken bonds, inter-granular
+  kColBrokenIntra,  // broken bonds, intra-granular
+  kColFragments,
+  kColReleased,
+  kPointColumns
+};
+
+// Every Gauss point at one committed step; shared and never modified once made.
+struct StepRecord {
+  int step = 0;                 // committed nominal steps
+  double eps11 = 0;             // axial strain [%], compression positive
+  std::vector<double> values;   // [gauss points × kPointColumns]
+  double at(std::int32_t gp, PointColumn c) const {
+    return values[static_cast<std::size_t>(gp) * kPointColumns + static_cast<std::size_t>(c)];
+  }
+};
+
+// A consistent copy of everything the views show, taken between two steps.
+// Copying is cheap: the VEs and the history are shared immutable blocks.
+struct RunSnapshot {
+  std::uint64_t version = 0;      // bumped on each publish (explorer)
+  std::string scene;              // scene name
+  std::string message;            // state of the source ("preparing the VE", a failed step), empty if fine
+  std::int64_t step = 0;          // committed nominal steps
+  std::int64_t steps_total = 0;   // nominal steps to the target
+  double eps11 = 0;               // axial strain [%]
+  double sigma3 = 0;              // confining pressure [Pa]
+  bool finished = false;
+  // Macro mesh.
+  std::vector<Vec2> nodes;                   // [nn] current positions [m]
+  std::vector<Q8Connectivity> elements;      // [ne]
+  std::vector<Vec2> gauss_points;            // [ne·4] current positions [m]
+  std::vector<MacroField> fields;            // per Gauss point, eps_invariant first; strains in %, stresses in kPa
+  std::vector<std::string> field_keys;       // [fields] "eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"
+  std::vector<Arrow> arrows;                 // σ3 on the sides, platen on top
+  PlotData global;                           // q/σ3 and εv against ε11
+  // The selected Gauss point (as the source knows it) and every point's VE.
+  std::int32_t selected_gp = -1;
+  std::shared_ptr<const std::vector<VeState>> ve;   // [gauss points] committed VEs, null without DEM
+  std::vector<std::int64_t> ve_start_step;          // [gauss points] DEM step when loading began
+  std::vector<std::shared_ptr<const StepRecord>> history;  // step 0 first
+  // Cost of the last step.
+  double step_ms = 0;
+  int iterations = 0;
+
+  std::size_t gauss_count() const { return gauss_points.size(); }
+  bool has_ve(std::int32_t gp) const {
+    return ve && gp >= 0 && static_cast<std::size_t>(gp) < ve->size();
+  }
+};
+
+// Records a run step by step: the history of every Gauss point and a shared
+// copy of the committed VEs. Call record() after biaxial_start and after each
+// biaxial_advance (a call on an already recorded step does nothing).
+class RunRecorder {
+ public:
+  void record(const fem::BiaxialRun& run, const fem::Material& material);
+  // Everything of the snapshot but version, message, selected_gp, step_ms and
+  // iterations. record() must have been called at least once.
+  void fill(const fem::BiaxialRun& run, RunSnapshot& out) const;
+  std::size_t steps_recorded() const { return history_.size(); }
+
+ private:
+  std::vector<std::shared_ptr<const StepRecord>> history_;
+  std::vector<fem::GaussRecord> last_;      // Gauss records of the last recorded step
+  std::vector<double> bonds0_;              // [gp] bonds at step 0 (strong + weak intact)
+  std::vector<std::int64_t> ve_step0_;      // [gp] DEM step at step 0
+  std::shared_ptr<const std::vector<VeState>> ve_;
+  std::vector<std::string> scalar_names_;
+  int recorded_step_ = -1;
+};
+
+// Index of the field with this key in s.field_keys, −1 if none.
+int run_field_index(const RunSnapshot& s, const std::string& key);
+
+// Label of a Gauss point as in gauss.csv: "element 3, gp 1".
+std::string gauss_point_label(std::int32_t gp);
+
+// The views. `field` indexes snapshot.fields (out of range: the first field);
+// `selected` is the highlighted Gauss point (−1 none).
+MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selected);
+// VE view of Gauss point `gp`; requires s.has_ve(gp) (else InputError).
+VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp);
+// q/σ3 and εv against ε11 with the current step marked.
+PlotFrame run_global_plot(const RunSnapshot& s);
+// History of Gauss point `gp`: stress/σ3; void ratio; contact counts (the last
+// two only when the material provides them). Empty if gp is out of range.
+std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp);
+
+// Everything one headless frame shows: the macro view (the first of `gps`
+// highlighted), the VE of each of `gps` that has one, the global plot and the
+// history plots of the first of `gps`, the plots stacked two per column.
+struct RunViews {
+  bool macro = true, ve = true, plots = true;
+};
+FrameSet run_frame_set(const RunSnapshot& s, int field, const std::vector<std::int32_t>& gps,
+                       const RunViews& views = {});
+
+}  // namespace femxdem::frame

@@ -1,0 +1,241 @@
+#include "femxdem/frame/run_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/ve_measures.hpp"
+
+namespace femxdem::frame {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Material scalar name → point column (DemMaterial::scalar_names()).
+struct ScalarColumn {
+  const char* name;
+  PointColumn column;
+};
+constexpr ScalarColumn kScalarColumns[] = {
+    {"void_ratio", kColVoidRatio},     {"contacts", kColContacts},
+    {"strong_bonds", kColStrongBonds}, {"weak_bonds", kColWeakBonds},
+    {"unbonded", kColUnbonded},        {"broken_inter", kColBrokenInter},
+    {"broken_intra", kColBrokenIntra}, {"fragments", kColFragments},
+    {"released", kColReleased}};
+
+std::vector<double> point_values(const std::vector<fem::GaussRecord>& g,
+                                 const std::vector<std::string>& names) {
+  std::vector<int> col_of(names.size(), -1);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    for (const auto& sc : kScalarColumns)
+      if (names[k] == sc.name) col_of[k] = sc.column;
+  std::vector<double> v(g.size() * kPointColumns, kNaN);
+  for (std::size_t p = 0; p < g.size(); ++p) {
+    double* row = &v[p * kPointColumns];
+    row[kColS11] = g[p].s11;
+    row[kColS22] = g[p].s22;
+    row[kColS12] = g[p].s12;
+    row[kColEpsInvariant] = g[p].eps_invariant;
+    for (std::size_t k = 0; k < names.size() && k < g[p].scalars.size(); ++k)
+      if (col_of[k] >= 0) row[col_of[k]] = g[p].scalars[k];
+  }
+  return v;
+}
+
+bool has_column(const StepRecord& r, PointColumn c) {
+  return !r.values.empty() && std::isfinite(r.values[static_cast<std::size_t>(c)]);
+}
+
+}  // namespace
+
+void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& material) {
+  if (run.fem.step == recorded_step_) return;
+  recorded_step_ = run.fem.step;
+  scalar_names_ = material.scalar_names();
+  last_ = fem::biaxial_gauss_records(run, material);
+  auto rec = std::make_shared<StepRecord>();
+  rec->step = run.fem.step;
+  rec->eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
+  rec->values = point_values(last_, scalar_names_);
+  const std::size_t np = last_.size();
+  if (history_.empty()) {  // step 0: references for broken fractions and broken-bond marks
+    bonds0_.assign(np, kNaN);
+    for (std::size_t p = 0; p < np; ++p)
+      bonds0_[p] = rec->at(static_cast<std::int32_t>(p), kColStrongBonds) +
+                   rec->at(static_cast<std::int32_t>(p), kColWeakBonds);
+  }
+  if (const auto* dem = dynamic_cast<const DemMaterial*>(&material)) {
+    auto ve = std::make_shared<std::vector<VeState>>(np);
+    for (std::size_t p = 0; p < np; ++p) (*ve)[p] = dem->committed(static_cast<int>(p));
+    if (history_.empty()) {
+      ve_step0_.resize(np);
+      for (std::size_t p = 0; p < np; ++p) ve_step0_[p] = (*ve)[p].step;
+    }
+    ve_ = std::move(ve);
+  } else {
+    ve_.reset();
+  }
+  history_.push_back(std::move(rec));
+}
+
+void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
+  if (history_.empty()) throw InputError("RunRecorder::fill: nothing recorded yet");
+  const fem::Mesh& mesh = run.problem.mesh;
+  out.step = run.fem.step;
+  out.steps_total = run.nominal_steps_total;
+  out.eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
+  out.sigma3 = run.config.sigma3;
+  out.finished = fem::biaxial_finished(run);
+  out.nodes = run.fem.x;
+  out.elements.resize(mesh.elements.size());
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
+    for (int k = 0; k < 8; ++k) out.elements[e][static_cast<std::size_t>(k)] = mesh.elements[e][static_cast<std::size_t>(k)];
+  out.gauss_points.resize(last_.size());
+  for (std::size_t p = 0; p < last_.size(); ++p) out.gauss_points[p] = Vec2(last_[p].x, last_[p].y);
+
+  // Fields at the Gauss points, the strain invariant first.
+  const StepRecord& now = *history_.back();
+  const std::size_t np = last_.size();
+  out.fields.clear();
+  out.field_keys.clear();
+  auto add = [&](const char* key, const char* label, ColorMap map, auto value) {
+    MacroField f;
+    f.name = label;
+    f.location = FieldLocation::Gauss;
+    f.map = map;
+    f.values.resize(np);
+    for (std::size_t p = 0; p < np; ++p) f.values[p] = value(static_cast<std::int32_t>(p));
+    out.fields.push_back(std::move(f));
+    out.field_keys.push_back(key);
+  };
+  add("eps_invariant", "strain invariant [%]", ColorMap::Viridis,
+      [&](std::int32_t p) { return 100 * now.at(p, kColEpsInvariant); });
+  if (has_column(now, kColVoidRatio))
+    add("void_ratio", "void ratio", ColorMap::Viridis, [&](std::int32_t p) { return now.at(p, kColVoidRatio); });
+  if (has_column(now, kColBrokenInter) && has_column(now, kColBrokenIntra))
+    add("broken_fraction", "broken bonds / initial", ColorMap::Viridis, [&](std::int32_t p) {
+      const double b0 = bonds0_[static_cast<std::size_t>(p)];
+      return b0 > 0 ? (now.at(p, kColBrokenInter) + now.at(p, kColBrokenIntra)) / b0 : 0.0;
+    });
+  add("s22", "s22 [kPa]", ColorMap::Viridis, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS22); });
+  add("s11", "s11 [kPa]", ColorMap::Viridis, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS11); });
+  add("s12", "s12 [kPa]", ColorMap::CoolWarm, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS12); });
+
+  out.arrows = biaxial_arrows(out.nodes, 5);
+
+  // Global response from the run's history (sub-steps included).
+  out.global = {"global response", "e11 [%]", "", {}};
+  PlotSeries q{"q/s3", {30, 80, 200, 255}, {}, {}, -1}, ev{"ev [%]", {200, 120, 0, 255}, {}, {}, -1};
+  for (const auto& r : run.history) {
+    q.x.push_back(100 * r.eps11);
+    q.y.push_back(r.q_over_sigma3);
+    ev.x.push_back(100 * r.eps11);
+    ev.y.push_back(100 * r.eps_v);
+  }
+  q.current = ev.current = static_cast<int>(run.history.size()) - 1;
+  out.global.series = {std::move(q), std::move(ev)};
+
+  out.ve = ve_;
+  out.ve_start_step = ve_step0_;
+  out.history = history_;
+}
+
+int run_field_index(const RunSnapshot& s, const std::string& key) {
+  for (std::size_t k = 0; k < s.field_keys.size(); ++k)
+    if (s.field_keys[k] == key) return static_cast<int>(k);
+  return -1;
+}
+
+std::string gauss_point_label(std::int32_t gp) {
+  return "element " + std::to_string(gp / 4 + 1) + ", gp " + std::to_string(gp % 4 + 1);
+}
+
+MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selected) {
+  MacroInput in;
+  in.nodes = s.nodes;
+  in.elements = s.elements;
+  in.gauss_points = s.gauss_points;
+  if (!s.fields.empty()) {
+    if (field < 0 || field >= static_cast<int>(s.fields.size())) field = 0;
+    in.field = s.fields[static_cast<std::size_t>(field)];
+  }
+  in.arrows = s.arrows;
+  in.selected_gp = selected >= 0 && static_cast<std::size_t>(selected) < s.gauss_count() ? selected : -1;
+  char title[96];
+  std::snprintf(title, sizeof title, "%s   e11 = %.2f %%", s.scene.c_str(), s.eps11);
+  in.title = title;
+  return in;
+}
+
+VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp) {
+  if (!s.has_ve(gp)) throw InputError("no VE for Gauss point " + std::to_string(gp));
+  const VeState& ve = (*s.ve)[static_cast<std::size_t>(gp)];
+  VeFrameOptions o;
+  const auto fr = fragmentation(ve).fragment_of_disc;
+  o.fragment.assign(fr.begin(), fr.end());
+  if (static_cast<std::size_t>(gp) < s.ve_start_step.size())
+    o.broken_since_step = s.ve_start_step[static_cast<std::size_t>(gp)];
+  o.title = "VE at " + gauss_point_label(gp);
+  return build_ve_frame(ve, o);
+}
+
+PlotFrame run_global_plot(const RunSnapshot& s) {
+  return make_plot(s.global.title, s.global.xlabel, s.global.ylabel, s.global.series);
+}
+
+std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp) {
+  std::vector<PlotFrame> out;
+  if (gp < 0 || static_cast<std::size_t>(gp) >= s.gauss_count() || s.history.empty()) return out;
+  const int cur = static_cast<int>(s.history.size()) - 1;
+  std::vector<double> x;
+  for (const auto& r : s.history) x.push_back(r->eps11);
+  auto series = [&](const char* label, Rgba color, auto value) {
+    PlotSeries se{label, color, x, {}, cur};
+    for (const auto& r : s.history) se.y.push_back(value(*r));
+    return se;
+  };
+  const double s3 = s.sigma3 > 0 ? s.sigma3 : 1.0;
+  const std::string where = gauss_point_label(gp);
+  out.push_back(make_plot(
+      "stress at " + where, "e11 [%]", "stress / s3 (tension +)",
+      {series("s11", {30, 80, 200, 255}, [&](const StepRecord& r) { return r.at(gp, kColS11) / s3; }),
+       series("s22", {200, 40, 40, 255}, [&](const StepRecord& r) { return r.at(gp, kColS22) / s3; }),
+       series("s12", {20, 150, 60, 255}, [&](const StepRecord& r) { return r.at(gp, kColS12) / s3; })}));
+  const StepRecord& now = *s.history.back();
+  if (has_column(now, kColVoidRatio))
+    out.push_back(make_plot("void ratio at " + where, "e11 [%]", "",
+                            {series("void ratio", {120, 60, 160, 255},
+                                    [&](const StepRecord& r) { return r.at(gp, kColVoidRatio); })}));
+  if (has_column(now, kColContacts))
+    out.push_back(make_plot(
+        "contacts at " + where, "e11 [%]", "count",
+        {series("contacts", colors::ink, [&](const StepRecord& r) { return r.at(gp, kColContacts); }),
+         series("strong", colors::strong_bond, [&](const StepRecord& r) { return r.at(gp, kColStrongBonds); }),
+         series("weak", colors::weak_bond, [&](const StepRecord& r) { return r.at(gp, kColWeakBonds); }),
+         series("broken", colors::broken_mark, [&](const StepRecord& r) {
+           return r.at(gp, kColBrokenInter) + r.at(gp, kColBrokenIntra);
+         })}));
+  return out;
+}
+
+FrameSet run_frame_set(const RunSnapshot& s, int field, const std::vector<std::int32_t>& gps,
+                       const RunViews& views) {
+  FrameSet f;
+  const std::int32_t first = gps.empty() ? -1 : gps.front();
+  if (views.macro) f.macro = build_macro_frame(run_macro_input(s, field, first));
+  if (views.ve)
+    for (std::int32_t gp : gps)
+      if (s.has_ve(gp)) f.ve.push_back(run_ve_frame(s, gp));
+  if (views.plots) {
+    f.plots.push_back(run_global_plot(s));
+    for (auto& p : run_point_plots(s, first)) f.plots.push_back(std::move(p));
+    f.plot_rows = 2;
+  }
+  return f;
+}
+
+}  // namespace femxdem::frame

@@ -1,0 +1,65 @@
+#include "macro_source.hpp"
+
+#include <chrono>
+
+#include "femxdem/error.hpp"
+
+namespace femxdem::explorer {
+
+MacroSource::MacroSource(const LoadedScene& scene) : scene_(parse_macro_scene(scene)) {}
+
+std::unique_ptr<MacroSource> MacroSource::from_name(const std::string& name_or_path) {
+  const LoadedScene loaded = load_scene(name_or_path);
+  const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
+  if (kind != "fem-biaxial")
+    throw InputError(loaded.where + ": the explorer shows macro scenes (\"kind\": \"fem-biaxial\"), "
+                     "this one is \"" + kind + "\"");
+  return std::make_unique<MacroSource>(loaded);
+}
+
+void MacroSource::reset() {
+  recorder_ = frame::RunRecorder();
+  run_.reset();
+  material_ = make_macro_material(scene_);
+  run_ = std::make_unique<fem::BiaxialRun>(fem::biaxial_start(scene_.config, *material_));
+  recorder_.record(*run_, *material_);
+  last_ms_ = 0;
+  last_iterations_ = 0;
+  message_.clear();
+  failed_ = false;
+}
+
+bool MacroSource::step() {
+  if (!run_ || failed_ || fem::biaxial_finished(*run_)) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t rows = run_->history.size();
+  try {
+    fem::biaxial_advance(*run_, *material_);
+  } catch (const SimulationError& e) {
+    failed_ = true;
+    message_ = std::string("step failed: ") + e.what();
+    return true;  // the state changed (it says so); nothing more to do
+  }
+  recorder_.record(*run_, *material_);
+  last_iterations_ = 0;
+  for (std::size_t k = rows; k < run_->history.size(); ++k)
+    last_iterations_ += run_->history[k].newton_iterations;
+  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return true;
+}
+
+void MacroSource::snapshot(SimSnapshot& out) const {
+  out.scene = scene_.name;
+  if (!run_) {
+    out.message = "preparing " + scene_.name + "...";
+    return;
+  }
+  recorder_.fill(*run_, out);
+  out.finished = out.finished || failed_;
+  out.message = message_;
+  out.selected_gp = selected_;
+  out.step_ms = last_ms_;
+  out.iterations = last_iterations_;
+}
+
+}  // namespace femxdem::explorer

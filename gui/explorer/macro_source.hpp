@@ -1,0 +1,51 @@
+#pragma once
+// The explorer's simulation source: a macro scene ("kind": "fem-biaxial")
+// stepped one nominal load step at a time with fem::biaxial_advance. Runs on
+// the simulation thread (sim_thread.hpp); snapshots carry the current mesh,
+// the Gauss-point fields, every point's committed VE (shared, immutable) and
+// the per-point history recorded at each step (frame::RunRecorder).
+#include <memory>
+#include <string>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/macro_scene.hpp"
+#include "femxdem/scene_registry.hpp"
+#include "sim_source.hpp"
+
+namespace femxdem::explorer {
+
+// The scene the explorer opens with no arguments (and scripts/explore.sh
+// renders headless). One constant: switch it here.
+inline constexpr const char* kDefaultScene = "femxdem-tiny";
+
+class MacroSource final : public SimulationSource {
+ public:
+  // Parses the scene (cheap; throws InputError on a bad or non-macro scene).
+  // The material is made by start() / reset(), on the simulation thread.
+  explicit MacroSource(const LoadedScene& scene);
+  static std::unique_ptr<MacroSource> from_name(const std::string& name_or_path);
+
+  std::string name() const override { return scene_.name; }
+  void start() override { reset(); }
+  void reset() override;
+  bool step() override;
+  void select(std::int32_t gp) override { selected_ = gp; }
+  void snapshot(SimSnapshot& out) const override;
+
+  const fem::BiaxialRun* run() const { return run_.get(); }
+  const fem::Material* material() const { return material_.get(); }
+  int gauss_count() const { return 4 * scene_.config.nx * scene_.config.ny; }
+
+ private:
+  MacroScene scene_;
+  std::unique_ptr<fem::Material> material_;
+  std::unique_ptr<fem::BiaxialRun> run_;
+  frame::RunRecorder recorder_;
+  std::int32_t selected_ = -1;
+  double last_ms_ = 0;
+  int last_iterations_ = 0;
+  std::string message_;
+  bool failed_ = false;
+};
+
+}  // namespace femxdem::explorer

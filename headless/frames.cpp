@@ -1,0 +1,149 @@
+#include "frames.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "femxdem/error.hpp"
+#ifdef FEMXDEM_HAVE_OFFSCREEN
+#include "femxdem/offscreen/offscreen.hpp"
+#endif
+
+namespace femxdem::cli {
+
+namespace {
+
+std::string frame_name(double eps) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "frame_eps%.3f.png", eps);
+  return buf;
+}
+
+// "E:G" → global Gauss-point index 4·(E−1) + (G−1); −1 if malformed.
+std::int32_t parse_gauss(const std::string& s) {
+  int e = 0, g = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%d:%d%c", &e, &g, &tail) != 2 || e < 1 || g < 1 || g > 4) return -1;
+  return 4 * (e - 1) + (g - 1);
+}
+
+}  // namespace
+
+FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir, const std::string& scene_name)
+    : o_(o), dir_(out_dir), scene_(scene_name) {
+  if (!o_.requested()) return;
+  for (double e : o_.eps)
+    if (!std::isfinite(e) || e < 0 || e > 50)
+      throw InputError("--frames: e11 values are in percent, in [0, 50]; got " + std::to_string(e));
+  std::sort(o_.eps.begin(), o_.eps.end());
+  o_.eps.erase(std::unique(o_.eps.begin(), o_.eps.end()), o_.eps.end());
+  done_.assign(o_.eps.size(), false);
+  char tail = 0;
+  if (std::sscanf(o_.size.c_str(), "%dx%d%c", &width_, &height_, &tail) != 2 || width_ < 64 ||
+      height_ < 64 || width_ > 8192 || height_ > 8192)
+    throw InputError("--frame-size: expected WxH with 64 ≤ W, H ≤ 8192, got '" + o_.size + "'");
+  for (const auto& g : o_.gauss)
+    if (parse_gauss(g) < 0)
+      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g + "'");
+  views_ = {false, false, false};
+  std::string v = o_.views + ",";
+  for (std::size_t a = 0, b; (b = v.find(',', a)) != std::string::npos; a = b + 1) {
+    const std::string w = v.substr(a, b - a);
+    if (w == "macro") views_.macro = true;
+    else if (w == "ve") views_.ve = true;
+    else if (w == "plots") views_.plots = true;
+    else if (!w.empty())
+      throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
+  }
+  if (!views_.macro && !views_.ve && !views_.plots) throw InputError("--frame-views: no view chosen");
+  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"};
+  if (std::find(std::begin(kFields), std::end(kFields), o_.field) == std::end(kFields))
+    throw InputError("--frame-field: '" + o_.field +
+                     "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12");
+#ifdef FEMXDEM_HAVE_OFFSCREEN
+  try {
+    const std::string gl = offscreen::Context::shared().description();
+    std::fprintf(stderr, "femxdem: frames rendered headless (%s)\n", gl.c_str());
+  } catch (const std::exception& e) {
+    throw InputError(std::string("--frames: ") + e.what());
+  }
+#else
+  throw InputError("--frames: this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)");
+#endif
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(dir_) / "frames", ec);
+  if (ec) throw InputError("--out " + dir_ + ": cannot create frames/: " + ec.message());
+}
+
+void FrameWriter::after_step(const fem::BiaxialRun& run, const fem::Material& material) {
+  if (!o_.requested()) return;
+  const std::size_t points = run.problem.mesh.gauss_count();
+  for (const auto& g : o_.gauss)  // checked on the first call, before any step is computed
+    if (static_cast<std::size_t>(parse_gauss(g)) >= points)
+      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(points / 4) + " elements");
+  const bool first = recorder_.steps_recorded() == 0;
+  recorder_.record(run, material);
+  if (first) {  // a field this material lacks is refused before any step is computed
+    frame::RunSnapshot s;
+    recorder_.fill(run, s);
+    field_index(s);
+  }
+  const double now = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
+  for (std::size_t k = 0; k < o_.eps.size(); ++k)
+    if (!done_[k] && now >= o_.eps[k] - 1e-9) {
+      write(run, o_.eps[k]);
+      done_[k] = true;
+    }
+}
+
+int FrameWriter::field_index(const frame::RunSnapshot& s) const {
+  const int field = frame::run_field_index(s, o_.field);
+  if (field < 0) {
+    std::string keys;
+    for (const auto& k : s.field_keys) keys += (keys.empty() ? "" : ", ") + k;
+    throw InputError("--frame-field: '" + o_.field + "' is not a field of this run (" + keys + ")");
+  }
+  return field;
+}
+
+void FrameWriter::write(const fem::BiaxialRun& run, double eps) {
+  frame::RunSnapshot s;
+  recorder_.fill(run, s);
+  s.scene = scene_;
+  const int field = field_index(s);
+  std::vector<std::int32_t> gps;
+  for (const auto& g : o_.gauss) {
+    const std::int32_t p = parse_gauss(g);
+    if (static_cast<std::size_t>(p) >= s.gauss_count())
+      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(s.gauss_count() / 4) +
+                       " elements");
+    gps.push_back(p);
+  }
+  if (gps.empty() && !s.fields.empty()) {  // the most strained point
+    const auto& v = s.fields.front().values;
+    gps.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
+  }
+  const frame::FrameSet set = frame::run_frame_set(s, field, gps, views_);
+  const std::string path = (std::filesystem::path(dir_) / "frames" / frame_name(eps)).string();
+#ifdef FEMXDEM_HAVE_OFFSCREEN
+  std::string err;
+  if (!offscreen::render_frame_png(set, width_, height_, path, &err))
+    throw InputError("--frames: cannot write " + path + ": " + err);
+#endif
+  ++written_;
+  std::fprintf(stderr, "\nfemxdem: frame at e11 = %.3f %% (step %lld, e11 = %.3f %%, %s): %s\n", eps,
+               static_cast<long long>(s.step), s.eps11, frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str(),
+               path.c_str());
+}
+
+int FrameWriter::finish() const {
+  for (std::size_t k = 0; k < o_.eps.size(); ++k)
+    if (!done_[k])
+      std::fprintf(stderr, "femxdem: warning: no frame at e11 = %.3f %%: the run ended before it\n", o_.eps[k]);
+  if (written_ > 0)
+    std::printf("frames: %s (%d files)\n", (std::filesystem::path(dir_) / "frames").string().c_str(), written_);
+  return written_;
+}
+
+}  // namespace femxdem::cli

@@ -1,0 +1,45 @@
+#pragma once
+// Headless frames of a macro run: `femxdem run SCENE --frames 0.3,1.15,6.0
+// --out DIR` writes DIR/frames/frame_eps0.300.png … — the views the explorer
+// shows (macro field, VE of chosen Gauss points, plots), built by the same
+// code (femxdem/frame/run_view.hpp) and drawn by the same renderer through an
+// offscreen context (femxdem/offscreen/offscreen.hpp).
+#include <string>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/frame/run_view.hpp"
+#include "frames_options.hpp"
+
+namespace femxdem::cli {
+
+
+// Records the run and writes each requested frame at the first committed step
+// whose ε11 reaches it (within 1e-9 %). The per-point history plots need every
+// step: call after_step() after biaxial_start (step 0) and after each step.
+class FrameWriter {
+ public:
+  // Checks the options and that headless rendering works (InputError if not),
+  // so a run never computes for nothing. Does nothing if !o.requested().
+  FrameWriter(const FramesOptions& o, const std::string& out_dir, const std::string& scene_name);
+  void after_step(const fem::BiaxialRun& run, const fem::Material& material);
+  // Warns about requested frames the run never reached; returns frames written.
+  int finish() const;
+
+ private:
+  void write(const fem::BiaxialRun& run, double eps);
+  int field_index(const frame::RunSnapshot& s) const;
+  FramesOptions o_;
+  std::string dir_, scene_;
+  int width_ = 0, height_ = 0;
+  frame::RunViews views_;
+  std::vector<bool> done_;          // [eps]
+  frame::RunRecorder recorder_;
+  int written_ = 0;
+};
+
+// The same as a free function for a caller holding the writer elsewhere.
+inline void maybe_write_frames(FrameWriter& w, const fem::BiaxialRun& run, const fem::Material& m) {
+  w.after_step(run, m);
+}
+
+}  // namespace femxdem::cli

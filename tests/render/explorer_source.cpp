@@ -1,0 +1,95 @@
+// The explorer's simulation side without a window: MacroSource snapshots on
+// femxdem-tiny are consistent (fields sized to the Gauss points, a VE for the
+// selected point), and SimThread applies queued requests between steps.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <thread>
+
+#include "macro_source.hpp"
+#include "sim_thread.hpp"
+
+using namespace femxdem;
+using namespace femxdem::explorer;
+
+namespace {
+
+// Waits (≤ 20 s) for a snapshot satisfying `ok`.
+template <class F>
+SimSnapshot wait_for(SimThread& t, F ok) {
+  SimSnapshot s;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
+    t.latest(s);
+    if (ok(s)) return s;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  FAIL("timed out; last snapshot step " << s.step << " message '" << s.message << "'");
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("explorer: MacroSource snapshots of femxdem-tiny are consistent", "[explorer][slow]") {
+  auto src = MacroSource::from_name("femxdem-tiny");
+  REQUIRE(src->name() == "femxdem-tiny");
+  REQUIRE(src->gauss_count() == 32);
+  SimSnapshot before;
+  src->snapshot(before);
+  CHECK(before.gauss_points.empty());  // nothing made before start()
+  CHECK_FALSE(before.message.empty());
+  src->start();
+  src->select(9);
+  for (int k = 0; k <= 3; ++k) {
+    SimSnapshot s;
+    src->snapshot(s);
+    CAPTURE(k);
+    CHECK(s.step == k);
+    CHECK(s.eps11 == Approx(0.05 * k));
+    CHECK(s.gauss_count() == 32);
+    for (const auto& f : s.fields) CHECK(f.values.size() == 32);
+    CHECK(s.selected_gp == 9);
+    REQUIRE(s.has_ve(9));
+    CHECK((*s.ve)[9].discs.size() == 60);
+    CHECK(s.history.size() == static_cast<std::size_t>(k + 1));
+    CHECK(s.finished == (k == 3));
+    if (k > 0) CHECK(s.iterations > 0);
+    if (k < 3) CHECK(src->step());
+  }
+  CHECK_FALSE(src->step());  // finished: nothing done
+  src->reset();
+  SimSnapshot r;
+  src->snapshot(r);
+  CHECK(r.step == 0);
+  CHECK(r.history.size() == 1);
+}
+
+TEST_CASE("explorer: a non-macro or missing scene is refused up front", "[explorer]") {
+  CHECK_THROWS_WITH(MacroSource::from_name("cgm2-ve-small"), Catch::Contains("fem-biaxial"));
+  CHECK_THROWS(MacroSource::from_name("no-such-scene"));
+}
+
+TEST_CASE("explorer: the simulation thread applies queued requests between steps", "[explorer][slow]") {
+  SimThread t(MacroSource::from_name("femxdem-tiny"));
+  SimSnapshot s;
+  t.latest(s);
+  CHECK(s.scene == "femxdem-tiny");  // the placeholder, before the source has started
+  s = wait_for(t, [](const SimSnapshot& x) { return !x.gauss_points.empty(); });
+  CHECK(s.step == 0);
+  t.post({Request::Kind::Select, 5});
+  t.post({Request::Kind::StepOnce});
+  t.post({Request::Kind::StepOnce});
+  s = wait_for(t, [](const SimSnapshot& x) { return x.step == 2; });
+  CHECK(s.selected_gp == 5);
+  CHECK_FALSE(t.playing());
+  t.post({Request::Kind::Reset});
+  s = wait_for(t, [](const SimSnapshot& x) { return x.step == 0 && x.history.size() == 1; });
+  t.post({Request::Kind::RunTo, -1, 0.1});
+  s = wait_for(t, [&](const SimSnapshot& x) { return x.step == 2 && !t.playing(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  t.latest(s);
+  CHECK(s.step == 2);  // stopped at e11 = 0.1 %
+  t.post({Request::Kind::Play});
+  s = wait_for(t, [&](const SimSnapshot& x) { return x.finished && !t.playing(); });
+  CHECK(s.step == 3);
+}
