@@ -100,9 +100,9 @@ int run_command(const RunOptions& o) {
   if (out.empty()) out = "out/" + loaded.name;
   const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
   if (kind == "ve-biaxial") {
-    if (o.checkpoint_every > 0 || !o.resume.empty())
-      throw InputError(loaded.where + ": --checkpoint-every and --resume are for \"fem-biaxial\" scenes; "
-                       "this one is \"ve-biaxial\"");
+    if (o.checkpoint_every > 0 || !o.resume.empty() || o.frames.requested())
+      throw InputError(loaded.where + ": --checkpoint-every, --resume and --frames are for \"fem-biaxial\" "
+                       "scenes; this one is \"ve-biaxial\"");
     return run_ve_scene(loaded, out);
   }
   if (kind == "fem-biaxial") return run_macro_scene(loaded, out, o);

@@ -17,6 +17,7 @@
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/macro_scene.hpp"
+#include "frames.hpp"
 #include "progress.hpp"
 
 namespace femxdem::cli {
@@ -103,6 +104,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     scene_copy.commit();
   }
 
+  FrameWriter frames(o.frames, out_dir, scene.name);  // checks the options and GL before computing
+  frames.after_step(run, *material);                  // step 0 (or the resumed step)
   const std::string checkpoint_path = (out / "checkpoint.bin").string();
   // --stop-after-steps (testing): leave exactly as `kill -9` would, with no
   // clean-up, once that many load steps are done and checkpointed.
@@ -125,6 +128,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                   last.step, 100 * last.eps11, last.q_over_sigma3, last.newton_iterations,
                   last.op.c_str(), last.wall_s);
     progress.update(static_cast<double>(r.nominal_steps_done) / r.nominal_steps_total, detail);
+    frames.after_step(r, *material);
     if (!checkpoint_due(r)) maybe_stop(r);
   };
   fem::BiaxialRunOptions run_options;
@@ -137,6 +141,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   }
   fem::biaxial_run(run, *material, out_dir, after_step, run_options);
   progress.finish();
+  frames.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("femxdem: %s done in %.1f s (%d steps)\n", scene.name.c_str(), wall, run.fem.step);
   if (const auto* dem = dynamic_cast<const DemMaterial*>(material.get())) {

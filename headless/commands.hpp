@@ -43,4 +43,10 @@ struct BenchDemOptions {
 };
 int bench_dem_command(const BenchDemOptions& options);
 
+struct BenchMacroOptions {
+  std::string scene = "femxdem-tiny";
+  int steps = 2;  // macro load steps timed per thread count
+};
+int bench_macro_command(const BenchMacroOptions& options);
+
 }  // namespace femxdem::cli

@@ -56,6 +56,11 @@ int main(int argc, char** argv) {
   auto* dem_cmd = bench_cmd->add_subcommand("dem", "DEM steps per second of the CGM2 VE, one thread");
   dem_cmd->add_option("--discs", bench_dem.discs, "Discs in the VE")->check(CLI::Range(10, 100000));
   dem_cmd->add_option("--steps", bench_dem.steps, "Timed DEM steps")->check(CLI::Range(100, 100000000));
+  cli::BenchMacroOptions bench_macro;
+  auto* macro_cmd = bench_cmd->add_subcommand("macro", "Macro steps at 1 and 2 threads (FEM×DEM scene)");
+  macro_cmd->add_option("--scene", bench_macro.scene, "Macro scene (file or embedded name)");
+  macro_cmd->add_option("--steps", bench_macro.steps, "Load steps timed per thread count")
+      ->check(CLI::Range(1, 100000));
 
   auto* scenes_cmd = app.add_subcommand("scenes", "List the embedded scenes");
 
@@ -63,6 +68,7 @@ int main(int argc, char** argv) {
   try {
     if (*prep_cmd) return cli::prepare_command(prep);
     if (*dem_cmd) return cli::bench_dem_command(bench_dem);
+    if (*macro_cmd) return cli::bench_macro_command(bench_macro);
     if (*scenes_cmd) {
       for (const auto& n : embedded_scene_names()) std::printf("%s\n", n.c_str());
       return 0;

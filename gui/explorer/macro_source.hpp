@@ -16,7 +16,7 @@ namespace femxdem::explorer {
 
 // The scene the explorer opens with no arguments (and scripts/explore.sh
 // renders headless). One constant: switch it here.
-inline constexpr const char* kDefaultScene = "femxdem-tiny";
+inline constexpr const char* kDefaultScene = "cgm2-teaching";
 
 class MacroSource final : public SimulationSource {
  public:

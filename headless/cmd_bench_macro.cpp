@@ -1,0 +1,65 @@
+// `femxdem bench macro`: wall time per macro step, time per VE call and the
+// 1 → 2 thread speed-up of a FEM×DEM scene, measured side by side in one run
+// from the same prepared VE (the preparation is not timed).
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "commands.hpp"
+#include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/macro_scene.hpp"
+
+namespace femxdem::cli {
+namespace {
+
+struct MacroTiming {
+  double seconds = 0;
+  DemMaterialStats stats;
+  int iterations = 0;
+};
+
+MacroTiming time_steps(const MacroScene& scene, const VeState& prepared, int threads, int steps) {
+  omp_set_num_threads(threads);
+  const VeModel model = make_ve_model(scene.ve.dem, prepared.discs);
+  DemMaterial material(model, prepared, scene.ve.driver, scene.weak_pstar_factor);
+  fem::BiaxialRun run = fem::biaxial_start(scene.config, material);
+  MacroTiming t;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps && !fem::biaxial_finished(run); ++k) {
+    fem::biaxial_advance(run, material);
+    t.iterations += run.history.back().newton_iterations;
+  }
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.stats = material.stats();
+  return t;
+}
+
+}  // namespace
+
+int bench_macro_command(const BenchMacroOptions& o) {
+  const MacroScene scene = parse_macro_scene(load_scene(o.scene));
+  if (!scene.uses_dem()) throw InputError("bench macro: scene " + o.scene + " has no DEM material");
+  std::fprintf(stderr, "bench macro: preparing the VE of %s\n", scene.name.c_str());
+  const VeState prepared = make_ve_state(scene.ve);
+  const int points = 4 * scene.config.nx * scene.config.ny;
+  std::printf("# bench macro: %s, %d x %d mesh, %d Gauss points, %zu-disc VEs, %d load steps\n",
+              scene.name.c_str(), scene.config.nx, scene.config.ny, points, prepared.discs.size(),
+              o.steps);
+  std::printf("%8s %12s %12s %12s %14s %10s\n", "threads", "s/step", "VE calls", "ms/VE call",
+              "DEM steps/s", "speed-up");
+  double one = 0;
+  for (int threads : {1, 2}) {
+    const MacroTiming t = time_steps(scene, prepared, threads, o.steps);
+    if (threads == 1) one = t.seconds;
+    // ms per VE call is per core: wall time × threads / calls.
+    std::printf("%8d %12.3f %12lld %12.3f %14.0f %10.2f\n", threads, t.seconds / o.steps,
+                static_cast<long long>(t.stats.ve_calls),
+                1e3 * t.seconds * threads / static_cast<double>(t.stats.ve_calls),
+                static_cast<double>(t.stats.dem_steps) / t.seconds, one / t.seconds);
+  }
+  return 0;
+}
+
+}  // namespace femxdem::cli
