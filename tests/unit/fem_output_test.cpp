@@ -53,7 +53,7 @@ TEST_CASE("biaxial_run writes macro.csv, gauss.csv, VTU files and PVD series", "
   CHECK(macro[3].rfind("2,0.002,", 0) == 0);
 
   const auto gauss = lines(dir / "gauss.csv");
-  CHECK(gauss[0] == "step,element,gp,x,y,e11,e22,e12,eps_invariant,s11,s22,s12,de11,de22,de12,ds11,ds22,ds12,J");
+  CHECK(gauss[0] == "step,element,gp,x,y,e11,e22,e12,eps_invariant,s11,s22,s12,de11,de22,de12,ds11,ds22,ds12,beta_deg,J");
   CHECK(gauss.size() == 1 + 3 * 32);  // steps 0, 2, 4 × 8 elements × 4 points
   CHECK(gauss[1].rfind("0,1,1,", 0) == 0);
   CHECK(gauss.back().rfind("4,8,4,", 0) == 0);
