@@ -30,6 +30,18 @@ namespace femxdem::cli {
 // Macro (FEM) scenes, called by run_command (uses the checkpoint options).
 int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& options);
 
+// `femxdem render CHECKPOINT` (cmd_render.cpp): one PNG of the explorer's
+// views for a macro-run checkpoint, as `run --frames` draws them.
+struct RenderOptions {
+  std::string checkpoint;          // checkpoint.bin of a fem-biaxial run
+  std::string out;                 // folder; the PNG is OUT/frames/render_stepNNNNNN.png
+                                   // (empty: the checkpoint's folder)
+  std::string scene;               // the run's scene (empty: found from the checkpoint)
+  std::vector<std::string> sets;   // the run's --set overrides (with scene)
+  FramesOptions frames;            // size, gauss, field, views (eps unused)
+};
+int render_command(const RenderOptions& options);
+
 struct PrepareOptions {
   std::string scene;
   std::string out;  // packing file

@@ -1,4 +1,4 @@
-// femxdem: the batch runner. Subcommands: run, prepare, bench, scenes.
+// femxdem: the batch runner. Subcommands: run, render, prepare, bench, scenes.
 // Exit codes: 0 success, 1 usage, 2 bad input, 3 numerical failure.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -44,6 +44,27 @@ int main(int argc, char** argv) {
                       "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12");
   run_cmd->add_option("--frame-views", run.frames.views, "Views in a frame: any of macro,ve,plots (default all)");
 
+  cli::RenderOptions render;
+  auto* render_cmd = app.add_subcommand(
+      "render", "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state "
+                "(OUT/frames/render_stepNNNNNN.png)");
+  render_cmd->add_option("checkpoint", render.checkpoint, "Checkpoint file (run --checkpoint-every)")
+      ->required();
+  render_cmd->add_option("--out", render.out, "Output folder (default: the checkpoint's folder)");
+  render_cmd->add_option("--scene", render.scene,
+                         "The run's scene file or embedded name (default: the checkpoint's scene, "
+                         "embedded or the scene.json beside the checkpoint)");
+  render_cmd->add_option("--set", render.sets, "The run's scene overrides: key=value (repeatable)");
+  render_cmd->add_option("--frame-size", render.frames.size, "Frame size WxH in pixels (default 1600x500)");
+  render_cmd->add_option("--frame-gauss", render.frames.gauss,
+                         "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
+                         "comma-separated (default: the most strained point)")
+      ->delimiter(',');
+  render_cmd->add_option("--frame-field", render.frames.field,
+                         "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12");
+  render_cmd->add_option("--frame-views", render.frames.views,
+                         "Views in the frame: any of macro,ve,plots (default all)");
+
   cli::PrepareOptions prep;
   auto* prep_cmd = app.add_subcommand("prepare", "Prepare the scene's VE and write the packing");
   prep_cmd->add_option("scene", prep.scene, "Scene file or embedded name")->required();
@@ -66,6 +87,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*render_cmd) return cli::render_command(render);
     if (*prep_cmd) return cli::prepare_command(prep);
     if (*dem_cmd) return cli::bench_dem_command(bench_dem);
     if (*macro_cmd) return cli::bench_macro_command(bench_macro);

@@ -1,0 +1,192 @@
+// `femxdem render CHECKPOINT`: one PNG frame of the explorer's views (macro
+// field, VE of chosen Gauss points, plots) for the state a macro-run
+// checkpoint holds, drawn by the same frame builder (femxdem/frame/run_view.hpp)
+// and headless renderer (femxdem/offscreen/offscreen.hpp) as `run --frames`.
+//
+// The scene is rebuilt as on --resume (cmd_run_macro.cpp): the checkpoint
+// stores the scene's name and fingerprint; the scene is the one given with
+// --scene/--set, else the embedded scene of that name, else the scene.json the
+// run wrote beside the checkpoint, whichever has the checkpoint's fingerprint.
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "commands.hpp"
+#include "femxdem/checkpoint.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/frame/run_view.hpp"
+#include "femxdem/macro_scene.hpp"
+#include "femxdem/scene_registry.hpp"
+#include "scene_input.hpp"
+#ifdef FEMXDEM_HAVE_OFFSCREEN
+#include "femxdem/offscreen/offscreen.hpp"
+#endif
+
+namespace femxdem::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// "E:G" → global Gauss-point index 4·(E−1) + (G−1); −1 if malformed (as frames.cpp).
+std::int32_t parse_gauss(const std::string& s) {
+  int e = 0, g = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%d:%d%c", &e, &g, &tail) != 2 || e < 1 || g < 1 || g > 4) return -1;
+  return 4 * (e - 1) + (g - 1);
+}
+
+// The fingerprint stored in the header (bytes 12..20), 0 if the file is too
+// short: read_checkpoint then refuses it with the reason.
+std::uint64_t header_fingerprint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[20];
+  if (!in || !in.read(head, sizeof head)) return 0;
+  std::uint64_t fp = 0;
+  std::memcpy(&fp, head + 12, 8);
+  return fp;
+}
+
+// The scene the checkpoint was written for (see the file comment).
+LoadedScene checkpoint_scene(const CheckpointFile& ck, const RenderOptions& o) {
+  std::vector<std::string> tried;
+  auto matches = [&](const LoadedScene& l) {
+    const bool ok = scene_fingerprint(l.json) == ck.fingerprint;
+    if (!ok) tried.push_back(l.where);
+    return ok;
+  };
+  if (!o.scene.empty() || !o.sets.empty()) {
+    const LoadedScene l = load_scene_with_overrides(o.scene.empty() ? ck.scene_name : o.scene, o.sets);
+    if (matches(l)) return l;
+    throw InputError("checkpoint " + ck.path + ": written for another scene than " + l.where +
+                     " (with the --set overrides given); render with the scene file and --set "
+                     "overrides of the run");
+  }
+  try {
+    const LoadedScene l = load_scene(ck.scene_name);
+    if (matches(l)) return l;
+  } catch (const InputError&) {
+    tried.push_back("embedded:" + ck.scene_name + " (not found)");
+  }
+  fs::path dir = fs::path(ck.path).parent_path();
+  if (dir.empty()) dir = ".";
+  const fs::path copy = dir / "scene.json";
+  if (fs::exists(copy)) {
+    LoadedScene l = load_scene(copy.string());
+    l.name = ck.scene_name;
+    if (matches(l)) return l;
+  } else {
+    tried.push_back(copy.string() + " (missing)");
+  }
+  std::string list;
+  for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t;
+  throw InputError("checkpoint " + ck.path + " (scene '" + ck.scene_name +
+                   "'): no scene with its fingerprint (tried " + list +
+                   "); give the run's scene with --scene and its --set overrides");
+}
+
+}  // namespace
+
+int render_command(const RenderOptions& o) {
+  // Options first: nothing is loaded or computed for a typo.
+  int width = 0, height = 0;
+  char tail = 0;
+  if (std::sscanf(o.frames.size.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 64 ||
+      height < 64 || width > 8192 || height > 8192)
+    throw InputError("--frame-size: expected WxH with 64 ≤ W, H ≤ 8192, got '" + o.frames.size + "'");
+  for (const auto& g : o.frames.gauss)
+    if (parse_gauss(g) < 0)
+      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g + "'");
+  frame::RunViews views{false, false, false};
+  {
+    const std::string v = o.frames.views + ",";
+    for (std::size_t a = 0, b; (b = v.find(',', a)) != std::string::npos; a = b + 1) {
+      const std::string w = v.substr(a, b - a);
+      if (w == "macro") views.macro = true;
+      else if (w == "ve") views.ve = true;
+      else if (w == "plots") views.plots = true;
+      else if (!w.empty()) throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
+    }
+    if (!views.macro && !views.ve && !views.plots) throw InputError("--frame-views: no view chosen");
+  }
+  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"};
+  if (std::find(std::begin(kFields), std::end(kFields), o.frames.field) == std::end(kFields))
+    throw InputError("--frame-field: '" + o.frames.field +
+                     "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12");
+
+  // The checkpoint (verified: magic, version, size, checksum) and its scene.
+  const CheckpointFile ck = read_checkpoint(o.checkpoint, header_fingerprint(o.checkpoint), "");
+  const LoadedScene loaded = checkpoint_scene(ck, o);
+  const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
+  if (kind != "fem-biaxial")
+    throw InputError(loaded.where + ": kind = \"" + kind + "\"; checkpoints are of \"fem-biaxial\" scenes");
+
+#ifndef FEMXDEM_HAVE_OFFSCREEN
+  (void)width, (void)height, (void)views;
+  throw InputError("render: this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)");
+#else
+  try {  // GL is checked before the VE is prepared
+    const std::string gl = offscreen::Context::shared().description();
+    std::fprintf(stderr, "femxdem: rendering headless (%s)\n", gl.c_str());
+  } catch (const std::exception& e) {
+    throw InputError(std::string("render: ") + e.what());
+  }
+
+  const MacroScene scene = parse_macro_scene(loaded);
+  std::fprintf(stderr, "femxdem: %s: rebuilding the run (material %s) for checkpoint %s, step %d\n",
+               ck.scene_name.c_str(), scene.material_type.c_str(), ck.path.c_str(), ck.step);
+  auto material = make_macro_material(scene, nullptr);
+  fem::BiaxialRun run = fem::biaxial_start(scene.config, *material);
+  restore_checkpoint(ck, run, *material);
+
+  frame::RunRecorder recorder;
+  recorder.record(run, *material);
+  frame::RunSnapshot s;
+  recorder.fill(run, s);
+  s.scene = ck.scene_name;
+  const int field = frame::run_field_index(s, o.frames.field);
+  if (field < 0) {
+    std::string keys;
+    for (const auto& k : s.field_keys) keys += (keys.empty() ? "" : ", ") + k;
+    throw InputError("--frame-field: '" + o.frames.field + "' is not a field of this run (" + keys + ")");
+  }
+  std::vector<std::int32_t> gps;
+  for (const auto& g : o.frames.gauss) {
+    const std::int32_t p = parse_gauss(g);
+    if (static_cast<std::size_t>(p) >= s.gauss_count())
+      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(s.gauss_count() / 4) +
+                       " elements");
+    gps.push_back(p);
+  }
+  if (gps.empty() && !s.fields.empty()) {  // the most strained point
+    const auto& v = s.fields.front().values;
+    gps.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
+  }
+  const frame::FrameSet set = frame::run_frame_set(s, field, gps, views);
+
+  fs::path out = o.out;
+  if (out.empty()) {
+    out = fs::path(o.checkpoint).parent_path();
+    if (out.empty()) out = ".";
+  }
+  std::error_code ec;
+  fs::create_directories(out / "frames", ec);
+  if (ec) throw InputError("--out " + out.string() + ": cannot create frames/: " + ec.message());
+  char name[64];
+  std::snprintf(name, sizeof name, "render_step%06lld.png", static_cast<long long>(s.step));
+  const std::string path = (out / "frames" / name).string();
+  std::string err;
+  if (!offscreen::render_frame_png(set, width, height, path, &err))
+    throw InputError("render: cannot write " + path + ": " + err);
+  std::fprintf(stderr, "femxdem: step %lld, e11 = %.3f %%, %s\n", static_cast<long long>(s.step), s.eps11,
+               frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str());
+  std::printf("frame: %s\n", path.c_str());
+  return 0;
+#endif
+}
+
+}  // namespace femxdem::cli
