@@ -22,6 +22,7 @@
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/macro_scene.hpp"
 #include "femxdem/scene_registry.hpp"
+#include "frames.hpp"
 #include "scene_input.hpp"
 #ifdef FEMXDEM_HAVE_OFFSCREEN
 #include "femxdem/offscreen/offscreen.hpp"
@@ -31,14 +32,6 @@ namespace femxdem::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// "E:G" → global Gauss-point index 4·(E−1) + (G−1); −1 if malformed (as frames.cpp).
-std::int32_t parse_gauss(const std::string& s) {
-  int e = 0, g = 0;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%d:%d%c", &e, &g, &tail) != 2 || e < 1 || g < 1 || g > 4) return -1;
-  return 4 * (e - 1) + (g - 1);
-}
 
 // The fingerprint stored in the header (bytes 12..20), 0 if the file is too
 // short: read_checkpoint then refuses it with the reason.
@@ -93,30 +86,7 @@ LoadedScene checkpoint_scene(const CheckpointFile& ck, const RenderOptions& o) {
 
 int render_command(const RenderOptions& o) {
   // Options first: nothing is loaded or computed for a typo.
-  int width = 0, height = 0;
-  char tail = 0;
-  if (std::sscanf(o.frames.size.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width < 64 ||
-      height < 64 || width > 8192 || height > 8192)
-    throw InputError("--frame-size: expected WxH with 64 ≤ W, H ≤ 8192, got '" + o.frames.size + "'");
-  for (const auto& g : o.frames.gauss)
-    if (parse_gauss(g) < 0)
-      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g + "'");
-  frame::RunViews views{false, false, false};
-  {
-    const std::string v = o.frames.views + ",";
-    for (std::size_t a = 0, b; (b = v.find(',', a)) != std::string::npos; a = b + 1) {
-      const std::string w = v.substr(a, b - a);
-      if (w == "macro") views.macro = true;
-      else if (w == "ve") views.ve = true;
-      else if (w == "plots") views.plots = true;
-      else if (!w.empty()) throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
-    }
-    if (!views.macro && !views.ve && !views.plots) throw InputError("--frame-views: no view chosen");
-  }
-  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"};
-  if (std::find(std::begin(kFields), std::end(kFields), o.frames.field) == std::end(kFields))
-    throw InputError("--frame-field: '" + o.frames.field +
-                     "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12");
+  const FrameLayout layout = check_frame_options(o.frames);
 
   // The checkpoint (verified: magic, version, size, checksum) and its scene.
   const CheckpointFile ck = read_checkpoint(o.checkpoint, header_fingerprint(o.checkpoint), "");
@@ -126,7 +96,7 @@ int render_command(const RenderOptions& o) {
     throw InputError(loaded.where + ": kind = \"" + kind + "\"; checkpoints are of \"fem-biaxial\" scenes");
 
 #ifndef FEMXDEM_HAVE_OFFSCREEN
-  (void)width, (void)height, (void)views;
+  (void)layout;
   throw InputError("render: this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)");
 #else
   try {  // GL is checked before the VE is prepared
@@ -148,25 +118,8 @@ int render_command(const RenderOptions& o) {
   frame::RunSnapshot s;
   recorder.fill(run, s);
   s.scene = ck.scene_name;
-  const int field = frame::run_field_index(s, o.frames.field);
-  if (field < 0) {
-    std::string keys;
-    for (const auto& k : s.field_keys) keys += (keys.empty() ? "" : ", ") + k;
-    throw InputError("--frame-field: '" + o.frames.field + "' is not a field of this run (" + keys + ")");
-  }
   std::vector<std::int32_t> gps;
-  for (const auto& g : o.frames.gauss) {
-    const std::int32_t p = parse_gauss(g);
-    if (static_cast<std::size_t>(p) >= s.gauss_count())
-      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(s.gauss_count() / 4) +
-                       " elements");
-    gps.push_back(p);
-  }
-  if (gps.empty() && !s.fields.empty()) {  // the most strained point
-    const auto& v = s.fields.front().values;
-    gps.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
-  }
-  const frame::FrameSet set = frame::run_frame_set(s, field, gps, views);
+  const frame::FrameSet set = snapshot_frame_set(s, o.frames, layout.views, gps);
 
   fs::path out = o.out;
   if (out.empty()) {
@@ -180,7 +133,7 @@ int render_command(const RenderOptions& o) {
   std::snprintf(name, sizeof name, "render_step%06lld.png", static_cast<long long>(s.step));
   const std::string path = (out / "frames" / name).string();
   std::string err;
-  if (!offscreen::render_frame_png(set, width, height, path, &err))
+  if (!offscreen::render_frame_png(set, layout.width, layout.height, path, &err))
     throw InputError("render: cannot write " + path + ": " + err);
   std::fprintf(stderr, "femxdem: step %lld, e11 = %.3f %%, %s\n", static_cast<long long>(s.step), s.eps11,
                frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str());

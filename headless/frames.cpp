@@ -28,7 +28,61 @@ std::int32_t parse_gauss(const std::string& s) {
   return 4 * (e - 1) + (g - 1);
 }
 
+int field_of(const frame::RunSnapshot& s, const std::string& name) {
+  const int field = frame::run_field_index(s, name);
+  if (field < 0) {
+    std::string keys;
+    for (const auto& k : s.field_keys) keys += (keys.empty() ? "" : ", ") + k;
+    throw InputError("--frame-field: '" + name + "' is not a field of this run (" + keys + ")");
+  }
+  return field;
+}
+
 }  // namespace
+
+FrameLayout check_frame_options(const FramesOptions& o) {
+  FrameLayout l;
+  char tail = 0;
+  if (std::sscanf(o.size.c_str(), "%dx%d%c", &l.width, &l.height, &tail) != 2 || l.width < 64 ||
+      l.height < 64 || l.width > 8192 || l.height > 8192)
+    throw InputError("--frame-size: expected WxH with 64 ≤ W, H ≤ 8192, got '" + o.size + "'");
+  for (const auto& g : o.gauss)
+    if (parse_gauss(g) < 0)
+      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g + "'");
+  std::string v = o.views + ",";
+  for (std::size_t a = 0, b; (b = v.find(',', a)) != std::string::npos; a = b + 1) {
+    const std::string w = v.substr(a, b - a);
+    if (w == "macro") l.views.macro = true;
+    else if (w == "ve") l.views.ve = true;
+    else if (w == "plots") l.views.plots = true;
+    else if (!w.empty())
+      throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
+  }
+  if (!l.views.macro && !l.views.ve && !l.views.plots) throw InputError("--frame-views: no view chosen");
+  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"};
+  if (std::find(std::begin(kFields), std::end(kFields), o.field) == std::end(kFields))
+    throw InputError("--frame-field: '" + o.field +
+                     "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12");
+  return l;
+}
+
+frame::FrameSet snapshot_frame_set(const frame::RunSnapshot& s, const FramesOptions& o,
+                                   const frame::RunViews& views, std::vector<std::int32_t>& shown) {
+  const int field = field_of(s, o.field);
+  shown.clear();
+  for (const auto& g : o.gauss) {
+    const std::int32_t p = parse_gauss(g);
+    if (static_cast<std::size_t>(p) >= s.gauss_count())
+      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(s.gauss_count() / 4) +
+                       " elements");
+    shown.push_back(p);
+  }
+  if (shown.empty() && !s.fields.empty()) {  // the most strained point
+    const auto& v = s.fields.front().values;
+    shown.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
+  }
+  return frame::run_frame_set(s, field, shown, views);
+}
 
 FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir, const std::string& scene_name)
     : o_(o), dir_(out_dir), scene_(scene_name) {
@@ -39,28 +93,7 @@ FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir, con
   std::sort(o_.eps.begin(), o_.eps.end());
   o_.eps.erase(std::unique(o_.eps.begin(), o_.eps.end()), o_.eps.end());
   done_.assign(o_.eps.size(), false);
-  char tail = 0;
-  if (std::sscanf(o_.size.c_str(), "%dx%d%c", &width_, &height_, &tail) != 2 || width_ < 64 ||
-      height_ < 64 || width_ > 8192 || height_ > 8192)
-    throw InputError("--frame-size: expected WxH with 64 ≤ W, H ≤ 8192, got '" + o_.size + "'");
-  for (const auto& g : o_.gauss)
-    if (parse_gauss(g) < 0)
-      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g + "'");
-  views_ = {false, false, false};
-  std::string v = o_.views + ",";
-  for (std::size_t a = 0, b; (b = v.find(',', a)) != std::string::npos; a = b + 1) {
-    const std::string w = v.substr(a, b - a);
-    if (w == "macro") views_.macro = true;
-    else if (w == "ve") views_.ve = true;
-    else if (w == "plots") views_.plots = true;
-    else if (!w.empty())
-      throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
-  }
-  if (!views_.macro && !views_.ve && !views_.plots) throw InputError("--frame-views: no view chosen");
-  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"};
-  if (std::find(std::begin(kFields), std::end(kFields), o_.field) == std::end(kFields))
-    throw InputError("--frame-field: '" + o_.field +
-                     "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12");
+  layout_ = check_frame_options(o_);
 #ifdef FEMXDEM_HAVE_OFFSCREEN
   try {
     const std::string gl = offscreen::Context::shared().description();
@@ -87,7 +120,7 @@ void FrameWriter::after_step(const fem::BiaxialRun& run, const fem::Material& ma
   if (first) {  // a field this material lacks is refused before any step is computed
     frame::RunSnapshot s;
     recorder_.fill(run, s);
-    field_index(s);
+    field_of(s, o_.field);
   }
   const double now = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   for (std::size_t k = 0; k < o_.eps.size(); ++k)
@@ -97,38 +130,16 @@ void FrameWriter::after_step(const fem::BiaxialRun& run, const fem::Material& ma
     }
 }
 
-int FrameWriter::field_index(const frame::RunSnapshot& s) const {
-  const int field = frame::run_field_index(s, o_.field);
-  if (field < 0) {
-    std::string keys;
-    for (const auto& k : s.field_keys) keys += (keys.empty() ? "" : ", ") + k;
-    throw InputError("--frame-field: '" + o_.field + "' is not a field of this run (" + keys + ")");
-  }
-  return field;
-}
-
 void FrameWriter::write(const fem::BiaxialRun& run, double eps) {
   frame::RunSnapshot s;
   recorder_.fill(run, s);
   s.scene = scene_;
-  const int field = field_index(s);
   std::vector<std::int32_t> gps;
-  for (const auto& g : o_.gauss) {
-    const std::int32_t p = parse_gauss(g);
-    if (static_cast<std::size_t>(p) >= s.gauss_count())
-      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(s.gauss_count() / 4) +
-                       " elements");
-    gps.push_back(p);
-  }
-  if (gps.empty() && !s.fields.empty()) {  // the most strained point
-    const auto& v = s.fields.front().values;
-    gps.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
-  }
-  const frame::FrameSet set = frame::run_frame_set(s, field, gps, views_);
+  const frame::FrameSet set = snapshot_frame_set(s, o_, layout_.views, gps);
   const std::string path = (std::filesystem::path(dir_) / "frames" / frame_name(eps)).string();
 #ifdef FEMXDEM_HAVE_OFFSCREEN
   std::string err;
-  if (!offscreen::render_frame_png(set, width_, height_, path, &err))
+  if (!offscreen::render_frame_png(set, layout_.width, layout_.height, path, &err))
     throw InputError("--frames: cannot write " + path + ": " + err);
 #endif
   ++written_;

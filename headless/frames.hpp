@@ -12,6 +12,17 @@
 
 namespace femxdem::cli {
 
+// Shared by `run --frames` and `render`: the option checks, and the frame of
+// one snapshot (the chosen field, the VEs of the chosen Gauss points or else
+// of the most strained one, the plots).
+struct FrameLayout {
+  int width = 0, height = 0;
+  frame::RunViews views{false, false, false};
+};
+FrameLayout check_frame_options(const FramesOptions& o);  // InputError naming the option
+// The FrameSet for `s`; `shown` receives the Gauss points whose VEs it shows.
+frame::FrameSet snapshot_frame_set(const frame::RunSnapshot& s, const FramesOptions& o,
+                                   const frame::RunViews& views, std::vector<std::int32_t>& shown);
 
 // Records the run and writes each requested frame at the first committed step
 // whose ε11 reaches it (within 1e-9 %). The per-point history plots need every
@@ -27,11 +38,9 @@ class FrameWriter {
 
  private:
   void write(const fem::BiaxialRun& run, double eps);
-  int field_index(const frame::RunSnapshot& s) const;
   FramesOptions o_;
   std::string dir_, scene_;
-  int width_ = 0, height_ = 0;
-  frame::RunViews views_;
+  FrameLayout layout_;
   std::vector<bool> done_;          // [eps]
   frame::RunRecorder recorder_;
   int written_ = 0;
