@@ -79,6 +79,7 @@ TEST_CASE("a too-large load step is recovered by cutting it", "[fem]") {
   c.newton.tol_disp = 1e-8;
   c.newton.max_iterations = 8;
   c.newton.max_cuts = 5;
+  c.newton.aitken = false;  // plain modified Newton: the whole step is too much for 8 iterations
   NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
   BiaxialRun run = biaxial_start(c, mat);
   biaxial_advance(run, mat);
@@ -105,6 +106,7 @@ TEST_CASE("a step that still fails after the last cut stops with a clear error",
   c.newton.tol_disp = 1e-8;
   c.newton.max_iterations = 8;
   c.newton.max_cuts = 1;
+  c.newton.aitken = false;
   NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
   BiaxialRun run = biaxial_start(c, mat);
   CHECK_THROWS_AS(biaxial_advance(run, mat), SimulationError);
@@ -122,4 +124,83 @@ TEST_CASE("a step that still fails after the last cut stops with a clear error",
   REQUIRE(flagged.history.size() == 2);
   CHECK_FALSE(flagged.history.back().converged);
   CHECK(flagged.history.back().force_ratio > c.newton.tol_force);
+}
+
+namespace {
+
+// A neo-Hookean material whose elastic operator is `stiffer` times its true
+// initial stiffness: the situation of an AEO frozen in the hardening regime
+// and used on a material that has since softened.
+class StiffOperatorNeoHookean final : public Material {
+ public:
+  explicit StiffOperatorNeoHookean(double stiffer) : law_(NeoHookeanParams{100.0, 0.3, 1.0}), k_(stiffer) {}
+  std::string name() const override { return "stiff-operator neo-Hookean"; }
+  void allocate(const std::vector<PointInfo>& points) override { law_.allocate(points); }
+  void trial(std::span<const TrialRequest> r, std::span<Mat2> s) override { law_.trial(r, s); }
+  void commit(std::span<const Mat2> dF) override { law_.commit(dF); }
+  void committed_stress(std::span<Mat2> s) const override { law_.committed_stress(s); }
+  bool has_elastic_operator() const override { return true; }
+  void elastic_operator(std::span<Tangent4> C) const override {
+    law_.elastic_operator(C);
+    for (Tangent4& c : C) c *= k_;
+  }
+
+ private:
+  NeoHookean law_;
+  double k_;
+};
+
+StepReport stiff_operator_report(const BiaxialConfig& c, double stiffer) {
+  StiffOperatorNeoHookean mat(stiffer);
+  BiaxialRun run = biaxial_start(c, mat);
+  Eigen::VectorXd du(run.problem.fixed_dofs.size());
+  for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
+    const int d = run.problem.fixed_dofs[k];
+    du(k) = (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
+  }
+  StepSolution sol;
+  return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem, du, sol);
+}
+
+}  // namespace
+
+TEST_CASE("Aitken relaxation speeds up a too-stiff frozen operator", "[fem]") {
+  // With an operator 4 times too stiff the plain corrections shrink by about
+  // 3/4 per iteration; the relaxation must reach the tolerance in clearly
+  // fewer iterations, at the same converged reaction.
+  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
+  c.newton.tol_force = 1e-9;
+  c.newton.tol_disp = 1e-9;
+  c.newton.max_iterations = 400;
+  c.newton.divergence_factor = 0;
+  c.newton.aitken = false;
+  const StepReport plain = stiff_operator_report(c, 4.0);
+  c.newton.aitken = true;
+  const StepReport relaxed = stiff_operator_report(c, 4.0);
+  REQUIRE(plain.converged);
+  REQUIRE(relaxed.converged);
+  CAPTURE(plain.iterations, relaxed.iterations);
+  CHECK(relaxed.iterations * 2 <= plain.iterations);
+}
+
+TEST_CASE("a diverging attempt stops early and hands back its best iterate", "[fem]") {
+  // An operator 2.5 times too soft overshoots: each correction is 2.5 times
+  // too long: the out-of-balance force oscillates and grows.
+  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
+  c.load_step = c.axial_strain_target = 1e-5;
+  c.newton.max_iterations = 50;
+  c.newton.aitken = false;
+  c.newton.divergence_factor = 2;
+  const StepReport rep = stiff_operator_report(c, 0.4);
+  std::vector<double> ratios;
+  for (const IterationNorms& it : rep.history) ratios.push_back(it.force_ratio);
+  CAPTURE(rep.iterations, rep.failure, ratios);
+  REQUIRE_FALSE(rep.converged);
+  REQUIRE(rep.diverged);
+  CHECK(rep.iterations < 50);
+  CHECK_THAT(rep.failure, Catch::Contains("diverging at iteration"));
+  double best = 1e300;
+  for (const IterationNorms& it : rep.history) best = std::min(best, it.force_ratio);
+  CHECK(rep.force_ratio == best);
+  CHECK(rep.usable);
 }

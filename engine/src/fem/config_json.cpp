@@ -32,6 +32,9 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.max_cuts = n.integer("max_cuts", c.newton.max_cuts, 0, 30);
   c.newton.accept_unconverged = n.boolean("accept_unconverged", c.newton.accept_unconverged);
   c.newton.max_correction_ratio = n.number("max_correction_ratio", c.newton.max_correction_ratio, 0, 1e6);
+  c.newton.divergence_factor = n.number("divergence_factor", c.newton.divergence_factor, 0, 1e12);
+  c.newton.aitken = n.boolean("aitken", c.newton.aitken);
+  c.newton.aitken_max = n.number("aitken_max", c.newton.aitken_max, 1, 1000);
   n.finish();
 
   SceneReader t = r.object("tangent");

@@ -1,5 +1,6 @@
 #include "femxdem/fem/newton.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -19,6 +20,10 @@ void validate(const NewtonSettings& s) {
     throw InputError("newton.max_iterations must be in [1, 1000], got " + std::to_string(s.max_iterations));
   if (s.max_cuts < 0 || s.max_cuts > 30)
     throw InputError("newton.max_cuts must be in [0, 30], got " + std::to_string(s.max_cuts));
+  if (!(s.divergence_factor >= 0))
+    throw InputError("newton.divergence_factor must be >= 0, got " + std::to_string(s.divergence_factor));
+  if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
+    throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
 }
 
 namespace {
@@ -54,6 +59,18 @@ int first_inverted(const std::vector<Mat2>& dF) {
   return -1;
 }
 
+bool frozen_operator(Operator op) { return op == Operator::Aeo || op == Operator::Elastic; }
+
+// Aitken's Δ² factor from the previous and current plain corrections.
+double aitken_factor(double omega_prev, const Eigen::VectorXd& d_prev, const Eigen::VectorXd& d, double max) {
+  const Eigen::VectorXd diff = d - d_prev;
+  const double den = diff.squaredNorm();
+  if (!(den > 0)) return omega_prev;
+  const double w = -omega_prev * d_prev.dot(diff) / den;
+  if (!std::isfinite(w)) return omega_prev;
+  return std::clamp(w, 1.0 / max, max);
+}
+
 }  // namespace
 
 StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
@@ -72,6 +89,19 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   double first_norm = 0;   // size of the first iteration's displacement
   std::vector<Tangent4> C, A(np);
   SpMat Kff, Kfd;
+  Eigen::VectorXd d_prev;  // previous plain correction (Aitken)
+  double omega = 1;
+  StepSolution best;       // the unconverged attempt's best iterate
+  double best_ratio = std::numeric_limits<double>::infinity(), best_disp = 0;
+  int best_iteration = 0;
+  // An unconverged attempt hands back its best iterate, not its last.
+  auto keep_best = [&]() {
+    if (best_iteration == 0 || best_iteration == rep.iterations) return;
+    sol = std::move(best);
+    rep.force_ratio = best_ratio;
+    rep.disp_ratio = best_disp;
+    rep.usable = true;
+  };
 
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
@@ -100,6 +130,12 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       Eigen::VectorXd delta(ndof);
       for (int d = 0; d < ndof; ++d)
         delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+      if (k > 1 && ns.aitken && frozen_operator(it.op)) {
+        // Free DOFs only move after the first iteration: d is the plain correction.
+        if (d_prev.size() == delta.size()) omega = aitken_factor(omega, d_prev, delta, ns.aitken_max);
+        d_prev = delta;
+        delta *= omega;
+      }
       if (k == 1) {
         first_norm = delta.norm();
       } else if (ns.max_correction_ratio > 0) {
@@ -144,12 +180,27 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         rep.converged = true;
         return rep;
       }
+      if (it.force_ratio < best_ratio) {
+        best_ratio = it.force_ratio;
+        best_disp = it.disp_ratio;
+        best_iteration = k;
+        best = sol;
+      } else if (ns.divergence_factor > 0 && it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio)) {
+        std::ostringstream msg;
+        msg << "diverging at iteration " << k << " (FNORM/RNORM = " << it.force_ratio << ", best "
+            << best_ratio << " at iteration " << best_iteration << ")";
+        rep.failure = msg.str();
+        rep.diverged = true;
+        keep_best();
+        return rep;
+      }
     }
   } catch (const SimulationError& e) {
     rep.usable = false;
     rep.failure = e.what();
     return rep;
   }
+  keep_best();
   std::ostringstream msg;
   msg << "no convergence in " << ns.max_iterations << " iterations (FNORM/RNORM = " << rep.force_ratio
       << " vs tol " << ns.tol_force << ", UNORM/DNORM = " << rep.disp_ratio << " vs tol " << ns.tol_disp << ")";

@@ -13,21 +13,23 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
                        const Eigen::VectorXd& du_fixed, const SubstepCallback& on_substep) {
   using Clock = std::chrono::steady_clock;
   // Integer bookkeeping in units of 2^−max_cuts of the nominal step, so the
-  // sub-steps add up to exactly one nominal step.
+  // sub-steps add up to exactly one nominal step. Sizes are powers of 2 and
+  // the remainder is always a multiple of the smallest, so they fit exactly.
   const std::int64_t total = std::int64_t{1} << ns.max_cuts;
   std::int64_t done = 0, size = total;
   int cuts = 0;
   auto t0 = Clock::now();
   StepSolution sol;
   while (done < total) {
-    if (size > total - done) size = total - done;
+    while (size > total - done) size /= 2;  // the largest power of 2 that fits
+    cuts = 0;  // halvings in effect: size = total / 2^cuts (sizes stay powers of 2)
+    while ((size << cuts) < total) ++cuts;
     const double fraction = static_cast<double>(size) / static_cast<double>(total);
     begin_attempt(tangent);
     const Eigen::VectorXd du = du_fixed * fraction;
     StepReport rep = newton_solve_step(pb, dofs, ns, ts, tangent, material, state, du, sol);
     if (!rep.converged && size > 1) {
       size /= 2;
-      ++cuts;
       continue;
     }
     if (!rep.converged && !(ns.accept_unconverged && rep.usable)) {
@@ -44,6 +46,9 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     SubstepInfo info{fraction, cuts, std::chrono::duration<double>(t1 - t0).count()};
     t0 = t1;
     done += size;
+    // A cut is needed where the response turns; once a sub-step converges
+    // the next one tries twice the size again.
+    if (rep.converged && size < total) size *= 2;
     if (on_substep) on_substep(rep, info);
   }
 }

@@ -40,6 +40,23 @@ struct NewtonSettings {
   // operator (DEM perturbation tangents of small VEs) one wild iterate would
   // otherwise ask the VEs for a strain they cannot take. 0 = off (pure Newton).
   double max_correction_ratio = 0;
+  // Attempts whose FNORM/RNORM grows past max(1, divergence_factor × the best
+  // ratio of the attempt) stop at once instead of spending the remaining
+  // iterations (each a full round of VE calls) on a diverging iterate; the
+  // step cutter then takes over. 0 = never stop early.
+  double divergence_factor = 10;
+  // Aitken's Δ² relaxation of the corrections of a frozen operator (AEO,
+  // elastic): such an operator is stiffer than the softening material, so
+  // its plain corrections shrink by a near-constant factor close to 1 every
+  // iteration; the relaxation factor ω_k = −ω_{k−1}·d_{k−1}ᵀ(d_k − d_{k−1})
+  // /‖d_k − d_{k−1}‖² (d = K⁻¹R, the plain correction) stretches them.
+  // It needs no extra material evaluation. Newton iterations (CTO,
+  // analytic) are never relaxed. Off by default: it halves the iterations of
+  // a smooth material with a too-stiff operator (tests), but on the DEM VEs
+  // of cgm2-teaching it gave 169 iterations for 148 without (to 1.6 %): the
+  // VE responses are not smooth enough for its secant estimate.
+  bool aitken = false;
+  double aitken_max = 8;  // ω is kept in [1/aitken_max, aitken_max]
 };
 
 void validate(const NewtonSettings& s);
@@ -58,10 +75,12 @@ struct StepReport {
   double disp_ratio = std::numeric_limits<double>::quiet_NaN();
   std::vector<IterationNorms> history;
   std::string failure;         // why it did not converge (empty if it did)
+  bool diverged = false;       // stopped early by divergence_factor
   bool usable = false;         // the last iterate is finite and evaluated
 };
 
-// The last iterate of an attempt.
+// The last iterate of a converged attempt; of an unconverged one, the iterate
+// with the smallest FNORM/RNORM (the one accept_unconverged commits).
 struct StepSolution {
   Eigen::VectorXd du;        // [dofs] Δu since x_n [m]
   std::vector<Mat2> dF;      // [points] ΔF = ∂Δu/∂x_n

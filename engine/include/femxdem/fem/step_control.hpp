@@ -3,11 +3,13 @@
 // the fixed DOFs) is tried whole; if Newton fails, the step size is halved
 // and the attempt restarts from the committed state (materials are only ever
 // trial-evaluated, so nothing needs restoring). Sub-steps that converge are
-// committed one by one, keeping the reduced size until the nominal step is
-// complete; the next nominal step starts again at full size. After
-// max_cuts halvings a failure throws SimulationError, unless
-// accept_unconverged is set: then the last iterate is committed and reported
-// with converged = false. A non-converged step is never accepted silently.
+// committed one by one; after each converged sub-step the size doubles again
+// (never past what is left of the nominal step), so one hard sub-step does
+// not make the rest of the step small; the next nominal step starts again at
+// full size. After max_cuts halvings a failure throws SimulationError, unless
+// accept_unconverged is set: then the attempt's best iterate (smallest
+// FNORM/RNORM) is committed and reported with converged = false. A
+// non-converged step is never accepted silently.
 #include <functional>
 
 #include "femxdem/fem/newton.hpp"
