@@ -3,7 +3,13 @@
 file(GLOB_RECURSE FEMXDEM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(femxdem_engine STATIC ${FEMXDEM_ENGINE_SOURCES})
 target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+# OpenMP threads the loops over elements and Gauss points (#pragma omp only,
+# no omp_* calls, so without it the engine is the same code on one thread:
+# the browser build, gui/web/).
+if(TARGET OpenMP::OpenMP_CXX)
+  target_link_libraries(femxdem_engine PUBLIC OpenMP::OpenMP_CXX)
+endif()
 # Default scene embedded at build time so the program runs with no file.
 set(FEMXDEM_EMBED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${FEMXDEM_EMBED_DIR})

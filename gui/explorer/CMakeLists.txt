@@ -1,12 +1,27 @@
-# femxdem-explorer: Dear ImGui + GLFW shell around the shared renderer.
+# The explorer: its simulation side (no GL), the panels (shared by the
+# desktop and browser shells), and the desktop shell femxdem-explorer
+# (Dear ImGui + GLFW). The browser shell is gui/web/.
 # GLFW loads libGL itself; we link no GL library (entry points come through
 # glfwGetProcAddress), and never femxdem_offscreen (OSMesa) here.
-find_package(glfw3 3.3 REQUIRED)
-find_package(Threads REQUIRED)
-# The simulation side of the explorer (no GL): the source driving the coupled
-# run and the simulation thread. A library so tests drive it without a window.
-add_library(femxdem_explorer_core STATIC macro_source.cpp sim_thread.cpp)
+
+# The source driving the coupled run and what drives it: SimDriver (the
+# requests' meaning), SimStepper (stepped by the GUI loop) and, where there
+# are threads, SimThread. A library so tests drive it without a window.
+add_library(femxdem_explorer_core STATIC macro_source.cpp sim_driver.cpp sim_stepper.cpp)
 target_include_directories(femxdem_explorer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(femxdem_explorer_core PUBLIC femxdem_engine Threads::Threads)
-add_executable(femxdem-explorer main.cpp)
-target_link_libraries(femxdem-explorer PRIVATE femxdem_explorer_core femxdem_render glfw)
+target_link_libraries(femxdem_explorer_core PUBLIC femxdem_engine)
+if(NOT EMSCRIPTEN)  # the browser build has no threads (gui/web/CMakeLists.txt)
+  find_package(Threads REQUIRED)
+  target_sources(femxdem_explorer_core PRIVATE sim_thread.cpp)
+  target_link_libraries(femxdem_explorer_core PUBLIC Threads::Threads)
+endif()
+
+# The four windows, over any SimControl.
+add_library(femxdem_explorer_panels STATIC panels.cpp)
+target_link_libraries(femxdem_explorer_panels PUBLIC femxdem_explorer_core femxdem_render)
+
+if(NOT EMSCRIPTEN)
+  find_package(glfw3 3.3 REQUIRED)
+  add_executable(femxdem-explorer main.cpp)
+  target_link_libraries(femxdem-explorer PRIVATE femxdem_explorer_panels glfw)
+endif()

@@ -1,7 +1,10 @@
 # femxdem_render: frame data → OpenGL 3.3 core. Links no GL library: every
 # entry point comes through load_gl() from the context creator, so the GUI
-# (GLFW/GLX) and headless (OSMesa/EGL) use this very library unchanged.
-find_path(FEMXDEM_GLCOREARB_DIR GL/glcorearb.h REQUIRED)
+# (GLFW/GLX) and headless (OSMesa/EGL) use this very library unchanged. The
+# browser build (gui/web/) compiles the same sources for WebGL2 (gl.hpp).
+if(NOT EMSCRIPTEN)  # WebGL2 takes GLES3/gl3.h from Emscripten (see gl.hpp)
+  find_path(FEMXDEM_GLCOREARB_DIR GL/glcorearb.h REQUIRED)
+endif()
 find_path(FEMXDEM_STB_DIR stb/stb_image_write.h REQUIRED)
 add_library(femxdem_render STATIC
   src/gl.cpp

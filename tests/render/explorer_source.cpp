@@ -1,12 +1,14 @@
 // The explorer's simulation side without a window: MacroSource snapshots on
 // femxdem-tiny are consistent (fields sized to the Gauss points, a VE for the
-// selected point), and SimThread applies queued requests between steps.
+// selected point), and both drivers apply queued requests between steps with
+// the same meaning (SimDriver): SimThread (desktop) and SimStepper (browser,
+// pumped by the GUI loop; here by the test).
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <thread>
 
 #include "macro_source.hpp"
+#include "sim_stepper.hpp"
 #include "sim_thread.hpp"
 
 using namespace femxdem;
@@ -14,18 +16,45 @@ using namespace femxdem::explorer;
 
 namespace {
 
-// Waits (≤ 20 s) for a snapshot satisfying `ok`.
-template <class F>
-SimSnapshot wait_for(SimThread& t, F ok) {
+// Waits (≤ 20 s) for a snapshot satisfying `ok`; `tick` lets time pass
+// (sleeps for the thread, pumps the stepper).
+template <class Tick, class F>
+SimSnapshot wait_for(SimControl& t, Tick tick, F ok) {
   SimSnapshot s;
   const auto t0 = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20)) {
     t.latest(s);
     if (ok(s)) return s;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    tick();
   }
   FAIL("timed out; last snapshot step " << s.step << " message '" << s.message << "'");
   return s;
+}
+
+// The same requests, the same outcome, whoever drives the source.
+template <class Tick>
+void check_requests(SimControl& t, Tick tick) {
+  SimSnapshot s;
+  t.latest(s);
+  CHECK(s.scene == "femxdem-tiny");  // the placeholder, before the source has started
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return !x.gauss_points.empty(); });
+  CHECK(s.step == 0);
+  t.post({Request::Kind::Select, 5});
+  t.post({Request::Kind::StepOnce});
+  t.post({Request::Kind::StepOnce});
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return x.step == 2; });
+  CHECK(s.selected_gp == 5);
+  CHECK_FALSE(t.playing());
+  t.post({Request::Kind::Reset});
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return x.step == 0 && x.history.size() == 1; });
+  t.post({Request::Kind::RunTo, -1, 0.1});
+  s = wait_for(t, tick, [&](const SimSnapshot& x) { return x.step == 2 && !t.playing(); });
+  for (int k = 0; k < 3; ++k) tick();
+  t.latest(s);
+  CHECK(s.step == 2);  // stopped at e11 = 0.1 %
+  t.post({Request::Kind::Play});
+  s = wait_for(t, tick, [&](const SimSnapshot& x) { return x.finished && !t.playing(); });
+  CHECK(s.step == 3);
 }
 
 }  // namespace
@@ -69,27 +98,32 @@ TEST_CASE("explorer: a non-macro or missing scene is refused up front", "[explor
   CHECK_THROWS(MacroSource::from_name("no-such-scene"));
 }
 
-TEST_CASE("explorer: the simulation thread applies queued requests between steps", "[explorer][slow]") {
+TEST_CASE("explorer: the simulation thread applies queued requests between steps",
+          "[explorer][slow]") {
   SimThread t(MacroSource::from_name("femxdem-tiny"));
+  check_requests(t, [] { std::this_thread::sleep_for(std::chrono::milliseconds(100)); });
+}
+
+TEST_CASE("explorer: the cooperative stepper applies queued requests between steps",
+          "[explorer][slow]") {
+  SimStepper t(MacroSource::from_name("femxdem-tiny"));
+  check_requests(t, [&] { t.pump(10); });
+}
+
+TEST_CASE(
+    "explorer: the stepper starts the source on its first pump, and steps no further than asked",
+    "[explorer][slow]") {
+  SimStepper t(MacroSource::from_name("femxdem-tiny"));
   SimSnapshot s;
   t.latest(s);
-  CHECK(s.scene == "femxdem-tiny");  // the placeholder, before the source has started
-  s = wait_for(t, [](const SimSnapshot& x) { return !x.gauss_points.empty(); });
-  CHECK(s.step == 0);
-  t.post({Request::Kind::Select, 5});
-  t.post({Request::Kind::StepOnce});
-  t.post({Request::Kind::StepOnce});
-  s = wait_for(t, [](const SimSnapshot& x) { return x.step == 2; });
-  CHECK(s.selected_gp == 5);
-  CHECK_FALSE(t.playing());
-  t.post({Request::Kind::Reset});
-  s = wait_for(t, [](const SimSnapshot& x) { return x.step == 0 && x.history.size() == 1; });
-  t.post({Request::Kind::RunTo, -1, 0.1});
-  s = wait_for(t, [&](const SimSnapshot& x) { return x.step == 2 && !t.playing(); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  CHECK(s.gauss_points.empty());  // nothing prepared before the first frame's pump
+  CHECK(t.pump(10));
   t.latest(s);
-  CHECK(s.step == 2);  // stopped at e11 = 0.1 %
-  t.post({Request::Kind::Play});
-  s = wait_for(t, [&](const SimSnapshot& x) { return x.finished && !t.playing(); });
-  CHECK(s.step == 3);
+  CHECK(s.gauss_count() == 32);
+  CHECK(s.step == 0);
+  t.post({Request::Kind::StepOnce});
+  CHECK(t.pump(1e9));  // a huge budget, but one step asked for
+  t.latest(s);
+  CHECK(s.step == 1);
+  CHECK_FALSE(t.pump(1e9));  // nothing to do: no new snapshot
 }

@@ -1,5 +1,6 @@
 #include "femxdem/render/gl.hpp"
 
+#if !defined(FEMXDEM_GLES)
 extern "C" {
 PFNGLACTIVETEXTUREPROC femxdem_glActiveTexture = nullptr;
 PFNGLATTACHSHADERPROC femxdem_glAttachShader = nullptr;
@@ -86,11 +87,20 @@ PFNGLVERTEXATTRIBPOINTERPROC femxdem_glVertexAttribPointer = nullptr;
 PFNGLVIEWPORTPROC femxdem_glViewport = nullptr;
 }
 
+#endif  // !FEMXDEM_GLES
+
 namespace femxdem::render {
 namespace {
 bool g_loaded = false;
 }
 
+#if defined(FEMXDEM_GLES)
+// Entry points are linked in (gl.hpp): nothing to load.
+bool load_gl(GlProcLoader, const char**) {
+  g_loaded = true;
+  return true;
+}
+#else
 bool load_gl(GlProcLoader get_proc, const char** missing) {
   bool ok = true;
 #define FEMXDEM_LOAD(name, type)                                    \
@@ -186,6 +196,7 @@ bool load_gl(GlProcLoader get_proc, const char** missing) {
   g_loaded = ok;
   return ok;
 }
+#endif
 
 bool gl_loaded() { return g_loaded; }
 

@@ -4,7 +4,11 @@
 // libimgui.a (which loads GL through GLX and fails under OSMesa).
 #include "femxdem/render/gl.hpp"
 
+#if defined(FEMXDEM_GLES)
+#define IMGUI_IMPL_OPENGL_ES3  // WebGL2; the back end would guess ES2 under Emscripten
+#else
 #define IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+#endif
 #define ImGui_ImplOpenGL3_Data femxdem_ImGui_ImplOpenGL3_Data
 #define ImGui_ImplOpenGL3_Init femxdem_ImGui_ImplOpenGL3_Init
 #define ImGui_ImplOpenGL3_Shutdown femxdem_ImGui_ImplOpenGL3_Shutdown
@@ -19,7 +23,7 @@
 #include "femxdem/render/imgui_gl3.hpp"
 
 namespace femxdem::render {
-bool imgui_gl3_init(const char* glsl_version) { return ImGui_ImplOpenGL3_Init(glsl_version); }
+bool imgui_gl3_init() { return ImGui_ImplOpenGL3_Init(kGlslVersion); }
 void imgui_gl3_shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
 void imgui_gl3_new_frame() { ImGui_ImplOpenGL3_NewFrame(); }
 void imgui_gl3_render(ImDrawData* draw_data) { ImGui_ImplOpenGL3_RenderDrawData(draw_data); }

@@ -16,7 +16,9 @@ using frame::V2;
 
 namespace {
 
-// ---- Shaders (GLSL 3.30 core), embedded at build time -----------------------
+// ---- Shaders, embedded at build time -----------------------------------------
+// Bodies in the common subset of GLSL 3.30 core and GLSL ES 3.00; compile()
+// puts the platform's version line first (kGlslVersion, gl.hpp).
 // Positions arrive in pixels, origin top-left, y down; u_size = target size.
 constexpr const char* kPixelToClip = R"glsl(
 vec4 pixel_to_clip(vec2 p, vec2 size) {
@@ -107,7 +109,7 @@ void main() {
 )glsl";
 
 GLuint compile(GLenum type, const char* body) {
-  const std::string src = std::string("#version 330 core\n") + kPixelToClip + body;
+  const std::string src = std::string(kGlslVersion) + "\n" + kGlslDefaults + kPixelToClip + body;
   const char* p = src.c_str();
   GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &p, nullptr);

@@ -42,7 +42,7 @@ Context::Context() {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
-  if (!render::imgui_gl3_init("#version 330 core"))
+  if (!render::imgui_gl3_init())
     throw std::runtime_error("headless rendering unavailable: ImGui OpenGL 3 back end");
 }
 

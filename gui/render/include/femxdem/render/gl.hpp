@@ -1,20 +1,48 @@
 #pragma once
-// Our own OpenGL 3.3 core loader (a tiny gl3w/glad): every GL entry point the
-// renderer and the vendored ImGui back end use is a function pointer filled
-// by load_gl() from the context creator's GetProcAddress (GLFW, OSMesa, EGL).
-// Nothing links libGL or libOSMesa symbols directly, so one renderer works
-// under any context and link order does not matter.
-// Generated once by a script listing the names; edit the list by hand.
-// Never include <GL/gl.h> (or headers that do) in the same translation unit.
+// The one place that says which OpenGL the renderer talks to.
+//
+// Desktop and headless: OpenGL 3.3 core through our own loader (a tiny
+// gl3w/glad): every GL entry point the renderer and the vendored ImGui back
+// end use is a function pointer filled by load_gl() from the context
+// creator's GetProcAddress (GLFW, OSMesa, EGL). Nothing links libGL or
+// libOSMesa symbols directly, so one renderer works under any context and
+// link order does not matter. Generated once by a script listing the names;
+// edit the list by hand. Never include <GL/gl.h> (or headers that do) in the
+// same translation unit.
+//
+// Browser (Emscripten): WebGL2 = OpenGL ES 3.0. Emscripten links the entry
+// points directly, so there are no pointers and load_gl() only records that
+// GL is there. Every call the renderer makes is in the ES 3.0 subset (no
+// glPolygonMode, glDrawBuffer, quads or base-vertex draws there; the ImGui
+// back end is compiled with IMGUI_IMPL_OPENGL_ES3, which avoids them too).
+#if defined(__EMSCRIPTEN__)
+#define FEMXDEM_GLES 1
+#include <GLES3/gl3.h>
+#else
 #include <GL/glcorearb.h>
+#endif
 
 namespace femxdem::render {
 using GlProcLoader = void* (*)(const char* name);
 // Loads every entry point; returns false and names the first missing one.
 bool load_gl(GlProcLoader get_proc, const char** missing = nullptr);
 bool gl_loaded();
+
+// The first lines of every shader, the renderer's and ImGui's back end's:
+// the shader bodies are written once in the common subset of GLSL 3.30 core
+// and GLSL ES 3.00; only this header differs. ES fragment shaders have no
+// default float precision, hence the precision lines.
+#if defined(FEMXDEM_GLES)
+inline constexpr const char* kGlslVersion = "#version 300 es";
+inline constexpr const char* kGlslDefaults =
+    "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
+#else
+inline constexpr const char* kGlslVersion = "#version 330 core";
+inline constexpr const char* kGlslDefaults = "";
+#endif
 }  // namespace femxdem::render
 
+#if !defined(FEMXDEM_GLES)
 extern "C" {
 extern PFNGLACTIVETEXTUREPROC femxdem_glActiveTexture;
 extern PFNGLATTACHSHADERPROC femxdem_glAttachShader;
@@ -184,3 +212,4 @@ extern PFNGLVIEWPORTPROC femxdem_glViewport;
 #define glVertexAttribDivisor femxdem_glVertexAttribDivisor
 #define glVertexAttribPointer femxdem_glVertexAttribPointer
 #define glViewport femxdem_glViewport
+#endif  // !FEMXDEM_GLES

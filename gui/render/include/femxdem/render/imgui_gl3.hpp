@@ -5,7 +5,7 @@
 struct ImDrawData;
 
 namespace femxdem::render {
-bool imgui_gl3_init(const char* glsl_version = "#version 330 core");
+bool imgui_gl3_init();  // shaders in the renderer's GLSL version (gl.hpp)
 void imgui_gl3_shutdown();
 void imgui_gl3_new_frame();  // creates the font texture on first use
 void imgui_gl3_render(ImDrawData* draw_data);

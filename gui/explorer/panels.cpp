@@ -1,0 +1,237 @@
+#include "panels.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "femxdem/frame/pick.hpp"
+#include "femxdem/frame/run_view.hpp"
+
+namespace femxdem::explorer {
+
+namespace {
+
+using K = Request::Kind;
+
+// Shows a target 1:1 (GL textures are bottom-up, hence the flipped v).
+void show_target(const render::Target& t) {
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t.texture())),
+               ImVec2(static_cast<float>(t.width()), static_cast<float>(t.height())), ImVec2(0, 1),
+               ImVec2(1, 0));
+}
+
+ImVec2 view_size(ImVec2 avail) {
+  return ImVec2(static_cast<float>(std::max(16, static_cast<int>(avail.x))),
+                static_cast<float>(std::max(16, static_cast<int>(avail.y))));
+}
+
+constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+
+}  // namespace
+
+ExplorerPanels::ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t selected,
+                               PanelOptions opt)
+    : sim_(sim), log_(log), opt_(std::move(opt)), selected_(selected) {
+  if (selected_ >= 0) sim_.post({K::Select, selected_});
+}
+
+bool ExplorerPanels::take_screenshot_request() {
+  const bool s = shot_;
+  shot_ = false;
+  return s;
+}
+
+void ExplorerPanels::log_snapshot(const SimSnapshot& snap) {
+  if (snap.gauss_points.empty()) return;
+  if (!ready_logged_) {
+    log_.write("ready scene=%s gauss=%zu", snap.scene.c_str(), snap.gauss_count());
+    ready_logged_ = true;
+  }
+  if (snap.step != step_logged_) {
+    log_.write("snapshot step %lld eps11 %.4f", static_cast<long long>(snap.step), snap.eps11);
+    step_logged_ = snap.step;
+  }
+}
+
+void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps, int frame) {
+  log_snapshot(snap);
+  if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
+  const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
+  const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
+  controls(snap, ctrl_w, H, fps);
+  macro_view(snap, ctrl_w, macro_w, H, frame);
+  ve_view(snap, right_x, right_w, ve_h);
+  plots_view(snap, right_x, ve_h, right_w, H - ve_h);
+}
+
+void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double fps) {
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Controls", nullptr, kFixed);
+  ImGui::Text("scene: %s", snap.scene.c_str());
+  if (ImGui::Button(sim_.playing() ? "Pause" : "Play"))
+    sim_.post({sim_.playing() ? K::Pause : K::Play});
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) sim_.post({K::StepOnce});
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) sim_.post({K::Reset});
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
+  ImGui::SameLine();
+  if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
+  ImGui::Separator();
+  ImGui::Text("step %lld / %lld   e11 = %.3f %%", static_cast<long long>(snap.step),
+              static_cast<long long>(snap.steps_total), snap.eps11);
+  ImGui::Text("last step %.0f ms, %d iterations", snap.step_ms, snap.iterations);
+  ImGui::Text("GUI %.0f frames/s%s", fps, sim_.playing() ? ", running" : "");
+  if (snap.finished) ImGui::TextUnformatted("run finished");
+  if (!snap.message.empty()) ImGui::TextWrapped("%s", snap.message.c_str());
+  ImGui::Separator();
+  ImGui::TextUnformatted("Field");
+  for (std::size_t k = 0; k < snap.fields.size(); ++k)
+    ImGui::RadioButton(snap.fields[k].name.c_str(), &field_, static_cast<int>(k));
+  ImGui::Separator();
+  if (opt_.screenshot_button && ImGui::Button("Screenshot")) shot_ = true;
+  if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  ImGui::Separator();
+  if (selected_ >= 0)
+    ImGui::Text("selected: %s", frame::gauss_point_label(selected_).c_str());
+  else
+    ImGui::TextWrapped("Click a Gauss point in the macro view to see its VE.");
+  if (!opt_.shell_note.empty()) {
+    ImGui::Separator();
+    ImGui::TextWrapped("%s", opt_.shell_note.c_str());
+  }
+  ImGui::End();
+}
+
+void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float h, int frame) {
+  ImGui::SetNextWindowPos(ImVec2(x, 0));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Macro", nullptr, kFixed);
+  if (snap.gauss_points.empty()) {
+    ImGui::TextWrapped("%s", snap.message.c_str());
+    ImGui::End();
+    return;
+  }
+  const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
+  const int vw = static_cast<int>(sz.x), vh = static_cast<int>(sz.y);
+  const ViewKey fkey{snap.version, field_, selected_, 0, 0};
+  if (!(fkey == macro_fk_)) {
+    mf_ = frame::build_macro_frame(frame::run_macro_input(snap, field_, selected_));
+    macro_fk_ = fkey;
+  }
+  const ViewKey key{snap.version, field_, selected_, vw, vh};
+  if (!(key == macro_k_)) {
+    macro_t_.ensure(vw, vh, 4);
+    renderer_.render(mf_, macro_t_);
+    macro_k_ = key;
+  }
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  show_target(macro_t_);
+  const auto layout = frame::macro_layout(mf_, vw, vh);
+  if (!layout_logged_ && frame > 3) {
+    log_.write("macro view %d %d %d %d", static_cast<int>(origin.x), static_cast<int>(origin.y), vw,
+               vh);
+    for (std::size_t g = 0; g < snap.gauss_points.size(); ++g) {
+      const frame::V2 p = layout.xf.to_pixel(snap.gauss_points[g].x(), snap.gauss_points[g].y());
+      log_.write("gp %zu at %d %d", g, static_cast<int>(origin.x + p.x),
+                 static_cast<int>(origin.y + p.y));
+    }
+    layout_logged_ = true;
+  }
+  if (ImGui::IsItemHovered() || ImGui::IsItemClicked()) {
+    const ImVec2 m = ImGui::GetMousePos();
+    double wx, wy;
+    layout.xf.to_world(m.x - origin.x, m.y - origin.y, wx, wy);
+    const frame::PickResult pr =
+        frame::pick_gauss_point(snap.nodes, snap.elements, snap.gauss_points, Vec2(wx, wy));
+    if (pr.hit && ImGui::IsItemHovered() && !snap.fields.empty()) {
+      const auto& f = snap.fields[static_cast<std::size_t>(field_)];
+      ImGui::SetTooltip("%s (point %d)\n%s = %.4g",
+                        frame::gauss_point_label(pr.gauss_point).c_str(), pr.gauss_point,
+                        f.name.c_str(), f.values[static_cast<std::size_t>(pr.gauss_point)]);
+    }
+    if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
+      selected_ = pr.gauss_point;
+      sim_.post({K::Select, selected_});
+      log_.write("select element %d gp %d point %d", selected_ / 4 + 1, selected_ % 4 + 1,
+                 selected_);
+    }
+  }
+  ImGui::End();
+}
+
+// The selected point's committed VE from the snapshot (every point's VE is
+// in it, so a click shows at once, even mid-step).
+void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, 0));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Volume element", nullptr, kFixed);
+  if (snap.has_ve(selected_)) {
+    const ViewKey fkey{snap.version, selected_, 0, 0, 0};
+    if (!(fkey == ve_fk_)) {
+      vf_ = frame::run_ve_frame(snap, selected_);
+      ve_fk_ = fkey;
+    }
+    const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
+    const ViewKey key{snap.version, selected_, 0, static_cast<int>(sz.x), static_cast<int>(sz.y)};
+    if (!(key == ve_k_)) {
+      ve_t_.ensure(key.w, key.h, 4);
+      renderer_.render(*vf_, ve_t_);
+      ve_k_ = key;
+    }
+    show_target(ve_t_);
+    if (ve_logged_ != selected_) {
+      log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_,
+                 selected_ / 4 + 1, selected_ % 4 + 1,
+                 (*snap.ve)[static_cast<std::size_t>(selected_)].discs.size(), vf_->counts.active);
+      ve_logged_ = selected_;
+    }
+  } else if (snap.gauss_points.empty()) {
+    ImGui::TextUnformatted("");
+  } else if (!snap.ve) {
+    ImGui::TextWrapped("The material of %s has no Volume Element.", snap.scene.c_str());
+  } else {
+    ImGui::TextUnformatted("Click a Gauss point in the macro view to see its VE.");
+  }
+  ImGui::End();
+}
+
+// The global response, and the selected point's history (2 × 2).
+void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float w, float h) {
+  ImGui::SetNextWindowPos(ImVec2(x, y));
+  ImGui::SetNextWindowSize(ImVec2(w, h));
+  ImGui::Begin("Plots", nullptr, kFixed);
+  if (!snap.gauss_points.empty()) {
+    const ViewKey fkey{snap.version, selected_, 0, 0, 0};
+    if (!(fkey == plot_fk_)) {
+      plots_.clear();
+      plots_.push_back(frame::run_global_plot(snap));
+      for (auto& p : frame::run_point_plots(snap, selected_)) plots_.push_back(std::move(p));
+      plot_fk_ = fkey;
+    }
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float sp = ImGui::GetStyle().ItemSpacing.x;
+    const bool grid = plots_.size() > 1;
+    const ImVec2 cell =
+        view_size(grid ? ImVec2(0.5f * (avail.x - sp), 0.5f * (avail.y - sp)) : avail);
+    const ViewKey key{snap.version, selected_, static_cast<int>(plots_.size()),
+                      static_cast<int>(cell.x), static_cast<int>(cell.y)};
+    const bool redraw = !(key == plot_k_);
+    for (std::size_t k = 0; k < plots_.size() && k < plot_t_.size(); ++k) {
+      if (redraw) {
+        plot_t_[k].ensure(key.w, key.h, 4);
+        renderer_.render(plots_[k], plot_t_[k]);
+      }
+      if (k % 2 == 1) ImGui::SameLine();
+      show_target(plot_t_[k]);
+    }
+    plot_k_ = key;
+  }
+  ImGui::End();
+}
+
+}  // namespace femxdem::explorer

@@ -1,0 +1,86 @@
+#pragma once
+// The explorer's four windows — Controls, Macro (the mesh, click to select a
+// Gauss point), Volume element (force chains), Plots — laid out over the
+// whole framebuffer, drawn with the shared renderer. The same code serves
+// the desktop explorer (main.cpp, GLFW) and the browser build
+// (gui/web/main_web.cpp, Emscripten): only the shell around it differs.
+// Needs a current GL context with render::load_gl() done and an ImGui
+// context with the renderer's back end (render::imgui_gl3_init()).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "event_log.hpp"
+#include "femxdem/frame/macro.hpp"
+#include "femxdem/frame/plot.hpp"
+#include "femxdem/frame/ve.hpp"
+#include "femxdem/render/renderer.hpp"
+#include "sim_control.hpp"
+
+namespace femxdem::explorer {
+
+struct PanelOptions {
+  bool screenshot_button = true;  // files are the desktop's business
+  std::string shell_note;         // a line under the controls (e.g. the web build's limits)
+};
+
+class ExplorerPanels {
+ public:
+  // `selected`: the Gauss point selected at start (−1 none); it is posted to
+  // `sim` here. The log also gets the "ready", "snapshot step", "macro view"
+  // / "gp", "select" and "ve panel" lines the end-to-end tests read.
+  ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t selected, PanelOptions opt = {});
+
+  // Between ImGui::NewFrame() and ImGui::Render(): all four windows over a
+  // width × height framebuffer; views are redrawn only when what they show
+  // changed. `fps` is shown; `frame` counts the shell's frames.
+  void draw(const SimSnapshot& snap, float width, float height, double fps, int frame);
+
+  // The Screenshot button was pressed since the last call.
+  bool take_screenshot_request();
+  void set_status(std::string s) { status_ = std::move(s); }
+
+  render::Renderer& renderer() { return renderer_; }
+  const render::Target& macro_target() const { return macro_t_; }
+  // The snapshot version the macro target shows (0: none yet).
+  std::uint64_t macro_version() const { return macro_k_.version; }
+  std::int32_t selected() const { return selected_; }
+  int field() const { return field_; }
+
+ private:
+  // Views are re-drawn only when what they show changes.
+  struct ViewKey {
+    std::uint64_t version = 0;
+    int a = 0, b = 0, w = 0, h = 0;
+    bool operator==(const ViewKey&) const = default;
+  };
+  void controls(const SimSnapshot& snap, float w, float h, double fps);
+  void macro_view(const SimSnapshot& snap, float x, float w, float h, int frame);
+  void ve_view(const SimSnapshot& snap, float x, float w, float h);
+  void plots_view(const SimSnapshot& snap, float x, float y, float w, float h);
+  void log_snapshot(const SimSnapshot& snap);
+
+  SimControl& sim_;
+  EventLog& log_;
+  PanelOptions opt_;
+  render::Renderer renderer_;
+  render::Target macro_t_, ve_t_;
+  std::array<render::Target, 4> plot_t_;
+  ViewKey macro_k_, ve_k_, plot_k_;
+  // Frame data, rebuilt only when the snapshot, field or selection changes.
+  ViewKey macro_fk_, ve_fk_, plot_fk_;
+  frame::MacroFrame mf_;
+  std::optional<frame::VeFrame> vf_;
+  std::vector<frame::PlotFrame> plots_;
+  std::int32_t selected_ = -1;
+  int field_ = 0;
+  float run_to_ = 3.0f;
+  bool shot_ = false, ready_logged_ = false, layout_logged_ = false;
+  std::int32_t ve_logged_ = -2;
+  std::int64_t step_logged_ = -1;
+  std::string status_;
+};
+
+}  // namespace femxdem::explorer

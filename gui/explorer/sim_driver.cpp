@@ -1,0 +1,101 @@
+#include "sim_driver.hpp"
+
+#include <exception>
+
+namespace femxdem::explorer {
+
+SimDriver::SimDriver(std::unique_ptr<SimulationSource> src)
+    : src_(std::move(src)), name_(src_->name()) {}
+
+SimSnapshot SimDriver::placeholder() {
+  SimSnapshot s;
+  s.version = ++version_;
+  s.scene = name_;
+  s.message = "preparing " + name_ + "...";
+  return s;
+}
+
+template <class F>
+bool SimDriver::guarded(F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const std::exception& e) {
+    stop();
+    error_ = std::string("error: ") + e.what();
+    changed_ = true;
+    return false;
+  }
+}
+
+void SimDriver::stop() {
+  playing_ = false;
+  run_to_ = -1;
+  pending_steps_ = 0;
+}
+
+void SimDriver::start() {
+  guarded([this] { src_->start(); });
+  changed_ = true;
+}
+
+void SimDriver::apply(const std::deque<Request>& requests) {
+  for (const auto& r : requests) {
+    switch (r.kind) {
+      case Request::Kind::Play:
+        playing_ = true;
+        break;
+      case Request::Kind::Pause:
+        stop();
+        break;
+      case Request::Kind::StepOnce:
+        ++pending_steps_;
+        break;
+      case Request::Kind::Reset:
+        stop();
+        error_.clear();
+        guarded([this] { src_->reset(); });
+        changed_ = true;
+        break;
+      case Request::Kind::Select:
+        src_->select(r.gp);
+        changed_ = true;
+        break;
+      case Request::Kind::RunTo:
+        run_to_ = r.eps11;
+        playing_ = true;
+        break;
+    }
+  }
+}
+
+bool SimDriver::busy() const {
+  if (!error_.empty()) return false;
+  if (pending_steps_ > 0) return true;
+  return playing_ && !(run_to_ >= 0 && last_eps11_ >= run_to_ - 1e-9);
+}
+
+void SimDriver::step() {
+  if (playing_ && run_to_ >= 0 && last_eps11_ >= run_to_ - 1e-9) playing_ = false, run_to_ = -1;
+  if (!busy()) return;
+  if (pending_steps_ > 0) --pending_steps_;
+  bool stepped = false;
+  if (!guarded([&] { stepped = src_->step(); })) return;
+  if (stepped)
+    changed_ = true;
+  else
+    stop();  // the run is over
+}
+
+void SimDriver::snapshot(SimSnapshot& out) {
+  out = SimSnapshot();
+  src_->snapshot(out);
+  if (!error_.empty()) out.message = error_, out.finished = true;
+  out.version = ++version_;
+  last_eps11_ = out.eps11;
+  // A RunTo target reached by the step just shown: say so at once.
+  if (playing_ && run_to_ >= 0 && last_eps11_ >= run_to_ - 1e-9) playing_ = false, run_to_ = -1;
+  changed_ = false;
+}
+
+}  // namespace femxdem::explorer

@@ -1,0 +1,62 @@
+#pragma once
+// What the explorer's requests mean, in one place and without threads. The
+// GUI queues requests; whoever drives the source applies them in order
+// between steps: the simulation thread on the desktop (sim_thread.hpp), the
+// browser's main loop, cooperatively (sim_stepper.hpp). A source call that
+// throws (preparing a VE from a bad packing file, a failed step the source
+// did not handle) is reported in the snapshots and stops stepping until a
+// Reset; it never propagates.
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "sim_source.hpp"
+
+namespace femxdem::explorer {
+
+struct Request {
+  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo };
+  Kind kind;
+  std::int32_t gp = -1;  // Select
+  double eps11 = 0;      // RunTo
+};
+
+class SimDriver {
+ public:
+  explicit SimDriver(std::unique_ptr<SimulationSource> src);
+  const std::string& name() const { return name_; }
+  // The snapshot shown before start() has returned ("preparing ...").
+  SimSnapshot placeholder();
+  // The source's expensive set-up, once.
+  void start();
+  // Requests in order: Select and Reset act at once; Play, Pause, StepOnce
+  // and RunTo decide what step() does.
+  void apply(const std::deque<Request>& requests);
+  // step() has work: playing (and short of a RunTo target), or StepOnce
+  // requests pending, and no error since the last Reset.
+  bool busy() const;
+  // One step of the source if busy(). Stops playing at the end of the run.
+  void step();
+  bool playing() const { return playing_; }
+  // Something a snapshot shows changed since the last snapshot().
+  bool changed() const { return changed_; }
+  // A snapshot of the source (versions count up), built without any lock.
+  void snapshot(SimSnapshot& out);
+
+ private:
+  template <class F>
+  bool guarded(F&& f);
+  void stop();
+  std::unique_ptr<SimulationSource> src_;
+  std::string name_;
+  std::uint64_t version_ = 0;
+  bool playing_ = false;
+  double run_to_ = -1;     // RunTo target e11 [%], −1 none
+  int pending_steps_ = 0;  // StepOnce requests not done yet
+  double last_eps11_ = 0;  // of the last snapshot
+  std::string error_;      // of the failed source call; cleared by Reset
+  bool changed_ = false;
+};
+
+}  // namespace femxdem::explorer
