@@ -24,6 +24,13 @@ if(FEMXDEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The browser build (gui/web/, scripts/build-web.sh: emcmake cmake -S . -B build-web):
+# engine, renderer and explorer panels only, dependencies set up there.
+if(EMSCRIPTEN)
+  add_subdirectory(gui/web)
+  return()
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3.10 REQUIRED)

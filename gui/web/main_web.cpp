@@ -1,0 +1,185 @@
+// femxdem-explorer in a browser (Emscripten, WebAssembly + WebGL2): the same
+// panels (gui/explorer/panels.hpp), renderer and engine as the desktop
+// explorer; this file is only the browser shell. Differences, and why:
+// - No threads: the engine steps cooperatively in the page's main loop
+//   (SimStepper), so the page needs no SharedArrayBuffer and hence no
+//   cross-origin-isolation headers from the server. A load step is one call:
+//   the page does not respond while it computes.
+// - Default scene femxdem-tiny (a load step takes about a second here); the
+//   desktop default cgm2-teaching takes tens of seconds per load step in
+//   one thread. Any embedded scene can be asked for.
+// - Options come from the page's URL (shell.html turns ?scene=NAME&select=E:G
+//   &play&steps=N into --scene NAME --select E:G --play --steps N); the
+//   event log goes to standard output, i.e. the browser console.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "event_log.hpp"
+#include "femxdem/render/gl.hpp"
+#include "femxdem/render/imgui_gl3.hpp"
+#include "macro_source.hpp"
+#include "panels.hpp"
+#include "sim_stepper.hpp"
+
+namespace {
+
+using namespace femxdem;
+
+constexpr const char* kWebDefaultScene = "femxdem-tiny";
+// Simulation time per frame beyond the first step (a step is indivisible).
+constexpr double kStepBudgetMs = 10;
+
+struct Options {
+  std::string scene = kWebDefaultScene;
+  std::int32_t select = -1;
+  bool play = false;
+  int steps = 0;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    const char* v = k + 1 < argc ? argv[k + 1] : nullptr;
+    if (a == "--play") {
+      o.play = true;
+      continue;
+    }
+    if (!v) {
+      std::fprintf(stderr, "femxdem-explorer: %s needs a value\n", a.c_str());
+      return false;
+    }
+    ++k;
+    if (a == "--scene") {
+      o.scene = v;
+    } else if (a == "--select") {
+      int e = 0, g = 0;
+      if (std::sscanf(v, "%d:%d", &e, &g) != 2 || e < 1 || g < 1 || g > 4) {
+        std::fprintf(stderr,
+                     "femxdem-explorer: select wants ELEMENT:GP (1-based, gp 1..4), got '%s'\n", v);
+        return false;
+      }
+      o.select = 4 * (e - 1) + (g - 1);
+    } else if (a == "--steps") {
+      o.steps = std::atoi(v);
+      if (o.steps < 0 || o.steps > 1000) {
+        std::fprintf(stderr, "femxdem-explorer: steps wants 0..1000, got '%s'\n", v);
+        return false;
+      }
+    } else {
+      std::fprintf(stderr, "femxdem-explorer: unknown option '%s' (scene, select, play, steps)\n",
+                   a.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+struct App {
+  GLFWwindow* win = nullptr;
+  explorer::EventLog log{"-"};
+  std::unique_ptr<explorer::SimStepper> sim;
+  std::unique_ptr<explorer::ExplorerPanels> panels;
+  explorer::SimSnapshot snap;
+  int frames = 0;
+  double fps_t0 = 0, fps = 0;
+};
+App* g_app = nullptr;  // lives as long as the page
+
+// The canvas follows the browser window.
+EM_BOOL on_resize(int, const EmscriptenUiEvent* e, void*) {
+  if (g_app && e) glfwSetWindowSize(g_app->win, e->windowInnerWidth, e->windowInnerHeight);
+  return EM_FALSE;
+}
+
+void on_frame(void*) {
+  App& a = *g_app;
+  glfwPollEvents();
+  // The first frame shows "preparing ..."; the source starts on the second.
+  if (a.frames > 0) a.sim->pump(kStepBudgetMs);
+  a.sim->latest(a.snap);
+  if (++a.frames % 30 == 0) {
+    const double now = emscripten_get_now();
+    a.fps = 30e3 / (now - a.fps_t0);
+    a.fps_t0 = now;
+  }
+  render::imgui_gl3_new_frame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  int fb_w = 0, fb_h = 0;
+  glfwGetFramebufferSize(a.win, &fb_w, &fb_h);
+  a.panels->draw(a.snap, static_cast<float>(fb_w), static_cast<float>(fb_h), a.fps, a.frames);
+  ImGui::Render();
+  glViewport(0, 0, fb_w, fb_h);
+  glClearColor(0.94f, 0.94f, 0.94f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  render::imgui_gl3_render(ImGui::GetDrawData());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  if (!parse(argc, argv, opt)) return 2;
+  std::unique_ptr<explorer::MacroSource> source;
+  try {
+    source = explorer::MacroSource::from_name(opt.scene);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
+    return 2;
+  }
+  if (opt.select >= source->gauss_count()) {
+    std::fprintf(stderr, "femxdem-explorer: select: the scene has %d elements\n",
+                 source->gauss_count() / 4);
+    return 2;
+  }
+  if (!glfwInit()) {
+    std::fprintf(stderr, "femxdem-explorer: glfwInit failed\n");
+    return 3;
+  }
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  int w = 1280, h = 800;
+  w = EM_ASM_INT({ return window.innerWidth; });
+  h = EM_ASM_INT({ return window.innerHeight; });
+  g_app = new App;
+  App& a = *g_app;
+  a.win = glfwCreateWindow(w, h, "femxdem-explorer", nullptr, nullptr);
+  if (!a.win) {
+    std::fprintf(stderr,
+                 "femxdem-explorer: no WebGL2 context (is WebGL2 enabled in this browser?)\n");
+    return 3;
+  }
+  glfwMakeContextCurrent(a.win);
+  render::load_gl(nullptr);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // fixed, reproducible layout
+  ImGui::StyleColorsLight();
+  ImGui_ImplGlfw_InitForOpenGL(a.win, true);
+  render::imgui_gl3_init();
+  a.sim = std::make_unique<explorer::SimStepper>(std::move(source));
+  explorer::PanelOptions po;
+  po.screenshot_button = false;
+  po.shell_note =
+      "Browser build: the engine runs in this page's only thread, so the page does not respond "
+      "while "
+      "a load step computes. Other scenes: add ?scene=NAME to the address.";
+  a.panels = std::make_unique<explorer::ExplorerPanels>(*a.sim, a.log, opt.select, po);
+  for (int k = 0; k < opt.steps; ++k) a.sim->post({explorer::Request::Kind::StepOnce});
+  if (opt.play) a.sim->post({explorer::Request::Kind::Play});
+  a.fps_t0 = emscripten_get_now();
+  emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, EM_FALSE, on_resize);
+  a.log.write("page %dx%d", w, h);
+  emscripten_set_main_loop_arg(on_frame, nullptr, 0, false);  // returns; the page keeps running
+  return 0;
+}

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The browser build's test, for .ci/run or by hand: builds build-web/
+# (scripts/build-web.sh, incremental), installs chromium if missing, serves
+# the build on a free localhost port and runs tests/web/web_check.py in
+# headless Chromium (WebGL2 on SwiftShader): the engine steps femxdem-tiny in
+# WebAssembly, a real click selects a Gauss point, the screenshot shows the
+# mesh and the VE's force chains. Exit status non-zero on any failure.
+# Output (screenshot, Chromium's log): build-web/test-web/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${FEMXDEM_WEB_BUILD_DIR:-build-web}
+t0=$(date +%s)
+bash scripts/build-web.sh
+if ! command -v chromium >/dev/null; then
+  echo "test-web: installing chromium" >&2
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get -o DPkg::Lock::Timeout=300 install -y -qq \
+    --no-install-recommends chromium
+fi
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+python3 -m http.server "$port" --bind 127.0.0.1 --directory "$build" >"$build/http.log" 2>&1 &
+server=$!
+trap 'kill $server 2>/dev/null || true' EXIT
+for _ in $(seq 50); do  # until the server answers
+  python3 -c "import urllib.request; urllib.request.urlopen('http://127.0.0.1:$port/femxdem-explorer.html')" \
+    2>/dev/null && break
+  sleep 0.1
+done
+status=0
+python3 tests/web/web_check.py "http://127.0.0.1:$port/femxdem-explorer.html?scene=femxdem-tiny&steps=1" \
+  "$build/test-web" || status=$?
+echo "test-web: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - t0 )) s (build included)"
+exit $status

@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""End-to-end test of the browser build in headless Chromium.
+
+Loads femxdem-explorer.html from a localhost server with femxdem-tiny and one
+load step requested (?scene=femxdem-tiny&steps=1), drives the page over the
+DevTools protocol (--remote-debugging-pipe: no extra packages), and checks:
+  1. the engine ran in WebAssembly: the page's event log (window.femxdemLog)
+     reports the 32 Gauss points and step 1 at e11 = 100 * load_step % (the
+     imposed axial strain after one nominal load step of the scene);
+  2. a real mouse click (Input.dispatchMouseEvent) on the position the page
+     logged for Gauss point 9 selects element 3, gp 2 and its VE panel shows
+     that point's VE of 60 discs;
+  3. the screenshot shows the mesh: at least 20 % of the macro view's pixels
+     are colour-map colours (saturated; the panels are grey, white, black),
+     and the VE view has force-chain colours (red, blue or green segments).
+Writes the screenshot to OUT/explorer-web.png, Chromium's output to
+OUT/chromium.log. Exit status 0 = pass.
+  web_check.py URL OUT [--chromium PATH] [--timeout S]
+"""
+import argparse
+import base64
+import json
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+
+LOAD_STEP = 0.0005  # assets/scenes/femxdem-tiny.json, macro.load_step
+POINT = 9           # element 3, gp 2 (4 * (3 - 1) + (2 - 1))
+
+
+class Chromium:
+    """Headless Chromium driven over its DevTools pipe (fd 3 in, fd 4 out, NUL-separated JSON)."""
+
+    def __init__(self, exe, profile, logfile, width, height):
+        to_r, self.to_w = os.pipe()
+        self.from_r, from_w = os.pipe()
+        cmd = [exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+               "--disable-background-networking", "--disable-component-update", "--disable-sync",
+               "--disable-extensions", "--user-data-dir=" + profile, "--use-gl=angle", "--use-angle=swiftshader",
+               "--enable-unsafe-swiftshader", "--window-size=%d,%d" % (width, height), "--remote-debugging-pipe",
+               "about:blank"]
+        self.log = open(logfile, "w")
+        self.proc = subprocess.Popen(["bash", "-c", 'exec "$@" 3<&%d 4>&%d' % (to_r, from_w), "bash"] + cmd,
+                                     pass_fds=(to_r, from_w), stdout=self.log, stderr=subprocess.STDOUT)
+        os.close(to_r)
+        os.close(from_w)
+        self.buf = b""
+        self.next_id = 0
+        self.session = None
+
+    def call(self, method, timeout=30, **params):
+        self.next_id += 1
+        msg = {"id": self.next_id, "method": method, "params": params}
+        if self.session and not method.startswith("Target."):
+            msg["sessionId"] = self.session
+        os.write(self.to_w, json.dumps(msg).encode() + b"\0")
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            while b"\0" in self.buf:
+                raw, self.buf = self.buf.split(b"\0", 1)
+                reply = json.loads(raw)
+                if reply.get("id") == self.next_id:
+                    if "error" in reply:
+                        raise RuntimeError("%s: %s" % (method, reply["error"]))
+                    return reply.get("result", {})
+            chunk = os.read(self.from_r, 1 << 20)
+            if not chunk:
+                raise RuntimeError("chromium closed the pipe (see its log)")
+            self.buf += chunk
+        raise RuntimeError("%s: no answer in %d s" % (method, timeout))
+
+    def open(self, url):
+        target = self.call("Target.createTarget", url="about:blank")["targetId"]
+        self.session = self.call("Target.attachToTarget", targetId=target, flatten=True)["sessionId"]
+        self.call("Page.enable")
+        self.call("Page.navigate", url=url)
+
+    def evaluate(self, expr):
+        return self.call("Runtime.evaluate", expression=expr, returnByValue=True)["result"].get("value")
+
+    def close(self):
+        self.proc.terminate()
+        try:
+            self.proc.wait(10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+        self.log.close()
+
+
+def png_rgb(data):
+    """Decodes an 8-bit RGB/RGBA, non-interlaced PNG (what Chromium writes) to (w, h, rows of RGB tuples)."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, idat, w = 8, b"", 0
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, ctype, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            assert depth == 8 and ctype in (2, 6) and interlace == 0, "unsupported PNG"
+            bpp = 3 if ctype == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[x * bpp:x * bpp + 3]) for x in range(w)])
+        prev = line
+    return w, h, rows
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("url")
+    ap.add_argument("out")
+    ap.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
+    ap.add_argument("--timeout", type=float, default=120)
+    ap.add_argument("--size", default="1280x800")
+    a = ap.parse_args()
+    width, height = (int(v) for v in a.size.split("x"))
+    os.makedirs(a.out, exist_ok=True)
+    profile = tempfile.mkdtemp(prefix="femxdem-chromium-")
+    browser = Chromium(a.chromium, profile, os.path.join(a.out, "chromium.log"), width, height)
+    failures = []
+    t0 = time.time()
+
+    def log():
+        return browser.evaluate("(window.femxdemLog || []).join('\\n')") or ""
+
+    def wait_for(pred, what):
+        while time.time() - t0 < a.timeout:
+            text = log()
+            hit = [line for line in text.splitlines() if pred(line)]
+            if hit:
+                print("%5.1f s  %s" % (time.time() - t0, hit[0]))
+                return hit[0]
+            if any(line.startswith("error: ") for line in text.splitlines()):
+                break
+            time.sleep(0.2)
+        raise RuntimeError("timed out waiting for %s; page log:\n%s" % (what, log()))
+
+    try:
+        browser.open(a.url)
+        wait_for(lambda s: s == "ready scene=femxdem-tiny gauss=32", "the run to start")
+        expect = "snapshot step 1 eps11 %.4f" % (100 * LOAD_STEP)
+        wait_for(lambda s: s == expect, "'%s'" % expect)
+        view = wait_for(lambda s: s.startswith("macro view "), "the macro view layout")
+        vx, vy, vw, vh = (int(v) for v in view.split()[2:6])
+        gp = wait_for(lambda s: s.startswith("gp %d at " % POINT), "gauss point %d's position" % POINT)
+        x, y = (int(v) for v in gp.split()[3:5])
+        # ImGui needs to see the pointer over the view for a frame before the press.
+        browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=x, y=y)
+        time.sleep(0.5)
+        browser.call("Input.dispatchMouseEvent", type="mousePressed", x=x, y=y, button="left", clickCount=1)
+        time.sleep(0.2)
+        browser.call("Input.dispatchMouseEvent", type="mouseReleased", x=x, y=y, button="left", clickCount=1)
+        wait_for(lambda s: s == "select element 3 gp 2 point %d" % POINT, "the click to select point %d" % POINT)
+        wait_for(lambda s: s.startswith("ve panel point %d element 3 gp 2 discs 60 contacts " % POINT),
+                 "the VE panel of point %d" % POINT)
+        time.sleep(0.5)  # a frame or two with the VE drawn
+        shot = base64.b64decode(browser.call("Page.captureScreenshot", format="png")["data"])
+        path = os.path.join(a.out, "explorer-web.png")
+        with open(path, "wb") as f:
+            f.write(shot)
+        w, h, rows = png_rgb(shot)
+        print("screenshot %s (%dx%d)" % (path, w, h))
+
+        def saturated(p):
+            return max(p) - min(p) > 40
+
+        macro = [rows[yy][xx] for yy in range(vy, min(h, vy + vh)) for xx in range(vx, min(w, vx + vw))]
+        frac = sum(map(saturated, macro)) / max(1, len(macro))
+        print("macro view: %.1f %% colour-map pixels" % (100 * frac))
+        if frac < 0.20:
+            failures.append("the macro view shows no mesh (%.1f %% colour-map pixels, want >= 20 %%)" % (100 * frac))
+        right = vx + vw
+        ve = [rows[yy][xx] for yy in range(0, int(0.55 * h)) for xx in range(right, w)]
+        chains = sum(1 for r, g, b in ve if (r > 170 and g < 90 and b < 90) or (b > 170 and r < 90) or
+                     (g > 130 and r < 80 and b < 110))
+        print("VE view: %d force-chain pixels" % chains)
+        if chains < 50:
+            failures.append("the VE view shows no force chains (%d red/blue/green pixels)" % chains)
+        colours = len({p for row in rows for p in row[::4]})
+        if colours < 50:
+            failures.append("the page looks blank (%d colours)" % colours)
+    except Exception as e:  # noqa: BLE001 - any failure is a test failure, reported
+        failures.append(str(e))
+    finally:
+        browser.close()
+        shutil.rmtree(profile, ignore_errors=True)
+    for f in failures:
+        print("FAIL: " + f, file=sys.stderr)
+    print("web_check: %s in %.1f s" % ("FAILED" if failures else "passed", time.time() - t0))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
