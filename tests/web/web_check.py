@@ -159,7 +159,7 @@ def main():
             if any(line.startswith("error: ") for line in text.splitlines()):
                 break
             time.sleep(0.2)
-        raise RuntimeError("timed out waiting for %s; page log:\n%s" % (what, log()))
+        raise RuntimeError("no %s (page error or timeout); page log:\n%s" % (what, log()))
 
     try:
         browser.open(a.url)
