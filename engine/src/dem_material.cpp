@@ -38,7 +38,9 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
   // Exceptions may not leave an OpenMP region: each slot keeps its own and
   // the first (in request order, so deterministically) is rethrown after.
   std::vector<std::exception_ptr> errors(requests.size());
-#pragma omp parallel for schedule(static)
+  // Dynamic: a VE call's cost varies with |ΔF| (the ramp length) and with
+  // the point's state, so equal static shares leave a thread idle.
+#pragma omp parallel for schedule(dynamic, 1)
   for (std::int64_t r = 0; r < n; ++r) {
     const auto k = static_cast<std::size_t>(r);
     try {

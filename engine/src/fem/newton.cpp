@@ -95,13 +95,17 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   double best_ratio = std::numeric_limits<double>::infinity(), best_disp = 0;
   int best_iteration = 0;
   // An unconverged attempt hands back its best iterate, not its last.
+  // An unconverged attempt, whatever ended it, hands back its best
+  // evaluated iterate (the material can recompute it exactly), not its last.
   auto keep_best = [&]() {
-    if (best_iteration == 0 || best_iteration == rep.iterations) return;
+    if (best_iteration == 0) return;
     sol = std::move(best);
     rep.force_ratio = best_ratio;
     rep.disp_ratio = best_disp;
     rep.usable = true;
+    best_iteration = 0;
   };
+
 
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
@@ -124,6 +128,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       if (lu.info() != Eigen::Success) {
         rep.failure = "the tangent matrix is singular (" + lu.lastErrorMessage() + ")";
         rep.usable = false;  // a CTO batch ran after the last residual evaluation
+        keep_best();
         return rep;
       }
       const Eigen::VectorXd delta_f = lu.solve(rhs);
@@ -151,6 +156,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       if (const int p = first_inverted(sol.dF); p >= 0) {
         rep.failure = "det F <= 0 at Gauss point " + std::to_string(p % 4 + 1) + " of element " +
                       std::to_string(p / 4 + 1) + " (iteration " + std::to_string(k) + ")";
+        keep_best();
         return rep;
       }
       std::vector<TrialRequest> req(np);
@@ -173,6 +179,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       rep.disp_ratio = it.disp_ratio;
       if (!std::isfinite(it.fnorm) || !std::isfinite(it.dnorm) || !std::isfinite(it.rnorm)) {
         rep.failure = "non-finite norms at iteration " + std::to_string(k);
+        keep_best();
         return rep;
       }
       rep.usable = true;
@@ -198,6 +205,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   } catch (const SimulationError& e) {
     rep.usable = false;
     rep.failure = e.what();
+    keep_best();
     return rep;
   }
   keep_best();
