@@ -15,7 +15,17 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
   DEPENDS ${FEMXDEM_SCENE_FILES} ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
   COMMENT "Embedding scenes")
-add_custom_target(femxdem_embedded_scenes DEPENDS ${FEMXDEM_EMBED_DIR}/embedded_scenes.inc)
+# The presets (assets/presets/*.json) the same way.
+file(GLOB FEMXDEM_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.json)
+add_custom_command(
+  OUTPUT ${FEMXDEM_EMBED_DIR}/embedded_presets.inc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${FEMXDEM_EMBED_DIR}/embedded_presets.inc
+          -DSCENE_DIR=${PROJECT_SOURCE_DIR}/assets/presets
+          -P ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
+  DEPENDS ${FEMXDEM_PRESET_FILES} ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
+  COMMENT "Embedding presets")
+add_custom_target(femxdem_embedded_scenes DEPENDS ${FEMXDEM_EMBED_DIR}/embedded_scenes.inc
+                                                  ${FEMXDEM_EMBED_DIR}/embedded_presets.inc)
 add_dependencies(femxdem_engine femxdem_embedded_scenes)
 target_include_directories(femxdem_engine PRIVATE ${FEMXDEM_EMBED_DIR})
 target_compile_definitions(femxdem_engine PUBLIC FEMXDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

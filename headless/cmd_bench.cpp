@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "scene_input.hpp"
 #include "femxdem/ve_scene.hpp"
 #include "femxdem/ve_step.hpp"
 
@@ -48,14 +49,17 @@ BenchResult time_shearing(const VeModel& model, VeState state, const DriverSetti
 }  // namespace
 
 int bench_dem_command(const BenchDemOptions& o) {
-  LoadedScene loaded = load_scene("cgm2-ve");
-  loaded.json["ve"]["discs"] = o.discs;
-  loaded.json["bonds"]["clusters"] = std::max(1, o.discs * 12 / 400);
+  LoadedScene loaded = load_scene_with_overrides("cgm2-ve", {}, o.preset);
+  if (o.discs > 0) {
+    loaded.json["ve"]["discs"] = o.discs;
+    loaded.json["bonds"]["clusters"] = std::max(1, o.discs * 12 / 400);
+  }
   VeScene scene = parse_ve_scene(loaded);
-  std::fprintf(stderr, "bench dem: preparing the CGM2 VE with %d discs\n", o.discs);
+  const int discs = scene.packing.discs;
+  std::fprintf(stderr, "bench dem: preparing the CGM2 VE with %d discs\n", discs);
   const VeState prepared = make_ve_state(scene);
   std::printf("# bench dem: %d discs, %zu bonds, %d timed steps, one thread, pure shear at I = %g\n",
-              o.discs, prepared.bonds.size(), o.steps, scene.driver.inertial_number);
+              discs, prepared.bonds.size(), o.steps, scene.driver.inertial_number);
   std::printf("%-28s %14s %18s %18s\n", "contact law", "steps/s", "pair checks/s", "contact updates/s");
   struct Variant {
     const char* name;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "scene_input.hpp"
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/macro_scene.hpp"
@@ -39,7 +40,7 @@ MacroTiming time_steps(const MacroScene& scene, const VeState& prepared, int thr
 }  // namespace
 
 int bench_macro_command(const BenchMacroOptions& o) {
-  const MacroScene scene = parse_macro_scene(load_scene(o.scene));
+  const MacroScene scene = parse_macro_scene(load_scene_with_overrides(o.scene, {}, o.preset));
   if (!scene.uses_dem()) throw InputError("bench macro: scene " + o.scene + " has no DEM material");
   std::fprintf(stderr, "bench macro: preparing the VE of %s\n", scene.name.c_str());
   const VeState prepared = make_ve_state(scene.ve);

@@ -9,7 +9,7 @@
 namespace femxdem::cli {
 
 int prepare_command(const PrepareOptions& o) {
-  const VeScene scene = parse_ve_scene(load_scene_with_overrides(o.scene, o.sets));
+  const VeScene scene = parse_ve_scene(load_scene_with_overrides(o.scene, o.sets, o.preset));
   PreparationReport rep;
   const VeState state = make_ve_state(scene, &rep);
   save_packing(state, o.out);

@@ -52,8 +52,8 @@ LoadedScene checkpoint_scene(const CheckpointFile& ck, const RenderOptions& o) {
     if (!ok) tried.push_back(l.where);
     return ok;
   };
-  if (!o.scene.empty() || !o.sets.empty()) {
-    const LoadedScene l = load_scene_with_overrides(o.scene.empty() ? ck.scene_name : o.scene, o.sets);
+  if (!o.scene.empty() || !o.sets.empty() || !o.preset.empty()) {
+    const LoadedScene l = load_scene_with_overrides(o.scene.empty() ? ck.scene_name : o.scene, o.sets, o.preset);
     if (matches(l)) return l;
     throw InputError("checkpoint " + ck.path + ": written for another scene than " + l.where +
                      " (with the --set overrides given); render with the scene file and --set "

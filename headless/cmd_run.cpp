@@ -90,7 +90,7 @@ int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
 
 int run_command(const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  const LoadedScene loaded = load_scene_with_overrides(o.scene, o.sets);
+  const LoadedScene loaded = load_scene_with_overrides(o.scene, o.sets, o.preset);
   // A resumed run continues in the folder of its checkpoint unless told otherwise.
   std::string out = o.out;
   if (out.empty() && !o.resume.empty()) {

@@ -11,6 +11,7 @@ struct RunOptions {
   std::string scene;               // path or embedded name; empty = default scene
   std::string out;                 // output folder; empty = out/<scene name>
   std::vector<std::string> sets;   // key=value overrides
+  std::string preset;              // --preset NAME (presets.hpp), applied before the overrides
   int threads = 0;                 // 0 = OpenMP default
   int checkpoint_every = 0;        // fem-biaxial: write OUT/checkpoint.bin every N steps (0 = never)
   std::string resume;              // fem-biaxial: continue from this checkpoint file
@@ -38,6 +39,7 @@ struct RenderOptions {
                                    // (empty: the checkpoint's folder)
   std::string scene;               // the run's scene (empty: found from the checkpoint)
   std::vector<std::string> sets;   // the run's --set overrides (with scene)
+  std::string preset;              // the run's --preset (with scene)
   FramesOptions frames;            // size, gauss, field, views (eps unused)
 };
 int render_command(const RenderOptions& options);
@@ -46,19 +48,32 @@ struct PrepareOptions {
   std::string scene;
   std::string out;  // packing file
   std::vector<std::string> sets;
+  std::string preset;
 };
 int prepare_command(const PrepareOptions& options);
 
 struct BenchDemOptions {
-  int discs = 400;
+  int discs = 0;       // 0: the scene's (cgm2-ve: 400, or the preset's)
   int steps = 20000;
+  std::string preset;  // applied to cgm2-ve
 };
 int bench_dem_command(const BenchDemOptions& options);
 
 struct BenchMacroOptions {
   std::string scene = "femxdem-tiny";
   int steps = 2;  // macro load steps timed per thread count
+  std::string preset;
 };
 int bench_macro_command(const BenchMacroOptions& options);
+
+// `femxdem bench tradeoff` (cmd_bench_tradeoff.cpp): the speed-accuracy study
+// (femxdem/tradeoff.hpp), written as DIR/tradeoff.csv, .md and .png.
+struct BenchTradeoffOptions {
+  std::string out = "out/tradeoff";
+  bool full = false;   // the whole study (about an hour) instead of the quick subset
+  bool smoke = false;  // testing (hidden): two cheap points in seconds
+  int jobs = 0;        // study points run at once (0 = OpenMP's thread count)
+};
+int bench_tradeoff_command(const BenchTradeoffOptions& options);
 
 }  // namespace femxdem::cli

@@ -1,10 +1,11 @@
-// femxdem: the batch runner. Subcommands: run, render, prepare, bench, scenes.
+// femxdem: the batch runner. Subcommands: run, render, prepare, bench, scenes, presets.
 // Exit codes: 0 success, 1 usage, 2 bad input, 3 numerical failure.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "commands.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/presets.hpp"
 #include "femxdem/scene_registry.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scene", run.scene, "Scene file (.json) or embedded scene name");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scene name>)");
   run_cmd->add_option("--set", run.sets, "Override a scene key: key=value (repeatable)");
+  run_cmd->add_option("--preset", run.preset,
+                      "Speed-accuracy preset applied to the scene before --set (see `femxdem presets`)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
   run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
@@ -55,6 +58,7 @@ int main(int argc, char** argv) {
                          "The run's scene file or embedded name (default: the checkpoint's scene, "
                          "embedded or the scene.json beside the checkpoint)");
   render_cmd->add_option("--set", render.sets, "The run's scene overrides: key=value (repeatable)");
+  render_cmd->add_option("--preset", render.preset, "The run's --preset");
   render_cmd->add_option("--frame-size", render.frames.size, "Frame size WxH in pixels (default 1600x500)");
   render_cmd->add_option("--frame-gauss", render.frames.gauss,
                          "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
@@ -70,19 +74,33 @@ int main(int argc, char** argv) {
   prep_cmd->add_option("scene", prep.scene, "Scene file or embedded name")->required();
   prep_cmd->add_option("--out", prep.out, "Packing file to write")->required();
   prep_cmd->add_option("--set", prep.sets, "Override a scene key: key=value (repeatable)");
+  prep_cmd->add_option("--preset", prep.preset, "Speed-accuracy preset applied before --set");
 
   auto* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   bench_cmd->require_subcommand(1);
   cli::BenchDemOptions bench_dem;
   auto* dem_cmd = bench_cmd->add_subcommand("dem", "DEM steps per second of the CGM2 VE, one thread");
-  dem_cmd->add_option("--discs", bench_dem.discs, "Discs in the VE")->check(CLI::Range(10, 100000));
+  dem_cmd->add_option("--discs", bench_dem.discs, "Discs in the VE (default: the scene's, 400)")
+      ->check(CLI::Range(10, 100000));
+  dem_cmd->add_option("--preset", bench_dem.preset, "Preset applied to the CGM2 VE (cgm2-ve)");
   dem_cmd->add_option("--steps", bench_dem.steps, "Timed DEM steps")->check(CLI::Range(100, 100000000));
   cli::BenchMacroOptions bench_macro;
   auto* macro_cmd = bench_cmd->add_subcommand("macro", "Macro steps at 1 and 2 threads (FEM×DEM scene)");
   macro_cmd->add_option("--scene", bench_macro.scene, "Macro scene (file or embedded name)");
   macro_cmd->add_option("--steps", bench_macro.steps, "Load steps timed per thread count")
       ->check(CLI::Range(1, 100000));
+  macro_cmd->add_option("--preset", bench_macro.preset, "Preset applied to the scene");
+  // Speed against accuracy (issue 6): cmd_bench_tradeoff.cpp.
+  cli::BenchTradeoffOptions bench_tradeoff;
+  auto* tradeoff_cmd = bench_cmd->add_subcommand(
+      "tradeoff", "Speed against accuracy of every knob: DIR/tradeoff.csv, .md and a Pareto plot .png");
+  tradeoff_cmd->add_option("--out", bench_tradeoff.out, "Output folder (default out/tradeoff)");
+  tradeoff_cmd->add_flag("--full", bench_tradeoff.full, "The whole study (about an hour on 2 cores)");
+  tradeoff_cmd->add_option("--jobs", bench_tradeoff.jobs, "Study points run at once (default: threads)")
+      ->check(CLI::Range(1, 1024));
+  tradeoff_cmd->add_flag("--smoke", bench_tradeoff.smoke, "")->group("");  // testing: 2 cheap points
 
+  auto* presets_cmd = app.add_subcommand("presets", "List the speed-accuracy presets");
   auto* scenes_cmd = app.add_subcommand("scenes", "List the embedded scenes");
 
   CLI11_PARSE(app, argc, argv);
@@ -91,6 +109,11 @@ int main(int argc, char** argv) {
     if (*prep_cmd) return cli::prepare_command(prep);
     if (*dem_cmd) return cli::bench_dem_command(bench_dem);
     if (*macro_cmd) return cli::bench_macro_command(bench_macro);
+    if (*tradeoff_cmd) return cli::bench_tradeoff_command(bench_tradeoff);
+    if (*presets_cmd) {
+      for (const auto& n : preset_names()) std::printf("%-10s %s\n", n.c_str(), find_preset(n).description.c_str());
+      return 0;
+    }
     if (*scenes_cmd) {
       for (const auto& n : embedded_scene_names()) std::printf("%s\n", n.c_str());
       return 0;

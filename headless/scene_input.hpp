@@ -1,5 +1,6 @@
 #pragma once
-// Loads a scene given on the command line and applies --set overrides.
+// Loads a scene given on the command line, applies --preset, then --set
+// overrides (the layers of presets.hpp).
 #include <string>
 #include <vector>
 
@@ -7,6 +8,8 @@
 
 namespace femxdem::cli {
 
-LoadedScene load_scene_with_overrides(const std::string& scene, const std::vector<std::string>& sets);
+LoadedScene load_scene_with_overrides(const std::string& scene,
+                                      const std::vector<std::string>& sets,
+                                      const std::string& preset = "");
 
 }  // namespace femxdem::cli

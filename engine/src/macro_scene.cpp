@@ -3,17 +3,22 @@
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/config_json.hpp"
+#include "femxdem/presets.hpp"
 #include "femxdem/scene_reader.hpp"
 
 namespace femxdem {
 
-MacroScene parse_macro_scene(const LoadedScene& scene) {
+MacroScene parse_macro_scene(const LoadedScene& given) {
+  // A scene built in memory may name a preset that load_scene never saw.
+  LoadedScene scene = given;
+  resolve_scene_preset(scene.json, scene.where);
   SceneReader r(scene.json, scene.where);
   MacroScene s;
   s.name = scene.name;
   s.where = scene.where;
   r.choice("kind", "fem-biaxial", {"fem-biaxial"});
   r.text("description", "");
+  r.choice("preset", "", preset_names());
 
   SceneReader material = r.object("material");
   s.material_type = material.choice("type", "dem_ve", {"dem_ve", "linear_elastic", "neo_hookean"});

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "femxdem/error.hpp"
+#include "femxdem/presets.hpp"
 #include "femxdem/scene_reader.hpp"
 
 namespace femxdem {
@@ -44,6 +45,7 @@ LoadedScene load_scene(const std::string& arg) {
     out.name = fs::path(arg).stem().string();
     out.folder = fs::absolute(fs::path(arg)).parent_path().string();
     out.json = parse_json_text(text.str(), arg);
+    resolve_scene_preset(out.json, out.where);
     return out;
   }
   std::string name = arg;
@@ -55,6 +57,7 @@ LoadedScene load_scene(const std::string& arg) {
       out.name = name;
       out.folder = fs::current_path().string();
       out.json = parse_json_text(s.text, out.where);
+      resolve_scene_preset(out.json, out.where);
       return out;
     }
   }

@@ -4,6 +4,7 @@
 
 #include "femxdem/error.hpp"
 #include "femxdem/packing_io.hpp"
+#include "femxdem/presets.hpp"
 #include "femxdem/scene_reader.hpp"
 #include "femxdem/ve_forces.hpp"
 
@@ -102,11 +103,15 @@ void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {
   read_driver(r.object("driver"), s);
 }
 
-VeScene parse_ve_scene(const LoadedScene& scene) {
+VeScene parse_ve_scene(const LoadedScene& given) {
+  // A scene built in memory may name a preset that load_scene never saw.
+  LoadedScene scene = given;
+  resolve_scene_preset(scene.json, scene.where);
   SceneReader r(scene.json, scene.where);
   VeScene s;
   r.choice("kind", "ve-biaxial", {"ve-biaxial"});
   r.text("description", "");
+  r.choice("preset", "", preset_names());
   read_ve_sections(r, scene, s);
   read_test(r.object("test"), s);
   r.finish();

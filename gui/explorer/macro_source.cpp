@@ -3,10 +3,20 @@
 #include <chrono>
 
 #include "femxdem/error.hpp"
+#include "femxdem/presets.hpp"
 
 namespace femxdem::explorer {
 
-MacroSource::MacroSource(const LoadedScene& scene) : scene_(parse_macro_scene(scene)) {}
+MacroSource::MacroSource(const LoadedScene& scene) : loaded_(scene), scene_(parse_macro_scene(scene)) {}
+
+void MacroSource::set_preset(const std::string& name) {
+  LoadedScene s = loaded_;
+  if (!name.empty()) apply_preset(s.json, name);
+  MacroScene parsed = parse_macro_scene(s);  // a bad combination is refused here, not at reset
+  preset_ = name;
+  pending_ = std::move(parsed);
+  message_ = "preset " + (name.empty() ? std::string("(scene's own)") : name) + ": applies on Reset";
+}
 
 std::unique_ptr<MacroSource> MacroSource::from_name(const std::string& name_or_path) {
   const LoadedScene loaded = load_scene(name_or_path);
@@ -18,6 +28,7 @@ std::unique_ptr<MacroSource> MacroSource::from_name(const std::string& name_or_p
 }
 
 void MacroSource::reset() {
+  if (pending_) scene_ = std::move(*pending_), pending_.reset();
   recorder_ = frame::RunRecorder();
   run_.reset();
   material_ = make_macro_material(scene_);

@@ -5,6 +5,7 @@
 // the Gauss-point fields, every point's committed VE (shared, immutable) and
 // the per-point history recorded at each step (frame::RunRecorder).
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "femxdem/fem/biaxial.hpp"
@@ -28,6 +29,7 @@ class MacroSource final : public SimulationSource {
   std::string name() const override { return scene_.name; }
   void start() override { reset(); }
   void reset() override;
+  void set_preset(const std::string& name) override;  // checked now, used by the next reset()
   bool step() override;
   void select(std::int32_t gp) override { selected_ = gp; }
   void snapshot(SimSnapshot& out) const override;
@@ -37,6 +39,9 @@ class MacroSource final : public SimulationSource {
   int gauss_count() const { return 4 * scene_.config.nx * scene_.config.ny; }
 
  private:
+  LoadedScene loaded_;   // the scene as loaded, before any preset of the selector
+  std::string preset_;   // the selector's preset, "" = none
+  std::optional<MacroScene> pending_;  // the scene with preset_, until the next reset()
   MacroScene scene_;
   std::unique_ptr<fem::Material> material_;
   std::unique_ptr<fem::BiaxialRun> run_;

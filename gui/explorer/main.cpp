@@ -30,6 +30,7 @@
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/render/renderer.hpp"
 #include "macro_source.hpp"
+#include "preset_selector.hpp"
 #include "sim_thread.hpp"
 
 namespace {
@@ -306,6 +307,7 @@ int main(int argc, char** argv) {
       if (ImGui::Button("Step")) sim.post({K::StepOnce});
       ImGui::SameLine();
       if (ImGui::Button("Reset")) sim.post({K::Reset});
+      explorer::preset_selector(sim);  // preset_selector.cpp: used from the next Reset
       ImGui::SetNextItemWidth(90);
       ImGui::InputFloat("##runto", &run_to, 0, 0, "%.2f");
       ImGui::SameLine();

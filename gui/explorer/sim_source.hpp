@@ -20,6 +20,9 @@ class SimulationSource {
   // the simulation thread before the first snapshot.
   virtual void start() {}
   virtual void reset() = 0;
+  // The speed-accuracy preset (presets.hpp) the next reset() builds the run
+  // with; "" = the scene as loaded. Throws InputError on an unknown name.
+  virtual void set_preset(const std::string& name) { (void)name; }
   // One increment; returns false once the run is over (nothing done).
   virtual bool step() = 0;
   // The Gauss point the snapshots report as selected (−1: none).

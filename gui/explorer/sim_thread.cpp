@@ -90,6 +90,7 @@ void SimThread::run() {
           break;
         case Request::Kind::Select: src_->select(r.gp); changed = true; break;
         case Request::Kind::RunTo: run_to_ = r.eps11; playing_ = true; break;
+        case Request::Kind::Preset: changed = guarded([&] { src_->set_preset(r.preset); }) || changed; break;
       }
     }
     if (playing_ && run_to_ >= 0 && last_eps11_ >= run_to_ - 1e-9) playing_ = false, run_to_ = -1;

@@ -16,10 +16,11 @@
 namespace femxdem::explorer {
 
 struct Request {
-  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo };
+  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset };
   Kind kind;
   std::int32_t gp = -1;   // Select
   double eps11 = 0;       // RunTo
+  std::string preset{};   // Preset: used from the next Reset ("" = the scene's own)
 };
 
 class SimThread {

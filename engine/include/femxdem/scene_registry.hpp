@@ -19,6 +19,8 @@ const char* default_scene_name();  // the main job's scene
 
 // A path to a .json file, or the name of an embedded scene ("cgm2-ve" or
 // "cgm2-ve.json"). Throws InputError if neither exists or the JSON is malformed.
+// A "preset" key in the scene is resolved here (presets.hpp): the returned
+// JSON holds the preset's values under the scene's own.
 LoadedScene load_scene(const std::string& path_or_name);
 
 }  // namespace femxdem

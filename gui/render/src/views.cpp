@@ -143,7 +143,13 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
         flush();
         continue;
       }
-      p.push_back(l.xf.to_pixel(se.x[k], se.y[k]));
+      const V2 q = l.xf.to_pixel(se.x[k], se.y[k]);
+      if (se.marker_px > 0) {  // scatter points, labelled (Pareto plot)
+        marks.push_back({q.x, q.y, 0.5f * se.marker_px, se.color, colors::ink, 1.0f});
+        if (k < se.point_labels.size() && !se.point_labels[k].empty())
+          text(q.x + 0.5f * se.marker_px + 2, q.y - 0.5f * th, se.point_labels[k], se.color);
+      }
+      if (se.line) p.push_back(q);
     }
     flush();
     if (se.current >= 0 && static_cast<std::size_t>(se.current) < n) {

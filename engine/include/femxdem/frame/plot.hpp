@@ -13,6 +13,9 @@ struct PlotSeries {
   Rgba color = colors::ink;
   std::vector<double> x, y;
   int current = -1;   // index of the current step, −1 none
+  bool line = true;   // join the points (false: markers only, a scatter plot)
+  float marker_px = 0;  // > 0: a disc of this diameter [px] at every point
+  std::vector<std::string> point_labels;  // text beside each marker ([points] or empty)
 };
 
 struct PlotFrame {
@@ -25,6 +28,11 @@ struct PlotFrame {
 // Ranges from the data (NaN and inf skipped), widened to tick multiples.
 PlotFrame make_plot(std::string title, std::string xlabel, std::string ylabel,
                     std::vector<PlotSeries> series);
+
+// Logarithmic axes (log10 of the data is plotted, ticks at the decades
+// labelled with the data values): a log axis drops points ≤ 0 (NaN).
+PlotFrame make_log_plot(std::string title, std::string xlabel, std::string ylabel,
+                        std::vector<PlotSeries> series, bool log_x, bool log_y);
 
 struct PlotLayout {
   Rect title;

@@ -1,0 +1,114 @@
+#pragma once
+// The speed-accuracy study of issue 6 (`femxdem bench tradeoff`,
+// docs/speed-accuracy.md): each knob varied around a reference, each study
+// point run and measured (wall time, peak q/σ3, ε11 at the peak, plateau
+// q/σ3, εv at the end, band angle, Newton iterations, flagged steps), errors
+// taken against the reference, and the results written as CSV, markdown and
+// a Pareto plot (error against time).
+//
+// Two problems: the single-VE biaxial test (cgm2-ve to 6 %), whose reference
+// is run with several seeds so that a knob's error can be compared with the
+// packing scatter; and a reduced macro problem (cgm2 physics on a 2 × 4 mesh
+// with small VEs, to ε11 = 1 %). Every packing is prepared once, with the
+// reference's DEM and driver settings, and shared by the points that use the
+// same packing (same seed, VE size and bonds): a knob of the loading then
+// acts on the same packing, and its error is the knob's alone.
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "femxdem/frame/plot.hpp"
+#include "femxdem/scene_registry.hpp"
+
+namespace femxdem::tradeoff {
+
+enum class Level { ve, macro };
+enum class Subset { smoke, quick, full };
+
+struct Point {
+  Level level = Level::ve;
+  std::string knob;               // what is varied, e.g. "ve.discs", or "reference", "preset"
+  std::string value;              // its value, as text
+  std::string label;              // short label on the plot
+  std::vector<std::string> sets;  // --set overrides on top of the reference scene
+  std::string preset;             // applied (as --preset) before `sets`
+  bool reference = false;         // a seed of the reference
+};
+
+struct Metrics {
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double wall_s = 0;       // the test (or macro run), preparation excluded
+  double prep_s = 0;       // preparation of the packing (shared, listed once per packing)
+  double peak_q = nan;     // max q/σ3
+  double eps_peak = nan;   // ε11 at that maximum (fraction)
+  double plateau_q = nan;  // mean q/σ3 over the last sixth of the target strain (5–6 % of 6 %)
+  double eps_v_end = nan;  // εv at the target (fraction, contraction positive)
+  double band_angle_deg = nan;      // macro: band_angle_estimate of the final state
+  long long newton_iterations = 0;  // macro: total over the run
+  int flagged_steps = 0;            // macro: steps accepted unconverged
+  int cut_steps = 0;                // macro: sub-steps taken with the load step cut
+  long long capped = 0;             // relaxations that hit max_relax_steps
+  long long dem_steps = 0;
+  bool failed = false;  // the run stopped (SimulationError); `failure` says why
+  std::string failure;
+};
+
+struct Study {
+  std::string ve_scene = "cgm2-ve", macro_scene = "cgm2";
+  std::vector<std::string> ve_reference, macro_reference;  // overrides of the base scenes
+  std::vector<Point> points;
+};
+
+Study make_study(Subset subset);
+// The scene of a point: base scene, reference overrides, then the point's
+// preset and overrides.
+LoadedScene point_scene(const Study& study, const Point& p);
+
+// Runs every point, `jobs` at a time (each on one thread: wall times are
+// measured side by side in one run). A point whose simulation fails is
+// reported as failed; bad input throws InputError before anything runs.
+// `progress` (if set) is called after each point, from the worker thread,
+// serialised.
+std::vector<Metrics> run_study(
+    const Study& study, int jobs,
+    const std::function<void(std::size_t done, std::size_t total, const Point&, const Metrics&)>&
+        progress = {});
+
+// Band angle estimate of a macro state: the principal axis of the positions
+// of the Gauss points whose strain invariant is in the top 10 % (at least 3),
+// in degrees from the horizontal, in [0, 180). (A stand-in for a shear-band
+// analysis: on a coarse mesh it says which diagonal the strain chose.)
+double band_angle_estimate(const std::vector<double>& x, const std::vector<double>& y,
+                           const std::vector<double>& invariant);
+
+// Errors of each point against the reference of its level.
+struct Row {
+  Point point;
+  Metrics m;
+  double time_ratio = Metrics::nan;          // wall / mean wall of the level's reference points
+  double err_peak_q = Metrics::nan;          // |Δ| / |reference|
+  double err_eps_peak = Metrics::nan;        // |Δ| / |reference|
+  double err_plateau_q = Metrics::nan;       // |Δ| / |reference|
+  double err_eps_v = Metrics::nan;           // |Δ| / max(|reference|, 1e-3)
+  double err_band_deg = Metrics::nan;        // |Δ| in degrees (macro), on the circle of axes
+  double error = Metrics::nan;               // max of the four relative errors (the Pareto plot's)
+  double error_over_scatter = Metrics::nan;  // VE: max over the four metrics of |Δ| / seed std
+};
+struct Reference {
+  Metrics mean;     // mean over the reference points
+  Metrics scatter;  // sample standard deviation over them (NaN with one point)
+  int points = 0;
+  double wall_s = Metrics::nan;
+};
+std::vector<Row> evaluate(const Study& study, const std::vector<Metrics>& results,
+                          Reference& ve_ref, Reference& macro_ref);
+
+std::string csv_table(const std::vector<Row>& rows);
+std::string markdown_report(const Study& study, const std::vector<Row>& rows,
+                            const Reference& ve_ref, const Reference& macro_ref,
+                            const std::string& command, double total_wall_s, int jobs);
+// Error against time ratio, both logarithmic, one labelled marker per point.
+frame::PlotFrame pareto_plot(const std::vector<Row>& rows);
+
+}  // namespace femxdem::tradeoff

@@ -1,0 +1,240 @@
+// Errors against the references, and the study's CSV, markdown and Pareto plot.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "femxdem/tradeoff.hpp"
+
+namespace femxdem::tradeoff {
+namespace {
+
+const char* level_name(Level l) {
+  return l == Level::ve ? "ve" : "macro";
+}
+
+// Scalar metrics compared against the reference, in this order.
+constexpr int kMetrics = 5;
+double metric(const Metrics& m, int k) {
+  const double v[kMetrics] = {m.peak_q, m.eps_peak, m.plateau_q, m.eps_v_end, m.band_angle_deg};
+  return v[k];
+}
+void set_metric(Metrics& m, int k, double x) {
+  double* v[kMetrics] = {&m.peak_q, &m.eps_peak, &m.plateau_q, &m.eps_v_end, &m.band_angle_deg};
+  *v[k] = x;
+}
+
+// Difference of two axis directions in degrees, in [0, 90].
+double angle_diff(double a, double b) {
+  double d = std::fmod(std::fabs(a - b), 180.0);
+  return d > 90 ? 180 - d : d;
+}
+
+Reference reference_of(const Study& study, const std::vector<Metrics>& results, Level level) {
+  Reference ref;
+  std::vector<const Metrics*> ms;
+  for (std::size_t i = 0; i < study.points.size(); ++i)
+    if (study.points[i].level == level && study.points[i].reference && !results[i].failed)
+      ms.push_back(&results[i]);
+  ref.points = static_cast<int>(ms.size());
+  if (ms.empty()) return ref;
+  double wall = 0;
+  for (const auto* m : ms) wall += m->wall_s;
+  ref.wall_s = wall / ms.size();
+  for (int k = 0; k < kMetrics; ++k) {
+    double sum = 0;
+    for (const auto* m : ms) sum += metric(*m, k);
+    const double mean = sum / ms.size();
+    double ss = 0;
+    for (const auto* m : ms) ss += (metric(*m, k) - mean) * (metric(*m, k) - mean);
+    set_metric(ref.mean, k, mean);
+    set_metric(ref.scatter, k, ms.size() > 1 ? std::sqrt(ss / (ms.size() - 1)) : Metrics::nan);
+  }
+  return ref;
+}
+
+std::string fmt(double v, const char* f = "%.4g") {
+  if (std::isnan(v)) return "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string joined(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : sep) + e;
+  return s;
+}
+
+std::string csv_quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+std::vector<Row> evaluate(const Study& study, const std::vector<Metrics>& results,
+                          Reference& ve_ref, Reference& macro_ref) {
+  ve_ref = reference_of(study, results, Level::ve);
+  macro_ref = reference_of(study, results, Level::macro);
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < study.points.size(); ++i) {
+    Row r;
+    r.point = study.points[i];
+    r.m = results[i];
+    const Reference& ref = r.point.level == Level::ve ? ve_ref : macro_ref;
+    r.time_ratio = r.m.wall_s / ref.wall_s;
+    if (!r.m.failed && ref.points > 0) {
+      auto rel = [](double x, double x0, double floor) {
+        return std::fabs(x - x0) / std::max(std::fabs(x0), floor);
+      };
+      r.err_peak_q = rel(r.m.peak_q, ref.mean.peak_q, 1e-12);
+      r.err_eps_peak = rel(r.m.eps_peak, ref.mean.eps_peak, 1e-12);
+      r.err_plateau_q = rel(r.m.plateau_q, ref.mean.plateau_q, 1e-12);
+      r.err_eps_v = rel(r.m.eps_v_end, ref.mean.eps_v_end, 1e-3);
+      if (!std::isnan(r.m.band_angle_deg))
+        r.err_band_deg = angle_diff(r.m.band_angle_deg, ref.mean.band_angle_deg);
+      r.error = std::max({r.err_peak_q, r.err_eps_peak, r.err_plateau_q, r.err_eps_v});
+      if (ref.points > 1) {
+        double worst = 0;
+        for (int k = 0; k < 4; ++k)
+          worst = std::max(
+              worst, std::fabs(metric(r.m, k) - metric(ref.mean, k)) / metric(ref.scatter, k));
+        r.error_over_scatter = worst;
+      }
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::string csv_table(const std::vector<Row>& rows) {
+  std::ostringstream o;
+  o << "level,knob,value,label,reference,preset,sets,wall_s,prep_s,time_ratio,peak_q,eps_peak,"
+       "plateau_q,"
+       "eps_v_end,band_angle_deg,newton_iterations,flagged_steps,cut_steps,capped,dem_steps,failed,"
+       "err_peak_q,err_eps_peak,err_plateau_q,err_eps_v,err_band_deg,error,error_over_scatter,"
+       "failure\n";
+  for (const auto& r : rows) {
+    const Metrics& m = r.m;
+    o << level_name(r.point.level) << ',' << r.point.knob << ',' << csv_quote(r.point.value) << ','
+      << csv_quote(r.point.label) << ',' << (r.point.reference ? 1 : 0) << ',' << r.point.preset
+      << ',' << csv_quote(joined(r.point.sets, " ")) << ',' << fmt(m.wall_s, "%.3f") << ','
+      << fmt(m.prep_s, "%.3f") << ',' << fmt(r.time_ratio) << ',' << fmt(m.peak_q, "%.6g") << ','
+      << fmt(m.eps_peak, "%.6g") << ',' << fmt(m.plateau_q, "%.6g") << ','
+      << fmt(m.eps_v_end, "%.6g") << ',' << fmt(m.band_angle_deg) << ',' << m.newton_iterations
+      << ',' << m.flagged_steps << ',' << m.cut_steps << ',' << m.capped << ',' << m.dem_steps
+      << ',' << (m.failed ? 1 : 0) << ',' << fmt(r.err_peak_q) << ',' << fmt(r.err_eps_peak) << ','
+      << fmt(r.err_plateau_q) << ',' << fmt(r.err_eps_v) << ',' << fmt(r.err_band_deg) << ','
+      << fmt(r.error) << ',' << fmt(r.error_over_scatter) << ',' << csv_quote(m.failure) << '\n';
+  }
+  return o.str();
+}
+
+std::string markdown_report(const Study& study, const std::vector<Row>& rows,
+                            const Reference& ve_ref, const Reference& macro_ref,
+                            const std::string& command, double total_wall_s, int jobs) {
+  std::ostringstream o;
+  o << "# Speed against accuracy: `" << command << "`\n\n";
+  o << rows.size() << " points, " << jobs << " at a time (one thread each), "
+    << fmt(total_wall_s, "%.0f")
+    << " s in all (preparations included). Wall times exclude the preparation of the packing "
+       "(shared by "
+       "points with the same seed, VE size and bonds; `prep_s` in the CSV). Errors are relative to "
+       "the mean of "
+       "the reference points of the same level (εv: to max(|εv|, 0.1 %)); `error` is the largest "
+       "of the four; "
+       "`err/scatter` divides each difference by the seed-to-seed standard deviation of the "
+       "reference.\n\n";
+  o << "Single VE: `" << study.ve_scene << "` with `" << joined(study.ve_reference, " ")
+    << "`.\n\n";
+  o << "Reduced macro problem: `" << study.macro_scene << "` with `"
+    << joined(study.macro_reference, " ") << "`.\n\n";
+  auto ref_line = [&](const char* what, const Reference& r) {
+    o << "| " << what << " (" << r.points << " seeds) | " << fmt(r.wall_s, "%.2f") << " | "
+      << fmt(r.mean.peak_q) << " ± " << fmt(r.scatter.peak_q, "%.2g") << " | "
+      << fmt(100 * r.mean.eps_peak) << " ± " << fmt(100 * r.scatter.eps_peak, "%.2g") << " | "
+      << fmt(r.mean.plateau_q) << " ± " << fmt(r.scatter.plateau_q, "%.2g") << " | "
+      << fmt(100 * r.mean.eps_v_end) << " ± " << fmt(100 * r.scatter.eps_v_end, "%.2g") << " | "
+      << fmt(r.mean.band_angle_deg, "%.1f") << " |\n";
+  };
+  o << "| reference | wall [s] | peak q/σ3 | ε11 at peak [%] | plateau q/σ3 | εv at end [%] | band "
+       "[°] |\n";
+  o << "|---|---|---|---|---|---|---|\n";
+  ref_line("single VE", ve_ref);
+  ref_line("reduced macro", macro_ref);
+  o << "\n";
+  for (Level level : {Level::ve, Level::macro}) {
+    o << "## " << (level == Level::ve ? "Single-VE knobs" : "Macro knobs (reduced problem)")
+      << "\n\n";
+    o << "| knob | value | wall [s] | time ratio | peak q/σ3 | ε11 peak [%] | plateau | εv end [%] "
+         "| "
+         "error | err/scatter | band [°] | Newton it. | flagged | cut | capped |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : rows) {
+      if (r.point.level != level) continue;
+      const Metrics& m = r.m;
+      o << "| " << r.point.knob << " | " << r.point.value << " | " << fmt(m.wall_s, "%.2f") << " | "
+        << fmt(r.time_ratio, "%.2f") << " | ";
+      if (m.failed) {
+        o << "failed: " << m.failure.substr(0, 120) << " | | | | | | | | | | |\n";
+        continue;
+      }
+      o << fmt(m.peak_q) << " | " << fmt(100 * m.eps_peak) << " | " << fmt(m.plateau_q) << " | "
+        << fmt(100 * m.eps_v_end) << " | " << fmt(r.error, "%.3f") << " | "
+        << fmt(r.error_over_scatter, "%.2f") << " | " << fmt(m.band_angle_deg, "%.1f") << " | "
+        << (level == Level::macro ? std::to_string(m.newton_iterations) : "") << " | "
+        << (level == Level::macro ? std::to_string(m.flagged_steps) : "") << " | "
+        << (level == Level::macro ? std::to_string(m.cut_steps) : "") << " | " << m.capped
+        << " |\n";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+frame::PlotFrame pareto_plot(const std::vector<Row>& rows) {
+  struct Group {
+    const char* label;
+    frame::Rgba color;
+    bool (*take)(const Row&);
+  };
+  const Group groups[] = {
+      {"single VE: reference seeds",
+       {110, 110, 110, 255},
+       [](const Row& r) { return r.point.level == Level::ve && r.point.reference; }},
+      {"single VE: knobs",
+       {30, 80, 230, 255},
+       [](const Row& r) {
+         return r.point.level == Level::ve && !r.point.reference && r.point.preset.empty();
+       }},
+      {"macro: knobs",
+       {200, 90, 0, 255},
+       [](const Row& r) {
+         return r.point.level == Level::macro && !r.point.reference && r.point.preset.empty();
+       }},
+      {"presets", {220, 30, 30, 255}, [](const Row& r) { return !r.point.preset.empty(); }},
+  };
+  std::vector<frame::PlotSeries> series;
+  for (const auto& g : groups) {
+    frame::PlotSeries s;
+    s.label = g.label;
+    s.color = g.color;
+    s.line = false;
+    s.marker_px = 8;
+    for (const auto& r : rows) {
+      if (!g.take(r) || r.m.failed || !(r.error > 0)) continue;
+      s.x.push_back(r.time_ratio);
+      s.y.push_back(r.error);
+      s.point_labels.push_back(
+          (r.point.level == Level::macro && !r.point.preset.empty() ? "M " : "") + r.point.label);
+    }
+    series.push_back(std::move(s));
+  }
+  return frame::make_log_plot("speed against accuracy (each level against its own reference)",
+                              "wall time / reference wall time", "largest relative error",
+                              std::move(series), true, true);
+}
+
+}  // namespace femxdem::tradeoff

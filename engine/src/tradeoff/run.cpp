@@ -1,0 +1,237 @@
+// Running the study points: packings prepared once (reference DEM and driver
+// settings), then every point's test on its own thread, timed.
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/macro_scene.hpp"
+#include "femxdem/tradeoff.hpp"
+#include "femxdem/ve_scene.hpp"
+
+namespace femxdem::tradeoff {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// What makes a packing: the seed and the sections that the preparation
+// reads for its geometry and bonds; DEM and driver come from the reference.
+std::string packing_key(const nlohmann::json& scene) {
+  nlohmann::json k;
+  for (const char* key : {"seed", "sigma3", "ve", "bonds", "contact"})
+    if (scene.contains(key)) k[key] = scene[key];
+  return k.dump();
+}
+
+struct Parsed {
+  Level level;
+  VeScene ve;        // the VE (single-VE scene, or the macro scene's VE)
+  MacroScene macro;  // macro points
+  VeScene prep;      // the VE as prepared: the point's packing, the reference's DEM and driver
+  std::string key;
+};
+
+Parsed parse_point(const Study& study, const Point& p) {
+  Parsed out;
+  out.level = p.level;
+  LoadedScene scene = point_scene(study, p);
+  LoadedScene reference = point_scene(study, Point{p.level, "", "", "", {}, "", true});
+  LoadedScene prep = scene;
+  for (const char* key : {"dem", "driver"}) {
+    if (reference.json.contains(key))
+      prep.json[key] = reference.json[key];
+    else
+      prep.json.erase(key);
+  }
+  out.key = std::string(p.level == Level::ve ? "ve:" : "macro:") + packing_key(scene.json);
+  if (p.level == Level::ve) {
+    out.ve = parse_ve_scene(scene);
+    out.prep = parse_ve_scene(prep);
+  } else {
+    out.macro = parse_macro_scene(scene);
+    if (!out.macro.uses_dem())
+      throw InputError(scene.where + ": the macro study needs a dem_ve material");
+    out.ve = out.macro.ve;
+    out.prep = parse_macro_scene(prep).ve;
+  }
+  return out;
+}
+
+// Plateau: the last sixth of the target strain (5–6 % of a 6 % test).
+constexpr double kPlateauShare = 1.0 / 6.0;
+
+Metrics run_ve_point(const Parsed& p, VeState state) {
+  Metrics m;
+  assign_disc_masses(state.discs, p.ve.dem.density);
+  const VeModel model = make_ve_model(p.ve.dem, state.discs);
+  std::vector<BiaxialRow> rows;
+  BiaxialCallbacks cb;
+  cb.row = [&](const BiaxialRow& r) { rows.push_back(r); };
+  BiaxialSettings test = p.ve.test;
+  test.output_every = 1;
+  test.snapshot_strains.clear();
+  const std::int64_t step0 = state.step;
+  const auto t0 = Clock::now();
+  m.capped = run_ve_biaxial(model, state, p.ve.driver, test, cb);
+  m.wall_s = since(t0);
+  m.dem_steps = state.step - step0;
+  double sum = 0;
+  int n = 0;
+  for (const auto& r : rows) {
+    if (!(r.q_over_sigma3 <= m.peak_q)) {  // also takes the first (NaN peak)
+      m.peak_q = r.q_over_sigma3;
+      m.eps_peak = r.eps_axial;
+    }
+    if (r.eps_axial >= test.axial_strain * (1 - kPlateauShare) - 1e-12) sum += r.q_over_sigma3, ++n;
+  }
+  if (n > 0) m.plateau_q = sum / n;
+  if (!rows.empty()) m.eps_v_end = rows.back().eps_vol;
+  return m;
+}
+
+Metrics run_macro_point(const Parsed& p, VeState state) {
+  Metrics m;
+  assign_disc_masses(state.discs, p.ve.dem.density);
+  const VeModel model = make_ve_model(p.ve.dem, state.discs);
+  DemMaterial material(model, std::move(state), p.ve.driver, p.macro.weak_pstar_factor);
+  const auto t0 = Clock::now();
+  fem::BiaxialRun run = fem::biaxial_start(p.macro.config, material);
+  try {
+    while (!fem::biaxial_finished(run)) fem::biaxial_advance(run, material);
+  } catch (const SimulationError& e) {
+    m.failed = true;
+    m.failure = e.what();
+  }
+  m.wall_s = since(t0);
+  const DemMaterialStats st = material.stats();
+  m.capped = st.capped_calls;
+  m.dem_steps = st.dem_steps;
+  const double target = p.macro.config.axial_strain_target;
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 1; k < run.history.size(); ++k) {
+    const fem::MacroRecord& r = run.history[k];
+    m.newton_iterations += r.newton_iterations;
+    m.flagged_steps += r.converged ? 0 : 1;
+    m.cut_steps += r.cuts > 0 ? 1 : 0;
+    if (!(r.q_over_sigma3 <= m.peak_q)) {
+      m.peak_q = r.q_over_sigma3;
+      m.eps_peak = r.eps11;
+    }
+    if (r.eps11 >= target * (1 - kPlateauShare) - 1e-12) sum += r.q_over_sigma3, ++n;
+  }
+  if (m.failed) return m;  // a run that stopped has no end state to compare
+  if (n > 0) m.plateau_q = sum / n;
+  m.eps_v_end = run.history.back().eps_v;
+  std::vector<double> x, y, inv;
+  for (const auto& g : fem::biaxial_gauss_records(run, material)) {
+    x.push_back(g.x);
+    y.push_back(g.y);
+    inv.push_back(g.eps_invariant);
+  }
+  m.band_angle_deg = band_angle_estimate(x, y, inv);
+  return m;
+}
+
+// Runs f(i) for i in [0, n) on `jobs` threads, each with one OpenMP thread.
+template <class F>
+void parallel_for(std::size_t n, int jobs, F&& f) {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  for (int w = 0; w < std::max(1, jobs); ++w) {
+    workers.emplace_back([&] {
+      omp_set_num_threads(1);
+      for (std::size_t i; (i = next++) < n;) {
+        try {
+          f(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+    });
+  }
+  for (auto& t : workers) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
+double band_angle_estimate(const std::vector<double>& x, const std::vector<double>& y,
+                           const std::vector<double>& invariant) {
+  const std::size_t n = std::min({x.size(), y.size(), invariant.size()});
+  if (n < 3) return Metrics::nan;
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
+  // Ties broken by index: deterministic.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return invariant[a] > invariant[b]; });
+  const std::size_t top = std::max<std::size_t>(3, (n + 9) / 10);
+  double mx = 0, my = 0;
+  for (std::size_t k = 0; k < top; ++k) mx += x[order[k]], my += y[order[k]];
+  mx /= top;
+  my /= top;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t k = 0; k < top; ++k) {
+    const double dx = x[order[k]] - mx, dy = y[order[k]] - my;
+    sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+  }
+  // Major principal axis of the scatter matrix.
+  double deg = 0.5 * std::atan2(2 * sxy, sxx - syy) * 180.0 / std::acos(-1.0);
+  if (deg < 0) deg += 180;
+  if (deg >= 180) deg -= 180;
+  return deg;
+}
+
+std::vector<Metrics> run_study(
+    const Study& study, int jobs,
+    const std::function<void(std::size_t, std::size_t, const Point&, const Metrics&)>& progress) {
+  // Everything is parsed (and checked) before anything runs.
+  std::vector<Parsed> parsed;
+  for (const auto& p : study.points) parsed.push_back(parse_point(study, p));
+  std::map<std::string, std::size_t> packing_of;  // key → index into packings
+  std::vector<const Parsed*> to_prepare;
+  for (const auto& p : parsed)
+    if (packing_of.emplace(p.key, to_prepare.size()).second) to_prepare.push_back(&p);
+  std::vector<VeState> packings(to_prepare.size());
+  std::vector<double> prep_s(to_prepare.size(), 0);
+  parallel_for(to_prepare.size(), jobs, [&](std::size_t k) {
+    const auto t0 = Clock::now();
+    packings[k] = make_ve_state(to_prepare[k]->prep);
+    prep_s[k] = since(t0);
+  });
+
+  std::vector<Metrics> results(parsed.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  parallel_for(parsed.size(), jobs, [&](std::size_t i) {
+    const std::size_t k = packing_of.at(parsed[i].key);
+    Metrics m = parsed[i].level == Level::ve ? run_ve_point(parsed[i], packings[k])
+                                             : run_macro_point(parsed[i], packings[k]);
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    results[i] = std::move(m);
+    ++done;
+    if (progress) progress(done, parsed.size(), study.points[i], results[i]);
+  });
+  // Each preparation is listed with the first point that uses it.
+  std::vector<bool> listed(to_prepare.size(), false);
+  for (std::size_t i = 0; i < parsed.size(); ++i) {
+    const std::size_t k = packing_of.at(parsed[i].key);
+    if (!listed[k]) results[i].prep_s = prep_s[k], listed[k] = true;
+  }
+  return results;
+}
+
+}  // namespace femxdem::tradeoff

@@ -1,0 +1,39 @@
+#include "preset_selector.hpp"
+
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+#include "femxdem/presets.hpp"
+
+namespace femxdem::explorer {
+
+void preset_selector(SimThread& sim) {
+  // Index 0 is the scene as loaded; the GUI thread alone touches this.
+  static int chosen = 0;
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"(scene's own)"};
+    for (const auto& p : preset_names()) n.push_back(p);
+    return n;
+  }();
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::BeginCombo("preset", names[static_cast<std::size_t>(chosen)].c_str())) {
+    for (int k = 0; k < static_cast<int>(names.size()); ++k) {
+      if (ImGui::Selectable(names[static_cast<std::size_t>(k)].c_str(), k == chosen) &&
+          k != chosen) {
+        chosen = k;
+        sim.post({Request::Kind::Preset, -1, 0,
+                  k == 0 ? std::string() : names[static_cast<std::size_t>(k)]});
+      }
+      if (k > 0 && ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s",
+                          find_preset(names[static_cast<std::size_t>(k)]).description.c_str());
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  ImGui::TextDisabled("(on Reset)");
+}
+
+}  // namespace femxdem::explorer
