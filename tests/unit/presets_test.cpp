@@ -99,6 +99,12 @@ TEST_CASE("every preset applies to every embedded scene, touching only what the 
         CHECK(v.packing.discs == find_preset(preset).overrides["ve"]["discs"].get<int>());
       } else {
         CHECK_FALSE(s.json.contains("test"));
+        // A preset's load step longer than a short scene's whole test is refused by name.
+        const double target = s.json["macro"].value("axial_strain_target", 0.1);
+        if (find_preset(preset).overrides["macro"]["load_step"].get<double>() > target) {
+          CHECK_THROWS_WITH(parse_macro_scene(s), Catch::Contains("load_step"));
+          continue;
+        }
         const MacroScene m = parse_macro_scene(s);
         CHECK(m.config.nx == find_preset(preset).overrides["macro"]["nx"].get<int>());
         if (!m.uses_dem()) CHECK_FALSE(s.json.contains("driver"));

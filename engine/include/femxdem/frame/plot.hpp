@@ -15,7 +15,7 @@ struct PlotSeries {
   int current = -1;   // index of the current step, −1 none
   bool line = true;   // join the points (false: markers only, a scatter plot)
   float marker_px = 0;  // > 0: a disc of this diameter [px] at every point
-  std::vector<std::string> point_labels;  // text beside each marker ([points] or empty)
+  std::vector<std::string> point_labels{};  // text beside each marker ([points] or empty)
 };
 
 struct PlotFrame {
