@@ -17,7 +17,7 @@ if(NOT EMSCRIPTEN)  # the browser build has no threads (gui/web/CMakeLists.txt)
 endif()
 
 # The four windows, over any SimControl.
-add_library(femxdem_explorer_panels STATIC panels.cpp)
+add_library(femxdem_explorer_panels STATIC panels.cpp preset_selector.cpp)
 target_link_libraries(femxdem_explorer_panels PUBLIC femxdem_explorer_core femxdem_render)
 
 if(NOT EMSCRIPTEN)

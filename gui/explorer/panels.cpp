@@ -7,6 +7,7 @@
 
 #include "femxdem/frame/pick.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "preset_selector.hpp"
 
 namespace femxdem::explorer {
 
@@ -77,6 +78,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (ImGui::Button("Step")) sim_.post({K::StepOnce});
   ImGui::SameLine();
   if (ImGui::Button("Reset")) sim_.post({K::Reset});
+  preset_selector(sim_);  // used from the next Reset
   ImGui::SetNextItemWidth(90);
   ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
   ImGui::SameLine();

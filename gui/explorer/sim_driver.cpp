@@ -65,6 +65,10 @@ void SimDriver::apply(const std::deque<Request>& requests) {
         run_to_ = r.eps11;
         playing_ = true;
         break;
+      case Request::Kind::Preset:
+        guarded([&] { src_->set_preset(r.preset); });
+        changed_ = true;
+        break;
     }
   }
 }
