@@ -1,0 +1,69 @@
+#pragma once
+// Shear band detection on the macro mesh (docs/analysis.md "Shear band").
+//
+// Criterion: an element is in the band when its strain invariant (the mean
+// of its Gauss points' eps_invariant) exceeds mean + k·std of that value over
+// all elements (k = 1 by default). A field with std ≤ 1e-12·|mean| (a
+// homogeneous specimen) has no band.
+//
+// Orientation: the principal (major) axis of the area-weighted second moment
+// of the band elements' centroids; angle_deg is its inclination from the
+// horizontal x axis in [0°, 180°) (45° rises to the right, 135° to the left).
+//
+// Width: the band's area divided by the length of its axis line inside the
+// specimen (the chord through the band centroid at that angle, clipped to the
+// specimen's bounding box). For a straight band of width w that crosses the
+// specimen, area = w·chord exactly.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "femxdem/linalg.hpp"
+
+namespace femxdem::analysis {
+
+struct Box {
+  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+};
+
+struct Band {
+  std::vector<int> elements;   // 0-based, ascending
+  double threshold = 0;        // mean + k·std of the element values
+  double angle_deg = 0;        // NaN with fewer than 2 band elements
+  double width = 0;            // [m], NaN with fewer than 2 band elements
+  double length = 0;           // chord [m]
+  double area = 0;             // Σ band element areas [m²]
+  Vec2 centre = Vec2::Zero();  // area-weighted centroid of the band
+  bool empty() const { return elements.empty(); }
+};
+
+// centroid, value, area: one per element. Throws InputError on size mismatch.
+Band detect_band(const std::vector<Vec2>& centroid, const std::vector<double>& value,
+                 const std::vector<double>& area, const Box& specimen, double k = 1.0);
+
+// The band of a Q8 mesh from a Gauss-point field (4 points per element,
+// element e owning [4e, 4e + 4)): element value = mean of its points, centroid
+// = mean of their positions, area from the nodes (q8_polygon_area), specimen
+// box = the nodes' bounding box. Without nodes, unit areas and the box of the
+// centroids.
+Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
+                         const std::vector<std::array<std::int32_t, 8>>& elements,
+                         const std::vector<Vec2>& gauss, const std::vector<double>& gauss_value,
+                         double k = 1.0);
+
+// Length of the line through p at angle_deg inside the box (0 if p is outside).
+double chord_length(const Box& box, const Vec2& p, double angle_deg);
+
+// Outline of a set of Q8 elements: the element sides (corner, mid-side,
+// corner node ids) that belong to exactly one element of the set, i.e. the
+// band's boundary against the rest of the mesh and the specimen's edge.
+// Node order of each element: q8.hpp (corners 0–3 counter-clockwise, mid-side k+4
+// between corners k and k+1).
+std::vector<std::array<std::int32_t, 3>> outline_sides(
+    const std::vector<std::array<std::int32_t, 8>>& elements, const std::vector<int>& set);
+
+// Area of a Q8 element from its 8 nodes, as the polygon through corners and
+// mid-side nodes (exact for straight sides).
+double q8_polygon_area(const std::array<Vec2, 8>& x);
+
+}  // namespace femxdem::analysis
