@@ -16,6 +16,7 @@
 #include "femxdem/checkpoint.hpp"
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/macro_output.hpp"
 #include "femxdem/macro_scene.hpp"
 #include "frames.hpp"
 #include "progress.hpp"
@@ -106,6 +107,11 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
 
   FrameWriter frames(o.frames, out_dir, scene.name);  // checks the options and GL before computing
   frames.after_step(run, *material);                  // step 0 (or the resumed step)
+  MacroOutputRecorder recorder(scene.output, out_dir);  // fabric.csv, ve/ (macro_output.hpp)
+  if (checkpoint)
+    recorder.resume(run);
+  else
+    recorder.after_step(run, *material);
   const std::string checkpoint_path = (out / "checkpoint.bin").string();
   // --stop-after-steps (testing): leave exactly as `kill -9` would, with no
   // clean-up, once that many load steps are done and checkpointed.
@@ -129,17 +135,25 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                   last.op.c_str(), last.wall_s);
     progress.update(static_cast<double>(r.nominal_steps_done) / r.nominal_steps_total, detail);
     frames.after_step(r, *material);
+    recorder.after_step(r, *material);
     if (!checkpoint_due(r)) maybe_stop(r);
   };
   fem::BiaxialRunOptions run_options;
   if (o.checkpoint_every > 0) {
     run_options.checkpoint_every = o.checkpoint_every;
     run_options.checkpoint = [&](const fem::BiaxialRun& r) {
+      recorder.flush();
       write_checkpoint(checkpoint_path, fingerprint, scene.name, r, *material);
       maybe_stop(r);
     };
   }
-  fem::biaxial_run(run, *material, out_dir, after_step, run_options);
+  try {
+    fem::biaxial_run(run, *material, out_dir, after_step, run_options);
+  } catch (...) {
+    recorder.flush();  // like macro.csv: the steps committed before the failure stay
+    throw;
+  }
+  recorder.finish();
   progress.finish();
   frames.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -35,8 +35,20 @@ MacroScene parse_macro_scene(const LoadedScene& scene) {
     r.fail("macro.sigma3", "is not a key here: the confining pressure is the top-level sigma3");
   }
   macro["sigma3"] = s.ve.dem.sigma3;
-  (void)r.object("macro");
+  SceneReader macro_reader = r.object("macro");
+  // "macro.output" is read here (analysis outputs), the rest by the FEM side.
+  const nlohmann::json output = macro.value("output", nlohmann::json::object());
+  macro.erase("output");
   s.config = fem::biaxial_config_from_json(macro, scene.where, "macro");
+  if (macro_reader.has("output") && !output.is_object())
+    macro_reader.fail("output", "must be a JSON object");
+  {
+    SceneReader out(output, scene.where, "macro.output");
+    s.output = read_macro_output(out, s.config.nx * s.config.ny);
+    out.finish();
+    if (s.output.snapshots() && !s.uses_dem())
+      out.fail("ve_snapshots", "needs a DEM material (material.type \"dem_ve\")");
+  }
   r.finish();
   if (s.uses_dem()) check_ve_sections(r, s.ve);
   return s;

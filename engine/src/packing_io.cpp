@@ -93,10 +93,9 @@ void expect_keyword(LineReader& rd, std::istringstream& line, const char* keywor
 
 }  // namespace
 
-VeState load_packing(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("packing file " + path + ": cannot be opened (missing?)");
-  LineReader rd(in, path);
+namespace {
+
+VeState read_packing(LineReader& rd) {
   VeState st;
   {
     auto line = rd.next("'cell h00 h01 h10 h11'");
@@ -162,6 +161,61 @@ VeState load_packing(const std::string& path) {
     st.bonds.broken.back() = status == "broken";
   }
   st.h_origin = st.h;
+  return st;
+}
+
+}  // namespace
+
+VeState load_packing(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("packing file " + path + ": cannot be opened (missing?)");
+  LineReader rd(in, path);
+  return read_packing(rd);
+}
+
+VeState load_snapshot(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("snapshot file " + path + ": cannot be opened (missing?)");
+  LineReader rd(in, path);
+  VeState st = read_packing(rd);
+  const long n = static_cast<long>(st.discs.size()), nb = static_cast<long>(st.bonds.size());
+  long nc = 0;
+  {
+    auto line = rd.next("'contacts C'");
+    expect_keyword(rd, line, "contacts");
+    if (!(line >> nc) || nc < 0) rd.fail("contacts C: C must be >= 0");
+    expect_end(rd, line);
+  }
+  ContactArrays& c = st.contacts;
+  c.resize(static_cast<std::size_t>(nc));
+  for (long k = 0; k < nc; ++k) {
+    auto line = rd.next("a contact line 'i j shx shy fn ft m bond'");
+    long i, j, bond;
+    int shx, shy;
+    double fn, ft, m;
+    if (!(line >> i >> j >> shx >> shy >> fn >> ft >> m >> bond))
+      rd.fail("contact line needs 'i j shx shy fn ft m bond'");
+    expect_end(rd, line);
+    if (i < 0 || j < 0 || i >= n || j >= n) rd.fail("contact needs 0 <= i, j < N");
+    if (bond < -1 || bond >= nb) rd.fail("contact bond must be -1 or a bond index");
+    if (!std::isfinite(fn) || !std::isfinite(ft) || !std::isfinite(m))
+      rd.fail("contact forces must be finite");
+    const auto q = static_cast<std::size_t>(k);
+    c.i[q] = static_cast<std::int32_t>(i);
+    c.j[q] = static_cast<std::int32_t>(j);
+    c.shx[q] = shx;
+    c.shy[q] = shy;
+    c.fn[q] = fn;
+    c.ft[q] = ft;
+    c.m[q] = m;
+    c.bond[q] = static_cast<std::int32_t>(bond);
+    c.active[q] = 1;
+    const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+    const Vec2 branch =
+        st.h * Vec2(st.discs.sx[b] + shx - st.discs.sx[a], st.discs.sy[b] + shy - st.discs.sy[a]);
+    c.bx[q] = branch.x();
+    c.by[q] = branch.y();
+  }
   return st;
 }
 

@@ -32,6 +32,11 @@ bool SceneReader::has(const std::string& key) const {
   return it != node_.end() && !it->is_null();
 }
 
+json SceneReader::raw(const std::string& key) {
+  const json* v = get(key);
+  return v ? *v : json();
+}
+
 double SceneReader::number(const std::string& key, double fallback, double lo, double hi,
                            bool lo_open) {
   const json* v = get(key);

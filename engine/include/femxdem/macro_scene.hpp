@@ -9,6 +9,7 @@
 
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/material.hpp"
+#include "femxdem/macro_output.hpp"
 #include "femxdem/ve_scene.hpp"
 
 namespace femxdem {
@@ -20,6 +21,7 @@ struct MacroScene {
   nlohmann::json material_json;     // the "material" object (closed-form laws read it)
   double weak_pstar_factor = 1.0;   // dem_ve: p* scale in the imperfection element
   VeScene ve;                       // dem_ve: how every Gauss point's VE is made
+  MacroOutputSettings output;       // "macro.output": fabric.csv, VE snapshots (macro_output.hpp)
   std::string where;
   bool uses_dem() const { return material_type == "dem_ve"; }
 };

@@ -29,4 +29,9 @@ void save_snapshot(const VeState& state, const std::string& path);
 // Masses are not set (they depend on the scene's density).
 VeState load_packing(const std::string& path);
 
+// A snapshot (save_snapshot) with its contacts section: the force-carrying
+// pairs become active contacts (fn, ft, m, bond as written; branch vectors
+// from the positions), enough to draw force chains and count contacts.
+VeState load_snapshot(const std::string& path);
+
 }  // namespace femxdem

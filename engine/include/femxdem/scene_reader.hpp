@@ -25,6 +25,9 @@ class SceneReader {
   std::vector<double> number_list(const std::string& key, const std::vector<double>& fallback,
                                   double lo, double hi);
   bool has(const std::string& key) const;
+  // The value as it is (null if missing), marked as read: for keys of
+  // several shapes that the caller checks itself (then fail() on a bad one).
+  nlohmann::json raw(const std::string& key);
   SceneReader object(const std::string& key);  // a missing object reads as empty
   // Throws on keys that were never read.
   void finish() const;

@@ -1,0 +1,66 @@
+#pragma once
+// Extra outputs of a FEM×DEM macro run for the multi-scale analysis
+// (docs/analysis.md, keys in docs/scenes.md "macro.output"):
+//
+//  * DIR/fabric.csv: the contact-normal histogram (36 bins of 10°, paper
+//    Fig. 13) of every Gauss point at every Gauss output step (the steps of
+//    gauss.csv): step, eps11, element, gp, b0 … b35 (bin k covers
+//    [10k°, 10k + 10°) from the x axis; each contact counts at n and −n).
+//  * DIR/ve/: VE snapshots (packing_io.hpp snapshot format, with contacts) of
+//    chosen Gauss points at the first committed step reaching each chosen
+//    ε11, and DIR/ve/index.csv listing them: target_eps11, step, eps11,
+//    element, gp, in_band, file. in_band: the point's element is in the shear
+//    band at that step (analysis/band.hpp criterion with k = band_k).
+//    Only the chosen points are copied, so memory and disc use stay light.
+//
+// Every file is written atomically. fabric.csv is kept in memory and written
+// at the end, at every checkpoint and when a step fails (flush()); a run
+// resumed from a checkpoint keeps the rows of the steps before it.
+#include <string>
+#include <vector>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/material.hpp"
+
+namespace femxdem {
+
+class SceneReader;
+
+struct MacroOutputSettings {
+  bool fabric = true;  // write fabric.csv (DEM material only)
+  enum class Points { None, List, Band, All };
+  Points points = Points::None;  // which Gauss points get VE snapshots
+  std::vector<int> gauss;        // Points::List: global indices 4·(E−1) + (G−1)
+  std::vector<double> eps11;     // snapshot strains (fractions), sorted, unique
+  double band_k = 1.0;           // band criterion: invariant > mean + k·std
+  bool snapshots() const { return points != Points::None && !eps11.empty(); }
+};
+
+// Reads "macro.output" (fabric, ve_snapshots {gauss, eps11, band_k}); element
+// ids are checked against `elements`. InputError naming the key and range.
+MacroOutputSettings read_macro_output(SceneReader& output, int elements);
+
+class MacroOutputRecorder {
+ public:
+  MacroOutputRecorder(MacroOutputSettings settings, std::string out_dir);
+  // A resumed run: keeps the fabric.csv and ve/index.csv rows of steps ≤
+  // the run's step and marks the strains already passed as done.
+  void resume(const fem::BiaxialRun& run);
+  // Call after biaxial_start (step 0, before biaxial_run) and after each
+  // committed step (biaxial_run's after_step).
+  void after_step(const fem::BiaxialRun& run, const fem::Material& material);
+  // Writes fabric.csv (if any rows) atomically.
+  void flush() const;
+  // flush() and warnings about strains the run never reached.
+  void finish() const;
+
+ private:
+  void write_snapshots(const fem::BiaxialRun& run, const fem::Material& material, double target);
+  MacroOutputSettings s_;
+  std::string dir_;
+  std::string fabric_rows_, index_rows_;
+  int fabric_step_ = -1;    // last step with fabric rows
+  std::vector<bool> done_;  // [eps11]
+};
+
+}  // namespace femxdem

@@ -1,0 +1,220 @@
+#include "femxdem/macro_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "femxdem/analysis/band.hpp"
+#include "femxdem/atomic_file.hpp"
+#include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/packing_io.hpp"
+#include "femxdem/scene_reader.hpp"
+#include "femxdem/ve_measures.hpp"
+
+namespace femxdem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kIndexHeader = "target_eps11,step,eps11,element,gp,in_band,file\n";
+
+std::string fabric_header() {
+  std::string h = "step,eps11,element,gp";
+  for (int b = 0; b < 36; ++b) h += ",b" + std::to_string(b);
+  return h + "\n";
+}
+
+// Lines of a CSV file (without its header) whose first field (a step) is ≤ step.
+std::string rows_up_to(const fs::path& path, int step, int step_column) {
+  std::ifstream in(path);
+  std::string line, out;
+  if (!in || !std::getline(in, line)) return out;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string field;
+    for (int c = 0; c <= step_column && std::getline(ss, field, ','); ++c) {
+    }
+    if (!field.empty() && std::stoi(field) <= step) out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+MacroOutputSettings read_macro_output(SceneReader& r, int elements) {
+  MacroOutputSettings s;
+  s.fabric = r.boolean("fabric", s.fabric);
+  SceneReader v = r.object("ve_snapshots");
+  s.eps11 = v.number_list("eps11", {}, 0, 0.5);
+  std::sort(s.eps11.begin(), s.eps11.end());
+  s.eps11.erase(std::unique(s.eps11.begin(), s.eps11.end()), s.eps11.end());
+  s.band_k = v.number("band_k", s.band_k, 0, 10);
+  const nlohmann::json g = v.raw("gauss");
+  const std::string shapes =
+      "must be \"band\", \"all\", \"none\" or a list of \"ELEMENT:GP\" strings (element 1 … " +
+      std::to_string(elements) + ", gp 1 … 4, as in gauss.csv)";
+  if (g.is_string()) {
+    const std::string t = g.get<std::string>();
+    if (t == "band")
+      s.points = MacroOutputSettings::Points::Band;
+    else if (t == "all")
+      s.points = MacroOutputSettings::Points::All;
+    else if (t == "none")
+      s.points = MacroOutputSettings::Points::None;
+    else
+      v.fail("gauss", shapes + ", got \"" + t + "\"");
+  } else if (g.is_array()) {
+    s.points = MacroOutputSettings::Points::List;
+    for (const auto& e : g) {
+      if (!e.is_string()) v.fail("gauss", shapes);
+      const std::string t = e.get<std::string>();
+      int el = 0, gp = 0;
+      char tail = 0;
+      if (std::sscanf(t.c_str(), "%d:%d%c", &el, &gp, &tail) != 2 || el < 1 || el > elements ||
+          gp < 1 || gp > 4)
+        v.fail("gauss", "entry \"" + t + "\" out of range: " + shapes);
+      s.gauss.push_back(4 * (el - 1) + (gp - 1));
+    }
+    std::sort(s.gauss.begin(), s.gauss.end());
+    s.gauss.erase(std::unique(s.gauss.begin(), s.gauss.end()), s.gauss.end());
+  } else if (!g.is_null()) {
+    v.fail("gauss", shapes);
+  }
+  if (s.points != MacroOutputSettings::Points::None && s.eps11.empty())
+    v.fail("eps11", "is needed with gauss: the strains (fractions in [0, 0.5]) of the snapshots");
+  v.finish();
+  return s;
+}
+
+MacroOutputRecorder::MacroOutputRecorder(MacroOutputSettings settings, std::string out_dir)
+    : s_(std::move(settings)), dir_(std::move(out_dir)), done_(s_.eps11.size(), false) {}
+
+void MacroOutputRecorder::resume(const fem::BiaxialRun& run) {
+  const int step = run.fem.step;
+  fabric_rows_ = rows_up_to(fs::path(dir_) / "fabric.csv", step, 0);
+  fabric_step_ = step;
+  index_rows_ = rows_up_to(fs::path(dir_) / "ve" / "index.csv", step, 1);
+  const double now = run.history.empty() ? 0.0 : run.history.back().eps11;
+  for (std::size_t k = 0; k < s_.eps11.size(); ++k) done_[k] = now >= s_.eps11[k] - 1e-12;
+}
+
+void MacroOutputRecorder::after_step(const fem::BiaxialRun& run, const fem::Material& material) {
+  const auto* dem = dynamic_cast<const DemMaterial*>(&material);
+  if (!dem || dir_.empty()) return;
+  const int step = run.fem.step;
+  const double eps11 = run.history.empty() ? 0.0 : run.history.back().eps11;
+  // Fabric at the Gauss output steps (biaxial_run has just written them; step 0
+  // is recorded before biaxial_run starts).
+  const bool gauss_output = step == 0 || run.output.last_output == step;
+  if (s_.fabric && gauss_output && step > fabric_step_) {
+    std::ostringstream o;
+    o.precision(12);
+    const int np = run.problem.mesh.gauss_count();
+    for (int p = 0; p < np; ++p) {
+      o << step << ',' << eps11 << ',' << p / 4 + 1 << ',' << p % 4 + 1;
+      for (int b : contact_normal_histogram(dem->committed(p))) o << ',' << b;
+      o << '\n';
+    }
+    fabric_rows_ += o.str();
+    fabric_step_ = step;
+  }
+  for (std::size_t k = 0; k < s_.eps11.size(); ++k)
+    if (!done_[k] && eps11 >= s_.eps11[k] - 1e-12) {
+      if (s_.snapshots()) write_snapshots(run, material, s_.eps11[k]);
+      done_[k] = true;
+    }
+}
+
+void MacroOutputRecorder::write_snapshots(const fem::BiaxialRun& run, const fem::Material& material,
+                                          double target) {
+  const auto& dem = dynamic_cast<const DemMaterial&>(material);
+  const fem::Mesh& mesh = run.problem.mesh;
+  const int ne = mesh.element_count();
+  // The band at this step, from the Gauss records (the same criterion as the report).
+  const std::vector<fem::GaussRecord> g = fem::biaxial_gauss_records(run, material);
+  std::vector<Vec2> gp_x;
+  std::vector<double> gp_value;
+  for (const fem::GaussRecord& r : g) {
+    gp_x.emplace_back(r.x, r.y);
+    gp_value.push_back(r.eps_invariant);
+  }
+  std::vector<std::array<std::int32_t, 8>> conn;
+  for (const auto& e : mesh.elements) {
+    std::array<std::int32_t, 8> c;
+    for (std::size_t k = 0; k < 8; ++k) c[k] = e[k];
+    conn.push_back(c);
+  }
+  const analysis::Band band =
+      analysis::detect_band_on_mesh(run.fem.x, conn, gp_x, gp_value, s_.band_k);
+  std::vector<bool> in_band(static_cast<std::size_t>(ne), false);
+  for (int e : band.elements) in_band[static_cast<std::size_t>(e)] = true;
+
+  std::vector<int> points;
+  switch (s_.points) {
+    case MacroOutputSettings::Points::None:
+      return;
+    case MacroOutputSettings::Points::List:
+      points = s_.gauss;
+      break;
+    case MacroOutputSettings::Points::All:
+      for (int p = 0; p < 4 * ne; ++p) points.push_back(p);
+      break;
+    case MacroOutputSettings::Points::Band: {
+      // The band's points, and the least strained point as the outside reference.
+      int calm = 0;
+      for (int p = 0; p < 4 * ne; ++p) {
+        if (in_band[static_cast<std::size_t>(p / 4)]) points.push_back(p);
+        if (g[static_cast<std::size_t>(p)].eps_invariant <
+            g[static_cast<std::size_t>(calm)].eps_invariant)
+          calm = p;
+      }
+      if (!in_band[static_cast<std::size_t>(calm / 4)]) points.push_back(calm);
+      std::sort(points.begin(), points.end());
+      break;
+    }
+  }
+  const fs::path ve = fs::path(dir_) / "ve";
+  std::error_code ec;
+  fs::create_directories(ve, ec);
+  if (ec)
+    throw InputError("macro.output.ve_snapshots: cannot create " + ve.string() + ": " +
+                     ec.message());
+  const double eps11 = run.history.empty() ? 0.0 : run.history.back().eps11;
+  std::ostringstream rows;
+  rows.precision(12);
+  for (int p : points) {
+    char name[96];
+    std::snprintf(name, sizeof name, "ve_eps%.5f_e%d_gp%d.txt", target, p / 4 + 1, p % 4 + 1);
+    save_snapshot(dem.committed(p), (ve / name).string());
+    rows << target << ',' << run.fem.step << ',' << eps11 << ',' << p / 4 + 1 << ',' << p % 4 + 1
+         << ',' << (in_band[static_cast<std::size_t>(p / 4)] ? 1 : 0) << ",ve/" << name << '\n';
+  }
+  index_rows_ += rows.str();
+  AtomicFile index((ve / "index.csv").string());
+  index.stream() << kIndexHeader << index_rows_;
+  index.commit();
+}
+
+void MacroOutputRecorder::flush() const {
+  if (fabric_rows_.empty() || dir_.empty()) return;
+  AtomicFile f((fs::path(dir_) / "fabric.csv").string());
+  f.stream() << fabric_header() << fabric_rows_;
+  f.commit();
+}
+
+void MacroOutputRecorder::finish() const {
+  flush();
+  if (!s_.snapshots()) return;
+  for (std::size_t k = 0; k < s_.eps11.size(); ++k)
+    if (!done_[k])
+      std::fprintf(stderr,
+                   "femxdem: warning: no VE snapshots at eps11 = %g: the run ended before it\n",
+                   s_.eps11[k]);
+}
+
+}  // namespace femxdem
