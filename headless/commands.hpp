@@ -42,6 +42,15 @@ struct RenderOptions {
 };
 int render_command(const RenderOptions& options);
 
+// `femxdem report DIR [DIR...]` (cmd_report.cpp): the paper's figures (PNG)
+// and report.md from finished macro runs; docs/analysis.md.
+struct ReportOptions {
+  std::vector<std::string> dirs;  // output folders (or checkpoint files) of macro runs
+  std::string out;                // folder for the figures and report.md (default: the first DIR)
+  std::vector<double> eps{0.3, 1.15, 6.0};  // ε11 [%] of the maps and VE figures
+};
+int report_command(const ReportOptions& options);
+
 struct PrepareOptions {
   std::string scene;
   std::string out;  // packing file

@@ -59,10 +59,12 @@ FrameLayout check_frame_options(const FramesOptions& o) {
       throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
   }
   if (!l.views.macro && !l.views.ve && !l.views.plots) throw InputError("--frame-views: no view chosen");
-  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"};
+  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22",
+                                        "s11",           "s12",        "beta_deg"};
   if (std::find(std::begin(kFields), std::end(kFields), o.field) == std::end(kFields))
-    throw InputError("--frame-field: '" + o.field +
-                     "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12");
+    throw InputError(
+        "--frame-field: '" + o.field +
+        "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12, beta_deg");
   return l;
 }
 

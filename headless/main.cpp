@@ -1,4 +1,4 @@
-// femxdem: the batch runner. Subcommands: run, render, prepare, bench, scenes.
+// femxdem: the batch runner. Subcommands: run, render, report, prepare, bench, scenes.
 // Exit codes: 0 success, 1 usage, 2 bad input, 3 numerical failure.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
                       "Gauss points whose VE the frames show, ELEMENT:GP (gauss.csv numbering), "
                       "comma-separated (default: the most strained point)")
       ->delimiter(',');
-  run_cmd->add_option("--frame-field", run.frames.field,
-                      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12");
+  run_cmd->add_option(
+      "--frame-field", run.frames.field,
+      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
   run_cmd->add_option("--frame-views", run.frames.views, "Views in a frame: any of macro,ve,plots (default all)");
 
   cli::RenderOptions render;
@@ -60,10 +61,25 @@ int main(int argc, char** argv) {
                          "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
                          "comma-separated (default: the most strained point)")
       ->delimiter(',');
-  render_cmd->add_option("--frame-field", render.frames.field,
-                         "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12");
+  render_cmd->add_option(
+      "--frame-field", render.frames.field,
+      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
   render_cmd->add_option("--frame-views", render.frames.views,
                          "Views in the frame: any of macro,ve,plots (default all)");
+
+  // report: the paper's figures and numbers from finished runs (cmd_report.cpp).
+  cli::ReportOptions report;
+  auto* report_cmd = app.add_subcommand(
+      "report",
+      "fem-biaxial: the paper's figures (PNG) and report.md from finished runs (docs/analysis.md)");
+  report_cmd
+      ->add_option("dirs", report.dirs, "Output folders of macro runs (or their checkpoint files)")
+      ->required();
+  report_cmd->add_option("--out", report.out,
+                         "Folder for the figures and report.md (default: the first DIR)");
+  report_cmd
+      ->add_option("--eps", report.eps, "e11 [%] of the maps and VE figures (default 0.3,1.15,6.0)")
+      ->delimiter(',');
 
   cli::PrepareOptions prep;
   auto* prep_cmd = app.add_subcommand("prepare", "Prepare the scene's VE and write the packing");
@@ -88,6 +104,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*render_cmd) return cli::render_command(render);
+    if (*report_cmd) return cli::report_command(report);
     if (*prep_cmd) return cli::prepare_command(prep);
     if (*dem_cmd) return cli::bench_dem_command(bench_dem);
     if (*macro_cmd) return cli::bench_macro_command(bench_macro);

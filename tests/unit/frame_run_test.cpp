@@ -2,12 +2,12 @@
 // FEM×DEM scene and on the elastic one: snapshot sizes, VEs, histories and the
 // frame set the headless frames draw. No GL.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "femxdem/dem_material.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/macro_scene.hpp"
+#include "femxdem/non_coaxiality.hpp"
 #include "femxdem/scene_registry.hpp"
 
 using namespace femxdem;
@@ -50,7 +50,8 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
   CHECK(s0.step == 0);
   CHECK(s0.history.size() == 1);
   REQUIRE(s0.field_keys.size() == s0.fields.size());
-  CHECK(s0.field_keys == std::vector<std::string>{"eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"});
+  CHECK(s0.field_keys == std::vector<std::string>{"eps_invariant", "void_ratio", "broken_fraction",
+                                                  "s22", "s11", "s12", "beta_deg"});
   for (const auto& f : s0.fields) {
     CAPTURE(f.name);
     CHECK(f.values.size() == np);
@@ -77,6 +78,15 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
     CHECK(s.fields[static_cast<std::size_t>(s22)].values[p] == Approx(1e-3 * t.run.fem.sigma[p](1, 1)));
   const int bf = run_field_index(s, "broken_fraction");
   for (double v : s.fields[static_cast<std::size_t>(bf)].values) CHECK((v >= 0 && v <= 1));
+  // beta: the committed stress against the last step's strain increment sym(ΔF).
+  const int beta = run_field_index(s, "beta_deg");
+  REQUIRE(beta >= 0);
+  for (std::size_t p = 0; p < np; ++p) {
+    const Mat2 dF = t.run.fem.dF_last[p];
+    const Mat2 sig = 0.5 * (t.run.fem.sigma[p] + t.run.fem.sigma[p].transpose());
+    CHECK(s.fields[static_cast<std::size_t>(beta)].values[p] ==
+          Approx(non_coaxiality_deg(sig, 0.5 * (dF + dF.transpose()))).margin(1e-6));
+  }
   // The VE in the snapshot is the material's committed VE of that point.
   const auto* dem = dynamic_cast<const DemMaterial*>(t.material.get());
   REQUIRE(dem);
@@ -125,7 +135,7 @@ TEST_CASE("frame: run snapshot of an elastic scene has no VE and fewer fields", 
   const RunSnapshot s = t.snapshot();
   CHECK_FALSE(s.ve);
   CHECK_FALSE(s.has_ve(0));
-  CHECK(s.field_keys == std::vector<std::string>{"eps_invariant", "s22", "s11", "s12"});
+  CHECK(s.field_keys == std::vector<std::string>{"eps_invariant", "s22", "s11", "s12", "beta_deg"});
   const auto pp = run_point_plots(s, 0);
   CHECK(pp.size() == 1);
   const FrameSet fs = run_frame_set(s, 0, {0});

@@ -133,6 +133,7 @@ MacroFrame build_macro_frame(const MacroInput& in) {
                          colors::gauss_selected, MarkerShape::Diamond});
 
   out.arrows = in.arrows;
+  out.overlay = in.overlay;
   for (const auto& a : out.arrows) {
     out.bounds.include(a.tail);
     out.bounds.include(a.tip);

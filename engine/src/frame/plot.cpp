@@ -64,6 +64,12 @@ PlotLayout plot_layout(const PlotFrame& f, int width, int height) {
   if (l.axes.y1 <= l.axes.y0 + 1) l.axes.y1 = l.axes.y0 + 1;
   const double dx = f.xmax > f.xmin ? f.xmax - f.xmin : 1;
   const double dy = f.ymax > f.ymin ? f.ymax - f.ymin : 1;
+  if (f.equal_aspect) {  // shrink the longer side of the axes, centred
+    const double scale = std::min(l.axes.width() / dx, l.axes.height() / dy);
+    const auto w2 = static_cast<float>(0.5 * scale * dx), h2 = static_cast<float>(0.5 * scale * dy);
+    const float cx = 0.5f * (l.axes.x0 + l.axes.x1), cy = 0.5f * (l.axes.y0 + l.axes.y1);
+    l.axes = {cx - w2, cy - h2, cx + w2, cy + h2};
+  }
   l.xf.sx = l.axes.width() / dx;
   l.xf.tx = l.axes.x0 - l.xf.sx * f.xmin;
   l.xf.sy = -l.axes.height() / dy;

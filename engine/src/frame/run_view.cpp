@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <limits>
 
+#include "femxdem/analysis/fragments.hpp"
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/non_coaxiality.hpp"
 #include "femxdem/ve_measures.hpp"
 
 namespace femxdem::frame {
@@ -124,6 +126,14 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   add("s22", "s22 [kPa]", ColorMap::Viridis, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS22); });
   add("s11", "s11 [kPa]", ColorMap::Viridis, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS11); });
   add("s12", "s12 [kPa]", ColorMap::CoolWarm, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS12); });
+  // β of eqs. 17–19 (as gauss.csv's beta_deg): stress against the last strain increment.
+  add("beta_deg", "non-coaxiality beta [deg]", ColorMap::CoolWarm, [&](std::int32_t p) {
+    const fem::GaussRecord& g = last_[static_cast<std::size_t>(p)];
+    Mat2 sig, de;
+    sig << g.s11, g.s12, g.s12, g.s22;
+    de << g.de11, g.de12, g.de12, g.de22;
+    return non_coaxiality_deg(sig, de);
+  });
 
   out.arrows = biaxial_arrows(out.nodes, 5);
 
@@ -175,8 +185,8 @@ VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp) {
   if (!s.has_ve(gp)) throw InputError("no VE for Gauss point " + std::to_string(gp));
   const VeState& ve = (*s.ve)[static_cast<std::size_t>(gp)];
   VeFrameOptions o;
-  const auto fr = fragmentation(ve).fragment_of_disc;
-  o.fragment.assign(fr.begin(), fr.end());
+  // Stable identities (analysis/fragments.hpp): a fragment keeps its colour as it splits.
+  o.fragment = analysis::fragment_identity(ve);
   if (static_cast<std::size_t>(gp) < s.ve_start_step.size())
     o.broken_since_step = s.ve_start_step[static_cast<std::size_t>(gp)];
   o.title = "VE at " + gauss_point_label(gp);

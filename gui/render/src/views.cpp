@@ -59,6 +59,11 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
       for (std::size_t k = 0; k < p.size(); ++k) p[k] = l.xf.to_pixel(e.points[k]);
       add_polyline(v, p, e.closed, e.width_px, e.color, e.dash_px);
     }
+  for (const auto& e : f.overlay) {
+    std::vector<V2> p(e.points.size());
+    for (std::size_t k = 0; k < p.size(); ++k) p[k] = l.xf.to_pixel(e.points[k]);
+    add_polyline(v, p, e.closed, e.width_px, e.color, e.dash_px);
+  }
   for (const auto& a : f.arrows)
     add_arrow(v, l.xf.to_pixel(a.tail), l.xf.to_pixel(a.tip), a.width_px, a.head_px, a.color);
   if (s.gauss_points)
@@ -135,7 +140,7 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
     const std::size_t n = std::min(se.x.size(), se.y.size());
     std::vector<V2> p;
     auto flush = [&] {
-      add_polyline(v, p, false, 2, se.color);
+      add_polyline(v, p, se.closed, se.width_px, se.color, se.dash_px);
       p.clear();
     };
     for (std::size_t k = 0; k < n; ++k) {
@@ -164,7 +169,12 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
   if (s.text)
     for (const auto& se : f.series) {
       if (se.label.empty()) continue;
-      add_segment(v, {ax0 + 8, ly + 0.5f * th}, {ax0 + 26, ly + 0.5f * th}, 2, se.color, false);
+      if (se.dash_px > 0)
+        add_polyline(v, {{ax0 + 8, ly + 0.5f * th}, {ax0 + 26, ly + 0.5f * th}}, false, se.width_px,
+                     se.color, 0.5f * se.dash_px);
+      else
+        add_segment(v, {ax0 + 8, ly + 0.5f * th}, {ax0 + 26, ly + 0.5f * th}, se.width_px, se.color,
+                    false);
       text(ax0 + 30, ly, se.label);
       ly += th + 2;
     }

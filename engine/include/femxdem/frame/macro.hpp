@@ -31,6 +31,7 @@ struct MacroInput {
   std::vector<Vec2> gauss_points;
   MacroField field;
   std::vector<Arrow> arrows;                // loading arrows (world)
+  std::vector<LineStrip> overlay;           // drawn over the mesh (band outline, stress crosses)
   std::int32_t selected_gp = -1;            // global Gauss-point index, −1 none
   std::string title;
 };
@@ -56,6 +57,7 @@ struct MacroFrame {
   std::vector<LineStrip> edges;   // one closed strip per element through mid-side nodes
   std::vector<Marker> gauss;      // one per Gauss point; the selected one last, highlighted
   std::vector<Arrow> arrows;
+  std::vector<LineStrip> overlay;  // world polylines over the edges (MacroInput::overlay)
   std::string title;
 };
 

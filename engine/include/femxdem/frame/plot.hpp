@@ -13,6 +13,9 @@ struct PlotSeries {
   Rgba color = colors::ink;
   std::vector<double> x, y;
   int current = -1;   // index of the current step, −1 none
+  float width_px = 2;   // line width
+  float dash_px = 0;    // dashed (envelopes) when > 0
+  bool closed = false;  // closed polygon (polar histograms)
 };
 
 struct PlotFrame {
@@ -20,6 +23,7 @@ struct PlotFrame {
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
   std::vector<Tick> xticks, yticks;
   std::vector<PlotSeries> series;
+  bool equal_aspect = false;  // one data unit is as long in x as in y (polar plots)
 };
 
 // Ranges from the data (NaN and inf skipped), widened to tick multiples.

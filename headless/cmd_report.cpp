@@ -1,0 +1,171 @@
+// `femxdem report DIR [DIR...] [--out OUT] [--eps 0.3,1.15,6.0]`: the paper's
+// figures as PNG (drawn headless with the explorer's renderer) and
+// OUT/report.md with the measured numbers (docs/analysis.md).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "commands.hpp"
+#include "femxdem/analysis/run_data.hpp"
+#include "femxdem/atomic_file.hpp"
+#include "femxdem/error.hpp"
+#include "report.hpp"
+#ifdef FEMXDEM_HAVE_OFFSCREEN
+#include "femxdem/offscreen/offscreen.hpp"
+#endif
+
+namespace femxdem::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double v, const char* f = "%.4g") {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// Draws a figure's panels on a grid; false and *error if it cannot.
+bool draw(const Figure& f, const std::string& path, std::string* error) {
+#ifdef FEMXDEM_HAVE_OFFSCREEN
+  try {
+    const int cols = std::max(1, f.cols);
+    const int rows = (static_cast<int>(f.panels.size()) + cols - 1) / cols;
+    render::Image canvas(cols * f.panel_w, rows * f.panel_h);
+    for (std::size_t k = 0; k < f.panels.size(); ++k) {
+      const int c = static_cast<int>(k) % cols, r = static_cast<int>(k) / cols;
+      const render::Image img = std::visit(
+          [&](const auto& view) { return offscreen::render_view(view, f.panel_w, f.panel_h); },
+          f.panels[k]);
+      canvas.blit(img, c * f.panel_w, r * f.panel_h);
+    }
+    return render::write_png(canvas, path, error);
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+#else
+  (void)f;
+  (void)path;
+  if (error) *error = "this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)";
+  return false;
+#endif
+}
+
+// Per output step: the band's element count, angle and width (band.csv).
+void write_band_csv(const analysis::RunData& r, const fs::path& path) {
+  AtomicFile f(path.string());
+  f.stream().precision(10);
+  f.stream() << "step,eps11,band_elements,angle_deg,width,length,threshold\n";
+  for (std::size_t s = 0; s < r.steps.size(); ++s) {
+    const analysis::Band b = analysis::band_at(r, s);
+    f.stream() << r.steps[s] << ',' << r.step_eps11[s] << ',' << b.elements.size() << ','
+               << b.angle_deg << ',' << b.width << ',' << b.length << ',' << b.threshold << '\n';
+  }
+  f.commit();
+}
+
+std::string element_list(const std::vector<int>& els) {
+  std::string s;
+  for (int e : els) s += (s.empty() ? "" : ", ") + std::to_string(e + 1);
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+int report_command(const ReportOptions& o) {
+  if (o.dirs.empty()) throw InputError("report: give at least one run folder");
+  for (double e : o.eps)
+    if (!std::isfinite(e) || e < 0 || e > 50)
+      throw InputError("--eps: e11 values are in percent, in [0, 50]; got " + std::to_string(e));
+  std::vector<analysis::RunData> runs;
+  std::vector<std::string> labels;
+  for (const auto& d : o.dirs) {
+    runs.push_back(analysis::load_run(d));
+    labels.push_back(fs::path(runs.back().dir).filename().string());
+  }
+  const fs::path out = o.out.empty() ? fs::path(runs.front().dir) : fs::path(o.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError("--out " + out.string() + ": cannot create: " + ec.message());
+
+  const analysis::RunData& r = runs.front();
+  const RunNumbers n = compute_numbers(r);
+  const std::vector<Figure> figs = build_figures(runs, labels, n, o.eps);
+  if (n.has_gauss) write_band_csv(r, out / "band.csv");
+
+  std::ostringstream md;
+  md << "# femxdem report: " << labels.front() << "\n\n";
+  md << "Run folder" << (runs.size() > 1 ? "s" : "") << ":";
+  for (const auto& x : runs) md << " `" << x.dir << "`";
+  md << ". Definitions and how to read each figure: docs/analysis.md.\n\n";
+  md << "## Numbers (" << labels.front() << ")\n\n| quantity | value |\n|---|---|\n";
+  md << "| peak q/sigma3 | " << num(n.peak.q_over_sigma3, "%.6g") << " |\n";
+  md << "| e11 at peak [%] | " << num(100 * n.peak.eps11) << " |\n";
+  md << "| plateau q/sigma3 (mean over the last 20 % of the loading) | " << num(n.plateau)
+     << " |\n";
+  md << "| max dilatancy angle psi [deg] (sin psi = -de_v/dgamma, 5-row window) | "
+     << num(n.max_dilatancy_deg) << " at e11 = " << num(100 * n.dilatancy_eps11) << " % |\n";
+  if (n.has_gauss) {
+    md << "| shear band at e11 = " << num(100 * n.band_eps11)
+       << " % (invariant > mean + 1 std) | elements " << element_list(n.band.elements) << " |\n";
+    md << "| band angle from horizontal [deg] | " << num(n.band.angle_deg) << " |\n";
+    md << "| band width [m] (area / length) | " << num(n.band.width) << " |\n";
+    md << "| beta range in the band before / after the peak [deg] | " << num(n.beta_pre_min)
+       << " … " << num(n.beta_pre_max) << " / " << num(n.beta_post_min) << " … "
+       << num(n.beta_post_max) << " |\n";
+    md << "| beta range outside the band before / after the peak [deg] | "
+       << num(n.beta_out_pre_min) << " … " << num(n.beta_out_pre_max) << " / "
+       << num(n.beta_out_post_min) << " … " << num(n.beta_out_post_max) << " |\n";
+    md << "| representative elements (most / least strained at the end) | EL" << n.in_element + 1
+       << " / EL" << n.out_element + 1 << " |\n";
+  }
+  if (n.has_dem) {
+    md << "| void ratio in the band, initial → final (jump) | " << num(n.void_in0) << " → "
+       << num(n.void_in1) << " (" << num(n.void_in1 - n.void_in0) << ") |\n";
+    md << "| void ratio outside the band, initial → final (jump) | " << num(n.void_out0) << " → "
+       << num(n.void_out1) << " (" << num(n.void_out1 - n.void_out0) << ") |\n";
+    md << "| e11 at which every bond in the band is broken [%] | "
+       << (n.bonds_gone_eps11 >= 0 ? num(100 * n.bonds_gone_eps11)
+                                   : "not reached (" + num(n.bonds_left_percent, "%.1f") +
+                                         " % of the bonds intact at the end)")
+       << " |\n";
+  }
+  if (runs.size() > 1) {
+    md << "\n## All runs\n\n| run | peak q/sigma3 | e11 at peak [%] | plateau | max psi [deg] "
+          "|\n|---|---|---|---|---|\n";
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const RunNumbers m = compute_numbers(runs[k]);
+      md << "| " << labels[k] << " | " << num(m.peak.q_over_sigma3, "%.6g") << " | "
+         << num(100 * m.peak.eps11) << " | " << num(m.plateau) << " | " << num(m.max_dilatancy_deg)
+         << " |\n";
+    }
+  }
+  if (n.has_gauss) md << "\nThe band at every output step: [band.csv](band.csv).\n";
+  md << "\n## Figures\n\n";
+  int drawn = 0;
+  for (const Figure& f : figs) {
+    std::string why = f.skipped;
+    if (why.empty()) {
+      std::string err;
+      if (draw(f, (out / f.file).string(), &err)) {
+        ++drawn;
+        md << "### " << f.caption << "\n\n![" << f.file << "](" << f.file << ")\n\n";
+        continue;
+      }
+      why = "could not be drawn: " + err;
+    }
+    md << "### " << f.caption << "\n\nSkipped: " << why << ".\n\n";
+    std::fprintf(stderr, "femxdem: report: %s skipped: %s\n", f.file.c_str(), why.c_str());
+  }
+  AtomicFile report((out / "report.md").string());
+  report.stream() << md.str();
+  report.commit();
+  std::printf("report: %s (%d figures)\n", (out / "report.md").string().c_str(), drawn);
+  return 0;
+}
+
+}  // namespace femxdem::cli

@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# `femxdem report` on a tiny run with VE snapshots: every figure is written
+# and non-trivial, report.md's peak q/σ3 is the maximum of macro.csv's
+# q_over_sigma3 column, and a run without snapshots skips Fig. 7/17 with a
+# line in report.md instead of failing. Bad report input exits with code 2.
+set -eu
+export GALLIUM_DRIVER=llvmpipe
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+"$bin" run femxdem-tiny --out "$work/run" \
+  --set 'macro.output.ve_snapshots={"gauss":"band","eps11":[0.0005,0.0015]}' >"$work/run.log" 2>&1 ||
+  { cat "$work/run.log"; fail "run"; }
+[ -s "$work/run/fabric.csv" ] || fail "fabric.csv missing"
+[ -s "$work/run/ve/index.csv" ] || fail "ve/index.csv missing"
+# 4 output steps × 32 Gauss points of histograms, each contact counted twice.
+[ "$(tail -n +2 "$work/run/fabric.csv" | wc -l)" -eq 128 ] || fail "fabric.csv rows"
+awk -F, 'NR>1 { s = 0; for (i = 5; i <= NF; ++i) s += $i; if (s % 2) { print "odd histogram total"; bad = 1 } }
+         END { exit bad }' "$work/run/fabric.csv" || fail "fabric.csv histograms"
+# "band": at each strain, the band's points (whole elements) and one outside reference point.
+idx="$work/run/ve/index.csv"
+for t in 0.0005 0.0015; do
+  inside=$(awk -F, -v t=$t 'NR>1 && $1 == t && $6 == 1' "$idx" | wc -l)
+  outside=$(awk -F, -v t=$t 'NR>1 && $1 == t && $6 == 0' "$idx" | wc -l)
+  [ "$outside" -eq 1 ] || fail "eps $t: $outside outside reference points"
+  [ $((inside % 4)) -eq 0 ] || fail "eps $t: $inside band points, not whole elements"
+done
+for f in $(tail -n +2 "$idx" | cut -d, -f7); do
+  grep -q '^contacts ' "$work/run/$f" || fail "$f: snapshot without contacts"
+done
+
+"$bin" report "$work/run" --eps 0.05,0.15 >"$work/report.log" 2>&1 || { cat "$work/report.log"; fail "report"; }
+md="$work/run/report.md"
+[ -s "$md" ] || fail "report.md missing"
+peak=$(awk -F, 'NR==1 { for (i = 1; i <= NF; ++i) if ($i == "q_over_sigma3") c = i; next }
+                NR==2 || $c > m { m = $c } END { printf "%.6g", m }' "$work/run/macro.csv")
+grep -q "^| peak q/sigma3 | $peak |" "$md" || { grep peak "$md"; fail "peak q/sigma3 is not $peak"; }
+figures="fig05_response fig06_strain_invariant fig07_ve fig09_principal_stress fig10_beta_in_out
+         fig11_beta_band fig12_void_ratio fig13_fabric fig14_contacts fig16_cracking fig17_fragments"
+if grep -q "built without the renderer" "$md"; then
+  echo "renderer not built: figures not checked"
+else
+  for f in $figures; do
+    png="$work/run/$f.png"
+    [ -s "$png" ] || fail "$f.png missing"
+    # Non-trivial: a real PNG, and not a blank canvas (compresses to more than 4 KB).
+    [ "$(head -c 8 "$png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$f.png is not a PNG"
+    [ "$(stat -c %s "$png")" -gt 4000 ] || fail "$f.png is nearly empty"
+    grep -q "($f.png)" "$md" || fail "$f.png not linked from report.md"
+  done
+fi
+grep -q "Skipped" "$md" && { grep Skipped "$md"; fail "a figure was skipped with snapshots present"; }
+
+# Without snapshots and fabric: Fig. 7, 13 and 17 are skipped, clearly, not a crash.
+"$bin" run femxdem-tiny --out "$work/bare" --set macro.output.fabric=false >"$work/bare.log" 2>&1 || fail "bare run"
+"$bin" report "$work/bare" "$work/run" --out "$work/cmp" --eps 0.1 >"$work/cmp.log" 2>&1 || { cat "$work/cmp.log"; fail "report of a bare run"; }
+for f in fig07_ve fig13_fabric fig17_fragments; do
+  [ ! -e "$work/cmp/$f.png" ] || fail "$f.png drawn without its data"
+done
+[ "$(grep -c '^Skipped: no ' "$work/cmp/report.md")" -eq 3 ] || { cat "$work/cmp/report.md"; fail "skip lines"; }
+grep -q "## All runs" "$work/cmp/report.md" || fail "two runs not compared"
+
+# Stopped after a checkpoint and resumed: fabric.csv and the snapshots come out the same.
+snap='macro.output.ve_snapshots={"gauss":"band","eps11":[0.0005,0.0015]}'
+set +e
+"$bin" run femxdem-tiny --out "$work/cut" --set "$snap" --checkpoint-every 1 --stop-after-steps 2 >/dev/null 2>&1
+set -e
+"$bin" run femxdem-tiny --out "$work/cut" --set "$snap" --checkpoint-every 1 --resume "$work/cut/checkpoint.bin" \
+  >"$work/cut.log" 2>&1 || { cat "$work/cut.log"; fail "resume"; }
+cmp "$work/run/fabric.csv" "$work/cut/fabric.csv" || fail "fabric.csv differs after a resume"
+cmp "$work/run/ve/index.csv" "$work/cut/ve/index.csv" || fail "ve/index.csv differs after a resume"
+for f in $(tail -n +2 "$idx" | cut -d, -f7); do cmp "$work/run/$f" "$work/cut/$f" || fail "$f differs after a resume"; done
+
+set +e
+"$bin" report "$work/nothing" >/dev/null 2>"$work/err"; code=$?
+set -e
+[ $code -eq 2 ] || fail "missing folder: exit $code"
+grep -q "macro.csv" "$work/err" || fail "missing folder: message"
+"$bin" run femxdem-tiny --out "$work/bad" --set 'macro.output.ve_snapshots={"gauss":["9:1"],"eps11":[0.001]}' \
+  >/dev/null 2>"$work/err2" && fail "bad gauss accepted"
+grep -q "macro.output.ve_snapshots.gauss" "$work/err2" || { cat "$work/err2"; fail "bad gauss: message"; }
+echo "report: all passed"
