@@ -21,6 +21,8 @@
 #include <optional>
 #include <string>
 
+#include "analysis_controls.hpp"
+#include "analysis_overlay.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/frame/macro.hpp"
 #include "femxdem/frame/pick.hpp"
@@ -239,7 +241,7 @@ int main(int argc, char** argv) {
   {
     render::Renderer renderer;
     render::Target macro_t, ve_t;
-    std::array<render::Target, 4> plot_t;
+    std::array<render::Target, 6> plot_t;
     ViewKey macro_k, ve_k, plot_k;
     // Frame data, rebuilt only when the snapshot, field or selection changes.
     ViewKey macro_fk, ve_fk, plot_fk;
@@ -255,6 +257,7 @@ int main(int argc, char** argv) {
     if (opt.play) sim.post({K::Play});
     explorer::SimSnapshot snap;
     int field = 0;
+    explorer::AnalysisOverlay analysis;  // band outline, polar histogram (analysis_overlay.hpp)
     float run_to = 3.0f;
     bool shot = false, ready_logged = false, layout_logged = false, macro_shot_done = false;
     std::int32_t ve_logged = -2;
@@ -270,6 +273,7 @@ int main(int argc, char** argv) {
       const bool last_frame = g_quit.load();  // signalled: draw once more, then leave
       if (opt.quit_after > 0 && seconds() > opt.quit_after) break;
       sim.latest(snap);  // a copy under the snapshot mutex; VEs and history are shared
+      analysis.observe(snap);
       const bool have_run = !snap.gauss_points.empty();
       if (have_run && !ready_logged) {
         log.write("ready scene=%s gauss=%zu", snap.scene.c_str(), snap.gauss_count());
@@ -322,6 +326,8 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < snap.fields.size(); ++k)
         ImGui::RadioButton(snap.fields[k].name.c_str(), &field, static_cast<int>(k));
       ImGui::Separator();
+      explorer::analysis_controls(analysis, snap);
+      ImGui::Separator();
       if (ImGui::Button("Screenshot")) shot = true;
       if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
       ImGui::Separator();
@@ -338,10 +344,13 @@ int main(int argc, char** argv) {
       if (have_run) {
         const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
         const int vw = static_cast<int>(sz.x), vh = static_cast<int>(sz.y);
-        const ViewKey fkey{snap.version, field, selected, 0, 0};
+        const ViewKey fkey{snap.version, field, selected, analysis.key(), 0};
         if (!(fkey == macro_fk)) {
-          mf = frame::build_macro_frame(frame::run_macro_input(snap, field, selected));
+          frame::MacroInput in = frame::run_macro_input(snap, field, selected);
+          analysis.decorate(snap, in);
+          mf = frame::build_macro_frame(in);
           macro_fk = fkey;
+          macro_k = {};  // new frame data: draw again
         }
         const ViewKey key{snap.version, field, selected, vw, vh};
         if (!(key == macro_k)) {
@@ -421,17 +430,21 @@ int main(int argc, char** argv) {
       ImGui::SetNextWindowSize(ImVec2(right_w, H - ve_h));
       ImGui::Begin("Plots", nullptr, fixed);
       if (have_run) {
-        const ViewKey fkey{snap.version, selected, 0, 0, 0};
+        const ViewKey fkey{snap.version, selected, analysis.key(), 0, 0};
         if (!(fkey == plot_fk)) {
           plots.clear();
           plots.push_back(frame::run_global_plot(snap));
           for (auto& p : frame::run_point_plots(snap, selected)) plots.push_back(std::move(p));
+          if (auto polar = analysis.polar(snap, selected)) plots.push_back(std::move(*polar));
           plot_fk = fkey;
+          plot_k = {};
         }
         const ImVec2 avail = ImGui::GetContentRegionAvail();
         const float sp = ImGui::GetStyle().ItemSpacing.x;
-        const bool grid = plots.size() > 1;
-        const ImVec2 cell = view_size(grid ? ImVec2(0.5f * (avail.x - sp), 0.5f * (avail.y - sp)) : avail);
+        const int cols = plots.size() > 4 ? 3 : (plots.size() > 1 ? 2 : 1);
+        const int rows = (static_cast<int>(plots.size()) + cols - 1) / cols;
+        const ImVec2 cell = view_size(
+            ImVec2((avail.x - (cols - 1) * sp) / cols, (avail.y - (rows - 1) * sp) / rows));
         const ViewKey key{snap.version, selected, static_cast<int>(plots.size()), static_cast<int>(cell.x),
                           static_cast<int>(cell.y)};
         const bool redraw = !(key == plot_k);
@@ -440,7 +453,7 @@ int main(int argc, char** argv) {
             plot_t[k].ensure(key.w, key.h, 4);
             renderer.render(plots[k], plot_t[k]);
           }
-          if (k % 2 == 1) ImGui::SameLine();
+          if (k % static_cast<std::size_t>(cols) != 0) ImGui::SameLine();
           show_target(plot_t[k]);
         }
         plot_k = key;
