@@ -94,7 +94,11 @@ int report_command(const ReportOptions& o) {
 
   const analysis::RunData& r = runs.front();
   const RunNumbers n = compute_numbers(r);
-  const std::vector<Figure> figs = build_figures(runs, labels, n, o.eps);
+  std::vector<Figure> figs = build_figures(runs, labels, n, o.eps);
+  for (Figure& f : figs) {  // --panel-scale
+    f.panel_w = static_cast<int>(std::lround(f.panel_w * o.panel_scale));
+    f.panel_h = static_cast<int>(std::lround(f.panel_h * o.panel_scale));
+  }
   if (n.has_gauss) write_band_csv(r, out / "band.csv");
 
   std::ostringstream md;

@@ -48,6 +48,7 @@ struct ReportOptions {
   std::vector<std::string> dirs;  // output folders (or checkpoint files) of macro runs
   std::string out;                // folder for the figures and report.md (default: the first DIR)
   std::vector<double> eps{0.3, 1.15, 6.0};  // ε11 [%] of the maps and VE figures
+  double panel_scale = 1.0;        // panel size factor (smaller files, e.g. for docs)
 };
 int report_command(const ReportOptions& options);
 

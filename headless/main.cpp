@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
   report_cmd
       ->add_option("--eps", report.eps, "e11 [%] of the maps and VE figures (default 0.3,1.15,6.0)")
       ->delimiter(',');
+  report_cmd->add_option("--panel-scale", report.panel_scale, "Panel size factor (default 1)")
+      ->check(CLI::Range(0.5, 3.0));
 
   cli::PrepareOptions prep;
   auto* prep_cmd = app.add_subcommand("prepare", "Prepare the scene's VE and write the packing");

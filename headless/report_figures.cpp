@@ -439,20 +439,21 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
       targets.push_back(best);
   }
   Figure f7 = figure("fig07_ve.png",
-                     "Fig. 7: VEs inside (top) and outside (bottom) the band: force chains (width "
+                     "Fig. 7: VEs inside (left) and outside (right) the band, one row per strain: "
+                     "force chains (width "
                      "~ normal force; red strong, "
                      "blue weak bond, green cohesionless), broken bonds as grey crosses",
-                     std::max<int>(1, static_cast<int>(targets.size())), 330, 360);
+                     2, 380, 380);
   Figure f17 = figure("fig17_fragments.png",
                       "Fig. 17: meso-grain fragments (one colour per fragment, stable across "
-                      "strains), released grains white",
-                      std::max<int>(1, static_cast<int>(targets.size())), 330, 360);
+                      "strains), released grains white; inside (left) and outside (right) the band",
+                      2, 380, 380);
   if (targets.empty()) {
     f7.skipped = f17.skipped =
         "no VE snapshots in " + r.dir + "/ve (set macro.output.ve_snapshots)";
   } else {
-    for (bool in : {true, false})
-      for (double t : targets) {
+    for (double t : targets)
+      for (bool in : {true, false}) {
         const analysis::SnapshotEntry* pick = nullptr;
         const int prefer = in ? n.in_element : n.out_element;
         for (const auto& sn : r.snapshots)
@@ -467,16 +468,17 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
           continue;
         }
         const VeState st = load_snapshot(pick->file);
-        const std::string title = el(pick->element - 1) + " gp " + std::to_string(pick->gp) + ", " +
-                                  (in ? "band" : "outside") +
-                                  fmt(", e11 %.2f %%", 100 * pick->eps11);
+        const std::string point = el(pick->element - 1) + " gp" + std::to_string(pick->gp);
+        const std::string title =
+            point + (in ? " band " : " outside ") + fmt("%.2f %%", 100 * pick->eps11);
         frame::VeFrameOptions o;
         o.title = title;
         f7.panels.emplace_back(frame::build_ve_frame(st, o));
         o.fragment = analysis::fragment_identity(st);
         const analysis::FragmentCensus c = analysis::census(o.fragment, st.discs.cluster);
-        o.title = title + ": " + std::to_string(c.fragments) + " fragments, " +
+        o.title = point + ": " + std::to_string(c.fragments) + " fragments, " +
                   std::to_string(c.released) + " released";
+        o.periodic_images = false;  // each fragment once
         frame::VeFrame v = frame::build_ve_frame(st, o);
         v.contacts.clear();  // the fragments' colours, unhidden
         f17.panels.emplace_back(std::move(v));
