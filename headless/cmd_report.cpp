@@ -1,6 +1,7 @@
 // `femxdem report DIR [DIR...] [--out OUT] [--eps 0.3,1.15,6.0]`: the paper's
 // figures as PNG (drawn headless with the explorer's renderer) and
 // OUT/report.md with the measured numbers (docs/analysis.md).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -87,6 +88,10 @@ int report_command(const ReportOptions& o) {
     runs.push_back(analysis::load_run(d));
     labels.push_back(fs::path(runs.back().dir).filename().string());
   }
+  // Runs in folders of the same name are told apart by their whole path.
+  const std::vector<std::string> names = labels;
+  for (std::size_t k = 0; k < labels.size(); ++k)
+    if (std::count(names.begin(), names.end(), names[k]) > 1) labels[k] = runs[k].dir;
   const fs::path out = o.out.empty() ? fs::path(runs.front().dir) : fs::path(o.out);
   std::error_code ec;
   fs::create_directories(out, ec);
