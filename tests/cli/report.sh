@@ -49,8 +49,8 @@ else
     [ "$(stat -c %s "$png")" -gt 4000 ] || fail "$f.png is nearly empty"
     grep -q "($f.png)" "$md" || fail "$f.png not linked from report.md"
   done
+  grep -q "Skipped" "$md" && { grep Skipped "$md"; fail "a figure was skipped with snapshots present"; }
 fi
-grep -q "Skipped" "$md" && { grep Skipped "$md"; fail "a figure was skipped with snapshots present"; }
 
 # Without snapshots and fabric: Fig. 7, 13 and 17 are skipped, clearly, not a crash.
 "$bin" run femxdem-tiny --out "$work/bare" --set macro.output.fabric=false >"$work/bare.log" 2>&1 || fail "bare run"
