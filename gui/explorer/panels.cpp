@@ -7,6 +7,7 @@
 
 #include "femxdem/frame/pick.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "analysis_controls.hpp"
 #include "preset_selector.hpp"
 
 namespace femxdem::explorer {
@@ -58,6 +59,7 @@ void ExplorerPanels::log_snapshot(const SimSnapshot& snap) {
 
 void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps, int frame) {
   log_snapshot(snap);
+  analysis_.observe(snap);
   if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
   const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
@@ -95,6 +97,8 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   for (std::size_t k = 0; k < snap.fields.size(); ++k)
     ImGui::RadioButton(snap.fields[k].name.c_str(), &field_, static_cast<int>(k));
   ImGui::Separator();
+  analysis_controls(analysis_, snap);
+  ImGui::Separator();
   if (opt_.screenshot_button && ImGui::Button("Screenshot")) shot_ = true;
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
@@ -120,10 +124,13 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   }
   const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
   const int vw = static_cast<int>(sz.x), vh = static_cast<int>(sz.y);
-  const ViewKey fkey{snap.version, field_, selected_, 0, 0};
+  const ViewKey fkey{snap.version, field_, selected_, analysis_.key(), 0};
   if (!(fkey == macro_fk_)) {
-    mf_ = frame::build_macro_frame(frame::run_macro_input(snap, field_, selected_));
+    frame::MacroInput in = frame::run_macro_input(snap, field_, selected_);
+    analysis_.decorate(snap, in);
+    mf_ = frame::build_macro_frame(in);
     macro_fk_ = fkey;
+    macro_k_ = {};  // new frame data: draw again
   }
   const ViewKey key{snap.version, field_, selected_, vw, vh};
   if (!(key == macro_k_)) {
@@ -202,24 +209,28 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
   ImGui::End();
 }
 
-// The global response, and the selected point's history (2 × 2).
+// The global response, the selected point's history and polar histogram
+// (2 or 3 columns).
 void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, y));
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Plots", nullptr, kFixed);
   if (!snap.gauss_points.empty()) {
-    const ViewKey fkey{snap.version, selected_, 0, 0, 0};
+    const ViewKey fkey{snap.version, selected_, analysis_.key(), 0, 0};
     if (!(fkey == plot_fk_)) {
       plots_.clear();
       plots_.push_back(frame::run_global_plot(snap));
       for (auto& p : frame::run_point_plots(snap, selected_)) plots_.push_back(std::move(p));
+      if (auto polar = analysis_.polar(snap, selected_)) plots_.push_back(std::move(*polar));
       plot_fk_ = fkey;
+      plot_k_ = {};
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float sp = ImGui::GetStyle().ItemSpacing.x;
-    const bool grid = plots_.size() > 1;
-    const ImVec2 cell =
-        view_size(grid ? ImVec2(0.5f * (avail.x - sp), 0.5f * (avail.y - sp)) : avail);
+    const int cols = plots_.size() > 4 ? 3 : (plots_.size() > 1 ? 2 : 1);
+    const int rows = (static_cast<int>(plots_.size()) + cols - 1) / cols;
+    const ImVec2 cell = view_size(
+        ImVec2((avail.x - (cols - 1) * sp) / cols, (avail.y - (rows - 1) * sp) / rows));
     const ViewKey key{snap.version, selected_, static_cast<int>(plots_.size()),
                       static_cast<int>(cell.x), static_cast<int>(cell.y)};
     const bool redraw = !(key == plot_k_);
@@ -228,7 +239,7 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
         plot_t_[k].ensure(key.w, key.h, 4);
         renderer_.render(plots_[k], plot_t_[k]);
       }
-      if (k % 2 == 1) ImGui::SameLine();
+      if (k % static_cast<std::size_t>(cols) != 0) ImGui::SameLine();
       show_target(plot_t_[k]);
     }
     plot_k_ = key;

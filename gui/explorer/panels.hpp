@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis_overlay.hpp"
 #include "event_log.hpp"
 #include "femxdem/frame/macro.hpp"
 #include "femxdem/frame/plot.hpp"
@@ -67,10 +68,11 @@ class ExplorerPanels {
   PanelOptions opt_;
   render::Renderer renderer_;
   render::Target macro_t_, ve_t_;
-  std::array<render::Target, 4> plot_t_;
+  std::array<render::Target, 6> plot_t_;
   ViewKey macro_k_, ve_k_, plot_k_;
   // Frame data, rebuilt only when the snapshot, field or selection changes.
   ViewKey macro_fk_, ve_fk_, plot_fk_;
+  AnalysisOverlay analysis_;  // band outline, polar histogram (analysis_overlay.hpp)
   frame::MacroFrame mf_;
   std::optional<frame::VeFrame> vf_;
   std::vector<frame::PlotFrame> plots_;

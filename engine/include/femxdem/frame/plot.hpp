@@ -16,6 +16,9 @@ struct PlotSeries {
   bool line = true;   // join the points (false: markers only, a scatter plot)
   float marker_px = 0;  // > 0: a disc of this diameter [px] at every point
   std::vector<std::string> point_labels{};  // text beside each marker ([points] or empty)
+  float width_px = 2;   // line width
+  float dash_px = 0;    // dashed (envelopes) when > 0
+  bool closed = false;  // closed polygon (polar histograms)
 };
 
 struct PlotFrame {
@@ -23,6 +26,7 @@ struct PlotFrame {
   double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
   std::vector<Tick> xticks, yticks;
   std::vector<PlotSeries> series;
+  bool equal_aspect = false;  // one data unit is as long in x as in y (polar plots)
 };
 
 // Ranges from the data (NaN and inf skipped), widened to tick multiples.
