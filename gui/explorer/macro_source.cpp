@@ -1,13 +1,15 @@
 #include "macro_source.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 #include "femxdem/error.hpp"
 #include "femxdem/presets.hpp"
 
 namespace femxdem::explorer {
 
-MacroSource::MacroSource(const LoadedScene& scene) : loaded_(scene), scene_(parse_macro_scene(scene)) {}
+MacroSource::MacroSource(const LoadedScene& scene)
+    : loaded_(scene), scene_(parse_macro_scene(scene)) {}
 
 void MacroSource::set_preset(const std::string& name) {
   LoadedScene s = loaded_;
@@ -15,15 +17,18 @@ void MacroSource::set_preset(const std::string& name) {
   MacroScene parsed = parse_macro_scene(s);  // a bad combination is refused here, not at reset
   preset_ = name;
   pending_ = std::move(parsed);
-  message_ = "preset " + (name.empty() ? std::string("(scene's own)") : name) + ": applies on Reset";
+  message_ =
+      "preset " + (name.empty() ? std::string("(scene's own)") : name) + ": applies on Reset";
 }
 
 std::unique_ptr<MacroSource> MacroSource::from_name(const std::string& name_or_path) {
   const LoadedScene loaded = load_scene(name_or_path);
   const std::string kind = loaded.json.value("kind", std::string("ve-biaxial"));
   if (kind != "fem-biaxial")
-    throw InputError(loaded.where + ": the explorer shows macro scenes (\"kind\": \"fem-biaxial\"), "
-                     "this one is \"" + kind + "\"");
+    throw InputError(loaded.where +
+                     ": the explorer shows macro scenes (\"kind\": \"fem-biaxial\"), "
+                     "this one is \"" +
+                     kind + "\"");
   return std::make_unique<MacroSource>(loaded);
 }
 
@@ -55,7 +60,8 @@ bool MacroSource::step() {
   last_iterations_ = 0;
   for (std::size_t k = rows; k < run_->history.size(); ++k)
     last_iterations_ += run_->history[k].newton_iterations;
-  last_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  last_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return true;
 }
 
@@ -71,6 +77,23 @@ void MacroSource::snapshot(SimSnapshot& out) const {
   out.selected_gp = selected_;
   out.step_ms = last_ms_;
   out.iterations = last_iterations_;
+}
+
+std::unique_ptr<MacroSource> open_for_shell(const std::string& scene, int select,
+                                            const char* select_option) {
+  std::unique_ptr<MacroSource> source;
+  try {
+    source = MacroSource::from_name(scene);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
+    return nullptr;
+  }
+  if (select >= source->gauss_count()) {
+    std::fprintf(stderr, "femxdem-explorer: %s: the scene has %d elements\n", select_option,
+                 source->gauss_count() / 4);
+    return nullptr;
+  }
+  return source;
 }
 
 }  // namespace femxdem::explorer

@@ -39,8 +39,8 @@ class MacroSource final : public SimulationSource {
   int gauss_count() const { return 4 * scene_.config.nx * scene_.config.ny; }
 
  private:
-  LoadedScene loaded_;   // the scene as loaded, before any preset of the selector
-  std::string preset_;   // the selector's preset, "" = none
+  LoadedScene loaded_;                 // the scene as loaded, before any preset of the selector
+  std::string preset_;                 // the selector's preset, "" = none
   std::optional<MacroScene> pending_;  // the scene with preset_, until the next reset()
   MacroScene scene_;
   std::unique_ptr<fem::Material> material_;
@@ -52,5 +52,11 @@ class MacroSource final : public SimulationSource {
   std::string message_;
   bool failed_ = false;
 };
+
+// For the explorer's shells (desktop, browser): the scene opened and the
+// pre-selected point checked before any window, so a bad scene is a plain
+// message; on failure it says why on stderr and returns null.
+std::unique_ptr<MacroSource> open_for_shell(const std::string& scene, int select,
+                                            const char* select_option);
 
 }  // namespace femxdem::explorer

@@ -153,18 +153,9 @@ int main(int argc, char** argv) {
   }
   // The scene is read (and checked) before any window: a bad --scene is a
   // plain error message, with or without a display.
-  std::unique_ptr<explorer::MacroSource> source;
-  try {
-    source = explorer::MacroSource::from_name(opt.scene);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
-    return 2;
-  }
-  if (opt.select >= source->gauss_count()) {
-    std::fprintf(stderr, "femxdem-explorer: --select: the scene has %d elements\n",
-                 source->gauss_count() / 4);
-    return 2;
-  }
+  std::unique_ptr<explorer::MacroSource> source =
+      explorer::open_for_shell(opt.scene, opt.select, "--select");
+  if (!source) return 2;
   explorer::EventLog log(opt.event_log);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "analysis_controls.hpp"
 #include "femxdem/frame/pick.hpp"
 #include "femxdem/frame/run_view.hpp"
-#include "analysis_controls.hpp"
 #include "preset_selector.hpp"
 
 namespace femxdem::explorer {
@@ -229,8 +229,8 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
     const float sp = ImGui::GetStyle().ItemSpacing.x;
     const int cols = plots_.size() > 4 ? 3 : (plots_.size() > 1 ? 2 : 1);
     const int rows = (static_cast<int>(plots_.size()) + cols - 1) / cols;
-    const ImVec2 cell = view_size(
-        ImVec2((avail.x - (cols - 1) * sp) / cols, (avail.y - (rows - 1) * sp) / rows));
+    const ImVec2 cell =
+        view_size(ImVec2((avail.x - (cols - 1) * sp) / cols, (avail.y - (rows - 1) * sp) / rows));
     const ViewKey key{snap.version, selected_, static_cast<int>(plots_.size()),
                       static_cast<int>(cell.x), static_cast<int>(cell.y)};
     const bool redraw = !(key == plot_k_);

@@ -129,18 +129,9 @@ void on_frame(void*) {
 int main(int argc, char** argv) {
   Options opt;
   if (!parse(argc, argv, opt)) return 2;
-  std::unique_ptr<explorer::MacroSource> source;
-  try {
-    source = explorer::MacroSource::from_name(opt.scene);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
-    return 2;
-  }
-  if (opt.select >= source->gauss_count()) {
-    std::fprintf(stderr, "femxdem-explorer: select: the scene has %d elements\n",
-                 source->gauss_count() / 4);
-    return 2;
-  }
+  std::unique_ptr<explorer::MacroSource> source =
+      explorer::open_for_shell(opt.scene, opt.select, "select");
+  if (!source) return 2;
   if (!glfwInit()) {
     std::fprintf(stderr, "femxdem-explorer: glfwInit failed\n");
     return 3;

@@ -2,9 +2,9 @@
 // non-homogeneous neo-Hookean problem, and load-step cutting.
 #include <catch2/catch.hpp>
 
+#include "fem_test_helpers.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
-#include "fem_test_helpers.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -25,17 +25,24 @@ BiaxialConfig neo_hookean_config(TangentStrategy strategy) {
   return c;
 }
 
-// Runs one step and returns its report by re-solving from the initial state.
-StepReport first_step_report(const BiaxialConfig& c) {
-  NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
+// Solves the first load step of `c` with `mat` from the initial state and
+// returns its report (nothing is committed).
+StepReport solve_first_step(const BiaxialConfig& c, Material& mat) {
   BiaxialRun run = biaxial_start(c, mat);
   Eigen::VectorXd du(run.problem.fixed_dofs.size());
   for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
     const int d = run.problem.fixed_dofs[k];
-    du(k) = (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
+    du(k) =
+        (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
   }
   StepSolution sol;
-  return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem, du, sol);
+  return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem,
+                           du, sol);
+}
+
+StepReport first_step_report(const BiaxialConfig& c) {
+  NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
+  return solve_first_step(c, mat);
 }
 
 }  // namespace
@@ -92,7 +99,8 @@ TEST_CASE("a too-large load step is recovered by cutting it", "[fem]") {
     CHECK(run.history[s].converged);
     CHECK(run.history[s].cuts >= 1);
     CHECK(run.history[s].newton_iterations <= 8);
-    CHECK(run.history[s].load_step == Approx(0.15 * std::pow(0.5, run.history[s].cuts)).epsilon(1e-12));
+    CHECK(run.history[s].load_step ==
+          Approx(0.15 * std::pow(0.5, run.history[s].cuts)).epsilon(1e-12));
     total += run.history[s].load_step;
   }
   CHECK(total == Approx(0.15).epsilon(1e-12));
@@ -112,7 +120,8 @@ TEST_CASE("a step that still fails after the last cut stops with a clear error",
   CHECK_THROWS_AS(biaxial_advance(run, mat), SimulationError);
   BiaxialRun again = biaxial_start(c, mat);
   CHECK_THROWS_WITH(biaxial_advance(again, mat),
-                    Catch::Contains("macro step 1") && Catch::Contains("no convergence in 8 iterations") &&
+                    Catch::Contains("macro step 1") &&
+                        Catch::Contains("no convergence in 8 iterations") &&
                         Catch::Contains("newton.max_cuts = 1"));
   CHECK(again.history.size() == 1);  // nothing was committed
 
@@ -133,7 +142,8 @@ namespace {
 // and used on a material that has since softened.
 class StiffOperatorNeoHookean final : public Material {
  public:
-  explicit StiffOperatorNeoHookean(double stiffer) : law_(NeoHookeanParams{100.0, 0.3, 1.0}), k_(stiffer) {}
+  explicit StiffOperatorNeoHookean(double stiffer)
+      : law_(NeoHookeanParams{100.0, 0.3, 1.0}), k_(stiffer) {}
   std::string name() const override { return "stiff-operator neo-Hookean"; }
   void allocate(const std::vector<PointInfo>& points) override { law_.allocate(points); }
   void trial(std::span<const TrialRequest> r, std::span<Mat2> s) override { law_.trial(r, s); }
@@ -152,14 +162,7 @@ class StiffOperatorNeoHookean final : public Material {
 
 StepReport stiff_operator_report(const BiaxialConfig& c, double stiffer) {
   StiffOperatorNeoHookean mat(stiffer);
-  BiaxialRun run = biaxial_start(c, mat);
-  Eigen::VectorXd du(run.problem.fixed_dofs.size());
-  for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
-    const int d = run.problem.fixed_dofs[k];
-    du(k) = (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
-  }
-  StepSolution sol;
-  return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem, du, sol);
+  return solve_first_step(c, mat);
 }
 
 }  // namespace

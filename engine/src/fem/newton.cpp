@@ -1,10 +1,9 @@
 #include "femxdem/fem/newton.hpp"
 
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/SparseLU>
 
 #include "femxdem/error.hpp"
 #include "femxdem/fem/assembly.hpp"
@@ -17,11 +16,13 @@ void validate(const NewtonSettings& s) {
   if (!(s.tol_disp > 0 && s.tol_disp < 1))
     throw InputError("newton.tol_disp must be in (0, 1), got " + std::to_string(s.tol_disp));
   if (s.max_iterations < 1 || s.max_iterations > 1000)
-    throw InputError("newton.max_iterations must be in [1, 1000], got " + std::to_string(s.max_iterations));
+    throw InputError("newton.max_iterations must be in [1, 1000], got " +
+                     std::to_string(s.max_iterations));
   if (s.max_cuts < 0 || s.max_cuts > 30)
     throw InputError("newton.max_cuts must be in [0, 30], got " + std::to_string(s.max_cuts));
   if (!(s.divergence_factor >= 0))
-    throw InputError("newton.divergence_factor must be >= 0, got " + std::to_string(s.divergence_factor));
+    throw InputError("newton.divergence_factor must be >= 0, got " +
+                     std::to_string(s.divergence_factor));
   if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
     throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
 }
@@ -31,15 +32,18 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 
 // Splits the full tangent into the free–free and free–fixed blocks.
-void split_tangent(const std::vector<Triplet>& t, const DofMap& dofs, int nfixed, SpMat& Kff, SpMat& Kfd) {
+void split_tangent(const std::vector<Triplet>& t, const DofMap& dofs, int nfixed, SpMat& Kff,
+                   SpMat& Kfd) {
   std::vector<Triplet> ff, fd;
   ff.reserve(t.size());
   for (const Triplet& x : t) {
     const int r = dofs.free_index[x.row()];
     if (r < 0) continue;
     const int cf = dofs.free_index[x.col()];
-    if (cf >= 0) ff.emplace_back(r, cf, x.value());
-    else fd.emplace_back(r, dofs.fixed_index[x.col()], x.value());
+    if (cf >= 0)
+      ff.emplace_back(r, cf, x.value());
+    else
+      fd.emplace_back(r, dofs.fixed_index[x.col()], x.value());
   }
   Kff.resize(dofs.free_count, dofs.free_count);
   Kff.setFromTriplets(ff.begin(), ff.end());  // duplicates summed in triplet order
@@ -59,10 +63,13 @@ int first_inverted(const std::vector<Mat2>& dF) {
   return -1;
 }
 
-bool frozen_operator(Operator op) { return op == Operator::Aeo || op == Operator::Elastic; }
+bool frozen_operator(Operator op) {
+  return op == Operator::Aeo || op == Operator::Elastic;
+}
 
 // Aitken's Δ² factor from the previous and current plain corrections.
-double aitken_factor(double omega_prev, const Eigen::VectorXd& d_prev, const Eigen::VectorXd& d, double max) {
+double aitken_factor(double omega_prev, const Eigen::VectorXd& d_prev, const Eigen::VectorXd& d,
+                     double max) {
   const Eigen::VectorXd diff = d - d_prev;
   const double den = diff.squaredNorm();
   if (!(den > 0)) return omega_prev;
@@ -75,10 +82,12 @@ double aitken_factor(double omega_prev, const Eigen::VectorXd& d_prev, const Eig
 
 StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                              const TangentSettings& ts, TangentState& tangent, Material& material,
-                             const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol) {
+                             const FemState& state, const Eigen::VectorXd& du_fixed,
+                             StepSolution& sol) {
   const int ndof = pb.mesh.dof_count(), np = pb.mesh.gauss_count();
   const int nfixed = static_cast<int>(pb.fixed_dofs.size());
-  if (du_fixed.size() != nfixed) throw InputError("newton: du_fixed must have one entry per fixed DOF");
+  if (du_fixed.size() != nfixed)
+    throw InputError("newton: du_fixed must have one entry per fixed DOF");
 
   StepReport rep;
   sol.du = Eigen::VectorXd::Zero(ndof);
@@ -91,7 +100,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   SpMat Kff, Kfd;
   Eigen::VectorXd d_prev;  // previous plain correction (Aitken)
   double omega = 1;
-  StepSolution best;       // the unconverged attempt's best iterate
+  StepSolution best;  // the unconverged attempt's best iterate
   double best_ratio = std::numeric_limits<double>::infinity(), best_disp = 0;
   int best_iteration = 0;
   // An unconverged attempt hands back its best iterate, not its last.
@@ -106,14 +115,14 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
     best_iteration = 0;
   };
 
-
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
       IterationNorms it;
       it.op = current_operator(ts, tangent);
       compute_operator(ts, tangent, material, sol.dF,
                        evaluated ? std::span<const Mat2>(sol.sigma) : std::span<const Mat2>(), C);
-      for (int p = 0; p < np; ++p) A[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
+      for (int p = 0; p < np; ++p)
+        A[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
       split_tangent(tangent_triplets(pb, state.geometry, A), dofs, nfixed, Kff, Kfd);
 
       Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
@@ -134,10 +143,12 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       const Eigen::VectorXd delta_f = lu.solve(rhs);
       Eigen::VectorXd delta(ndof);
       for (int d = 0; d < ndof; ++d)
-        delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+        delta(d) =
+            dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
       if (k > 1 && ns.aitken && frozen_operator(it.op)) {
         // Free DOFs only move after the first iteration: d is the plain correction.
-        if (d_prev.size() == delta.size()) omega = aitken_factor(omega, d_prev, delta, ns.aitken_max);
+        if (d_prev.size() == delta.size())
+          omega = aitken_factor(omega, d_prev, delta, ns.aitken_max);
         d_prev = delta;
         delta *= omega;
       }
@@ -167,7 +178,8 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       sol.residual = internal_force(pb, state.geometry, sol.dF, sol.sigma) - fext;
 
       double f2 = 0, r2 = 0;
-      for (int d = 0; d < ndof; ++d) (dofs.free_index[d] >= 0 ? f2 : r2) += sol.residual(d) * sol.residual(d);
+      for (int d = 0; d < ndof; ++d)
+        (dofs.free_index[d] >= 0 ? f2 : r2) += sol.residual(d) * sol.residual(d);
       it.fnorm = std::sqrt(f2);
       it.rnorm = std::sqrt(r2);
       it.unorm = delta.norm();
@@ -192,7 +204,8 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         best_disp = it.disp_ratio;
         best_iteration = k;
         best = sol;
-      } else if (ns.divergence_factor > 0 && it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio)) {
+      } else if (ns.divergence_factor > 0 &&
+                 it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio)) {
         std::ostringstream msg;
         msg << "diverging at iteration " << k << " (FNORM/RNORM = " << it.force_ratio << ", best "
             << best_ratio << " at iteration " << best_iteration << ")";
@@ -210,14 +223,16 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   }
   keep_best();
   std::ostringstream msg;
-  msg << "no convergence in " << ns.max_iterations << " iterations (FNORM/RNORM = " << rep.force_ratio
-      << " vs tol " << ns.tol_force << ", UNORM/DNORM = " << rep.disp_ratio << " vs tol " << ns.tol_disp << ")";
+  msg << "no convergence in " << ns.max_iterations
+      << " iterations (FNORM/RNORM = " << rep.force_ratio << " vs tol " << ns.tol_force
+      << ", UNORM/DNORM = " << rep.disp_ratio << " vs tol " << ns.tol_disp << ")";
   rep.failure = msg.str();
   return rep;
 }
 
 void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol) {
-  for (int n = 0; n < pb.mesh.node_count(); ++n) state.x[n] += Vec2(sol.du(2 * n), sol.du(2 * n + 1));
+  for (int n = 0; n < pb.mesh.node_count(); ++n)
+    state.x[n] += Vec2(sol.du(2 * n), sol.du(2 * n + 1));
   state.u += sol.du;
   state.du_last = sol.du;
   state.dF_last = sol.dF;

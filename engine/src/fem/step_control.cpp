@@ -9,8 +9,9 @@
 namespace femxdem::fem {
 
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
-                       const TangentSettings& ts, TangentState& tangent, Material& material, FemState& state,
-                       const Eigen::VectorXd& du_fixed, const SubstepCallback& on_substep) {
+                       const TangentSettings& ts, TangentState& tangent, Material& material,
+                       FemState& state, const Eigen::VectorXd& du_fixed,
+                       const SubstepCallback& on_substep) {
   using Clock = std::chrono::steady_clock;
   // Integer bookkeeping in units of 2^−max_cuts of the nominal step, so the
   // sub-steps add up to exactly one nominal step. Sizes are powers of 2 and
@@ -34,10 +35,11 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     }
     if (!rep.converged && !(ns.accept_unconverged && rep.usable)) {
       std::ostringstream msg;
-      msg << "macro step " << state.step + 1 << ": Newton-Raphson failed with the load step cut " << cuts
-          << " time(s) (newton.max_cuts = " << ns.max_cuts << ", sub-step = " << fraction
+      msg << "macro step " << state.step + 1 << ": Newton-Raphson failed with the load step cut "
+          << cuts << " time(s) (newton.max_cuts = " << ns.max_cuts << ", sub-step = " << fraction
           << " of the nominal load step): " << rep.failure
-          << ". Reduce load_step, raise newton.max_iterations or newton.max_cuts, change tangent.operator, "
+          << ". Reduce load_step, raise newton.max_iterations or newton.max_cuts, change "
+             "tangent.operator, "
              "or set newton.accept_unconverged to accept and flag such steps.";
       throw SimulationError(msg.str());
     }
