@@ -207,3 +207,35 @@ TEST_CASE("a diverging attempt stops early and hands back its best iterate", "[f
   CHECK(rep.force_ratio == best);
   CHECK(rep.usable);
 }
+
+TEST_CASE("accept_within takes a stalled step at once instead of cutting it", "[fem]") {
+  // The 4× too-stiff operator needs far more than 3 iterations: every
+  // attempt stalls short of the tolerances, at any step size.
+  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
+  c.newton.tol_force = 1e-6;
+  c.newton.tol_disp = 1e-6;
+  c.newton.max_iterations = 3;
+  c.newton.max_cuts = 2;
+  c.newton.accept_unconverged = true;
+  auto run_with = [&](double within) {
+    BiaxialConfig cc = c;
+    cc.newton.accept_within = within;
+    StiffOperatorNeoHookean mat(4.0);
+    BiaxialRun run = biaxial_start(cc, mat);
+    biaxial_advance(run, mat);
+    return run.history;
+  };
+  const auto cut = run_with(0);  // off: cut down to a quarter, then accept quarters
+  REQUIRE(cut.size() == 5);
+  for (std::size_t s = 1; s < cut.size(); ++s) {
+    CHECK_FALSE(cut[s].converged);
+    CHECK(cut[s].cuts == 2);
+  }
+  const auto at_once = run_with(1e6);  // any stall is "near": one flagged full step
+  REQUIRE(at_once.size() == 2);
+  CHECK_FALSE(at_once[1].converged);
+  CHECK(at_once[1].cuts == 0);
+  CHECK(at_once[1].load_step == Approx(c.load_step));
+  const auto too_far = run_with(1.0);  // within 1× means converged: still cut
+  CHECK(too_far.size() == 5);
+}

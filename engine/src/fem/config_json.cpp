@@ -34,6 +34,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.max_correction_ratio = n.number("max_correction_ratio", c.newton.max_correction_ratio, 0, 1e6);
   c.newton.divergence_factor = n.number("divergence_factor", c.newton.divergence_factor, 0, 1e12);
   c.newton.aitken = n.boolean("aitken", c.newton.aitken);
+  c.newton.accept_within = n.number("accept_within", c.newton.accept_within, 0, 1e6);
   c.newton.aitken_max = n.number("aitken_max", c.newton.aitken_max, 1, 1000);
   n.finish();
 

@@ -23,6 +23,8 @@ void validate(const NewtonSettings& s) {
   if (!(s.divergence_factor >= 0))
     throw InputError("newton.divergence_factor must be >= 0, got " +
                      std::to_string(s.divergence_factor));
+  if (!(s.accept_within >= 0 && s.accept_within <= 1e6))
+    throw InputError("newton.accept_within must be in [0, 1e6], got " + std::to_string(s.accept_within));
   if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
     throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
 }
@@ -222,6 +224,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
     return rep;
   }
   keep_best();
+  rep.exhausted = true;
   std::ostringstream msg;
   msg << "no convergence in " << ns.max_iterations
       << " iterations (FNORM/RNORM = " << rep.force_ratio << " vs tol " << ns.tol_force

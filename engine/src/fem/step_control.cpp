@@ -29,7 +29,12 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     begin_attempt(tangent);
     const Eigen::VectorXd du = du_fixed * fraction;
     StepReport rep = newton_solve_step(pb, dofs, ns, ts, tangent, material, state, du, sol);
-    if (!rep.converged && size > 1) {
+    // Exhausted its iterations close to the tolerances: a noise floor, which
+    // a cut would not lower (NewtonSettings::accept_within).
+    const bool near_floor = ns.accept_unconverged && ns.accept_within > 0 && rep.usable && !rep.diverged &&
+                            rep.exhausted && rep.force_ratio <= ns.accept_within * ns.tol_force &&
+                            rep.disp_ratio <= ns.accept_within * ns.tol_disp;
+    if (!rep.converged && size > 1 && !near_floor) {
       size /= 2;
       continue;
     }

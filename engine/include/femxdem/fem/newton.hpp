@@ -35,6 +35,13 @@ struct NewtonSettings {
   int max_iterations = 20;        // per attempt, in [1, 1000]
   int max_cuts = 4;               // halvings of a load step, in [0, 30]
   bool accept_unconverged = false;// after the last cut: accept and flag (never silently)
+  // With accept_unconverged: an attempt that used all its iterations without
+  // diverging, whose best FNORM/RNORM and UNORM/DNORM are within this factor
+  // of the tolerances, is accepted and flagged at once instead of being cut.
+  // Cutting does not lower a noise floor (VE responses that jump when
+  // contacts slide or break): FNORM is measured against the total reaction,
+  // which a smaller step hardly changes. 0 = off (always cut first).
+  double accept_within = 0;
   // If > 0, a correction after the first iteration is scaled down to at most
   // this multiple of the first iteration's displacement: with a noisy
   // operator (DEM perturbation tangents of small VEs) one wild iterate would
@@ -76,6 +83,7 @@ struct StepReport {
   std::vector<IterationNorms> history;
   std::string failure;         // why it did not converge (empty if it did)
   bool diverged = false;       // stopped early by divergence_factor
+  bool exhausted = false;      // used all max_iterations (no other failure)
   bool usable = false;         // the last iterate is finite and evaluated
 };
 
