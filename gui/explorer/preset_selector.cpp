@@ -32,8 +32,7 @@ void preset_selector(SimControl& sim) {
     }
     ImGui::EndCombo();
   }
-  ImGui::SameLine();
-  ImGui::TextDisabled("(on Reset)");
+  ImGui::TextDisabled("(a preset applies on Reset)");
 }
 
 }  // namespace femxdem::explorer
