@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The paper-fidelity runs (cgm1, cgm2, cgm3: 5 x 10 mesh, 200 Gauss points x
+# 400 discs, to 6 %), one after the other, each resumable: a run whose folder
+# holds a checkpoint continues from it (bit-identical to an uninterrupted
+# run, docs/checkpoint.md), a finished one is skipped. About an hour each on
+# 2 idle cores. Then `femxdem report` on each folder (docs/analysis.md).
+#   bash bench/paper-runs.sh [OUT_ROOT] [SCENE ...]    (default: out/paper cgm1 cgm2 cgm3)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=${1:-out/paper}
+shift || true
+scenes=("$@")
+[ ${#scenes[@]} -eq 0 ] && scenes=(cgm1 cgm2 cgm3)
+bin=build/headless/femxdem
+[ -x "$bin" ] || { echo "paper-runs: $bin missing: run bash scripts/setup.sh first" >&2; exit 2; }
+snap='macro.output.ve_snapshots={"gauss": "band", "eps11": [0.003, 0.0115, 0.03, 0.06]}'
+for s in "${scenes[@]}"; do
+  dir=$root/$s
+  if [ -f "$dir/report.md" ]; then echo "paper-runs: $s done ($dir/report.md)"; continue; fi
+  start=$(date +%s)
+  if [ -f "$dir/checkpoint.bin" ]; then
+    echo "paper-runs: $s: resuming $dir/checkpoint.bin"
+    "$bin" run "$s" --set "$snap" --resume "$dir/checkpoint.bin" --checkpoint-every 2
+  else
+    echo "paper-runs: $s: starting in $dir"
+    "$bin" run "$s" --set "$snap" --out "$dir" --checkpoint-every 2
+  fi
+  echo "paper-runs: $s: $(( $(date +%s) - start )) s this session"
+  "$bin" report "$dir" --eps 0.3,1.15,3.0,6.0
+done
