@@ -10,26 +10,22 @@ target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohman
 if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(femxdem_engine PUBLIC OpenMP::OpenMP_CXX)
 endif()
-# Default scene embedded at build time so the program runs with no file.
+# Scenes and presets embedded at build time so the program runs with no file:
+# assets/<DIR>/*.json become generated/embedded_<DIR>.inc.
 set(FEMXDEM_EMBED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${FEMXDEM_EMBED_DIR})
-file(GLOB FEMXDEM_SCENE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
-add_custom_command(
-  OUTPUT ${FEMXDEM_EMBED_DIR}/embedded_scenes.inc
-  COMMAND ${CMAKE_COMMAND} -DOUT=${FEMXDEM_EMBED_DIR}/embedded_scenes.inc
-          -DSCENE_DIR=${PROJECT_SOURCE_DIR}/assets/scenes
-          -P ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
-  DEPENDS ${FEMXDEM_SCENE_FILES} ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
-  COMMENT "Embedding scenes")
-# The presets (assets/presets/*.json) the same way.
-file(GLOB FEMXDEM_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.json)
-add_custom_command(
-  OUTPUT ${FEMXDEM_EMBED_DIR}/embedded_presets.inc
-  COMMAND ${CMAKE_COMMAND} -DOUT=${FEMXDEM_EMBED_DIR}/embedded_presets.inc
-          -DSCENE_DIR=${PROJECT_SOURCE_DIR}/assets/presets
-          -P ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
-  DEPENDS ${FEMXDEM_PRESET_FILES} ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
-  COMMENT "Embedding presets")
+function(femxdem_embed_json_dir dir)
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/${dir}/*.json)
+  add_custom_command(
+    OUTPUT ${FEMXDEM_EMBED_DIR}/embedded_${dir}.inc
+    COMMAND ${CMAKE_COMMAND} -DOUT=${FEMXDEM_EMBED_DIR}/embedded_${dir}.inc
+            -DSCENE_DIR=${PROJECT_SOURCE_DIR}/assets/${dir}
+            -P ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/engine/embed_scenes.cmake
+    COMMENT "Embedding ${dir}")
+endfunction()
+femxdem_embed_json_dir(scenes)
+femxdem_embed_json_dir(presets)
 add_custom_target(femxdem_embedded_scenes DEPENDS ${FEMXDEM_EMBED_DIR}/embedded_scenes.inc
                                                   ${FEMXDEM_EMBED_DIR}/embedded_presets.inc)
 add_dependencies(femxdem_engine femxdem_embedded_scenes)

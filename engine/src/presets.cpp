@@ -2,17 +2,14 @@
 
 #include <algorithm>
 
+#include "embedded_file.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/scene_reader.hpp"
 
 namespace femxdem {
 namespace {
 
-struct EmbeddedPreset {
-  const char* file;
-  const char* text;
-};
-const EmbeddedPreset kPresets[] = {
+const EmbeddedFile kPresets[] = {
 #include "embedded_presets.inc"
 };
 

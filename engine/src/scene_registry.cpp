@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "embedded_file.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/presets.hpp"
 #include "femxdem/scene_reader.hpp"
@@ -11,11 +12,7 @@
 namespace femxdem {
 namespace {
 
-struct EmbeddedScene {
-  const char* file;
-  const char* text;
-};
-const EmbeddedScene kScenes[] = {
+const EmbeddedFile kScenes[] = {
 #include "embedded_scenes.inc"
 };
 
@@ -30,7 +27,9 @@ std::vector<std::string> embedded_scene_names() {
   return names;
 }
 
-const char* default_scene_name() { return "cgm2-ve"; }
+const char* default_scene_name() {
+  return "cgm2-ve";
+}
 
 LoadedScene load_scene(const std::string& arg) {
   namespace fs = std::filesystem;
@@ -63,8 +62,8 @@ LoadedScene load_scene(const std::string& arg) {
   }
   std::string known;
   for (const auto& n : embedded_scene_names()) known += " " + n;
-  throw InputError("scene " + arg + ": no such file, and no embedded scene of that name (embedded:" +
-                   known + ")");
+  throw InputError("scene " + arg +
+                   ": no such file, and no embedded scene of that name (embedded:" + known + ")");
 }
 
 }  // namespace femxdem
