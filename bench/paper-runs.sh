@@ -11,7 +11,9 @@ root=${1:-out/paper}
 shift || true
 scenes=("$@")
 [ ${#scenes[@]} -eq 0 ] && scenes=(cgm1 cgm2 cgm3)
-bin=build/headless/femxdem
+# FEMXDEM_BIN: run a copy of the binary, so that rebuilding the tree during a
+# multi-hour run (and its resumes) cannot change the code under it.
+bin=${FEMXDEM_BIN:-build/headless/femxdem}
 [ -x "$bin" ] || { echo "paper-runs: $bin missing: run bash scripts/setup.sh first" >&2; exit 2; }
 snap='macro.output.ve_snapshots={"gauss": "band", "eps11": [0.003, 0.0115, 0.03, 0.06]}'
 for s in "${scenes[@]}"; do

@@ -19,6 +19,7 @@
 #include "femxdem/macro_output.hpp"
 #include "femxdem/macro_scene.hpp"
 #include "frames.hpp"
+#include "newton_log.hpp"
 #include "progress.hpp"
 
 namespace femxdem::cli {
@@ -48,7 +49,8 @@ void remove_stale_temporaries(const fs::path& dir) {
 // The .vtu files of the steps before the checkpoint must be in the output
 // folder; when resuming into another folder they are copied from the
 // checkpoint's folder.
-void ensure_earlier_vtk(const fem::BiaxialOutputLog& log, const fs::path& out, const fs::path& ckpt_dir) {
+void ensure_earlier_vtk(const fem::BiaxialOutputLog& log, const fs::path& out,
+                        const fs::path& ckpt_dir) {
   for (const auto* series : {&log.mesh_series, &log.gauss_series}) {
     for (const auto& [eps, file] : *series) {
       const fs::path target = out / file;
@@ -57,7 +59,8 @@ void ensure_earlier_vtk(const fem::BiaxialOutputLog& log, const fs::path& out, c
       std::error_code ec;
       if (fs::exists(source)) fs::copy_file(source, target, ec);
       if (!fs::exists(source) || ec)
-        throw InputError("--resume: " + target.string() + " (written before the checkpoint) is missing and " +
+        throw InputError("--resume: " + target.string() +
+                         " (written before the checkpoint) is missing and " +
                          "cannot be copied from " + source.string() +
                          "; resume into the folder the checkpoint was written in");
     }
@@ -80,8 +83,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   PreparationReport prep;
   auto material = make_macro_material(scene, &prep);
   if (prep.capped) {
-    std::fprintf(stderr, "femxdem: warning: a compression of the VE preparation stopped at "
-                         "ve.max_compression_steps before equilibrium\n");
+    std::fprintf(stderr,
+                 "femxdem: warning: a compression of the VE preparation stopped at "
+                 "ve.max_compression_steps before equilibrium\n");
   }
   fem::BiaxialRun run = fem::biaxial_start(c, *material);
   if (checkpoint) {
@@ -105,6 +109,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     scene_copy.commit();
   }
 
+  NewtonLog newton_log(o.newton_log, checkpoint.has_value());
+  newton_log.attach(run);
   FrameWriter frames(o.frames, out_dir, scene.name);  // checks the options and GL before computing
   frames.after_step(run, *material);                  // step 0 (or the resumed step)
   MacroOutputRecorder recorder(scene.output, out_dir);  // fabric.csv, ve/ (macro_output.hpp)
@@ -117,7 +123,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   // clean-up, once that many load steps are done and checkpointed.
   auto maybe_stop = [&](const fem::BiaxialRun& r) {
     if (o.stop_after_steps > 0 && r.nominal_steps_done >= o.stop_after_steps) {
-      std::fprintf(stderr, "\nfemxdem: --stop-after-steps %d: stopping abruptly\n", o.stop_after_steps);
+      std::fprintf(stderr, "\nfemxdem: --stop-after-steps %d: stopping abruptly\n",
+                   o.stop_after_steps);
       std::fflush(stderr);
       std::_Exit(137);
     }

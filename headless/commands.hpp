@@ -17,6 +17,7 @@ struct RunOptions {
   std::string resume;              // fem-biaxial: continue from this checkpoint file
   int stop_after_steps = 0;        // testing: exit abruptly (code 137, like a kill) after N steps
   FramesOptions frames;            // fem-biaxial: --frames … (frames.hpp)
+  std::string newton_log;          // fem-biaxial: every Newton iteration as CSV (newton_log.hpp)
 };
 int run_command(const RunOptions& options);
 

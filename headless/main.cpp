@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--resume", run.resume,
                       "fem-biaxial: continue from a checkpoint file (same scene and --set; "
                       "--out defaults to the checkpoint's folder)");
+  run_cmd->add_option("--newton-log", run.newton_log,
+                      "fem-biaxial: write every Newton iteration (committed, cut or failed attempts) "
+                      "as CSV to this file (appended on --resume)");
   // Testing only (hidden): exit abruptly with code 137, as `kill -9` would,
   // once N load steps are done (after that step's checkpoint, if any).
   run_cmd->add_option("--stop-after-steps", run.stop_after_steps, "")

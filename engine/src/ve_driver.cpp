@@ -38,8 +38,8 @@ CellMotion servo_motion(const VeModel& model, const VeState& st, const DriverSet
   (void)model;
   for (int a = 0; a < 2; ++a) {
     if (control.held[a]) {
-      motion.E(a, a) = 1.0 + servo_strain(s, control.target[a] - st.stress(a, a),
-                                          st.affine_stiffness(a, a));
+      motion.E(a, a) =
+          1.0 + servo_strain(s, control.target[a] - st.stress(a, a), st.affine_stiffness(a, a));
     }
   }
   if (control.hold_shear) {
@@ -65,9 +65,22 @@ void relax(const VeModel& model, VeState& st, VeWorkspace& ws, const DriverSetti
            const StressControl& control, std::int64_t max_steps, IncrementReport& report) {
   Mat2 last = st.stress;
   std::int64_t steps = 0;
+  // The fixed relaxation ends at the first multiple of check_every reaching it.
+  const std::int64_t fixed_end =
+      s.fixed_relax_steps > 0
+          ? (s.fixed_relax_steps + s.check_every - 1) / s.check_every * s.check_every
+          : 0;
+  const std::int64_t average_from =
+      s.average_last_steps > 0 && fixed_end > 0 ? fixed_end - s.average_last_steps : -1;
+  Mat2 stress_sum = Mat2::Zero();
+  std::int64_t averaged = 0;
   while (true) {
     for (int k = 0; k < s.check_every; ++k) {
       ve_step(model, st, ws, servo_motion(model, st, s, control, CellMotion{}));
+      if (average_from >= 0 && steps + k >= average_from) {
+        stress_sum += st.stress;
+        ++averaged;
+      }
     }
     steps += s.check_every;
     report.unbalanced = unbalanced_force_ratio(st);
@@ -80,6 +93,7 @@ void relax(const VeModel& model, VeState& st, VeWorkspace& ws, const DriverSetti
     if (s.fixed_relax_steps > 0) {
       if (steps < s.fixed_relax_steps) continue;
       report.capped = !at_rest;
+      if (averaged > 0) st.stress = stress_sum / static_cast<double>(averaged);
       break;
     }
     if (at_rest) break;

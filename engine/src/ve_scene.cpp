@@ -16,8 +16,10 @@ void read_packing(SceneReader r, VeScene& s, const LoadedScene& scene) {
   p.discs = r.integer("discs", p.discs, 2, 100000);
   p.radius_ratio = r.number("radius_ratio", p.radius_ratio, 1.0, 10.0);
   p.mean_diameter = r.number("mean_diameter", p.mean_diameter, 0, 1e3, true);
-  p.initial_packing_fraction = r.number("initial_packing_fraction", p.initial_packing_fraction, 0.01, 0.5, true);
-  p.max_compression_steps = r.integer("max_compression_steps", static_cast<int>(p.max_compression_steps), 1000, 100000000);
+  p.initial_packing_fraction =
+      r.number("initial_packing_fraction", p.initial_packing_fraction, 0.01, 0.5, true);
+  p.max_compression_steps = r.integer("max_compression_steps",
+                                      static_cast<int>(p.max_compression_steps), 1000, 100000000);
   const std::string file = r.text("packing_file", "");
   if (!file.empty()) {
     std::filesystem::path path(file);
@@ -72,13 +74,22 @@ void read_driver(SceneReader r, VeScene& s) {
   d.min_ramp_steps = r.integer("min_ramp_steps", d.min_ramp_steps, 1, 100000000);
   d.max_relax_steps = r.integer("max_relax_steps", d.max_relax_steps, 1, 100000000);
   d.fixed_relax_steps = r.integer("fixed_relax_steps", d.fixed_relax_steps, 0, 100000000);
+  d.average_last_steps = r.integer("average_last_steps", d.average_last_steps, 0, 100000000);
   d.check_every = r.integer("check_every", d.check_every, 1, 100000);
   d.max_unbalanced = r.number("max_unbalanced", d.max_unbalanced, 0, 1, true);
   d.max_stress_change = r.number("max_stress_change", d.max_stress_change, 0, 1, true);
   d.servo_tolerance = r.number("servo_tolerance", d.servo_tolerance, 0, 1, true);
   d.servo_gain = r.number("servo_gain", d.servo_gain, 0, 10, true);
-  d.max_servo_strain_rate = r.number("max_servo_strain_rate", d.max_servo_strain_rate, 0, 0.01, true);
+  d.max_servo_strain_rate =
+      r.number("max_servo_strain_rate", d.max_servo_strain_rate, 0, 0.01, true);
   r.finish();
+  if (d.average_last_steps > 0 && d.fixed_relax_steps == 0)
+    r.fail("average_last_steps",
+           "needs driver.fixed_relax_steps > 0 (it averages the end of a fixed relaxation)");
+  if (d.average_last_steps > d.fixed_relax_steps)
+    r.fail("average_last_steps", "= " + std::to_string(d.average_last_steps) +
+                                     ": must be in [0, driver.fixed_relax_steps = " +
+                                     std::to_string(d.fixed_relax_steps) + "]");
 }
 
 void read_test(SceneReader r, VeScene& s) {

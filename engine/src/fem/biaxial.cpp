@@ -123,7 +123,7 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
     run.history.push_back(r);
   };
   advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem, du_fixed,
-                    on_substep);
+                    on_substep, run.on_attempt);
   ++run.nominal_steps_done;
 }
 

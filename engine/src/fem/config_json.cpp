@@ -36,6 +36,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.aitken = n.boolean("aitken", c.newton.aitken);
   c.newton.accept_within = n.number("accept_within", c.newton.accept_within, 0, 1e6);
   c.newton.aitken_max = n.number("aitken_max", c.newton.aitken_max, 1, 1000);
+  c.newton.anderson_depth = n.integer("anderson_depth", c.newton.anderson_depth, 0, 50);
   n.finish();
 
   SceneReader t = r.object("tangent");

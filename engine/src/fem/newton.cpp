@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "femxdem/error.hpp"
+#include "femxdem/fem/anderson.hpp"
 #include "femxdem/fem/assembly.hpp"
 
 namespace femxdem::fem {
@@ -24,9 +25,17 @@ void validate(const NewtonSettings& s) {
     throw InputError("newton.divergence_factor must be >= 0, got " +
                      std::to_string(s.divergence_factor));
   if (!(s.accept_within >= 0 && s.accept_within <= 1e6))
-    throw InputError("newton.accept_within must be in [0, 1e6], got " + std::to_string(s.accept_within));
+    throw InputError("newton.accept_within must be in [0, 1e6], got " +
+                     std::to_string(s.accept_within));
   if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
     throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
+  if (s.anderson_depth < 0 || s.anderson_depth > 50)
+    throw InputError("newton.anderson_depth must be in [0, 50], got " +
+                     std::to_string(s.anderson_depth));
+  if (s.anderson_depth > 0 && s.aitken)
+    throw InputError("newton.anderson_depth = " + std::to_string(s.anderson_depth) +
+                     " and newton.aitken = true: choose one acceleration (set aitken false or "
+                     "anderson_depth 0)");
 }
 
 namespace {
@@ -102,6 +111,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   SpMat Kff, Kfd;
   Eigen::VectorXd d_prev;  // previous plain correction (Aitken)
   double omega = 1;
+  AndersonMixer anderson(ns.anderson_depth);
   StepSolution best;  // the unconverged attempt's best iterate
   double best_ratio = std::numeric_limits<double>::infinity(), best_disp = 0;
   int best_iteration = 0;
@@ -153,6 +163,8 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
           omega = aitken_factor(omega, d_prev, delta, ns.aitken_max);
         d_prev = delta;
         delta *= omega;
+      } else if (k > 1 && ns.anderson_depth > 0 && frozen_operator(it.op)) {
+        delta = anderson.correction(sol.du, delta);
       }
       if (k == 1) {
         first_norm = delta.norm();

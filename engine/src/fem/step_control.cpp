@@ -11,7 +11,7 @@ namespace femxdem::fem {
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                        const TangentSettings& ts, TangentState& tangent, Material& material,
                        FemState& state, const Eigen::VectorXd& du_fixed,
-                       const SubstepCallback& on_substep) {
+                       const SubstepCallback& on_substep, const AttemptCallback& on_attempt) {
   using Clock = std::chrono::steady_clock;
   // Integer bookkeeping in units of 2^−max_cuts of the nominal step, so the
   // sub-steps add up to exactly one nominal step. Sizes are powers of 2 and
@@ -31,14 +31,17 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     StepReport rep = newton_solve_step(pb, dofs, ns, ts, tangent, material, state, du, sol);
     // Exhausted its iterations close to the tolerances: a noise floor, which
     // a cut would not lower (NewtonSettings::accept_within).
-    const bool near_floor = ns.accept_unconverged && ns.accept_within > 0 && rep.usable && !rep.diverged &&
-                            rep.exhausted && rep.force_ratio <= ns.accept_within * ns.tol_force &&
+    const bool near_floor = ns.accept_unconverged && ns.accept_within > 0 && rep.usable &&
+                            !rep.diverged && rep.exhausted &&
+                            rep.force_ratio <= ns.accept_within * ns.tol_force &&
                             rep.disp_ratio <= ns.accept_within * ns.tol_disp;
     if (!rep.converged && size > 1 && !near_floor) {
+      if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Cut);
       size /= 2;
       continue;
     }
     if (!rep.converged && !(ns.accept_unconverged && rep.usable)) {
+      if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Failed);
       std::ostringstream msg;
       msg << "macro step " << state.step + 1 << ": Newton-Raphson failed with the load step cut "
           << cuts << " time(s) (newton.max_cuts = " << ns.max_cuts << ", sub-step = " << fraction
@@ -48,6 +51,7 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
              "or set newton.accept_unconverged to accept and flag such steps.";
       throw SimulationError(msg.str());
     }
+    if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Committed);
     commit_step(pb, material, state, sol);
     const auto t1 = Clock::now();
     SubstepInfo info{fraction, cuts, std::chrono::duration<double>(t1 - t0).count()};

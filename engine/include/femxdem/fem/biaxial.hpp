@@ -107,6 +107,8 @@ struct BiaxialRun {
   int peak_step = 0;                  // step at which q first dropped, 0 = not yet
   std::vector<MacroRecord> history;   // step 0 first
   BiaxialOutputLog output;            // filled by biaxial_run when it writes files
+  // Observer of every Newton attempt (not part of the state: never checkpointed).
+  AttemptCallback on_attempt;
 };
 
 // Problem of the biaxial test (mesh, fixed DOFs, loads, weak points).

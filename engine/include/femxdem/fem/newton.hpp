@@ -64,6 +64,9 @@ struct NewtonSettings {
   // VE responses are not smooth enough for its secant estimate.
   bool aitken = false;
   double aitken_max = 8;  // ω is kept in [1/aitken_max, aitken_max]
+  // If > 0, Anderson acceleration (anderson.hpp) of the corrections of a
+  // frozen operator, with this many secant pairs; 0 = off. Excludes aitken.
+  int anderson_depth = 0;
 };
 
 void validate(const NewtonSettings& s);

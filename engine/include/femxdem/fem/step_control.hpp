@@ -25,8 +25,14 @@ struct SubstepInfo {
 // Called after each committed sub-step (state and material already updated).
 using SubstepCallback = std::function<void(const StepReport&, const SubstepInfo&)>;
 
+// Called after every Newton attempt, committed or not (diagnostics: the
+// iteration norms of cut attempts appear nowhere else).
+enum class AttemptOutcome { Committed, Cut, Failed };
+using AttemptCallback = std::function<void(const StepReport&, double fraction, AttemptOutcome)>;
+
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
-                       const TangentSettings& ts, TangentState& tangent, Material& material, FemState& state,
-                       const Eigen::VectorXd& du_fixed, const SubstepCallback& on_substep);
+                       const TangentSettings& ts, TangentState& tangent, Material& material,
+                       FemState& state, const Eigen::VectorXd& du_fixed,
+                       const SubstepCallback& on_substep, const AttemptCallback& on_attempt = {});
 
 }  // namespace femxdem::fem

@@ -1,0 +1,49 @@
+#include "newton_log.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "femxdem/error.hpp"
+
+namespace femxdem::cli {
+
+NewtonLog::NewtonLog(const std::string& path, bool append) {
+  if (path.empty()) return;
+  std::error_code ec;
+  const bool header =
+      !append || !std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0;
+  file_.reset(std::fopen(path.c_str(), append ? "a" : "w"));
+  if (!file_)
+    throw InputError("--newton-log " + path + ": cannot open (" + std::strerror(errno) + ")");
+  if (header)
+    std::fprintf(file_.get(),
+                 "step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,outcome\n");
+}
+
+void NewtonLog::attach(fem::BiaxialRun& run) {
+  if (!file_) return;
+  std::FILE* f = file_.get();
+  const fem::BiaxialRun* r = &run;
+  run.on_attempt = [this, f, r](const fem::StepReport& rep, double fraction,
+                                fem::AttemptOutcome o) {
+    const char* outcome = o == fem::AttemptOutcome::Cut      ? "cut"
+                          : o == fem::AttemptOutcome::Failed ? "failed"
+                          : rep.converged                    ? "converged"
+                                                             : "flagged";
+    ++attempt_;
+    // The attempt belongs to the sub-step after the committed ones so far.
+    const int step = r->fem.step + 1;
+    for (std::size_t k = 0; k < rep.history.size(); ++k) {
+      const fem::IterationNorms& it = rep.history[k];
+      std::fprintf(f, "%d,%d,%.6g,%zu,%s,%.6g,%.6g,%s\n", step, attempt_, fraction, k + 1,
+                   fem::operator_name(it.op), it.force_ratio, it.disp_ratio,
+                   k + 1 == rep.history.size() ? outcome : "");
+    }
+    if (rep.history.empty())
+      std::fprintf(f, "%d,%d,%.6g,0,,,,%s\n", step, attempt_, fraction, outcome);
+    std::fflush(f);
+  };
+}
+
+}  // namespace femxdem::cli

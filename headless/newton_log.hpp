@@ -1,0 +1,29 @@
+#pragma once
+// `femxdem run --newton-log FILE`: every Newton iteration of every attempt
+// (committed, cut or failed) as CSV, for judging convergence. macro.csv has
+// only each committed sub-step's last norms; this shows how they got there.
+// A diagnostic written as the run goes, not an output: a resumed run appends.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "femxdem/fem/biaxial.hpp"
+
+namespace femxdem::cli {
+
+class NewtonLog {
+ public:
+  // Empty path: no log. Throws InputError if the file cannot be opened.
+  NewtonLog(const std::string& path, bool append);
+  // Installs the observer on the run (it must outlive the run's stepping).
+  void attach(fem::BiaxialRun& run);
+
+ private:
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Close> file_;
+  int attempt_ = 0;
+};
+
+}  // namespace femxdem::cli

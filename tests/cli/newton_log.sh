@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# --newton-log: every attempt's iterations, and the committed ones agree with
+# macro.csv (one committed attempt per sub-step row, same iteration count and
+# final FNORM/RNORM). A run forced to cut logs the cut attempts too.
+set -eu
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+check() {  # $1 = out dir, $2 = log
+  head -1 "$2" | grep -qx 'step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,outcome' ||
+    { echo "FAIL: header of $2"; exit 1; }
+  # Last row of each committed attempt: step, iterations, force ratio.
+  awk -F, 'NR>1 && ($8 == "converged" || $8 == "flagged") { print $1, $4, $6 }' "$2" >"$work/committed"
+  awk -F, 'NR>2 { print $1, $5, $10 }' "$1/macro.csv" >"$work/macro"
+  [ "$(wc -l <"$work/committed")" -eq "$(wc -l <"$work/macro")" ] ||
+    { echo "FAIL: $(wc -l <"$work/committed") committed attempts for $(wc -l <"$work/macro") sub-steps"; exit 1; }
+  paste -d' ' "$work/committed" "$work/macro" | awk '{
+    if ($1 != $4 || $2 != $5) { print "FAIL: step/iterations " $0; bad = 1 }
+    d = $3 - $6; if (d < 0) d = -d
+    if (d > 1e-5 * ($6 < 0 ? -$6 : $6) + 1e-12) { print "FAIL: force ratio " $0; bad = 1 }
+  } END { exit bad }'
+}
+"$bin" run femxdem-tiny --out "$work/a" --newton-log "$work/a.csv" >"$work/a.log" 2>&1
+check "$work/a" "$work/a.csv"
+grep -q ',cut$' "$work/a.csv" && { echo "FAIL: the plain tiny run should not cut"; exit 1; }
+# One iteration allowed with a tolerance it cannot meet: every step is cut
+# once, then accepted and flagged.
+"$bin" run femxdem-tiny --out "$work/b" --newton-log "$work/b.csv" \
+  --set macro.newton.max_iterations=1 --set macro.newton.tol_force=1e-12 --set macro.newton.tol_disp=1e-12 \
+  --set macro.newton.max_cuts=1 --set macro.newton.accept_unconverged=true >"$work/b.log" 2>&1
+check "$work/b" "$work/b.csv"
+cuts=$(grep -c ',cut$' "$work/b.csv")
+[ "$cuts" -eq 3 ] || { echo "FAIL: expected 3 cut attempts (one per nominal step), got $cuts"; exit 1; }
+echo "3 passed, 0 failed"
