@@ -114,12 +114,15 @@ int render_command(const RenderOptions& o) {
   restore_checkpoint(ck, run, *material);
 
   frame::RunRecorder recorder;
+  // Only the VEs drawn are copied (the points checked against the mesh first).
+  recorder.watch(
+      frame_gauss_points(o.frames, static_cast<std::size_t>(run.problem.mesh.gauss_count())));
   recorder.record(run, *material);
   frame::RunSnapshot s;
-  recorder.fill(run, s);
   s.scene = ck.scene_name;
   std::vector<std::int32_t> gps;
-  const frame::FrameSet set = snapshot_frame_set(s, o.frames, layout.views, gps);
+  const frame::FrameSet set =
+      recorded_frame_set(recorder, run, *material, o.frames, layout.views, s, gps);
 
   fs::path out = o.out;
   if (out.empty()) {

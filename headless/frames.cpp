@@ -68,20 +68,37 @@ FrameLayout check_frame_options(const FramesOptions& o) {
   return l;
 }
 
-frame::FrameSet snapshot_frame_set(const frame::RunSnapshot& s, const FramesOptions& o,
-                                   const frame::RunViews& views, std::vector<std::int32_t>& shown) {
-  const int field = field_of(s, o.field);
-  shown.clear();
+std::vector<std::int32_t> frame_gauss_points(const FramesOptions& o, std::size_t gauss_count) {
+  std::vector<std::int32_t> points;
   for (const auto& g : o.gauss) {
     const std::int32_t p = parse_gauss(g);
-    if (static_cast<std::size_t>(p) >= s.gauss_count())
-      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(s.gauss_count() / 4) +
+    if (p < 0 || static_cast<std::size_t>(p) >= gauss_count)
+      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(gauss_count / 4) +
                        " elements");
-    shown.push_back(p);
+    points.push_back(p);
   }
+  return points;
+}
+
+frame::FrameSet recorded_frame_set(frame::RunRecorder& recorder, const fem::BiaxialRun& run,
+                                   const fem::Material& material, const FramesOptions& o,
+                                   const frame::RunViews& views, frame::RunSnapshot& s,
+                                   std::vector<std::int32_t>& shown) {
+  const std::string scene = s.scene;
+  recorder.fill(run, s);
+  s.scene = scene;
+  const int field = field_of(s, o.field);
+  shown = frame_gauss_points(o, s.gauss_count());
   if (shown.empty() && !s.fields.empty()) {  // the most strained point
     const auto& v = s.fields.front().values;
-    shown.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
+    const auto p = static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin());
+    shown.push_back(p);
+    if (views.ve && s.has_ves() && !s.has_ve(p)) {
+      recorder.watch(p, run, material);
+      recorder.fill(run, s);
+      s.scene = scene;
+      recorder.unwatch(p);
+    }
   }
   return frame::run_frame_set(s, field, shown, views);
 }
@@ -113,11 +130,11 @@ FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir, con
 
 void FrameWriter::after_step(const fem::BiaxialRun& run, const fem::Material& material) {
   if (!o_.requested()) return;
-  const std::size_t points = run.problem.mesh.gauss_count();
-  for (const auto& g : o_.gauss)  // checked on the first call, before any step is computed
-    if (static_cast<std::size_t>(parse_gauss(g)) >= points)
-      throw InputError("--frame-gauss " + g + ": the mesh has " + std::to_string(points / 4) + " elements");
   const bool first = recorder_.steps_recorded() == 0;
+  // Checked on the first call, before any step is computed; their VEs only are copied.
+  if (first)
+    recorder_.watch(
+        frame_gauss_points(o_, static_cast<std::size_t>(run.problem.mesh.gauss_count())));
   recorder_.record(run, material);
   if (first) {  // a field this material lacks is refused before any step is computed
     frame::RunSnapshot s;
@@ -127,17 +144,17 @@ void FrameWriter::after_step(const fem::BiaxialRun& run, const fem::Material& ma
   const double now = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   for (std::size_t k = 0; k < o_.eps.size(); ++k)
     if (!done_[k] && now >= o_.eps[k] - 1e-9) {
-      write(run, o_.eps[k]);
+      write(run, material, o_.eps[k]);
       done_[k] = true;
     }
 }
 
-void FrameWriter::write(const fem::BiaxialRun& run, double eps) {
+void FrameWriter::write(const fem::BiaxialRun& run, const fem::Material& material, double eps) {
   frame::RunSnapshot s;
-  recorder_.fill(run, s);
   s.scene = scene_;
   std::vector<std::int32_t> gps;
-  const frame::FrameSet set = snapshot_frame_set(s, o_, layout_.views, gps);
+  const frame::FrameSet set =
+      recorded_frame_set(recorder_, run, material, o_, layout_.views, s, gps);
   const std::string path = (std::filesystem::path(dir_) / "frames" / frame_name(eps)).string();
 #ifdef FEMXDEM_HAVE_OFFSCREEN
   std::string err;

@@ -13,16 +13,25 @@
 namespace femxdem::cli {
 
 // Shared by `run --frames` and `render`: the option checks, and the frame of
-// one snapshot (the chosen field, the VEs of the chosen Gauss points or else
-// of the most strained one, the plots).
+// the recorded state (the chosen field, the VEs of the chosen Gauss points or
+// else of the most strained one, the plots).
 struct FrameLayout {
   int width = 0, height = 0;
   frame::RunViews views{false, false, false};
 };
 FrameLayout check_frame_options(const FramesOptions& o);  // InputError naming the option
-// The FrameSet for `s`; `shown` receives the Gauss points whose VEs it shows.
-frame::FrameSet snapshot_frame_set(const frame::RunSnapshot& s, const FramesOptions& o,
-                                   const frame::RunViews& views, std::vector<std::int32_t>& shown);
+// The --frame-gauss points (global indices), checked against the mesh's
+// Gauss points (InputError): the points the recorder watches, so it copies
+// no other VE.
+std::vector<std::int32_t> frame_gauss_points(const FramesOptions& o, std::size_t gauss_count);
+// Fills `s` from `recorder` (record() called for the run's current step;
+// s.scene is kept) and builds its FrameSet; `shown` receives the Gauss points whose VEs it shows.
+// Without --frame-gauss the most strained point is shown: watched for this
+// frame only (its committed VE copied now, not kept for later steps).
+frame::FrameSet recorded_frame_set(frame::RunRecorder& recorder, const fem::BiaxialRun& run,
+                                   const fem::Material& material, const FramesOptions& o,
+                                   const frame::RunViews& views, frame::RunSnapshot& s,
+                                   std::vector<std::int32_t>& shown);
 
 // Records the run and writes each requested frame at the first committed step
 // whose ε11 reaches it (within 1e-9 %). The per-point history plots need every
@@ -37,7 +46,7 @@ class FrameWriter {
   int finish() const;
 
  private:
-  void write(const fem::BiaxialRun& run, double eps);
+  void write(const fem::BiaxialRun& run, const fem::Material& material, double eps);
   FramesOptions o_;
   std::string dir_, scene_;
   FrameLayout layout_;

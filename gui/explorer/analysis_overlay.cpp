@@ -1,23 +1,8 @@
 #include "analysis_overlay.hpp"
 
 #include "femxdem/frame/analysis_views.hpp"
-#include "femxdem/ve_measures.hpp"
 
 namespace femxdem::explorer {
-
-namespace {
-std::array<double, 36> histogram(const VeState& ve) {
-  std::array<double, 36> h{};
-  const auto bins = contact_normal_histogram(ve);
-  for (std::size_t b = 0; b < 36; ++b) h[b] = bins[b];
-  return h;
-}
-}  // namespace
-
-void AnalysisOverlay::observe(const frame::RunSnapshot& s) {
-  if (s.step != 0 || !s.ve || !initial_.empty()) return;
-  for (const VeState& ve : *s.ve) initial_.push_back(histogram(ve));
-}
 
 analysis::Band AnalysisOverlay::band(const frame::RunSnapshot& s) const {
   const int f = frame::run_field_index(s, "eps_invariant");
@@ -36,11 +21,11 @@ std::optional<frame::PlotFrame> AnalysisOverlay::polar(const frame::RunSnapshot&
                                                        std::int32_t gp) const {
   if (!show_polar || !s.has_ve(gp)) return std::nullopt;
   std::vector<frame::PlotSeries> roses;
-  if (static_cast<std::size_t>(gp) < initial_.size())
-    roses.push_back(frame::rose_series(initial_[static_cast<std::size_t>(gp)], "initial",
-                                       {150, 150, 150, 255}));
-  roses.push_back(frame::rose_series(histogram((*s.ve)[static_cast<std::size_t>(gp)]), "now",
-                                     frame::colors::strong_bond));
+  if (s.normals_initial && static_cast<std::size_t>(gp) < s.normals_initial->size())
+    roses.push_back(frame::rose_series((*s.normals_initial)[static_cast<std::size_t>(gp)],
+                                       "initial", {150, 150, 150, 255}));
+  roses.push_back(
+      frame::rose_series(frame::contact_rose(s.ve_of(gp)), "now", frame::colors::strong_bond));
   return frame::polar_plot("contact normals at " + frame::gauss_point_label(gp), std::move(roses));
 }
 

@@ -6,7 +6,6 @@
 // β and void-ratio fields come with the snapshot (run_view.hpp field keys
 // beta_deg, void_ratio); fragments are coloured by stable identity in the
 // VE view (run_ve_frame).
-#include <array>
 #include <optional>
 #include <vector>
 
@@ -25,22 +24,17 @@ class AnalysisOverlay {
   bool show_polar = true;  // add the polar histogram to the selected point's plots
   double band_k = 1.0;     // band criterion: invariant > mean + k·std
 
-  // Remembers every point's histogram the first time it sees step 0
-  // (the initial fabric the polar plot compares with).
-  void observe(const frame::RunSnapshot& s);
   // The band of the snapshot's strain invariant (field "eps_invariant").
   analysis::Band band(const frame::RunSnapshot& s) const;
   // Adds the band outline to a macro view's input when show_band.
   void decorate(const frame::RunSnapshot& s, frame::MacroInput& in) const;
-  // The polar histogram of Gauss point gp (needs its VE), or nothing.
+  // The polar histogram of Gauss point gp, now (needs its VE: the point is
+  // watched) against step 0 (the snapshot's normals_initial, kept for every
+  // point, so a point first clicked late still compares with its initial
+  // fabric), or nothing.
   std::optional<frame::PlotFrame> polar(const frame::RunSnapshot& s, std::int32_t gp) const;
   // Changes when an option changes (part of the views' redraw keys).
-  int key() const {
-    return (show_band ? 1 : 0) + (show_polar ? 2 : 0) + (initial_.empty() ? 0 : 4);
-  }
-
- private:
-  std::vector<std::array<double, 36>> initial_;  // [gauss points] at step 0
+  int key() const { return (show_band ? 1 : 0) + (show_polar ? 2 : 0); }
 };
 
 }  // namespace femxdem::explorer

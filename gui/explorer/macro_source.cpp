@@ -1,5 +1,6 @@
 #include "macro_source.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -34,7 +35,10 @@ std::unique_ptr<MacroSource> MacroSource::from_name(const std::string& name_or_p
 
 void MacroSource::reset() {
   if (pending_) scene_ = std::move(*pending_), pending_.reset();
+  // A preset may change the mesh: points beyond it are no longer watched.
+  std::erase_if(watched_, [&](std::int32_t gp) { return gp >= gauss_count(); });
   recorder_ = frame::RunRecorder();
+  recorder_.watch(watched_);
   run_.reset();
   material_ = make_macro_material(scene_);
   run_ = std::make_unique<fem::BiaxialRun>(fem::biaxial_start(scene_.config, *material_));
@@ -43,6 +47,13 @@ void MacroSource::reset() {
   last_iterations_ = 0;
   message_.clear();
   failed_ = false;
+}
+
+void MacroSource::select(std::int32_t gp) {
+  selected_ = gp;
+  if (gp < 0 || gp >= gauss_count()) return;
+  if (std::find(watched_.begin(), watched_.end(), gp) == watched_.end()) watched_.push_back(gp);
+  if (run_) recorder_.watch(gp, *run_, *material_);  // else reset() watches it from step 0
 }
 
 bool MacroSource::step() {
@@ -93,6 +104,7 @@ std::unique_ptr<MacroSource> open_for_shell(const std::string& scene, int select
                  source->gauss_count() / 4);
     return nullptr;
   }
+  source->select(select);  // watched from step 0: its VE is there in the first snapshot
   return source;
 }
 

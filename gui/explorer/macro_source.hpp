@@ -2,11 +2,14 @@
 // The explorer's simulation source: a macro scene ("kind": "fem-biaxial")
 // stepped one nominal load step at a time with fem::biaxial_advance. Runs on
 // the simulation thread (sim_thread.hpp); snapshots carry the current mesh,
-// the Gauss-point fields, every point's committed VE (shared, immutable) and
-// the per-point history recorded at each step (frame::RunRecorder).
+// the Gauss-point fields, the per-point history recorded at each step and
+// the committed VEs (shared, immutable) of the points selected so far: only
+// those are watched (frame::RunRecorder), so a step copies a few VEs, not
+// all of them; a point clicked again shows at once.
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/macro_scene.hpp"
@@ -31,7 +34,10 @@ class MacroSource final : public SimulationSource {
   void reset() override;
   void set_preset(const std::string& name) override;  // checked now, used by the next reset()
   bool step() override;
-  void select(std::int32_t gp) override { selected_ = gp; }
+  // Selects gp and watches it (its VE is copied now if the run is between
+  // steps, which it is when the driver applies requests). Points selected
+  // before start() are watched from step 0; an earlier selection stays watched.
+  void select(std::int32_t gp) override;
   void snapshot(SimSnapshot& out) const override;
 
   const fem::BiaxialRun* run() const { return run_.get(); }
@@ -47,6 +53,7 @@ class MacroSource final : public SimulationSource {
   std::unique_ptr<fem::BiaxialRun> run_;
   frame::RunRecorder recorder_;
   std::int32_t selected_ = -1;
+  std::vector<std::int32_t> watched_;  // every point selected so far, watched again after a reset
   double last_ms_ = 0;
   int last_iterations_ = 0;
   std::string message_;

@@ -59,7 +59,6 @@ void ExplorerPanels::log_snapshot(const SimSnapshot& snap) {
 
 void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps, int frame) {
   log_snapshot(snap);
-  analysis_.observe(snap);
   if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
   const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
@@ -173,8 +172,9 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   ImGui::End();
 }
 
-// The selected point's committed VE from the snapshot (every point's VE is
-// in it, so a click shows at once, even mid-step).
+// The selected point's committed VE from the snapshot. Only watched points
+// (those selected so far) have one: a point clicked while a step runs is
+// watched when the step ends, and shown then.
 void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, 0));
   ImGui::SetNextWindowSize(ImVec2(w, h));
@@ -195,16 +195,19 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
     show_target(ve_t_);
     if (ve_logged_ != selected_) {
       log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_,
-                 selected_ / 4 + 1, selected_ % 4 + 1,
-                 (*snap.ve)[static_cast<std::size_t>(selected_)].discs.size(), vf_->counts.active);
+                 selected_ / 4 + 1, selected_ % 4 + 1, snap.ve_of(selected_).discs.size(),
+                 vf_->counts.active);
       ve_logged_ = selected_;
     }
   } else if (snap.gauss_points.empty()) {
     ImGui::TextUnformatted("");
-  } else if (!snap.ve) {
+  } else if (!snap.has_ves()) {
     ImGui::TextWrapped("The material of %s has no Volume Element.", snap.scene.c_str());
-  } else {
+  } else if (selected_ < 0 || static_cast<std::size_t>(selected_) >= snap.gauss_count()) {
     ImGui::TextUnformatted("Click a Gauss point in the macro view to see its VE.");
+  } else {  // clicked mid-step: the simulation thread copies its VE when the step ends
+    ImGui::TextWrapped("VE of element %d gp %d: shown after the current step.", selected_ / 4 + 1,
+                       selected_ % 4 + 1);
   }
   ImGui::End();
 }

@@ -25,6 +25,12 @@ bool SimStepper::pump(double budget_ms) {
   std::deque<Request> todo;
   std::swap(todo, requests_);
   driver_.apply(todo);
+  // A request that changes what is shown (a click: the point's VE is copied
+  // now) gets its own frame: the page shows it before it freezes for a step.
+  if (driver_.changed()) {
+    driver_.snapshot(latest_);
+    return true;
+  }
   bool fresh = false;
   do {
     driver_.step();

@@ -23,7 +23,9 @@ class SimStepper final : public SimControl {
   // Once per frame. The first call starts the source (after the caller has
   // drawn a frame with the "preparing" placeholder); later calls apply the
   // requests, then step until budget_ms has passed (at least one step if
-  // there is work). Returns true if a new snapshot is ready.
+  // there is work). A request that changes the snapshot (Select, Reset,
+  // Preset) is shown first: that call returns without stepping, the next
+  // one steps. Returns true if a new snapshot is ready.
   bool pump(double budget_ms);
 
  private:

@@ -49,7 +49,9 @@ void SimThread::run() {
     }
     if (quit_) break;
     driver_.apply(todo);  // between steps, in order
-    driver_.step();       // one step at most, then look at the requests again
+    // A click served between steps is shown now, not after the next step.
+    if (driver_.changed()) publish();
+    driver_.step();  // one step at most, then look at the requests again
     playing_ = driver_.playing();
     if (driver_.changed()) publish();
   }

@@ -7,6 +7,10 @@
 #include <chrono>
 #include <thread>
 
+#include "analysis_overlay.hpp"
+#include "femxdem/dem_material.hpp"
+#include "femxdem/frame/analysis_views.hpp"
+#include "femxdem/frame/run_view.hpp"
 #include "macro_source.hpp"
 #include "sim_stepper.hpp"
 #include "sim_thread.hpp"
@@ -79,7 +83,7 @@ TEST_CASE("explorer: MacroSource snapshots of femxdem-tiny are consistent", "[ex
     for (const auto& f : s.fields) CHECK(f.values.size() == 32);
     CHECK(s.selected_gp == 9);
     REQUIRE(s.has_ve(9));
-    CHECK((*s.ve)[9].discs.size() == 60);
+    CHECK(s.ve_of(9).discs.size() == 60);
     CHECK(s.history.size() == static_cast<std::size_t>(k + 1));
     CHECK(s.finished == (k == 3));
     if (k > 0) CHECK(s.iterations > 0);
@@ -126,4 +130,69 @@ TEST_CASE(
   t.latest(s);
   CHECK(s.step == 1);
   CHECK_FALSE(t.pump(1e9));  // nothing to do: no new snapshot
+}
+
+TEST_CASE("explorer: a point selected late is watched at once and keeps its initial fabric",
+          "[explorer][slow]") {
+  auto src = MacroSource::from_name("femxdem-tiny");
+  src->start();
+  const auto& dem = dynamic_cast<const DemMaterial&>(*src->material());
+  const frame::ContactRose r0 = frame::contact_rose(dem.committed(20));  // at step 0
+  CHECK(src->step());
+  CHECK(src->step());
+  SimSnapshot s;
+  src->snapshot(s);
+  CHECK_FALSE(s.has_ve(20));  // never selected: no VE copied
+  CHECK_FALSE(s.has_ve(9));
+  src->select(20);  // between steps, as the driver applies it
+  src->snapshot(s);
+  CHECK(s.step == 2);
+  REQUIRE(s.has_ve(20));
+  CHECK(s.ve_of(20).step == dem.committed(20).step);
+  CHECK(s.ve_of(20).contacts.ft == dem.committed(20).contacts.ft);
+  // The polar plot: "initial" is the point's step-0 fabric, "now" its current one.
+  AnalysisOverlay overlay;
+  const auto polar = overlay.polar(s, 20);
+  REQUIRE(polar);
+  const frame::PlotSeries want = frame::rose_series(r0, "initial", {150, 150, 150, 255});
+  const frame::PlotSeries now =
+      frame::rose_series(frame::contact_rose(dem.committed(20)), "now", frame::colors::strong_bond);
+  int initial_found = 0, now_found = 0;
+  for (const auto& se : polar->series) {
+    if (se.label == "initial") initial_found += se.x == want.x && se.y == want.y;
+    if (se.label == "now") now_found += se.x == now.x && se.y == now.y;
+  }
+  CHECK(initial_found == 1);
+  CHECK(now_found == 1);
+  CHECK_FALSE(overlay.polar(s, 9));  // no VE, no "now": nothing yet
+  // An earlier selection stays watched; after a reset both are watched from step 0.
+  src->select(9);
+  CHECK(src->step());
+  src->snapshot(s);
+  CHECK(s.has_ve(20));
+  CHECK(s.has_ve(9));
+  CHECK(s.selected_gp == 9);
+  src->reset();
+  src->snapshot(s);
+  CHECK(s.step == 0);
+  CHECK(s.has_ve(20));
+  CHECK(s.has_ve(9));
+  CHECK_FALSE(s.has_ve(21));
+}
+
+TEST_CASE("explorer: the stepper shows a selection before it computes the next step",
+          "[explorer][slow]") {
+  SimStepper t(MacroSource::from_name("femxdem-tiny"));
+  CHECK(t.pump(10));  // starts the source
+  SimSnapshot s;
+  t.post({Request::Kind::Select, 7});
+  t.post({Request::Kind::StepOnce});
+  CHECK(t.pump(1e9));
+  t.latest(s);
+  CHECK(s.step == 0);  // served first ...
+  CHECK(s.has_ve(7));
+  CHECK(t.pump(1e9));  // ... then the step
+  t.latest(s);
+  CHECK(s.step == 1);
+  CHECK(s.has_ve(7));
 }

@@ -3,12 +3,15 @@
 // frame set the headless frames draw. No GL.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "femxdem/dem_material.hpp"
+#include "femxdem/error.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/macro_scene.hpp"
 #include "femxdem/non_coaxiality.hpp"
 #include "femxdem/scene_registry.hpp"
+#include "femxdem/ve_measures.hpp"
 
 using namespace femxdem;
 using namespace femxdem::frame;
@@ -20,12 +23,15 @@ struct TinyRun {
   std::unique_ptr<fem::Material> material;
   fem::BiaxialRun run;
   RunRecorder rec;
-  explicit TinyRun(const char* name)
+  // `watched`: the points whose VEs the recorder copies from step 0.
+  explicit TinyRun(const char* name, const std::vector<std::int32_t>& watched = {})
       : scene(parse_macro_scene(load_scene(name))),
         material(make_macro_material(scene)),
         run(fem::biaxial_start(scene.config, *material)) {
+    rec.watch(watched);
     rec.record(run, *material);
   }
+  const DemMaterial& dem() const { return dynamic_cast<const DemMaterial&>(*material); }
   void step() {
     fem::biaxial_advance(run, *material);
     rec.record(run, *material);
@@ -41,7 +47,7 @@ struct TinyRun {
 }  // namespace
 
 TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[frame][slow]") {
-  TinyRun t("femxdem-tiny");
+  TinyRun t("femxdem-tiny", {0, 4, 9, 31});
   RunSnapshot s0 = t.snapshot();
   const std::size_t np = 32;  // 2 × 4 elements, 4 Gauss points each
   REQUIRE(s0.gauss_count() == np);
@@ -57,9 +63,12 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
     CHECK(f.values.size() == np);
     CHECK(f.location == FieldLocation::Gauss);
   }
-  REQUIRE(s0.ve);
+  REQUIRE(s0.has_ves());
   REQUIRE(s0.ve->size() == np);
-  for (const auto& ve : *s0.ve) CHECK(ve.discs.size() == 60);
+  for (std::int32_t p : {0, 4, 9, 31}) {
+    REQUIRE(s0.has_ve(p));
+    CHECK(s0.ve_of(p).discs.size() == 60);
+  }
   CHECK(s0.ve_start_step.size() == np);
 
   t.step();
@@ -92,8 +101,8 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
   REQUIRE(dem);
   for (std::int32_t p : {0, 9, 31}) {
     REQUIRE(s.has_ve(p));
-    CHECK((*s.ve)[static_cast<std::size_t>(p)].step == dem->committed(p).step);
-    CHECK((*s.ve)[static_cast<std::size_t>(p)].stress == dem->committed(p).stress);
+    CHECK(s.ve_of(p).step == dem->committed(p).step);
+    CHECK(s.ve_of(p).stress == dem->committed(p).stress);
   }
   // Global plot: every history row, current step marked last.
   REQUIRE(s.global.series.size() == 2);
@@ -134,11 +143,116 @@ TEST_CASE("frame: run snapshot of an elastic scene has no VE and fewer fields", 
   t.step();
   const RunSnapshot s = t.snapshot();
   CHECK_FALSE(s.ve);
+  CHECK_FALSE(s.has_ves());
   CHECK_FALSE(s.has_ve(0));
+  CHECK_FALSE(s.normals_initial);
   CHECK(s.field_keys == std::vector<std::string>{"eps_invariant", "s22", "s11", "s12", "beta_deg"});
   const auto pp = run_point_plots(s, 0);
   CHECK(pp.size() == 1);
   const FrameSet fs = run_frame_set(s, 0, {0});
   CHECK(fs.ve.empty());
   CHECK(fs.plots.size() == 2);
+}
+
+namespace {
+
+// The committed VE of a point and a copy of it agree exactly: discs, bonds,
+// contacts (with their histories), cell, stress and step.
+void check_same_ve(const VeState& a, const VeState& b) {
+  CHECK(a.step == b.step);
+  CHECK(a.h == b.h);
+  CHECK(a.stress == b.stress);
+  CHECK(a.discs.sx == b.discs.sx);
+  CHECK(a.discs.sy == b.discs.sy);
+  CHECK(a.discs.r == b.discs.r);
+  CHECK(a.discs.theta == b.discs.theta);
+  CHECK(a.bonds.broken == b.bonds.broken);
+  CHECK(a.contacts.i == b.contacts.i);
+  CHECK(a.contacts.j == b.contacts.j);
+  CHECK(a.contacts.active == b.contacts.active);
+  CHECK(a.contacts.fn == b.contacts.fn);
+  CHECK(a.contacts.ft == b.contacts.ft);
+}
+
+}  // namespace
+
+TEST_CASE("frame: only watched points keep a VE; every point keeps its scalars", "[frame][slow]") {
+  TinyRun t("femxdem-tiny", {9});
+  t.step();
+  const RunSnapshot s = t.snapshot();
+  const std::size_t np = s.gauss_count();
+  REQUIRE(np == 32);
+  REQUIRE(s.has_ves());  // a DEM material ...
+  for (std::int32_t p = 0; p < static_cast<std::int32_t>(np); ++p)
+    CHECK(s.has_ve(p) == (p == 9));  // ... but a VE for the watched point only
+  check_same_ve(s.ve_of(9), t.dem().committed(9));
+  // Fields, history, VE start steps and initial fabrics: every point.
+  for (const auto& f : s.fields) {
+    REQUIRE(f.values.size() == np);
+    for (double v : f.values) CHECK(std::isfinite(v));
+  }
+  REQUIRE(s.history.size() == 2);
+  for (const auto& r : s.history)
+    for (std::int32_t p = 0; p < static_cast<std::int32_t>(np); ++p) {
+      CHECK(std::isfinite(r->at(p, kColS22)));
+      CHECK(r->at(p, kColContacts) > 0);
+    }
+  REQUIRE(s.ve_start_step.size() == np);
+  REQUIRE(s.normals_initial);
+  REQUIRE(s.normals_initial->size() == np);
+  // An unwatched point has its history plots but no VE view.
+  CHECK(run_point_plots(s, 20).size() == 3);
+  CHECK_THROWS(run_ve_frame(s, 20));
+  CHECK(run_frame_set(s, 0, {20, 9}).ve.size() == 1);
+}
+
+TEST_CASE("frame: a point watched mid-run gets its committed VE at once", "[frame][slow]") {
+  TinyRun t("femxdem-tiny", {9});
+  // Step 0: every point's contact normals, straight from the material.
+  std::vector<ContactRose> step0;
+  for (int p = 0; p < 32; ++p) {
+    const auto bins = contact_normal_histogram(t.dem().committed(p));
+    step0.emplace_back();
+    for (std::size_t b = 0; b < 36; ++b) step0.back()[b] = bins[b];
+  }
+  t.step();
+  t.step();
+  const RunSnapshot before = t.snapshot();
+  REQUIRE_FALSE(before.has_ve(5));
+  t.rec.watch(5, t.run, *t.material);
+  CHECK(t.rec.watched(5));
+  const RunSnapshot after = t.snapshot();
+  REQUIRE(after.has_ve(5));
+  check_same_ve(after.ve_of(5), t.dem().committed(5));
+  CHECK(after.ve_of(5).step > before.ve_start_step[5]);  // loaded: not the step-0 VE
+  // The earlier snapshot is unchanged, and the VE already watched is shared, not copied again.
+  CHECK_FALSE(before.has_ve(5));
+  CHECK(before.ve != after.ve);
+  CHECK((*before.ve)[9] == (*after.ve)[9]);
+  // The initial fabric of the late point is its step-0 histogram.
+  REQUIRE(after.normals_initial);
+  for (int p = 0; p < 32; ++p)
+    CHECK((*after.normals_initial)[static_cast<std::size_t>(p)] ==
+          step0[static_cast<std::size_t>(p)]);
+  // Watching again changes nothing; out of the mesh is refused; −1 is no point.
+  t.rec.watch(5, t.run, *t.material);
+  CHECK(t.snapshot().ve == after.ve);
+  CHECK_THROWS_AS(t.rec.watch(32, t.run, *t.material), InputError);
+  t.rec.watch(-1, t.run, *t.material);
+  // From the next step on the point's VE follows the run; an unwatched one is dropped.
+  t.rec.unwatch(9);
+  t.step();
+  const RunSnapshot next = t.snapshot();
+  REQUIRE(next.has_ve(5));
+  check_same_ve(next.ve_of(5), t.dem().committed(5));
+  CHECK(next.ve_of(5).step > after.ve_of(5).step);
+  CHECK_FALSE(next.has_ve(9));
+}
+
+TEST_CASE("frame: a recorder watching nothing copies no VE", "[frame][slow]") {
+  TinyRun t("femxdem-tiny");
+  const RunSnapshot s = t.snapshot();
+  REQUIRE(s.has_ves());
+  for (const auto& v : *s.ve) CHECK(v == nullptr);
+  CHECK(s.normals_initial->size() == 32);
 }

@@ -56,6 +56,10 @@ bool has_column(const StepRecord& r, PointColumn c) {
 
 void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& material) {
   if (run.fem.step == recorded_step_) return;
+  const std::size_t np = static_cast<std::size_t>(run.problem.mesh.gauss_count());
+  if (!watched_.empty() && static_cast<std::size_t>(watched_.back()) >= np)
+    throw InputError("RunRecorder: watched Gauss point " + std::to_string(watched_.back()) +
+                     " beyond the mesh's " + std::to_string(np));
   recorded_step_ = run.fem.step;
   scalar_names_ = material.scalar_names();
   last_ = fem::biaxial_gauss_records(run, material);
@@ -63,7 +67,6 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
   rec->step = run.fem.step;
   rec->eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   rec->values = point_values(last_, scalar_names_);
-  const std::size_t np = last_.size();
   if (history_.empty()) {  // step 0: references for broken fractions and broken-bond marks
     bonds0_.assign(np, kNaN);
     for (std::size_t p = 0; p < np; ++p)
@@ -71,17 +74,58 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
                    rec->at(static_cast<std::int32_t>(p), kColWeakBonds);
   }
   if (const auto* dem = dynamic_cast<const DemMaterial*>(&material)) {
-    auto ve = std::make_shared<std::vector<VeState>>(np);
-    for (std::size_t p = 0; p < np; ++p) (*ve)[p] = dem->committed(static_cast<int>(p));
-    if (history_.empty()) {
+    if (history_.empty()) {  // scalars of every point: any point clicked later needs them
       ve_step0_.resize(np);
-      for (std::size_t p = 0; p < np; ++p) ve_step0_[p] = (*ve)[p].step;
+      auto roses = std::make_shared<std::vector<ContactRose>>(np);
+      for (std::size_t p = 0; p < np; ++p) {
+        const VeState& v = dem->committed(static_cast<int>(p));
+        ve_step0_[p] = v.step;
+        (*roses)[p] = contact_rose(v);
+      }
+      normals0_ = std::move(roses);
     }
+    // A new set each step: a published snapshot keeps the VEs it was filled with.
+    auto ve = std::make_shared<VeSet>(np);
+    for (std::int32_t p : watched_)
+      (*ve)[static_cast<std::size_t>(p)] = std::make_shared<const VeState>(dem->committed(p));
     ve_ = std::move(ve);
   } else {
     ve_.reset();
   }
   history_.push_back(std::move(rec));
+}
+
+void RunRecorder::watch(const std::vector<std::int32_t>& gps) {
+  for (std::int32_t gp : gps)
+    if (gp >= 0) watched_.push_back(gp);
+  std::sort(watched_.begin(), watched_.end());
+  watched_.erase(std::unique(watched_.begin(), watched_.end()), watched_.end());
+}
+
+void RunRecorder::watch(std::int32_t gp, const fem::BiaxialRun& run,
+                        const fem::Material& material) {
+  if (gp < 0 || watched(gp)) return;
+  const int np = run.problem.mesh.gauss_count();
+  if (gp >= np)
+    throw InputError("RunRecorder::watch: Gauss point " + std::to_string(gp) +
+                     " beyond the mesh's " + std::to_string(np));
+  watched_.insert(std::upper_bound(watched_.begin(), watched_.end(), gp), gp);
+  const auto* dem = dynamic_cast<const DemMaterial*>(&material);
+  // Mid-step (the run is ahead of the last record) the VE would not match the
+  // rest of the snapshot: the next record() copies it instead.
+  if (!dem || !ve_ || run.fem.step != recorded_step_) return;
+  auto ve = std::make_shared<VeSet>(*ve_);  // the other points' VEs shared, not copied
+  (*ve)[static_cast<std::size_t>(gp)] = std::make_shared<const VeState>(dem->committed(gp));
+  ve_ = std::move(ve);
+}
+
+void RunRecorder::unwatch(std::int32_t gp) {
+  const auto it = std::lower_bound(watched_.begin(), watched_.end(), gp);
+  if (it != watched_.end() && *it == gp) watched_.erase(it);
+}
+
+bool RunRecorder::watched(std::int32_t gp) const {
+  return std::binary_search(watched_.begin(), watched_.end(), gp);
 }
 
 void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
@@ -151,7 +195,15 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
 
   out.ve = ve_;
   out.ve_start_step = ve_step0_;
+  out.normals_initial = normals0_;
   out.history = history_;
+}
+
+ContactRose contact_rose(const VeState& ve) {
+  ContactRose rose{};
+  const auto bins = contact_normal_histogram(ve);
+  std::copy(bins.begin(), bins.end(), rose.begin());
+  return rose;
 }
 
 int run_field_index(const RunSnapshot& s, const std::string& key) {
@@ -183,7 +235,7 @@ MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selecte
 
 VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp) {
   if (!s.has_ve(gp)) throw InputError("no VE for Gauss point " + std::to_string(gp));
-  const VeState& ve = (*s.ve)[static_cast<std::size_t>(gp)];
+  const VeState& ve = s.ve_of(gp);
   VeFrameOptions o;
   // Stable identities (analysis/fragments.hpp): a fragment keeps its colour as it splits.
   o.fragment = analysis::fragment_identity(ve);

@@ -7,6 +7,7 @@
 //
 // Gauss points: global index p = 4·e + g (e the 0-based element, g = 0 … 3,
 // mesh.hpp); files and labels use element e + 1 and gp g + 1 (gauss.csv).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -55,6 +56,13 @@ struct StepRecord {
   }
 };
 
+// A contact-normal histogram (ve_measures.hpp): 36 bins of 10° from the x axis.
+using ContactRose = std::array<double, 36>;
+
+// Committed VEs by Gauss point: a VE only for the watched points (RunRecorder::watch),
+// null for the others. Each VE is shared and never modified once copied.
+using VeSet = std::vector<std::shared_ptr<const VeState>>;
+
 // A consistent copy of everything the views show, taken between two steps.
 // Copying is cheap: the VEs and the history are shared immutable blocks.
 struct RunSnapshot {
@@ -74,27 +82,50 @@ struct RunSnapshot {
   std::vector<std::string> field_keys;       // [fields] "eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"
   std::vector<Arrow> arrows;                 // σ3 on the sides, platen on top
   PlotData global;                           // q/σ3 and εv against ε11
-  // The selected Gauss point (as the source knows it) and every point's VE.
+  // The selected Gauss point (as the source knows it) and the watched points' VEs.
   std::int32_t selected_gp = -1;
-  std::shared_ptr<const std::vector<VeState>> ve;   // [gauss points] committed VEs, null without DEM
+  std::shared_ptr<const VeSet> ve;                  // [gauss points] null without DEM
   std::vector<std::int64_t> ve_start_step;          // [gauss points] DEM step when loading began
+  // [gauss points] contact normals at the recorder's first step (step 0 unless it
+  // started from a checkpoint), of every point: the polar plot's "initial". Null without DEM.
+  std::shared_ptr<const std::vector<ContactRose>> normals_initial;
   std::vector<std::shared_ptr<const StepRecord>> history;  // step 0 first
   // Cost of the last step.
   double step_ms = 0;
   int iterations = 0;
 
   std::size_t gauss_count() const { return gauss_points.size(); }
+  // The material has VEs (a DEM material), whether or not a point is watched.
+  bool has_ves() const { return ve != nullptr; }
+  // Gauss point gp's VE is in the snapshot (the point is watched).
   bool has_ve(std::int32_t gp) const {
-    return ve && gp >= 0 && static_cast<std::size_t>(gp) < ve->size();
+    return ve && gp >= 0 && static_cast<std::size_t>(gp) < ve->size() &&
+           (*ve)[static_cast<std::size_t>(gp)] != nullptr;
   }
+  // Requires has_ve(gp).
+  const VeState& ve_of(std::int32_t gp) const { return *(*ve)[static_cast<std::size_t>(gp)]; }
 };
 
-// Records a run step by step: the history of every Gauss point and a shared
-// copy of the committed VEs. Call record() after biaxial_start and after each
+// Records a run step by step: the scalar history of every Gauss point, and
+// full copies of the committed VEs of the watched points only (a cgm2 VE of
+// 400 discs with its contacts is 130 KB at step 0; copying all 200 at every
+// step is for views that draw one or a few, docs/speed-accuracy.md). Call record() after biaxial_start and after each
 // biaxial_advance (a call on an already recorded step does nothing).
 class RunRecorder {
  public:
   void record(const fem::BiaxialRun& run, const fem::Material& material);
+  // Watches these points from the next record() on (e.g. before the first).
+  // Points out of the mesh are an InputError at that record().
+  void watch(const std::vector<std::int32_t>& gps);
+  // Watches gp now: between steps (after record() of the run's current step)
+  // its committed VE is copied at once, so a snapshot filled next shows it;
+  // otherwise from the next record(). The other VEs are shared, not copied
+  // again. gp < 0: nothing; gp beyond the mesh: InputError.
+  void watch(std::int32_t gp, const fem::BiaxialRun& run, const fem::Material& material);
+  // Stops copying gp's VE from the next record() on (the VE of the current
+  // step stays in the snapshots filled until then).
+  void unwatch(std::int32_t gp);
+  bool watched(std::int32_t gp) const;
   // Everything of the snapshot but version, message, selected_gp, step_ms and
   // iterations. record() must have been called at least once.
   void fill(const fem::BiaxialRun& run, RunSnapshot& out) const;
@@ -105,10 +136,15 @@ class RunRecorder {
   std::vector<fem::GaussRecord> last_;      // Gauss records of the last recorded step
   std::vector<double> bonds0_;              // [gp] bonds at step 0 (strong + weak intact)
   std::vector<std::int64_t> ve_step0_;      // [gp] DEM step at step 0
-  std::shared_ptr<const std::vector<VeState>> ve_;
+  std::shared_ptr<const std::vector<ContactRose>> normals0_;  // [gp] at step 0
+  std::vector<std::int32_t> watched_;                         // sorted, unique
+  std::shared_ptr<const VeSet> ve_;                           // of the last recorded step
   std::vector<std::string> scalar_names_;
   int recorded_step_ = -1;
 };
+
+// The contact-normal histogram of a VE as a rose (contact_normal_histogram).
+ContactRose contact_rose(const VeState& ve);
 
 // Index of the field with this key in s.field_keys, −1 if none.
 int run_field_index(const RunSnapshot& s, const std::string& key);
