@@ -139,6 +139,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     if (!checkpoint_due(r)) maybe_stop(r);
   };
   fem::BiaxialRunOptions run_options;
+  run_options.gauss_csv_points = scene.output.gauss_csv;  // macro.output.gauss_points
   if (o.checkpoint_every > 0) {
     run_options.checkpoint_every = o.checkpoint_every;
     run_options.checkpoint = [&](const fem::BiaxialRun& r) {

@@ -177,6 +177,7 @@ RunData load_run(const std::string& dir_in) {
   for (std::size_t k = 0; k < macro_step.size(); ++k)
     eps_of_step[static_cast<int>(macro_step[k])] = r.eps11[k];
 
+  std::vector<std::size_t> rows_of_step;  // [S] gauss.csv rows of each output step
   if (fs::exists(dir / "gauss.csv")) {
     const CsvTable g = read_csv((dir / "gauss.csv").string());
     const int cs = g.column("step"), ce = g.column("element"), cg = g.column("gp");
@@ -194,14 +195,47 @@ RunData load_run(const std::string& dir_in) {
         r.step_eps11.push_back(eps_of_step.count(step) ? eps_of_step[step] : kNaN);
         for (std::size_t c = 0; c < g.header.size(); ++c)
           r.gauss[g.header[c]].emplace_back(np, kNaN);
+        rows_of_step.push_back(0);
       }
       const std::size_t s = index_of_step[step];
+      ++rows_of_step[s];
       const int e = static_cast<int>(row[static_cast<std::size_t>(ce)]);
       const int q = static_cast<int>(row[static_cast<std::size_t>(cg)]);
       if (e < 1 || q < 1 || q > 4) throw InputError(r.dir + "/gauss.csv: bad element/gp");
       const std::size_t p = 4 * static_cast<std::size_t>(e - 1) + static_cast<std::size_t>(q - 1);
       for (std::size_t c = 0; c < g.header.size(); ++c) r.gauss[g.header[c]][s][p] = row[c];
     }
+  }
+
+  const std::regex mesh_name(R"(mesh_([0-9]+)\.vtu)");
+  std::error_code ec;
+  for (fs::directory_iterator it(dir / "vtk", ec), end; !ec && it != end; it.increment(ec)) {
+    std::smatch m;
+    const std::string name = it->path().filename().string();
+    if (std::regex_match(name, m, mesh_name))
+      r.mesh_files[std::stoi(m[1].str())] = it->path().string();
+  }
+  if (!r.mesh_files.empty()) {
+    std::vector<Vec2> nodes;
+    read_mesh_vtu(r.mesh_files.begin()->second, nodes, &r.connectivity);
+  }
+  // Maps, the band and the in/out comparisons need every point at every step:
+  // a gauss.csv of chosen points only is refused, with the cure. The mesh
+  // file gives the element count (the chosen points may all lie in the first
+  // elements).
+  const std::size_t all = 4 * std::max(static_cast<std::size_t>(r.elements), r.connectivity.size());
+  for (std::size_t s = 0; s < rows_of_step.size(); ++s)
+    if (rows_of_step[s] < all)
+      throw InputError(r.dir + "/gauss.csv has rows for " + std::to_string(rows_of_step[s]) +
+                       " of the " + std::to_string(all) + " Gauss points at step " +
+                       std::to_string(r.steps[s]) +
+                       " (the run's macro.output.gauss_points is a list): the report's maps, "
+                       "shear band and in/out comparisons need every point; run again with "
+                       "macro.output.gauss_points = \"all\" (the default)");
+  if (!r.connectivity.empty()) {
+    if (r.elements > 0 && r.connectivity.size() != static_cast<std::size_t>(r.elements))
+      throw InputError(r.mesh_files.begin()->second + ": " + std::to_string(r.connectivity.size()) +
+                       " cells, gauss.csv has " + std::to_string(r.elements) + " elements");
   }
 
   if (fs::exists(dir / "fabric.csv") && r.elements > 0) {
@@ -247,21 +281,6 @@ RunData load_run(const std::string& dir_in) {
     }
   }
 
-  const std::regex mesh_name(R"(mesh_([0-9]+)\.vtu)");
-  std::error_code ec;
-  for (fs::directory_iterator it(dir / "vtk", ec), end; !ec && it != end; it.increment(ec)) {
-    std::smatch m;
-    const std::string name = it->path().filename().string();
-    if (std::regex_match(name, m, mesh_name))
-      r.mesh_files[std::stoi(m[1].str())] = it->path().string();
-  }
-  if (!r.mesh_files.empty()) {
-    std::vector<Vec2> nodes;
-    read_mesh_vtu(r.mesh_files.begin()->second, nodes, &r.connectivity);
-    if (r.elements > 0 && r.connectivity.size() != static_cast<std::size_t>(r.elements))
-      throw InputError(r.mesh_files.begin()->second + ": " + std::to_string(r.connectivity.size()) +
-                       " cells, gauss.csv has " + std::to_string(r.elements) + " elements");
-  }
   return r;
 }
 

@@ -115,7 +115,13 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
       const std::vector<GaussRecord> g = biaxial_gauss_records(run, material);
       std::ostringstream rows;
       rows.precision(12);
-      write_gauss_rows(rows, g);
+      if (options.gauss_csv_points.empty()) {
+        write_gauss_rows(rows, g);
+      } else {
+        std::vector<GaussRecord> chosen;
+        for (int p : options.gauss_csv_points) chosen.push_back(g.at(static_cast<std::size_t>(p)));
+        write_gauss_rows(rows, chosen);
+      }
       log.gauss_rows += rows.str();
       write_vtk_step(run, g, names, dir);
       const double eps11 = run.history.back().eps11;

@@ -66,7 +66,9 @@ struct RunData {
   int fabric_index(std::size_t s) const;
 };
 
-// InputError if DIR/macro.csv is missing or any present file is malformed.
+// InputError if DIR/macro.csv is missing or any present file is malformed,
+// and if gauss.csv lacks Gauss points (a run with macro.output.gauss_points
+// a list): the report's maps and band need every point.
 RunData load_run(const std::string& dir);
 
 // Node positions and Q8 connectivity of a mesh .vtu written by biaxial_run.

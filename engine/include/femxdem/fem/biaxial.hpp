@@ -129,6 +129,9 @@ struct BiaxialRunOptions {
   // then match the checkpoint: a run resumed from it rewrites them the same.
   int checkpoint_every = 0;
   std::function<void(const BiaxialRun&)> checkpoint;
+  // The Gauss points (global indices 4·e + g) gauss.csv has rows for; empty =
+  // all. The VTK files always have every point.
+  std::vector<int> gauss_csv_points;
 };
 
 // Runs to the target, writing into output_dir (created if needed; empty =
