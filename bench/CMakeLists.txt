@@ -1,2 +1,7 @@
 # Benchmarks run through `femxdem bench ...` (headless/); scripts here drive
 # longer studies and write their tables into docs/.
+
+# RunRecorder::record with every Gauss point watched against one
+# (docs/speed-accuracy.md, "What a macro run keeps per Gauss point").
+add_executable(femxdem_record_cost record_cost.cpp)
+target_link_libraries(femxdem_record_cost PRIVATE femxdem_engine)
