@@ -109,8 +109,9 @@ struct RunSnapshot {
 // Records a run step by step: the scalar history of every Gauss point, and
 // full copies of the committed VEs of the watched points only (a cgm2 VE of
 // 400 discs with its contacts is 130 KB at step 0; copying all 200 at every
-// step is for views that draw one or a few, docs/speed-accuracy.md). Call record() after biaxial_start and after each
-// biaxial_advance (a call on an already recorded step does nothing).
+// step is for views that draw one or a few, docs/speed-accuracy.md). Call
+// record() after biaxial_start and after each biaxial_advance (a call on an
+// already recorded step does nothing).
 class RunRecorder {
  public:
   void record(const fem::BiaxialRun& run, const fem::Material& material);
