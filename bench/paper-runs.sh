@@ -22,10 +22,10 @@ for s in "${scenes[@]}"; do
   start=$(date +%s)
   if [ -f "$dir/checkpoint.bin" ]; then
     echo "paper-runs: $s: resuming $dir/checkpoint.bin"
-    "$bin" run "$s" --set "$snap" --resume "$dir/checkpoint.bin" --checkpoint-every 2
+    "$bin" run "$s" --set "$snap" --resume "$dir/checkpoint.bin" --checkpoint-every 2 --newton-log "$dir/newton.csv"
   else
     echo "paper-runs: $s: starting in $dir"
-    "$bin" run "$s" --set "$snap" --out "$dir" --checkpoint-every 2
+    "$bin" run "$s" --set "$snap" --out "$dir" --checkpoint-every 2 --newton-log "$dir/newton.csv"
   fi
   echo "paper-runs: $s: $(( $(date +%s) - start )) s this session"
   "$bin" report "$dir" --eps 0.3,1.15,3.0,6.0

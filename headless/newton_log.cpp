@@ -28,6 +28,7 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
   run.on_attempt = [this, f, r](const fem::StepReport& rep, double fraction,
                                 fem::AttemptOutcome o) {
     const char* outcome = o == fem::AttemptOutcome::Cut      ? "cut"
+                          : o == fem::AttemptOutcome::ToAeo  ? "to_aeo"
                           : o == fem::AttemptOutcome::Failed ? "failed"
                           : rep.converged                    ? "converged"
                                                              : "flagged";

@@ -126,9 +126,15 @@ TEST_CASE("a step that still fails after the last cut stops with a clear error",
                         Catch::Contains("newton.max_cuts = 1"));
   CHECK(again.history.size() == 1);  // nothing was committed
 
-  // Only with accept_unconverged is such a step taken, and it is flagged.
+  // Only with accept_unconverged is such a step taken, and it is flagged;
+  // not if it is farther out of balance than accept_limit allows.
   c.newton.accept_unconverged = true;
   c.newton.max_cuts = 0;
+  BiaxialRun refused = biaxial_start(c, mat);
+  CHECK_THROWS_WITH(
+      biaxial_advance(refused, mat),
+      Catch::Contains("newton.accept_limit = 10") && Catch::Contains("raise newton.accept_limit"));
+  c.newton.accept_limit = 0;
   BiaxialRun flagged = biaxial_start(c, mat);
   biaxial_advance(flagged, mat);
   REQUIRE(flagged.history.size() == 2);
@@ -213,6 +219,7 @@ TEST_CASE("accept_within takes a stalled step at once instead of cutting it", "[
   // The 4× too-stiff operator needs far more than 3 iterations: every
   // attempt stalls short of the tolerances, at any step size.
   BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
+  c.newton.accept_limit = 0;  // the stalled norms are far out: only the policy is under test
   c.newton.tol_force = 1e-6;
   c.newton.tol_disp = 1e-6;
   c.newton.max_iterations = 3;
@@ -241,7 +248,8 @@ TEST_CASE("accept_within takes a stalled step at once instead of cutting it", "[
   CHECK(too_far.size() == 5);
 }
 
-TEST_CASE("Anderson acceleration solves a linear fixed point in at most n + 1 corrections", "[fem]") {
+TEST_CASE("Anderson acceleration solves a linear fixed point in at most n + 1 corrections",
+          "[fem]") {
   // x ← x + B(b − A·x) with B = (4A)⁻¹: the plain iteration contracts by
   // only 3/4 per step. With depth ≥ n, Anderson mixing is equivalent to
   // GMRES on the preconditioned system, exact after at most n + 1 steps.
@@ -281,5 +289,6 @@ TEST_CASE("Anderson acceleration speeds up a too-stiff frozen operator", "[fem]"
   CHECK(mixed.iterations * 3 <= plain.iterations);
   // Choosing both accelerations is refused, naming both keys.
   c.newton.aitken = true;
-  CHECK_THROWS_WITH(validate(c.newton), Catch::Contains("newton.anderson_depth") && Catch::Contains("newton.aitken"));
+  CHECK_THROWS_WITH(validate(c.newton),
+                    Catch::Contains("newton.anderson_depth") && Catch::Contains("newton.aitken"));
 }

@@ -179,16 +179,39 @@ TEST_CASE("tangent strategy aeo freezes the first CTO; end_step bookkeeping", "[
   REQUIRE(t.frozen);
   CHECK(rel_diff(t.aeo[0], linear_elastic_tangent(100.0, 0.3)) < 1e-7);
 
-  // cto_aeo: two hardening attempts averaged, the peak step excluded.
+  // cto_aeo: two converged hardening attempts averaged; an accepted
+  // unconverged one (50) and the peak step (100) excluded.
   TangentSettings s2;
   TangentState t2 = make_tangent_state(1);
-  for (double v : {1.0, 3.0, 100.0}) {
+  for (double v : {1.0, 50.0, 3.0, 100.0}) {
     begin_attempt(t2);
     t2.attempt_sum[0] = Tangent4::Constant(v);
     t2.attempt_count = 1;
-    end_step(s2, t2, v == 100.0);
+    end_step(s2, t2, v == 100.0, v != 50.0);
   }
   REQUIRE(t2.frozen);
   CHECK(t2.aeo[0](0, 0) == 2.0);
   CHECK(current_operator(s2, t2) == Operator::Aeo);
+}
+
+TEST_CASE("a failed CTO attempt freezes the AEO of the hardening CTOs so far", "[fem]") {
+  TangentSettings s;
+  TangentState t = make_tangent_state(1);
+  CHECK_FALSE(freeze_aeo_after_cto_failure(s, t));  // no hardening CTO yet: nothing to freeze
+  for (double v : {2.0, 4.0}) {
+    begin_attempt(t);
+    t.attempt_sum[0] = Tangent4::Constant(v);
+    t.attempt_count = 1;
+    end_step(s, t, false, true);
+  }
+  TangentState off = t;
+  TangentSettings s_off = s;
+  s_off.aeo_on_cto_failure = false;
+  CHECK_FALSE(freeze_aeo_after_cto_failure(s_off, off));
+  CHECK_FALSE(off.frozen);
+  REQUIRE(freeze_aeo_after_cto_failure(s, t));
+  CHECK(t.frozen);
+  CHECK(t.aeo[0](0, 0) == 3.0);
+  CHECK(current_operator(s, t) == Operator::Aeo);
+  CHECK_FALSE(freeze_aeo_after_cto_failure(s, t));  // once
 }

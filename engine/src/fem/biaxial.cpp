@@ -119,7 +119,7 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
     const double q_prev = run.history.back().q_over_sigma3;
     const bool dropped = r.q_over_sigma3 < q_prev - c.tangent.peak_drop * std::fabs(q_prev);
     if (dropped && run.peak_step == 0) run.peak_step = run.fem.step;
-    end_step(c.tangent, run.tangent, run.peak_step != 0);
+    end_step(c.tangent, run.tangent, run.peak_step != 0, rep.converged);
     run.history.push_back(r);
   };
   advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem, du_fixed,

@@ -36,6 +36,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.aitken = n.boolean("aitken", c.newton.aitken);
   c.newton.accept_within = n.number("accept_within", c.newton.accept_within, 0, 1e6);
   c.newton.aitken_max = n.number("aitken_max", c.newton.aitken_max, 1, 1000);
+  c.newton.accept_limit = n.number("accept_limit", c.newton.accept_limit, 0, 1e6);
   c.newton.anderson_depth = n.integer("anderson_depth", c.newton.anderson_depth, 0, 50);
   n.finish();
 
@@ -44,6 +45,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
                                                {"cto_aeo", "cto", "aeo", "elastic", "analytic"}));
   c.tangent.epsilon = t.number("epsilon", c.tangent.epsilon, 0, 0.01, true);
   c.tangent.peak_drop = t.number("peak_drop", c.tangent.peak_drop, 0, 0.999);
+  c.tangent.aeo_on_cto_failure = t.boolean("aeo_on_cto_failure", c.tangent.aeo_on_cto_failure);
   t.finish();
   r.finish();
   validate(c);  // the cross-field rules (load_step ≤ target, weak_element ≤ nx·ny)

@@ -29,6 +29,8 @@ void validate(const NewtonSettings& s) {
                      std::to_string(s.accept_within));
   if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
     throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
+  if (!(s.accept_limit >= 0 && s.accept_limit <= 1e6))
+    throw InputError("newton.accept_limit must be in [0, 1e6], got " + std::to_string(s.accept_limit));
   if (s.anderson_depth < 0 || s.anderson_depth > 50)
     throw InputError("newton.anderson_depth must be in [0, 50], got " +
                      std::to_string(s.anderson_depth));

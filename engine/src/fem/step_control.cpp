@@ -29,6 +29,10 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     begin_attempt(tangent);
     const Eigen::VectorXd du = du_fixed * fraction;
     StepReport rep = newton_solve_step(pb, dofs, ns, ts, tangent, material, state, du, sol);
+    if (!rep.converged && rep.op == Operator::Cto && freeze_aeo_after_cto_failure(ts, tangent)) {
+      if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToAeo);
+      continue;  // the same sub-step again, with the AEO (TangentSettings::aeo_on_cto_failure)
+    }
     // Exhausted its iterations close to the tolerances: a noise floor, which
     // a cut would not lower (NewtonSettings::accept_within).
     const bool near_floor = ns.accept_unconverged && ns.accept_within > 0 && rep.usable &&
@@ -40,15 +44,27 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
       size /= 2;
       continue;
     }
-    if (!rep.converged && !(ns.accept_unconverged && rep.usable)) {
+    // accept_limit: an unconverged iterate this far out of balance is no
+    // solution, flagged or not.
+    const bool acceptable =
+        ns.accept_unconverged && rep.usable &&
+        (ns.accept_limit <= 0 || rep.force_ratio <= ns.accept_limit * ns.tol_force);
+    if (!rep.converged && !acceptable) {
       if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Failed);
       std::ostringstream msg;
       msg << "macro step " << state.step + 1 << ": Newton-Raphson failed with the load step cut "
           << cuts << " time(s) (newton.max_cuts = " << ns.max_cuts << ", sub-step = " << fraction
-          << " of the nominal load step): " << rep.failure
-          << ". Reduce load_step, raise newton.max_iterations or newton.max_cuts, change "
+          << " of the nominal load step): " << rep.failure;
+      if (ns.accept_unconverged && rep.usable)
+        msg << "; its best FNORM/RNORM " << rep.force_ratio
+            << " is beyond what accept_unconverged may take "
+            << "(newton.accept_limit = " << ns.accept_limit
+            << " x tol_force = " << ns.accept_limit * ns.tol_force << ")";
+      msg << ". Reduce load_step, raise newton.max_iterations or newton.max_cuts, change "
              "tangent.operator, "
-             "or set newton.accept_unconverged to accept and flag such steps.";
+          << (ns.accept_unconverged
+                  ? "or raise newton.accept_limit (0 = no limit)."
+                  : "or set newton.accept_unconverged to accept and flag such steps.");
       throw SimulationError(msg.str());
     }
     if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Committed);

@@ -9,21 +9,30 @@ namespace femxdem::fem {
 
 const char* operator_name(Operator op) {
   switch (op) {
-    case Operator::Cto: return "cto";
-    case Operator::Aeo: return "aeo";
-    case Operator::Elastic: return "elastic";
-    case Operator::Analytic: return "analytic";
+    case Operator::Cto:
+      return "cto";
+    case Operator::Aeo:
+      return "aeo";
+    case Operator::Elastic:
+      return "elastic";
+    case Operator::Analytic:
+      return "analytic";
   }
   return "?";
 }
 
 const char* strategy_name(TangentStrategy s) {
   switch (s) {
-    case TangentStrategy::CtoThenAeo: return "cto_aeo";
-    case TangentStrategy::Cto: return "cto";
-    case TangentStrategy::Aeo: return "aeo";
-    case TangentStrategy::Elastic: return "elastic";
-    case TangentStrategy::Analytic: return "analytic";
+    case TangentStrategy::CtoThenAeo:
+      return "cto_aeo";
+    case TangentStrategy::Cto:
+      return "cto";
+    case TangentStrategy::Aeo:
+      return "aeo";
+    case TangentStrategy::Elastic:
+      return "elastic";
+    case TangentStrategy::Analytic:
+      return "analytic";
   }
   return "?";
 }
@@ -32,7 +41,8 @@ TangentStrategy parse_strategy(const std::string& s) {
   for (TangentStrategy t : {TangentStrategy::CtoThenAeo, TangentStrategy::Cto, TangentStrategy::Aeo,
                             TangentStrategy::Elastic, TangentStrategy::Analytic})
     if (s == strategy_name(t)) return t;
-  throw InputError("tangent.operator must be one of cto_aeo, cto, aeo, elastic, analytic; got '" + s + "'");
+  throw InputError("tangent.operator must be one of cto_aeo, cto, aeo, elastic, analytic; got '" +
+                   s + "'");
 }
 
 void validate(const TangentSettings& s) {
@@ -44,11 +54,11 @@ void validate(const TangentSettings& s) {
 
 void check_material_supports(const TangentSettings& s, const Material& m) {
   if (s.strategy == TangentStrategy::Analytic && !m.has_analytic_tangent())
-    throw InputError("tangent.operator 'analytic' needs a material with an analytic tangent; '" + m.name() +
-                     "' has none (use cto_aeo, cto, aeo or elastic)");
+    throw InputError("tangent.operator 'analytic' needs a material with an analytic tangent; '" +
+                     m.name() + "' has none (use cto_aeo, cto, aeo or elastic)");
   if (s.strategy == TangentStrategy::Elastic && !m.has_elastic_operator())
-    throw InputError("tangent.operator 'elastic' needs a material with an elastic operator; '" + m.name() +
-                     "' has none (use cto_aeo, cto, aeo or analytic)");
+    throw InputError("tangent.operator 'elastic' needs a material with an elastic operator; '" +
+                     m.name() + "' has none (use cto_aeo, cto, aeo or analytic)");
 }
 
 TangentState make_tangent_state(int points) {
@@ -60,17 +70,22 @@ TangentState make_tangent_state(int points) {
 
 Operator current_operator(const TangentSettings& s, const TangentState& t) {
   switch (s.strategy) {
-    case TangentStrategy::CtoThenAeo: return t.frozen ? Operator::Aeo : Operator::Cto;
-    case TangentStrategy::Cto: return Operator::Cto;
-    case TangentStrategy::Aeo: return Operator::Aeo;
-    case TangentStrategy::Elastic: return Operator::Elastic;
-    case TangentStrategy::Analytic: return Operator::Analytic;
+    case TangentStrategy::CtoThenAeo:
+      return t.frozen ? Operator::Aeo : Operator::Cto;
+    case TangentStrategy::Cto:
+      return Operator::Cto;
+    case TangentStrategy::Aeo:
+      return Operator::Aeo;
+    case TangentStrategy::Elastic:
+      return Operator::Elastic;
+    case TangentStrategy::Analytic:
+      return Operator::Analytic;
   }
   return Operator::Cto;
 }
 
-void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat2> base_sigma, double epsilon,
-                      std::vector<Tangent4>& C) {
+void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat2> base_sigma,
+                      double epsilon, std::vector<Tangent4>& C) {
   const std::size_t n = dF.size();
   const bool need_base = base_sigma.empty();
   const std::size_t per = need_base ? 5 : 4;
@@ -99,8 +114,9 @@ void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat
   }
 }
 
-void compute_operator(const TangentSettings& s, TangentState& t, Material& m, std::span<const Mat2> dF,
-                      std::span<const Mat2> base_sigma, std::vector<Tangent4>& C) {
+void compute_operator(const TangentSettings& s, TangentState& t, Material& m,
+                      std::span<const Mat2> dF, std::span<const Mat2> base_sigma,
+                      std::vector<Tangent4>& C) {
   const std::size_t n = dF.size();
   switch (current_operator(s, t)) {
     case Operator::Aeo:
@@ -137,21 +153,36 @@ void begin_attempt(TangentState& t) {
   t.attempt_count = 0;
 }
 
-void end_step(const TangentSettings& s, TangentState& t, bool peak_passed) {
+namespace {
+void freeze_mean(TangentState& t, const std::vector<Tangent4>& sum, long count) {
+  t.aeo.resize(sum.size());
+  for (std::size_t p = 0; p < sum.size(); ++p) t.aeo[p] = sum[p] / static_cast<double>(count);
+  t.frozen = true;
+}
+}  // namespace
+
+void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool converged) {
   if (s.strategy != TangentStrategy::CtoThenAeo || t.frozen) return;
   if (!peak_passed) {
+    if (!converged) return;
     for (std::size_t p = 0; p < t.attempt_sum.size(); ++p) t.hardening_sum[p] += t.attempt_sum[p];
     t.hardening_count += t.attempt_count;
     return;
   }
-  // Peak: freeze the mean of the hardening CTOs. If the very first step
-  // already softens there is no hardening CTO; the CTOs of that step stand in.
-  const bool have = t.hardening_count > 0;
-  const auto& sum = have ? t.hardening_sum : t.attempt_sum;
-  const double count = static_cast<double>(have ? t.hardening_count : t.attempt_count);
-  t.aeo.resize(sum.size());
-  for (std::size_t p = 0; p < sum.size(); ++p) t.aeo[p] = sum[p] / count;
-  t.frozen = true;
+  // Peak: freeze the mean of the hardening CTOs. If no hardening step
+  // converged there is none; the CTOs of this step stand in.
+  if (t.hardening_count > 0)
+    freeze_mean(t, t.hardening_sum, t.hardening_count);
+  else if (t.attempt_count > 0)
+    freeze_mean(t, t.attempt_sum, t.attempt_count);
+}
+
+bool freeze_aeo_after_cto_failure(const TangentSettings& s, TangentState& t) {
+  if (s.strategy != TangentStrategy::CtoThenAeo || !s.aeo_on_cto_failure || t.frozen ||
+      t.hardening_count == 0)
+    return false;
+  freeze_mean(t, t.hardening_sum, t.hardening_count);
+  return true;
 }
 
 }  // namespace femxdem::fem

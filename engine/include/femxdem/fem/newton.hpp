@@ -30,11 +30,11 @@ namespace femxdem::fem {
 
 // Defaults are our choice (the paper gives no values); all are scene keys.
 struct NewtonSettings {
-  double tol_force = 1e-3;        // FNORM/RNORM tolerance, in (0, 1)
-  double tol_disp = 1e-3;         // UNORM/DNORM tolerance, in (0, 1)
-  int max_iterations = 20;        // per attempt, in [1, 1000]
-  int max_cuts = 4;               // halvings of a load step, in [0, 30]
-  bool accept_unconverged = false;// after the last cut: accept and flag (never silently)
+  double tol_force = 1e-3;          // FNORM/RNORM tolerance, in (0, 1)
+  double tol_disp = 1e-3;           // UNORM/DNORM tolerance, in (0, 1)
+  int max_iterations = 20;          // per attempt, in [1, 1000]
+  int max_cuts = 4;                 // halvings of a load step, in [0, 30]
+  bool accept_unconverged = false;  // after the last cut: accept and flag (never silently)
   // With accept_unconverged: an attempt that used all its iterations without
   // diverging, whose best FNORM/RNORM and UNORM/DNORM are within this factor
   // of the tolerances, is accepted and flagged at once instead of being cut.
@@ -42,6 +42,11 @@ struct NewtonSettings {
   // contacts slide or break): FNORM is measured against the total reaction,
   // which a smaller step hardly changes. 0 = off (always cut first).
   double accept_within = 0;
+  // accept_unconverged never commits an iterate whose FNORM/RNORM exceeds
+  // accept_limit × tol_force (the run stops with an error instead): a CTO gone
+  // wrong near the peak once had a sub-step at FNORM/RNORM = 19 accepted.
+  // 0 = no limit.
+  double accept_limit = 10;
   // If > 0, a correction after the first iteration is scaled down to at most
   // this multiple of the first iteration's displacement: with a noisy
   // operator (DEM perturbation tangents of small VEs) one wild iterate would
@@ -79,15 +84,15 @@ struct IterationNorms {
 
 struct StepReport {
   bool converged = false;
-  int iterations = 0;          // linear solves
-  Operator op = Operator::Cto; // operator of the last iteration
+  int iterations = 0;                                             // linear solves
+  Operator op = Operator::Cto;                                    // operator of the last iteration
   double force_ratio = std::numeric_limits<double>::quiet_NaN();  // final
   double disp_ratio = std::numeric_limits<double>::quiet_NaN();
   std::vector<IterationNorms> history;
-  std::string failure;         // why it did not converge (empty if it did)
-  bool diverged = false;       // stopped early by divergence_factor
-  bool exhausted = false;      // used all max_iterations (no other failure)
-  bool usable = false;         // the last iterate is finite and evaluated
+  std::string failure;     // why it did not converge (empty if it did)
+  bool diverged = false;   // stopped early by divergence_factor
+  bool exhausted = false;  // used all max_iterations (no other failure)
+  bool usable = false;     // the last iterate is finite and evaluated
 };
 
 // The last iterate of a converged attempt; of an unconverged one, the iterate
@@ -105,7 +110,8 @@ struct StepSolution {
 // converged = false and the reason in failure.
 StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                              const TangentSettings& ts, TangentState& tangent, Material& material,
-                             const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol);
+                             const FemState& state, const Eigen::VectorXd& du_fixed,
+                             StepSolution& sol);
 
 // Accepts a solved step: x_{n+1} = x_n + Δu, u += Δu, material commit,
 // committed stresses and residual/reactions refreshed, step counter + 1.

@@ -27,7 +27,7 @@ using SubstepCallback = std::function<void(const StepReport&, const SubstepInfo&
 
 // Called after every Newton attempt, committed or not (diagnostics: the
 // iteration norms of cut attempts appear nowhere else).
-enum class AttemptOutcome { Committed, Cut, Failed };
+enum class AttemptOutcome { Committed, Cut, ToAeo, Failed };
 using AttemptCallback = std::function<void(const StepReport&, double fraction, AttemptOutcome)>;
 
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,

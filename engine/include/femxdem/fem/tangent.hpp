@@ -33,14 +33,20 @@ namespace femxdem::fem {
 enum class Operator { Cto, Aeo, Elastic, Analytic };
 enum class TangentStrategy { CtoThenAeo, Cto, Aeo, Elastic, Analytic };
 
-const char* operator_name(Operator op);            // "cto", "aeo", "elastic", "analytic"
-const char* strategy_name(TangentStrategy s);      // "cto_aeo", "cto", "aeo", "elastic", "analytic"
+const char* operator_name(Operator op);        // "cto", "aeo", "elastic", "analytic"
+const char* strategy_name(TangentStrategy s);  // "cto_aeo", "cto", "aeo", "elastic", "analytic"
 TangentStrategy parse_strategy(const std::string& s);  // InputError on anything else
 
 struct TangentSettings {
   TangentStrategy strategy = TangentStrategy::CtoThenAeo;
-  double epsilon = 1e-6;    // perturbation ε of eq. (3) on ΔF components, in (0, 0.01]
-  double peak_drop = 0.0;   // relative drop of q/σ3 that marks the peak, in [0, 1)
+  double epsilon = 1e-6;   // perturbation ε of eq. (3) on ΔF components, in (0, 0.01]
+  double peak_drop = 0.0;  // relative drop of q/σ3 that marks the peak, in [0, 1)
+  // cto_aeo: an attempt that does not converge with the CTO freezes the AEO
+  // at once (the mean of the hardening CTOs so far) and is retried, same
+  // size, with it. Near the peak a VE's perturbation tangent can lose all
+  // meaning (a point at the onset of softening, a bond about to break): the
+  // paper's switch at the first drop of q comes one step too late for it.
+  bool aeo_on_cto_failure = true;
 };
 
 void validate(const TangentSettings& s);
@@ -66,17 +72,25 @@ Operator current_operator(const TangentSettings& s, const TangentState& t);
 // the unperturbed trial stress at dF, or empty if the iterate has not been
 // evaluated (then the CTO runs the 5th evaluation itself). Records CTOs in
 // the attempt sum; in strategy aeo, freezes the first CTO.
-void compute_operator(const TangentSettings& s, TangentState& t, Material& m, std::span<const Mat2> dF,
-                      std::span<const Mat2> base_sigma, std::vector<Tangent4>& C);
+void compute_operator(const TangentSettings& s, TangentState& t, Material& m,
+                      std::span<const Mat2> dF, std::span<const Mat2> base_sigma,
+                      std::vector<Tangent4>& C);
 
 // The CTO alone (eq. 3), for tests and for compute_operator.
-void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat2> base_sigma, double epsilon,
-                      std::vector<Tangent4>& C);
+void perturbation_cto(Material& m, std::span<const Mat2> dF, std::span<const Mat2> base_sigma,
+                      double epsilon, std::vector<Tangent4>& C);
 
 // A new attempt at a step starts: forget the CTOs of a failed attempt.
 void begin_attempt(TangentState& t);
 
-// A step converged and was committed; peak_passed says whether q dropped.
-void end_step(const TangentSettings& s, TangentState& t, bool peak_passed);
+// A sub-step was committed; peak_passed says whether q dropped. Only the
+// CTOs of a converged sub-step count towards the AEO: those of an accepted
+// unconverged one (accept_unconverged) are not a tangent of the material.
+void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool converged);
+
+// aeo_on_cto_failure: freezes the AEO now if the strategy is cto_aeo, it is
+// not frozen yet and there are hardening CTOs to average. Returns whether it
+// froze (the caller then retries the attempt).
+bool freeze_aeo_after_cto_failure(const TangentSettings& s, TangentState& t);
 
 }  // namespace femxdem::fem
