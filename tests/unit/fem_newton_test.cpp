@@ -174,15 +174,24 @@ StepReport stiff_operator_report(const BiaxialConfig& c, double stiffer) {
 
 }  // namespace
 
-TEST_CASE("Aitken relaxation speeds up a too-stiff frozen operator", "[fem]") {
-  // With an operator 4 times too stiff the plain corrections shrink by about
-  // 3/4 per iteration; the relaxation must reach the tolerance in clearly
-  // fewer iterations, at the same converged reaction.
+namespace {
+// A tight tolerance and room for the hundreds of iterations the plain
+// frozen-operator iteration needs: what the accelerations are measured on.
+BiaxialConfig accelerated_config() {
   BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
   c.newton.tol_force = 1e-9;
   c.newton.tol_disp = 1e-9;
   c.newton.max_iterations = 400;
   c.newton.divergence_factor = 0;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("Aitken relaxation speeds up a too-stiff frozen operator", "[fem]") {
+  // With an operator 4 times too stiff the plain corrections shrink by about
+  // 3/4 per iteration; the relaxation must reach the tolerance in clearly
+  // fewer iterations, at the same converged reaction.
+  BiaxialConfig c = accelerated_config();
   c.newton.aitken = false;
   const StepReport plain = stiff_operator_report(c, 4.0);
   c.newton.aitken = true;
@@ -275,11 +284,7 @@ TEST_CASE("Anderson acceleration solves a linear fixed point in at most n + 1 co
 }
 
 TEST_CASE("Anderson acceleration speeds up a too-stiff frozen operator", "[fem]") {
-  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
-  c.newton.tol_force = 1e-9;
-  c.newton.tol_disp = 1e-9;
-  c.newton.max_iterations = 400;
-  c.newton.divergence_factor = 0;
+  BiaxialConfig c = accelerated_config();
   const StepReport plain = stiff_operator_report(c, 4.0);
   c.newton.anderson_depth = 4;
   const StepReport mixed = stiff_operator_report(c, 4.0);
