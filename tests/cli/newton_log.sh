@@ -20,14 +20,16 @@ check() {  # $1 = out dir, $2 = log
     if (d > 1e-5 * ($6 < 0 ? -$6 : $6) + 1e-12) { print "FAIL: force ratio " $0; bad = 1 }
   } END { exit bad }'
 }
-"$bin" run femxdem-tiny --out "$work/a" --newton-log "$work/a.csv" >"$work/a.log" 2>&1
+"$bin" run femxdem-tiny --out "$work/a" --newton-log "$work/a.csv" >"$work/a.log" 2>&1 ||
+  { echo "FAIL: plain run"; cat "$work/a.log"; exit 1; }
 check "$work/a" "$work/a.csv"
 grep -q ',cut$' "$work/a.csv" && { echo "FAIL: the plain tiny run should not cut"; exit 1; }
 # One iteration allowed with a tolerance it cannot meet: every step is cut
-# once, then accepted and flagged.
+# once, then accepted and flagged (accept_limit off: the norms are far out).
 "$bin" run femxdem-tiny --out "$work/b" --newton-log "$work/b.csv" \
   --set macro.newton.max_iterations=1 --set macro.newton.tol_force=1e-12 --set macro.newton.tol_disp=1e-12 \
-  --set macro.newton.max_cuts=1 --set macro.newton.accept_unconverged=true >"$work/b.log" 2>&1
+  --set macro.newton.max_cuts=1 --set macro.newton.accept_unconverged=true --set macro.newton.accept_limit=0 \
+  >"$work/b.log" 2>&1 || { echo "FAIL: forced-cut run"; cat "$work/b.log"; exit 1; }
 check "$work/b" "$work/b.csv"
 cuts=$(grep -c ',cut$' "$work/b.csv")
 [ "$cuts" -eq 3 ] || { echo "FAIL: expected 3 cut attempts (one per nominal step), got $cuts"; exit 1; }
