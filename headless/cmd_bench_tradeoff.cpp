@@ -1,11 +1,17 @@
-// `femxdem bench tradeoff [--full] [--out DIR]`: the speed-accuracy study
-// (femxdem/tradeoff.hpp) written as DIR/tradeoff.csv, DIR/tradeoff.md and
-// the Pareto plot DIR/tradeoff.png, drawn headless by the explorer's renderer.
+// `femxdem bench tradeoff [--full] [--out DIR] [--resume]`: the
+// speed-accuracy study (femxdem/tradeoff.hpp) written as DIR/tradeoff.csv,
+// DIR/tradeoff.md and the Pareto plot DIR/tradeoff.png, drawn headless by the
+// explorer's renderer. Each finished point is kept in DIR/points/ at once
+// (atomically), so that `--resume` continues a stopped study: a point whose
+// file holds the same fingerprint (its scene) is not run again.
 #include <omp.h>
 
+#include <cctype>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "commands.hpp"
 #include "femxdem/atomic_file.hpp"
@@ -16,9 +22,45 @@
 #endif
 
 namespace femxdem::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// DIR/points/<label>-<FNV-1a of the fingerprint>.json: named by what the
+// point is, so that a study whose point list changed still finds its own.
+fs::path point_file(const fs::path& out, const tradeoff::Study& study, const tradeoff::Point& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : tradeoff::point_fingerprint(study, p)) h = (h ^ ch) * 1099511628211ull;
+  std::string name = (p.level == tradeoff::Level::ve ? "ve-" : "macro-") + p.label;
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return out / "points" / (name + "-" + hex + ".json");
+}
+
+std::vector<std::optional<tradeoff::Metrics>> earlier_results(const fs::path& out,
+                                                              const tradeoff::Study& study) {
+  std::vector<std::optional<tradeoff::Metrics>> done(study.points.size());
+  for (std::size_t i = 0; i < study.points.size(); ++i) {
+    const fs::path f = point_file(out, study, study.points[i]);
+    if (!fs::exists(f)) continue;
+    std::ifstream in(f);
+    nlohmann::json j;
+    try {
+      in >> j;
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(f.string() + ": not JSON (" + e.what() +
+                       "); delete it to run the point again");
+    }
+    done[i] = tradeoff::point_result_from_json(study, study.points[i], j, f.string());
+  }
+  return done;
+}
+
+}  // namespace
 
 int bench_tradeoff_command(const BenchTradeoffOptions& o) {
-  namespace fs = std::filesystem;
   using tradeoff::Subset;
   const Subset subset = o.smoke ? Subset::smoke : o.full ? Subset::full : Subset::quick;
   const tradeoff::Study study = tradeoff::make_study(subset);
@@ -26,21 +68,39 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) throw InputError("--out " + o.out + ": cannot create the folder: " + ec.message());
-  std::fprintf(stderr, "bench tradeoff: %zu points (%s), %d at a time\n", study.points.size(),
+  const fs::path out(o.out);
+  std::vector<std::optional<tradeoff::Metrics>> done;
+  if (o.resume) {
+    done = earlier_results(out, study);
+  } else {
+    fs::remove_all(out / "points", ec);  // a fresh study: no earlier point may leak in
+    if (ec) throw InputError(o.out + "/points: cannot remove: " + ec.message());
+  }
+  fs::create_directories(out / "points", ec);
+  if (ec) throw InputError(o.out + "/points: cannot create: " + ec.message());
+  std::size_t reused = 0;
+  for (const auto& d : done) reused += d.has_value() ? 1 : 0;
+  std::fprintf(stderr, "bench tradeoff: %zu points (%s), %d at a time", study.points.size(),
                subset == Subset::full    ? "full"
                : subset == Subset::quick ? "quick"
                                          : "smoke",
                jobs);
+  if (o.resume) std::fprintf(stderr, "; %zu done by an earlier invocation", reused);
+  std::fprintf(stderr, "\n");
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto results = tradeoff::run_study(
       study, jobs,
-      [](std::size_t done, std::size_t total, const tradeoff::Point& p,
-         const tradeoff::Metrics& m) {
-        std::fprintf(stderr, "bench tradeoff: [%zu/%zu] %s %s = %s: %.1f s%s\n", done, total,
+      [&](std::size_t index, std::size_t n, std::size_t total, const tradeoff::Point& p,
+          const tradeoff::Metrics& m) {
+        AtomicFile f(point_file(out, study, study.points[index]).string());
+        f.stream() << tradeoff::point_result_json(study, study.points[index], m).dump(1) << '\n';
+        f.commit();
+        std::fprintf(stderr, "bench tradeoff: [%zu/%zu] %s %s = %s: %.1f s%s\n", n, total,
                      p.level == tradeoff::Level::ve ? "ve" : "macro", p.knob.c_str(),
                      p.value.c_str(), m.wall_s, m.failed ? " (failed)" : "");
-      });
+      },
+      done);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   tradeoff::Reference ve_ref, macro_ref;
@@ -48,7 +108,6 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
   std::string command = "femxdem bench tradeoff";
   if (o.full) command += " --full";
   if (o.smoke) command += " --smoke";
-  const fs::path out(o.out);
   {
     AtomicFile f((out / "tradeoff.csv").string());
     f.stream() << tradeoff::csv_table(rows);

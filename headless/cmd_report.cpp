@@ -60,11 +60,13 @@ bool draw(const Figure& f, const std::string& path, std::string* error) {
 void write_band_csv(const analysis::RunData& r, const fs::path& path) {
   AtomicFile f(path.string());
   f.stream().precision(10);
-  f.stream() << "step,eps11,band_elements,angle_deg,width,length,threshold\n";
+  f.stream()
+      << "step,eps11,band_elements,angle_deg,width,length,threshold,segments,segment_elements\n";
   for (std::size_t s = 0; s < r.steps.size(); ++s) {
     const analysis::Band b = analysis::band_at(r, s);
     f.stream() << r.steps[s] << ',' << r.step_eps11[s] << ',' << b.elements.size() << ','
-               << b.angle_deg << ',' << b.width << ',' << b.length << ',' << b.threshold << '\n';
+               << b.angle_deg << ',' << b.width << ',' << b.length << ',' << b.threshold << ','
+               << b.segments << ',' << b.segment.size() << '\n';
   }
   f.commit();
 }
@@ -121,8 +123,10 @@ int report_command(const ReportOptions& o) {
   if (n.has_gauss) {
     md << "| shear band at e11 = " << num(100 * n.band_eps11)
        << " % (invariant > mean + 1 std) | elements " << element_list(n.band.elements) << " |\n";
-    md << "| band angle from horizontal [deg] | " << num(n.band.angle_deg) << " |\n";
-    md << "| band width [m] (area / length) | " << num(n.band.width) << " |\n";
+    md << "| connected segments of the band; the main one (largest area) | " << n.band.segments
+       << "; elements " << element_list(n.band.segment) << " |\n";
+    md << "| band angle from horizontal [deg] (main segment) | " << num(n.band.angle_deg) << " |\n";
+    md << "| band width [m] (main segment: area / length) | " << num(n.band.width) << " |\n";
     md << "| beta range in the band before / after the peak [deg] | " << num(n.beta_pre_min)
        << " … " << num(n.beta_pre_max) << " / " << num(n.beta_post_min) << " … "
        << num(n.beta_post_max) << " |\n";

@@ -8,16 +8,16 @@
 namespace femxdem::cli {
 
 struct RunOptions {
-  std::string scene;               // path or embedded name; empty = default scene
-  std::string out;                 // output folder; empty = out/<scene name>
-  std::vector<std::string> sets;   // key=value overrides
-  std::string preset;              // --preset NAME (presets.hpp), applied before the overrides
-  int threads = 0;                 // 0 = OpenMP default
-  int checkpoint_every = 0;        // fem-biaxial: write OUT/checkpoint.bin every N steps (0 = never)
-  std::string resume;              // fem-biaxial: continue from this checkpoint file
-  int stop_after_steps = 0;        // testing: exit abruptly (code 137, like a kill) after N steps
-  FramesOptions frames;            // fem-biaxial: --frames … (frames.hpp)
-  std::string newton_log;          // fem-biaxial: every Newton iteration as CSV (newton_log.hpp)
+  std::string scene;              // path or embedded name; empty = default scene
+  std::string out;                // output folder; empty = out/<scene name>
+  std::vector<std::string> sets;  // key=value overrides
+  std::string preset;             // --preset NAME (presets.hpp), applied before the overrides
+  int threads = 0;                // 0 = OpenMP default
+  int checkpoint_every = 0;       // fem-biaxial: write OUT/checkpoint.bin every N steps (0 = never)
+  std::string resume;             // fem-biaxial: continue from this checkpoint file
+  int stop_after_steps = 0;       // testing: exit abruptly (code 137, like a kill) after N steps
+  FramesOptions frames;           // fem-biaxial: --frames … (frames.hpp)
+  std::string newton_log;         // fem-biaxial: every Newton iteration as CSV (newton_log.hpp)
 };
 int run_command(const RunOptions& options);
 
@@ -30,18 +30,19 @@ struct LoadedScene;
 namespace femxdem::cli {
 
 // Macro (FEM) scenes, called by run_command (uses the checkpoint options).
-int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& options);
+int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir,
+                    const RunOptions& options);
 
 // `femxdem render CHECKPOINT` (cmd_render.cpp): one PNG of the explorer's
 // views for a macro-run checkpoint, as `run --frames` draws them.
 struct RenderOptions {
-  std::string checkpoint;          // checkpoint.bin of a fem-biaxial run
-  std::string out;                 // folder; the PNG is OUT/frames/render_stepNNNNNN.png
-                                   // (empty: the checkpoint's folder)
-  std::string scene;               // the run's scene (empty: found from the checkpoint)
-  std::vector<std::string> sets;   // the run's --set overrides (with scene)
-  std::string preset;              // the run's --preset (with scene)
-  FramesOptions frames;            // size, gauss, field, views (eps unused)
+  std::string checkpoint;         // checkpoint.bin of a fem-biaxial run
+  std::string out;                // folder; the PNG is OUT/frames/render_stepNNNNNN.png
+                                  // (empty: the checkpoint's folder)
+  std::string scene;              // the run's scene (empty: found from the checkpoint)
+  std::vector<std::string> sets;  // the run's --set overrides (with scene)
+  std::string preset;             // the run's --preset (with scene)
+  FramesOptions frames;           // size, gauss, field, views (eps unused)
 };
 int render_command(const RenderOptions& options);
 
@@ -51,7 +52,7 @@ struct ReportOptions {
   std::vector<std::string> dirs;  // output folders (or checkpoint files) of macro runs
   std::string out;                // folder for the figures and report.md (default: the first DIR)
   std::vector<double> eps{0.3, 1.15, 6.0};  // ε11 [%] of the maps and VE figures
-  double panel_scale = 1.0;        // panel size factor (smaller files, e.g. for docs)
+  double panel_scale = 1.0;                 // panel size factor (smaller files, e.g. for docs)
 };
 int report_command(const ReportOptions& options);
 
@@ -64,7 +65,7 @@ struct PrepareOptions {
 int prepare_command(const PrepareOptions& options);
 
 struct BenchDemOptions {
-  int discs = 0;       // 0: the scene's (cgm2-ve: 400, or the preset's)
+  int discs = 0;  // 0: the scene's (cgm2-ve: 400, or the preset's)
   int steps = 20000;
   std::string preset;  // applied to cgm2-ve
 };
@@ -81,9 +82,10 @@ int bench_macro_command(const BenchMacroOptions& options);
 // (femxdem/tradeoff.hpp), written as DIR/tradeoff.csv, .md and .png.
 struct BenchTradeoffOptions {
   std::string out = "out/tradeoff";
-  bool full = false;   // the whole study (about an hour) instead of the quick subset
-  bool smoke = false;  // testing (hidden): two cheap points in seconds
-  int jobs = 0;        // study points run at once (0 = OpenMP's thread count)
+  bool full = false;    // the whole study (about an hour) instead of the quick subset
+  bool smoke = false;   // testing (hidden): two cheap points in seconds
+  int jobs = 0;         // study points run at once (0 = OpenMP's thread count)
+  bool resume = false;  // reuse the points DIR/points/ holds from an earlier invocation
 };
 int bench_tradeoff_command(const BenchTradeoffOptions& options);
 

@@ -18,44 +18,53 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scene", run.scene, "Scene file (.json) or embedded scene name");
   run_cmd->add_option("--out", run.out, "Output folder (default: out/<scene name>)");
   run_cmd->add_option("--set", run.sets, "Override a scene key: key=value (repeatable)");
-  run_cmd->add_option("--preset", run.preset,
-                      "Speed-accuracy preset applied to the scene before --set (see `femxdem presets`)");
+  run_cmd->add_option(
+      "--preset", run.preset,
+      "Speed-accuracy preset applied to the scene before --set (see `femxdem presets`)");
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
-  run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
-                      "fem-biaxial: write OUT/checkpoint.bin every N committed load steps")
+  run_cmd
+      ->add_option("--checkpoint-every", run.checkpoint_every,
+                   "fem-biaxial: write OUT/checkpoint.bin every N committed load steps")
       ->check(CLI::Range(1, 100000000));
   run_cmd->add_option("--resume", run.resume,
                       "fem-biaxial: continue from a checkpoint file (same scene and --set; "
                       "--out defaults to the checkpoint's folder)");
-  run_cmd->add_option("--newton-log", run.newton_log,
-                      "fem-biaxial: write every Newton iteration (committed, cut or failed attempts) "
-                      "as CSV to this file (appended on --resume)");
+  run_cmd->add_option(
+      "--newton-log", run.newton_log,
+      "fem-biaxial: write every Newton iteration (committed, cut or failed attempts) "
+      "as CSV to this file (appended on --resume)");
   // Testing only (hidden): exit abruptly with code 137, as `kill -9` would,
   // once N load steps are done (after that step's checkpoint, if any).
   run_cmd->add_option("--stop-after-steps", run.stop_after_steps, "")
       ->check(CLI::Range(1, 100000000))
       ->group("");
 
-  run_cmd->add_option("--frames", run.frames.eps,
-                      "fem-biaxial: write PNG frames of the explorer's views at these e11 [%] "
-                      "(comma-separated) into OUT/frames/")
+  run_cmd
+      ->add_option("--frames", run.frames.eps,
+                   "fem-biaxial: write PNG frames of the explorer's views at these e11 [%] "
+                   "(comma-separated) into OUT/frames/")
       ->delimiter(',');
-  run_cmd->add_option("--frame-size", run.frames.size, "Frame size WxH in pixels (default 1600x500)");
-  run_cmd->add_option("--frame-gauss", run.frames.gauss,
-                      "Gauss points whose VE the frames show, ELEMENT:GP (gauss.csv numbering), "
-                      "comma-separated (default: the most strained point)")
+  run_cmd->add_option("--frame-size", run.frames.size,
+                      "Frame size WxH in pixels (default 1600x500)");
+  run_cmd
+      ->add_option("--frame-gauss", run.frames.gauss,
+                   "Gauss points whose VE the frames show, ELEMENT:GP (gauss.csv numbering), "
+                   "comma-separated (default: the most strained point)")
       ->delimiter(',');
   run_cmd->add_option(
       "--frame-field", run.frames.field,
       "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
-  run_cmd->add_option("--frame-views", run.frames.views, "Views in a frame: any of macro,ve,plots (default all)");
+  run_cmd->add_option("--frame-views", run.frames.views,
+                      "Views in a frame: any of macro,ve,plots (default all)");
 
   cli::RenderOptions render;
   auto* render_cmd = app.add_subcommand(
-      "render", "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state "
-                "(OUT/frames/render_stepNNNNNN.png)");
-  render_cmd->add_option("checkpoint", render.checkpoint, "Checkpoint file (run --checkpoint-every)")
+      "render",
+      "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state "
+      "(OUT/frames/render_stepNNNNNN.png)");
+  render_cmd
+      ->add_option("checkpoint", render.checkpoint, "Checkpoint file (run --checkpoint-every)")
       ->required();
   render_cmd->add_option("--out", render.out, "Output folder (default: the checkpoint's folder)");
   render_cmd->add_option("--scene", render.scene,
@@ -63,10 +72,12 @@ int main(int argc, char** argv) {
                          "embedded or the scene.json beside the checkpoint)");
   render_cmd->add_option("--set", render.sets, "The run's scene overrides: key=value (repeatable)");
   render_cmd->add_option("--preset", render.preset, "The run's --preset");
-  render_cmd->add_option("--frame-size", render.frames.size, "Frame size WxH in pixels (default 1600x500)");
-  render_cmd->add_option("--frame-gauss", render.frames.gauss,
-                         "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
-                         "comma-separated (default: the most strained point)")
+  render_cmd->add_option("--frame-size", render.frames.size,
+                         "Frame size WxH in pixels (default 1600x500)");
+  render_cmd
+      ->add_option("--frame-gauss", render.frames.gauss,
+                   "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
+                   "comma-separated (default: the most strained point)")
       ->delimiter(',');
   render_cmd->add_option(
       "--frame-field", render.frames.field,
@@ -100,13 +111,16 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "Benchmarks");
   bench_cmd->require_subcommand(1);
   cli::BenchDemOptions bench_dem;
-  auto* dem_cmd = bench_cmd->add_subcommand("dem", "DEM steps per second of the CGM2 VE, one thread");
+  auto* dem_cmd =
+      bench_cmd->add_subcommand("dem", "DEM steps per second of the CGM2 VE, one thread");
   dem_cmd->add_option("--discs", bench_dem.discs, "Discs in the VE (default: the scene's, 400)")
       ->check(CLI::Range(10, 100000));
   dem_cmd->add_option("--preset", bench_dem.preset, "Preset applied to the CGM2 VE (cgm2-ve)");
-  dem_cmd->add_option("--steps", bench_dem.steps, "Timed DEM steps")->check(CLI::Range(100, 100000000));
+  dem_cmd->add_option("--steps", bench_dem.steps, "Timed DEM steps")
+      ->check(CLI::Range(100, 100000000));
   cli::BenchMacroOptions bench_macro;
-  auto* macro_cmd = bench_cmd->add_subcommand("macro", "Macro steps at 1 and 2 threads (FEM×DEM scene)");
+  auto* macro_cmd =
+      bench_cmd->add_subcommand("macro", "Macro steps at 1 and 2 threads (FEM×DEM scene)");
   macro_cmd->add_option("--scene", bench_macro.scene, "Macro scene (file or embedded name)");
   macro_cmd->add_option("--steps", bench_macro.steps, "Load steps timed per thread count")
       ->check(CLI::Range(1, 100000));
@@ -114,12 +128,18 @@ int main(int argc, char** argv) {
   // Speed against accuracy (issue 6): cmd_bench_tradeoff.cpp.
   cli::BenchTradeoffOptions bench_tradeoff;
   auto* tradeoff_cmd = bench_cmd->add_subcommand(
-      "tradeoff", "Speed against accuracy of every knob: DIR/tradeoff.csv, .md and a Pareto plot .png");
+      "tradeoff",
+      "Speed against accuracy of every knob: DIR/tradeoff.csv, .md and a Pareto plot .png");
   tradeoff_cmd->add_option("--out", bench_tradeoff.out, "Output folder (default out/tradeoff)");
-  tradeoff_cmd->add_flag("--full", bench_tradeoff.full, "The whole study (about an hour on 2 cores)");
-  tradeoff_cmd->add_option("--jobs", bench_tradeoff.jobs, "Study points run at once (default: threads)")
+  tradeoff_cmd->add_flag("--full", bench_tradeoff.full,
+                         "The whole study (about an hour on 2 cores)");
+  tradeoff_cmd
+      ->add_option("--jobs", bench_tradeoff.jobs, "Study points run at once (default: threads)")
       ->check(CLI::Range(1, 1024));
-  tradeoff_cmd->add_flag("--smoke", bench_tradeoff.smoke, "")->group("");  // testing: 2 cheap points
+  tradeoff_cmd->add_flag("--resume", bench_tradeoff.resume,
+                         "Keep the points DIR/points/ holds from a stopped run of the same study");
+  tradeoff_cmd->add_flag("--smoke", bench_tradeoff.smoke, "")
+      ->group("");  // testing: 2 cheap points
 
   auto* presets_cmd = app.add_subcommand("presets", "List the speed-accuracy presets");
   auto* scenes_cmd = app.add_subcommand("scenes", "List the embedded scenes");
@@ -133,7 +153,8 @@ int main(int argc, char** argv) {
     if (*macro_cmd) return cli::bench_macro_command(bench_macro);
     if (*tradeoff_cmd) return cli::bench_tradeoff_command(bench_tradeoff);
     if (*presets_cmd) {
-      for (const auto& n : preset_names()) std::printf("%-10s %s\n", n.c_str(), find_preset(n).description.c_str());
+      for (const auto& n : preset_names())
+        std::printf("%-10s %s\n", n.c_str(), find_preset(n).description.c_str());
       return 0;
     }
     if (*scenes_cmd) {

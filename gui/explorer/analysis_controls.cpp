@@ -20,7 +20,10 @@ void analysis_controls(AnalysisOverlay& o, const frame::RunSnapshot& s) {
   std::string els;
   for (int e : b.elements) els += (els.empty() ? "" : " ") + std::to_string(e + 1);
   ImGui::TextWrapped("band: %zu elements (%s)", b.elements.size(), els.c_str());
-  if (std::isfinite(b.angle_deg)) ImGui::Text("angle %.1f deg, width %.3g m", b.angle_deg, b.width);
+  // The angle is the main segment's: a band reflected at a platen is two parts.
+  if (std::isfinite(b.angle_deg))
+    ImGui::Text("main segment: %zu elements of %d parts; angle %.1f deg, width %.3g m",
+                b.segment.size(), b.segments, b.angle_deg, b.width);
 }
 
 }  // namespace femxdem::explorer

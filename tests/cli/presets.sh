@@ -57,5 +57,31 @@ else
   head -c 8 "$work/t/tradeoff.png" | od -An -c | grep -q "P   N   G" || fail "tradeoff.png is not a PNG"
 fi
 
+# --resume: the points kept in t/points/ are not run again; a point whose
+# file was removed is, and its metrics (not its wall time) come back the same.
+[ "$(ls "$work/t/points" | wc -l)" -eq 4 ] || fail "tradeoff: expected 4 point files in points/"
+metrics() { cut -d, -f1-7,11- "$1"; }  # the CSV without wall_s, prep_s, time_ratio
+cp "$work/t/tradeoff.csv" "$work/t-first.csv"
+"$bin" bench tradeoff --smoke --out "$work/t" --resume >/dev/null 2>"$work/t2.stderr" \
+  || fail "bench tradeoff --resume: exit code $?"
+grep -q "4 done by an earlier invocation" "$work/t2.stderr" || fail "--resume: $(cat "$work/t2.stderr")"
+grep -q "\[1/" "$work/t2.stderr" && fail "--resume ran a point although all 4 were kept"
+cmp -s "$work/t/tradeoff.csv" "$work/t-first.csv" || fail "--resume of a finished study changed tradeoff.csv"
+grep -q "4 of the 4 points were measured by an earlier invocation" "$work/t/tradeoff.md" \
+  || fail "tradeoff.md does not say the points were reused"
+rm "$work/t/points/"macro-elastic-*.json
+"$bin" bench tradeoff --smoke --out "$work/t" --resume >/dev/null 2>"$work/t3.stderr" \
+  || fail "bench tradeoff --resume after a removed point: exit code $?"
+grep -q "3 done by an earlier invocation" "$work/t3.stderr" && grep -q "\[1/1\] macro macro.tangent.operator = elastic" "$work/t3.stderr" \
+  || fail "--resume did not rerun exactly the removed point: $(cat "$work/t3.stderr")"
+[ "$(metrics "$work/t/tradeoff.csv")" = "$(metrics "$work/t-first.csv")" ] \
+  || fail "the rerun point's metrics differ from the first run's"
+f=$(ls "$work/t/points/"ve-ref_s1-*.json)
+echo '{"format": 1, "fingerprint": ' >"$f"
+"$bin" bench tradeoff --smoke --out "$work/t" --resume >/dev/null 2>"$work/t4.stderr"
+code=$?
+[ "$code" -eq 2 ] && grep -q "ve-ref_s1-.*json: not JSON" "$work/t4.stderr" \
+  || fail "a corrupt point file: exit $code, $(cat "$work/t4.stderr")"
+
 [ "$fails" -eq 0 ] && echo "all preset checks passed"
 exit "$fails"

@@ -60,6 +60,52 @@ TEST_CASE("band angle and width of a synthetic 60 and 120 degree band", "[analys
   }
 }
 
+// The paper-scale picture of a band reflected at a platen: on a 5 × 10 mesh of
+// square cells, one diagonal segment rising to the left from the base to the
+// left side (3 cells) and a parallel one from the right side to the top
+// (5 cells, two of them side by side). One axis through all 8 points from
+// the base to the top (≈ 74°); the main segment's is the band's 135°.
+TEST_CASE("a band reflected into two parallel segments: the larger one's angle",
+          "[analysis][band]") {
+  Field f = band_field(1.0, 2.0, 5, 10, 45.0, 0.0);  // 0.1 everywhere
+  // 1-based element numbers as in the cgm2 report: column (e-1) % 5, row (e-1) / 5.
+  for (int e : {3, 7, 11}) f.v[static_cast<std::size_t>(e - 1)] = 1.0;
+  for (int e : {40, 44, 45, 48, 49}) f.v[static_cast<std::size_t>(e - 1)] = 1.2;
+  const Band b = detect_band(f.c, f.v, f.area, f.box, 1.0);
+  CHECK(b.elements == std::vector<int>{2, 6, 10, 39, 43, 44, 47, 48});
+  CHECK(b.segments == 2);
+  REQUIRE(b.segment == std::vector<int>{39, 43, 44, 47, 48});
+  // The 5-cell segment: a 45° staircase (40, 44, 48) with (45, 49) beside it.
+  CHECK(b.angle_deg == Approx(135.0).margin(1e-6));
+  CHECK(b.area == Approx(5 * 0.04));
+  // Without nodes (cell box regrown from the centroids) the same parts.
+  std::vector<Vec2> gauss;
+  std::vector<double> value;
+  for (std::size_t e = 0; e < f.c.size(); ++e)
+    for (int g = 0; g < 4; ++g) {
+      gauss.push_back(f.c[e] + 0.05 * Vec2(g % 2 ? 1 : -1, g / 2 ? 1 : -1));
+      value.push_back(f.v[e]);
+    }
+  const Band m = detect_band_on_mesh({}, {}, gauss, value, 1.0);
+  CHECK(m.segments == 2);
+  CHECK(m.segment == b.segment);
+  CHECK(m.angle_deg == Approx(b.angle_deg).margin(1e-9));
+}
+
+TEST_CASE("corner neighbours join, cells two apart do not", "[analysis][band]") {
+  Field f = band_field(1.0, 2.0, 5, 10, 45.0, 0.0);
+  // A pure diagonal (elements 1, 7, 13, 19: 45°) and element 22 (column 2,
+  // row 5), a knight's move from 19 and from 13: two cells apart, not a neighbour.
+  for (int e : {1, 7, 13, 19}) f.v[static_cast<std::size_t>(e - 1)] = 1.0;
+  f.v[21] = 1.0;
+  const Band b = detect_band(f.c, f.v, f.area, f.box, 1.0);
+  CHECK(b.segments == 2);
+  CHECK(b.segment == std::vector<int>{0, 6, 12, 18});
+  CHECK(b.angle_deg == Approx(45.0).margin(1e-9));
+  // The chord of the 45° line through the segment's centre in the 1 × 2 box.
+  CHECK(b.length == Approx(std::sqrt(2.0)).epsilon(1e-9));
+}
+
 TEST_CASE("a homogeneous field has no band; one element gives no angle", "[analysis][band]") {
   Field f = band_field(1.0, 2.0, 4, 8, 45.0, 0.1);
   std::fill(f.v.begin(), f.v.end(), 0.3);

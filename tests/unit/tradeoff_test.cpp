@@ -4,29 +4,49 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <tuple>
 
 using namespace femxdem;
 using namespace femxdem::tradeoff;
 
-TEST_CASE("the band angle is the principal axis of the most strained points", "[tradeoff]") {
-  // A line of strained points at angle a through a field of unstrained ones.
-  for (double a : {0.0, 30.0, 45.0, 120.0, 150.0}) {
-    INFO("angle " << a);
+TEST_CASE("the band angle is that of the main segment of the most strained points", "[tradeoff]") {
+  // Gauss-point-like cells of a 1 × 2 specimen on a 10 × 20 grid; strained
+  // points on a grid diagonal or line, and a shorter parallel copy elsewhere.
+  const analysis::Box box{0, 0, 1, 2};
+  auto field = [](const std::vector<std::pair<int, int>>& hot) {
     std::vector<double> x, y, inv;
-    const double t = a * std::acos(-1.0) / 180;
-    for (int k = -3; k <= 3; ++k) {  // 7 strained points
-      x.push_back(0.5 + 0.1 * k * std::cos(t));
-      y.push_back(1.0 + 0.1 * k * std::sin(t));
-      inv.push_back(0.05 + 0.001 * (k + 3));
-    }
-    for (int k = 0; k < 50; ++k) {  // 57 points: top 10 % = 6, all on the line
-      x.push_back(0.02 * k);
-      y.push_back(0.04 * (k % 7));
-      inv.push_back(0.001);
-    }
-    CHECK(band_angle_estimate(x, y, inv) == Approx(a).margin(1e-9));
+    for (int j = 0; j < 20; ++j)
+      for (int i = 0; i < 10; ++i) {
+        x.push_back(0.05 + 0.1 * i);
+        y.push_back(0.05 + 0.1 * j);
+        inv.push_back(0.001 * (1 + (i * 7 + j * 3) % 5));
+      }
+    for (auto [i, j] : hot) inv[static_cast<std::size_t>(j * 10 + i)] = 0.05;
+    return std::tuple{x, y, inv};
+  };
+  struct Case {
+    double angle;
+    std::vector<std::pair<int, int>> hot;
+  };
+  std::vector<Case> cases;
+  Case rise{45, {}}, fall{135, {}}, flat{0, {}}, up{90, {}};
+  for (int k = 0; k < 8; ++k) {
+    rise.hot.push_back({1 + k, 2 + k});
+    fall.hot.push_back({8 - k, 3 + k});
+    flat.hot.push_back({1 + k, 10});
+    up.hot.push_back({4, 5 + k});
   }
-  CHECK(std::isnan(band_angle_estimate({0, 1}, {0, 1}, {1, 1})));
+  // The reflected copies: 3 points, parallel, far away.
+  for (int k = 0; k < 3; ++k) {
+    rise.hot.push_back({5 + k, 15 + k});
+    fall.hot.push_back({9 - k, 15 + k});
+  }
+  for (const Case& c : {rise, fall, flat, up}) {
+    INFO("angle " << c.angle);
+    auto [x, y, inv] = field(c.hot);
+    CHECK(band_angle_estimate(x, y, inv, box) == Approx(c.angle).margin(1e-9));
+  }
+  CHECK(std::isnan(band_angle_estimate({0, 1}, {0, 1}, {1, 1}, box)));
 }
 
 TEST_CASE("log axes: decades as ticks labelled with the data values, non-positive points dropped",

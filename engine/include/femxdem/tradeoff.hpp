@@ -15,9 +15,11 @@
 // acts on the same packing, and its error is the knob's alone.
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "femxdem/analysis/band.hpp"
 #include "femxdem/frame/plot.hpp"
 #include "femxdem/scene_registry.hpp"
 
@@ -52,6 +54,8 @@ struct Metrics {
   long long dem_steps = 0;
   bool failed = false;  // the run stopped (SimulationError); `failure` says why
   std::string failure;
+  std::string measured_at;  // UTC time the point finished (ISO 8601)
+  bool reused = false;      // read back from an earlier invocation (--resume), not run now
 };
 
 struct Study {
@@ -68,19 +72,34 @@ LoadedScene point_scene(const Study& study, const Point& p);
 // Runs every point, `jobs` at a time (each on one thread: wall times are
 // measured side by side in one run). A point whose simulation fails is
 // reported as failed; bad input throws InputError before anything runs.
-// `progress` (if set) is called after each point, from the worker thread,
-// serialised.
+// Points with a value in `done` (an earlier invocation's result, same size
+// as study.points or empty) are not run, and their packings not prepared
+// unless another point needs them. `progress` (if set) is called after each
+// point run now, from the worker thread, serialised, with its index.
 std::vector<Metrics> run_study(
     const Study& study, int jobs,
-    const std::function<void(std::size_t done, std::size_t total, const Point&, const Metrics&)>&
-        progress = {});
+    const std::function<void(std::size_t index, std::size_t done, std::size_t total, const Point&,
+                             const Metrics&)>& progress = {},
+    const std::vector<std::optional<Metrics>>& done = {});
 
-// Band angle estimate of a macro state: the principal axis of the positions
-// of the Gauss points whose strain invariant is in the top 10 % (at least 3),
-// in degrees from the horizontal, in [0, 180). (A stand-in for a shear-band
-// analysis: on a coarse mesh it says which diagonal the strain chose.)
+// A point's result on disk (results_io.cpp), for `bench tradeoff --resume`.
+// The fingerprint is the point's scene and the reference's (what the
+// simulation reads): a result is reused only for the very same point.
+// Reading throws InputError (naming `where` and the field) for a file that
+// is not a point result, and gives nullopt for another point's.
+std::string point_fingerprint(const Study& study, const Point& p);
+nlohmann::json point_result_json(const Study& study, const Point& p, const Metrics& m);
+std::optional<Metrics> point_result_from_json(const Study& study, const Point& p,
+                                              const nlohmann::json& j, const std::string& where);
+
+// Band angle of a macro state: analysis::detect_band (docs/analysis.md) with
+// every Gauss point a cell of equal area — the main segment of the points
+// whose strain invariant exceeds mean + 1 std, in degrees from the
+// horizontal, in [0, 180); NaN when that segment has fewer than 2 points.
+// Gauss points, not elements: the study's meshes (2 × 4) have too few
+// elements for a band of several.
 double band_angle_estimate(const std::vector<double>& x, const std::vector<double>& y,
-                           const std::vector<double>& invariant);
+                           const std::vector<double>& invariant, const analysis::Box& specimen);
 
 // Errors of each point against the reference of its level.
 struct Row {

@@ -13,6 +13,44 @@ namespace femxdem::analysis {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// The connected part of `els` with the largest area (ties: the one holding
+// the lowest element index), and how many parts there are. Neighbours:
+// centroids closer than 1.7 cell sizes (band.hpp).
+std::vector<int> main_segment(const std::vector<Vec2>& c, const std::vector<double>& area,
+                              const Box& box, const std::vector<int>& els, int& parts) {
+  const double cell = std::sqrt((box.xmax - box.xmin) * (box.ymax - box.ymin) /
+                                static_cast<double>(std::max<std::size_t>(1, c.size())));
+  const double reach2 = (1.7 * cell) * (1.7 * cell);
+  std::vector<int> part(els.size(), -1);
+  std::vector<double> part_area;
+  for (std::size_t seed = 0; seed < els.size(); ++seed) {
+    if (part[seed] >= 0) continue;
+    const int id = static_cast<int>(part_area.size());
+    part_area.push_back(0);
+    std::vector<std::size_t> stack{seed};
+    part[seed] = id;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      const auto ei = static_cast<std::size_t>(els[i]);
+      part_area[static_cast<std::size_t>(id)] += area[ei];
+      for (std::size_t j = 0; j < els.size(); ++j)
+        if (part[j] < 0 && (c[static_cast<std::size_t>(els[j])] - c[ei]).squaredNorm() < reach2) {
+          part[j] = id;
+          stack.push_back(j);
+        }
+    }
+  }
+  parts = static_cast<int>(part_area.size());
+  // Parts are numbered in order of their lowest element: max_element keeps the first of ties.
+  const int best =
+      static_cast<int>(std::max_element(part_area.begin(), part_area.end()) - part_area.begin());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < els.size(); ++i)
+    if (part[i] == best) out.push_back(els[i]);
+  return out;
+}
 }  // namespace
 
 double chord_length(const Box& b, const Vec2& p, double angle_deg) {
@@ -48,12 +86,13 @@ Band detect_band(const std::vector<Vec2>& c, const std::vector<double>& v,
   for (std::size_t e = 0; e < n; ++e)
     if (v[e] > band.threshold) band.elements.push_back(static_cast<int>(e));
   if (band.elements.empty()) return band;
-  for (int e : band.elements) {
+  band.segment = main_segment(c, area, box, band.elements, band.segments);
+  for (int e : band.segment) {
     band.area += area[static_cast<std::size_t>(e)];
     band.centre += area[static_cast<std::size_t>(e)] * c[static_cast<std::size_t>(e)];
   }
   band.centre /= band.area;
-  if (band.elements.size() < 2) return band;
+  if (band.segment.size() < 2) return band;
   // Principal axis of the area-weighted centroid moment of `els` about `centre`.
   auto axis = [&](const std::vector<int>& els, const Vec2& centre) {
     Mat2 m = Mat2::Zero();
@@ -64,10 +103,10 @@ Band detect_band(const std::vector<Vec2>& c, const std::vector<double>& v,
     // Major axis of the symmetric 2×2 moment: 2θ = atan2(2 m_xy, m_xx − m_yy).
     double a = 0.5 * std::atan2(2.0 * m(0, 1), m(0, 0) - m(1, 1)) * kDeg;
     if (a < 0) a += 180.0;
-    if (a >= 180.0) a -= 180.0;
+    if (a >= 180.0 - 1e-9) a = 0;  // the same axis; keeps the result in [0, 180) as printed
     return a;
   };
-  double a = axis(band.elements, band.centre);
+  double a = axis(band.segment, band.centre);
   // Where the band meets the specimen's edge obliquely its ends are cut
   // askew, which tilts the axis of the whole set by O(width/length). Refit on
   // the band's middle part: drop the elements within the cut length of either
@@ -79,7 +118,7 @@ Band detect_band(const std::vector<Vec2>& c, const std::vector<double>& v,
     const double cut = std::min(w0 * std::max(t, t > 0 ? 1.0 / t : 1e300), 0.25 * chord0);
     const Vec2 d(std::cos(a / kDeg), std::sin(a / kDeg));
     std::vector<int> middle;
-    for (int e : band.elements)
+    for (int e : band.segment)
       if (std::fabs((c[static_cast<std::size_t>(e)] - band.centre).dot(d)) <= 0.5 * chord0 - cut)
         middle.push_back(e);
     if (middle.size() >= 2) {
@@ -127,7 +166,23 @@ Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
       area[e] = q8_polygon_area(xe);
     }
   } else {
+    // The centroids' box is half a cell short of the specimen on every side:
+    // grow it by half the spacing (the median nearest-neighbour distance, the
+    // cell size of a structured square mesh) so that the cell size the
+    // segment search derives from the box is the mesh's.
     for (const Vec2& p : c) include(p);
+    std::vector<double> nearest;
+    for (std::size_t i = 0; i < ne; ++i) {
+      double d2 = 1e300;
+      for (std::size_t j = 0; j < ne; ++j)
+        if (j != i) d2 = std::min(d2, (c[i] - c[j]).squaredNorm());
+      if (d2 < 1e300) nearest.push_back(std::sqrt(d2));
+    }
+    if (!nearest.empty()) {
+      std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+      const double half = 0.5 * nearest[nearest.size() / 2];
+      box = {box.xmin - half, box.ymin - half, box.xmax + half, box.ymax + half};
+    }
   }
   return detect_band(c, v, area, box, k);
 }

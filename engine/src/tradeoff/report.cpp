@@ -147,6 +147,21 @@ std::string markdown_report(const Study& study, const std::vector<Row>& rows,
        "of the four; "
        "`err/scatter` divides each difference by the seed-to-seed standard deviation of the "
        "reference.\n\n";
+  std::size_t reused = 0;
+  std::string first, last;
+  for (const auto& r : rows)
+    if (r.m.reused) {
+      ++reused;
+      if (first.empty() || r.m.measured_at < first) first = r.m.measured_at;
+      if (last.empty() || r.m.measured_at > last) last = r.m.measured_at;
+    }
+  if (reused > 0)
+    o << reused << " of the " << rows.size()
+      << " points were measured by an earlier invocation of the same study, resumed with "
+         "`--resume` (finished between "
+      << first << " and " << last
+      << "); the time in all above is this invocation's. Their ratios hold if the machine was "
+         "as idle then.\n\n";
   o << "Single VE: `" << study.ve_scene << "` with `" << joined(study.ve_reference, " ")
     << "`.\n\n";
   o << "Reduced macro problem: `" << study.macro_scene << "` with `"

@@ -6,10 +6,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <mutex>
 #include <thread>
 
+#include "femxdem/analysis/band.hpp"
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/macro_scene.hpp"
@@ -139,7 +141,11 @@ Metrics run_macro_point(const Parsed& p, VeState state) {
     y.push_back(g.y);
     inv.push_back(g.eps_invariant);
   }
-  m.band_angle_deg = band_angle_estimate(x, y, inv);
+  analysis::Box box{1e300, 1e300, -1e300, -1e300};
+  for (const Vec2& p : run.fem.x)
+    box = {std::min(box.xmin, p.x()), std::min(box.ymin, p.y()), std::max(box.xmax, p.x()),
+           std::max(box.ymax, p.y())};
+  m.band_angle_deg = band_angle_estimate(x, y, inv, box);
   return m;
 }
 
@@ -170,41 +176,41 @@ void parallel_for(std::size_t n, int jobs, F&& f) {
 }  // namespace
 
 double band_angle_estimate(const std::vector<double>& x, const std::vector<double>& y,
-                           const std::vector<double>& invariant) {
+                           const std::vector<double>& invariant, const analysis::Box& specimen) {
   const std::size_t n = std::min({x.size(), y.size(), invariant.size()});
-  if (n < 3) return Metrics::nan;
-  std::vector<std::size_t> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = k;
-  // Ties broken by index: deterministic.
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return invariant[a] > invariant[b]; });
-  const std::size_t top = std::max<std::size_t>(3, (n + 9) / 10);
-  double mx = 0, my = 0;
-  for (std::size_t k = 0; k < top; ++k) mx += x[order[k]], my += y[order[k]];
-  mx /= top;
-  my /= top;
-  double sxx = 0, syy = 0, sxy = 0;
-  for (std::size_t k = 0; k < top; ++k) {
-    const double dx = x[order[k]] - mx, dy = y[order[k]] - my;
-    sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
-  }
-  // Major principal axis of the scatter matrix.
-  double deg = 0.5 * std::atan2(2 * sxy, sxx - syy) * 180.0 / std::acos(-1.0);
-  if (deg < 0) deg += 180;
-  if (deg >= 180) deg -= 180;
-  return deg;
+  std::vector<Vec2> c;
+  for (std::size_t k = 0; k < n; ++k) c.emplace_back(x[k], y[k]);
+  const std::vector<double> v(invariant.begin(), invariant.begin() + static_cast<long>(n));
+  return analysis::detect_band(c, v, std::vector<double>(n, 1.0), specimen).angle_deg;
 }
 
-std::vector<Metrics> run_study(
-    const Study& study, int jobs,
-    const std::function<void(std::size_t, std::size_t, const Point&, const Metrics&)>& progress) {
+static std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::vector<Metrics> run_study(const Study& study, int jobs,
+                               const std::function<void(std::size_t, std::size_t, std::size_t,
+                                                        const Point&, const Metrics&)>& progress,
+                               const std::vector<std::optional<Metrics>>& done_before) {
+  if (!done_before.empty() && done_before.size() != study.points.size())
+    throw InputError("tradeoff: earlier results do not match the study's points");
+  auto reused = [&](std::size_t i) { return !done_before.empty() && done_before[i].has_value(); };
   // Everything is parsed (and checked) before anything runs.
   std::vector<Parsed> parsed;
   for (const auto& p : study.points) parsed.push_back(parse_point(study, p));
+  std::vector<std::size_t> to_run;
+  for (std::size_t i = 0; i < parsed.size(); ++i)
+    if (!reused(i)) to_run.push_back(i);
   std::map<std::string, std::size_t> packing_of;  // key → index into packings
   std::vector<const Parsed*> to_prepare;
-  for (const auto& p : parsed)
-    if (packing_of.emplace(p.key, to_prepare.size()).second) to_prepare.push_back(&p);
+  for (std::size_t i : to_run)
+    if (packing_of.emplace(parsed[i].key, to_prepare.size()).second)
+      to_prepare.push_back(&parsed[i]);
   std::vector<VeState> packings(to_prepare.size());
   std::vector<double> prep_s(to_prepare.size(), 0);
   parallel_for(to_prepare.size(), jobs, [&](std::size_t k) {
@@ -214,23 +220,29 @@ std::vector<Metrics> run_study(
   });
 
   std::vector<Metrics> results(parsed.size());
+  for (std::size_t i = 0; i < parsed.size(); ++i)
+    if (reused(i)) results[i] = *done_before[i];
+  // Each preparation is listed with the first point run now that uses it.
+  std::vector<bool> listed(to_prepare.size(), false);
+  std::vector<double> prep_of(parsed.size(), 0);
+  for (std::size_t i : to_run) {
+    const std::size_t k = packing_of.at(parsed[i].key);
+    if (!listed[k]) prep_of[i] = prep_s[k], listed[k] = true;
+  }
   std::mutex progress_mutex;
   std::size_t done = 0;
-  parallel_for(parsed.size(), jobs, [&](std::size_t i) {
+  parallel_for(to_run.size(), jobs, [&](std::size_t j) {
+    const std::size_t i = to_run[j];
     const std::size_t k = packing_of.at(parsed[i].key);
     Metrics m = parsed[i].level == Level::ve ? run_ve_point(parsed[i], packings[k])
                                              : run_macro_point(parsed[i], packings[k]);
+    m.prep_s = prep_of[i];
+    m.measured_at = utc_now();
     std::lock_guard<std::mutex> lock(progress_mutex);
     results[i] = std::move(m);
     ++done;
-    if (progress) progress(done, parsed.size(), study.points[i], results[i]);
+    if (progress) progress(i, done, to_run.size(), study.points[i], results[i]);
   });
-  // Each preparation is listed with the first point that uses it.
-  std::vector<bool> listed(to_prepare.size(), false);
-  for (std::size_t i = 0; i < parsed.size(); ++i) {
-    const std::size_t k = packing_of.at(parsed[i].key);
-    if (!listed[k]) results[i].prep_s = prep_s[k], listed[k] = true;
-  }
   return results;
 }
 

@@ -6,14 +6,22 @@
 // all elements (k = 1 by default). A field with std ≤ 1e-12·|mean| (a
 // homogeneous specimen) has no band.
 //
+// Segments: the band elements fall into connected parts (two elements are
+// neighbours when their centroids are closer than 1.7 cell sizes, the cell
+// size being √(specimen area / number of elements): side and corner
+// neighbours of a structured mesh, even deformed, and never two cells
+// apart). A band reflected at a platen shows as two parallel parts; one
+// axis through both would point between them. The orientation, width and
+// length are those of the main segment: the part with the largest area.
+//
 // Orientation: the principal (major) axis of the area-weighted second moment
-// of the band elements' centroids; angle_deg is its inclination from the
+// of the main segment's centroids; angle_deg is its inclination from the
 // horizontal x axis in [0°, 180°) (45° rises to the right, 135° to the left).
 //
-// Width: the band's area divided by the length of its axis line inside the
-// specimen (the chord through the band centroid at that angle, clipped to the
-// specimen's bounding box). For a straight band of width w that crosses the
-// specimen, area = w·chord exactly.
+// Width: the main segment's area divided by the length of its axis line
+// inside the specimen (the chord through its centroid at that angle, clipped
+// to the specimen's bounding box). For a straight band of width w that
+// crosses the specimen, area = w·chord exactly.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -27,13 +35,15 @@ struct Box {
 };
 
 struct Band {
-  std::vector<int> elements;   // 0-based, ascending
+  std::vector<int> elements;   // 0-based, ascending: every element above the threshold
   double threshold = 0;        // mean + k·std of the element values
-  double angle_deg = 0;        // NaN with fewer than 2 band elements
-  double width = 0;            // [m], NaN with fewer than 2 band elements
-  double length = 0;           // chord [m]
-  double area = 0;             // Σ band element areas [m²]
-  Vec2 centre = Vec2::Zero();  // area-weighted centroid of the band
+  std::vector<int> segment;    // the main segment's elements (0-based, ascending)
+  int segments = 0;            // number of connected parts of `elements`
+  double angle_deg = 0;        // main segment; NaN when it has fewer than 2 elements
+  double width = 0;            // [m], main segment; NaN when it has fewer than 2 elements
+  double length = 0;           // chord [m] of the main segment's axis
+  double area = 0;             // Σ main segment element areas [m²]
+  Vec2 centre = Vec2::Zero();  // area-weighted centroid of the main segment
   bool empty() const { return elements.empty(); }
 };
 
@@ -45,7 +55,7 @@ Band detect_band(const std::vector<Vec2>& centroid, const std::vector<double>& v
 // element e owning [4e, 4e + 4)): element value = mean of its points, centroid
 // = mean of their positions, area from the nodes (q8_polygon_area), specimen
 // box = the nodes' bounding box. Without nodes, unit areas and the box of the
-// centroids.
+// centroids grown by half their spacing (a structured square mesh's box).
 Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
                          const std::vector<std::array<std::int32_t, 8>>& elements,
                          const std::vector<Vec2>& gauss, const std::vector<double>& gauss_value,
