@@ -19,7 +19,7 @@ if ! command -v chromium >/dev/null; then
     --no-install-recommends chromium
 fi
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-python3 -m http.server "$port" --bind 127.0.0.1 --directory "$build" >"$build/http.log" 2>&1 &
+python3 scripts/web_server.py "$port" "$build" >"$build/http.log" 2>&1 &
 server=$!
 trap 'kill $server 2>/dev/null || true' EXIT
 for _ in $(seq 50); do  # until the server answers
@@ -28,7 +28,7 @@ for _ in $(seq 50); do  # until the server answers
   sleep 0.1
 done
 status=0
-python3 tests/web/web_check.py "http://127.0.0.1:$port/femxdem-explorer.html?scene=femxdem-tiny&steps=1" \
+python3 tests/web/web_check.py "http://127.0.0.1:$port/femxdem-explorer.html?scene=femxdem-tiny&steps=3" \
   "$build/test-web" || status=$?
 echo "test-web: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - t0 )) s (build included)"
 exit $status

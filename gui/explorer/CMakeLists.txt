@@ -10,10 +10,12 @@
 add_library(femxdem_explorer_core STATIC macro_source.cpp sim_driver.cpp sim_stepper.cpp analysis_overlay.cpp)
 target_include_directories(femxdem_explorer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(femxdem_explorer_core PUBLIC femxdem_engine)
-if(NOT EMSCRIPTEN)  # the browser build has no threads (gui/web/CMakeLists.txt)
+if(NOT EMSCRIPTEN)
   find_package(Threads REQUIRED)
   target_sources(femxdem_explorer_core PRIVATE sim_thread.cpp)
   target_link_libraries(femxdem_explorer_core PUBLIC Threads::Threads)
+elseif(FEMXDEM_WEB_THREADS)  # -pthread is set for the whole browser build (gui/web/CMakeLists.txt)
+  target_sources(femxdem_explorer_core PRIVATE sim_thread.cpp)
 endif()
 
 # The four windows, over any SimControl.

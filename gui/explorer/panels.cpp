@@ -53,7 +53,16 @@ void ExplorerPanels::log_snapshot(const SimSnapshot& snap) {
   }
   if (snap.step != step_logged_) {
     log_.write("snapshot step %lld eps11 %.4f", static_cast<long long>(snap.step), snap.eps11);
+    // How many frames the GUI drew while that step computed: many when the
+    // engine has its own thread, none when a step blocks the GUI's loop
+    // (the browser build's test tells the two apart by this line).
+    if (step_logged_ >= 0 && snap.step > step_logged_)
+      log_.write("frames drawn while step %lld computed: %d", static_cast<long long>(snap.step),
+                 frames_since_step_);
     step_logged_ = snap.step;
+    frames_since_step_ = 0;
+  } else {
+    ++frames_since_step_;
   }
 }
 

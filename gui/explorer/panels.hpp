@@ -82,6 +82,7 @@ class ExplorerPanels {
   bool shot_ = false, ready_logged_ = false, layout_logged_ = false;
   std::int32_t ve_logged_ = -2;
   std::int64_t step_logged_ = -1;
+  int frames_since_step_ = 0;  // frames drawn since the shown step changed
   std::string status_;
 };
 

@@ -40,6 +40,18 @@ set(FEMXDEM_IMGUI_BACKENDS_DIR ${FEMXDEM_IMGUI_SOURCE_DIR}/backends CACHE PATH "
 add_compile_options(-fexceptions)
 add_link_options(-fexceptions)
 
+# The engine on its own thread (a Web Worker sharing the module's memory), as
+# on the desktop: the page draws and answers clicks while a load step
+# computes. Threads need SharedArrayBuffer, which browsers give only to a
+# cross-origin-isolated page: scripts/web_server.py sends the two headers.
+# OFF: no threads, the engine steps in the page's main loop (SimStepper) and
+# the page freezes during a load step, but any static file server will do.
+option(FEMXDEM_WEB_THREADS "Browser build: the engine on a worker thread (needs COOP/COEP headers)" ON)
+if(FEMXDEM_WEB_THREADS)
+  add_compile_options(-pthread)
+  add_link_options(-pthread)
+endif()
+
 # Dear ImGui, the same version as the desktop's headers; its GLFW back end
 # runs on Emscripten's GLFW (a JavaScript library shipped with Emscripten).
 add_library(femxdem_imgui STATIC
@@ -63,7 +75,13 @@ set_target_properties(femxdem-explorer PROPERTIES SUFFIX ".html"
 target_link_options(femxdem-explorer PRIVATE
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=67108864
+  # One worker made at start-up for the simulation thread: creating it later
+  # would need the main loop to yield first.
+  $<$<BOOL:${FEMXDEM_WEB_THREADS}>:-sPTHREAD_POOL_SIZE=1>
   # Debian's emscripten 3.1.6 fails minifying the page (htmlmin call); ours is small.
   -sMINIFY_HTML=0
   "SHELL:--shell-file ${CMAKE_CURRENT_SOURCE_DIR}/shell.html")
+if(FEMXDEM_WEB_THREADS)
+  target_compile_definitions(femxdem-explorer PRIVATE FEMXDEM_WEB_THREADS)
+endif()
 set_property(TARGET femxdem-explorer APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell.html)

@@ -1,10 +1,13 @@
 // femxdem-explorer in a browser (Emscripten, WebAssembly + WebGL2): the same
 // panels (gui/explorer/panels.hpp), renderer and engine as the desktop
 // explorer; this file is only the browser shell. Differences, and why:
-// - No threads: the engine steps cooperatively in the page's main loop
-//   (SimStepper), so the page needs no SharedArrayBuffer and hence no
-//   cross-origin-isolation headers from the server. A load step is one call:
-//   the page does not respond while it computes.
+// - The engine steps on its own thread (SimThread, a Web Worker sharing the
+//   module's memory), as on the desktop: the page keeps drawing and answering
+//   while a load step computes. That needs SharedArrayBuffer, i.e. a
+//   cross-origin-isolated page (scripts/web_server.py sends the headers).
+//   Built with FEMXDEM_WEB_THREADS=OFF it steps cooperatively in the page's
+//   main loop instead (SimStepper): any static server will do, but the page
+//   does not respond while a load step computes.
 // - Default scene femxdem-tiny (a load step takes about a second here); the
 //   desktop default cgm2-teaching takes tens of seconds per load step in
 //   one thread. Any embedded scene can be asked for.
@@ -29,6 +32,9 @@
 #include "macro_source.hpp"
 #include "panels.hpp"
 #include "sim_stepper.hpp"
+#ifdef FEMXDEM_WEB_THREADS
+#include "sim_thread.hpp"
+#endif
 
 namespace {
 
@@ -86,7 +92,8 @@ bool parse(int argc, char** argv, Options& o) {
 struct App {
   GLFWwindow* win = nullptr;
   explorer::EventLog log{"-"};
-  std::unique_ptr<explorer::SimStepper> sim;
+  std::unique_ptr<explorer::SimControl> sim;
+  explorer::SimStepper* stepper = nullptr;  // the main-loop stepper, without threads
   std::unique_ptr<explorer::ExplorerPanels> panels;
   explorer::SimSnapshot snap;
   int frames = 0;
@@ -104,7 +111,7 @@ void on_frame(void*) {
   App& a = *g_app;
   glfwPollEvents();
   // The first frame shows "preparing ..."; the source starts on the second.
-  if (a.frames > 0) a.sim->pump(kStepBudgetMs);
+  if (a.stepper && a.frames > 0) a.stepper->pump(kStepBudgetMs);
   a.sim->latest(a.snap);
   if (++a.frames % 30 == 0) {
     const double now = emscripten_get_now();
@@ -158,13 +165,22 @@ int main(int argc, char** argv) {
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(a.win, true);
   render::imgui_gl3_init();
-  a.sim = std::make_unique<explorer::SimStepper>(std::move(source));
   explorer::PanelOptions po;
   po.screenshot_button = false;
+#ifdef FEMXDEM_WEB_THREADS
+  a.sim = std::make_unique<explorer::SimThread>(std::move(source));
   po.shell_note =
-      "Browser build: the engine runs in this page's only thread, so the page does not respond "
-      "while "
-      "a load step computes. Other scenes: add ?scene=NAME to the address.";
+      "Browser build: the engine computes on its own thread; the view shows the last finished "
+      "load step. Other scenes: add ?scene=NAME to the address.";
+#else
+  auto stepper = std::make_unique<explorer::SimStepper>(std::move(source));
+  a.stepper = stepper.get();
+  a.sim = std::move(stepper);
+  po.shell_note =
+      "Browser build without threads: the engine runs in this page's only thread, so the page "
+      "does not respond while a load step computes. Other scenes: add ?scene=NAME to the "
+      "address.";
+#endif
   a.panels = std::make_unique<explorer::ExplorerPanels>(*a.sim, a.log, opt.select, po);
   for (int k = 0; k < opt.steps; ++k) a.sim->post({explorer::Request::Kind::StepOnce});
   if (opt.play) a.sim->post({explorer::Request::Kind::Play});

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """End-to-end test of the browser build in headless Chromium.
 
-Loads femxdem-explorer.html from a localhost server with femxdem-tiny and one
-load step requested (?scene=femxdem-tiny&steps=1), drives the page over the
+Loads femxdem-explorer.html from a localhost server with femxdem-tiny and
+three load steps requested (?scene=femxdem-tiny&steps=3), drives the page over the
 DevTools protocol (--remote-debugging-pipe: no extra packages), and checks:
   1. the engine ran in WebAssembly: the page's event log (window.femxdemLog)
      reports the 32 Gauss points and step 1 at e11 = 100 * load_step % (the
-     imposed axial strain after one nominal load step of the scene);
+     imposed axial strain after one nominal load step of the scene), on its
+     own thread: the page is cross-origin isolated and drew frames while
+     steps 1-3 computed;
   2. a real mouse click (Input.dispatchMouseEvent) on the position the page
      logged for Gauss point 9 selects element 3, gp 2 and its VE panel shows
      that point's VE of 60 discs;
@@ -31,6 +33,13 @@ import zlib
 
 LOAD_STEP = 0.0005  # assets/scenes/femxdem-tiny.json, macro.load_step
 POINT = 9           # element 3, gp 2 (4 * (3 - 1) + (2 - 1))
+# The page is asked for STEPS load steps (?steps=3: test-web.sh). One of
+# femxdem-tiny takes about half a second in WebAssembly; a page whose engine
+# blocks it draws at most one frame per step (the one that shows it), a free
+# one several even at the few frames per second of SwiftShader on a busy
+# machine.
+STEPS = 3
+MIN_FRAMES_DURING_STEPS = 2 * STEPS
 
 
 class Chromium:
@@ -166,6 +175,18 @@ def main():
         wait_for(lambda s: s == "ready scene=femxdem-tiny gauss=32", "the run to start")
         expect = "snapshot step 1 eps11 %.4f" % (100 * LOAD_STEP)
         wait_for(lambda s: s == expect, "'%s'" % expect)
+        # The engine has its own thread (a worker): the page was isolated
+        # (SharedArrayBuffer) and kept drawing while step 1 computed.
+        if browser.evaluate("self.crossOriginIsolated") is not True:
+            failures.append("the page is not cross-origin isolated (COOP/COEP headers missing)")
+        frames = 0
+        for k in range(1, STEPS + 1):
+            line = wait_for(lambda s: s.startswith("frames drawn while step %d computed: " % k),
+                            "the frame count of step %d" % k)
+            frames += int(line.split()[-1])
+        if frames < MIN_FRAMES_DURING_STEPS:
+            failures.append("the page drew %d frames while steps 1-%d computed (want >= %d): the "
+                            "engine blocks the page" % (frames, STEPS, MIN_FRAMES_DURING_STEPS))
         view = wait_for(lambda s: s.startswith("macro view "), "the macro view layout")
         vx, vy, vw, vh = (int(v) for v in view.split()[2:6])
         gp = wait_for(lambda s: s.startswith("gp %d at " % POINT), "gauss point %d's position" % POINT)
