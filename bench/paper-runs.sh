@@ -15,7 +15,9 @@ scenes=("$@")
 # multi-hour run (and its resumes) cannot change the code under it.
 bin=${FEMXDEM_BIN:-build/headless/femxdem}
 [ -x "$bin" ] || { echo "paper-runs: $bin missing: run bash scripts/setup.sh first" >&2; exit 2; }
-snap='macro.output.ve_snapshots={"gauss": "band", "eps11": [0.003, 0.0115, 0.03, 0.06]}'
+# Every point at each strain (about 70 MB): Fig. 7 and 17 then show the same VE
+# (the final band's most strained element, the least strained one) at every strain.
+snap='macro.output.ve_snapshots={"gauss": "all", "eps11": [0.003, 0.0115, 0.03, 0.06]}'
 for s in "${scenes[@]}"; do
   dir=$root/$s
   if [ -f "$dir/report.md" ]; then echo "paper-runs: $s done ($dir/report.md)"; continue; fi

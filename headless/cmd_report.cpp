@@ -167,6 +167,7 @@ int report_command(const ReportOptions& o) {
       if (draw(f, (out / f.file).string(), &err)) {
         ++drawn;
         md << "### " << f.caption << "\n\n![" << f.file << "](" << f.file << ")\n\n";
+        if (!f.note.empty()) md << f.note << ".\n\n";
         continue;
       }
       why = "could not be drawn: " + err;

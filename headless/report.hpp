@@ -25,6 +25,7 @@ struct Figure {
   int cols = 1, panel_w = 500, panel_h = 420;
   std::vector<Panel> panels;
   std::string skipped;  // non-empty: not drawn, and why
+  std::string note;     // a line under the figure in report.md (e.g. which VEs it shows)
 };
 
 // The numbers of report.md for one run.

@@ -454,11 +454,17 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
   } else {
     for (double t : targets)
       for (bool in : {true, false}) {
+        // The same VE at every strain where it was recorded (gauss "all",
+        // bench/paper-runs.sh): the final band's most strained element,
+        // resp. the least strained one — the band is not there yet at the
+        // first strains. Otherwise a point inside (outside) that step's band.
         const analysis::SnapshotEntry* pick = nullptr;
         const int prefer = in ? n.in_element : n.out_element;
         for (const auto& sn : r.snapshots)
-          if (sn.target_eps11 == t && sn.in_band == in && (!pick || sn.element - 1 == prefer))
+          if (sn.target_eps11 == t && sn.element - 1 == prefer && (!pick || sn.gp < pick->gp))
             pick = &sn;
+        for (const auto& sn : r.snapshots)
+          if (!pick && sn.target_eps11 == t && sn.in_band == in) pick = &sn;
         const std::string where = in ? "inside the band" : "outside the band";
         if (!pick) {
           f7.panels.emplace_back(
@@ -473,6 +479,7 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
             point + (in ? " band " : " outside ") + fmt("%.2f %%", 100 * pick->eps11);
         frame::VeFrameOptions o;
         o.title = title;
+        f7.note += (f7.note.empty() ? "Panels: " : "; ") + title;
         f7.panels.emplace_back(frame::build_ve_frame(st, o));
         o.fragment = analysis::fragment_identity(st);
         const analysis::FragmentCensus c = analysis::census(o.fragment, st.discs.cluster);
@@ -484,6 +491,7 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
         f17.panels.emplace_back(std::move(v));
       }
   }
+  f17.note = f7.note;
   figs.push_back(std::move(f7));
   figs.push_back(std::move(f17));
   std::sort(figs.begin(), figs.end(),

@@ -52,6 +52,23 @@ else
   grep -q "Skipped" "$md" && { grep Skipped "$md"; fail "a figure was skipped with snapshots present"; }
 fi
 
+# gauss "all": Fig. 7 shows the same two VEs at every strain, the final band's
+# most strained element and the least strained one (report.md's representative elements).
+"$bin" run femxdem-tiny --out "$work/all" \
+  --set 'macro.output.ve_snapshots={"gauss":"all","eps11":[0.0005,0.0015]}' >"$work/all.log" 2>&1 ||
+  { cat "$work/all.log"; fail "run with gauss all"; }
+[ "$(tail -n +2 "$work/all/ve/index.csv" | wc -l)" -eq 64 ] || fail "gauss all: 2 x 32 snapshots expected"
+"$bin" report "$work/all" --eps 0.05,0.15 >"$work/all-report.log" 2>&1 || { cat "$work/all-report.log"; fail "report (all)"; }
+if ! grep -q "built without the renderer" "$work/all/report.md"; then
+  reps=$(grep "^| representative elements" "$work/all/report.md" | grep -o 'EL[0-9]*' | tr '\n' ' ')
+  set -- $reps
+  panels=$(grep -m1 "^Panels: " "$work/all/report.md")
+  for t in "0.05 %" "0.15 %"; do
+    echo "$panels" | grep -q "$1 gp1 band $t" || fail "Fig. 7 at $t: not $1 inside ($panels)"
+    echo "$panels" | grep -q "$2 gp1 outside $t" || fail "Fig. 7 at $t: not $2 outside ($panels)"
+  done
+fi
+
 # Without snapshots and fabric: Fig. 7, 13 and 17 are skipped, clearly, not a crash.
 "$bin" run femxdem-tiny --out "$work/bare" --set macro.output.fabric=false >"$work/bare.log" 2>&1 || fail "bare run"
 "$bin" report "$work/bare" "$work/run" --out "$work/cmp" --eps 0.1 >"$work/cmp.log" 2>&1 || { cat "$work/cmp.log"; fail "report of a bare run"; }
