@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "femxdem/atomic_file.hpp"
+#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/tradeoff.hpp"
 #ifdef FEMXDEM_HAVE_OFFSCREEN
@@ -29,8 +30,8 @@ namespace fs = std::filesystem;
 // DIR/points/<label>-<FNV-1a of the fingerprint>.json: named by what the
 // point is, so that a study whose point list changed still finds its own.
 fs::path point_file(const fs::path& out, const tradeoff::Study& study, const tradeoff::Point& p) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : tradeoff::point_fingerprint(study, p)) h = (h ^ ch) * 1099511628211ull;
+  const std::string fingerprint = tradeoff::point_fingerprint(study, p);
+  const std::uint64_t h = fnv1a64(fingerprint.data(), fingerprint.size());
   std::string name = (p.level == tradeoff::Level::ve ? "ve-" : "macro-") + p.label;
   for (char& ch : name)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
