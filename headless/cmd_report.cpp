@@ -116,6 +116,13 @@ int report_command(const ReportOptions& o) {
   md << "## Numbers (" << labels.front() << ")\n\n| quantity | value |\n|---|---|\n";
   md << "| peak q/sigma3 | " << num(n.peak.q_over_sigma3, "%.6g") << " |\n";
   md << "| e11 at peak [%] | " << num(100 * n.peak.eps11) << " |\n";
+  md << "| peak of the mean q/sigma3 over e11 +/- " << num(100 * kSmoothedPeakHalfWidth)
+     << " % (robust to one flagged step's scatter); e11 there [%] | "
+     << num(n.smoothed_peak.q_over_sigma3, "%.6g") << "; " << num(100 * n.smoothed_peak.eps11)
+     << " |\n";
+  if (n.rows > 0)
+    md << "| steps accepted unconverged (flagged) / all steps | " << n.flagged_rows << " / "
+       << n.rows << " |\n";
   md << "| plateau q/sigma3 (mean over the last 20 % of the loading) | " << num(n.plateau)
      << " |\n";
   md << "| max dilatancy angle psi [deg] (sin psi = -de_v/dgamma, 5-row window) | "
@@ -148,13 +155,14 @@ int report_command(const ReportOptions& o) {
        << " |\n";
   }
   if (runs.size() > 1) {
-    md << "\n## All runs\n\n| run | peak q/sigma3 | e11 at peak [%] | plateau | max psi [deg] "
-          "|\n|---|---|---|---|---|\n";
+    md << "\n## All runs\n\n| run | peak q/sigma3 | e11 at peak [%] | smoothed peak (e11 [%]) "
+          "| plateau | max psi [deg] | flagged / steps |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const RunNumbers m = compute_numbers(runs[k]);
       md << "| " << labels[k] << " | " << num(m.peak.q_over_sigma3, "%.6g") << " | "
-         << num(100 * m.peak.eps11) << " | " << num(m.plateau) << " | " << num(m.max_dilatancy_deg)
-         << " |\n";
+         << num(100 * m.peak.eps11) << " | " << num(m.smoothed_peak.q_over_sigma3, "%.6g") << " ("
+         << num(100 * m.smoothed_peak.eps11) << ") | " << num(m.plateau) << " | "
+         << num(m.max_dilatancy_deg) << " | " << m.flagged_rows << " / " << m.rows << " |\n";
     }
   }
   if (n.has_gauss) md << "\nThe band at every output step: [band.csv](band.csv).\n";

@@ -28,9 +28,15 @@ struct Figure {
   std::string note;     // a line under the figure in report.md (e.g. which VEs it shows)
 };
 
+// Half-width of the strain window of the smoothed peak: two nominal load
+// steps of the paper scenes (5e-4) either side.
+inline constexpr double kSmoothedPeakHalfWidth = 0.001;
+
 // The numbers of report.md for one run.
 struct RunNumbers {
   analysis::Peak peak;
+  analysis::Peak smoothed_peak;    // mean over ε11 ± kSmoothedPeakHalfWidth
+  int rows = 0, flagged_rows = 0;  // macro.csv rows after step 0; accepted unconverged
   double plateau = 0;
   double max_dilatancy_deg = 0, dilatancy_eps11 = 0;  // ψ max and the ε11 there
   analysis::Band band;                                // at the last output step

@@ -135,6 +135,11 @@ Figure figure(std::string file, std::string caption, int cols, int w = 500, int 
 RunNumbers compute_numbers(const RunData& r) {
   RunNumbers n;
   n.peak = analysis::find_peak(r.eps11, r.q_over_sigma3);
+  n.smoothed_peak = analysis::find_smoothed_peak(r.eps11, r.q_over_sigma3, kSmoothedPeakHalfWidth);
+  for (std::size_t k = 1; k < r.converged.size(); ++k) {
+    ++n.rows;
+    n.flagged_rows += r.converged[k] == 0 ? 1 : 0;
+  }
   n.plateau = analysis::plateau(r.eps11, r.q_over_sigma3);
   // A 5-row window, narrower for very short runs (at least 3 rows).
   const int rows = static_cast<int>(r.eps11.size());

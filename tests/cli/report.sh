@@ -36,6 +36,16 @@ md="$work/run/report.md"
 peak=$(awk -F, 'NR==1 { for (i = 1; i <= NF; ++i) if ($i == "q_over_sigma3") c = i; next }
                 NR==2 || $c > m { m = $c } END { printf "%.6g", m }' "$work/run/macro.csv")
 grep -q "^| peak q/sigma3 | $peak |" "$md" || { grep peak "$md"; fail "peak q/sigma3 is not $peak"; }
+# The flagged count is the macro.csv rows (after step 0) with converged = 0.
+flagged=$(awk -F, 'NR==1 { for (i = 1; i <= NF; ++i) if ($i == "converged") c = i; next }
+                   NR>2 && $c == 0 { ++f } END { printf "%d / %d", f, NR - 2 }' "$work/run/macro.csv")
+grep -q "^| steps accepted unconverged (flagged) / all steps | $flagged |" "$md" ||
+  { grep flagged "$md"; fail "flagged steps are not $flagged"; }
+# A window mean can never exceed the largest value it averages.
+smoothed=$(sed -n 's/^| peak of the mean q\/sigma3 over e11 +\/- 0.1 % .* | \([-0-9.e+]*\); .*/\1/p' "$md")
+[ -n "$smoothed" ] || fail "smoothed peak row missing"
+awk -v s="$smoothed" -v p="$peak" 'BEGIN { exit !(s <= p + 1e-12) }' ||
+  fail "smoothed peak $smoothed above the peak $peak"
 figures="fig05_response fig06_strain_invariant fig07_ve fig09_principal_stress fig10_beta_in_out
          fig11_beta_band fig12_void_ratio fig13_fabric fig14_contacts fig16_cracking fig17_fragments"
 if grep -q "built without the renderer" "$md"; then

@@ -137,6 +137,17 @@ Band detect_band(const std::vector<Vec2>& c, const std::vector<double>& v,
   return band;
 }
 
+Box bounding_box(const std::vector<Vec2>& points) {
+  Box box{1e300, 1e300, -1e300, -1e300};
+  for (const Vec2& p : points) {
+    box.xmin = std::min(box.xmin, p.x());
+    box.ymin = std::min(box.ymin, p.y());
+    box.xmax = std::max(box.xmax, p.x());
+    box.ymax = std::max(box.ymax, p.y());
+  }
+  return box;
+}
+
 Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
                          const std::vector<std::array<std::int32_t, 8>>& elements,
                          const std::vector<Vec2>& gauss, const std::vector<double>& gauss_value,
@@ -150,15 +161,9 @@ Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
     c[p / 4] += 0.25 * gauss[p];
     v[p / 4] += 0.25 * gauss_value[p];
   }
-  Box box{1e300, 1e300, -1e300, -1e300};
-  auto include = [&](const Vec2& p) {
-    box.xmin = std::min(box.xmin, p.x());
-    box.ymin = std::min(box.ymin, p.y());
-    box.xmax = std::max(box.xmax, p.x());
-    box.ymax = std::max(box.ymax, p.y());
-  };
+  Box box;
   if (!nodes.empty() && elements.size() == ne) {
-    for (const Vec2& p : nodes) include(p);
+    box = bounding_box(nodes);
     for (std::size_t e = 0; e < ne; ++e) {
       std::array<Vec2, 8> xe;
       for (std::size_t i = 0; i < 8; ++i)
@@ -170,7 +175,7 @@ Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
     // grow it by half the spacing (the median nearest-neighbour distance, the
     // cell size of a structured square mesh) so that the cell size the
     // segment search derives from the box is the mesh's.
-    for (const Vec2& p : c) include(p);
+    box = bounding_box(c);
     std::vector<double> nearest;
     for (std::size_t i = 0; i < ne; ++i) {
       double d2 = 1e300;

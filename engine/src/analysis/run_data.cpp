@@ -172,6 +172,7 @@ RunData load_run(const std::string& dir_in) {
   r.eps11 = macro.values("eps11");
   r.q_over_sigma3 = macro.values("q_over_sigma3");
   r.eps_v = macro.values("eps_v");
+  r.converged = macro.values("converged");
   const std::vector<double> macro_step = macro.values("step");
   std::map<int, double> eps_of_step;
   for (std::size_t k = 0; k < macro_step.size(); ++k)

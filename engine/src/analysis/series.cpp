@@ -70,6 +70,21 @@ Peak find_peak(const std::vector<double>& eps11, const std::vector<double>& q) {
   return p;
 }
 
+Peak find_smoothed_peak(const std::vector<double>& eps11, const std::vector<double>& q,
+                        double half_width) {
+  const std::size_t n = std::min(eps11.size(), q.size());
+  std::vector<double> mean(n, kNaN);
+  for (std::size_t k = 0; k < n; ++k) {
+    double sum = 0;
+    int count = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if (std::abs(eps11[j] - eps11[k]) <= half_width + 1e-15 && std::isfinite(q[j]))
+        sum += q[j], ++count;
+    if (count > 0) mean[k] = sum / count;
+  }
+  return find_peak(eps11, mean);
+}
+
 double plateau(const std::vector<double>& eps11, const std::vector<double>& q, double tail) {
   const std::size_t n = std::min(eps11.size(), q.size());
   if (n == 0) return kNaN;

@@ -141,11 +141,7 @@ Metrics run_macro_point(const Parsed& p, VeState state) {
     y.push_back(g.y);
     inv.push_back(g.eps_invariant);
   }
-  analysis::Box box{1e300, 1e300, -1e300, -1e300};
-  for (const Vec2& p : run.fem.x)
-    box = {std::min(box.xmin, p.x()), std::min(box.ymin, p.y()), std::max(box.xmax, p.x()),
-           std::max(box.ymax, p.y())};
-  m.band_angle_deg = band_angle_estimate(x, y, inv, box);
+  m.band_angle_deg = band_angle_estimate(x, y, inv, analysis::bounding_box(run.fem.x));
   return m;
 }
 

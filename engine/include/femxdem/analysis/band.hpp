@@ -61,6 +61,9 @@ Band detect_band_on_mesh(const std::vector<Vec2>& nodes,
                          const std::vector<Vec2>& gauss, const std::vector<double>& gauss_value,
                          double k = 1.0);
 
+// The smallest box holding every point (an inverted, empty box for none).
+Box bounding_box(const std::vector<Vec2>& points);
+
 // Length of the line through p at angle_deg inside the box (0 if p is outside).
 double chord_length(const Box& box, const Vec2& p, double angle_deg);
 

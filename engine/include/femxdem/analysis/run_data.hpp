@@ -36,6 +36,7 @@ struct RunData {
   std::string dir;
   // macro.csv, one entry per row (fractions).
   std::vector<double> eps11, q_over_sigma3, eps_v;
+  std::vector<double> converged;  // 1 converged, 0 accepted unconverged (flagged), NaN if absent
   // Gauss output steps (gauss.csv), S of them, each with every Gauss point.
   int elements = 0;
   std::vector<int> steps;                                         // [S]

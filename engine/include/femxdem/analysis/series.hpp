@@ -33,6 +33,14 @@ struct Peak {
 };
 Peak find_peak(const std::vector<double>& eps11, const std::vector<double>& q_over_sigma3);
 
+// Peak of the strain-window mean of q/σ3: at each row the mean of the finite
+// values with |ε11 − ε11[row]| ≤ half_width, then find_peak of that. A run
+// whose steps were accepted unconverged scatters by a few % from row to row;
+// one such spike sets find_peak's value, not this one's. The window is in
+// strain, not rows, so that cut (shorter) sub-steps do not narrow it.
+Peak find_smoothed_peak(const std::vector<double>& eps11, const std::vector<double>& q_over_sigma3,
+                        double half_width);
+
 // Plateau: mean q/σ3 over the rows with ε11 ≥ ε_first + (1 − tail)·(ε_last − ε_first),
 // i.e. over the last `tail` fraction of the loading (default the last 20 %).
 double plateau(const std::vector<double>& eps11, const std::vector<double>& q_over_sigma3,
