@@ -99,3 +99,28 @@ TEST_CASE("errors are relative to the mean of the reference seeds; scatter is th
   // Each reference seed is one half-spread from the mean: its error is the scatter's.
   CHECK(rows[0].err_peak_q == Approx(0.1 / 3.1));
 }
+
+TEST_CASE("err/scatter leaves out a metric on which the reference seeds agree exactly",
+          "[tradeoff]") {
+  Study study;
+  study.points = {{Level::macro, "reference", "seed 1", "", {}, "", true},
+                  {Level::macro, "reference", "seed 2", "", {}, "", true},
+                  {Level::macro, "macro.load_step", "0.001", "", {}, "", false}};
+  auto metrics = [](double q, double e, double p, double v) {
+    Metrics m;
+    m.peak_q = q, m.eps_peak = e, m.plateau_q = p, m.eps_v_end = v, m.wall_s = 1;
+    return m;
+  };
+  // Both seeds peak at the same ε11 (zero scatter); the knob's peak is elsewhere.
+  const std::vector<Metrics> results = {metrics(3.0, 0.01, 2.0, -0.02),
+                                        metrics(3.2, 0.01, 2.2, -0.03),
+                                        metrics(3.1, 0.009, 2.3, -0.025)};
+  Reference ve, macro;
+  const auto rows = evaluate(study, results, ve, macro);
+  REQUIRE(macro.scatter.eps_peak == 0.0);
+  const Row& r = rows[2];
+  CHECK(std::isfinite(r.error_over_scatter));
+  // The largest of the others: the plateau, 0.2 from the mean over a scatter of √0.02.
+  CHECK(r.error_over_scatter == Approx(0.2 / std::sqrt(0.02)));
+  CHECK(r.err_eps_peak == Approx(0.1));  // the relative error still counts it
+}

@@ -9,7 +9,7 @@
 // Two problems: the single-VE biaxial test (cgm2-ve to 6 %), whose reference
 // is run with several seeds so that a knob's error can be compared with the
 // packing scatter; and a reduced macro problem (cgm2 physics on a 2 × 4 mesh
-// with small VEs, to ε11 = 1 %). Every packing is prepared once, with the
+// with small VEs, to ε11 = 2 %). Every packing is prepared once, with the
 // reference's DEM and driver settings, and shared by the points that use the
 // same packing (same seed, VE size and bonds): a knob of the loading then
 // acts on the same packing, and its error is the knob's alone.

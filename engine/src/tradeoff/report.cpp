@@ -97,10 +97,16 @@ std::vector<Row> evaluate(const Study& study, const std::vector<Metrics>& result
         r.err_band_deg = angle_diff(r.m.band_angle_deg, ref.mean.band_angle_deg);
       r.error = std::max({r.err_peak_q, r.err_eps_peak, r.err_plateau_q, r.err_eps_v});
       if (ref.points > 1) {
-        double worst = 0;
-        for (int k = 0; k < 4; ++k)
-          worst = std::max(
-              worst, std::fabs(metric(r.m, k) - metric(ref.mean, k)) / metric(ref.scatter, k));
+        // A metric on which the seeds agree exactly (the macro problem's ε11
+        // at the peak when every seed peaks at the target) has no scatter to
+        // measure a difference in: it is left out, not divided by zero.
+        double worst = Metrics::nan;
+        for (int k = 0; k < 4; ++k) {
+          const double sd = metric(ref.scatter, k);
+          if (!(sd > 0)) continue;
+          const double d = std::fabs(metric(r.m, k) - metric(ref.mean, k)) / sd;
+          worst = std::isnan(worst) ? d : std::max(worst, d);
+        }
         r.error_over_scatter = worst;
       }
     }

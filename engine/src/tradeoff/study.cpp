@@ -50,7 +50,7 @@ const std::vector<std::string> kMacroProblem = {"macro.nx=2",
                                                 "bonds.clusters=3",
                                                 "bonds.cluster_size=8",
                                                 "bonds.max_weak_in_cluster=1",
-                                                "macro.axial_strain_target=0.01"};
+                                                "macro.axial_strain_target=0.02"};
 
 }  // namespace
 
@@ -60,8 +60,9 @@ Study make_study(Subset subset) {
   // relaxation to equilibrium) to 6 %, no snapshots.
   s.ve_reference = {"test.snapshots=[]"};
   // Reduced macro problem: cgm2 physics (meso-grains, element 1 weakened),
-  // 2 × 4 mesh, 60-disc VEs, to 1 %, with solver settings finer than the
-  // teaching preset's.
+  // 2 × 4 mesh, 60-disc VEs, to 2 % (past the peak near 1.1 %, into the
+  // softening: a run to 1 % peaks at its last step), with solver settings
+  // finer than the teaching preset's.
   s.macro_reference = kMacroProblem;
   for (const char* kv :
        {"driver.inertial_number=0.005", "driver.fixed_relax_steps=400",
@@ -123,8 +124,9 @@ Study make_study(Subset subset) {
   for (const auto& p : preset_names()) b.preset(V, p, {});
 
   // --- reduced macro problem ---------------------------------------------
-  b.ref(M, 1);
-  if (full) b.ref(M, 2);
+  // 60-disc VEs scatter (one seed's peak 17 % above another's): several
+  // seeds, so that err/scatter exists for the macro knobs too.
+  for (int seed = 1; seed <= (full ? 3 : 2); ++seed) b.ref(M, seed);
   for (double h :
        full ? std::vector<double>{0.00025, 0.001, 0.002, 0.005} : std::vector<double>{0.001})
     b.knob(M, "macro.load_step", h, "step " + num(h));
