@@ -68,7 +68,7 @@ TEST_CASE("log axes: decades as ticks labelled with the data values, non-positiv
   CHECK(std::isnan(p.series[0].x[3]));
 }
 
-TEST_CASE("errors are relative to the mean of the reference seeds; scatter is their deviation",
+TEST_CASE("errors are relative to the seed-1 baseline; scatter is the seeds' deviation",
           "[tradeoff]") {
   Study study;
   study.points = {{Level::ve, "reference", "seed 1", "", {}, "", true},
@@ -87,17 +87,44 @@ TEST_CASE("errors are relative to the mean of the reference seeds; scatter is th
   CHECK(ve.points == 2);
   CHECK(ve.mean.peak_q == Approx(3.1));
   CHECK(ve.scatter.peak_q == Approx(std::sqrt(0.02)));
+  CHECK(ve.baseline.peak_q == 3.0);
+  CHECK(ve.baseline_value == "seed 1");
   CHECK(macro.points == 0);
   const Row& r = rows[2];
-  CHECK(r.time_ratio == Approx(0.5));
-  CHECK(r.err_peak_q == Approx(0.2 / 3.1));
-  CHECK(r.err_eps_peak == Approx(0.0));
-  CHECK(r.err_plateau_q == Approx(0.0));
-  CHECK(r.err_eps_v == Approx(0.0));
-  CHECK(r.error == Approx(0.2 / 3.1));
-  CHECK(r.error_over_scatter == Approx(0.2 / std::sqrt(0.02)));
-  // Each reference seed is one half-spread from the mean: its error is the scatter's.
-  CHECK(rows[0].err_peak_q == Approx(0.1 / 3.1));
+  CHECK(r.time_ratio == Approx(0.55));  // against seed 1's 10 s, not the mean 11 s
+  CHECK(r.err_peak_q == Approx(0.3 / 3.0));
+  CHECK(r.err_eps_peak == Approx(0.1));
+  CHECK(r.err_plateau_q == Approx(0.05));
+  CHECK(r.err_eps_v == Approx(0.25));
+  CHECK(r.error == Approx(0.25));
+  // Peak: 0.3 from the baseline over a scatter of √0.02 (the others: 1/√2).
+  CHECK(r.error_over_scatter == Approx(0.3 / std::sqrt(0.02)));
+  // The baseline is exact against itself; seed 2 shows what another packing does.
+  CHECK(rows[0].error == 0.0);
+  CHECK(rows[0].error_over_scatter == 0.0);
+  CHECK(rows[1].err_peak_q == Approx(0.2 / 3.0));
+  CHECK(rows[1].error_over_scatter == Approx(std::sqrt(2.0)));  // two samples: |Δ| = √2·sd
+}
+
+TEST_CASE("ε11 at the peak is measured but kept out of error and err/scatter", "[tradeoff]") {
+  Study study;
+  study.points = {{Level::ve, "reference", "seed 1", "", {}, "", true},
+                  {Level::ve, "reference", "seed 2", "", {}, "", true},
+                  {Level::ve, "driver.inertial_number", "0.005", "", {}, "", false}};
+  auto metrics = [](double q, double e, double p, double v) {
+    Metrics m;
+    m.peak_q = q, m.eps_peak = e, m.plateau_q = p, m.eps_v_end = v, m.wall_s = 1;
+    return m;
+  };
+  // The knob tips a double-humped response: the same peak q, its argmax 6× later.
+  const std::vector<Metrics> results = {metrics(3.0, 0.006, 2.0, -0.02),
+                                        metrics(3.2, 0.012, 2.2, -0.03),
+                                        metrics(3.0, 0.036, 2.0, -0.02)};
+  Reference ve, macro;
+  const Row r = evaluate(study, results, ve, macro)[2];
+  CHECK(r.err_eps_peak == Approx(5.0));
+  CHECK(r.error == 0.0);
+  CHECK(r.error_over_scatter == 0.0);
 }
 
 TEST_CASE("err/scatter leaves out a metric on which the reference seeds agree exactly",
@@ -120,7 +147,7 @@ TEST_CASE("err/scatter leaves out a metric on which the reference seeds agree ex
   REQUIRE(macro.scatter.eps_peak == 0.0);
   const Row& r = rows[2];
   CHECK(std::isfinite(r.error_over_scatter));
-  // The largest of the others: the plateau, 0.2 from the mean over a scatter of √0.02.
-  CHECK(r.error_over_scatter == Approx(0.2 / std::sqrt(0.02)));
+  // The largest of the others: the plateau, 0.3 from seed 1 over a scatter of √0.02.
+  CHECK(r.error_over_scatter == Approx(0.3 / std::sqrt(0.02)));
   CHECK(r.err_eps_peak == Approx(0.1));  // the relative error still counts it
 }

@@ -101,24 +101,31 @@ std::optional<Metrics> point_result_from_json(const Study& study, const Point& p
 double band_angle_estimate(const std::vector<double>& x, const std::vector<double>& y,
                            const std::vector<double>& invariant, const analysis::Box& specimen);
 
-// Errors of each point against the reference of its level.
+// Errors of each point against the baseline of its level: the level's first
+// reference point (seed 1), whose packing every knob point shares. Against
+// the mean of the seeds instead, every knob would inherit seed 1's own
+// distance from that mean and look as wrong as seed 1 does. The other seeds'
+// rows then show what merely another packing changes, and err/scatter puts
+// each difference on that scale.
 struct Row {
   Point point;
   Metrics m;
-  double time_ratio = Metrics::nan;          // wall / mean wall of the level's reference points
-  double err_peak_q = Metrics::nan;          // |Δ| / |reference|
-  double err_eps_peak = Metrics::nan;        // |Δ| / |reference|
-  double err_plateau_q = Metrics::nan;       // |Δ| / |reference|
-  double err_eps_v = Metrics::nan;           // |Δ| / max(|reference|, 1e-3)
+  double time_ratio = Metrics::nan;          // wall / the baseline's wall
+  double err_peak_q = Metrics::nan;          // |Δ| / |baseline|
+  double err_eps_peak = Metrics::nan;        // |Δ| / |baseline|
+  double err_plateau_q = Metrics::nan;       // |Δ| / |baseline|
+  double err_eps_v = Metrics::nan;           // |Δ| / max(|baseline|, 1e-3)
   double err_band_deg = Metrics::nan;        // |Δ| in degrees (macro), on the circle of axes
-  double error = Metrics::nan;               // max of the four relative errors (the Pareto plot's)
-  double error_over_scatter = Metrics::nan;  // VE: max over the four metrics of |Δ| / seed std
+  double error = Metrics::nan;               // max relative error of peak q, plateau, εv (Pareto's y)
+  double error_over_scatter = Metrics::nan;  // max over those three of |Δ| / seed std
 };
 struct Reference {
   Metrics mean;     // mean over the reference points
   Metrics scatter;  // sample standard deviation over them (NaN with one point)
   int points = 0;
-  double wall_s = Metrics::nan;
+  double wall_s = Metrics::nan;  // mean over the reference points
+  Metrics baseline;              // the first reference point that did not fail
+  std::string baseline_value;    // its Point::value, e.g. "seed 1"
 };
 std::vector<Row> evaluate(const Study& study, const std::vector<Metrics>& results,
                           Reference& ve_ref, Reference& macro_ref);

@@ -38,6 +38,9 @@ Reference reference_of(const Study& study, const std::vector<Metrics>& results, 
       ms.push_back(&results[i]);
   ref.points = static_cast<int>(ms.size());
   if (ms.empty()) return ref;
+  ref.baseline = *ms.front();
+  for (std::size_t i = 0; i < study.points.size(); ++i)
+    if (&results[i] == ms.front()) ref.baseline_value = study.points[i].value;
   double wall = 0;
   for (const auto* m : ms) wall += m->wall_s;
   ref.wall_s = wall / ms.size();
@@ -84,27 +87,33 @@ std::vector<Row> evaluate(const Study& study, const std::vector<Metrics>& result
     r.point = study.points[i];
     r.m = results[i];
     const Reference& ref = r.point.level == Level::ve ? ve_ref : macro_ref;
-    r.time_ratio = r.m.wall_s / ref.wall_s;
+    const Metrics& base = ref.baseline;
+    if (ref.points > 0) r.time_ratio = r.m.wall_s / base.wall_s;
     if (!r.m.failed && ref.points > 0) {
       auto rel = [](double x, double x0, double floor) {
         return std::fabs(x - x0) / std::max(std::fabs(x0), floor);
       };
-      r.err_peak_q = rel(r.m.peak_q, ref.mean.peak_q, 1e-12);
-      r.err_eps_peak = rel(r.m.eps_peak, ref.mean.eps_peak, 1e-12);
-      r.err_plateau_q = rel(r.m.plateau_q, ref.mean.plateau_q, 1e-12);
-      r.err_eps_v = rel(r.m.eps_v_end, ref.mean.eps_v_end, 1e-3);
-      if (!std::isnan(r.m.band_angle_deg))
-        r.err_band_deg = angle_diff(r.m.band_angle_deg, ref.mean.band_angle_deg);
-      r.error = std::max({r.err_peak_q, r.err_eps_peak, r.err_plateau_q, r.err_eps_v});
+      r.err_peak_q = rel(r.m.peak_q, base.peak_q, 1e-12);
+      r.err_eps_peak = rel(r.m.eps_peak, base.eps_peak, 1e-12);
+      r.err_plateau_q = rel(r.m.plateau_q, base.plateau_q, 1e-12);
+      r.err_eps_v = rel(r.m.eps_v_end, base.eps_v_end, 1e-3);
+      if (!std::isnan(r.m.band_angle_deg) && !std::isnan(base.band_angle_deg))
+        r.err_band_deg = angle_diff(r.m.band_angle_deg, base.band_angle_deg);
+      // ε11 at the peak is measured and listed but kept out of `error` and
+      // err/scatter: a DEM response often has two near-equal maxima (cgm2-ve
+      // seed 1: 3.02 at 0.61 % and ≈ 3.0 near 4 %), and a knob that tips
+      // their balance moves the argmax by 3 % of strain for a change of
+      // q/σ3 below 1 %.
+      r.error = std::max({r.err_peak_q, r.err_plateau_q, r.err_eps_v});
       if (ref.points > 1) {
         // A metric on which the seeds agree exactly (the macro problem's ε11
         // at the peak when every seed peaks at the target) has no scatter to
         // measure a difference in: it is left out, not divided by zero.
         double worst = Metrics::nan;
-        for (int k = 0; k < 4; ++k) {
+        for (int k : {0, 2, 3}) {  // peak q/σ3, plateau, εv (not ε11 at the peak: above)
           const double sd = metric(ref.scatter, k);
           if (!(sd > 0)) continue;
-          const double d = std::fabs(metric(r.m, k) - metric(ref.mean, k)) / sd;
+          const double d = std::fabs(metric(r.m, k) - metric(base, k)) / sd;
           worst = std::isnan(worst) ? d : std::max(worst, d);
         }
         r.error_over_scatter = worst;
@@ -146,13 +155,15 @@ std::string markdown_report(const Study& study, const std::vector<Row>& rows,
   o << rows.size() << " points, " << jobs << " at a time (one thread each), "
     << fmt(total_wall_s, "%.0f")
     << " s in all (preparations included). Wall times exclude the preparation of the packing "
-       "(shared by "
-       "points with the same seed, VE size and bonds; `prep_s` in the CSV). Errors are relative to "
-       "the mean of "
-       "the reference points of the same level (εv: to max(|εv|, 0.1 %)); `error` is the largest "
-       "of the four; "
-       "`err/scatter` divides each difference by the seed-to-seed standard deviation of the "
-       "reference.\n\n";
+       "(shared by points with the same seed, VE size and bonds; `prep_s` in the CSV). Errors and "
+       "time ratios are relative to the baseline of the same level, its first reference point "
+       "(seed 1), whose packing the knob points share (εv: to max(|εv|, 0.1 %)); the other "
+       "seeds' rows show what another packing alone changes. `error` is the largest of the "
+       "relative errors of the peak q/σ3, the plateau and εv (ε11 at the peak, ill defined when "
+       "the response has two near-equal maxima, is listed as its own difference `Δε11 peak`); "
+       "`err/scatter` divides each difference from the baseline by the "
+       "seed-to-seed standard deviation of the references (a metric on which they agree exactly "
+       "is left out).\n\n";
   std::size_t reused = 0;
   std::string first, last;
   for (const auto& r : rows)
@@ -172,37 +183,46 @@ std::string markdown_report(const Study& study, const std::vector<Row>& rows,
     << "`.\n\n";
   o << "Reduced macro problem: `" << study.macro_scene << "` with `"
     << joined(study.macro_reference, " ") << "`.\n\n";
-  auto ref_line = [&](const char* what, const Reference& r) {
+  // Band axes are not averaged (a mean of 1° and 179° is not a direction):
+  // the column lists each seed's.
+  auto ref_line = [&](const char* what, Level level, const Reference& r) {
+    std::string bands;
+    for (const auto& row : rows)
+      if (row.point.level == level && row.point.reference && !row.m.failed &&
+          !std::isnan(row.m.band_angle_deg))
+        bands += (bands.empty() ? "" : ", ") + fmt(row.m.band_angle_deg, "%.1f");
     o << "| " << what << " (" << r.points << " seeds) | " << fmt(r.wall_s, "%.2f") << " | "
       << fmt(r.mean.peak_q) << " ± " << fmt(r.scatter.peak_q, "%.2g") << " | "
       << fmt(100 * r.mean.eps_peak) << " ± " << fmt(100 * r.scatter.eps_peak, "%.2g") << " | "
       << fmt(r.mean.plateau_q) << " ± " << fmt(r.scatter.plateau_q, "%.2g") << " | "
       << fmt(100 * r.mean.eps_v_end) << " ± " << fmt(100 * r.scatter.eps_v_end, "%.2g") << " | "
-      << fmt(r.mean.band_angle_deg, "%.1f") << " |\n";
+      << bands << " | " << r.baseline_value << " |\n";
   };
-  o << "| reference | wall [s] | peak q/σ3 | ε11 at peak [%] | plateau q/σ3 | εv at end [%] | band "
-       "[°] |\n";
-  o << "|---|---|---|---|---|---|---|\n";
-  ref_line("single VE", ve_ref);
-  ref_line("reduced macro", macro_ref);
+  o << "| reference (mean ± std over the seeds) | wall [s] | peak q/σ3 | ε11 at peak [%] | plateau "
+       "q/σ3 | εv at end [%] | band [°] (each seed) | baseline |\n";
+  o << "|---|---|---|---|---|---|---|---|\n";
+  ref_line("single VE", Level::ve, ve_ref);
+  ref_line("reduced macro", Level::macro, macro_ref);
   o << "\n";
   for (Level level : {Level::ve, Level::macro}) {
     o << "## " << (level == Level::ve ? "Single-VE knobs" : "Macro knobs (reduced problem)")
       << "\n\n";
-    o << "| knob | value | wall [s] | time ratio | peak q/σ3 | ε11 peak [%] | plateau | εv end [%] "
-         "| "
-         "error | err/scatter | band [°] | Newton it. | flagged | cut | capped |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    o << "| knob | value | wall [s] | time ratio | peak q/σ3 | ε11 peak [%] | Δε11 peak [%] | plateau "
+         "| εv end [%] | error | err/scatter | band [°] | Newton it. | flagged | cut | capped |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       if (r.point.level != level) continue;
       const Metrics& m = r.m;
       o << "| " << r.point.knob << " | " << r.point.value << " | " << fmt(m.wall_s, "%.2f") << " | "
         << fmt(r.time_ratio, "%.2f") << " | ";
       if (m.failed) {
-        o << "failed: " << m.failure.substr(0, 120) << " | | | | | | | | | | |\n";
+        o << "failed: " << m.failure.substr(0, 120) << " | | | | | | | | | | | |\n";
         continue;
       }
-      o << fmt(m.peak_q) << " | " << fmt(100 * m.eps_peak) << " | " << fmt(m.plateau_q) << " | "
+      const Reference& ref = level == Level::ve ? ve_ref : macro_ref;
+      o << fmt(m.peak_q) << " | " << fmt(100 * m.eps_peak) << " | "
+        << fmt(100 * (m.eps_peak - ref.baseline.eps_peak), "%+.2f") << " | " << fmt(m.plateau_q)
+        << " | "
         << fmt(100 * m.eps_v_end) << " | " << fmt(r.error, "%.3f") << " | "
         << fmt(r.error_over_scatter, "%.2f") << " | " << fmt(m.band_angle_deg, "%.1f") << " | "
         << (level == Level::macro ? std::to_string(m.newton_iterations) : "") << " | "
@@ -230,6 +250,9 @@ frame::PlotFrame pareto_plot(const std::vector<Row>& rows) {
        [](const Row& r) {
          return r.point.level == Level::ve && !r.point.reference && r.point.preset.empty();
        }},
+      {"macro: reference seeds",
+       {180, 150, 110, 255},
+       [](const Row& r) { return r.point.level == Level::macro && r.point.reference; }},
       {"macro: knobs",
        {200, 90, 0, 255},
        [](const Row& r) {
@@ -248,13 +271,15 @@ frame::PlotFrame pareto_plot(const std::vector<Row>& rows) {
       if (!g.take(r) || r.m.failed || !(r.error > 0)) continue;
       s.x.push_back(r.time_ratio);
       s.y.push_back(r.error);
-      s.point_labels.push_back(
-          (r.point.level == Level::macro && !r.point.preset.empty() ? "M " : "") + r.point.label);
+      // "M ": a macro preset or seed, told apart from the single VE's of the same label.
+      const bool macro_twin =
+          r.point.level == Level::macro && (!r.point.preset.empty() || r.point.reference);
+      s.point_labels.push_back((macro_twin ? "M " : "") + r.point.label);
     }
     series.push_back(std::move(s));
   }
-  return frame::make_log_plot("speed against accuracy (each level against its own reference)",
-                              "wall time / reference wall time", "largest relative error",
+  return frame::make_log_plot("speed against accuracy (each level against its seed-1 baseline)",
+                              "wall time / baseline wall time", "largest relative error",
                               std::move(series), true, true);
 }
 
