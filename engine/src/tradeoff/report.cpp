@@ -207,7 +207,8 @@ std::string markdown_report(const Study& study, const std::vector<Row>& rows,
   for (Level level : {Level::ve, Level::macro}) {
     o << "## " << (level == Level::ve ? "Single-VE knobs" : "Macro knobs (reduced problem)")
       << "\n\n";
-    o << "| knob | value | wall [s] | time ratio | peak q/σ3 | ε11 peak [%] | Δε11 peak [%] | plateau "
+    o << "| knob | value | wall [s] | time ratio | peak q/σ3 | ε11 peak [%] | Δε11 peak [%] | "
+         "plateau "
          "| εv end [%] | error | err/scatter | band [°] | Newton it. | flagged | cut | capped |\n";
     o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
@@ -222,8 +223,7 @@ std::string markdown_report(const Study& study, const std::vector<Row>& rows,
       const Reference& ref = level == Level::ve ? ve_ref : macro_ref;
       o << fmt(m.peak_q) << " | " << fmt(100 * m.eps_peak) << " | "
         << fmt(100 * (m.eps_peak - ref.baseline.eps_peak), "%+.2f") << " | " << fmt(m.plateau_q)
-        << " | "
-        << fmt(100 * m.eps_v_end) << " | " << fmt(r.error, "%.3f") << " | "
+        << " | " << fmt(100 * m.eps_v_end) << " | " << fmt(r.error, "%.3f") << " | "
         << fmt(r.error_over_scatter, "%.2f") << " | " << fmt(m.band_angle_deg, "%.1f") << " | "
         << (level == Level::macro ? std::to_string(m.newton_iterations) : "") << " | "
         << (level == Level::macro ? std::to_string(m.flagged_steps) : "") << " | "
