@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 #include <tuple>
 
 using namespace femxdem;
@@ -68,17 +69,28 @@ TEST_CASE("log axes: decades as ticks labelled with the data values, non-positiv
   CHECK(std::isnan(p.series[0].x[3]));
 }
 
+namespace {
+
+Metrics metrics(double q, double e, double p, double v, double wall = 1) {
+  Metrics m;
+  m.peak_q = q, m.eps_peak = e, m.plateau_q = p, m.eps_v_end = v, m.wall_s = wall;
+  return m;
+}
+
+// Two reference seeds and one knob point of one level; results in that order.
+Study two_seeds_and(Level level, const std::string& knob, const std::string& value) {
+  Study study;
+  study.points = {{level, "reference", "seed 1", "", {}, "", true},
+                  {level, "reference", "seed 2", "", {}, "", true},
+                  {level, knob, value, "", {}, "", false}};
+  return study;
+}
+
+}  // namespace
+
 TEST_CASE("errors are relative to the seed-1 baseline; scatter is the seeds' deviation",
           "[tradeoff]") {
-  Study study;
-  study.points = {{Level::ve, "reference", "seed 1", "", {}, "", true},
-                  {Level::ve, "reference", "seed 2", "", {}, "", true},
-                  {Level::ve, "dem.time_step_factor", "0.4", "", {}, "", false}};
-  auto metrics = [](double q, double e, double p, double v, double wall) {
-    Metrics m;
-    m.peak_q = q, m.eps_peak = e, m.plateau_q = p, m.eps_v_end = v, m.wall_s = wall;
-    return m;
-  };
+  const Study study = two_seeds_and(Level::ve, "dem.time_step_factor", "0.4");
   const std::vector<Metrics> results = {metrics(3.0, 0.01, 2.0, -0.02, 10),
                                         metrics(3.2, 0.012, 2.2, -0.03, 12),
                                         metrics(3.3, 0.011, 2.1, -0.025, 5.5)};
@@ -107,15 +119,7 @@ TEST_CASE("errors are relative to the seed-1 baseline; scatter is the seeds' dev
 }
 
 TEST_CASE("ε11 at the peak is measured but kept out of error and err/scatter", "[tradeoff]") {
-  Study study;
-  study.points = {{Level::ve, "reference", "seed 1", "", {}, "", true},
-                  {Level::ve, "reference", "seed 2", "", {}, "", true},
-                  {Level::ve, "driver.inertial_number", "0.005", "", {}, "", false}};
-  auto metrics = [](double q, double e, double p, double v) {
-    Metrics m;
-    m.peak_q = q, m.eps_peak = e, m.plateau_q = p, m.eps_v_end = v, m.wall_s = 1;
-    return m;
-  };
+  const Study study = two_seeds_and(Level::ve, "driver.inertial_number", "0.005");
   // The knob tips a double-humped response: the same peak q, its argmax 6× later.
   const std::vector<Metrics> results = {metrics(3.0, 0.006, 2.0, -0.02),
                                         metrics(3.2, 0.012, 2.2, -0.03),
@@ -129,15 +133,7 @@ TEST_CASE("ε11 at the peak is measured but kept out of error and err/scatter", 
 
 TEST_CASE("err/scatter leaves out a metric on which the reference seeds agree exactly",
           "[tradeoff]") {
-  Study study;
-  study.points = {{Level::macro, "reference", "seed 1", "", {}, "", true},
-                  {Level::macro, "reference", "seed 2", "", {}, "", true},
-                  {Level::macro, "macro.load_step", "0.001", "", {}, "", false}};
-  auto metrics = [](double q, double e, double p, double v) {
-    Metrics m;
-    m.peak_q = q, m.eps_peak = e, m.plateau_q = p, m.eps_v_end = v, m.wall_s = 1;
-    return m;
-  };
+  const Study study = two_seeds_and(Level::macro, "macro.load_step", "0.001");
   // Both seeds peak at the same ε11 (zero scatter); the knob's peak is elsewhere.
   const std::vector<Metrics> results = {metrics(3.0, 0.01, 2.0, -0.02),
                                         metrics(3.2, 0.01, 2.2, -0.03),
