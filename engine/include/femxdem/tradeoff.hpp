@@ -116,11 +116,11 @@ struct Row {
   double err_plateau_q = Metrics::nan;       // |Δ| / |baseline|
   double err_eps_v = Metrics::nan;           // |Δ| / max(|baseline|, 1e-3)
   double err_band_deg = Metrics::nan;        // |Δ| in degrees (macro), on the circle of axes
-  double error = Metrics::nan;               // max relative error of peak q, plateau, εv (Pareto's y)
+  double error = Metrics::nan;               // max rel. error: peak q, plateau, εv (plot's y)
   double error_over_scatter = Metrics::nan;  // max over those three of |Δ| / seed std
 };
 struct Reference {
-  Metrics mean;     // mean over the reference points
+  Metrics mean;     // mean over the reference points (not of the band angle: NaN)
   Metrics scatter;  // sample standard deviation over them (NaN with one point)
   int points = 0;
   double wall_s = Metrics::nan;  // mean over the reference points

@@ -13,14 +13,16 @@ const char* level_name(Level l) {
   return l == Level::ve ? "ve" : "macro";
 }
 
-// Scalar metrics compared against the reference, in this order.
-constexpr int kMetrics = 5;
+// Scalar metrics with a seed mean and scatter, in this order. The band angle
+// is not one of them: a mean of axes (1° and 179°) is not a direction, so it
+// is compared with the baseline's only.
+constexpr int kMetrics = 4;
 double metric(const Metrics& m, int k) {
-  const double v[kMetrics] = {m.peak_q, m.eps_peak, m.plateau_q, m.eps_v_end, m.band_angle_deg};
+  const double v[kMetrics] = {m.peak_q, m.eps_peak, m.plateau_q, m.eps_v_end};
   return v[k];
 }
 void set_metric(Metrics& m, int k, double x) {
-  double* v[kMetrics] = {&m.peak_q, &m.eps_peak, &m.plateau_q, &m.eps_v_end, &m.band_angle_deg};
+  double* v[kMetrics] = {&m.peak_q, &m.eps_peak, &m.plateau_q, &m.eps_v_end};
   *v[k] = x;
 }
 
@@ -34,13 +36,13 @@ Reference reference_of(const Study& study, const std::vector<Metrics>& results, 
   Reference ref;
   std::vector<const Metrics*> ms;
   for (std::size_t i = 0; i < study.points.size(); ++i)
-    if (study.points[i].level == level && study.points[i].reference && !results[i].failed)
+    if (study.points[i].level == level && study.points[i].reference && !results[i].failed) {
+      if (ms.empty()) ref.baseline_value = study.points[i].value;
       ms.push_back(&results[i]);
+    }
   ref.points = static_cast<int>(ms.size());
   if (ms.empty()) return ref;
   ref.baseline = *ms.front();
-  for (std::size_t i = 0; i < study.points.size(); ++i)
-    if (&results[i] == ms.front()) ref.baseline_value = study.points[i].value;
   double wall = 0;
   for (const auto* m : ms) wall += m->wall_s;
   ref.wall_s = wall / ms.size();
