@@ -7,10 +7,10 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "scene_input.hpp"
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/macro_scene.hpp"
+#include "scene_input.hpp"
 
 namespace femxdem::cli {
 namespace {
@@ -24,7 +24,8 @@ struct MacroTiming {
 MacroTiming time_steps(const MacroScene& scene, const VeState& prepared, int threads, int steps) {
   omp_set_num_threads(threads);
   const VeModel model = make_ve_model(scene.ve.dem, prepared.discs);
-  DemMaterial material(model, prepared, scene.ve.driver, scene.weak_pstar_factor);
+  DemMaterial material(model, prepared, scene.ve.driver, scene.weak_pstar_factor,
+                       scene.continue_trials);
   fem::BiaxialRun run = fem::biaxial_start(scene.config, material);
   MacroTiming t;
   const auto t0 = std::chrono::steady_clock::now();

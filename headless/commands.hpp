@@ -78,6 +78,31 @@ struct BenchMacroOptions {
 };
 int bench_macro_command(const BenchMacroOptions& options);
 
+// `femxdem bench floor` (cmd_bench_floor.cpp): the noise floor of a VE's
+// answer to a macro-like increment, re-run against continued (docs/solver.md).
+struct BenchFloorOptions {
+  std::string scene = "cgm2-ve";  // a single-VE scene
+  std::string preset;
+  std::vector<std::string> sets;
+  std::vector<double> eps{0.3, 1.0, 3.0};  // ε11 [%] of the committed states probed
+  double step = 2e-3;                      // axial size of the increment ΔF
+  double eta = 1e-6;                       // relative change of ΔF
+  double correction = 0.1;                 // continued: correction size / |ΔF|
+  int samples = 6;
+};
+int bench_floor_command(const BenchFloorOptions& options);
+
+// `femxdem bench solver` (cmd_bench_solver.cpp): one scene, two converging
+// strategies, their bands and responses compared (docs/solver.md).
+struct BenchSolverOptions {
+  std::string scene = "cgm2-teaching";
+  std::string preset;
+  std::string out = "out/bench-solver";
+  std::vector<std::string> a_sets;                                // strategy A: overrides
+  std::vector<std::string> b_sets{"macro.tangent.operator=cto"};  // strategy B: overrides
+};
+int bench_solver_command(const BenchSolverOptions& options);
+
 // `femxdem bench tradeoff` (cmd_bench_tradeoff.cpp): the speed-accuracy study
 // (femxdem/tradeoff.hpp), written as DIR/tradeoff.csv, .md and .png.
 struct BenchTradeoffOptions {

@@ -125,6 +125,34 @@ int main(int argc, char** argv) {
   macro_cmd->add_option("--steps", bench_macro.steps, "Load steps timed per thread count")
       ->check(CLI::Range(1, 100000));
   macro_cmd->add_option("--preset", bench_macro.preset, "Preset applied to the scene");
+  cli::BenchFloorOptions bench_floor;
+  auto* floor_cmd = bench_cmd->add_subcommand(
+      "floor",
+      "Noise floor of a VE's stress under a tiny change of its increment (docs/solver.md)");
+  floor_cmd->add_option("--scene", bench_floor.scene, "Single-VE scene (default cgm2-ve)");
+  floor_cmd->add_option("--preset", bench_floor.preset, "Preset applied to the scene");
+  floor_cmd->add_option("--set", bench_floor.sets, "Override a scene key: key=value (repeatable)");
+  floor_cmd->add_option("--eps", bench_floor.eps, "Axial strains [%] of the probed states")
+      ->delimiter(',');
+  floor_cmd->add_option("--step", bench_floor.step, "Axial size of the increment (default 2e-3)");
+  floor_cmd->add_option("--eta", bench_floor.eta,
+                        "Relative change of the increment (default 1e-6)");
+  floor_cmd->add_option("--correction", bench_floor.correction,
+                        "Continued: correction size relative to the increment (default 0.1)");
+  floor_cmd->add_option("--samples", bench_floor.samples,
+                        "Random directions per state (default 6)");
+  cli::BenchSolverOptions bench_solver;
+  auto* solver_cmd = bench_cmd->add_subcommand(
+      "solver",
+      "One scene, two converging strategies: band and q/sigma3 compared (docs/solver.md)");
+  solver_cmd->add_option("--scene", bench_solver.scene, "Macro scene (default cgm2-teaching)");
+  solver_cmd->add_option("--preset", bench_solver.preset, "Preset applied to the scene");
+  solver_cmd->add_option("--out", bench_solver.out, "Output folder (default out/bench-solver)");
+  solver_cmd->add_option("--a", bench_solver.a_sets,
+                         "Strategy A: a key=value override (repeatable)");
+  solver_cmd->add_option("--b", bench_solver.b_sets,
+                         "Strategy B: a key=value override (repeatable; default "
+                         "macro.tangent.operator=cto: the CTO at every iteration)");
   // Speed against accuracy (issue 6): cmd_bench_tradeoff.cpp.
   cli::BenchTradeoffOptions bench_tradeoff;
   auto* tradeoff_cmd = bench_cmd->add_subcommand(
@@ -151,6 +179,8 @@ int main(int argc, char** argv) {
     if (*prep_cmd) return cli::prepare_command(prep);
     if (*dem_cmd) return cli::bench_dem_command(bench_dem);
     if (*macro_cmd) return cli::bench_macro_command(bench_macro);
+    if (*floor_cmd) return cli::bench_floor_command(bench_floor);
+    if (*solver_cmd) return cli::bench_solver_command(bench_solver);
     if (*tradeoff_cmd) return cli::bench_tradeoff_command(bench_tradeoff);
     if (*presets_cmd) {
       for (const auto& n : preset_names())

@@ -9,31 +9,42 @@
 namespace femxdem {
 namespace {
 
-Mat2 symmetric(const Mat2& s) { return 0.5 * (s + s.transpose()); }
+Mat2 symmetric(const Mat2& s) {
+  return 0.5 * (s + s.transpose());
+}
 
-bool same_bits(const Mat2& a, const Mat2& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0; }
+bool same_bits(const Mat2& a, const Mat2& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+}
 
 }  // namespace
 
 DemMaterial::DemMaterial(VeModel model, VeState prepared, DriverSettings driver,
-                         double weak_pstar_factor)
-    : model_(std::move(model)), prepared_(std::move(prepared)), driver_(driver),
-      weak_factor_(weak_pstar_factor) {}
+                         double weak_pstar_factor, bool continue_trials)
+    : model_(std::move(model)),
+      prepared_(std::move(prepared)),
+      driver_(driver),
+      weak_factor_(weak_pstar_factor),
+      continue_(continue_trials) {}
 
 void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
   committed_.assign(points.size(), prepared_);
+  weak_.assign(points.size(), 0);
   for (std::size_t p = 0; p < points.size(); ++p) {
     if (!points[p].weak) continue;
+    weak_[p] = 1;
     for (double& ps : committed_[p].bonds.pstar) ps *= weak_factor_;
   }
   last_trials_.assign(points.size(), {});
 }
 
-void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
+void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                               std::vector<VeState>& results) {
   const auto n = static_cast<std::int64_t>(requests.size());
-  std::vector<VeState> results(requests.size());
+  results.assign(requests.size(), VeState{});
   stats_.assign(requests.size(), DemMaterialStats{});
-  // Each request computes its own VE from its point's committed state and
+  const bool from_iterate = continue_ && has_iterate_;
+  // Each request computes its own VE from its point's start state and
   // writes only its own slots: the result does not depend on the threads.
   // Exceptions may not leave an OpenMP region: each slot keeps its own and
   // the first (in request order, so deterministically) is rethrown after.
@@ -45,9 +56,19 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
     const auto k = static_cast<std::size_t>(r);
     try {
       const auto& req = requests[k];
-      VeState st = committed_[static_cast<std::size_t>(req.point)];
+      const auto p = static_cast<std::size_t>(req.point);
+      VeState st;
+      Mat2 dF = req.dF;
+      if (from_iterate) {
+        // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
+        st = iterate_[p].state;
+        dF = (Mat2::Identity() + req.dF) * (Mat2::Identity() + iterate_[p].dF).inverse() -
+             Mat2::Identity();
+      } else {
+        st = committed_[p];
+      }
       VeWorkspace ws;
-      const IncrementReport rep = apply_increment(model_, st, ws, req.dF, driver_);
+      const IncrementReport rep = apply_increment(model_of(p), st, ws, dF, driver_);
       sigma[k] = symmetric(st.stress);
       stats_[k].ve_calls = 1;
       stats_[k].dem_steps = rep.ramp_steps + rep.relax_steps;
@@ -60,15 +81,43 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+  for (const auto& st : stats_) {
+    total_.ve_calls += st.ve_calls;
+    total_.dem_steps += st.dem_steps;
+    total_.capped_calls += st.capped_calls;
+  }
+}
+
+void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
+  std::vector<VeState> results;
+  run_requests(requests, sigma, results);
   for (auto& v : last_trials_) v.clear();
   for (std::size_t k = 0; k < requests.size(); ++k) {
-    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back({requests[k].dF, std::move(results[k])});
+    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back(
+        {requests[k].dF, std::move(results[k])});
   }
-  for (const auto& s : stats_) {
-    total_.ve_calls += s.ve_calls;
-    total_.dem_steps += s.dem_steps;
-    total_.capped_calls += s.capped_calls;
+}
+
+void DemMaterial::begin_attempt() {
+  has_iterate_ = false;
+  iterate_.clear();
+}
+
+void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
+  if (!continue_) {
+    fem::Material::advance(dF, sigma);
+    return;
   }
+  std::vector<fem::TrialRequest> req(dF.size());
+  for (std::size_t p = 0; p < dF.size(); ++p)
+    req[p] = fem::TrialRequest{static_cast<int>(p), dF[p]};
+  std::vector<VeState> results;
+  run_requests(req, sigma, results);  // throws before anything changes
+  iterate_.resize(dF.size());
+  for (std::size_t p = 0; p < dF.size(); ++p)
+    iterate_[p] = TrialResult{dF[p], std::move(results[p])};
+  has_iterate_ = true;
+  for (auto& v : last_trials_) v.clear();
 }
 
 void DemMaterial::commit(std::span<const Mat2> dF) {
@@ -77,7 +126,12 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
     bool found = false;
+    if (has_iterate_ && same_bits(iterate_[k].dF, dF[k])) {
+      committed_[k] = std::move(iterate_[k].state);
+      found = true;
+    }
     for (auto& t : last_trials_[k]) {
+      if (found) break;
       if (same_bits(t.dF, dF[k])) {
         committed_[k] = std::move(t.state);
         found = true;
@@ -88,10 +142,12 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
       // No trial ran this ΔF (a solver that commits without a final trial):
       // compute it now. The solver only commits admissible ΔF it has seen work.
       VeWorkspace ws;
-      apply_increment(model_, committed_[k], ws, dF[k], driver_);
+      apply_increment(model_of(k), committed_[k], ws, dF[k], driver_);
     }
   }
   for (auto& v : last_trials_) v.clear();
+  has_iterate_ = false;
+  iterate_.clear();
 }
 
 void DemMaterial::committed_stress(std::span<Mat2> sigma) const {
@@ -118,25 +174,28 @@ fem::Tangent4 contact_stiffness_operator(const VeModel& model, const VeState& st
 }
 
 void DemMaterial::elastic_operator(std::span<fem::Tangent4> C) const {
-  for (std::size_t p = 0; p < committed_.size(); ++p) C[p] = contact_stiffness_operator(model_, committed_[p]);
+  for (std::size_t p = 0; p < committed_.size(); ++p)
+    C[p] = contact_stiffness_operator(model_of(p), committed_[p]);
 }
 
 std::vector<std::string> DemMaterial::scalar_names() const {
-  return {"void_ratio", "contacts", "strong_bonds", "weak_bonds", "unbonded", "broken_inter",
-          "broken_intra", "fragments", "released"};
+  return {"void_ratio",   "contacts",     "strong_bonds", "weak_bonds", "unbonded",
+          "broken_inter", "broken_intra", "fragments",    "released"};
 }
 
 void DemMaterial::committed_scalars(int point, std::span<double> out) const {
   const VeState& st = committed_[static_cast<std::size_t>(point)];
   const ContactCounts n = count_contacts(st);
   const Fragmentation f = fragmentation(st);
-  const double v[] = {void_ratio(st), double(n.contacts), double(n.strong_bonds), double(n.weak_bonds),
-                      double(n.unbonded), double(n.broken_inter), double(n.broken_intra),
-                      double(f.fragments), double(f.released)};
+  const double v[] = {void_ratio(st),         double(n.contacts),  double(n.strong_bonds),
+                      double(n.weak_bonds),   double(n.unbonded),  double(n.broken_inter),
+                      double(n.broken_intra), double(f.fragments), double(f.released)};
   for (std::size_t k = 0; k < out.size() && k < 9; ++k) out[k] = v[k];
 }
 
-DemMaterialStats DemMaterial::stats() const { return total_; }
+DemMaterialStats DemMaterial::stats() const {
+  return total_;
+}
 
 void DemMaterial::save(CheckpointWriter& w) const {
   w.section("DEMM");
@@ -155,7 +214,8 @@ void DemMaterial::load(CheckpointReader& r) {
   total.capped_calls = r.i64();
   const std::uint64_t n = r.u64();
   if (n != committed_.size())
-    r.fail("holds " + std::to_string(n) + " DEM Gauss points, the scene has " + std::to_string(committed_.size()));
+    r.fail("holds " + std::to_string(n) + " DEM Gauss points, the scene has " +
+           std::to_string(committed_.size()));
   std::vector<VeState> states(committed_.size());
   for (VeState& st : states) {
     load_ve_state(r, st);
@@ -165,6 +225,8 @@ void DemMaterial::load(CheckpointReader& r) {
   }
   committed_ = std::move(states);
   for (auto& v : last_trials_) v.clear();
+  has_iterate_ = false;
+  iterate_.clear();
   stats_.clear();
   total_ = total;
 }

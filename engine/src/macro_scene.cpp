@@ -25,6 +25,11 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
   s.material_json = scene.json.value("material", nlohmann::json::object());
   if (s.uses_dem()) {
     s.weak_pstar_factor = material.number("weak_pstar_factor", 1.0, 0, 1);
+    s.weak_friction_factor = material.number("weak_friction_factor", 1.0, 0, 1);
+    if (!(s.weak_friction_factor > 0))
+      material.fail("weak_friction_factor", "must be in (0, 1], got 0");
+    s.continue_trials = material.choice("trial_start", "committed",
+                                        {"committed", "last_iterate"}) == "last_iterate";
     material.finish();
     read_ve_sections(r, scene, s.ve);
   } else {
@@ -66,8 +71,13 @@ std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
   }
   VeState prepared = make_ve_state(scene.ve, report);
   const VeModel model = make_ve_model(scene.ve.dem, prepared.discs);
-  return std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
-                                       scene.weak_pstar_factor);
+  DemSettings weak = scene.ve.dem;
+  weak.friction *= scene.weak_friction_factor;
+  const VeModel weak_model = make_ve_model(weak, prepared.discs);
+  auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
+                                                scene.weak_pstar_factor, scene.continue_trials);
+  if (scene.weak_friction_factor != 1.0) material->set_weak_model(weak_model);
+  return material;
 }
 
 }  // namespace femxdem

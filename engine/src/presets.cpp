@@ -54,6 +54,7 @@ std::vector<std::string> sections_of(const nlohmann::json& scene) {
     if (material != "dem_ve") return {"macro"};
     auto s = ve;
     s.push_back("macro");
+    s.push_back("material");  // trial_start (how Newton iterates reach the VEs)
     return s;
   }
   return {};

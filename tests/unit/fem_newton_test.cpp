@@ -30,12 +30,7 @@ BiaxialConfig neo_hookean_config(TangentStrategy strategy) {
 // returns its report (nothing is committed).
 StepReport solve_first_step(const BiaxialConfig& c, Material& mat) {
   BiaxialRun run = biaxial_start(c, mat);
-  Eigen::VectorXd du(run.problem.fixed_dofs.size());
-  for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
-    const int d = run.problem.fixed_dofs[k];
-    du(k) =
-        (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
-  }
+  const Eigen::VectorXd du = fem_test::first_step_increment(run, c);
   StepSolution sol;
   return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem,
                            du, sol);

@@ -31,6 +31,19 @@ inline fem::BiaxialConfig tight_config(int nx, int ny, double target, double ste
   return c;
 }
 
+// The fixed DOFs' increment of one load step of c: the top moves down by
+// load_step·height, the base and the anchor stay (order of fixed_dofs).
+inline Eigen::VectorXd first_step_increment(const fem::BiaxialRun& run,
+                                            const fem::BiaxialConfig& c) {
+  Eigen::VectorXd du(run.problem.fixed_dofs.size());
+  for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
+    const int d = run.problem.fixed_dofs[k];
+    du(k) =
+        (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
+  }
+  return du;
+}
+
 // Linear elastic in total small strain ε = sym(F − I) (F the total gradient,
 // kept per point), with the axial stress softening past a compressive axial
 // strain e_p: σ = −p0·I + D:ε + t(e)·(e_y ⊗ e_y), e = −ε_yy,
@@ -42,9 +55,12 @@ class SofteningToy final : public fem::Material {
   SofteningToy(double E, double nu, double p0, double e_p, double k)
       : D_(fem::linear_elastic_tangent(E, nu)), Ep_(E / (1 - nu * nu)), p0_(p0), ep_(e_p), k_(k) {}
   std::string name() const override { return "softening_toy"; }
-  void allocate(const std::vector<fem::PointInfo>& points) override { F_.assign(points.size(), Mat2::Identity()); }
+  void allocate(const std::vector<fem::PointInfo>& points) override {
+    F_.assign(points.size(), Mat2::Identity());
+  }
   void trial(std::span<const fem::TrialRequest> req, std::span<Mat2> sigma) override {
-    for (std::size_t r = 0; r < req.size(); ++r) sigma[r] = stress((Mat2::Identity() + req[r].dF) * F_[req[r].point]);
+    for (std::size_t r = 0; r < req.size(); ++r)
+      sigma[r] = stress((Mat2::Identity() + req[r].dF) * F_[req[r].point]);
   }
   void commit(std::span<const Mat2> dF) override {
     for (std::size_t p = 0; p < F_.size(); ++p) F_[p] = (Mat2::Identity() + dF[p]) * F_[p];

@@ -84,7 +84,8 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
   const int s22 = run_field_index(s, "s22");
   REQUIRE(s22 >= 0);
   for (std::size_t p = 0; p < np; ++p)
-    CHECK(s.fields[static_cast<std::size_t>(s22)].values[p] == Approx(1e-3 * t.run.fem.sigma[p](1, 1)));
+    CHECK(s.fields[static_cast<std::size_t>(s22)].values[p] ==
+          Approx(1e-3 * t.run.fem.sigma[p](1, 1)));
   const int bf = run_field_index(s, "broken_fraction");
   for (double v : s.fields[static_cast<std::size_t>(bf)].values) CHECK((v >= 0 && v <= 1));
   // beta: the committed stress against the last step's strain increment sym(ΔF).
@@ -255,4 +256,25 @@ TEST_CASE("frame: a recorder watching nothing copies no VE", "[frame][slow]") {
   REQUIRE(s.has_ves());
   for (const auto& v : *s.ve) CHECK(v == nullptr);
   CHECK(s.normals_initial->size() == 32);
+}
+
+TEST_CASE("frame: steps accepted unconverged are marked on the response curve", "[frame]") {
+  TinyRun t("elastic-biaxial");
+  t.step();
+  t.step();
+  {
+    const RunSnapshot s = t.snapshot();
+    CHECK(s.global.series.size() == 2);  // all converged: no marker series
+  }
+  // As newton.accept_unconverged would have committed it.
+  t.run.history[1].converged = false;
+  const RunSnapshot s = t.snapshot();
+  REQUIRE(s.global.series.size() == 3);
+  const PlotSeries& m = s.global.series[2];
+  CHECK(m.label == "unconverged");
+  CHECK_FALSE(m.line);
+  CHECK(m.marker_px > 0);
+  REQUIRE(m.x.size() == 1);
+  CHECK(m.x[0] == Approx(100 * t.run.history[1].eps11));
+  CHECK(m.y[0] == Approx(t.run.history[1].q_over_sigma3));
 }

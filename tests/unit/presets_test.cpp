@@ -47,6 +47,9 @@ TEST_CASE("an unknown preset is an InputError listing the valid names", "[preset
 TEST_CASE("cgm2-teaching is cgm2 with the teaching preset", "[presets]") {
   nlohmann::json cgm2 = load_scene("cgm2").json;
   apply_preset(cgm2, "teaching");
+  // Its own trigger: 80-disc VEs lose their cement everywhere by 1 %, so the
+  // weak element is weaker in friction too (docs/solver.md "The trigger").
+  cgm2["material"]["weak_friction_factor"] = 0.5;
   const LoadedScene teaching = load_scene("cgm2-teaching");
   CHECK(teaching.json.value("preset", "") == "teaching");
   CHECK(without_labels(cgm2) == without_labels(teaching.json));
@@ -58,10 +61,35 @@ TEST_CASE("cgm2-teaching is cgm2 with the teaching preset", "[presets]") {
   CHECK(m.config.ny == p["macro"]["ny"].get<int>());
   CHECK(m.config.load_step == p["macro"]["load_step"].get<double>());
   CHECK(m.ve.driver.fixed_relax_steps == p["driver"]["fixed_relax_steps"].get<int>());
-  CHECK(m.config.newton.accept_unconverged ==
-        p["macro"]["newton"]["accept_unconverged"].get<bool>());
+  CHECK(m.config.newton.max_iterations == p["macro"]["newton"]["max_iterations"].get<int>());
+  CHECK(m.continue_trials);
+  CHECK(m.config.newton.predictor == fem::Predictor::PreviousStep);
   CHECK(m.ve.bonds.layout == BondLayout::meso_grains);  // cgm2's physics stays
   CHECK(m.weak_pstar_factor == 0.5);
+  CHECK(m.weak_friction_factor == 0.5);  // teaching's own trigger (docs/solver.md)
+}
+
+TEST_CASE("no shipped scene or preset accepts unconverged steps", "[presets]") {
+  // accept_unconverged is for exploration, by --set; a shipped result is a
+  // converged one (docs/solver.md).
+  for (const auto& scene : embedded_scene_names()) {
+    const LoadedScene plain = load_scene(scene);
+    if (plain.json.value("kind", std::string("ve-biaxial")) != "fem-biaxial") continue;
+    std::vector<std::string> presets = preset_names();
+    presets.push_back("");  // the scene as shipped
+    for (const auto& preset : presets) {
+      INFO(scene << " + preset '" << preset << "'");
+      LoadedScene s = plain;
+      if (!preset.empty()) apply_preset(s.json, preset);
+      const double target = s.json["macro"].value("axial_strain_target", 0.1);
+      if (!preset.empty() &&
+          find_preset(preset).overrides["macro"]["load_step"].get<double>() > target)
+        continue;  // refused by name (above)
+      const MacroScene m = parse_macro_scene(s);
+      CHECK_FALSE(m.config.newton.accept_unconverged);
+      if (m.uses_dem()) CHECK(m.continue_trials);
+    }
+  }
 }
 
 TEST_CASE("preset layers: a scene refines its own preset, --preset replaces the scene's knobs",

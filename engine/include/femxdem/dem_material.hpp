@@ -14,21 +14,40 @@
 namespace femxdem {
 
 struct DemMaterialStats {
-  std::int64_t ve_calls = 0;       // VE increments computed (trials)
-  std::int64_t dem_steps = 0;      // DEM steps in those calls
-  std::int64_t capped_calls = 0;   // increments whose relaxation hit max_relax_steps
+  std::int64_t ve_calls = 0;      // VE increments computed (trials)
+  std::int64_t dem_steps = 0;     // DEM steps in those calls
+  std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
 };
 
 class DemMaterial final : public fem::Material {
  public:
   // `weak_pstar_factor` scales every bond's p* in the imperfection element
   // (the documented trigger for localisation; 1 = no imperfection).
-  DemMaterial(VeModel model, VeState prepared, DriverSettings driver, double weak_pstar_factor);
+  // `continue_trials`: Newton iterates continue from the previous iterate's
+  // VE (fem::Material::continues_trials, docs/solver.md) instead of re-running
+  // the whole increment from the committed VE.
+  DemMaterial(VeModel model, VeState prepared, DriverSettings driver, double weak_pstar_factor,
+              bool continue_trials = false);
+
+  // The model of the imperfection element's VEs, if it differs from the
+  // others' (material.weak_friction_factor: a lower μ); before allocate().
+  void set_weak_model(VeModel weak) {
+    weak_model_ = std::move(weak);
+    has_weak_model_ = true;
+  }
 
   std::string name() const override { return "dem_ve"; }
   void allocate(const std::vector<fem::PointInfo>& points) override;
   void trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) override;
   void commit(std::span<const Mat2> dF) override;
+  bool continues_trials() const override { return continue_; }
+  // Between attempts only (bench floor measures both ways on one state).
+  void set_continue_trials(bool on) {
+    continue_ = on;
+    begin_attempt();
+  }
+  void begin_attempt() override;
+  void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
   void committed_stress(std::span<Mat2> sigma) const override;
 
   // Contact-stiffness operator of the committed VE: the affine (Voigt)
@@ -54,12 +73,26 @@ class DemMaterial final : public fem::Material {
     VeState state;
   };
   VeModel model_;
+  VeModel weak_model_;
+  bool has_weak_model_ = false;
+  std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
+  const VeModel& model_of(std::size_t point) const {
+    return has_weak_model_ && weak_[point] ? weak_model_ : model_;
+  }
   VeState prepared_;
   DriverSettings driver_;
   double weak_factor_;
   std::vector<VeState> committed_;
   std::vector<std::vector<TrialResult>> last_trials_;  // per point, the last batch's end states
-  std::vector<DemMaterialStats> stats_;                // per request slot of the last batch
+  // Continuing trials: each point's VE at the attempt's last iterate.
+  bool continue_ = false;
+  bool has_iterate_ = false;
+  std::vector<TrialResult> iterate_;
+  // Runs every request from its start state (the iterate or the committed
+  // VE) into results; sigma and the stats as trial() documents.
+  void run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                    std::vector<VeState>& results);
+  std::vector<DemMaterialStats> stats_;  // per request slot of the last batch
   DemMaterialStats total_;
 };
 

@@ -17,11 +17,13 @@ namespace femxdem {
 struct MacroScene {
   std::string name;
   fem::BiaxialConfig config;
-  std::string material_type;        // "dem_ve", "linear_elastic", "neo_hookean"
-  nlohmann::json material_json;     // the "material" object (closed-form laws read it)
-  double weak_pstar_factor = 1.0;   // dem_ve: p* scale in the imperfection element
-  VeScene ve;                       // dem_ve: how every Gauss point's VE is made
-  MacroOutputSettings output;       // "macro.output": fabric.csv, VE snapshots (macro_output.hpp)
+  std::string material_type;          // "dem_ve", "linear_elastic", "neo_hookean"
+  nlohmann::json material_json;       // the "material" object (closed-form laws read it)
+  double weak_pstar_factor = 1.0;     // dem_ve: p* scale in the imperfection element
+  double weak_friction_factor = 1.0;  // dem_ve: μ scale in the imperfection element
+  bool continue_trials = false;  // dem_ve: material.trial_start "last_iterate" (docs/solver.md)
+  VeScene ve;                    // dem_ve: how every Gauss point's VE is made
+  MacroOutputSettings output;    // "macro.output": fabric.csv, VE snapshots (macro_output.hpp)
   std::string where;
   bool uses_dem() const { return material_type == "dem_ve"; }
 };

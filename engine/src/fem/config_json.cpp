@@ -11,7 +11,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::string& where, const std::string& path) {
+BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::string& where,
+                                       const std::string& path) {
   SceneReader r(j, where, path);
   BiaxialConfig c;
   c.width = r.number("width", c.width, 0, 1e6, true);
@@ -21,7 +22,8 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.sigma3 = r.number("sigma3", c.sigma3, 0, 1e12, true);
   c.axial_strain_target = r.number("axial_strain_target", c.axial_strain_target, 0, 0.5, true);
   c.load_step = r.number("load_step", c.load_step, 0, 0.5, true);
-  c.top_platen = parse_top_platen(r.choice("top_platen", top_platen_name(c.top_platen), {"smooth", "rough"}));
+  c.top_platen =
+      parse_top_platen(r.choice("top_platen", top_platen_name(c.top_platen), {"smooth", "rough"}));
   c.weak_element = r.integer("weak_element", c.weak_element, 0, 1000000);
   c.output_every = r.integer("output_every", c.output_every, 1, 1000000);
 
@@ -31,13 +33,18 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.max_iterations = n.integer("max_iterations", c.newton.max_iterations, 1, 1000);
   c.newton.max_cuts = n.integer("max_cuts", c.newton.max_cuts, 0, 30);
   c.newton.accept_unconverged = n.boolean("accept_unconverged", c.newton.accept_unconverged);
-  c.newton.max_correction_ratio = n.number("max_correction_ratio", c.newton.max_correction_ratio, 0, 1e6);
+  c.newton.max_correction_ratio =
+      n.number("max_correction_ratio", c.newton.max_correction_ratio, 0, 1e6);
   c.newton.divergence_factor = n.number("divergence_factor", c.newton.divergence_factor, 0, 1e12);
   c.newton.aitken = n.boolean("aitken", c.newton.aitken);
   c.newton.accept_within = n.number("accept_within", c.newton.accept_within, 0, 1e6);
   c.newton.aitken_max = n.number("aitken_max", c.newton.aitken_max, 1, 1000);
   c.newton.accept_limit = n.number("accept_limit", c.newton.accept_limit, 0, 1e6);
   c.newton.anderson_depth = n.integer("anderson_depth", c.newton.anderson_depth, 0, 50);
+  c.newton.predictor = n.choice("predictor", predictor_name(c.newton.predictor),
+                                {"tangent", "previous_step"}) == "previous_step"
+                           ? Predictor::PreviousStep
+                           : Predictor::Tangent;
   n.finish();
 
   SceneReader t = r.object("tangent");
@@ -52,7 +59,8 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   return c;
 }
 
-std::unique_ptr<Material> closed_form_material_from_json(const nlohmann::json& j, const std::string& where,
+std::unique_ptr<Material> closed_form_material_from_json(const nlohmann::json& j,
+                                                         const std::string& where,
                                                          const std::string& path) {
   SceneReader r(j, where, path);
   const std::string type = r.choice("type", "linear_elastic", {"linear_elastic", "neo_hookean"});

@@ -1,5 +1,7 @@
 #include "femxdem/fem/material.hpp"
 
+#include <vector>
+
 #include "femxdem/error.hpp"
 
 namespace femxdem::fem {
@@ -12,6 +14,12 @@ void Material::analytic_tangent(std::span<const TrialRequest>, std::span<Tangent
 
 void Material::elastic_operator(std::span<Tangent4>) const {
   throw SimulationError("material '" + name() + "' has no elastic operator");
+}
+
+void Material::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
+  std::vector<TrialRequest> req(dF.size());
+  for (std::size_t p = 0; p < dF.size(); ++p) req[p] = TrialRequest{static_cast<int>(p), dF[p]};
+  trial(req, sigma);
 }
 
 void Material::save(CheckpointWriter&) const {

@@ -11,6 +11,10 @@
 
 namespace femxdem::fem {
 
+const char* predictor_name(Predictor p) {
+  return p == Predictor::PreviousStep ? "previous_step" : "tangent";
+}
+
 void validate(const NewtonSettings& s) {
   if (!(s.tol_force > 0 && s.tol_force < 1))
     throw InputError("newton.tol_force must be in (0, 1), got " + std::to_string(s.tol_force));
@@ -30,7 +34,8 @@ void validate(const NewtonSettings& s) {
   if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
     throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
   if (!(s.accept_limit >= 0 && s.accept_limit <= 1e6))
-    throw InputError("newton.accept_limit must be in [0, 1e6], got " + std::to_string(s.accept_limit));
+    throw InputError("newton.accept_limit must be in [0, 1e6], got " +
+                     std::to_string(s.accept_limit));
   if (s.anderson_depth < 0 || s.anderson_depth > 50)
     throw InputError("newton.anderson_depth must be in [0, 50], got " +
                      std::to_string(s.anderson_depth));
@@ -120,8 +125,11 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   // An unconverged attempt hands back its best iterate, not its last.
   // An unconverged attempt, whatever ended it, hands back its best
   // evaluated iterate (the material can recompute it exactly), not its last.
+  // A material whose trials continue holds only its last iterate, which is
+  // then the one handed back.
+  const bool continuing = material.continues_trials();
   auto keep_best = [&]() {
-    if (best_iteration == 0) return;
+    if (best_iteration == 0 || continuing) return;
     sol = std::move(best);
     rep.force_ratio = best_ratio;
     rep.disp_ratio = best_disp;
@@ -129,44 +137,73 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
     best_iteration = 0;
   };
 
+  // NewtonSettings::predictor.
+  Eigen::VectorXd predicted;
+  bool predict = false;
+  if (ns.predictor == Predictor::PreviousStep && state.step > 0 && state.du_last.size() == ndof) {
+    double num = 0, den = 0;
+    for (int j = 0; j < nfixed; ++j) {
+      const double last = state.du_last(pb.fixed_dofs[j]);
+      num += last * du_fixed(j);
+      den += last * last;
+    }
+    if (den > 0) {
+      predicted = state.du_last * (num / den);
+      for (int j = 0; j < nfixed; ++j) predicted(pb.fixed_dofs[j]) = du_fixed(j);
+      predict = predicted.allFinite();
+    }
+  }
+
+  material.begin_attempt();
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
       IterationNorms it;
       it.op = current_operator(ts, tangent);
-      compute_operator(ts, tangent, material, sol.dF,
-                       evaluated ? std::span<const Mat2>(sol.sigma) : std::span<const Mat2>(), C);
-      for (int p = 0; p < np; ++p)
-        A[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
-      split_tangent(tangent_triplets(pb, state.geometry, A), dofs, nfixed, Kff, Kfd);
-
-      Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
-      for (int d = 0; d < ndof; ++d)
-        if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
-      if (k == 1) {
-        delta_d = du_fixed;
-        rhs -= Kfd * delta_d;
-      }
-      Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
-      lu.compute(Kff);
-      if (lu.info() != Eigen::Success) {
-        rep.failure = "the tangent matrix is singular (" + lu.lastErrorMessage() + ")";
-        rep.usable = false;  // a CTO batch ran after the last residual evaluation
-        keep_best();
-        return rep;
-      }
-      const Eigen::VectorXd delta_f = lu.solve(rhs);
       Eigen::VectorXd delta(ndof);
-      for (int d = 0; d < ndof; ++d)
-        delta(d) =
-            dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
-      if (k > 1 && ns.aitken && frozen_operator(it.op)) {
-        // Free DOFs only move after the first iteration: d is the plain correction.
-        if (d_prev.size() == delta.size())
-          omega = aitken_factor(omega, d_prev, delta, ns.aitken_max);
-        d_prev = delta;
-        delta *= omega;
-      } else if (k > 1 && ns.anderson_depth > 0 && frozen_operator(it.op)) {
-        delta = anderson.correction(sol.du, delta);
+      if (k == 1 && predict) {
+        // NewtonSettings::predictor: the last step's displacement increment,
+        // scaled to this step's prescribed one, as the first iterate.
+        delta = predicted;
+      } else {
+        // Continuing trials: the CTO's unperturbed evaluation is run beside
+        // the perturbed ones (a zero correction from the iterate), so that the
+        // further relaxation every continued trial gets is not read as stiffness.
+        compute_operator(
+            ts, tangent, material, sol.dF,
+            evaluated && !continuing ? std::span<const Mat2>(sol.sigma) : std::span<const Mat2>(),
+            C);
+        for (int p = 0; p < np; ++p)
+          A[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
+        split_tangent(tangent_triplets(pb, state.geometry, A), dofs, nfixed, Kff, Kfd);
+
+        Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
+        for (int d = 0; d < ndof; ++d)
+          if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
+        if (k == 1) {
+          delta_d = du_fixed;
+          rhs -= Kfd * delta_d;
+        }
+        Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
+        lu.compute(Kff);
+        if (lu.info() != Eigen::Success) {
+          rep.failure = "the tangent matrix is singular (" + lu.lastErrorMessage() + ")";
+          rep.usable = false;  // a CTO batch ran after the last residual evaluation
+          keep_best();
+          return rep;
+        }
+        const Eigen::VectorXd delta_f = lu.solve(rhs);
+        for (int d = 0; d < ndof; ++d)
+          delta(d) =
+              dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+        if (k > 1 && ns.aitken && frozen_operator(it.op)) {
+          // Free DOFs only move after the first iteration: d is the plain correction.
+          if (d_prev.size() == delta.size())
+            omega = aitken_factor(omega, d_prev, delta, ns.aitken_max);
+          d_prev = delta;
+          delta *= omega;
+        } else if (k > 1 && ns.anderson_depth > 0 && frozen_operator(it.op)) {
+          delta = anderson.correction(sol.du, delta);
+        }
       }
       if (k == 1) {
         first_norm = delta.norm();
@@ -186,9 +223,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         keep_best();
         return rep;
       }
-      std::vector<TrialRequest> req(np);
-      for (int p = 0; p < np; ++p) req[p] = TrialRequest{p, sol.dF[p]};
-      material.trial(req, sol.sigma);
+      material.advance(sol.dF, sol.sigma);
       evaluated = true;
       const Eigen::VectorXd fext = external_force(pb, state.x, sol.du);
       sol.residual = internal_force(pb, state.geometry, sol.dF, sol.sigma) - fext;

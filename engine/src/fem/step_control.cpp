@@ -60,11 +60,14 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
             << " is beyond what accept_unconverged may take "
             << "(newton.accept_limit = " << ns.accept_limit
             << " x tol_force = " << ns.accept_limit * ns.tol_force << ")";
-      msg << ". Reduce load_step, raise newton.max_iterations or newton.max_cuts, change "
-             "tangent.operator, "
+      msg << ". Try: raise newton.max_iterations (now " << ns.max_iterations
+          << ") or newton.max_cuts, reduce load_step, set material.trial_start \"last_iterate\" "
+             "(a DEM material) and newton.predictor \"previous_step\", change tangent.operator "
+             "(docs/solver.md); "
           << (ns.accept_unconverged
                   ? "or raise newton.accept_limit (0 = no limit)."
-                  : "or set newton.accept_unconverged to accept and flag such steps.");
+                  : "newton.accept_unconverged would accept and flag such steps (for exploration "
+                    "only: such a step is not a solution).");
       throw SimulationError(msg.str());
     }
     if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Committed);

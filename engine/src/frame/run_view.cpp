@@ -139,7 +139,8 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.nodes = run.fem.x;
   out.elements.resize(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
-    for (int k = 0; k < 8; ++k) out.elements[e][static_cast<std::size_t>(k)] = mesh.elements[e][static_cast<std::size_t>(k)];
+    for (int k = 0; k < 8; ++k)
+      out.elements[e][static_cast<std::size_t>(k)] = mesh.elements[e][static_cast<std::size_t>(k)];
   out.gauss_points.resize(last_.size());
   for (std::size_t p = 0; p < last_.size(); ++p) out.gauss_points[p] = Vec2(last_[p].x, last_[p].y);
 
@@ -161,15 +162,19 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   add("eps_invariant", "strain invariant [%]", ColorMap::Viridis,
       [&](std::int32_t p) { return 100 * now.at(p, kColEpsInvariant); });
   if (has_column(now, kColVoidRatio))
-    add("void_ratio", "void ratio", ColorMap::Viridis, [&](std::int32_t p) { return now.at(p, kColVoidRatio); });
+    add("void_ratio", "void ratio", ColorMap::Viridis,
+        [&](std::int32_t p) { return now.at(p, kColVoidRatio); });
   if (has_column(now, kColBrokenInter) && has_column(now, kColBrokenIntra))
     add("broken_fraction", "broken bonds / initial", ColorMap::Viridis, [&](std::int32_t p) {
       const double b0 = bonds0_[static_cast<std::size_t>(p)];
       return b0 > 0 ? (now.at(p, kColBrokenInter) + now.at(p, kColBrokenIntra)) / b0 : 0.0;
     });
-  add("s22", "s22 [kPa]", ColorMap::Viridis, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS22); });
-  add("s11", "s11 [kPa]", ColorMap::Viridis, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS11); });
-  add("s12", "s12 [kPa]", ColorMap::CoolWarm, [&](std::int32_t p) { return 1e-3 * now.at(p, kColS12); });
+  add("s22", "s22 [kPa]", ColorMap::Viridis,
+      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS22); });
+  add("s11", "s11 [kPa]", ColorMap::Viridis,
+      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS11); });
+  add("s12", "s12 [kPa]", ColorMap::CoolWarm,
+      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS12); });
   // β of eqs. 17–19 (as gauss.csv's beta_deg): stress against the last strain increment.
   add("beta_deg", "non-coaxiality beta [deg]", ColorMap::CoolWarm, [&](std::int32_t p) {
     const fem::GaussRecord& g = last_[static_cast<std::size_t>(p)];
@@ -183,7 +188,8 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
 
   // Global response from the run's history (sub-steps included).
   out.global = {"global response", "e11 [%]", "", {}};
-  PlotSeries q{"q/s3", {30, 80, 200, 255}, {}, {}, -1}, ev{"ev [%]", {200, 120, 0, 255}, {}, {}, -1};
+  PlotSeries q{"q/s3", {30, 80, 200, 255}, {}, {}, -1},
+      ev{"ev [%]", {200, 120, 0, 255}, {}, {}, -1};
   for (const auto& r : run.history) {
     q.x.push_back(100 * r.eps11);
     q.y.push_back(r.q_over_sigma3);
@@ -191,7 +197,16 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
     ev.y.push_back(100 * r.eps_v);
   }
   q.current = ev.current = static_cast<int>(run.history.size()) - 1;
+  // Steps accepted without converging (newton.accept_unconverged, opt-in):
+  // never a silent part of the curve.
+  PlotSeries flagged{"unconverged", colors::unconverged, {}, {}, -1, false, 7};
+  for (const auto& r : run.history)
+    if (!r.converged) {
+      flagged.x.push_back(100 * r.eps11);
+      flagged.y.push_back(r.q_over_sigma3);
+    }
   out.global.series = {std::move(q), std::move(ev)};
+  if (!flagged.x.empty()) out.global.series.push_back(std::move(flagged));
 
   out.ve = ve_;
   out.ve_start_step = ve_step0_;
@@ -226,7 +241,8 @@ MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selecte
     in.field = s.fields[static_cast<std::size_t>(field)];
   }
   in.arrows = s.arrows;
-  in.selected_gp = selected >= 0 && static_cast<std::size_t>(selected) < s.gauss_count() ? selected : -1;
+  in.selected_gp =
+      selected >= 0 && static_cast<std::size_t>(selected) < s.gauss_count() ? selected : -1;
   char title[96];
   std::snprintf(title, sizeof title, "%s   e11 = %.2f %%", s.scene.c_str(), s.eps11);
   in.title = title;
@@ -262,25 +278,30 @@ std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp) {
   };
   const double s3 = s.sigma3 > 0 ? s.sigma3 : 1.0;
   const std::string where = gauss_point_label(gp);
-  out.push_back(make_plot(
-      "stress at " + where, "e11 [%]", "stress / s3 (tension +)",
-      {series("s11", {30, 80, 200, 255}, [&](const StepRecord& r) { return r.at(gp, kColS11) / s3; }),
-       series("s22", {200, 40, 40, 255}, [&](const StepRecord& r) { return r.at(gp, kColS22) / s3; }),
-       series("s12", {20, 150, 60, 255}, [&](const StepRecord& r) { return r.at(gp, kColS12) / s3; })}));
+  out.push_back(make_plot("stress at " + where, "e11 [%]", "stress / s3 (tension +)",
+                          {series("s11", {30, 80, 200, 255},
+                                  [&](const StepRecord& r) { return r.at(gp, kColS11) / s3; }),
+                           series("s22", {200, 40, 40, 255},
+                                  [&](const StepRecord& r) { return r.at(gp, kColS22) / s3; }),
+                           series("s12", {20, 150, 60, 255},
+                                  [&](const StepRecord& r) { return r.at(gp, kColS12) / s3; })}));
   const StepRecord& now = *s.history.back();
   if (has_column(now, kColVoidRatio))
     out.push_back(make_plot("void ratio at " + where, "e11 [%]", "",
-                            {series("void ratio", {120, 60, 160, 255},
-                                    [&](const StepRecord& r) { return r.at(gp, kColVoidRatio); })}));
+                            {series("void ratio", {120, 60, 160, 255}, [&](const StepRecord& r) {
+                              return r.at(gp, kColVoidRatio);
+                            })}));
   if (has_column(now, kColContacts))
-    out.push_back(make_plot(
-        "contacts at " + where, "e11 [%]", "count",
-        {series("contacts", colors::ink, [&](const StepRecord& r) { return r.at(gp, kColContacts); }),
-         series("strong", colors::strong_bond, [&](const StepRecord& r) { return r.at(gp, kColStrongBonds); }),
-         series("weak", colors::weak_bond, [&](const StepRecord& r) { return r.at(gp, kColWeakBonds); }),
-         series("broken", colors::broken_mark, [&](const StepRecord& r) {
-           return r.at(gp, kColBrokenInter) + r.at(gp, kColBrokenIntra);
-         })}));
+    out.push_back(make_plot("contacts at " + where, "e11 [%]", "count",
+                            {series("contacts", colors::ink,
+                                    [&](const StepRecord& r) { return r.at(gp, kColContacts); }),
+                             series("strong", colors::strong_bond,
+                                    [&](const StepRecord& r) { return r.at(gp, kColStrongBonds); }),
+                             series("weak", colors::weak_bond,
+                                    [&](const StepRecord& r) { return r.at(gp, kColWeakBonds); }),
+                             series("broken", colors::broken_mark, [&](const StepRecord& r) {
+                               return r.at(gp, kColBrokenInter) + r.at(gp, kColBrokenIntra);
+                             })}));
   return out;
 }
 

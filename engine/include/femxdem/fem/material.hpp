@@ -9,11 +9,14 @@
 //    the committed states, without changing them. The same point may appear
 //    several times in a batch (the 4 perturbations of the CTO), and the same
 //    request may be sent again in a later iteration: every request starts from
-//    the committed state, so re-running gives the same answer.
+//    the committed state (or, for a material whose trials continue, from the
+//    attempt's last iterate: advance() below), so re-running gives the same
+//    answer.
 //  * commit() is called once per converged macro step, with the ΔF of every
-//    point. The call just before it is always a trial() batch with exactly
-//    one request per point, in point order, with bitwise the same ΔF (the
-//    last residual evaluation), so an implementation may keep the end
+//    point. The call just before it is always an advance() (by default a
+//    trial() batch with exactly one request per point, in point order) with
+//    bitwise the same ΔF (the last residual evaluation), so an
+//    implementation may keep the end
 //    states of such a batch and swap them in instead of recomputing.
 //
 // Kinematics: ΔF = ∂Δu/∂x_n, the gradient of the displacement since the last
@@ -46,20 +49,22 @@ namespace femxdem::fem {
 // 0-based i, j, k, l; rows/columns 0, 1, 2, 3 are the paper's 11, 12, 21, 22.
 // For material tangents T_ijkl = ∂σ_ij/∂ΔF_kl (eq. 1: C = ∂σ/∂F).
 using Tangent4 = Eigen::Matrix4d;
-constexpr int pair_index(int i, int j) { return 2 * i + j; }
+constexpr int pair_index(int i, int j) {
+  return 2 * i + j;
+}
 
 // What the solver tells a material about each Gauss point, once.
 struct PointInfo {
-  int element = 0;     // 0-based element index (files use element + 1)
-  int gp = 0;          // local Gauss point 0 … 3 (q8.hpp order)
+  int element = 0;         // 0-based element index (files use element + 1)
+  int gp = 0;              // local Gauss point 0 … 3 (q8.hpp order)
   Vec2 x0 = Vec2::Zero();  // initial position [m]
-  bool weak = false;   // inside the imperfection element: the material applies
-                       // its own, documented weakening (e.g. E·weak_factor)
+  bool weak = false;       // inside the imperfection element: the material applies
+                           // its own, documented weakening (e.g. E·weak_factor)
 };
 
 struct TrialRequest {
-  int point = 0;            // global Gauss-point index p = 4·element + gp
-  Mat2 dF = Mat2::Zero();   // ΔF = ∂Δu/∂x_n (dimensionless)
+  int point = 0;           // global Gauss-point index p = 4·element + gp
+  Mat2 dF = Mat2::Zero();  // ΔF = ∂Δu/∂x_n (dimensionless)
 };
 
 class Material {
@@ -81,6 +86,25 @@ class Material {
   // Makes the state after dF[p] the committed state of every point p
   // (dF.size() == number of points).
   virtual void commit(std::span<const Mat2> dF) = 0;
+
+  // Newton attempts (newton.hpp). begin_attempt() opens one; advance()
+  // evaluates its next iterate, one ΔF per point in point order, and is
+  // how the solver asks for every residual evaluation (trial() is left to
+  // the perturbations of the CTO). The default advance() is a trial().
+  //
+  // A material whose trials *continue* (continues_trials() true) keeps the
+  // state each point reached at the attempt's last iterate: later advance()
+  // and trial() calls of the same attempt start from that state and apply
+  // only the correction (I + ΔF)(I + ΔF_last)⁻¹, not the whole increment
+  // from the committed state; begin_attempt() forgets the iterates. A DEM
+  // VE after its peak answers a re-run of the whole increment with a
+  // slightly different ΔF chaotically (docs/solver.md): continuing makes
+  // the answer to a small correction small. The committed state then
+  // depends on the path of the iterates (all within one load step), and an
+  // earlier iterate cannot be recomputed: the solver commits the last one.
+  virtual bool continues_trials() const { return false; }
+  virtual void begin_attempt() {}
+  virtual void advance(std::span<const Mat2> dF, std::span<Mat2> sigma);
 
   // Cauchy stress of the committed states, one per point. Before the first
   // commit this is the initial stress (for a prepared VE: isotropic −σ3·I).

@@ -6,7 +6,11 @@
 // applies the prescribed increment on the fixed DOFs through the tangent
 // (K_ff δu_f = −R_f − K_fd δu_d), so the material is first evaluated at a
 // kinematically smooth predictor rather than with the whole increment in the
-// boundary elements. Later iterations correct the free DOFs only.
+// boundary elements (with NewtonSettings::predictor previous_step, the first
+// iterate is instead the last step's increment, no operator needed). Later
+// iterations correct the free DOFs only. Every residual evaluation goes
+// through Material::advance; begin_attempt() opens each attempt (a material
+// whose trials continue then starts from its committed state again).
 //
 // Convergence (paper §2.1), after each correction:
 //   FNORM = ‖R‖ on free DOFs (out-of-balance), RNORM = ‖R‖ on fixed DOFs
@@ -28,8 +32,23 @@
 
 namespace femxdem::fem {
 
+// The first iterate of a step (scene key newton.predictor).
+//   tangent        the prescribed increment through the operator (above);
+//   previous_step  the last committed step's displacement increment, scaled
+//                  so that its fixed DOFs move by this step's prescribed
+//                  increment (the tangent predictor for the first step).
+// After the peak the deformation pattern of one step is that of the next
+// (the band goes on sliding): the previous step's increment is the better
+// guess, where the tangent one spreads the increment as the hardening
+// operator would. Its first residual then starts smaller, and with trials
+// that continue (Material::continues_trials) the VEs in the band are loaded
+// from the start in the direction they will end up in.
+enum class Predictor { Tangent, PreviousStep };
+const char* predictor_name(Predictor p);
+
 // Defaults are our choice (the paper gives no values); all are scene keys.
 struct NewtonSettings {
+  Predictor predictor = Predictor::Tangent;
   double tol_force = 1e-3;          // FNORM/RNORM tolerance, in (0, 1)
   double tol_disp = 1e-3;           // UNORM/DNORM tolerance, in (0, 1)
   int max_iterations = 20;          // per attempt, in [1, 1000]

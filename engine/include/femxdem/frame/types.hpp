@@ -25,20 +25,21 @@ struct Rgba {
 // The colour conventions of the explorer (docs/explorer.md).
 namespace colors {
 inline constexpr Rgba background{255, 255, 255, 255};
-inline constexpr Rgba ink{20, 20, 20, 255};             // text, axes, outlines
+inline constexpr Rgba ink{20, 20, 20, 255};  // text, axes, outlines
 inline constexpr Rgba mesh_edge{0, 0, 0, 255};
 inline constexpr Rgba gauss_point{20, 20, 20, 255};
-inline constexpr Rgba gauss_selected{255, 0, 255, 255}; // magenta
-inline constexpr Rgba arrow{200, 90, 0, 255};            // loading arrows, orange
-inline constexpr Rgba strong_bond{220, 30, 30, 255};     // red
-inline constexpr Rgba weak_bond{30, 80, 230, 255};       // blue
-inline constexpr Rgba cohesionless{20, 170, 60, 255};    // green
-inline constexpr Rgba broken_mark{90, 90, 90, 255};      // grey cross
-inline constexpr Rgba single_disc{205, 205, 205, 255};   // disc outside any meso-grain
-inline constexpr Rgba released_grain{255, 255, 255, 255};// fragment of one disc: white
+inline constexpr Rgba gauss_selected{255, 0, 255, 255};    // magenta
+inline constexpr Rgba arrow{200, 90, 0, 255};              // loading arrows, orange
+inline constexpr Rgba strong_bond{220, 30, 30, 255};       // red
+inline constexpr Rgba weak_bond{30, 80, 230, 255};         // blue
+inline constexpr Rgba cohesionless{20, 170, 60, 255};      // green
+inline constexpr Rgba broken_mark{90, 90, 90, 255};        // grey cross
+inline constexpr Rgba single_disc{205, 205, 205, 255};     // disc outside any meso-grain
+inline constexpr Rgba released_grain{255, 255, 255, 255};  // fragment of one disc: white
 inline constexpr Rgba disc_outline{70, 70, 70, 255};
 inline constexpr Rgba cell_outline{0, 0, 0, 255};
-inline constexpr Rgba current_step{230, 0, 0, 255};      // plot marker of the current step
+inline constexpr Rgba current_step{230, 0, 0, 255};   // plot marker of the current step
+inline constexpr Rgba unconverged{250, 150, 0, 255};  // plot marker of a step accepted unconverged
 }  // namespace colors
 
 // Stable qualitative palette for meso-grain fragments: colour of id k is
@@ -109,24 +110,24 @@ struct LineStrip {
 
 // A straight segment whose width is in world units (force chains scale with zoom).
 struct Segment {
-  V2 a, b;             // world
-  float width = 0;     // world units; drawn at least min_width_px wide
+  V2 a, b;          // world
+  float width = 0;  // world units; drawn at least min_width_px wide
   Rgba color = colors::ink;
 };
 
 enum class MarkerShape : std::uint8_t { Square, Cross, Diamond };
 struct Marker {
-  V2 pos;              // world
-  float size_px = 6;   // full width
+  V2 pos;             // world
+  float size_px = 6;  // full width
   Rgba color = colors::ink;
   MarkerShape shape = MarkerShape::Square;
 };
 
 struct Arrow {
-  V2 tail, tip;        // world
+  V2 tail, tip;  // world
   Rgba color = colors::arrow;
   float width_px = 2;
-  float head_px = 9;   // length of the head
+  float head_px = 9;  // length of the head
 };
 
 }  // namespace femxdem::frame

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The solver benches and the no-silent-compromise rule on femxdem-tiny:
+#  - bench solver compares two strategies that both converge: the band of a
+#    run against itself is 100 % in common, 0° apart, 0 % in q; its table is
+#    written; two strategies' runs are complete run directories;
+#  - bench floor reports finite, non-negative noise on a small VE;
+#  - a step that cannot converge stops the run with exit 3 and a message
+#    naming the step, the norms and the knobs, and nothing flagged.
+set -eu
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# A against itself: the comparison must find no difference at all.
+"$bin" bench solver --scene femxdem-tiny --out "$work/same" --b macro.output_every=1 >"$work/same.log" 2>&1 ||
+  { cat "$work/same.log"; fail "bench solver (same strategy)"; }
+grep -qx 'band_common 1.0000' "$work/same.log" || { cat "$work/same.log"; fail "band of a run against itself"; }
+grep -qx 'max_q_difference 0.0000' "$work/same.log" || fail "q of a run against itself"
+grep -qx 'flagged 0 0' "$work/same.log" || fail "flagged steps in femxdem-tiny"
+[ -f "$work/same/solver.md" ] && [ -f "$work/same/a/macro.csv" ] && [ -f "$work/same/b/gauss.csv" ] ||
+  fail "bench solver outputs"
+# Two strategies (the default B: the CTO at every iteration): both converge.
+"$bin" bench solver --scene femxdem-tiny --out "$work/two" >"$work/two.log" 2>&1 ||
+  { cat "$work/two.log"; fail "bench solver (two strategies)"; }
+grep -qx 'flagged 0 0' "$work/two.log" || fail "two strategies: flagged steps"
+awk '$1 == "max_q_difference" { exit !($2 >= 0 && $2 < 1) }' "$work/two.log" || fail "q difference out of [0, 1)"
+
+# bench floor on a small VE, one strain: three finite numbers per mode.
+"$bin" bench floor --scene cgm2-ve-small --eps 0.2 --samples 2 --eta 1e-2 >"$work/floor.txt" 2>/dev/null ||
+  fail "bench floor"
+awk '!/^#/ && NF >= 8 && $1 == "0.200" {
+       for (i = 4; i <= 8; ++i) if (!($i >= 0 && $i < 10)) exit 1; ok = 1 }
+     END { exit !ok }' "$work/floor.txt" || { cat "$work/floor.txt"; fail "bench floor row"; }
+"$bin" bench floor --scene cgm2-ve-small --eta 0.9 >/dev/null 2>"$work/bad.txt" && fail "eta 0.9 accepted"
+grep -q -- "--eta" "$work/bad.txt" || fail "the eta error does not name --eta"
+
+# A step that cannot converge: exit 3, the message, nothing committed as flagged.
+set +e
+"$bin" run femxdem-tiny --out "$work/stuck" --set macro.newton.max_iterations=1 \
+  --set macro.newton.max_cuts=0 >"$work/stuck.log" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 3 ] || { cat "$work/stuck.log"; fail "unconverged step: exit $rc, expected 3"; }
+for word in "macro step 1" "FNORM/RNORM" "newton.max_iterations (now 1)" "trial_start" "accept_unconverged"; do
+  grep -qF "$word" "$work/stuck.log" || { cat "$work/stuck.log"; fail "message lacks '$word'"; }
+done
+echo "8 passed, 0 failed"

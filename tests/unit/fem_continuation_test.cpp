@@ -1,0 +1,300 @@
+// Newton iterates that continue from the last iterate (material.trial_start
+// "last_iterate", docs/solver.md) and the previous-step predictor: the DEM
+// material applies exactly the correction, commits the last iterate, and
+// starts again from the committed VE at each attempt; on a material whose
+// re-run answers are noisy the restart never gets under the noise floor while
+// the continued iterates converge; after a closed-form peak the previous-step
+// predictor needs fewer iterations than the tangent one, to the same answer.
+#include <bit>
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstring>
+
+#include "dem_test_helpers.hpp"
+#include "fem_test_helpers.hpp"
+#include "femxdem/dem_material.hpp"
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/linear_elastic.hpp"
+#include "femxdem/macro_scene.hpp"
+#include "femxdem/scene_registry.hpp"
+
+using namespace femxdem;
+using namespace femxdem::fem;
+
+namespace {
+
+bool same_bits(const Mat2& a, const Mat2& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+}
+
+Mat2 symmetric(const Mat2& s) {
+  return 0.5 * (s + s.transpose());
+}
+
+// A macro-like increment of point p (compression along y, some shear).
+Mat2 increment(double size, double shear) {
+  Mat2 d;
+  d << 0.4 * size, shear, 0.0, -size;
+  return d;
+}
+
+// Linear elasticity plus a term standing for a granular VE's events (a
+// contact that slides, a bond that breaks, docs/solver.md): an isotropic
+// stress offset drawn from the bits of the deformation that produced it.
+// Re-run from the committed state, any change of ΔF, however small, draws a
+// new offset of size `noise`; continued from the last iterate, only the
+// correction draws one, scaled by its size relative to `scale` (an event
+// needs deformation to happen), and the iterate's offset stays.
+class EventfulElastic final : public Material {
+ public:
+  EventfulElastic(double E, double nu, double p0, double noise, double scale, bool continues)
+      : D_(linear_elastic_tangent(E, nu)),
+        p0_(p0),
+        noise_(noise),
+        scale_(scale),
+        continues_(continues) {}
+  std::string name() const override { return "eventful_elastic"; }
+  void allocate(const std::vector<PointInfo>& points) override {
+    F_.assign(points.size(), Mat2::Identity());
+    offset_.assign(points.size(), 0.0);
+  }
+  bool continues_trials() const override { return continues_; }
+  void begin_attempt() override { iterate_.clear(); }
+  void trial(std::span<const TrialRequest> req, std::span<Mat2> sigma) override {
+    for (std::size_t r = 0; r < req.size(); ++r) {
+      const auto p = static_cast<std::size_t>(req[r].point);
+      sigma[r] = evaluate(p, req[r].dF).second;
+    }
+  }
+  void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override {
+    std::vector<Iterate> next(dF.size());
+    for (std::size_t p = 0; p < dF.size(); ++p) {
+      const auto [offset, s] = evaluate(p, dF[p]);
+      next[p] = Iterate{dF[p], offset};
+      sigma[p] = s;
+    }
+    if (continues_) iterate_ = std::move(next);
+  }
+  void commit(std::span<const Mat2> dF) override {
+    for (std::size_t p = 0; p < F_.size(); ++p) {
+      offset_[p] = continues_ && !iterate_.empty() && same_bits(iterate_[p].dF, dF[p])
+                       ? iterate_[p].offset
+                       : evaluate(p, dF[p]).first;
+      F_[p] = (Mat2::Identity() + dF[p]) * F_[p];
+    }
+    iterate_.clear();
+  }
+  void committed_stress(std::span<Mat2> sigma) const override {
+    for (std::size_t p = 0; p < F_.size(); ++p)
+      sigma[p] = elastic(F_[p]) + offset_[p] * Mat2::Identity();
+  }
+  bool has_elastic_operator() const override { return true; }
+  void elastic_operator(std::span<Tangent4> C) const override {
+    for (auto& c : C) c = D_;
+  }
+
+ private:
+  struct Iterate {
+    Mat2 dF;
+    double offset = 0;
+  };
+  // A value in [−1, 1) from the bits of m (any bit changed: another value).
+  static double draw(const Mat2& m) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int k = 0; k < 4; ++k) {
+      h ^= std::bit_cast<std::uint64_t>(m(k / 2, k % 2));
+      h *= 1099511628211ull;
+      h ^= h >> 29;
+    }
+    return static_cast<double>(h >> 11) * 0x1.0p-53 * 2 - 1;
+  }
+  Mat2 elastic(const Mat2& F) const {
+    const Mat2 H = F - Mat2::Identity();
+    const Mat2 e = 0.5 * (H + H.transpose());
+    const Eigen::Vector4d s = D_ * Eigen::Vector4d(e(0, 0), e(0, 1), e(1, 0), e(1, 1));
+    Mat2 sig;
+    sig << s(0) - p0_, s(1), s(2), s(3) - p0_;
+    return sig;
+  }
+  std::pair<double, Mat2> evaluate(std::size_t p, const Mat2& dF) const {
+    double offset;
+    if (continues_ && !iterate_.empty()) {
+      const Mat2 G = (Mat2::Identity() + dF) * (Mat2::Identity() + iterate_[p].dF).inverse() -
+                     Mat2::Identity();
+      offset = iterate_[p].offset + noise_ * draw(G) * std::min(1.0, G.norm() / scale_);
+    } else {
+      offset = offset_[p] + noise_ * draw(dF);
+    }
+    return {offset, elastic((Mat2::Identity() + dF) * F_[p]) + offset * Mat2::Identity()};
+  }
+  Tangent4 D_;
+  double p0_, noise_, scale_;
+  bool continues_;
+  std::vector<Mat2> F_;
+  std::vector<double> offset_;
+  std::vector<Iterate> iterate_;
+};
+
+}  // namespace
+
+TEST_CASE("continuing DEM trials apply only the correction and commit the last iterate",
+          "[fem][dem]") {
+  LoadedScene loaded = load_scene("femxdem-tiny");
+  loaded.json["material"]["trial_start"] = "last_iterate";
+  const MacroScene scene = parse_macro_scene(loaded);
+  REQUIRE(scene.continue_trials);
+  std::unique_ptr<Material> owned = make_macro_material(scene);
+  auto& m = dynamic_cast<DemMaterial&>(*owned);
+  REQUIRE(m.continues_trials());
+  BiaxialRun run = biaxial_start(scene.config, m);
+  const int np = static_cast<int>(run.fem.sigma.size());
+  const DriverSettings& driver = scene.ve.driver;
+  const int p = 5;
+  const VeState committed = m.committed(p);
+
+  std::vector<Mat2> dF1(np, increment(2e-3, 1e-4)), sigma(np);
+  m.begin_attempt();
+  m.advance(dF1, sigma);
+  VeState it1 = committed;
+  VeWorkspace ws;
+  apply_increment(m.model(), it1, ws, dF1[p], driver);
+  CHECK(same_bits(sigma[p], symmetric(it1.stress)));
+
+  // A trial of the same attempt starts from the iterate.
+  const Mat2 dF2 = increment(2.2e-3, 1.5e-4);
+  Mat2 s2;
+  const TrialRequest req{p, dF2};
+  m.trial({&req, 1}, {&s2, 1});
+  VeState it2 = it1;
+  apply_increment(
+      m.model(), it2, ws,
+      (Mat2::Identity() + dF2) * (Mat2::Identity() + dF1[p]).inverse() - Mat2::Identity(), driver);
+  CHECK(same_bits(s2, symmetric(it2.stress)));
+
+  // Restarting from the committed VE gives another answer (the re-run path).
+  VeState restart = committed;
+  apply_increment(m.model(), restart, ws, dF2, driver);
+  CHECK_FALSE(same_bits(s2, symmetric(restart.stress)));
+
+  // A new attempt forgets the iterate.
+  m.begin_attempt();
+  Mat2 s3;
+  m.trial({&req, 1}, {&s3, 1});
+  CHECK(same_bits(s3, symmetric(restart.stress)));
+
+  // Commit takes the VE of the last advance, not a recomputation.
+  m.begin_attempt();
+  m.advance(dF1, sigma);
+  std::vector<Mat2> dF3(np, increment(2.1e-3, 0.0)), sigma3(np);
+  m.advance(dF3, sigma3);
+  VeState it3 = it1;
+  apply_increment(
+      m.model(), it3, ws,
+      (Mat2::Identity() + dF3[p]) * (Mat2::Identity() + dF1[p]).inverse() - Mat2::Identity(),
+      driver);
+  m.commit(dF3);
+  CHECK(dem_test::state_differences(m.committed(p), it3).empty());
+}
+
+TEST_CASE("re-run answers stall at their noise floor; continued iterates converge", "[fem]") {
+  // Linear elasticity: with its own (exact) operator Newton needs two
+  // iterations. The event offsets (1e-4·E) put a floor under a re-run
+  // evaluation far above the tolerance.
+  BiaxialConfig c = fem_test::tight_config(2, 4, 2e-3, 2e-3);
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.strategy = TangentStrategy::Elastic;
+  c.newton.tol_force = 1e-8;
+  c.newton.tol_disp = 1e-8;
+  c.newton.max_iterations = 12;
+  c.newton.max_cuts = 0;
+  c.newton.divergence_factor = 0;
+  auto first_step = [&](bool continues) {
+    EventfulElastic mat(100.0, 0.3, 1.0, 1e-2, 2e-3, continues);
+    BiaxialRun run = biaxial_start(c, mat);
+    const Eigen::VectorXd du = fem_test::first_step_increment(run, c);
+    StepSolution sol;
+    return newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem,
+                             du, sol);
+  };
+  const StepReport restart = first_step(false);
+  const StepReport continued = first_step(true);
+  std::vector<double> r, k;
+  for (const auto& it : restart.history) r.push_back(it.force_ratio);
+  for (const auto& it : continued.history) k.push_back(it.force_ratio);
+  CAPTURE(r, k);
+  CHECK_FALSE(restart.converged);
+  CHECK(restart.exhausted);
+  for (std::size_t i = 1; i < r.size(); ++i) CHECK(r[i] > 1e-5);  // never near the tolerance
+  REQUIRE(continued.converged);
+  CHECK(continued.iterations <= 8);
+}
+
+TEST_CASE("continued iterates: an unconverged attempt hands back its last iterate", "[fem]") {
+  // The material holds only the last iterate; the best one cannot be
+  // recomputed. One iteration allowed: the handed-back norms are the last.
+  BiaxialConfig c = fem_test::tight_config(2, 4, 2e-3, 2e-3);
+  c.tangent.strategy = TangentStrategy::Elastic;
+  c.newton.max_iterations = 3;
+  c.newton.divergence_factor = 0;
+  EventfulElastic mat(100.0, 0.3, 1.0, 1e-2, 1e-9, true);  // every correction draws a full event
+  BiaxialRun run = biaxial_start(c, mat);
+  const Eigen::VectorXd du = fem_test::first_step_increment(run, c);
+  StepSolution sol;
+  const StepReport rep = newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent,
+                                           mat, run.fem, du, sol);
+  REQUIRE_FALSE(rep.converged);
+  REQUIRE(rep.history.size() == 3);
+  CHECK(rep.force_ratio == rep.history.back().force_ratio);
+  CHECK(rep.disp_ratio == rep.history.back().disp_ratio);
+}
+
+TEST_CASE("after a closed-form peak the previous-step predictor converges in fewer iterations",
+          "[fem]") {
+  // The toy softens past e_p = 2e-3 with slope k = 0.1·E; a rough top makes
+  // the field non-homogeneous. The operator is frozen from the first
+  // iteration (strategy aeo: the initial, elastic CTO), so it is far stiffer
+  // than the softening material, as the AEO is after a DEM peak (and no
+  // perturbation tangent meets the toy's kink at e_p).
+  const double E = 100.0, nu = 0.3, ep = 2e-3, k = 10.0;
+  auto run_with = [&](Predictor predictor, TopPlaten top = TopPlaten::Rough) {
+    fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
+    BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
+    c.top_platen = top;
+    c.tangent.strategy = TangentStrategy::Aeo;
+    c.tangent.epsilon = 1e-7;
+    // Not tighter: a point whose strain sits on the toy's kink at e_p can
+    // flip sides from one iteration to the next (a few 1e-6 in FNORM/RNORM).
+    c.newton.tol_force = 1e-5;
+    c.newton.tol_disp = 1e-5;
+    c.newton.max_iterations = 200;
+    c.newton.divergence_factor = 0;
+    c.newton.predictor = predictor;
+    BiaxialRun run = biaxial_start(c, mat);
+    while (!biaxial_finished(run)) biaxial_advance(run, mat);
+    return run;
+  };
+  const BiaxialRun tangent = run_with(Predictor::Tangent);
+  const BiaxialRun previous = run_with(Predictor::PreviousStep);
+  REQUIRE(tangent.history.size() == previous.history.size());
+  int after_tangent = 0, after_previous = 0;
+  for (std::size_t s = 1; s < tangent.history.size(); ++s) {
+    CAPTURE(s);
+    REQUIRE(tangent.history[s].converged);
+    REQUIRE(previous.history[s].converged);
+    // One solution: the predictor only changes the way to it.
+    CHECK(previous.history[s].q_over_sigma3 ==
+          Approx(tangent.history[s].q_over_sigma3).epsilon(1e-4));
+    if (tangent.history[s].eps11 > ep + 1e-12) {  // the softening branch
+      after_tangent += tangent.history[s].newton_iterations;
+      after_previous += previous.history[s].newton_iterations;
+    }
+  }
+  CAPTURE(after_tangent, after_previous);
+  REQUIRE(after_tangent > 0);
+  CHECK(after_previous * 3 <= after_tangent * 2);
+  // With a smooth top the field is homogeneous and the softening branch is
+  // the toy's closed form (small strain, O(ε)).
+  const BiaxialRun smooth = run_with(Predictor::PreviousStep, TopPlaten::Smooth);
+  const double Ep = E / (1 - nu * nu);
+  CHECK(smooth.history.back().q_over_sigma3 == Approx(Ep * ep - k * 3e-3).epsilon(0.05));
+}
