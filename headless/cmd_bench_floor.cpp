@@ -138,9 +138,7 @@ int macro_floor(const LoadedScene& loaded, const BenchFloorOptions& o) {
       std::vector<Mat2> f(np), s(np);
       fem::displacement_gradients(run.problem.mesh, run.fem.geometry, v, f);
       if (from_iterate) {
-        std::vector<fem::TrialRequest> req(np);
-        for (int p = 0; p < np; ++p) req[p] = fem::TrialRequest{p, f[p]};
-        material.trial(req, s);
+        material.trial(fem::point_requests(f), s);
       } else {
         material.begin_attempt();
         material.advance(f, s);

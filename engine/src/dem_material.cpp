@@ -43,7 +43,7 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   const auto n = static_cast<std::int64_t>(requests.size());
   results.assign(requests.size(), VeState{});
   stats_.assign(requests.size(), DemMaterialStats{});
-  const bool from_iterate = continue_ && has_iterate_;
+  const bool from_iterate = continue_ && !iterate_.empty();
   // Each request computes its own VE from its point's start state and
   // writes only its own slots: the result does not depend on the threads.
   // Exceptions may not leave an OpenMP region: each slot keeps its own and
@@ -99,7 +99,6 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
 }
 
 void DemMaterial::begin_attempt() {
-  has_iterate_ = false;
   iterate_.clear();
 }
 
@@ -108,15 +107,11 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
     fem::Material::advance(dF, sigma);
     return;
   }
-  std::vector<fem::TrialRequest> req(dF.size());
-  for (std::size_t p = 0; p < dF.size(); ++p)
-    req[p] = fem::TrialRequest{static_cast<int>(p), dF[p]};
   std::vector<VeState> results;
-  run_requests(req, sigma, results);  // throws before anything changes
+  run_requests(fem::point_requests(dF), sigma, results);  // throws before anything changes
   iterate_.resize(dF.size());
   for (std::size_t p = 0; p < dF.size(); ++p)
     iterate_[p] = TrialResult{dF[p], std::move(results[p])};
-  has_iterate_ = true;
   for (auto& v : last_trials_) v.clear();
 }
 
@@ -126,13 +121,12 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
     bool found = false;
-    if (has_iterate_ && same_bits(iterate_[k].dF, dF[k])) {
+    if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) {
       committed_[k] = std::move(iterate_[k].state);
       found = true;
     }
     for (auto& t : last_trials_[k]) {
-      if (found) break;
-      if (same_bits(t.dF, dF[k])) {
+      if (!found && same_bits(t.dF, dF[k])) {
         committed_[k] = std::move(t.state);
         found = true;
         break;
@@ -146,7 +140,6 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
     }
   }
   for (auto& v : last_trials_) v.clear();
-  has_iterate_ = false;
   iterate_.clear();
 }
 
@@ -225,7 +218,6 @@ void DemMaterial::load(CheckpointReader& r) {
   }
   committed_ = std::move(states);
   for (auto& v : last_trials_) v.clear();
-  has_iterate_ = false;
   iterate_.clear();
   stats_.clear();
   total_ = total;

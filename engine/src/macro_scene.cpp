@@ -1,5 +1,7 @@
 #include "femxdem/macro_scene.hpp"
 
+#include <optional>
+
 #include "femxdem/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/config_json.hpp"
@@ -71,12 +73,15 @@ std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
   }
   VeState prepared = make_ve_state(scene.ve, report);
   const VeModel model = make_ve_model(scene.ve.dem, prepared.discs);
-  DemSettings weak = scene.ve.dem;
-  weak.friction *= scene.weak_friction_factor;
-  const VeModel weak_model = make_ve_model(weak, prepared.discs);
+  std::optional<VeModel> weak_model;
+  if (scene.weak_friction_factor != 1.0) {
+    DemSettings weak = scene.ve.dem;
+    weak.friction *= scene.weak_friction_factor;
+    weak_model = make_ve_model(weak, prepared.discs);
+  }
   auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
                                                 scene.weak_pstar_factor, scene.continue_trials);
-  if (scene.weak_friction_factor != 1.0) material->set_weak_model(weak_model);
+  if (weak_model) material->set_weak_model(*weak_model);
   return material;
 }
 

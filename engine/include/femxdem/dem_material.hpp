@@ -5,6 +5,7 @@
 // and returns its Love–Weber stress (symmetric part); commit() swaps in the
 // end state of the matching unperturbed trial, so no VE is computed twice.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "femxdem/fem/material.hpp"
@@ -31,10 +32,7 @@ class DemMaterial final : public fem::Material {
 
   // The model of the imperfection element's VEs, if it differs from the
   // others' (material.weak_friction_factor: a lower μ); before allocate().
-  void set_weak_model(VeModel weak) {
-    weak_model_ = std::move(weak);
-    has_weak_model_ = true;
-  }
+  void set_weak_model(VeModel weak) { weak_model_ = std::move(weak); }
 
   std::string name() const override { return "dem_ve"; }
   void allocate(const std::vector<fem::PointInfo>& points) override;
@@ -73,20 +71,19 @@ class DemMaterial final : public fem::Material {
     VeState state;
   };
   VeModel model_;
-  VeModel weak_model_;
-  bool has_weak_model_ = false;
+  std::optional<VeModel> weak_model_;
   std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
   const VeModel& model_of(std::size_t point) const {
-    return has_weak_model_ && weak_[point] ? weak_model_ : model_;
+    return weak_model_ && weak_[point] ? *weak_model_ : model_;
   }
   VeState prepared_;
   DriverSettings driver_;
   double weak_factor_;
   std::vector<VeState> committed_;
   std::vector<std::vector<TrialResult>> last_trials_;  // per point, the last batch's end states
-  // Continuing trials: each point's VE at the attempt's last iterate.
+  // Continuing trials: each point's VE at the attempt's last iterate (empty
+  // before the attempt's first advance).
   bool continue_ = false;
-  bool has_iterate_ = false;
   std::vector<TrialResult> iterate_;
   // Runs every request from its start state (the iterate or the committed
   // VE) into results; sigma and the stats as trial() documents.

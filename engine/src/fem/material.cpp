@@ -16,10 +16,14 @@ void Material::elastic_operator(std::span<Tangent4>) const {
   throw SimulationError("material '" + name() + "' has no elastic operator");
 }
 
-void Material::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
+std::vector<TrialRequest> point_requests(std::span<const Mat2> dF) {
   std::vector<TrialRequest> req(dF.size());
   for (std::size_t p = 0; p < dF.size(); ++p) req[p] = TrialRequest{static_cast<int>(p), dF[p]};
-  trial(req, sigma);
+  return req;
+}
+
+void Material::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
+  trial(point_requests(dF), sigma);
 }
 
 void Material::save(CheckpointWriter&) const {

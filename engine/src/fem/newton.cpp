@@ -254,7 +254,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         best_ratio = it.force_ratio;
         best_disp = it.disp_ratio;
         best_iteration = k;
-        best = sol;
+        if (!continuing) best = sol;  // a continued attempt hands back its last iterate
       } else if (ns.divergence_factor > 0 &&
                  it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio)) {
         std::ostringstream msg;

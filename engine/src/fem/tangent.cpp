@@ -139,10 +139,8 @@ void compute_operator(const TangentSettings& s, TangentState& t, Material& m,
       m.elastic_operator(C);
       return;
     case Operator::Analytic: {
-      std::vector<TrialRequest> req(n);
-      for (std::size_t p = 0; p < n; ++p) req[p] = TrialRequest{static_cast<int>(p), dF[p]};
       C.resize(n);
-      m.analytic_tangent(req, C);
+      m.analytic_tangent(point_requests(dF), C);
       return;
     }
   }

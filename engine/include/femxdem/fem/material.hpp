@@ -67,6 +67,9 @@ struct TrialRequest {
   Mat2 dF = Mat2::Zero();  // ΔF = ∂Δu/∂x_n (dimensionless)
 };
 
+// One request per point, in point order: {p, dF[p]}.
+std::vector<TrialRequest> point_requests(std::span<const Mat2> dF);
+
 class Material {
  public:
   virtual ~Material() = default;
