@@ -16,9 +16,9 @@
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/scene_reader.hpp"
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/reader.hpp"
+#include "femxdem/scene/registry.hpp"
 
 using namespace femxdem;
 
@@ -30,7 +30,7 @@ std::size_t bytes(const std::vector<T>& v) {
 }
 
 // Heap bytes of one VE copy (its arrays; the struct itself is small).
-std::size_t ve_bytes(const VeState& s) {
+std::size_t ve_bytes(const dem::VeState& s) {
   const auto& d = s.discs;
   const auto& b = s.bonds;
   const auto& c = s.contacts;
@@ -40,7 +40,7 @@ std::size_t ve_bytes(const VeState& s) {
          bytes(b.pstar) + bytes(b.strong) + bytes(b.broken) + bytes(b.broken_step) + bytes(c.i) +
          bytes(c.j) + bytes(c.shx) + bytes(c.shy) + bytes(c.bond) + bytes(c.active) + bytes(c.ft) +
          bytes(c.m) + bytes(c.fn) + bytes(c.bx) + bytes(c.by) + bytes(s.neighbor_ref.sx) +
-         bytes(s.neighbor_ref.sy) + sizeof(VeState);
+         bytes(s.neighbor_ref.sy) + sizeof(dem::VeState);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

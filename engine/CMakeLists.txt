@@ -3,6 +3,11 @@
 file(GLOB_RECURSE FEMXDEM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(femxdem_engine STATIC ${FEMXDEM_ENGINE_SOURCES})
 target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Internal headers (engine/src/<module>/*.hpp) are private to the library:
+# its tests reach them through femxdem_engine_internal, as Box2D's tests do.
+target_include_directories(femxdem_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+add_library(femxdem_engine_internal INTERFACE)
+target_include_directories(femxdem_engine_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # OpenMP threads the loops over elements and Gauss points (#pragma omp only,
 # no omp_* calls, so without it the engine is the same code on one thread:

@@ -6,9 +6,9 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "femxdem/dem/step.hpp"
+#include "femxdem/scene/ve_scene.hpp"
 #include "scene_input.hpp"
-#include "femxdem/ve_scene.hpp"
-#include "femxdem/ve_step.hpp"
 
 namespace femxdem::cli {
 namespace {
@@ -19,22 +19,22 @@ struct BenchResult {
   double contacts_per_second = 0;
 };
 
-BenchResult time_shearing(const VeModel& model, VeState state, const DriverSettings& driver,
-                          int steps) {
+BenchResult time_shearing(const dem::VeModel& model, dem::VeState state,
+                          const dem::DriverSettings& driver, int steps) {
   // Pure shear at the scene's inertial number: the VE deforms, contacts
   // open and close, bonds break, the neighbour list is rebuilt as it must.
   const double strain_per_step = driver.inertial_number * model.dt /
                                  (model.mean_diameter * std::sqrt(model.density / model.sigma3));
-  CellMotion motion;
+  dem::CellMotion motion;
   motion.E = Mat2::Identity();
   motion.E(0, 0) = 1.0 + strain_per_step;
   motion.E(1, 1) = 1.0 - strain_per_step;
-  VeWorkspace ws;
-  for (int k = 0; k < 200; ++k) ve_step(model, state, ws, motion);  // warm caches
+  dem::VeWorkspace ws;
+  for (int k = 0; k < 200; ++k) dem::ve_step(model, state, ws, motion);  // warm caches
   double pairs = 0, contacts = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
-    ve_step(model, state, ws, motion);
+    dem::ve_step(model, state, ws, motion);
     if ((k & 63) == 0) {
       pairs += 64.0 * static_cast<double>(state.contacts.size());
       double active = 0;
@@ -42,7 +42,8 @@ BenchResult time_shearing(const VeModel& model, VeState state, const DriverSetti
       contacts += 64.0 * active;
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {steps / seconds, pairs / seconds, contacts / seconds};
 }
 
@@ -57,10 +58,12 @@ int bench_dem_command(const BenchDemOptions& o) {
   VeScene scene = parse_ve_scene(loaded);
   const int discs = scene.packing.discs;
   std::fprintf(stderr, "bench dem: preparing the CGM2 VE with %d discs\n", discs);
-  const VeState prepared = make_ve_state(scene);
-  std::printf("# bench dem: %d discs, %zu bonds, %d timed steps, one thread, pure shear at I = %g\n",
-              discs, prepared.bonds.size(), o.steps, scene.driver.inertial_number);
-  std::printf("%-28s %14s %18s %18s\n", "contact law", "steps/s", "pair checks/s", "contact updates/s");
+  const dem::VeState prepared = make_ve_state(scene);
+  std::printf(
+      "# bench dem: %d discs, %zu bonds, %d timed steps, one thread, pure shear at I = %g\n", discs,
+      prepared.bonds.size(), o.steps, scene.driver.inertial_number);
+  std::printf("%-28s %14s %18s %18s\n", "contact law", "steps/s", "pair checks/s",
+              "contact updates/s");
   struct Variant {
     const char* name;
     bool rolling, bonds;
@@ -71,10 +74,10 @@ int bench_dem_command(const BenchDemOptions& o) {
                               {"full (rolling + bonds)", true, true}};
   BenchResult full;
   for (const auto& v : variants) {
-    DemSettings dem = scene.dem;
+    dem::DemSettings dem = scene.dem;
     dem.rolling = v.rolling;
     dem.bonds = v.bonds;
-    const VeModel model = make_ve_model(dem, prepared.discs);
+    const dem::VeModel model = dem::make_ve_model(dem, prepared.discs);
     const BenchResult r = time_shearing(model, prepared, scene.driver, o.steps);
     std::printf("%-28s %14.0f %18.3g %18.3g\n", v.name, r.steps_per_second, r.pairs_per_second,
                 r.contacts_per_second);

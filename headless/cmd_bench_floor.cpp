@@ -32,12 +32,12 @@
 #include <random>
 
 #include "commands.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/assembly.hpp"
 #include "femxdem/fem/kinematics.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/ve_scene.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/ve_scene.hpp"
 #include "scene_input.hpp"
 
 namespace femxdem::cli {
@@ -61,10 +61,10 @@ struct Answer {
   bool capped = false;
 };
 
-Answer answer(const VeModel& model, VeState st, const Mat2& dF, const DriverSettings& d,
-              VeState* end = nullptr) {
-  VeWorkspace ws;
-  const IncrementReport rep = apply_increment(model, st, ws, dF, d);
+Answer answer(const dem::VeModel& model, dem::VeState st, const Mat2& dF,
+              const dem::DriverSettings& d, dem::VeState* end = nullptr) {
+  dem::VeWorkspace ws;
+  const dem::IncrementReport rep = dem::apply_increment(model, st, ws, dF, d);
   Answer a{st.stress, rep.capped};
   if (end) *end = std::move(st);
   return a;
@@ -192,10 +192,10 @@ int bench_floor_command(const BenchFloorOptions& o) {
   VeScene scene = parse_ve_scene(loaded);
   std::fprintf(stderr, "bench floor: preparing %s (%d discs)\n", scene.name.c_str(),
                scene.packing.discs);
-  VeState state = make_ve_state(scene);
-  const VeModel model = make_ve_model(scene.dem, state.discs);
+  dem::VeState state = make_ve_state(scene);
+  const dem::VeModel model = dem::make_ve_model(scene.dem, state.discs);
   const double s3 = model.sigma3;
-  const DriverSettings& d = scene.driver;
+  const dem::DriverSettings& d = scene.driver;
 
   std::printf(
       "# bench floor: %s, %d discs, local damping %g, fixed relaxation %d steps, "
@@ -213,7 +213,7 @@ int bench_floor_command(const BenchFloorOptions& o) {
   dF(1, 1) = -o.step;
   const double dF_size = dF.norm();
   std::mt19937_64 gen(12345);
-  BiaxialSettings test = scene.test;
+  dem::BiaxialSettings test = scene.test;
   test.snapshot_strains.clear();
   const auto t0 = std::chrono::steady_clock::now();
   double reached = 0;
@@ -221,11 +221,11 @@ int bench_floor_command(const BenchFloorOptions& o) {
     const double target = eps_pct / 100;
     if (target > reached) {
       test.axial_strain = target;
-      run_ve_biaxial(model, state, d, test, {});
+      dem::run_ve_biaxial(model, state, d, test, {});
       reached = target;
     }
-    const BiaxialRow row = measure_row(model, state, 0);
-    VeState iterate;
+    const dem::BiaxialRow row = dem::measure_row(model, state, 0);
+    dem::VeState iterate;
     const Answer base = answer(model, state, dF, d, &iterate);
     int capped = base.capped ? 1 : 0, calls = 1;
     double r2 = 0, rmax = 0, c2 = 0, cmax = 0;

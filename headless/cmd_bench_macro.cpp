@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/macro_scene.hpp"
+#include "femxdem/scene/macro_scene.hpp"
 #include "scene_input.hpp"
 
 namespace femxdem::cli {
@@ -21,9 +21,10 @@ struct MacroTiming {
   int iterations = 0;
 };
 
-MacroTiming time_steps(const MacroScene& scene, const VeState& prepared, int threads, int steps) {
+MacroTiming time_steps(const MacroScene& scene, const dem::VeState& prepared, int threads,
+                       int steps) {
   omp_set_num_threads(threads);
-  const VeModel model = make_ve_model(scene.ve.dem, prepared.discs);
+  const dem::VeModel model = dem::make_ve_model(scene.ve.dem, prepared.discs);
   DemMaterial material(model, prepared, scene.ve.driver, scene.weak_pstar_factor,
                        scene.continue_trials);
   fem::BiaxialRun run = fem::biaxial_start(scene.config, material);
@@ -44,7 +45,7 @@ int bench_macro_command(const BenchMacroOptions& o) {
   const MacroScene scene = parse_macro_scene(load_scene_with_overrides(o.scene, {}, o.preset));
   if (!scene.uses_dem()) throw InputError("bench macro: scene " + o.scene + " has no DEM material");
   std::fprintf(stderr, "bench macro: preparing the VE of %s\n", scene.name.c_str());
-  const VeState prepared = make_ve_state(scene.ve);
+  const dem::VeState prepared = make_ve_state(scene.ve);
   const int points = 4 * scene.config.nx * scene.config.ny;
   std::printf("# bench macro: %s, %d x %d mesh, %d Gauss points, %zu-disc VEs, %d load steps\n",
               scene.name.c_str(), scene.config.nx, scene.config.ny, points, prepared.discs.size(),

@@ -14,9 +14,9 @@
 #include <fstream>
 
 #include "commands.hpp"
-#include "femxdem/atomic_file.hpp"
-#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
+#include "femxdem/run/checkpoint.hpp"
 #include "femxdem/tradeoff.hpp"
 #ifdef FEMXDEM_HAVE_OFFSCREEN
 #include "femxdem/offscreen/offscreen.hpp"

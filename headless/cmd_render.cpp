@@ -16,12 +16,12 @@
 #include <iterator>
 
 #include "commands.hpp"
-#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/run/checkpoint.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/registry.hpp"
 #include "frames.hpp"
 #include "run_folder.hpp"
 #include "scene_input.hpp"
@@ -54,7 +54,8 @@ LoadedScene checkpoint_scene(const CheckpointFile& ck, const RenderOptions& o) {
     return ok;
   };
   if (!o.scene.empty() || !o.sets.empty() || !o.preset.empty()) {
-    const LoadedScene l = load_scene_with_overrides(o.scene.empty() ? ck.scene_name : o.scene, o.sets, o.preset);
+    const LoadedScene l =
+        load_scene_with_overrides(o.scene.empty() ? ck.scene_name : o.scene, o.sets, o.preset);
     if (matches(l)) return l;
     throw InputError("checkpoint " + ck.path + ": written for another scene than " + l.where +
                      " (with the --set overrides given); render with the scene file and --set "
@@ -100,7 +101,8 @@ int render_command(const RenderOptions& o) {
   const LoadedScene loaded = checkpoint_scene(ck, o);
   const std::string kind = scene_kind(loaded.json, loaded.where);
   if (kind != "fem-biaxial")
-    throw InputError(loaded.where + ": kind = \"" + kind + "\"; checkpoints are of \"fem-biaxial\" scenes");
+    throw InputError(loaded.where + ": kind = \"" + kind +
+                     "\"; checkpoints are of \"fem-biaxial\" scenes");
 
 #ifndef FEMXDEM_HAVE_OFFSCREEN
   (void)layout;
@@ -140,8 +142,8 @@ int render_command(const RenderOptions& o) {
   std::string err;
   if (!offscreen::render_frame_png(set, layout.width, layout.height, path, &err))
     throw OutputError("render: cannot write " + path + ": " + err);
-  std::fprintf(stderr, "femxdem: step %lld, e11 = %.3f %%, %s\n", static_cast<long long>(s.step), s.eps11,
-               frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str());
+  std::fprintf(stderr, "femxdem: step %lld, e11 = %.3f %%, %s\n", static_cast<long long>(s.step),
+               s.eps11, frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str());
   std::printf("frame: %s\n", path.c_str());
   return 0;
 #endif

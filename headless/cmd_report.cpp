@@ -10,8 +10,8 @@
 
 #include "commands.hpp"
 #include "femxdem/analysis/run_data.hpp"
-#include "femxdem/atomic_file.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 #include "report.hpp"
 #include "run_folder.hpp"
 #ifdef FEMXDEM_HAVE_OFFSCREEN

@@ -7,10 +7,10 @@
 #include <utility>
 
 #include "commands.hpp"
-#include "femxdem/atomic_file.hpp"
+#include "femxdem/dem/packing_io.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/packing_io.hpp"
-#include "femxdem/ve_scene.hpp"
+#include "femxdem/io/atomic_file.hpp"
+#include "femxdem/scene/ve_scene.hpp"
 #include "progress.hpp"
 #include "run_folder.hpp"
 #include "scene_input.hpp"
@@ -37,29 +37,30 @@ int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
   }
   // The VE is made (a packing file read and checked) before the folder is
   // touched: a bad packing is bad input, and leaves nothing behind.
-  PreparationReport prep;
-  VeState state = make_ve_state(scene, &prep);
-  const VeModel model = make_ve_model(scene.dem, state.discs);
+  dem::PreparationReport prep;
+  dem::VeState state = make_ve_state(scene, &prep);
+  const dem::VeModel model = dem::make_ve_model(scene.dem, state.discs);
   if (prep.capped) {
-    std::fprintf(stderr, "femxdem: warning: an isotropic compression of the preparation stopped "
-                         "at ve.max_compression_steps before equilibrium\n");
+    std::fprintf(stderr,
+                 "femxdem: warning: an isotropic compression of the preparation stopped "
+                 "at ve.max_compression_steps before equilibrium\n");
   }
 
   RunFolder folder(out_dir, RunFolder::Start::Fresh, scene.name);
   return folder.run([&] {
     std::vector<std::string> rows;
-    std::vector<std::pair<double, VeState>> snapshots;
+    std::vector<std::pair<double, dem::VeState>> snapshots;
     Progress progress("biaxial");
-    BiaxialCallbacks cb;
-    cb.row = [&](const BiaxialRow& r) { rows.push_back(ve_csv_row(r)); };
-    cb.snapshot = [&](double eps, const VeState& st) { snapshots.emplace_back(eps, st); };
-    cb.progress = [&](double f, const BiaxialRow& r) {
+    dem::BiaxialCallbacks cb;
+    cb.row = [&](const dem::BiaxialRow& r) { rows.push_back(dem::ve_csv_row(r)); };
+    cb.snapshot = [&](double eps, const dem::VeState& st) { snapshots.emplace_back(eps, st); };
+    cb.progress = [&](double f, const dem::BiaxialRow& r) {
       char detail[96];
       std::snprintf(detail, sizeof detail, "eps=%.2f%% q/s3=%.3f", 100 * r.eps_axial,
                     r.q_over_sigma3);
       progress.update(f, detail);
     };
-    const int capped = run_ve_biaxial(model, state, scene.driver, scene.test, cb);
+    const int capped = dem::run_ve_biaxial(model, state, scene.driver, scene.test, cb);
     progress.finish();
 
     // Everything is computed: only now do the outputs appear.
@@ -68,7 +69,7 @@ int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
     fs::create_directories(fs::path(out_dir) / "snapshots", ec);
     if (ec) throw OutputError(out_dir + "/snapshots: cannot create the folder: " + ec.message());
     for (const auto& [eps, st] : snapshots) {
-      save_snapshot(st, (fs::path(out_dir) / "snapshots" / snapshot_name(eps)).string());
+      dem::save_snapshot(st, (fs::path(out_dir) / "snapshots" / snapshot_name(eps)).string());
     }
     {
       AtomicFile scene_copy((fs::path(out_dir) / "scene.json").string());
@@ -76,7 +77,7 @@ int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
       scene_copy.commit();
     }
     AtomicFile csv((fs::path(out_dir) / "ve.csv").string());
-    csv.stream() << ve_csv_header() << '\n';
+    csv.stream() << dem::ve_csv_header() << '\n';
     for (const auto& r : rows) csv.stream() << r << '\n';
     csv.commit();
 

@@ -9,13 +9,13 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "femxdem/atomic_file.hpp"
-#include "femxdem/checkpoint.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/macro_output.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/memory_budget.hpp"
+#include "femxdem/io/atomic_file.hpp"
+#include "femxdem/run/checkpoint.hpp"
+#include "femxdem/run/macro_output.hpp"
+#include "femxdem/run/memory_budget.hpp"
+#include "femxdem/scene/macro_scene.hpp"
 #include "frames.hpp"
 #include "newton_log.hpp"
 #include "progress.hpp"
@@ -80,7 +80,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
 
   std::fprintf(stderr, "femxdem: %s: %d x %d Q8 mesh, %d Gauss points, material %s\n",
                scene.name.c_str(), c.nx, c.ny, 4 * c.nx * c.ny, scene.material_type.c_str());
-  PreparationReport prep;
+  dem::PreparationReport prep;
   auto material = make_macro_material(scene, &prep);
   if (prep.capped) {
     std::fprintf(stderr,

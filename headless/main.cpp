@@ -9,8 +9,8 @@
 
 #include "commands.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/presets.hpp"
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/presets.hpp"
+#include "femxdem/scene/registry.hpp"
 
 int main(int argc, char** argv) {
   using namespace femxdem;

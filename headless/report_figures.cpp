@@ -6,8 +6,8 @@
 #include <set>
 
 #include "femxdem/analysis/fragments.hpp"
+#include "femxdem/dem/packing_io.hpp"
 #include "femxdem/frame/analysis_views.hpp"
-#include "femxdem/packing_io.hpp"
 #include "report.hpp"
 
 namespace femxdem::cli {
@@ -478,7 +478,7 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
               message_panel("no snapshot " + where + fmt(" at e11 %.2f %%", 100 * t)));
           continue;
         }
-        const VeState st = load_snapshot(pick->file);
+        const dem::VeState st = dem::load_snapshot(pick->file);
         const std::string point = el(pick->element - 1) + " gp" + std::to_string(pick->gp);
         const std::string title =
             point + (in ? " band " : " outside ") + fmt("%.2f %%", 100 * pick->eps11);

@@ -1,8 +1,8 @@
 #include "scene_input.hpp"
 
 #include "femxdem/error.hpp"
-#include "femxdem/presets.hpp"
-#include "femxdem/scene_reader.hpp"
+#include "femxdem/scene/presets.hpp"
+#include "femxdem/scene/reader.hpp"
 
 namespace femxdem::cli {
 

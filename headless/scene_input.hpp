@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/registry.hpp"
 
 namespace femxdem::cli {
 

@@ -5,7 +5,7 @@ target_link_libraries(femxdem_catch_main PUBLIC Catch2::Catch2)
 
 file(GLOB FEMXDEM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(femxdem_unit_tests ${FEMXDEM_UNIT_TESTS})
-target_link_libraries(femxdem_unit_tests PRIVATE femxdem_engine femxdem_catch_main)
+target_link_libraries(femxdem_unit_tests PRIVATE femxdem_engine femxdem_engine_internal femxdem_catch_main)
 target_compile_definitions(femxdem_unit_tests PRIVATE FEMXDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(femxdem_unit_tests PROPERTIES TIMEOUT 600)
 

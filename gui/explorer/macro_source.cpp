@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "femxdem/error.hpp"
-#include "femxdem/presets.hpp"
+#include "femxdem/scene/presets.hpp"
 
 namespace femxdem::explorer {
 

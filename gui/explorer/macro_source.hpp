@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "femxdem/fem/biaxial.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/registry.hpp"
 #include "sim_source.hpp"
 
 namespace femxdem::explorer {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "femxdem/presets.hpp"
+#include "femxdem/scene/presets.hpp"
 
 namespace femxdem::explorer {
 

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/registry.hpp"
 #include "fuzz.hpp"
 
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "analysis_overlay.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/frame/analysis_views.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "macro_source.hpp"

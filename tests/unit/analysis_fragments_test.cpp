@@ -13,8 +13,8 @@ namespace {
 
 // Meso-grain 0: discs 0-1-2-3-4 in a chain plus 1-3 (a loop 1-2-3); meso-grain
 // 1: discs 6-7; disc 5 alone. Strong bonds inside grains, a weak bond 4-5.
-VeState graph() {
-  VeState st;
+dem::VeState graph() {
+  dem::VeState st;
   st.discs.resize(8);
   st.discs.cluster = {0, 0, 0, 0, 0, -1, 1, 1};
   auto strong = [&](int i, int j) { st.bonds.push(i, j, 2.0, true); };
@@ -28,7 +28,7 @@ VeState graph() {
   return st;
 }
 
-void break_bond(VeState& st, int i, int j) {
+void break_bond(dem::VeState& st, int i, int j) {
   for (std::size_t k = 0; k < st.bonds.size(); ++k)
     if (st.bonds.i[k] == i && st.bonds.j[k] == j) st.bonds.broken[k] = 1;
 }
@@ -36,7 +36,7 @@ void break_bond(VeState& st, int i, int j) {
 }  // namespace
 
 TEST_CASE("fragment identities stay stable while bonds break", "[analysis][fragments]") {
-  VeState st = graph();
+  dem::VeState st = graph();
   const auto id0 = fragment_identity(st);
   CHECK(id0 == std::vector<std::int32_t>{0, 0, 0, 0, 0, -1, 6, 6});
   FragmentCensus c = census(id0, st.discs.cluster);

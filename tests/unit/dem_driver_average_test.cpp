@@ -3,49 +3,49 @@
 #include <catch2/catch.hpp>
 
 #include "dem_test_helpers.hpp"
+#include "femxdem/dem/driver.hpp"
+#include "femxdem/dem/prepare.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/scene_registry.hpp"
-#include "femxdem/ve_driver.hpp"
-#include "femxdem/ve_prepare.hpp"
-#include "femxdem/ve_scene.hpp"
+#include "femxdem/scene/registry.hpp"
+#include "femxdem/scene/ve_scene.hpp"
 
 using namespace femxdem;
 using namespace dem_test;
 
 TEST_CASE("the averaged stress is the mean of the last relaxation steps", "[dem][driver]") {
-  PackingSettings packing;
+  dem::PackingSettings packing;
   packing.discs = 60;
   packing.seed = 3;
-  BondSettings bonds;
+  dem::BondSettings bonds;
   bonds.clusters = 2;
   bonds.cluster_size = 8;
-  DemSettings dem;
-  DriverSettings driver;
-  const VeState prepared = prepare_ve(packing, bonds, dem, driver);
-  const VeModel model = make_ve_model(dem, prepared.discs);
+  dem::DemSettings dem;
+  dem::DriverSettings driver;
+  const dem::VeState prepared = dem::prepare_ve(packing, bonds, dem, driver);
+  const dem::VeModel model = dem::make_ve_model(dem, prepared.discs);
   const Mat2 dF = mat(-2e-3, 5e-4, 0.0, 1e-3);
 
   driver.check_every = 50;
   driver.fixed_relax_steps = 200;
   driver.average_last_steps = 0;
-  VeState plain = prepared;
-  VeWorkspace ws_plain;
-  apply_increment(model, plain, ws_plain, dF, driver);
+  dem::VeState plain = prepared;
+  dem::VeWorkspace ws_plain;
+  dem::apply_increment(model, plain, ws_plain, dF, driver);
 
   driver.average_last_steps = 50;
-  VeState averaged = prepared;
-  VeWorkspace ws_avg;
-  apply_increment(model, averaged, ws_avg, dF, driver);
+  dem::VeState averaged = prepared;
+  dem::VeWorkspace ws_avg;
+  dem::apply_increment(model, averaged, ws_avg, dF, driver);
 
   // The same increment stopped 50 steps early, then those 50 steps by hand.
   driver.average_last_steps = 0;
   driver.fixed_relax_steps = 150;
-  VeState by_hand = prepared;
-  VeWorkspace ws_hand;
-  apply_increment(model, by_hand, ws_hand, dF, driver);
+  dem::VeState by_hand = prepared;
+  dem::VeWorkspace ws_hand;
+  dem::apply_increment(model, by_hand, ws_hand, dF, driver);
   Mat2 sum = Mat2::Zero();
   for (int k = 0; k < 50; ++k) {
-    ve_step(model, by_hand, ws_hand, CellMotion{});
+    dem::ve_step(model, by_hand, ws_hand, dem::CellMotion{});
     sum += by_hand.stress;
   }
   const Mat2 mean = sum / 50.0;

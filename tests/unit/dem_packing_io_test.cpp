@@ -1,16 +1,16 @@
 // Plain-text packing files: exact round trip, and malformed files rejected
 // with an InputError naming the line and the problem.
-#include <catch2/catch.hpp>
+#include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "dem_test_helpers.hpp"
+#include "femxdem/dem/packing_io.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/packing_io.hpp"
 #include "femxdem/rng.hpp"
 
 using namespace femxdem;
@@ -23,8 +23,8 @@ namespace {
 struct TempDir {
   std::filesystem::path path;
   TempDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("femxdem_dem_io_" + std::to_string(::getpid()));
+    path =
+        std::filesystem::temp_directory_path() / ("femxdem_dem_io_" + std::to_string(::getpid()));
     std::filesystem::create_directories(path);
   }
   ~TempDir() {
@@ -43,7 +43,7 @@ std::string write(const TempDir& dir, const std::string& name, const std::string
 // The message of the InputError thrown by load_packing, or a marker.
 std::string load_error(const std::string& path) {
   try {
-    load_packing(path);
+    dem::load_packing(path);
   } catch (const InputError& e) {
     return e.what();
   } catch (const std::exception& e) {
@@ -54,16 +54,16 @@ std::string load_error(const std::string& path) {
 
 const char* const kHeader = "# femxdem packing v1\n";
 // Lines 2.. of a valid file (line numbers in comments).
-const char* const kCell = "cell 0.004 0 0 0.004\n";       // 2
+const char* const kCell = "cell 0.004 0 0 0.004\n";  // 2
 const char* const kDiscs =
-    "discs 3\n"                                            // 3
-    "0.001 0.001 0.0005 -1\n"                              // 4
-    "0.002 0.001 0.0005 0\n"                               // 5
-    "0.003 0.003 0.0005 0\n";                              // 6
+    "discs 3\n"                // 3
+    "0.001 0.001 0.0005 -1\n"  // 4
+    "0.002 0.001 0.0005 0\n"   // 5
+    "0.003 0.003 0.0005 0\n";  // 6
 const char* const kBonds =
-    "bonds 2\n"                                            // 7
-    "0 1 0.5 weak intact\n"                                // 8
-    "1 2 2 strong broken\n";                               // 9
+    "bonds 2\n"               // 7
+    "0 1 0.5 weak intact\n"   // 8
+    "1 2 2 strong broken\n";  // 9
 
 }  // namespace
 
@@ -73,7 +73,7 @@ TEST_CASE("save_packing / load_packing round trip", "[dem][io]") {
   // meso-grains, and bonds of every class, state and an odd p*.
   const Mat2 h = mat(7.123456789e-3, 2.5e-3, -0.3e-3, 6.1e-3);
   Rng rng(5);
-  VeState st;
+  dem::VeState st;
   st.h = h;
   const std::size_t n = 40;
   st.discs.resize(n);
@@ -91,8 +91,8 @@ TEST_CASE("save_packing / load_packing round trip", "[dem][io]") {
   st.bonds.broken[1] = 1;
   st.bonds.broken[4] = 1;
   const std::string path = dir.file("round.txt");
-  save_packing(st, path);
-  const VeState back = load_packing(path);
+  dem::save_packing(st, path);
+  const dem::VeState back = dem::load_packing(path);
 
   CHECK(same_bits(back.h, st.h));  // 17 significant digits: exact
   CHECK(same_bits(back.h_origin, st.h));
@@ -129,9 +129,8 @@ TEST_CASE("save_packing / load_packing round trip", "[dem][io]") {
 
 TEST_CASE("a valid hand-written packing loads", "[dem][io]") {
   TempDir dir;
-  const std::string p =
-      write(dir, "ok.txt", std::string(kHeader) + kCell + kDiscs + kBonds);
-  const VeState st = load_packing(p);
+  const std::string p = write(dir, "ok.txt", std::string(kHeader) + kCell + kDiscs + kBonds);
+  const dem::VeState st = dem::load_packing(p);
   REQUIRE(st.discs.size() == 3);
   CHECK(st.discs.sx[1] == Approx(0.5).epsilon(1e-15));
   CHECK(st.discs.sy[2] == Approx(0.75).epsilon(1e-15));
@@ -145,8 +144,7 @@ TEST_CASE("a valid hand-written packing loads", "[dem][io]") {
   CHECK(st.bonds.broken[1] == 1);
 }
 
-TEST_CASE("malformed packing files throw InputError naming the line and the problem",
-          "[dem][io]") {
+TEST_CASE("malformed packing files throw InputError naming the line and the problem", "[dem][io]") {
   TempDir dir;
   struct Case {
     const char* name;
@@ -216,8 +214,7 @@ TEST_CASE("malformed packing files throw InputError naming the line and the prob
   }
 }
 
-TEST_CASE("a packing line with trailing garbage or a fractional count is rejected",
-          "[dem][io]") {
+TEST_CASE("a packing line with trailing garbage or a fractional count is rejected", "[dem][io]") {
   // "discs 3.5" is read today as 3 discs (and ".5" ignored); a disc or bond
   // line with an extra field is accepted silently. Such a file was not
   // written by save_packing and its meaning is ambiguous: reject it.
@@ -231,12 +228,10 @@ TEST_CASE("a packing line with trailing garbage or a fractional count is rejecte
   const std::vector<Case> cases = {
       {"fractional disc count", H + C + "discs 3.5\n" + D.substr(D.find('\n') + 1) + B, ":3:"},
       {"extra field on a disc line",
-       H + C + "discs 3\n0.001 0.001 0.0005 -1 7\n0.002 0.001 0.0005 0\n0.003 0.003 0.0005 0\n" +
-           B,
+       H + C + "discs 3\n0.001 0.001 0.0005 -1 7\n0.002 0.001 0.0005 0\n0.003 0.003 0.0005 0\n" + B,
        ":4:"},
       {"fractional cluster id",
-       H + C + "discs 3\n0.001 0.001 0.0005 -1\n0.002 0.001 0.0005 0.5\n0.003 0.003 0.0005 0\n" +
-           B,
+       H + C + "discs 3\n0.001 0.001 0.0005 -1\n0.002 0.001 0.0005 0.5\n0.003 0.003 0.0005 0\n" + B,
        ":5:"},
       {"extra field on a bond line", H + C + D + "bonds 1\n0 1 0.5 weak intact yes\n", ":8:"},
       {"extra number on the cell line", H + "cell 0.004 0 0 0.004 1\n" + D + B, ":2:"},

@@ -1,18 +1,17 @@
 // The periodic cell: contacts through edges and corners with the right image,
 // nearest images in strongly sheared cells (against a brute-force search),
 // the Love–Weber stress, and objectivity under a rigid rotation of the cell.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <tuple>
 
 #include "dem_test_helpers.hpp"
+#include "femxdem/dem/driver.hpp"
+#include "femxdem/dem/measures.hpp"
+#include "femxdem/dem/prepare.hpp"
 #include "femxdem/rng.hpp"
-#include "femxdem/ve_driver.hpp"
-#include "femxdem/ve_measures.hpp"
-#include "femxdem/ve_prepare.hpp"
 
 using namespace femxdem;
 using namespace dem_test;
@@ -39,7 +38,7 @@ TEST_CASE("two discs touching through an edge or a corner of the cell", "[dem][p
   const double phi = deg * pi / 180;
   const Vec2 n(std::cos(phi), std::sin(phi));
   const Vec2 b = (2 * r - overlap) * n;  // real branch vector i → j
-  VeState st = make_state(h, {{0, 0, r}, {0, 0, r}});
+  dem::VeState st = make_state(h, {{0, 0, r}, {0, 0, r}});
   const Vec2 sj_unwrapped = Vec2(sxi, syi) + h.inverse() * b;
   const Vec2 sj(sj_unwrapped.x() - std::floor(sj_unwrapped.x()),
                 sj_unwrapped.y() - std::floor(sj_unwrapped.y()));
@@ -49,9 +48,9 @@ TEST_CASE("two discs touching through an edge or a corner of the cell", "[dem][p
   const int shy = static_cast<int>(std::lround(sj_unwrapped.y() - sj.y()));
   REQUIRE((shx != 0 || shy != 0));  // the contact really goes through the boundary
 
-  const VeModel model = make_ve_model(DemSettings{}, st.discs);
+  const dem::VeModel model = dem::make_ve_model(dem::DemSettings{}, st.discs);
   rebuild(model, st);
-  compute_forces(model, st, false);
+  dem::compute_forces(model, st, false);
   const int k = find_contact(st, 0, 1);
   REQUIRE(k >= 0);
   REQUIRE(active_contacts(st) == 1);
@@ -88,12 +87,12 @@ struct Image {
 };
 
 // Nearest image of j seen from i, by brute force over images −3..3.
-Image brute_force_image(const VeState& st, std::size_t i, std::size_t j) {
+Image brute_force_image(const dem::VeState& st, std::size_t i, std::size_t j) {
   Image best;
   for (int kx = -3; kx <= 3; ++kx)
     for (int ky = -3; ky <= 3; ++ky) {
-      const Vec2 b = st.h * Vec2(st.discs.sx[j] + kx - st.discs.sx[i],
-                                 st.discs.sy[j] + ky - st.discs.sy[i]);
+      const Vec2 b =
+          st.h * Vec2(st.discs.sx[j] + kx - st.discs.sx[i], st.discs.sy[j] + ky - st.discs.sy[i]);
       if (b.norm() < best.dist) best = {b.norm(), kx, ky};
     }
   return best;
@@ -102,10 +101,10 @@ Image brute_force_image(const VeState& st, std::size_t i, std::size_t j) {
 // Random discs (r ∈ [0.4, 0.6] mm) in cell h, each overlapping any other by
 // less than 0.3 of the smaller radius (brute-force images), at a packing
 // fraction high enough for many contacts.
-VeState random_discs(const Mat2& h, std::uint64_t seed, double fraction) {
+dem::VeState random_discs(const Mat2& h, std::uint64_t seed, double fraction) {
   Rng rng(seed);
   const double area = std::fabs(h.determinant());
-  VeState st;
+  dem::VeState st;
   st.h = st.h_origin = h;
   double solid = 0;
   int attempts = 0;
@@ -129,7 +128,7 @@ VeState random_discs(const Mat2& h, std::uint64_t seed, double fraction) {
       st.discs.resize(n);
     }
   }
-  assign_disc_masses(st.discs, 2650);
+  dem::assign_disc_masses(st.discs, 2650);
   return st;
 }
 
@@ -140,15 +139,15 @@ TEST_CASE("nearest images in a strongly sheared cell match a brute-force search"
   const double L = 15e-3;
   // h = L·[[1, γ], [β, 1]]: shears up to γ = 2.7, tilted bases too. The
   // thinnest width here is 0.26·L = 3.9 mm > 2·cut-off = 2.7 mm.
-  const auto [gamma, beta] = GENERATE(table<double, double>({
-      {1.5, 0.0}, {-2.2, 0.0}, {2.7, 0.1}, {1.5, -0.4}, {0.0, 0.0}}));
+  const auto [gamma, beta] = GENERATE(
+      table<double, double>({{1.5, 0.0}, {-2.2, 0.0}, {2.7, 0.1}, {1.5, -0.4}, {0.0, 0.0}}));
   const Mat2 h = L * mat(1.0, gamma, beta, 1.0);
   CAPTURE(gamma, beta);
-  VeState st = random_discs(h, 7, 0.62);
+  dem::VeState st = random_discs(h, 7, 0.62);
   const std::size_t n = st.discs.size();
-  const VeModel model = make_ve_model(DemSettings{}, st.discs);
+  const dem::VeModel model = dem::make_ve_model(dem::DemSettings{}, st.discs);
   rebuild(model, st);
-  compute_forces(model, st, false);
+  dem::compute_forces(model, st, false);
 
   // Brute force: touching pairs and pairs within r_i + r_j + skin.
   std::map<std::pair<int, int>, Image> touching;
@@ -172,7 +171,7 @@ TEST_CASE("nearest images in a strongly sheared cell match a brute-force search"
     }
   sigma /= st.area();
   INFO(n << " discs, " << touching.size() << " touching pairs");
-  REQUIRE(2 * touching.size() > n);  // many contacts (coordination > 1)
+  REQUIRE(2 * touching.size() > n);          // many contacts (coordination > 1)
   CHECK(listed_within_skin == within_skin);  // the neighbour list is complete
   CHECK(active_contacts(st) == static_cast<int>(touching.size()));
   int matched = 0;
@@ -207,12 +206,12 @@ TEST_CASE("Love-Weber stress of a hand-computable configuration", "[dem][periodi
   const Mat2 h = mat(6e-3, 0, 0, 4e-3);
   const double d1 = 0.9e-3 - 2e-6, d2 = 1.1e-3 - 1e-6;
   const double c60 = 0.5, s60 = std::sqrt(3.0) / 2;
-  VeState st = make_state(h, {{3e-3, 2e-3, 0.5e-3},
-                              {3e-3 + d1, 2e-3, 0.4e-3},
-                              {3e-3 + d2 * c60, 2e-3 + d2 * s60, 0.6e-3}});
-  DemSettings s;
+  dem::VeState st = make_state(h, {{3e-3, 2e-3, 0.5e-3},
+                                   {3e-3 + d1, 2e-3, 0.4e-3},
+                                   {3e-3 + d2 * c60, 2e-3 + d2 * s60, 0.6e-3}});
+  dem::DemSettings s;
   s.stiffness_level = kn / s.sigma3;
-  const VeModel model = make_ve_model(s, st.discs);
+  const dem::VeModel model = dem::make_ve_model(s, st.discs);
   REQUIRE(model.contact.kn == kn);
   rebuild(model, st);
   const int k01 = find_contact(st, 0, 1), k02 = find_contact(st, 0, 2);
@@ -220,7 +219,7 @@ TEST_CASE("Love-Weber stress of a hand-computable configuration", "[dem][periodi
   REQUIRE(k02 >= 0);
   st.contacts.active[k01] = 1;
   st.contacts.ft[k01] = 30.0;
-  compute_forces(model, st, false);
+  dem::compute_forces(model, st, false);
   REQUIRE(active_contacts(st) == 2);  // 1–2 are listed (13 µm gap) but do not touch
 
   // By hand, A = 24e-6 m², fn01 = 200, fn02 = 100:
@@ -249,12 +248,13 @@ namespace {
 
 // Rotates the cell by θ with apply_increment (ΔF = R(θ) − I) and checks that
 // every contact keeps its forces and the stress turns as R σ Rᵀ.
-void check_rigid_rotation(const VeModel& model, VeState st, const DriverSettings& driver,
-                          double theta, double rel_tol) {
-  VeWorkspace ws;
-  const VeState before = st;
+void check_rigid_rotation(const dem::VeModel& model, dem::VeState st,
+                          const dem::DriverSettings& driver, double theta, double rel_tol) {
+  dem::VeWorkspace ws;
+  const dem::VeState before = st;
   const Mat2 R = rotation(theta);
-  const IncrementReport rep = apply_increment(model, st, ws, R - Mat2::Identity(), driver);
+  const dem::IncrementReport rep =
+      dem::apply_increment(model, st, ws, R - Mat2::Identity(), driver);
   CHECK_FALSE(rep.capped);
   CHECK((st.h - R * before.h).norm() <= 1e-15 * before.h.norm());
   double fn_max = 0;
@@ -295,17 +295,17 @@ TEST_CASE("a rigid rotation of an equilibrated lattice loads no contact", "[dem]
   // exact equilibrium (inversion symmetry of a Bravais lattice), so the
   // rotation is the only thing happening.
   const double r = 0.5e-3;
-  VeState st = hex_lattice(6, 6, 2 * r * (1 - 2e-4), r);
-  DemSettings s;
+  dem::VeState st = hex_lattice(6, 6, 2 * r * (1 - 2e-4), r);
+  dem::DemSettings s;
   s.bonds = false;
-  const VeModel model = make_ve_model(s, st.discs);
-  VeWorkspace ws;
-  rebuild_neighbors(model, st, ws);
-  DriverSettings driver;
+  const dem::VeModel model = dem::make_ve_model(s, st.discs);
+  dem::VeWorkspace ws;
+  dem::rebuild_neighbors(model, st, ws);
+  dem::DriverSettings driver;
   Mat2 strain = Mat2::Zero();
   strain(0, 0) = -1e-4;
   strain(1, 1) = 4e-5;
-  apply_increment(model, st, ws, strain, driver);
+  dem::apply_increment(model, st, ws, strain, driver);
   double ft_max = 0;
   for (double f : st.contacts.ft) ft_max = std::max(ft_max, std::fabs(f));
   REQUIRE(ft_max > 0);  // the test really involves tangential forces
@@ -321,27 +321,27 @@ TEST_CASE("a rigid rotation of an equilibrated lattice loads no contact", "[dem]
 }
 
 TEST_CASE("a rigid rotation of a prepared packing loads no contact", "[dem][periodic]") {
-  PackingSettings packing;
+  dem::PackingSettings packing;
   packing.discs = 120;
   packing.seed = 3;
-  BondSettings bonds;
+  dem::BondSettings bonds;
   bonds.clusters = 4;
   bonds.cluster_size = 10;
-  DemSettings dem;
-  DriverSettings driver;
-  VeState st = prepare_ve(packing, bonds, dem, driver);
-  const VeModel model = make_ve_model(dem, st.discs);
+  dem::DemSettings dem;
+  dem::DriverSettings driver;
+  dem::VeState st = dem::prepare_ve(packing, bonds, dem, driver);
+  const dem::VeModel model = dem::make_ve_model(dem, st.discs);
   // Settle further so the packing is at rest (unbalanced ratio ≤ 1e-6): the
   // residual motion of a packing relaxed only to 1e-2 changes the forces by
   // ~1e-3 during the ramp by itself (with or without rotation), which is not
   // what is tested here.
-  DriverSettings tight = driver;
+  dem::DriverSettings tight = driver;
   tight.max_unbalanced = 1e-6;
   tight.max_stress_change = 1e-9;
   tight.max_relax_steps = 200000;
-  VeWorkspace ws;
-  StressControl none;
-  const IncrementReport settle = relax_to_stress(model, st, ws, tight, none, 200000);
+  dem::VeWorkspace ws;
+  dem::StressControl none;
+  const dem::IncrementReport settle = dem::relax_to_stress(model, st, ws, tight, none, 200000);
   INFO("settled: unbalanced " << settle.unbalanced << " after " << settle.relax_steps);
   driver.inertial_number = 1e-2;
   // Relative 1e-6 of the largest contact force: the leftover unbalanced

@@ -2,30 +2,29 @@
 // contacts present, meso-grain layout of CGM2, uniform layouts of CGM1/CGM3,
 // and reproducibility from the seed.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "dem_test_helpers.hpp"
-#include "femxdem/ve_measures.hpp"
-#include "femxdem/ve_prepare.hpp"
+#include "femxdem/dem/measures.hpp"
+#include "femxdem/dem/prepare.hpp"
 
 using namespace femxdem;
 using namespace dem_test;
 
 namespace {
 
-PackingSettings small_packing(std::uint64_t seed) {
-  PackingSettings p;
+dem::PackingSettings small_packing(std::uint64_t seed) {
+  dem::PackingSettings p;
   p.discs = 120;  // ~0.2 s per preparation
   p.seed = seed;
   return p;
 }
 
-BondSettings grains(int clusters, int size, int max_weak) {
-  BondSettings b;
-  b.layout = BondLayout::meso_grains;
+dem::BondSettings grains(int clusters, int size, int max_weak) {
+  dem::BondSettings b;
+  b.layout = dem::BondLayout::meso_grains;
   b.clusters = clusters;
   b.cluster_size = size;
   b.max_weak_in_cluster = max_weak;
@@ -34,7 +33,8 @@ BondSettings grains(int clusters, int size, int max_weak) {
 
 // The isotropic state reached: σ = −σ3·I within the servo tolerance (5e-3
 // of σ3 by default), checked against 1% of σ3 as required.
-void check_isotropic(const VeState& st, const DemSettings& dem, const PreparationReport& rep) {
+void check_isotropic(const dem::VeState& st, const dem::DemSettings& dem,
+                     const dem::PreparationReport& rep) {
   CHECK_FALSE(rep.capped);
   const double s3 = dem.sigma3;
   CAPTURE(st.stress(0, 0) / s3, st.stress(1, 1) / s3, st.stress(0, 1) / s3);
@@ -55,7 +55,7 @@ void check_isotropic(const VeState& st, const DemSettings& dem, const Preparatio
 // Every bond joins discs that were touching when it was made: an intact
 // bond's overlap is > −|fn0|/kn = −p*·ā/κ (else ζ ≥ 0 would have broken it),
 // and the pair is listed with that bond.
-void check_bonds_on_contacts(const VeState& st, const DemSettings& dem) {
+void check_bonds_on_contacts(const dem::VeState& st, const dem::DemSettings& dem) {
   const double abar = mean_diameter(st.discs);
   for (std::size_t k = 0; k < st.bonds.size(); ++k) {
     const int i = st.bonds.i[k], j = st.bonds.j[k];
@@ -80,10 +80,10 @@ TEST_CASE("prepare_ve: CGM2 meso-grains reach sigma3 with the asked layout", "[d
   const std::uint64_t seed = GENERATE(1, 3, 5);
   const int clusters = 4, size = 10, max_weak = 2;
   CAPTURE(seed);
-  DemSettings dem;
-  PreparationReport rep;
-  const VeState st = prepare_ve(small_packing(seed), grains(clusters, size, max_weak), dem,
-                                DriverSettings{}, &rep);
+  dem::DemSettings dem;
+  dem::PreparationReport rep;
+  const dem::VeState st = dem::prepare_ve(small_packing(seed), grains(clusters, size, max_weak),
+                                          dem, dem::DriverSettings{}, &rep);
   check_isotropic(st, dem, rep);
   check_bonds_on_contacts(st, dem);
   CHECK(rep.bonds == static_cast<int>(st.bonds.size()));
@@ -110,7 +110,7 @@ TEST_CASE("prepare_ve: CGM2 meso-grains reach sigma3 with the asked layout", "[d
     const int cj = st.discs.cluster[static_cast<std::size_t>(st.bonds.j[k])];
     const bool inside = ci >= 0 && ci == cj;
     INFO("bond " << st.bonds.i[k] << "-" << st.bonds.j[k] << " clusters " << ci << "," << cj);
-    CHECK(bond_is_intra(st, k) == inside);
+    CHECK(dem::bond_is_intra(st, k) == inside);
     CHECK(st.bonds.pstar[k] == (st.bonds.strong[k] ? 2.0 : 0.5));
     if (st.bonds.strong[k]) CHECK(inside);
     if (inside && !st.bonds.strong[k]) ++weak_inside[ci];
@@ -120,24 +120,24 @@ TEST_CASE("prepare_ve: CGM2 meso-grains reach sigma3 with the asked layout", "[d
     CHECK(n <= max_weak);
   }
   // Each meso-grain is initially one piece through its strong bonds.
-  const Fragmentation f = fragmentation(st);
+  const dem::Fragmentation f = dem::fragmentation(st);
   CHECK(f.meso_grains == clusters);
   CHECK(f.fragments == clusters);
   CHECK(f.released == 0);
   // No bond broke during the second (isotropic) compression.
-  const ContactCounts n = count_contacts(st);
+  const dem::ContactCounts n = dem::count_contacts(st);
   CHECK(n.broken_inter + n.broken_intra == 0);
 }
 
 TEST_CASE("prepare_ve: CGM1 all weak, CGM3 all strong", "[dem][prepare]") {
-  const auto [layout, strong, pstar] = GENERATE(table<BondLayout, int, double>({
-      {BondLayout::uniform_weak, 0, 0.5}, {BondLayout::uniform_strong, 1, 2.0}}));
+  const auto [layout, strong, pstar] = GENERATE(table<dem::BondLayout, int, double>(
+      {{dem::BondLayout::uniform_weak, 0, 0.5}, {dem::BondLayout::uniform_strong, 1, 2.0}}));
   CAPTURE(static_cast<int>(layout));
-  BondSettings b;
+  dem::BondSettings b;
   b.layout = layout;
-  DemSettings dem;
-  PreparationReport rep;
-  const VeState st = prepare_ve(small_packing(11), b, dem, DriverSettings{}, &rep);
+  dem::DemSettings dem;
+  dem::PreparationReport rep;
+  const dem::VeState st = dem::prepare_ve(small_packing(11), b, dem, dem::DriverSettings{}, &rep);
   check_isotropic(st, dem, rep);
   check_bonds_on_contacts(st, dem);
   REQUIRE(st.bonds.size() > 0);
@@ -148,7 +148,7 @@ TEST_CASE("prepare_ve: CGM1 all weak, CGM3 all strong", "[dem][prepare]") {
     CHECK(st.bonds.broken[k] == 0);
   }
   for (int c : st.discs.cluster) REQUIRE(c == -1);  // no meso-grains
-  const Fragmentation f = fragmentation(st);
+  const dem::Fragmentation f = dem::fragmentation(st);
   CHECK(f.meso_grains == 0);
   CHECK(f.fragments == 0);
 }
@@ -157,19 +157,19 @@ TEST_CASE("assign_bonds bonds exactly the touching pairs", "[dem][prepare]") {
   // Five discs in a row: 0–1 and 1–2 overlap, 2–3 is within the skin but
   // apart, 3–4 far apart. Only the touching pairs get bonds.
   const double r = 0.5e-3;
-  VeState st = make_state(mat(10e-3, 0, 0, 5e-3), {{1e-3, 2.5e-3, r},
-                                                   {2e-3 - 1e-6, 2.5e-3, r},
-                                                   {3e-3 - 2e-6, 2.5e-3, r},
-                                                   {4e-3 + 5e-5, 2.5e-3, r},
-                                                   {7e-3, 2.5e-3, r}});
-  const VeModel model = make_ve_model(DemSettings{}, st.discs);
+  dem::VeState st = make_state(mat(10e-3, 0, 0, 5e-3), {{1e-3, 2.5e-3, r},
+                                                        {2e-3 - 1e-6, 2.5e-3, r},
+                                                        {3e-3 - 2e-6, 2.5e-3, r},
+                                                        {4e-3 + 5e-5, 2.5e-3, r},
+                                                        {7e-3, 2.5e-3, r}});
+  const dem::VeModel model = dem::make_ve_model(dem::DemSettings{}, st.discs);
   rebuild(model, st);
-  compute_forces(model, st, false);
+  dem::compute_forces(model, st, false);
   REQUIRE(find_contact(st, 2, 3) >= 0);  // listed candidate
   Rng rng(1);
-  BondSettings b;
-  b.layout = GENERATE(BondLayout::uniform_weak, BondLayout::uniform_strong);
-  assign_bonds(st, b, rng);
+  dem::BondSettings b;
+  b.layout = GENERATE(dem::BondLayout::uniform_weak, dem::BondLayout::uniform_strong);
+  dem::assign_bonds(st, b, rng);
   REQUIRE(st.bonds.size() == 2);
   CHECK(st.bonds.i[0] == 0);
   CHECK(st.bonds.j[0] == 1);
@@ -181,11 +181,11 @@ TEST_CASE("assign_bonds bonds exactly the touching pairs", "[dem][prepare]") {
 }
 
 TEST_CASE("prepare_ve is reproducible from its seed", "[dem][prepare][determinism]") {
-  const BondSettings b = grains(4, 10, 2);
-  const DemSettings dem;
-  const VeState a = prepare_ve(small_packing(21), b, dem, DriverSettings{});
-  const VeState again = prepare_ve(small_packing(21), b, dem, DriverSettings{});
-  const VeState other = prepare_ve(small_packing(22), b, dem, DriverSettings{});
+  const dem::BondSettings b = grains(4, 10, 2);
+  const dem::DemSettings dem;
+  const dem::VeState a = dem::prepare_ve(small_packing(21), b, dem, dem::DriverSettings{});
+  const dem::VeState again = dem::prepare_ve(small_packing(21), b, dem, dem::DriverSettings{});
+  const dem::VeState other = dem::prepare_ve(small_packing(22), b, dem, dem::DriverSettings{});
   const std::string diff = state_differences(a, again);
   INFO("differing fields: " << diff);
   CHECK(diff.empty());
@@ -200,18 +200,18 @@ TEST_CASE("assign_bonds: a disc without contacts never becomes a meso-grain", "[
   // linked by strong bonds, and a lone disc would count as a "released
   // grain" (a fragment of one disc) before any loading.
   const double r = 0.5e-3;
-  VeState st = make_state(mat(6e-3, 0, 0, 6e-3),
-                          {{1e-3, 1e-3, r}, {2e-3 - 1e-6, 1e-3, r}, {4e-3, 4e-3, r}});
-  const VeModel model = make_ve_model(DemSettings{}, st.discs);
+  dem::VeState st =
+      make_state(mat(6e-3, 0, 0, 6e-3), {{1e-3, 1e-3, r}, {2e-3 - 1e-6, 1e-3, r}, {4e-3, 4e-3, r}});
+  const dem::VeModel model = dem::make_ve_model(dem::DemSettings{}, st.discs);
   rebuild(model, st);
-  compute_forces(model, st, false);
+  dem::compute_forces(model, st, false);
   REQUIRE(active_contacts(st) == 1);
   const std::uint64_t seed = GENERATE(1, 2, 3, 4);
   CAPTURE(seed);
   Rng rng(seed);
-  assign_bonds(st, grains(2, 5, 0), rng);
+  dem::assign_bonds(st, grains(2, 5, 0), rng);
   CHECK(st.discs.cluster[2] == -1);
-  const Fragmentation f = fragmentation(st);
+  const dem::Fragmentation f = dem::fragmentation(st);
   CHECK(f.released == 0);
   CHECK(f.fragments == f.meso_grains);
   CHECK(f.meso_grains == 1);

@@ -9,16 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "femxdem/ve_forces.hpp"
-#include "femxdem/ve_model.hpp"
-#include "femxdem/ve_state.hpp"
-#include "femxdem/ve_step.hpp"
+#include "dem/forces.hpp"
+#include "femxdem/dem/model.hpp"
+#include "femxdem/dem/state.hpp"
+#include "femxdem/dem/step.hpp"
 
 namespace dem_test {
 
 using femxdem::Mat2;
 using femxdem::Vec2;
-using femxdem::VeState;
+namespace dem = femxdem::dem;
+using femxdem::dem::VeState;
 
 constexpr double pi = std::numbers::pi;
 
@@ -39,9 +40,9 @@ inline Mat2 rotation(double theta) {
 }
 
 // A state with discs at the given real positions (s = h⁻¹·x), solid masses.
-inline VeState make_state(const Mat2& h, const std::vector<DiscSpec>& discs,
-                          double density = 2650) {
-  VeState st;
+inline dem::VeState make_state(const Mat2& h, const std::vector<DiscSpec>& discs,
+                               double density = 2650) {
+  dem::VeState st;
   st.h = h;
   st.h_origin = h;
   st.discs.resize(discs.size());
@@ -53,12 +54,12 @@ inline VeState make_state(const Mat2& h, const std::vector<DiscSpec>& discs,
     st.discs.r[i] = discs[i].r;
     st.discs.cluster[i] = discs[i].cluster;
   }
-  femxdem::assign_disc_masses(st.discs, density);
+  femxdem::dem::assign_disc_masses(st.discs, density);
   return st;
 }
 
 // Sets disc i at reduced coordinates (sx, sy).
-inline void place(VeState& st, std::size_t i, double sx, double sy) {
+inline void place(dem::VeState& st, std::size_t i, double sx, double sy) {
   st.discs.sx[i] = sx;
   st.discs.sy[i] = sy;
 }
@@ -66,9 +67,9 @@ inline void place(VeState& st, std::size_t i, double sx, double sy) {
 // Regular triangular lattice of nx × ny sites (ny even, so the rectangular
 // cell nx·a × ny·(√3/2)·a is exactly periodic), discs of radius r at spacing a,
 // the whole cell then mapped by `pre` (e.g. a rotation).
-inline VeState hex_lattice(int nx, int ny, double a, double r, const Mat2& pre = Mat2::Identity(),
-                           double density = 2650) {
-  VeState st;
+inline dem::VeState hex_lattice(int nx, int ny, double a, double r,
+                                const Mat2& pre = Mat2::Identity(), double density = 2650) {
+  dem::VeState st;
   const Mat2 h0 = mat(nx * a, 0.0, 0.0, ny * a * std::sqrt(3.0) / 2.0);
   st.h = pre * h0;
   st.h_origin = st.h;
@@ -81,17 +82,17 @@ inline VeState hex_lattice(int nx, int ny, double a, double r, const Mat2& pre =
       st.discs.r[k] = r;
     }
   }
-  femxdem::assign_disc_masses(st.discs, density);
+  femxdem::dem::assign_disc_masses(st.discs, density);
   return st;
 }
 
-inline void rebuild(const femxdem::VeModel& model, VeState& st) {
-  femxdem::VeWorkspace ws;
-  femxdem::rebuild_neighbors(model, st, ws);
+inline void rebuild(const femxdem::dem::VeModel& model, dem::VeState& st) {
+  femxdem::dem::VeWorkspace ws;
+  femxdem::dem::rebuild_neighbors(model, st, ws);
 }
 
 // Index of the listed pair (i, j) in the contact arrays, −1 if not listed.
-inline int find_contact(const VeState& st, int i, int j) {
+inline int find_contact(const dem::VeState& st, int i, int j) {
   if (i > j) std::swap(i, j);
   for (std::size_t k = 0; k < st.contacts.size(); ++k) {
     if (st.contacts.i[k] == i && st.contacts.j[k] == j) return static_cast<int>(k);
@@ -99,14 +100,14 @@ inline int find_contact(const VeState& st, int i, int j) {
   return -1;
 }
 
-inline int active_contacts(const VeState& st) {
+inline int active_contacts(const dem::VeState& st) {
   int n = 0;
   for (auto a : st.contacts.active) n += a;
   return n;
 }
 
 // Real branch vector of listed pair k: h·(s_j + (shx, shy) − s_i).
-inline Vec2 branch(const VeState& st, std::size_t k) {
+inline Vec2 branch(const dem::VeState& st, std::size_t k) {
   const auto i = static_cast<std::size_t>(st.contacts.i[k]);
   const auto j = static_cast<std::size_t>(st.contacts.j[k]);
   return st.h * Vec2(st.discs.sx[j] + st.contacts.shx[k] - st.discs.sx[i],
@@ -127,7 +128,7 @@ inline bool same_bits(const Mat2& a, const Mat2& b) {
 
 // Empty string when every field of the two states is bit-identical; else the
 // names of the fields that differ.
-inline std::string state_differences(const VeState& a, const VeState& b) {
+inline std::string state_differences(const dem::VeState& a, const dem::VeState& b) {
   std::ostringstream out;
   auto check = [&](bool same, const char* name) {
     if (!same) out << name << ' ';

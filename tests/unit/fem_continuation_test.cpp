@@ -12,11 +12,11 @@
 
 #include "dem_test_helpers.hpp"
 #include "fem_test_helpers.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/linear_elastic.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/registry.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -148,16 +148,16 @@ TEST_CASE("continuing DEM trials apply only the correction and commit the last i
   REQUIRE(m.continues_trials());
   BiaxialRun run = biaxial_start(scene.config, m);
   const int np = static_cast<int>(run.fem.sigma.size());
-  const DriverSettings& driver = scene.ve.driver;
+  const dem::DriverSettings& driver = scene.ve.driver;
   const int p = 5;
-  const VeState committed = m.committed(p);
+  const dem::VeState committed = m.committed(p);
 
   std::vector<Mat2> dF1(np, increment(2e-3, 1e-4)), sigma(np);
   m.begin_attempt();
   m.advance(dF1, sigma);
-  VeState it1 = committed;
-  VeWorkspace ws;
-  apply_increment(m.model(), it1, ws, dF1[p], driver);
+  dem::VeState it1 = committed;
+  dem::VeWorkspace ws;
+  dem::apply_increment(m.model(), it1, ws, dF1[p], driver);
   CHECK(same_bits(sigma[p], symmetric(it1.stress)));
 
   // A trial of the same attempt starts from the iterate.
@@ -165,15 +165,15 @@ TEST_CASE("continuing DEM trials apply only the correction and commit the last i
   Mat2 s2;
   const TrialRequest req{p, dF2};
   m.trial({&req, 1}, {&s2, 1});
-  VeState it2 = it1;
-  apply_increment(
+  dem::VeState it2 = it1;
+  dem::apply_increment(
       m.model(), it2, ws,
       (Mat2::Identity() + dF2) * (Mat2::Identity() + dF1[p]).inverse() - Mat2::Identity(), driver);
   CHECK(same_bits(s2, symmetric(it2.stress)));
 
   // Restarting from the committed VE gives another answer (the re-run path).
-  VeState restart = committed;
-  apply_increment(m.model(), restart, ws, dF2, driver);
+  dem::VeState restart = committed;
+  dem::apply_increment(m.model(), restart, ws, dF2, driver);
   CHECK_FALSE(same_bits(s2, symmetric(restart.stress)));
 
   // A new attempt forgets the iterate.
@@ -187,8 +187,8 @@ TEST_CASE("continuing DEM trials apply only the correction and commit the last i
   m.advance(dF1, sigma);
   std::vector<Mat2> dF3(np, increment(2.1e-3, 0.0)), sigma3(np);
   m.advance(dF3, sigma3);
-  VeState it3 = it1;
-  apply_increment(
+  dem::VeState it3 = it1;
+  dem::apply_increment(
       m.model(), it3, ws,
       (Mat2::Identity() + dF3[p]) * (Mat2::Identity() + dF1[p]).inverse() - Mat2::Identity(),
       driver);

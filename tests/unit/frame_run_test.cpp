@@ -5,13 +5,13 @@
 #include <cmath>
 #include <vector>
 
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/dem/measures.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/fem/non_coaxiality.hpp"
 #include "femxdem/frame/run_view.hpp"
-#include "femxdem/macro_scene.hpp"
-#include "femxdem/non_coaxiality.hpp"
-#include "femxdem/scene_registry.hpp"
-#include "femxdem/ve_measures.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/registry.hpp"
 
 using namespace femxdem;
 using namespace femxdem::frame;
@@ -159,7 +159,7 @@ namespace {
 
 // The committed VE of a point and a copy of it agree exactly: discs, bonds,
 // contacts (with their histories), cell, stress and step.
-void check_same_ve(const VeState& a, const VeState& b) {
+void check_same_ve(const dem::VeState& a, const dem::VeState& b) {
   CHECK(a.step == b.step);
   CHECK(a.h == b.h);
   CHECK(a.stress == b.stress);
@@ -212,7 +212,7 @@ TEST_CASE("frame: a point watched mid-run gets its committed VE at once", "[fram
   // Step 0: every point's contact normals, straight from the material.
   std::vector<ContactRose> step0;
   for (int p = 0; p < 32; ++p) {
-    const auto bins = contact_normal_histogram(t.dem().committed(p));
+    const auto bins = dem::contact_normal_histogram(t.dem().committed(p));
     step0.emplace_back();
     for (std::size_t b = 0; b < 36; ++b) step0.back()[b] = bins[b];
   }

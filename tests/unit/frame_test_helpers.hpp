@@ -3,11 +3,12 @@
 #include <cmath>
 #include <vector>
 
+#include "femxdem/dem/state.hpp"
 #include "femxdem/frame/q8.hpp"
-#include "femxdem/ve_state.hpp"
 
 namespace frame_test {
 
+namespace dem = femxdem::dem;
 using femxdem::Vec2;
 using femxdem::frame::Q8Connectivity;
 
@@ -30,8 +31,8 @@ inline Mesh structured_mesh(int nx, int ny, double w, double h) {
   for (int ey = 0; ey < ny; ++ey)
     for (int ex = 0; ex < nx; ++ex) {
       const int i = 2 * ex, j = 2 * ey;
-      m.elements.push_back({id(i, j), id(i + 2, j), id(i + 2, j + 2), id(i, j + 2),
-                            id(i + 1, j), id(i + 2, j + 1), id(i + 1, j + 2), id(i, j + 1)});
+      m.elements.push_back({id(i, j), id(i + 2, j), id(i + 2, j + 2), id(i, j + 2), id(i + 1, j),
+                            id(i + 2, j + 1), id(i + 1, j + 2), id(i, j + 1)});
       const double cx = w * (ex + 0.5) / nx, cy = h * (ey + 0.5) / ny;
       const double hx = 0.5 * w / nx, hy = 0.5 * h / ny;
       for (double b : {-g, g})
@@ -41,7 +42,7 @@ inline Mesh structured_mesh(int nx, int ny, double w, double h) {
 }
 
 // Pushes one disc without calling the engine's resize helpers.
-inline void add_disc(femxdem::VeState& s, double sx, double sy, double r, int cluster = -1) {
+inline void add_disc(femxdem::dem::VeState& s, double sx, double sy, double r, int cluster = -1) {
   auto& d = s.discs;
   d.sx.push_back(sx);
   d.sy.push_back(sy);
@@ -52,7 +53,7 @@ inline void add_disc(femxdem::VeState& s, double sx, double sy, double r, int cl
     v->push_back(0);
 }
 
-inline int add_bond(femxdem::VeState& s, int i, int j, bool strong, bool broken) {
+inline int add_bond(femxdem::dem::VeState& s, int i, int j, bool strong, bool broken) {
   auto& b = s.bonds;
   b.i.push_back(i);
   b.j.push_back(j);
@@ -63,8 +64,8 @@ inline int add_bond(femxdem::VeState& s, int i, int j, bool strong, bool broken)
   return static_cast<int>(b.i.size()) - 1;
 }
 
-inline void add_contact(femxdem::VeState& s, int i, int j, int shx, int shy, int bond, bool active,
-                        double fn) {
+inline void add_contact(femxdem::dem::VeState& s, int i, int j, int shx, int shy, int bond,
+                        bool active, double fn) {
   auto& c = s.contacts;
   c.i.push_back(i);
   c.j.push_back(j);

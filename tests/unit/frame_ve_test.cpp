@@ -15,8 +15,8 @@ using frame_test::add_disc;
 namespace {
 // 10 × 10 cell; discs 0–3 near the middle, disc 4 straddling the right edge
 // and touching disc 5 across it.
-VeState small_state() {
-  VeState s;
+dem::VeState small_state() {
+  dem::VeState s;
   s.h << 10, 0, 0, 10;
   add_disc(s, 0.30, 0.50, 1.0, 0);   // 0 ┐ meso-grain 0
   add_disc(s, 0.50, 0.50, 1.0, 0);   // 1 ┘
@@ -28,16 +28,16 @@ VeState small_state() {
   const int weak = add_bond(s, 1, 2, false, false);
   add_bond(s, 1, 3, false, true);  // broken
   add_contact(s, 0, 1, 0, 0, strong, true, 4.0);
-  add_contact(s, 1, 2, 0, 0, weak, true, -2.0);   // tension in a bond
-  add_contact(s, 1, 3, 0, 0, -1, true, 1.0);      // the broken pair, now frictional
-  add_contact(s, 2, 3, 0, 0, -1, false, 0.0);     // candidate, not touching
-  add_contact(s, 4, 5, 0, 0, -1, true, 2.0);      // raw s5 − s4 = 0.17: touches across x = 10
+  add_contact(s, 1, 2, 0, 0, weak, true, -2.0);  // tension in a bond
+  add_contact(s, 1, 3, 0, 0, -1, true, 1.0);     // the broken pair, now frictional
+  add_contact(s, 2, 3, 0, 0, -1, false, 0.0);    // candidate, not touching
+  add_contact(s, 4, 5, 0, 0, -1, true, 2.0);     // raw s5 − s4 = 0.17: touches across x = 10
   return s;
 }
 }  // namespace
 
 TEST_CASE("contacts are coloured by status and sized by |fn|", "[frame]") {
-  const VeState s = small_state();
+  const dem::VeState s = small_state();
   const VeFrame f = build_ve_frame(s);
   CHECK(f.fn_max == 4.0);
   CHECK(f.counts.strong == 1);
@@ -75,7 +75,7 @@ TEST_CASE("a contact across the periodic edge is drawn at both ends", "[frame]")
 }
 
 TEST_CASE("a short contact through the edge gets a second piece at the image", "[frame]") {
-  VeState s;
+  dem::VeState s;
   s.h << 10, 0, 0, 10;
   add_disc(s, 0.95, 0.5, 1.0);
   add_disc(s, 0.12, 0.5, 1.0);
@@ -113,7 +113,7 @@ TEST_CASE("broken bonds are marked at the midpoint", "[frame]") {
 }
 
 TEST_CASE("fragments get palette colours, released grains white", "[frame]") {
-  const VeState s = small_state();
+  const dem::VeState s = small_state();
   VeFrame f = build_ve_frame(s);
   auto fill_of = [&](int disc) {
     for (const auto& d : f.discs)
@@ -139,7 +139,7 @@ TEST_CASE("fragments get palette colours, released grains white", "[frame]") {
 }
 
 TEST_CASE("the deformed cell outline follows h", "[frame]") {
-  VeState s = small_state();
+  dem::VeState s = small_state();
   s.h << 10, 2, 0, 9;  // sheared
   const VeFrame f = build_ve_frame(s);
   REQUIRE(f.cell.points.size() == 4);
@@ -152,7 +152,7 @@ TEST_CASE("the deformed cell outline follows h", "[frame]") {
 }
 
 TEST_CASE("VE frame rejects inconsistent arrays", "[frame]") {
-  VeState s = small_state();
+  dem::VeState s = small_state();
   s.contacts.fn.pop_back();
   CHECK_THROWS_AS(build_ve_frame(s), InputError);
   VeFrameOptions opt;

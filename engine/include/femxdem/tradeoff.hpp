@@ -21,7 +21,7 @@
 
 #include "femxdem/analysis/band.hpp"
 #include "femxdem/frame/plot.hpp"
-#include "femxdem/scene_registry.hpp"
+#include "femxdem/scene/registry.hpp"
 
 namespace femxdem::tradeoff {
 

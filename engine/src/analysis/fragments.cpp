@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <set>
 
+#include "femxdem/dem/measures.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/ve_measures.hpp"
 
 namespace femxdem::analysis {
 
-std::vector<std::int32_t> fragment_identity(const VeState& st) {
-  const Fragmentation f = fragmentation(st);
+std::vector<std::int32_t> fragment_identity(const dem::VeState& st) {
+  const dem::Fragmentation f = dem::fragmentation(st);
   // fragmentation() numbers fragments in order of their lowest disc; map each
   // number to that lowest disc.
   std::vector<std::int32_t> lowest(static_cast<std::size_t>(f.fragments), -1);

@@ -4,11 +4,11 @@
 #include <memory>
 #include <sstream>
 
-#include "femxdem/atomic_file.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/output_csv.hpp"
 #include "femxdem/fem/output_vtk.hpp"
+#include "femxdem/io/atomic_file.hpp"
 
 namespace femxdem::fem {
 
@@ -20,11 +20,13 @@ struct GaussColumn {
   double GaussRecord::*field;
 };
 constexpr GaussColumn kGaussColumns[] = {
-    {"e11", &GaussRecord::e11},   {"e22", &GaussRecord::e22},   {"e12", &GaussRecord::e12},
-    {"eps_invariant", &GaussRecord::eps_invariant},
-    {"s11", &GaussRecord::s11},   {"s22", &GaussRecord::s22},   {"s12", &GaussRecord::s12},
-    {"de11", &GaussRecord::de11}, {"de22", &GaussRecord::de22}, {"de12", &GaussRecord::de12},
-    {"ds11", &GaussRecord::ds11}, {"ds22", &GaussRecord::ds22}, {"ds12", &GaussRecord::ds12}};
+    {"e11", &GaussRecord::e11},   {"e22", &GaussRecord::e22},
+    {"e12", &GaussRecord::e12},   {"eps_invariant", &GaussRecord::eps_invariant},
+    {"s11", &GaussRecord::s11},   {"s22", &GaussRecord::s22},
+    {"s12", &GaussRecord::s12},   {"de11", &GaussRecord::de11},
+    {"de22", &GaussRecord::de22}, {"de12", &GaussRecord::de12},
+    {"ds11", &GaussRecord::ds11}, {"ds22", &GaussRecord::ds22},
+    {"ds12", &GaussRecord::ds12}};
 
 std::string numbered(const char* stem, int step) {
   char buf[64];
@@ -33,8 +35,8 @@ std::string numbered(const char* stem, int step) {
 }
 
 // One output step: the mesh with element averages, and the Gauss points.
-void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g, const std::vector<std::string>& names,
-                    const std::filesystem::path& dir) {
+void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g,
+                    const std::vector<std::string>& names, const std::filesystem::path& dir) {
   const Mesh& m = run.problem.mesh;
   const int ne = m.element_count(), np = m.gauss_count();
   VtkField disp{"displacement", 3, std::vector<double>(3 * m.node_count(), 0.0)};
@@ -55,8 +57,10 @@ void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g, co
     cells.push_back(std::move(c));
     points.push_back(std::move(p));
   };
-  for (const GaussColumn& col : kGaussColumns) add(col.name, [&](const GaussRecord& r) { return r.*col.field; });
-  for (std::size_t s = 0; s < names.size(); ++s) add(names[s], [&](const GaussRecord& r) { return r.scalars[s]; });
+  for (const GaussColumn& col : kGaussColumns)
+    add(col.name, [&](const GaussRecord& r) { return r.*col.field; });
+  for (std::size_t s = 0; s < names.size(); ++s)
+    add(names[s], [&](const GaussRecord& r) { return r.scalars[s]; });
   VtkField gp_id{"element", 1, {}}, gp_local{"gp", 1, {}};
   for (const GaussRecord& r : g) {
     gp_id.values.push_back(r.element);
@@ -66,14 +70,16 @@ void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g, co
   points.push_back(gp_local);
   std::vector<Vec2> xg;
   for (const GaussRecord& r : g) xg.emplace_back(r.x, r.y);
-  write_mesh_vtu((dir / "vtk" / numbered("mesh", run.fem.step)).string(), m, run.fem.x, {disp}, cells);
+  write_mesh_vtu((dir / "vtk" / numbered("mesh", run.fem.step)).string(), m, run.fem.x, {disp},
+                 cells);
   write_points_vtu((dir / "vtk" / numbered("gauss", run.fem.step)).string(), xg, points);
 }
 
 }  // namespace
 
 void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_dir,
-                 const std::function<void(const BiaxialRun&)>& after_step, const BiaxialRunOptions& options) {
+                 const std::function<void(const BiaxialRun&)>& after_step,
+                 const BiaxialRunOptions& options) {
   auto checkpoint_due = [&]() {
     return options.checkpoint_every > 0 && options.checkpoint &&
            run.nominal_steps_done % options.checkpoint_every == 0;
@@ -112,8 +118,8 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
   auto output = [&]() {
     const int step = run.fem.step;
     const int last_output = log.last_output;
-    if (step != last_output && (step - std::max(last_output, 0) >= run.config.output_every || step == 0 ||
-                                biaxial_finished(run))) {
+    if (step != last_output && (step - std::max(last_output, 0) >= run.config.output_every ||
+                                step == 0 || biaxial_finished(run))) {
       const std::vector<GaussRecord> g = biaxial_gauss_records(run, material);
       std::ostringstream rows;
       rows.precision(12);

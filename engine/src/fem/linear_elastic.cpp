@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
 
 namespace femxdem::fem {
 
@@ -16,7 +16,8 @@ void validate(const LinearElasticParams& p) {
   if (!std::isfinite(p.initial_pressure))
     throw InputError("linear_elastic initial_pressure must be finite");
   if (!(p.weak_factor > 0 && p.weak_factor <= 1))
-    throw InputError("linear_elastic weak_factor must be in (0, 1], got " + std::to_string(p.weak_factor));
+    throw InputError("linear_elastic weak_factor must be in (0, 1], got " +
+                     std::to_string(p.weak_factor));
 }
 
 Tangent4 linear_elastic_tangent(double E, double nu) {
@@ -32,13 +33,16 @@ Tangent4 linear_elastic_tangent(double E, double nu) {
   return C;
 }
 
-LinearElastic::LinearElastic(const LinearElasticParams& p) : params_(p) { validate(p); }
+LinearElastic::LinearElastic(const LinearElasticParams& p) : params_(p) {
+  validate(p);
+}
 
 void LinearElastic::allocate(const std::vector<PointInfo>& points) {
   sigma_.assign(points.size(), -params_.initial_pressure * Mat2::Identity());
   D_.resize(points.size());
   for (std::size_t p = 0; p < points.size(); ++p)
-    D_[p] = linear_elastic_tangent(params_.E * (points[p].weak ? params_.weak_factor : 1.0), params_.nu);
+    D_[p] = linear_elastic_tangent(params_.E * (points[p].weak ? params_.weak_factor : 1.0),
+                                   params_.nu);
 }
 
 Mat2 LinearElastic::stress_after(int point, const Mat2& dF) const {
@@ -55,19 +59,22 @@ Mat2 LinearElastic::stress_after(int point, const Mat2& dF) const {
 
 void LinearElastic::trial(std::span<const TrialRequest> requests, std::span<Mat2> sigma) {
   const long n = static_cast<long>(requests.size());
-#pragma omp parallel for schedule(static) if (n >= 64)  // tiny batches: threads cost more than they save
+#pragma omp parallel for schedule( \
+    static) if (n >= 64)  // tiny batches: threads cost more than they save
   for (long r = 0; r < n; ++r) sigma[r] = stress_after(requests[r].point, requests[r].dF);
 }
 
 void LinearElastic::commit(std::span<const Mat2> dF) {
-  for (std::size_t p = 0; p < sigma_.size(); ++p) sigma_[p] = stress_after(static_cast<int>(p), dF[p]);
+  for (std::size_t p = 0; p < sigma_.size(); ++p)
+    sigma_[p] = stress_after(static_cast<int>(p), dF[p]);
 }
 
 void LinearElastic::committed_stress(std::span<Mat2> sigma) const {
   for (std::size_t p = 0; p < sigma_.size(); ++p) sigma[p] = sigma_[p];
 }
 
-void LinearElastic::analytic_tangent(std::span<const TrialRequest> requests, std::span<Tangent4> C) {
+void LinearElastic::analytic_tangent(std::span<const TrialRequest> requests,
+                                     std::span<Tangent4> C) {
   for (std::size_t r = 0; r < requests.size(); ++r) C[r] = D_[requests[r].point];
 }
 
@@ -85,7 +92,8 @@ void LinearElastic::load(CheckpointReader& r) {
   std::vector<Mat2> v;
   r.matrices(v);
   if (v.size() != sigma_.size())
-    r.fail("holds " + std::to_string(v.size()) + " Gauss points, the scene has " + std::to_string(sigma_.size()));
+    r.fail("holds " + std::to_string(v.size()) + " Gauss points, the scene has " +
+           std::to_string(sigma_.size()));
   sigma_ = std::move(v);
 }
 

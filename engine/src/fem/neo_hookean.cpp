@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "femxdem/checkpoint.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
 
 namespace femxdem::fem {
 
@@ -15,7 +15,8 @@ void validate(const NeoHookeanParams& p) {
   if (!(p.nu > -1.0 && p.nu < 0.5))
     throw InputError("neo_hookean nu must be in (-1, 0.5), got " + std::to_string(p.nu));
   if (!(p.weak_factor > 0 && p.weak_factor <= 1))
-    throw InputError("neo_hookean weak_factor must be in (0, 1], got " + std::to_string(p.weak_factor));
+    throw InputError("neo_hookean weak_factor must be in (0, 1], got " +
+                     std::to_string(p.weak_factor));
 }
 
 namespace {
@@ -49,8 +50,8 @@ Tangent4 neo_hookean_dsigma_dF(const Mat2& F, double mu, double lambda) {
       for (int p = 0; p < 2; ++p)
         for (int q = 0; q < 2; ++q)
           T(pair_index(i, j), pair_index(p, q)) =
-              -(mu / J) * (b(i, j) - (i == j)) * Fi(q, p) + (mu / J) * ((i == p) * F(j, q) + F(i, q) * (j == p)) +
-              c * (i == j) * Fi(q, p);
+              -(mu / J) * (b(i, j) - (i == j)) * Fi(q, p) +
+              (mu / J) * ((i == p) * F(j, q) + F(i, q) * (j == p)) + c * (i == j) * Fi(q, p);
   return T;
 }
 
@@ -63,7 +64,8 @@ NeoHookean::NeoHookean(const NeoHookeanParams& p) : params_(p) {
 void NeoHookean::allocate(const std::vector<PointInfo>& points) {
   F_.assign(points.size(), Mat2::Identity());
   scale_.resize(points.size());
-  for (std::size_t p = 0; p < points.size(); ++p) scale_[p] = points[p].weak ? params_.weak_factor : 1.0;
+  for (std::size_t p = 0; p < points.size(); ++p)
+    scale_[p] = points[p].weak ? params_.weak_factor : 1.0;
 }
 
 Mat2 NeoHookean::total_gradient(int point, const Mat2& dF) const {
@@ -74,11 +76,13 @@ void NeoHookean::trial(std::span<const TrialRequest> requests, std::span<Mat2> s
   const long n = static_cast<long>(requests.size());
   // Exceptions must not leave an OpenMP region: record and rethrow after.
   std::vector<std::string> errors(requests.size());
-#pragma omp parallel for schedule(static) if (n >= 64)  // tiny batches: threads cost more than they save
+#pragma omp parallel for schedule( \
+    static) if (n >= 64)  // tiny batches: threads cost more than they save
   for (long r = 0; r < n; ++r) {
     const int p = requests[r].point;
     try {
-      sigma[r] = neo_hookean_stress(total_gradient(p, requests[r].dF), scale_[p] * mu_, scale_[p] * lambda_);
+      sigma[r] = neo_hookean_stress(total_gradient(p, requests[r].dF), scale_[p] * mu_,
+                                    scale_[p] * lambda_);
     } catch (const SimulationError& e) {
       errors[r] = e.what();
     }
@@ -89,7 +93,8 @@ void NeoHookean::trial(std::span<const TrialRequest> requests, std::span<Mat2> s
 }
 
 Tangent4 NeoHookean::tangent_at(int point, const Mat2& dF) const {
-  const Tangent4 T = neo_hookean_dsigma_dF(total_gradient(point, dF), scale_[point] * mu_, scale_[point] * lambda_);
+  const Tangent4 T = neo_hookean_dsigma_dF(total_gradient(point, dF), scale_[point] * mu_,
+                                           scale_[point] * lambda_);
   // C_ijkl = Σ_q ∂σ_ij/∂F_kq · F_n,lq
   const Mat2& Fn = F_[point];
   Tangent4 C = Tangent4::Zero();
@@ -101,7 +106,8 @@ Tangent4 NeoHookean::tangent_at(int point, const Mat2& dF) const {
 }
 
 void NeoHookean::analytic_tangent(std::span<const TrialRequest> requests, std::span<Tangent4> C) {
-  for (std::size_t r = 0; r < requests.size(); ++r) C[r] = tangent_at(requests[r].point, requests[r].dF);
+  for (std::size_t r = 0; r < requests.size(); ++r)
+    C[r] = tangent_at(requests[r].point, requests[r].dF);
 }
 
 void NeoHookean::elastic_operator(std::span<Tangent4> C) const {
@@ -131,7 +137,8 @@ void NeoHookean::load(CheckpointReader& r) {
   std::vector<Mat2> v;
   r.matrices(v);
   if (v.size() != F_.size())
-    r.fail("holds " + std::to_string(v.size()) + " Gauss points, the scene has " + std::to_string(F_.size()));
+    r.fail("holds " + std::to_string(v.size()) + " Gauss points, the scene has " +
+           std::to_string(F_.size()));
   F_ = std::move(v);
 }
 

@@ -1,6 +1,6 @@
 #include "femxdem/fem/output_csv.hpp"
 
-#include "femxdem/non_coaxiality.hpp"
+#include "femxdem/fem/non_coaxiality.hpp"
 
 namespace femxdem::fem {
 
@@ -20,10 +20,10 @@ std::string macro_csv_header() {
 }
 
 void write_macro_row(std::ostream& out, const MacroRecord& r) {
-  out << r.step << ',' << r.eps11 << ',' << r.q_over_sigma3 << ',' << r.eps_v << ',' << r.newton_iterations
-      << ',' << r.op << ',' << (r.converged ? 1 : 0) << ',' << r.load_step << ',' << r.wall_s << ','
-      << r.force_ratio << ',' << r.disp_ratio << ',' << r.cuts << ',' << r.axial_force << ',' << r.width_top
-      << '\n';
+  out << r.step << ',' << r.eps11 << ',' << r.q_over_sigma3 << ',' << r.eps_v << ','
+      << r.newton_iterations << ',' << r.op << ',' << (r.converged ? 1 : 0) << ',' << r.load_step
+      << ',' << r.wall_s << ',' << r.force_ratio << ',' << r.disp_ratio << ',' << r.cuts << ','
+      << r.axial_force << ',' << r.width_top << '\n';
 }
 
 std::string gauss_csv_header(const std::vector<std::string>& scalar_names) {
@@ -36,10 +36,10 @@ std::string gauss_csv_header(const std::vector<std::string>& scalar_names) {
 
 void write_gauss_rows(std::ostream& out, const std::vector<GaussRecord>& rows) {
   for (const GaussRecord& g : rows) {
-    out << g.step << ',' << g.element << ',' << g.gp << ',' << g.x << ',' << g.y << ',' << g.e11 << ','
-        << g.e22 << ',' << g.e12 << ',' << g.eps_invariant << ',' << g.s11 << ',' << g.s22 << ',' << g.s12
-        << ',' << g.de11 << ',' << g.de22 << ',' << g.de12 << ',' << g.ds11 << ',' << g.ds22 << ','
-        << g.ds12 << ',' << gauss_beta_deg(g);
+    out << g.step << ',' << g.element << ',' << g.gp << ',' << g.x << ',' << g.y << ',' << g.e11
+        << ',' << g.e22 << ',' << g.e12 << ',' << g.eps_invariant << ',' << g.s11 << ',' << g.s22
+        << ',' << g.s12 << ',' << g.de11 << ',' << g.de22 << ',' << g.de12 << ',' << g.ds11 << ','
+        << g.ds22 << ',' << g.ds12 << ',' << gauss_beta_deg(g);
     for (double s : g.scalars) out << ',' << s;
     out << '\n';
   }

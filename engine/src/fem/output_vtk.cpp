@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "femxdem/error.hpp"
-#include "femxdem/atomic_file.hpp"
+#include "femxdem/io/atomic_file.hpp"
 
 namespace femxdem::fem {
 
@@ -18,21 +18,24 @@ void write_text_file_atomic(const std::string& path, const std::string& content)
 constexpr int kVtkQuadraticQuad = 23;
 constexpr int kVtkVertex = 1;
 
-void write_fields(std::ostream& o, const char* tag, const std::vector<VtkField>& fields, std::size_t count) {
+void write_fields(std::ostream& o, const char* tag, const std::vector<VtkField>& fields,
+                  std::size_t count) {
   o << "      <" << tag << ">\n";
   for (const VtkField& f : fields) {
     if (f.values.size() != count * static_cast<std::size_t>(f.components))
       throw SimulationError("VTK field '" + f.name + "' has the wrong number of values");
-    o << "        <DataArray type=\"Float64\" Name=\"" << f.name << "\" NumberOfComponents=\"" << f.components
-      << "\" format=\"ascii\">\n";
-    for (std::size_t k = 0; k < f.values.size(); ++k) o << (k % 9 ? " " : "\n          ") << f.values[k];
+    o << "        <DataArray type=\"Float64\" Name=\"" << f.name << "\" NumberOfComponents=\""
+      << f.components << "\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < f.values.size(); ++k)
+      o << (k % 9 ? " " : "\n          ") << f.values[k];
     o << "\n        </DataArray>\n";
   }
   o << "      </" << tag << ">\n";
 }
 
 void write_points(std::ostream& o, const std::vector<Vec2>& x) {
-  o << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  o << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+       "format=\"ascii\">\n";
   for (const Vec2& p : x) o << "          " << p.x() << ' ' << p.y() << " 0\n";
   o << "        </DataArray>\n      </Points>\n";
 }
@@ -44,10 +47,12 @@ void write_cells(std::ostream& o, const std::vector<std::vector<int>>& conn, int
     for (int n : c) o << ' ' << n;
     o << '\n';
   }
-  o << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n         ";
+  o << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+       "format=\"ascii\">\n         ";
   std::size_t off = 0;
   for (const auto& c : conn) o << ' ' << (off += c.size());
-  o << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n         ";
+  o << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
+       "format=\"ascii\">\n         ";
   for (std::size_t k = 0; k < conn.size(); ++k) o << ' ' << type;
   o << "\n        </DataArray>\n      </Cells>\n";
 }
@@ -60,11 +65,12 @@ std::string header() {
 }  // namespace
 
 void write_mesh_vtu(const std::string& path, const Mesh& mesh, const std::vector<Vec2>& x,
-                    const std::vector<VtkField>& point_fields, const std::vector<VtkField>& cell_fields) {
+                    const std::vector<VtkField>& point_fields,
+                    const std::vector<VtkField>& cell_fields) {
   std::ostringstream o;
   o.precision(12);
-  o << header() << "    <Piece NumberOfPoints=\"" << x.size() << "\" NumberOfCells=\"" << mesh.element_count()
-    << "\">\n";
+  o << header() << "    <Piece NumberOfPoints=\"" << x.size() << "\" NumberOfCells=\""
+    << mesh.element_count() << "\">\n";
   write_fields(o, "PointData", point_fields, x.size());
   write_fields(o, "CellData", cell_fields, mesh.elements.size());
   write_points(o, x);
@@ -79,8 +85,8 @@ void write_points_vtu(const std::string& path, const std::vector<Vec2>& points,
                       const std::vector<VtkField>& fields) {
   std::ostringstream o;
   o.precision(12);
-  o << header() << "    <Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\"" << points.size()
-    << "\">\n";
+  o << header() << "    <Piece NumberOfPoints=\"" << points.size() << "\" NumberOfCells=\""
+    << points.size() << "\">\n";
   write_fields(o, "PointData", fields, points.size());
   write_points(o, points);
   std::vector<std::vector<int>> conn;
@@ -90,10 +96,12 @@ void write_points_vtu(const std::string& path, const std::vector<Vec2>& points,
   write_text_file_atomic(path, o.str());
 }
 
-void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& entries) {
+void write_pvd(const std::string& path,
+               const std::vector<std::pair<double, std::string>>& entries) {
   std::ostringstream o;
   o.precision(12);
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n"
        "  <Collection>\n";
   for (const auto& [t, file] : entries)
     o << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";

@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "femxdem/analysis/band.hpp"
-#include "femxdem/non_coaxiality.hpp"
-#include "femxdem/ve_measures.hpp"
+#include "femxdem/dem/measures.hpp"
+#include "femxdem/fem/non_coaxiality.hpp"
 
 namespace femxdem::frame {
 
@@ -88,9 +88,9 @@ std::vector<LineStrip> stress_crosses(const std::vector<Vec2>& at, const std::ve
                                       double max_length) {
   std::vector<LineStrip> out;
   double biggest = 0;
-  std::vector<PrincipalStress> ps;
+  std::vector<dem::PrincipalStress> ps;
   for (const Mat2& s : sigma) {
-    ps.push_back(principal_stress(s));
+    ps.push_back(dem::principal_stress(s));
     biggest = std::max({biggest, std::fabs(ps.back().major), std::fabs(ps.back().minor)});
   }
   if (!(biggest > 0)) return out;

@@ -6,10 +6,10 @@
 #include <limits>
 
 #include "femxdem/analysis/fragments.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/dem/measures.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/non_coaxiality.hpp"
-#include "femxdem/ve_measures.hpp"
+#include "femxdem/fem/non_coaxiality.hpp"
 
 namespace femxdem::frame {
 
@@ -78,7 +78,7 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
       ve_step0_.resize(np);
       auto roses = std::make_shared<std::vector<ContactRose>>(np);
       for (std::size_t p = 0; p < np; ++p) {
-        const VeState& v = dem->committed(static_cast<int>(p));
+        const dem::VeState& v = dem->committed(static_cast<int>(p));
         ve_step0_[p] = v.step;
         (*roses)[p] = contact_rose(v);
       }
@@ -87,7 +87,7 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
     // A new set each step: a published snapshot keeps the VEs it was filled with.
     auto ve = std::make_shared<VeSet>(np);
     for (std::int32_t p : watched_)
-      (*ve)[static_cast<std::size_t>(p)] = std::make_shared<const VeState>(dem->committed(p));
+      (*ve)[static_cast<std::size_t>(p)] = std::make_shared<const dem::VeState>(dem->committed(p));
     ve_ = std::move(ve);
   } else {
     ve_.reset();
@@ -115,7 +115,7 @@ void RunRecorder::watch(std::int32_t gp, const fem::BiaxialRun& run,
   // rest of the snapshot: the next record() copies it instead.
   if (!dem || !ve_ || run.fem.step != recorded_step_) return;
   auto ve = std::make_shared<VeSet>(*ve_);  // the other points' VEs shared, not copied
-  (*ve)[static_cast<std::size_t>(gp)] = std::make_shared<const VeState>(dem->committed(gp));
+  (*ve)[static_cast<std::size_t>(gp)] = std::make_shared<const dem::VeState>(dem->committed(gp));
   ve_ = std::move(ve);
 }
 
@@ -214,9 +214,9 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.history = history_;
 }
 
-ContactRose contact_rose(const VeState& ve) {
+ContactRose contact_rose(const dem::VeState& ve) {
   ContactRose rose{};
-  const auto bins = contact_normal_histogram(ve);
+  const auto bins = dem::contact_normal_histogram(ve);
   std::copy(bins.begin(), bins.end(), rose.begin());
   return rose;
 }
@@ -251,7 +251,7 @@ MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selecte
 
 VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp) {
   if (!s.has_ve(gp)) throw InputError("no VE for Gauss point " + std::to_string(gp));
-  const VeState& ve = s.ve_of(gp);
+  const dem::VeState& ve = s.ve_of(gp);
   VeFrameOptions o;
   // Stable identities (analysis/fragments.hpp): a fragment keeps its colour as it splits.
   o.fragment = analysis::fragment_identity(ve);

@@ -10,7 +10,9 @@ namespace femxdem::frame {
 
 namespace {
 
-V2 to_v2(const Vec2& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y())}; }
+V2 to_v2(const Vec2& p) {
+  return {static_cast<float>(p.x()), static_cast<float>(p.y())};
+}
 
 template <class V>
 void check_size(const V& v, std::size_t n, const char* what) {
@@ -19,7 +21,7 @@ void check_size(const V& v, std::size_t n, const char* what) {
                      " entries, expected " + std::to_string(n));
 }
 
-void check_state(const VeState& s, const VeFrameOptions& opt) {
+void check_state(const dem::VeState& s, const VeFrameOptions& opt) {
   const std::size_t n = s.discs.size();
   check_size(s.discs.sx, n, "discs.sx");
   check_size(s.discs.sy, n, "discs.sy");
@@ -40,13 +42,16 @@ void check_state(const VeState& s, const VeFrameOptions& opt) {
   for (std::size_t k = 0; k < c; ++k)
     if (!disc_ok(s.contacts.i[k]) || !disc_ok(s.contacts.j[k]) ||
         s.contacts.bond[k] >= static_cast<std::int32_t>(b))
-      throw InputError("VE frame: contact " + std::to_string(k) + " refers to a missing disc or bond");
+      throw InputError("VE frame: contact " + std::to_string(k) +
+                       " refers to a missing disc or bond");
   for (std::size_t k = 0; k < b; ++k)
     if (!disc_ok(s.bonds.i[k]) || !disc_ok(s.bonds.j[k]))
       throw InputError("VE frame: bond " + std::to_string(k) + " refers to a missing disc");
 }
 
-double wrap01(double s) { return s - std::floor(s); }
+double wrap01(double s) {
+  return s - std::floor(s);
+}
 
 // Distance from p to the parallelogram spanned by a and b at the origin (0 inside).
 double distance_to_cell(const Mat2& h, const Vec2& p) {
@@ -64,7 +69,7 @@ double distance_to_cell(const Mat2& h, const Vec2& p) {
 
 }  // namespace
 
-VeFrame build_ve_frame(const VeState& s, const VeFrameOptions& opt) {
+VeFrame build_ve_frame(const dem::VeState& s, const VeFrameOptions& opt) {
   check_state(s, opt);
   VeFrame out;
   out.title = opt.title;

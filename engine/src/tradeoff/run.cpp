@@ -12,11 +12,11 @@
 #include <thread>
 
 #include "femxdem/analysis/band.hpp"
-#include "femxdem/dem_material.hpp"
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/macro_scene.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/ve_scene.hpp"
 #include "femxdem/tradeoff.hpp"
-#include "femxdem/ve_scene.hpp"
 
 namespace femxdem::tradeoff {
 namespace {
@@ -72,19 +72,19 @@ Parsed parse_point(const Study& study, const Point& p) {
 // Plateau: the last sixth of the target strain (5–6 % of a 6 % test).
 constexpr double kPlateauShare = 1.0 / 6.0;
 
-Metrics run_ve_point(const Parsed& p, VeState state) {
+Metrics run_ve_point(const Parsed& p, dem::VeState state) {
   Metrics m;
-  assign_disc_masses(state.discs, p.ve.dem.density);
-  const VeModel model = make_ve_model(p.ve.dem, state.discs);
-  std::vector<BiaxialRow> rows;
-  BiaxialCallbacks cb;
-  cb.row = [&](const BiaxialRow& r) { rows.push_back(r); };
-  BiaxialSettings test = p.ve.test;
+  dem::assign_disc_masses(state.discs, p.ve.dem.density);
+  const dem::VeModel model = dem::make_ve_model(p.ve.dem, state.discs);
+  std::vector<dem::BiaxialRow> rows;
+  dem::BiaxialCallbacks cb;
+  cb.row = [&](const dem::BiaxialRow& r) { rows.push_back(r); };
+  dem::BiaxialSettings test = p.ve.test;
   test.output_every = 1;
   test.snapshot_strains.clear();
   const std::int64_t step0 = state.step;
   const auto t0 = Clock::now();
-  m.capped = run_ve_biaxial(model, state, p.ve.driver, test, cb);
+  m.capped = dem::run_ve_biaxial(model, state, p.ve.driver, test, cb);
   m.wall_s = since(t0);
   m.dem_steps = state.step - step0;
   double sum = 0;
@@ -101,10 +101,10 @@ Metrics run_ve_point(const Parsed& p, VeState state) {
   return m;
 }
 
-Metrics run_macro_point(const Parsed& p, VeState state) {
+Metrics run_macro_point(const Parsed& p, dem::VeState state) {
   Metrics m;
-  assign_disc_masses(state.discs, p.ve.dem.density);
-  const VeModel model = make_ve_model(p.ve.dem, state.discs);
+  dem::assign_disc_masses(state.discs, p.ve.dem.density);
+  const dem::VeModel model = dem::make_ve_model(p.ve.dem, state.discs);
   DemMaterial material(model, std::move(state), p.ve.driver, p.macro.weak_pstar_factor);
   const auto t0 = Clock::now();
   fem::BiaxialRun run = fem::biaxial_start(p.macro.config, material);
@@ -207,7 +207,7 @@ std::vector<Metrics> run_study(const Study& study, int jobs,
   for (std::size_t i : to_run)
     if (packing_of.emplace(parsed[i].key, to_prepare.size()).second)
       to_prepare.push_back(&parsed[i]);
-  std::vector<VeState> packings(to_prepare.size());
+  std::vector<dem::VeState> packings(to_prepare.size());
   std::vector<double> prep_s(to_prepare.size(), 0);
   parallel_for(to_prepare.size(), jobs, [&](std::size_t k) {
     const auto t0 = Clock::now();

@@ -2,8 +2,8 @@
 // varied around them (docs/speed-accuracy.md lists them with the results).
 #include <cstdio>
 
-#include "femxdem/presets.hpp"
-#include "femxdem/scene_reader.hpp"
+#include "femxdem/scene/presets.hpp"
+#include "femxdem/scene/reader.hpp"
 #include "femxdem/tradeoff.hpp"
 
 namespace femxdem::tradeoff {

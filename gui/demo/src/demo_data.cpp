@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "femxdem/dem/measures.hpp"
 #include "femxdem/rng.hpp"
-#include "femxdem/ve_measures.hpp"
 
 namespace femxdem::demo {
 
@@ -72,13 +72,14 @@ std::vector<double> demo_gauss_field(const DemoMesh& m, double t) {
   const double band_w = 0.12 * m.width;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const double d = band_distance(m, m.gauss_ref[k]);
-    v[k] = 0.06 * t * (0.4 + 2.5 * t / std::cosh(d / band_w)) + 0.002 * m.gauss_ref[k].y() / m.height;
+    v[k] =
+        0.06 * t * (0.4 + 2.5 * t / std::cosh(d / band_w)) + 0.002 * m.gauss_ref[k].y() / m.height;
   }
   return v;
 }
 
-VeState make_ve(int nx, int ny, double r, int block_x, int block_y, std::uint64_t seed) {
-  VeState s;
+dem::VeState make_ve(int nx, int ny, double r, int block_x, int block_y, std::uint64_t seed) {
+  dem::VeState s;
   Rng rng(seed);
   const double lx = 2 * r * nx, ly = std::sqrt(3.0) * r * ny;
   s.h << lx, 0, 0, ly;
@@ -116,7 +117,10 @@ VeState make_ve(int nx, int ny, double r, int block_x, int block_y, std::uint64_
       }
     }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
-    return p.a != q.a ? p.a < q.a : p.b != q.b ? p.b < q.b : p.shx != q.shx ? p.shx < q.shx : p.shy < q.shy;
+    return p.a != q.a       ? p.a < q.a
+           : p.b != q.b     ? p.b < q.b
+           : p.shx != q.shx ? p.shx < q.shx
+                            : p.shy < q.shy;
   });
   s.contacts.resize(pairs.size());
   for (std::size_t c = 0; c < pairs.size(); ++c) {
@@ -144,7 +148,7 @@ VeState make_ve(int nx, int ny, double r, int block_x, int block_y, std::uint64_
   return s;
 }
 
-void animate_ve(const VeState& base, VeState& s, double t) {
+void animate_ve(const dem::VeState& base, dem::VeState& s, double t) {
   if (&base != &s) s = base;
   const Mat2 h0 = base.h_origin;
   Mat2 f;
@@ -182,7 +186,9 @@ void animate_ve(const VeState& base, VeState& s, double t) {
   }
 }
 
-double demo_strain(double t) { return 6.0 * t; }
+double demo_strain(double t) {
+  return 6.0 * t;
+}
 
 double demo_q_ratio(double e) {
   const double peak = 1.15;
@@ -190,7 +196,9 @@ double demo_q_ratio(double e) {
   return 1.3 + 0.9 * std::exp(-(e - peak) / 1.0);
 }
 
-double demo_eps_v(double e) { return -0.15 * e + 0.9 * (1 - std::exp(-std::max(0.0, e - 0.3) / 2.0)); }
+double demo_eps_v(double e) {
+  return -0.15 * e + 0.9 * (1 - std::exp(-std::max(0.0, e - 0.3) / 2.0));
+}
 
 frame::FrameSet demo_frame_set(double t, int selected_gp) {
   frame::FrameSet fs;
@@ -208,11 +216,11 @@ frame::FrameSet demo_frame_set(double t, int selected_gp) {
   in.title = "macro (demo)";
   fs.macro = frame::build_macro_frame(in);
 
-  const VeState base = make_ve(12, 10, 1.0, 4, 3, 7);
-  VeState s;
+  const dem::VeState base = make_ve(12, 10, 1.0, 4, 3, 7);
+  dem::VeState s;
   animate_ve(base, s, t);
   frame::VeFrameOptions opt;
-  opt.fragment = fragmentation(s).fragment_of_disc;
+  opt.fragment = dem::fragmentation(s).fragment_of_disc;
   opt.title = "VE (demo)";
   fs.ve.push_back(frame::build_ve_frame(s, opt));
 

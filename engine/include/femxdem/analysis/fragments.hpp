@@ -12,12 +12,12 @@
 #include <map>
 #include <vector>
 
-#include "femxdem/ve_state.hpp"
+#include "femxdem/dem/state.hpp"
 
 namespace femxdem::analysis {
 
 // [N] identity of each disc's fragment, −1 for a disc outside any meso-grain.
-std::vector<std::int32_t> fragment_identity(const VeState& state);
+std::vector<std::int32_t> fragment_identity(const dem::VeState& state);
 
 // Fragments per meso-grain and released grains (fragments of one disc).
 struct FragmentCensus {

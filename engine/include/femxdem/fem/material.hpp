@@ -127,7 +127,7 @@ class Material {
   virtual std::vector<std::string> scalar_names() const { return {}; }
   virtual void committed_scalars(int point, std::span<double> out) const;
 
-  // Checkpoint and restart (checkpoint.hpp, docs/checkpoint.md): save()
+  // Checkpoint and restart (run/checkpoint.hpp, docs/checkpoint.md): save()
   // writes the committed state of every point (and any counters that reach
   // the output), bit-exact; load() reads it back into a material built from
   // the same scene and allocate()d for the same points, after which trials

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "femxdem/dem/state.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/frame_set.hpp"
 #include "femxdem/frame/macro.hpp"
 #include "femxdem/frame/plot.hpp"
 #include "femxdem/frame/ve.hpp"
-#include "femxdem/ve_state.hpp"
 
 namespace femxdem::frame {
 
@@ -30,10 +30,10 @@ struct PlotData {
 // Per-Gauss-point scalars kept at every committed step (the point's history).
 // Columns a material does not provide are NaN.
 enum PointColumn : int {
-  kColS11,          // Cauchy stress, tension positive [Pa]
+  kColS11,  // Cauchy stress, tension positive [Pa]
   kColS22,
   kColS12,
-  kColEpsInvariant, // √(⅔ e:e) of the total strain
+  kColEpsInvariant,  // √(⅔ e:e) of the total strain
   kColVoidRatio,
   kColContacts,     // force-carrying contacts
   kColStrongBonds,  // intact strong bonds
@@ -48,44 +48,46 @@ enum PointColumn : int {
 
 // Every Gauss point at one committed step; shared and never modified once made.
 struct StepRecord {
-  int step = 0;                 // committed nominal steps
-  double eps11 = 0;             // axial strain [%], compression positive
-  std::vector<double> values;   // [gauss points × kPointColumns]
+  int step = 0;                // committed nominal steps
+  double eps11 = 0;            // axial strain [%], compression positive
+  std::vector<double> values;  // [gauss points × kPointColumns]
   double at(std::int32_t gp, PointColumn c) const {
     return values[static_cast<std::size_t>(gp) * kPointColumns + static_cast<std::size_t>(c)];
   }
 };
 
-// A contact-normal histogram (ve_measures.hpp): 36 bins of 10° from the x axis.
+// A contact-normal histogram (dem/measures.hpp): 36 bins of 10° from the x axis.
 using ContactRose = std::array<double, 36>;
 
 // Committed VEs by Gauss point: a VE only for the watched points (RunRecorder::watch),
 // null for the others. Each VE is shared and never modified once copied.
-using VeSet = std::vector<std::shared_ptr<const VeState>>;
+using VeSet = std::vector<std::shared_ptr<const dem::VeState>>;
 
 // A consistent copy of everything the views show, taken between two steps.
 // Copying is cheap: the VEs and the history are shared immutable blocks.
 struct RunSnapshot {
-  std::uint64_t version = 0;      // bumped on each publish (explorer)
-  std::string scene;              // scene name
-  std::string message;            // state of the source ("preparing the VE", a failed step), empty if fine
-  std::int64_t step = 0;          // committed nominal steps
-  std::int64_t steps_total = 0;   // nominal steps to the target
-  double eps11 = 0;               // axial strain [%]
-  double sigma3 = 0;              // confining pressure [Pa]
+  std::uint64_t version = 0;  // bumped on each publish (explorer)
+  std::string scene;          // scene name
+  std::string message;    // state of the source ("preparing the VE", a failed step), empty if fine
+  std::int64_t step = 0;  // committed nominal steps
+  std::int64_t steps_total = 0;  // nominal steps to the target
+  double eps11 = 0;              // axial strain [%]
+  double sigma3 = 0;             // confining pressure [Pa]
   bool finished = false;
   // Macro mesh.
-  std::vector<Vec2> nodes;                   // [nn] current positions [m]
-  std::vector<Q8Connectivity> elements;      // [ne]
-  std::vector<Vec2> gauss_points;            // [ne·4] current positions [m]
-  std::vector<MacroField> fields;            // per Gauss point, eps_invariant first; strains in %, stresses in kPa
-  std::vector<std::string> field_keys;       // [fields] "eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"
-  std::vector<Arrow> arrows;                 // σ3 on the sides, platen on top
-  PlotData global;                           // q/σ3 and εv against ε11
+  std::vector<Vec2> nodes;               // [nn] current positions [m]
+  std::vector<Q8Connectivity> elements;  // [ne]
+  std::vector<Vec2> gauss_points;        // [ne·4] current positions [m]
+  std::vector<MacroField>
+      fields;  // per Gauss point, eps_invariant first; strains in %, stresses in kPa
+  std::vector<std::string>
+      field_keys;  // [fields] "eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"
+  std::vector<Arrow> arrows;  // σ3 on the sides, platen on top
+  PlotData global;            // q/σ3 and εv against ε11
   // The selected Gauss point (as the source knows it) and the watched points' VEs.
   std::int32_t selected_gp = -1;
-  std::shared_ptr<const VeSet> ve;                  // [gauss points] null without DEM
-  std::vector<std::int64_t> ve_start_step;          // [gauss points] DEM step when loading began
+  std::shared_ptr<const VeSet> ve;          // [gauss points] null without DEM
+  std::vector<std::int64_t> ve_start_step;  // [gauss points] DEM step when loading began
   // [gauss points] contact normals at the recorder's first step (step 0 unless it
   // started from a checkpoint), of every point: the polar plot's "initial". Null without DEM.
   std::shared_ptr<const std::vector<ContactRose>> normals_initial;
@@ -103,7 +105,7 @@ struct RunSnapshot {
            (*ve)[static_cast<std::size_t>(gp)] != nullptr;
   }
   // Requires has_ve(gp).
-  const VeState& ve_of(std::int32_t gp) const { return *(*ve)[static_cast<std::size_t>(gp)]; }
+  const dem::VeState& ve_of(std::int32_t gp) const { return *(*ve)[static_cast<std::size_t>(gp)]; }
 };
 
 // Records a run step by step: the scalar history of every Gauss point, and
@@ -134,9 +136,9 @@ class RunRecorder {
 
  private:
   std::vector<std::shared_ptr<const StepRecord>> history_;
-  std::vector<fem::GaussRecord> last_;      // Gauss records of the last recorded step
-  std::vector<double> bonds0_;              // [gp] bonds at step 0 (strong + weak intact)
-  std::vector<std::int64_t> ve_step0_;      // [gp] DEM step at step 0
+  std::vector<fem::GaussRecord> last_;  // Gauss records of the last recorded step
+  std::vector<double> bonds0_;          // [gp] bonds at step 0 (strong + weak intact)
+  std::vector<std::int64_t> ve_step0_;  // [gp] DEM step at step 0
   std::shared_ptr<const std::vector<ContactRose>> normals0_;  // [gp] at step 0
   std::vector<std::int32_t> watched_;                         // sorted, unique
   std::shared_ptr<const VeSet> ve_;                           // of the last recorded step
@@ -145,7 +147,7 @@ class RunRecorder {
 };
 
 // The contact-normal histogram of a VE as a rose (contact_normal_histogram).
-ContactRose contact_rose(const VeState& ve);
+ContactRose contact_rose(const dem::VeState& ve);
 
 // Index of the field with this key in s.field_keys, −1 if none.
 int run_field_index(const RunSnapshot& s, const std::string& key);

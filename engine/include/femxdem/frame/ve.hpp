@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "femxdem/dem/state.hpp"
 #include "femxdem/frame/types.hpp"
-#include "femxdem/ve_state.hpp"
 
 namespace femxdem::frame {
 
@@ -13,15 +13,15 @@ struct VeFrameOptions {
   // [N] fragment id per disc (connected pieces of meso-grains), −1 for a disc
   // outside any meso-grain. Empty: discs.cluster is used as the id.
   std::vector<std::int32_t> fragment;
-  float max_width_factor = 0.4f;  // contact width at the largest |fn|, × mean radius
-  bool periodic_images = true;    // draw discs crossing the cell edge at their images too
+  float max_width_factor = 0.4f;        // contact width at the largest |fn|, × mean radius
+  bool periodic_images = true;          // draw discs crossing the cell edge at their images too
   std::int64_t broken_since_step = -1;  // mark bonds with broken_step ≥ this (−1: all broken)
   std::string title;
 };
 
 struct Disc {
-  V2 c;                // world centre (wrapped into the cell, or an image)
-  float r = 0;         // world radius
+  V2 c;         // world centre (wrapped into the cell, or an image)
+  float r = 0;  // world radius
   Rgba fill = colors::single_disc;
   Rgba outline = colors::disc_outline;
   std::int32_t index = -1;  // disc index in the VeState
@@ -30,7 +30,7 @@ struct Disc {
 
 struct VeCounts {
   int active = 0, strong = 0, weak = 0, cohesionless = 0;  // force-carrying contacts by status
-  int broken = 0;      // marked broken bonds
+  int broken = 0;                                          // marked broken bonds
   int fragments = 0, released = 0;
 };
 
@@ -41,12 +41,12 @@ struct VeFrame {
   std::vector<Marker> broken;     // cross at the midpoint of each broken bond
   LineStrip cell;                 // closed parallelogram
   VeCounts counts;
-  double fn_max = 0;              // largest |fn| among active contacts [N]
+  double fn_max = 0;  // largest |fn| among active contacts [N]
   std::string title;
 };
 
 // Throws femxdem::InputError on inconsistent array sizes.
-VeFrame build_ve_frame(const VeState& s, const VeFrameOptions& opt = {});
+VeFrame build_ve_frame(const dem::VeState& s, const VeFrameOptions& opt = {});
 
 struct VeLayout {
   Rect title;

@@ -9,18 +9,18 @@
 // coupled run (femxdem/frame/run_view.hpp), never this.
 #include <vector>
 
+#include "femxdem/dem/state.hpp"
 #include "femxdem/frame/frame_set.hpp"
 #include "femxdem/frame/q8.hpp"
-#include "femxdem/ve_state.hpp"
 
 namespace femxdem::demo {
 
 struct DemoMesh {
-  std::vector<Vec2> reference;                  // undeformed nodes
-  std::vector<Vec2> nodes;                      // current nodes
+  std::vector<Vec2> reference;  // undeformed nodes
+  std::vector<Vec2> nodes;      // current nodes
   std::vector<frame::Q8Connectivity> elements;
-  std::vector<Vec2> gauss_ref;                  // [ne·4] tensor order (−,−) (+,−) (−,+) (+,+)
-  std::vector<Vec2> gauss;                      // current positions
+  std::vector<Vec2> gauss_ref;  // [ne·4] tensor order (−,−) (+,−) (−,+) (+,+)
+  std::vector<Vec2> gauss;      // current positions
   int nx = 0, ny = 0;
   double width = 0, height = 0;
 };
@@ -37,15 +37,15 @@ std::vector<double> demo_gauss_field(const DemoMesh& m, double t);
 // Periodic triangular packing of nx × ny discs (ny even), radius ≈ r, with
 // meso-grains of block_x × block_y discs bonded strongly inside and weakly
 // between, and every touching pair a contact.
-VeState make_ve(int nx, int ny, double r, int block_x, int block_y, std::uint64_t seed);
+dem::VeState make_ve(int nx, int ny, double r, int block_x, int block_y, std::uint64_t seed);
 // Cell shear/compression, normal forces and bond breakage at t ∈ [0, 1],
 // from the t = 0 state `base` (same arrays, values rewritten).
-void animate_ve(const VeState& base, VeState& s, double t);
+void animate_ve(const dem::VeState& base, dem::VeState& s, double t);
 
 // Axial strain [%] of the demo at t (0 … 6 %) and made-up macro curves.
 double demo_strain(double t);
-double demo_q_ratio(double eps11);   // q/σ3: peak near 1.15 %, softening, plateau
-double demo_eps_v(double eps11);     // εv [%], dilatant
+double demo_q_ratio(double eps11);  // q/σ3: peak near 1.15 %, softening, plateau
+double demo_eps_v(double eps11);    // εv [%], dilatant
 
 // A complete small frame set (macro + VE + plot) at t, as the render demo
 // and the reference-image tests draw it.

@@ -1,0 +1,101 @@
+#pragma once
+// The FEM×DEM coupling: a DEM Volume Element at every Gauss point, as a
+// fem::Material. All points start as copies of one prepared VE (paper §3.1).
+// A trial copies the committed VE, applies ΔF with the quasi-static driver
+// and returns its Love–Weber stress (symmetric part); commit() swaps in the
+// end state of the matching unperturbed trial, so no VE is computed twice.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "femxdem/dem/driver.hpp"
+#include "femxdem/dem/model.hpp"
+#include "femxdem/fem/material.hpp"
+
+namespace femxdem {
+
+struct DemMaterialStats {
+  std::int64_t ve_calls = 0;      // VE increments computed (trials)
+  std::int64_t dem_steps = 0;     // DEM steps in those calls
+  std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
+};
+
+class DemMaterial final : public fem::Material {
+ public:
+  // `weak_pstar_factor` scales every bond's p* in the imperfection element
+  // (the documented trigger for localisation; 1 = no imperfection).
+  // `continue_trials`: Newton iterates continue from the previous iterate's
+  // VE (fem::Material::continues_trials, docs/solver.md) instead of re-running
+  // the whole increment from the committed VE.
+  DemMaterial(dem::VeModel model, dem::VeState prepared, dem::DriverSettings driver,
+              double weak_pstar_factor, bool continue_trials = false);
+
+  // The model of the imperfection element's VEs, if it differs from the
+  // others' (material.weak_friction_factor: a lower μ); before allocate().
+  void set_weak_model(dem::VeModel weak) { weak_model_ = std::move(weak); }
+
+  std::string name() const override { return "dem_ve"; }
+  void allocate(const std::vector<fem::PointInfo>& points) override;
+  void trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) override;
+  void commit(std::span<const Mat2> dF) override;
+  bool continues_trials() const override { return continue_; }
+  // Between attempts only (bench floor measures both ways on one state).
+  void set_continue_trials(bool on) {
+    continue_ = on;
+    begin_attempt();
+  }
+  void begin_attempt() override;
+  void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
+  void committed_stress(std::span<Mat2> sigma) const override;
+
+  // Contact-stiffness operator of the committed VE: the affine (Voigt)
+  // stiffness (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying
+  // contacts, C_ijkl = ∂σ_ij/∂ΔF_kl if every contact followed the mean field.
+  bool has_elastic_operator() const override { return true; }
+  void elastic_operator(std::span<fem::Tangent4> C) const override;
+
+  std::vector<std::string> scalar_names() const override;
+  void committed_scalars(int point, std::span<double> out) const override;
+
+  // Checkpoint: every committed VeState (all arrays bit-exact) and the stats.
+  void save(CheckpointWriter& w) const override;
+  void load(CheckpointReader& r) override;
+
+  const dem::VeState& committed(int point) const {
+    return committed_[static_cast<std::size_t>(point)];
+  }
+  const dem::VeModel& model() const { return model_; }
+  DemMaterialStats stats() const;
+
+ private:
+  struct TrialResult {
+    Mat2 dF;
+    dem::VeState state;
+  };
+  dem::VeModel model_;
+  std::optional<dem::VeModel> weak_model_;
+  std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
+  const dem::VeModel& model_of(std::size_t point) const {
+    return weak_model_ && weak_[point] ? *weak_model_ : model_;
+  }
+  dem::VeState prepared_;
+  dem::DriverSettings driver_;
+  double weak_factor_;
+  std::vector<dem::VeState> committed_;
+  std::vector<std::vector<TrialResult>> last_trials_;  // per point, the last batch's end states
+  // Continuing trials: each point's VE at the attempt's last iterate (empty
+  // before the attempt's first advance).
+  bool continue_ = false;
+  std::vector<TrialResult> iterate_;
+  // Runs every request from its start state (the iterate or the committed
+  // VE) into results; sigma and the stats as trial() documents.
+  void run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                    std::vector<dem::VeState>& results);
+  std::vector<DemMaterialStats> stats_;  // per request slot of the last batch
+  DemMaterialStats total_;
+};
+
+// The contact-stiffness operator of one VE (see DemMaterial::elastic_operator).
+fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& state);
+
+}  // namespace femxdem

@@ -1,0 +1,55 @@
+#pragma once
+// Preparation of a VE as in paper §3.1: random placement, isotropic
+// compression to σ3 without friction or cohesion, bonds on the contacts then
+// present (meso-grains for CGM2), second isotropic compression with cohesion
+// and the working friction. Seeded and reproducible.
+#include <cstdint>
+#include <string>
+
+#include "femxdem/dem/driver.hpp"
+#include "femxdem/dem/model.hpp"
+#include "femxdem/rng.hpp"
+
+namespace femxdem::dem {
+
+struct PackingSettings {
+  int discs = 400;
+  double radius_ratio = 5.0 / 3.0;         // r_max / r_min, radii uniform in between
+  double mean_diameter = 1e-3;             // ā [m]
+  double initial_packing_fraction = 0.35;  // of the random placement
+  std::uint64_t seed = 1;
+  std::int64_t max_compression_steps = 400000;  // per isotropic compression
+};
+
+enum class BondLayout { none, uniform_weak, uniform_strong, meso_grains };
+
+struct BondSettings {
+  BondLayout layout = BondLayout::meso_grains;
+  double weak_pstar = 0.5;
+  double strong_pstar = 2.0;
+  int clusters = 12;            // meso-grains (CGM2)
+  int cluster_size = 15;        // target discs per meso-grain
+  int max_weak_in_cluster = 2;  // 0..this many random weak bonds inside each meso-grain
+};
+
+struct PreparationReport {
+  std::int64_t first_compression_steps = 0;
+  std::int64_t second_compression_steps = 0;
+  int bonds = 0;
+  bool capped = false;  // a compression stopped at max_compression_steps
+};
+
+// Random radii and positions (random sequential addition in a square cell).
+VeState place_discs(const PackingSettings& packing, Rng& rng);
+
+// Puts bonds on every force-carrying contact; grows meso-grains through the
+// contact graph from random seeds when the layout asks for them.
+void assign_bonds(VeState& state, const BondSettings& bonds, Rng& rng);
+
+// The whole preparation. The returned state is at rest under σ3 with its
+// bonds; h_origin is set to the final cell.
+VeState prepare_ve(const PackingSettings& packing, const BondSettings& bonds,
+                   const DemSettings& dem, const DriverSettings& driver,
+                   PreparationReport* report = nullptr);
+
+}  // namespace femxdem::dem

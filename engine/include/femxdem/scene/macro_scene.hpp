@@ -1,0 +1,39 @@
+#pragma once
+// A macro (FEM) biaxial scene: the FEM problem under "macro", the material
+// under "material", and — for a DEM material — the VE keys shared with the
+// single-VE scenes (seed, sigma3, ve, bonds, contact, dem, driver). Keys,
+// defaults and ranges: docs/scenes.md.
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/material.hpp"
+#include "femxdem/scene/macro_output_settings.hpp"
+#include "femxdem/scene/ve_scene.hpp"
+
+namespace femxdem {
+
+struct MacroScene {
+  std::string name;
+  fem::BiaxialConfig config;
+  std::string material_type;          // "dem_ve", "linear_elastic", "neo_hookean"
+  nlohmann::json material_json;       // the "material" object (closed-form laws read it)
+  double weak_pstar_factor = 1.0;     // dem_ve: p* scale in the imperfection element
+  double weak_friction_factor = 1.0;  // dem_ve: μ scale in the imperfection element
+  bool continue_trials = false;  // dem_ve: material.trial_start "last_iterate" (docs/solver.md)
+  VeScene ve;                    // dem_ve: how every Gauss point's VE is made
+  MacroOutputSettings
+      output;  // "macro.output": fabric.csv, VE snapshots (macro_output_settings.hpp)
+  std::string where;
+  bool uses_dem() const { return material_type == "dem_ve"; }
+};
+
+MacroScene parse_macro_scene(const LoadedScene& scene);
+
+// Builds the material; for dem_ve, prepares (or loads) the one VE that every
+// Gauss point starts from.
+std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
+                                                   dem::PreparationReport* report = nullptr);
+
+}  // namespace femxdem

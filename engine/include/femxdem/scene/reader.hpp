@@ -1,0 +1,52 @@
+#pragma once
+// Reading a JSON scene with validation: every key has a default and an
+// allowed range; a value out of range, of the wrong type, or a key nobody
+// asked for is an InputError naming the full key ("contact.friction") and
+// what is allowed. A null is refused like a wrong type: a key is left out
+// for its default, never set to null.
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "femxdem/io/json_text.hpp"  // parse_json_text
+
+namespace femxdem {
+
+class SceneReader {
+ public:
+  // `where` prefixes messages (a file name); `path` is the key prefix.
+  SceneReader(const nlohmann::json& node, std::string where, std::string path = "");
+
+  double number(const std::string& key, double fallback, double lo, double hi,
+                bool lo_open = false);
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::vector<double> number_list(const std::string& key, const std::vector<double>& fallback,
+                                  double lo, double hi);
+  bool has(const std::string& key) const;
+  // The value as it is (null if missing), marked as read: for keys of
+  // several shapes that the caller checks itself (then fail() on a bad one).
+  nlohmann::json raw(const std::string& key);
+  SceneReader object(const std::string& key);  // a missing object reads as empty
+  // Throws on keys that were never read.
+  void finish() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  const nlohmann::json* get(const std::string& key);
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  nlohmann::json node_;
+  std::string where_, path_;
+  std::set<std::string> read_;
+};
+
+// Applies "a.b.c=value" overrides (value parsed as JSON, else taken as a
+// string). A null value, a duplicated key or a too deep value is refused.
+void apply_override(nlohmann::json& scene, const std::string& assignment);
+
+}  // namespace femxdem

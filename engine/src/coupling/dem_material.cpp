@@ -1,0 +1,227 @@
+#include "femxdem/coupling/dem_material.hpp"
+
+#include <cstring>
+#include <exception>
+
+#include "femxdem/dem/measures.hpp"
+#include "femxdem/dem/state_io.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
+
+namespace femxdem {
+namespace {
+
+Mat2 symmetric(const Mat2& s) {
+  return 0.5 * (s + s.transpose());
+}
+
+bool same_bits(const Mat2& a, const Mat2& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+}
+
+}  // namespace
+
+DemMaterial::DemMaterial(dem::VeModel model, dem::VeState prepared, dem::DriverSettings driver,
+                         double weak_pstar_factor, bool continue_trials)
+    : model_(std::move(model)),
+      prepared_(std::move(prepared)),
+      driver_(driver),
+      weak_factor_(weak_pstar_factor),
+      continue_(continue_trials) {}
+
+void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
+  committed_.assign(points.size(), prepared_);
+  weak_.assign(points.size(), 0);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (!points[p].weak) continue;
+    weak_[p] = 1;
+    for (double& ps : committed_[p].bonds.pstar) ps *= weak_factor_;
+  }
+  last_trials_.assign(points.size(), {});
+}
+
+void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                               std::vector<dem::VeState>& results) {
+  const auto n = static_cast<std::int64_t>(requests.size());
+  results.assign(requests.size(), dem::VeState{});
+  stats_.assign(requests.size(), DemMaterialStats{});
+  const bool from_iterate = continue_ && !iterate_.empty();
+  // Each request computes its own VE from its point's start state and
+  // writes only its own slots: the result does not depend on the threads.
+  // Exceptions may not leave an OpenMP region: each slot keeps its own and
+  // the first (in request order, so deterministically) is rethrown after.
+  std::vector<std::exception_ptr> errors(requests.size());
+  // Dynamic: a VE call's cost varies with |ΔF| (the ramp length) and with
+  // the point's state, so equal static shares leave a thread idle.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int64_t r = 0; r < n; ++r) {
+    const auto k = static_cast<std::size_t>(r);
+    try {
+      const auto& req = requests[k];
+      const auto p = static_cast<std::size_t>(req.point);
+      dem::VeState st;
+      Mat2 dF = req.dF;
+      if (from_iterate) {
+        // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
+        st = iterate_[p].state;
+        dF = (Mat2::Identity() + req.dF) * (Mat2::Identity() + iterate_[p].dF).inverse() -
+             Mat2::Identity();
+      } else {
+        st = committed_[p];
+      }
+      dem::VeWorkspace ws;
+      const dem::IncrementReport rep = dem::apply_increment(model_of(p), st, ws, dF, driver_);
+      sigma[k] = symmetric(st.stress);
+      stats_[k].ve_calls = 1;
+      stats_[k].dem_steps = rep.ramp_steps + rep.relax_steps;
+      stats_[k].capped_calls = rep.capped ? 1 : 0;
+      results[k] = std::move(st);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  for (const auto& st : stats_) {
+    total_.ve_calls += st.ve_calls;
+    total_.dem_steps += st.dem_steps;
+    total_.capped_calls += st.capped_calls;
+  }
+}
+
+void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
+  std::vector<dem::VeState> results;
+  run_requests(requests, sigma, results);
+  for (auto& v : last_trials_) v.clear();
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back(
+        {requests[k].dF, std::move(results[k])});
+  }
+}
+
+void DemMaterial::begin_attempt() {
+  iterate_.clear();
+}
+
+void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
+  if (!continue_) {
+    fem::Material::advance(dF, sigma);
+    return;
+  }
+  std::vector<dem::VeState> results;
+  run_requests(fem::point_requests(dF), sigma, results);  // throws before anything changes
+  iterate_.resize(dF.size());
+  for (std::size_t p = 0; p < dF.size(); ++p)
+    iterate_[p] = TrialResult{dF[p], std::move(results[p])};
+  for (auto& v : last_trials_) v.clear();
+}
+
+void DemMaterial::commit(std::span<const Mat2> dF) {
+  const auto n = static_cast<std::int64_t>(committed_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t p = 0; p < n; ++p) {
+    const auto k = static_cast<std::size_t>(p);
+    bool found = false;
+    if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) {
+      committed_[k] = std::move(iterate_[k].state);
+      found = true;
+    }
+    for (auto& t : last_trials_[k]) {
+      if (!found && same_bits(t.dF, dF[k])) {
+        committed_[k] = std::move(t.state);
+        found = true;
+        break;
+      }
+    }
+    if (!found) {
+      // No trial ran this ΔF (a solver that commits without a final trial):
+      // compute it now. The solver only commits admissible ΔF it has seen work.
+      dem::VeWorkspace ws;
+      dem::apply_increment(model_of(k), committed_[k], ws, dF[k], driver_);
+    }
+  }
+  for (auto& v : last_trials_) v.clear();
+  iterate_.clear();
+}
+
+void DemMaterial::committed_stress(std::span<Mat2> sigma) const {
+  for (std::size_t p = 0; p < committed_.size(); ++p) sigma[p] = symmetric(committed_[p].stress);
+}
+
+fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& st) {
+  fem::Tangent4 C = fem::Tangent4::Zero();
+  const dem::ContactArrays& c = st.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.active[k]) continue;
+    const Vec2 l(c.bx[k], c.by[k]);
+    const Vec2 n = l.normalized();
+    const Vec2 t(-n.y(), n.x());
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        for (int kk = 0; kk < 2; ++kk)
+          for (int ll = 0; ll < 2; ++ll) {
+            C(fem::pair_index(i, j), fem::pair_index(kk, ll)) +=
+                (model.contact.kn * n[i] * n[kk] + model.contact.kt * t[i] * t[kk]) * l[j] * l[ll];
+          }
+  }
+  return C / st.area();
+}
+
+void DemMaterial::elastic_operator(std::span<fem::Tangent4> C) const {
+  for (std::size_t p = 0; p < committed_.size(); ++p)
+    C[p] = contact_stiffness_operator(model_of(p), committed_[p]);
+}
+
+std::vector<std::string> DemMaterial::scalar_names() const {
+  return {"void_ratio",   "contacts",     "strong_bonds", "weak_bonds", "unbonded",
+          "broken_inter", "broken_intra", "fragments",    "released"};
+}
+
+void DemMaterial::committed_scalars(int point, std::span<double> out) const {
+  const dem::VeState& st = committed_[static_cast<std::size_t>(point)];
+  const dem::ContactCounts n = dem::count_contacts(st);
+  const dem::Fragmentation f = dem::fragmentation(st);
+  const double v[] = {void_ratio(st),         double(n.contacts),  double(n.strong_bonds),
+                      double(n.weak_bonds),   double(n.unbonded),  double(n.broken_inter),
+                      double(n.broken_intra), double(f.fragments), double(f.released)};
+  for (std::size_t k = 0; k < out.size() && k < 9; ++k) out[k] = v[k];
+}
+
+DemMaterialStats DemMaterial::stats() const {
+  return total_;
+}
+
+void DemMaterial::save(CheckpointWriter& w) const {
+  w.section("DEMM");
+  w.i64(total_.ve_calls);
+  w.i64(total_.dem_steps);
+  w.i64(total_.capped_calls);
+  w.u64(committed_.size());
+  for (const dem::VeState& st : committed_) dem::save_ve_state(w, st);
+}
+
+void DemMaterial::load(CheckpointReader& r) {
+  r.section("DEMM");
+  DemMaterialStats total;
+  total.ve_calls = r.i64();
+  total.dem_steps = r.i64();
+  total.capped_calls = r.i64();
+  const std::uint64_t n = r.u64();
+  if (n != committed_.size())
+    r.fail("holds " + std::to_string(n) + " DEM Gauss points, the scene has " +
+           std::to_string(committed_.size()));
+  std::vector<dem::VeState> states(committed_.size());
+  for (dem::VeState& st : states) {
+    dem::load_ve_state(r, st);
+    if (st.discs.size() != prepared_.discs.size())
+      r.fail("holds VEs of " + std::to_string(st.discs.size()) + " discs, the scene's VE has " +
+             std::to_string(prepared_.discs.size()));
+  }
+  committed_ = std::move(states);
+  for (auto& v : last_trials_) v.clear();
+  iterate_.clear();
+  stats_.clear();
+  total_ = total;
+}
+
+}  // namespace femxdem

@@ -1,0 +1,157 @@
+#include "run/checkpoint_checks.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "femxdem/dem/state.hpp"
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/run/checkpoint.hpp"
+
+namespace femxdem {
+
+namespace {
+
+template <class M>
+bool finite(const std::vector<M>& v) {
+  for (const M& m : v)
+    if (!m.allFinite()) return false;
+  return true;
+}
+
+bool finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+bool flags(const std::vector<std::uint8_t>& v) {
+  for (auto b : v)
+    if (b > 1) return false;
+  return true;
+}
+
+// Pairs (i, j) with 0 ≤ i < j < n, strictly increasing: the neighbour
+// search and the bond merge walk them in that order.
+bool sorted_pairs(const std::vector<std::int32_t>& i, const std::vector<std::int32_t>& j,
+                  std::size_t n) {
+  for (std::size_t k = 0; k < i.size(); ++k) {
+    if (i[k] < 0 || i[k] >= j[k] || static_cast<std::size_t>(j[k]) >= n) return false;
+    if (k > 0 && (i[k] < i[k - 1] || (i[k] == i[k - 1] && j[k] <= j[k - 1]))) return false;
+  }
+  return true;
+}
+
+bool cell(const Mat2& h) {
+  return h.allFinite() && h.determinant() > 0;
+}
+
+}  // namespace
+
+void check_ve_state(const dem::VeState& s, const CheckpointReader& r) {
+  auto bad = [&](const std::string& what) { r.fail("corrupt VE state (" + what + ")"); };
+  if (!cell(s.h) || !cell(s.h_origin)) bad("cell not finite or not of positive area");
+  const dem::DiscArrays& d = s.discs;
+  const std::size_t n = d.size();
+  if (n < 2) bad("fewer than 2 discs");
+  for (const auto* v : {&d.sx, &d.sy, &d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.r,
+                        &d.inv_mass, &d.inv_inertia, &d.fx, &d.fy, &d.torque})
+    if (!finite(*v)) bad("a disc value is not finite");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(d.r[i] > 0) || !(d.inv_mass[i] > 0) || !(d.inv_inertia[i] > 0))
+      bad("disc " + std::to_string(i) + ": radius or mass not positive");
+    if (d.cluster[i] < -1 || d.cluster[i] >= static_cast<std::int32_t>(n))
+      bad("disc " + std::to_string(i) + ": meso-grain id out of range");
+  }
+  const dem::BondArrays& b = s.bonds;
+  if (!sorted_pairs(b.i, b.j, n)) bad("bond disc indices out of range or unsorted");
+  if (!finite(b.pstar) || !flags(b.strong) || !flags(b.broken)) bad("bond values");
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (!(b.pstar[k] >= 0) || b.broken_step[k] < -1) bad("bond strength or breakage step");
+  const dem::ContactArrays& c = s.contacts;
+  if (!sorted_pairs(c.i, c.j, n)) bad("contact disc indices out of range or unsorted");
+  if (!flags(c.active)) bad("contact flags");
+  for (const auto* v : {&c.ft, &c.m, &c.fn, &c.bx, &c.by})
+    if (!finite(*v)) bad("a contact value is not finite");
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const std::int32_t bond = c.bond[k];
+    if (bond < -1 || bond >= static_cast<std::int32_t>(b.size()) ||
+        (bond >= 0 && (b.i[static_cast<std::size_t>(bond)] != c.i[k] ||
+                       b.j[static_cast<std::size_t>(bond)] != c.j[k])))
+      bad("contact " + std::to_string(k) + ": bond index does not match its discs");
+    // nearest_image picks among the rounded image ± 1: |shift| ≤ 2.
+    if (std::abs(c.shx[k]) > 2 || std::abs(c.shy[k]) > 2)
+      bad("contact " + std::to_string(k) + ": periodic image beyond the nearest ones");
+  }
+  const dem::NeighborReference& ref = s.neighbor_ref;
+  if (ref.sx.size() != n || ref.sy.size() != n || !finite(ref.sx) || !finite(ref.sy) ||
+      !cell(ref.h) || !std::isfinite(ref.skin) || ref.skin < 0)
+    bad("neighbour-list reference");
+  if (!s.stress.allFinite() || !s.affine_stiffness.allFinite()) bad("stress not finite");
+  if (s.step < 0 || s.rebuilds < 0) bad("negative counters");
+}
+
+void check_restored_run(const fem::BiaxialRun& run, const CheckpointReader& r) {
+  auto bad = [&](const std::string& what) { r.fail("corrupt payload (" + what + ")"); };
+  const fem::FemState& f = run.fem;
+  const int done = run.nominal_steps_done;
+  // Each nominal step is at most 2^max_cuts committed sub-steps.
+  const double most = static_cast<double>(done) * std::ldexp(1.0, run.config.newton.max_cuts);
+  if (f.step < done || f.step > most) bad("step counters disagree");
+  if (run.peak_step < 0 || run.peak_step > f.step) bad("peak step out of range");
+  for (const Vec2& x : f.x)
+    if (!x.allFinite()) bad("a node coordinate is not finite");
+  if (!f.u.allFinite() || !f.du_last.allFinite() || !f.residual.allFinite())
+    bad("a displacement or reaction is not finite");
+  if (!finite(f.sigma) || !finite(f.dF_last) || !finite(f.dsigma_last) ||
+      !finite(f.geometry.dNdX) || !finite(f.geometry.x))
+    bad("a Gauss-point value is not finite");
+  for (double v : f.geometry.dV)
+    if (!(v > 0) || !std::isfinite(v)) bad("a Gauss-point volume is not positive");
+  const fem::TangentState& t = run.tangent;
+  if (!finite(t.aeo) || !finite(t.hardening_sum) || !finite(t.attempt_sum) ||
+      t.hardening_count < 0 || t.attempt_count < 0)
+    bad("tangent state");
+
+  // History: one row per committed sub-step, step 0 first.
+  if (run.history.size() != static_cast<std::size_t>(f.step) + 1)
+    bad("history rows do not match the step count");
+  for (std::size_t k = 0; k < run.history.size(); ++k) {
+    const fem::MacroRecord& m = run.history[k];
+    const bool numbers =
+        std::isfinite(m.eps11) && std::isfinite(m.q_over_sigma3) && std::isfinite(m.eps_v) &&
+        std::isfinite(m.load_step) && std::isfinite(m.wall_s) && std::isfinite(m.force_ratio) &&
+        std::isfinite(m.disp_ratio) && std::isfinite(m.axial_force) && std::isfinite(m.width_top);
+    const bool op =
+        m.op == "none" || m.op == "cto" || m.op == "aeo" || m.op == "elastic" || m.op == "analytic";
+    if (m.step != static_cast<int>(k) || !numbers || !op || m.newton_iterations < 0 || m.cuts < 0 ||
+        m.cuts > 30)
+      bad("history row " + std::to_string(k));
+  }
+
+  // The output log names files the run wrote: vtk/mesh_NNNNNN.vtu of steps
+  // up to now (a resume copies them, so a forged name must not reach the
+  // file system), and gauss.csv text of numbers only.
+  const fem::BiaxialOutputLog& log = run.output;
+  if (log.last_output < -1 || log.last_output > f.step) bad("last output step");
+  if (log.mesh_series.size() != log.gauss_series.size()) bad("output series lengths");
+  for (std::size_t k = 0; k < log.mesh_series.size(); ++k) {
+    const auto& [e1, mesh] = log.mesh_series[k];
+    const auto& [e2, gauss] = log.gauss_series[k];
+    const int step = mesh.size() == 19 ? std::atoi(mesh.c_str() + 9) : -1;
+    char m[32], g[32];
+    std::snprintf(m, sizeof m, "vtk/mesh_%06d.vtu", step);
+    std::snprintf(g, sizeof g, "vtk/gauss_%06d.vtu", step);
+    if (mesh != m || gauss != g || step < 0 || step > f.step || !std::isfinite(e1) ||
+        !std::isfinite(e2))
+      bad("output series entry " + std::to_string(k));
+  }
+  for (char ch : log.gauss_rows)
+    if (!(std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == ',' || ch == '-' ||
+          ch == '+' || ch == 'e' || ch == '\n'))
+      bad("gauss.csv rows");
+}
+
+}  // namespace femxdem

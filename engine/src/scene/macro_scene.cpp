@@ -1,0 +1,92 @@
+#include "femxdem/scene/macro_scene.hpp"
+
+#include <optional>
+
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/scene/fem_config.hpp"
+#include "femxdem/scene/presets.hpp"
+#include "femxdem/scene/reader.hpp"
+#include "femxdem/scene/registry.hpp"
+
+namespace femxdem {
+
+MacroScene parse_macro_scene(const LoadedScene& given) {
+  // A scene built in memory may name a preset that load_scene never saw.
+  LoadedScene scene = given;
+  check_scene_shape(scene.json, scene.where);  // an object, no nulls (--set may have added one)
+  resolve_scene_preset(scene.json, scene.where);
+  SceneReader r(scene.json, scene.where);
+  MacroScene s;
+  s.name = scene.name;
+  s.where = scene.where;
+  r.choice("kind", "fem-biaxial", {"fem-biaxial"});
+  r.text("description", "");
+  r.choice("preset", "", preset_names());
+
+  SceneReader material = r.object("material");
+  s.material_type = material.choice("type", "dem_ve", {"dem_ve", "linear_elastic", "neo_hookean"});
+  s.material_json = scene.json.value("material", nlohmann::json::object());
+  if (s.uses_dem()) {
+    s.weak_pstar_factor = material.number("weak_pstar_factor", 1.0, 0, 1);
+    s.weak_friction_factor = material.number("weak_friction_factor", 1.0, 0, 1);
+    if (!(s.weak_friction_factor > 0))
+      material.fail("weak_friction_factor", "must be in (0, 1], got 0");
+    s.continue_trials = material.choice("trial_start", "committed",
+                                        {"committed", "last_iterate"}) == "last_iterate";
+    material.finish();
+    read_ve_sections(r, scene, s.ve);
+  } else {
+    // Closed-form laws: their keys are read (and checked) by the FEM side;
+    // the VE sections make no sense here and are refused by finish().
+    s.ve.dem.sigma3 = r.number("sigma3", s.ve.dem.sigma3, 0, 1e12, true);
+    (void)fem::closed_form_material_from_json(s.material_json, scene.where, "material");
+  }
+
+  nlohmann::json macro = scene.json.value("macro", nlohmann::json::object());
+  if (!macro.is_object()) r.fail("macro", "must be a JSON object");
+  if (macro.contains("sigma3")) {
+    r.fail("macro.sigma3", "is not a key here: the confining pressure is the top-level sigma3");
+  }
+  macro["sigma3"] = s.ve.dem.sigma3;
+  SceneReader macro_reader = r.object("macro");
+  // "macro.output" is read here (analysis outputs), the rest by the FEM side.
+  const nlohmann::json output = macro.value("output", nlohmann::json::object());
+  macro.erase("output");
+  s.config = fem::biaxial_config_from_json(macro, scene.where, "macro");
+  if (macro_reader.has("output") && !output.is_object())
+    macro_reader.fail("output", "must be a JSON object");
+  {
+    SceneReader out(output, scene.where, "macro.output");
+    s.output = read_macro_output(out, s.config.nx * s.config.ny);
+    out.finish();
+    if (s.output.snapshots() && !s.uses_dem())
+      out.fail("ve_snapshots", "needs a DEM material (material.type \"dem_ve\")");
+  }
+  r.finish();
+  s.ve.increment = s.config.load_step;  // a VE call's strain is of a load step's order
+  s.ve.increment_key = "macro.load_step";
+  if (s.uses_dem()) check_ve_sections(r, s.ve);
+  return s;
+}
+
+std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
+                                                   dem::PreparationReport* report) {
+  if (!scene.uses_dem()) {
+    return fem::closed_form_material_from_json(scene.material_json, scene.where, "material");
+  }
+  dem::VeState prepared = make_ve_state(scene.ve, report);
+  const dem::VeModel model = dem::make_ve_model(scene.ve.dem, prepared.discs);
+  std::optional<dem::VeModel> weak_model;
+  if (scene.weak_friction_factor != 1.0) {
+    dem::DemSettings weak = scene.ve.dem;
+    weak.friction *= scene.weak_friction_factor;
+    weak_model = dem::make_ve_model(weak, prepared.discs);
+  }
+  auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
+                                                scene.weak_pstar_factor, scene.continue_trials);
+  if (weak_model) material->set_weak_model(*weak_model);
+  return material;
+}
+
+}  // namespace femxdem

@@ -1,0 +1,222 @@
+#include "femxdem/scene/ve_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "dem/forces.hpp"
+#include "femxdem/dem/driver.hpp"
+#include "femxdem/dem/packing_io.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/scene/presets.hpp"
+#include "femxdem/scene/reader.hpp"
+#include "femxdem/scene/registry.hpp"
+
+namespace femxdem {
+namespace {
+
+void read_packing(SceneReader r, VeScene& s, const LoadedScene& scene) {
+  dem::PackingSettings& p = s.packing;
+  p.discs = r.integer("discs", p.discs, 2, 100000);
+  p.radius_ratio = r.number("radius_ratio", p.radius_ratio, 1.0, 10.0);
+  p.mean_diameter = r.number("mean_diameter", p.mean_diameter, 0, 1e3, true);
+  p.initial_packing_fraction =
+      r.number("initial_packing_fraction", p.initial_packing_fraction, 0.01, 0.5, true);
+  p.max_compression_steps = r.integer("max_compression_steps",
+                                      static_cast<int>(p.max_compression_steps), 1000, 100000000);
+  const std::string file = r.text("packing_file", "");
+  if (!file.empty()) {
+    std::filesystem::path path(file);
+    if (path.is_relative()) path = std::filesystem::path(scene.folder) / path;
+    s.packing_file = path.string();
+  }
+  r.finish();
+}
+
+void read_bonds(SceneReader r, VeScene& s) {
+  dem::BondSettings& b = s.bonds;
+  const std::string layout =
+      r.choice("layout", "meso-grains", {"none", "uniform-weak", "uniform-strong", "meso-grains"});
+  b.layout = layout == "none"             ? dem::BondLayout::none
+             : layout == "uniform-weak"   ? dem::BondLayout::uniform_weak
+             : layout == "uniform-strong" ? dem::BondLayout::uniform_strong
+                                          : dem::BondLayout::meso_grains;
+  b.weak_pstar = r.number("weak_pstar", b.weak_pstar, 0, 1e9);
+  b.strong_pstar = r.number("strong_pstar", b.strong_pstar, 0, 1e9);
+  b.clusters = r.integer("clusters", b.clusters, 0, 100000);
+  b.cluster_size = r.integer("cluster_size", b.cluster_size, 1, 100000);
+  b.max_weak_in_cluster = r.integer("max_weak_in_cluster", b.max_weak_in_cluster, 0, 1000);
+  r.finish();
+}
+
+void read_contact(SceneReader r, VeScene& s) {
+  dem::DemSettings& d = s.dem;
+  d.stiffness_level = r.number("stiffness_level", d.stiffness_level, 1, 1e9);
+  d.kt_over_kn = r.number("kt_over_kn", d.kt_over_kn, 0, 100);
+  d.friction = r.number("friction", d.friction, 0, 100);
+  d.rolling = r.boolean("rolling", d.rolling);
+  d.rolling_length_factor = r.number("rolling_length_factor", d.rolling_length_factor, 0, 1);
+  d.bonds = r.boolean("bonds", d.bonds);
+  d.lambda = r.number("lambda", d.lambda, 1, 10);
+  d.alpha = r.number("alpha", d.alpha, 0, 1e6, true);
+  r.finish();
+}
+
+void read_dem(SceneReader r, VeScene& s) {
+  dem::DemSettings& d = s.dem;
+  d.density = r.number("density", d.density, 0, 1e9, true);
+  d.local_damping = r.number("local_damping", d.local_damping, 0, 0.99);
+  d.time_step_factor = r.number("time_step_factor", d.time_step_factor, 0, 10, true);
+  d.skin_factor = r.number("skin_factor", d.skin_factor, 0.01, 2);
+  d.max_overlap_ratio = r.number("max_overlap_ratio", d.max_overlap_ratio, 0.01, 1);
+  r.finish();
+}
+
+void read_driver(SceneReader r, VeScene& s) {
+  dem::DriverSettings& d = s.driver;
+  d.inertial_number = r.number("inertial_number", d.inertial_number, 0, 1, true);
+  d.min_ramp_steps = r.integer("min_ramp_steps", d.min_ramp_steps, 1, 100000000);
+  d.max_relax_steps = r.integer("max_relax_steps", d.max_relax_steps, 1, 100000000);
+  d.fixed_relax_steps = r.integer("fixed_relax_steps", d.fixed_relax_steps, 0, 100000000);
+  d.average_last_steps = r.integer("average_last_steps", d.average_last_steps, 0, 100000000);
+  d.check_every = r.integer("check_every", d.check_every, 1, 100000);
+  d.max_unbalanced = r.number("max_unbalanced", d.max_unbalanced, 0, 1, true);
+  d.max_stress_change = r.number("max_stress_change", d.max_stress_change, 0, 1, true);
+  d.servo_tolerance = r.number("servo_tolerance", d.servo_tolerance, 0, 1, true);
+  d.servo_gain = r.number("servo_gain", d.servo_gain, 0, 10, true);
+  d.max_servo_strain_rate =
+      r.number("max_servo_strain_rate", d.max_servo_strain_rate, 0, 0.01, true);
+  r.finish();
+  if (d.average_last_steps > 0 && d.fixed_relax_steps == 0)
+    r.fail("average_last_steps",
+           "needs driver.fixed_relax_steps > 0 (it averages the end of a fixed relaxation)");
+  if (d.average_last_steps > d.fixed_relax_steps)
+    r.fail("average_last_steps", "= " + std::to_string(d.average_last_steps) +
+                                     ": must be in [0, driver.fixed_relax_steps = " +
+                                     std::to_string(d.fixed_relax_steps) + "]");
+}
+
+void read_test(SceneReader r, VeScene& s) {
+  dem::BiaxialSettings& t = s.test;
+  t.axial_strain = r.number("axial_strain", t.axial_strain, 0, 0.5, true);
+  t.strain_increment = r.number("strain_increment", t.strain_increment, 0, 0.05, true);
+  t.output_every = r.integer("output_every", t.output_every, 1, 1000000);
+  t.snapshot_strains = r.number_list("snapshots", {0.003, 0.0115, 0.06}, 0, 0.5);
+  // Each snapshot is a copy of the VE held until the end.
+  if (t.snapshot_strains.size() > 1000)
+    r.fail("snapshots",
+           "has " + std::to_string(t.snapshot_strains.size()) + " strains; at most 1000");
+  r.finish();
+}
+
+}  // namespace
+
+void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {
+  s.name = scene.name;
+  s.where = scene.where;
+  s.packing.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+  s.dem.sigma3 = r.number("sigma3", s.dem.sigma3, 0, 1e12, true);
+  read_packing(r.object("ve"), s, scene);
+  read_bonds(r.object("bonds"), s);
+  read_contact(r.object("contact"), s);
+  read_dem(r.object("dem"), s);
+  read_driver(r.object("driver"), s);
+}
+
+VeScene parse_ve_scene(const LoadedScene& given) {
+  // A scene built in memory may name a preset that load_scene never saw.
+  LoadedScene scene = given;
+  check_scene_shape(scene.json, scene.where);  // an object, no nulls (--set may have added one)
+  resolve_scene_preset(scene.json, scene.where);
+  SceneReader r(scene.json, scene.where);
+  VeScene s;
+  r.choice("kind", "ve-biaxial", {"ve-biaxial"});
+  r.text("description", "");
+  r.choice("preset", "", preset_names());
+  read_ve_sections(r, scene, s);
+  read_test(r.object("test"), s);
+  s.increment = s.test.strain_increment;
+  r.finish();
+  // Consistency that no single key can check, reported with the keys involved.
+  if (s.test.strain_increment > s.test.axial_strain) {
+    r.fail("test.strain_increment", "must not exceed test.axial_strain");
+  }
+  // The increments are counted in an int, and each costs DEM steps: a tiny
+  // increment inside (0, 0.05] would overflow the count and run none.
+  if (const double n = std::ceil(s.test.axial_strain / s.test.strain_increment - 1e-9);
+      !(n <= dem::kMaxIncrements)) {
+    std::ostringstream msg;
+    msg << "= " << s.test.strain_increment << " gives " << n
+        << " increments to test.axial_strain = " << s.test.axial_strain << ", more than "
+        << dem::kMaxIncrements << "; allowed range [" << s.test.axial_strain / dem::kMaxIncrements
+        << ", " << std::min(0.05, s.test.axial_strain) << "]";
+    r.fail("test.strain_increment", msg.str());
+  }
+  check_ve_sections(r, s);
+  return s;
+}
+
+void check_ve_sections(const SceneReader& r, const VeScene& s) {
+  if (!s.packing_file.empty()) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(s.packing_file, ec);
+    if (!std::filesystem::exists(status))
+      r.fail("ve.packing_file", "= \"" + s.packing_file + "\": no such file");
+    if (!std::filesystem::is_regular_file(status))
+      r.fail("ve.packing_file",
+             "= \"" + s.packing_file + "\": is " +
+                 (std::filesystem::is_directory(status) ? "a folder" : "not a regular file") +
+                 ", not a packing file");
+  }
+  // The DEM ranges that depend on the packing (time step) are checked when
+  // the model is made; check the packing-independent ones now.
+  dem::VeState probe;
+  probe.discs.resize(2);
+  probe.discs.r = {s.packing.mean_diameter / (1 + s.packing.radius_ratio),
+                   s.packing.radius_ratio * s.packing.mean_diameter / (1 + s.packing.radius_ratio)};
+  if (s.packing_file.empty()) check_ramp_length(s, dem::make_ve_model(s.dem, probe.discs));
+}
+
+void check_ramp_length(const VeScene& s, const dem::VeModel& model) {
+  Mat2 dF = Mat2::Zero();
+  dF(1, 1) = -s.increment;
+  const double n = static_cast<double>(dem::ramp_steps_for(model, dF, s.driver));
+  if (n <= kMaxRampSteps) return;
+  std::ostringstream msg;
+  msg << s.where << ": driver.inertial_number = " << s.driver.inertial_number
+      << " with dem.time_step_factor = " << s.dem.time_step_factor << " and " << s.increment_key
+      << " = " << s.increment << " ramps one increment over about " << n << " DEM steps, more than "
+      << kMaxRampSteps << " (the run would not end); both set the ramp's length: raise";
+  // The length is inversely proportional to each, so either can fix it.
+  const double inertial = s.driver.inertial_number * n / kMaxRampSteps;
+  const double factor = s.dem.time_step_factor * n / kMaxRampSteps;
+  if (inertial <= 1) msg << " driver.inertial_number to at least " << inertial << " (range (0, 1])";
+  if (inertial <= 1 && factor <= 1) msg << " or";
+  if (factor <= 1 || inertial > 1)
+    msg << " dem.time_step_factor to at least " << factor << " (below its critical value)";
+  throw InputError(msg.str());
+}
+
+dem::VeState make_ve_state(const VeScene& scene, dem::PreparationReport* report) {
+  if (scene.packing_file.empty()) {
+    return dem::prepare_ve(scene.packing, scene.bonds, scene.dem, scene.driver, report);
+  }
+  dem::VeState st = dem::load_packing(scene.packing_file);
+  dem::assign_disc_masses(st.discs, scene.dem.density);
+  const dem::VeModel model = dem::make_ve_model(scene.dem, st.discs);
+  check_ramp_length(scene, model);  // the time step depends on the packing's radii
+  dem::VeWorkspace ws;
+  try {
+    dem::rebuild_neighbors(model, st, ws);
+    dem::compute_forces(model, st, false);
+  } catch (const SimulationError& e) {
+    // Before any step: discs that overlap too much, a cell too thin for
+    // them. The file is at fault, not the run.
+    throw InputError("ve.packing_file " + scene.packing_file +
+                     ": not a usable packing: " + e.what());
+  }
+  return st;
+}
+
+}  // namespace femxdem
