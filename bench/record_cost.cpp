@@ -16,6 +16,7 @@
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "femxdem/run/macro_run.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
@@ -65,10 +66,11 @@ int main(int argc, char** argv) {
     }
     LoadedScene loaded = load_scene(scene_name);
     for (const auto& s : sets) apply_override(loaded.json, s);
-    const MacroScene scene = parse_macro_scene(loaded);
     auto t0 = std::chrono::steady_clock::now();
-    auto material = make_macro_material(scene);
-    fem::BiaxialRun run = fem::biaxial_start(scene.config, *material);
+    const MacroRun macro(loaded);
+    const MacroScene& scene = macro.scene();
+    const fem::BiaxialRun& run = macro.run();
+    const fem::Material* material = &macro.material();
     const int np = run.problem.mesh.gauss_count();
     std::printf("%s: %d Gauss points, material and step 0 ready in %.1f s\n", scene.name.c_str(),
                 np, seconds_since(t0));

@@ -36,6 +36,8 @@
 #include "femxdem/error.hpp"
 #include "femxdem/fem/assembly.hpp"
 #include "femxdem/fem/kinematics.hpp"
+#include "femxdem/run/macro_run.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/ve_scene.hpp"
 #include "scene_input.hpp"
@@ -105,9 +107,9 @@ int macro_floor(const LoadedScene& loaded, const BenchFloorOptions& o) {
   if (!scene.uses_dem())
     throw InputError("bench floor: the macro scene needs material.type dem_ve");
   std::fprintf(stderr, "bench floor: preparing %s\n", scene.name.c_str());
-  std::unique_ptr<fem::Material> owned = make_macro_material(scene);
-  auto& material = dynamic_cast<DemMaterial&>(*owned);
-  fem::BiaxialRun run = fem::biaxial_start(scene.config, material);
+  MacroRun macro(loaded, scene);
+  DemMaterial& material = *macro.dem();
+  fem::BiaxialRun& run = macro.run();
   const int np = run.problem.mesh.gauss_count();
   std::printf(
       "# bench floor: %s, %d x %d mesh, %d Gauss points, VEs of %zu discs, fixed relaxation "
@@ -188,7 +190,7 @@ int bench_floor_command(const BenchFloorOptions& o) {
   if (!(o.correction > 0 && o.correction <= 1)) throw InputError("--correction must be in (0, 1]");
   if (o.samples < 1 || o.samples > 1000) throw InputError("--samples must be in [1, 1000]");
   LoadedScene loaded = load_scene_with_overrides(o.scene, o.sets, o.preset);
-  if (scene_kind(loaded.json, loaded.where) == "fem-biaxial") return macro_floor(loaded, o);
+  if (scene_kind(loaded.json, loaded.where) == SceneKind::FemBiaxial) return macro_floor(loaded, o);
   VeScene scene = parse_ve_scene(loaded);
   std::fprintf(stderr, "bench floor: preparing %s (%d discs)\n", scene.name.c_str(),
                scene.packing.discs);

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/run/macro_run.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "scene_input.hpp"
 
@@ -21,28 +22,29 @@ struct MacroTiming {
   int iterations = 0;
 };
 
-MacroTiming time_steps(const MacroScene& scene, const dem::VeState& prepared, int threads,
-                       int steps) {
+// The same run (one prepared VE shared, not prepared again) on `threads` threads.
+MacroTiming time_steps(const LoadedScene& loaded, const MacroScene& scene,
+                       const dem::VeState& prepared, int threads, int steps) {
   omp_set_num_threads(threads);
-  const dem::VeModel model = dem::make_ve_model(scene.ve.dem, prepared.discs);
-  DemMaterial material(model, prepared, scene.ve.driver, scene.weak_pstar_factor,
-                       scene.continue_trials);
-  fem::BiaxialRun run = fem::biaxial_start(scene.config, material);
+  MacroRunStart start;
+  start.prepared = &prepared;
+  MacroRun macro(loaded, scene, start);
   MacroTiming t;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps && !fem::biaxial_finished(run); ++k) {
-    fem::biaxial_advance(run, material);
-    t.iterations += run.history.back().newton_iterations;
+  for (int k = 0; k < steps && !macro.finished(); ++k) {
+    macro.advance();
+    t.iterations += macro.run().history.back().newton_iterations;
   }
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.stats = material.stats();
+  t.stats = macro.dem()->stats();
   return t;
 }
 
 }  // namespace
 
 int bench_macro_command(const BenchMacroOptions& o) {
-  const MacroScene scene = parse_macro_scene(load_scene_with_overrides(o.scene, {}, o.preset));
+  const LoadedScene loaded = load_scene_with_overrides(o.scene, {}, o.preset);
+  const MacroScene scene = parse_macro_scene(loaded);
   if (!scene.uses_dem()) throw InputError("bench macro: scene " + o.scene + " has no DEM material");
   std::fprintf(stderr, "bench macro: preparing the VE of %s\n", scene.name.c_str());
   const dem::VeState prepared = make_ve_state(scene.ve);
@@ -54,7 +56,7 @@ int bench_macro_command(const BenchMacroOptions& o) {
               "DEM steps/s", "speed-up");
   double one = 0;
   for (int threads : {1, 2}) {
-    const MacroTiming t = time_steps(scene, prepared, threads, o.steps);
+    const MacroTiming t = time_steps(loaded, scene, prepared, threads, o.steps);
     if (threads == 1) one = t.seconds;
     // ms per VE call is per core: wall time × threads / calls.
     std::printf("%8d %12.3f %12lld %12.3f %14.0f %10.2f\n", threads, t.seconds / o.steps,

@@ -20,6 +20,8 @@
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/run/checkpoint.hpp"
+#include "femxdem/run/macro_run.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "frames.hpp"
@@ -99,9 +101,8 @@ int render_command(const RenderOptions& o) {
   // The checkpoint (verified: magic, version, size, checksum) and its scene.
   const CheckpointFile ck = read_checkpoint(o.checkpoint, header_fingerprint(o.checkpoint), "");
   const LoadedScene loaded = checkpoint_scene(ck, o);
-  const std::string kind = scene_kind(loaded.json, loaded.where);
-  if (kind != "fem-biaxial")
-    throw InputError(loaded.where + ": kind = \"" + kind +
+  if (const SceneKind kind = scene_kind(loaded.json, loaded.where); kind != SceneKind::FemBiaxial)
+    throw InputError(loaded.where + ": kind = \"" + scene_kind_name(kind) +
                      "\"; checkpoints are of \"fem-biaxial\" scenes");
 
 #ifndef FEMXDEM_HAVE_OFFSCREEN
@@ -118,20 +119,22 @@ int render_command(const RenderOptions& o) {
   const MacroScene scene = parse_macro_scene(loaded);
   std::fprintf(stderr, "femxdem: %s: rebuilding the run (material %s) for checkpoint %s, step %d\n",
                ck.scene_name.c_str(), scene.material_type.c_str(), ck.path.c_str(), ck.step);
-  auto material = make_macro_material(scene, nullptr);
-  fem::BiaxialRun run = fem::biaxial_start(scene.config, *material);
-  restore_checkpoint(ck, run, *material);
+  MacroRunStart start;
+  start.checkpoint = &ck;
+  const MacroRun macro(loaded, scene, start);
+  const fem::BiaxialRun& run = macro.run();
+  const fem::Material& material = macro.material();
 
   frame::RunRecorder recorder;
   // Only the VEs drawn are copied (the points checked against the mesh first).
   recorder.watch(
       frame_gauss_points(o.frames, static_cast<std::size_t>(run.problem.mesh.gauss_count())));
-  recorder.record(run, *material);
+  recorder.record(run, material);
   frame::RunSnapshot s;
   s.scene = ck.scene_name;
   std::vector<std::int32_t> gps;
   const frame::FrameSet set =
-      recorded_frame_set(recorder, run, *material, o.frames, layout.views, s, gps);
+      recorded_frame_set(recorder, run, material, o.frames, layout.views, s, gps);
 
   std::error_code ec;
   fs::create_directories(out / "frames", ec);

@@ -10,6 +10,7 @@
 #include "femxdem/dem/packing_io.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/ve_scene.hpp"
 #include "progress.hpp"
 #include "run_folder.hpp"
@@ -115,17 +116,19 @@ int run_command(const RunOptions& o) {
     out = dir.string();
   }
   if (out.empty()) out = "out/" + loaded.name;
-  const std::string kind = scene_kind(loaded.json, loaded.where);
-  if (kind == "ve-biaxial") {
-    if (o.checkpoint_every > 0 || !o.resume.empty() || o.frames.requested() ||
-        !o.newton_log.empty() || o.stop_after_steps > 0)
-      throw InputError(loaded.where +
-                       ": --checkpoint-every, --resume, --frames, --newton-log and "
-                       "--stop-after-steps are for \"fem-biaxial\" scenes; this one is "
-                       "\"ve-biaxial\"");
-    return run_ve_scene(loaded, out);
+  switch (scene_kind(loaded.json, loaded.where)) {
+    case SceneKind::FemBiaxial:
+      return run_macro_scene(loaded, out, o);
+    case SceneKind::VeBiaxial:
+      break;
   }
-  return run_macro_scene(loaded, out, o);  // scene_kind allows no third kind
+  if (o.checkpoint_every > 0 || !o.resume.empty() || o.frames.requested() ||
+      !o.newton_log.empty() || o.stop_after_steps > 0)
+    throw InputError(loaded.where +
+                     ": --checkpoint-every, --resume, --frames, --newton-log and "
+                     "--stop-after-steps are for \"fem-biaxial\" scenes; this one is "
+                     "\"ve-biaxial\"");
+  return run_ve_scene(loaded, out);
 }
 
 }  // namespace femxdem::cli

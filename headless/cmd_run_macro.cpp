@@ -14,6 +14,7 @@
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_output.hpp"
+#include "femxdem/run/macro_run.hpp"
 #include "femxdem/run/memory_budget.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "frames.hpp"
@@ -68,36 +69,38 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   check_output_folder(out);
   if (!o.newton_log.empty()) check_output_file(o.newton_log, "--newton-log");
   FrameWriter frames(o.frames, out_dir, scene.name);  // the options and GL, before computing
-  const std::uint64_t fingerprint = scene_fingerprint(loaded.json);
   std::optional<CheckpointFile> checkpoint;
   fs::path ckpt_dir;
   if (!o.resume.empty()) {
-    checkpoint = read_checkpoint(o.resume, fingerprint, scene.name);
+    checkpoint = read_checkpoint(o.resume, scene_fingerprint(loaded.json), scene.name);
     ckpt_dir = fs::path(o.resume).parent_path();
     if (ckpt_dir.empty()) ckpt_dir = ".";
   }
-  check_macro_memory(scene);
+  check_macro_memory(scene);  // before the message below (MacroRun checks it again)
 
   std::fprintf(stderr, "femxdem: %s: %d x %d Q8 mesh, %d Gauss points, material %s\n",
                scene.name.c_str(), c.nx, c.ny, 4 * c.nx * c.ny, scene.material_type.c_str());
   dem::PreparationReport prep;
-  auto material = make_macro_material(scene, &prep);
+  MacroRunStart start;
+  start.checkpoint = checkpoint ? &*checkpoint : nullptr;
+  start.preparation = &prep;
+  MacroRun macro(loaded, scene, start);
+  fem::BiaxialRun& run = macro.run();
+  fem::Material& material = macro.material();
   if (prep.capped) {
     std::fprintf(stderr,
                  "femxdem: warning: a compression of the VE preparation stopped at "
                  "ve.max_compression_steps before equilibrium\n");
   }
-  fem::BiaxialRun run = fem::biaxial_start(c, *material);
   MacroOutputRecorder recorder(scene.output, out_dir);  // fabric.csv, ve/ (macro_output.hpp)
   if (checkpoint) {
-    restore_checkpoint(*checkpoint, run, *material);
     earlier_vtk(run.output, out, ckpt_dir, false);
-    recorder.resume(run, *material, ckpt_dir.string());
+    recorder.resume(run, material, ckpt_dir.string());
     frames.resume(run);
   } else if (o.checkpoint_every > 0) {
-    checkpoint_payload(scene.name, run, *material);  // fails now, not after N steps, if it cannot
+    macro.checkpoint_payload();  // fails now, not after N steps, if it cannot
   }
-  frames.check(run, *material);
+  frames.check(run, material);
 
   const RunFolder::Start start = !checkpoint                  ? RunFolder::Start::Fresh
                                  : same_folder(out, ckpt_dir) ? RunFolder::Start::ResumeHere
@@ -118,8 +121,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     }
     NewtonLog newton_log(o.newton_log, checkpoint.has_value());
     newton_log.attach(run);
-    frames.after_step(run, *material);  // step 0 (or the resumed step)
-    if (!checkpoint) recorder.after_step(run, *material);
+    frames.after_step(run, material);  // step 0 (or the resumed step)
+    if (!checkpoint) recorder.after_step(run, material);
     const std::string checkpoint_path = (out / "checkpoint.bin").string();
     // --stop-after-steps (testing): leave exactly as `kill -9` would, with no
     // clean-up, once that many load steps are done and checkpointed.
@@ -143,8 +146,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                     last.step, 100 * last.eps11, last.q_over_sigma3, last.newton_iterations,
                     last.op.c_str(), last.wall_s);
       progress.update(static_cast<double>(r.nominal_steps_done) / r.nominal_steps_total, detail);
-      frames.after_step(r, *material);
-      recorder.after_step(r, *material);
+      frames.after_step(r, material);
+      recorder.after_step(r, material);
       if (!checkpoint_due(r)) maybe_stop(r);
     };
     fem::BiaxialRunOptions run_options;
@@ -153,12 +156,12 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       run_options.checkpoint_every = o.checkpoint_every;
       run_options.checkpoint = [&](const fem::BiaxialRun& r) {
         recorder.flush();
-        write_checkpoint(checkpoint_path, fingerprint, scene.name, r, *material);
+        macro.write_checkpoint(checkpoint_path);
         maybe_stop(r);
       };
     }
     try {
-      fem::biaxial_run(run, *material, out_dir, after_step, run_options);
+      fem::biaxial_run(run, material, out_dir, after_step, run_options);
     } catch (...) {
       recorder.flush();  // like macro.csv: the steps committed before the failure (into failed/)
       throw;
@@ -169,7 +172,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("femxdem: %s done in %.1f s (%d steps)\n", scene.name.c_str(), wall, run.fem.step);
-    if (const auto* dem = dynamic_cast<const DemMaterial*>(material.get())) {
+    if (const DemMaterial* dem = macro.dem()) {
       const DemMaterialStats st = dem->stats();
       std::printf("femxdem: %lld VE calls, %lld DEM steps, %lld capped relaxations\n",
                   static_cast<long long>(st.ve_calls), static_cast<long long>(st.dem_steps),

@@ -5,44 +5,50 @@
 #include <cstdio>
 
 #include "femxdem/error.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
 
 namespace femxdem::explorer {
 
 MacroSource::MacroSource(const LoadedScene& scene)
-    : loaded_(scene), scene_(parse_macro_scene(scene)) {}
+    : loaded_(scene), current_(scene), scene_(parse_macro_scene(scene)) {}
 
 void MacroSource::set_preset(const std::string& name) {
   LoadedScene s = loaded_;
   if (!name.empty()) apply_preset(s.json, name);
   MacroScene parsed = parse_macro_scene(s);  // a bad combination is refused here, not at reset
   preset_ = name;
-  pending_ = std::move(parsed);
+  pending_.emplace(std::move(s), std::move(parsed));
   message_ =
       "preset " + (name.empty() ? std::string("(scene's own)") : name) + ": applies on Reset";
 }
 
 std::unique_ptr<MacroSource> MacroSource::from_name(const std::string& name_or_path) {
   const LoadedScene loaded = load_scene(name_or_path);
-  const std::string kind = scene_kind(loaded.json, loaded.where);
-  if (kind != "fem-biaxial")
+  const SceneKind kind = scene_kind(loaded.json, loaded.where);
+  if (kind != SceneKind::FemBiaxial)
     throw InputError(loaded.where +
                      ": the explorer shows macro scenes (\"kind\": \"fem-biaxial\"), "
                      "this one is \"" +
-                     kind + "\"");
+                     scene_kind_name(kind) + "\"");
   return std::make_unique<MacroSource>(loaded);
 }
 
 void MacroSource::reset() {
-  if (pending_) scene_ = std::move(*pending_), pending_.reset();
+  if (pending_) {
+    current_ = std::move(pending_->first);
+    scene_ = std::move(pending_->second);
+    pending_.reset();
+  }
   // A preset may change the mesh: points beyond it are no longer watched.
   std::erase_if(watched_, [&](std::int32_t gp) { return gp >= gauss_count(); });
   recorder_ = frame::RunRecorder();
   recorder_.watch(watched_);
-  run_.reset();
-  material_ = make_macro_material(scene_);
-  run_ = std::make_unique<fem::BiaxialRun>(fem::biaxial_start(scene_.config, *material_));
-  recorder_.record(*run_, *material_);
+  macro_.reset();
+  MacroRunStart start;
+  start.stop = stop_;
+  macro_ = std::make_unique<MacroRun>(current_, scene_, start);
+  recorder_.record(macro_->run(), macro_->material());
   last_ms_ = 0;
   last_iterations_ = 0;
   message_.clear();
@@ -53,24 +59,29 @@ void MacroSource::select(std::int32_t gp) {
   selected_ = gp;
   if (gp < 0 || gp >= gauss_count()) return;
   if (std::find(watched_.begin(), watched_.end(), gp) == watched_.end()) watched_.push_back(gp);
-  if (run_) recorder_.watch(gp, *run_, *material_);  // else reset() watches it from step 0
+  if (macro_)
+    recorder_.watch(gp, macro_->run(), macro_->material());  // else reset() watches it from step 0
 }
 
 bool MacroSource::step() {
-  if (!run_ || failed_ || fem::biaxial_finished(*run_)) return false;
+  if (!macro_ || failed_ || macro_->finished() || macro_->stop_requested()) return false;
+  const fem::BiaxialRun& run = macro_->run();
   const auto t0 = std::chrono::steady_clock::now();
-  const std::size_t rows = run_->history.size();
+  const std::size_t rows = run.history.size();
   try {
-    fem::biaxial_advance(*run_, *material_);
+    macro_->advance();
   } catch (const SimulationError& e) {
     failed_ = true;
     message_ = std::string("step failed: ") + e.what();
     return true;  // the state changed (it says so); nothing more to do
+  } catch (const RunStopped&) {
+    message_ = "stopped";  // closing: the run is left mid-step, never shown again
+    return false;
   }
-  recorder_.record(*run_, *material_);
+  recorder_.record(run, macro_->material());
   last_iterations_ = 0;
-  for (std::size_t k = rows; k < run_->history.size(); ++k)
-    last_iterations_ += run_->history[k].newton_iterations;
+  for (std::size_t k = rows; k < run.history.size(); ++k)
+    last_iterations_ += run.history[k].newton_iterations;
   last_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return true;
@@ -78,11 +89,11 @@ bool MacroSource::step() {
 
 void MacroSource::snapshot(SimSnapshot& out) const {
   out.scene = scene_.name;
-  if (!run_) {
+  if (!macro_) {
     out.message = "preparing " + scene_.name + "...";
     return;
   }
-  recorder_.fill(*run_, out);
+  recorder_.fill(macro_->run(), out);
   out.finished = out.finished || failed_;
   out.message = message_;
   out.selected_gp = selected_;

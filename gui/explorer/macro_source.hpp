@@ -6,12 +6,14 @@
 // the committed VEs (shared, immutable) of the points selected so far: only
 // those are watched (frame::RunRecorder), so a step copies a few VEs, not
 // all of them; a point clicked again shows at once.
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "femxdem/fem/biaxial.hpp"
+#include "femxdem/run/macro_run.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "sim_source.hpp"
@@ -40,17 +42,24 @@ class MacroSource final : public SimulationSource {
   void select(std::int32_t gp) override;
   void snapshot(SimSnapshot& out) const override;
 
-  const fem::BiaxialRun* run() const { return run_.get(); }
-  const fem::Material* material() const { return material_.get(); }
+  // Thread-safe: the step in progress gives up at its next VE call (the
+  // window closes within a VE call, not a load step).
+  void request_stop() override { stop_->store(true); }
+
+  const fem::BiaxialRun* run() const { return macro_ ? &macro_->run() : nullptr; }
+  const fem::Material* material() const { return macro_ ? &macro_->material() : nullptr; }
+  const MacroRun* macro_run() const { return macro_.get(); }
   int gauss_count() const { return 4 * scene_.config.nx * scene_.config.ny; }
 
  private:
-  LoadedScene loaded_;                 // the scene as loaded, before any preset of the selector
-  std::string preset_;                 // the selector's preset, "" = none
-  std::optional<MacroScene> pending_;  // the scene with preset_, until the next reset()
+  LoadedScene loaded_;   // the scene as loaded, before any preset of the selector
+  std::string preset_;   // the selector's preset, "" = none
+  LoadedScene current_;  // loaded_ with the preset of the current run
+  // The scene with preset_, until the next reset().
+  std::optional<std::pair<LoadedScene, MacroScene>> pending_;
   MacroScene scene_;
-  std::unique_ptr<fem::Material> material_;
-  std::unique_ptr<fem::BiaxialRun> run_;
+  std::shared_ptr<std::atomic<bool>> stop_ = std::make_shared<std::atomic<bool>>(false);
+  std::unique_ptr<MacroRun> macro_;
   frame::RunRecorder recorder_;
   std::int32_t selected_ = -1;
   std::vector<std::int32_t> watched_;  // every point selected so far, watched again after a reset

@@ -18,9 +18,9 @@ namespace femxdem::explorer {
 struct Request {
   enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset };
   Kind kind;
-  std::int32_t gp = -1;   // Select
-  double eps11 = 0;       // RunTo
-  std::string preset{};   // Preset: used from the next Reset ("" = the scene's own)
+  std::int32_t gp = -1;  // Select
+  double eps11 = 0;      // RunTo
+  std::string preset{};  // Preset: used from the next Reset ("" = the scene's own)
 };
 
 class SimDriver {
@@ -40,6 +40,8 @@ class SimDriver {
   // One step of the source if busy(). Stops playing at the end of the run.
   void step();
   bool playing() const { return playing_; }
+  // Any thread (SimThread's destructor): the source's step in progress gives up.
+  void request_stop() { src_->request_stop(); }
   // Something a snapshot shows changed since the last snapshot().
   bool changed() const { return changed_; }
   // A snapshot of the source (versions count up), built without any lock.

@@ -28,6 +28,9 @@ class SimulationSource {
   // The Gauss point the snapshots report as selected (−1: none).
   virtual void select(std::int32_t gp) = 0;
   virtual void snapshot(SimSnapshot& out) const = 0;
+  // Any thread: give up the step in progress as soon as possible (the
+  // window is closing). The source is not stepped again.
+  virtual void request_stop() {}
 };
 
 }  // namespace femxdem::explorer

@@ -9,6 +9,7 @@ SimThread::SimThread(std::unique_ptr<SimulationSource> src) : driver_(std::move(
 
 SimThread::~SimThread() {
   quit_ = true;
+  driver_.request_stop();  // a long step ends at its next VE call, so join() is quick
   req_cv_.notify_all();
   if (thread_.joinable()) thread_.join();
 }

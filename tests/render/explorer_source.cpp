@@ -136,7 +136,7 @@ TEST_CASE("explorer: a point selected late is watched at once and keeps its init
           "[explorer][slow]") {
   auto src = MacroSource::from_name("femxdem-tiny");
   src->start();
-  const auto& dem = dynamic_cast<const DemMaterial&>(*src->material());
+  const DemMaterial& dem = *src->macro_run()->dem();
   const frame::ContactRose r0 = frame::contact_rose(dem.committed(20));  // at step 0
   CHECK(src->step());
   CHECK(src->step());

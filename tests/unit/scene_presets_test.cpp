@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "femxdem/error.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/presets.hpp"
 #include "femxdem/scene/reader.hpp"
@@ -73,7 +74,7 @@ TEST_CASE("no shipped scene or preset accepts unconverged steps", "[presets]") {
   // converged one (docs/solver.md).
   for (const auto& scene : embedded_scene_names()) {
     const LoadedScene plain = load_scene(scene);
-    if (plain.json.value("kind", std::string("ve-biaxial")) != "fem-biaxial") continue;
+    if (scene_kind(plain.json, plain.where) != SceneKind::FemBiaxial) continue;
     std::vector<std::string> presets = preset_names();
     presets.push_back("");  // the scene as shipped
     for (const auto& preset : presets) {

@@ -10,6 +10,7 @@
 
 #include "femxdem/error.hpp"
 #include "femxdem/io/json_text.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
@@ -111,7 +112,12 @@ TEST_CASE("a scene must be an object of a known kind", "[scenes][json]") {
   CHECK_THAT(error_of([&] { load_scene(dir.string()); }), Contains("is a folder"));
   const LoadedScene k = load_scene(file("kind.json", R"({"kind": 5})"));
   CHECK_THAT(error_of([&] { scene_kind(k.json, k.where); }), Contains("kind = 5 is not one of"));
-  CHECK(scene_kind(nlohmann::json::object(), "x") == "ve-biaxial");
+  CHECK(scene_kind(nlohmann::json::object(), "x") == SceneKind::VeBiaxial);
+  CHECK(scene_kind(nlohmann::json{{"kind", "fem-biaxial"}}, "x") == SceneKind::FemBiaxial);
+  CHECK_THAT(error_of([&] {
+               scene_kind(nlohmann::json{{"kind", "fem"}}, "x");
+             }),
+             Contains("kind = \"fem\" is not one of \"ve-biaxial\", \"fem-biaxial\""));
   std::filesystem::remove_all(dir);
 }
 

@@ -28,4 +28,12 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A step abandoned because the run was asked to stop (fem::Material::
+// set_stop_flag, MacroRun::request_stop): not a failure, so not a
+// SimulationError — the solver must not answer it with a cut.
+class RunStopped : public std::runtime_error {
+ public:
+  RunStopped() : std::runtime_error("the run was asked to stop") {}
+};
+
 }  // namespace femxdem

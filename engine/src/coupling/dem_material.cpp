@@ -5,6 +5,7 @@
 
 #include "femxdem/dem/measures.hpp"
 #include "femxdem/dem/state_io.hpp"
+#include "femxdem/error.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 
 namespace femxdem {
@@ -56,6 +57,9 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   for (std::int64_t r = 0; r < n; ++r) {
     const auto k = static_cast<std::size_t>(r);
     try {
+      // Between VE calls, the run may be asked to stop: the calls not begun
+      // are skipped and the batch ends in RunStopped (committed_ untouched).
+      if (stop_requested()) throw RunStopped();
       const auto& req = requests[k];
       const auto p = static_cast<std::size_t>(req.point);
       dem::VeState st;

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "femxdem/analysis/fragments.hpp"
-#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/dem/measures.hpp"
+#include "femxdem/dem/ve_source.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/non_coaxiality.hpp"
 
@@ -73,7 +73,7 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
       bonds0_[p] = rec->at(static_cast<std::int32_t>(p), kColStrongBonds) +
                    rec->at(static_cast<std::int32_t>(p), kColWeakBonds);
   }
-  if (const auto* dem = dynamic_cast<const DemMaterial*>(&material)) {
+  if (const dem::VeSource* dem = material.ve_source()) {
     if (history_.empty()) {  // scalars of every point: any point clicked later needs them
       ve_step0_.resize(np);
       auto roses = std::make_shared<std::vector<ContactRose>>(np);
@@ -110,7 +110,7 @@ void RunRecorder::watch(std::int32_t gp, const fem::BiaxialRun& run,
     throw InputError("RunRecorder::watch: Gauss point " + std::to_string(gp) +
                      " beyond the mesh's " + std::to_string(np));
   watched_.insert(std::upper_bound(watched_.begin(), watched_.end(), gp), gp);
-  const auto* dem = dynamic_cast<const DemMaterial*>(&material);
+  const dem::VeSource* dem = material.ve_source();
   // Mid-step (the run is ahead of the last record) the VE would not match the
   // rest of the snapshot: the next record() copies it instead.
   if (!dem || !ve_ || run.fem.step != recorded_step_) return;

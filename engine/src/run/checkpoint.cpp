@@ -6,8 +6,8 @@
 #include <iterator>
 #include <sstream>
 
-#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/dem/state.hpp"
+#include "femxdem/dem/ve_source.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/io/atomic_file.hpp"
@@ -287,7 +287,7 @@ void restore_checkpoint(const CheckpointFile& file, fem::BiaxialRun& run, fem::M
   r.section("MATL");
   material.load(r);
   // load_ve_state is bit-exact whatever the values; a run needs sane ones.
-  if (const auto* dem = dynamic_cast<const DemMaterial*>(&material))
+  if (const dem::VeSource* dem = material.ve_source())
     for (int p = 0; p < run.problem.mesh.gauss_count(); ++p) check_ve_state(dem->committed(p), r);
   r.section("END_");
   if (!r.at_end()) r.fail("corrupt payload (bytes after the end section)");

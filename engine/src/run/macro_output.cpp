@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "femxdem/analysis/band.hpp"
-#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/dem/measures.hpp"
 #include "femxdem/dem/packing_io.hpp"
+#include "femxdem/dem/ve_source.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/scene/reader.hpp"
@@ -83,7 +83,7 @@ void MacroOutputRecorder::resume(const fem::BiaxialRun& run, const fem::Material
   bool exists = false;
   // fabric.csv: every point at every Gauss output step up to the checkpoint.
   const std::vector<std::string> fabric = rows_up_to(from / "fabric.csv", step, 0, &exists);
-  if (s_.fabric && dynamic_cast<const DemMaterial*>(&material)) {
+  if (s_.fabric && material.ve_source()) {
     std::size_t outputs = 0;
     for (const auto& [eps, file] : run.output.mesh_series) outputs += series_step(file) <= step;
     const std::size_t expected = outputs * static_cast<std::size_t>(run.problem.mesh.gauss_count());
@@ -128,7 +128,7 @@ void MacroOutputRecorder::copy_earlier() const {
 }
 
 void MacroOutputRecorder::after_step(const fem::BiaxialRun& run, const fem::Material& material) {
-  const auto* dem = dynamic_cast<const DemMaterial*>(&material);
+  const dem::VeSource* dem = material.ve_source();
   if (!dem || dir_.empty()) return;
   const int step = run.fem.step;
   const double eps11 = run.history.empty() ? 0.0 : run.history.back().eps11;
@@ -156,7 +156,10 @@ void MacroOutputRecorder::after_step(const fem::BiaxialRun& run, const fem::Mate
 
 void MacroOutputRecorder::write_snapshots(const fem::BiaxialRun& run, const fem::Material& material,
                                           double target) {
-  const auto& dem = dynamic_cast<const DemMaterial&>(material);
+  if (!material.ve_source())
+    throw InputError("macro.output.ve_snapshots: material " + material.name() +
+                     " has no Volume Elements to write");
+  const dem::VeSource& dem = *material.ve_source();
   const fem::Mesh& mesh = run.problem.mesh;
   const int ne = mesh.element_count();
   // The band at this step, from the Gauss records (the same criterion as the report).

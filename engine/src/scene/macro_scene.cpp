@@ -5,6 +5,7 @@
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/scene/fem_config.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
@@ -20,7 +21,10 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
   MacroScene s;
   s.name = scene.name;
   s.where = scene.where;
-  r.choice("kind", "fem-biaxial", {"fem-biaxial"});
+  {
+    const std::string kind = scene_kind_name(SceneKind::FemBiaxial);
+    r.choice("kind", kind, {kind});
+  }
   r.text("description", "");
   r.choice("preset", "", preset_names());
 
@@ -75,7 +79,18 @@ std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
   if (!scene.uses_dem()) {
     return fem::closed_form_material_from_json(scene.material_json, scene.where, "material");
   }
-  dem::VeState prepared = make_ve_state(scene.ve, report);
+  return make_dem_material(scene, report);
+}
+
+std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene,
+                                               dem::PreparationReport* report) {
+  if (!scene.uses_dem())
+    throw InputError(scene.where + ": material.type is \"" + scene.material_type +
+                     "\", not \"dem_ve\"");
+  return make_dem_material(scene, make_ve_state(scene.ve, report));
+}
+
+std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeState prepared) {
   const dem::VeModel model = dem::make_ve_model(scene.ve.dem, prepared.discs);
   std::optional<dem::VeModel> weak_model;
   if (scene.weak_friction_factor != 1.0) {

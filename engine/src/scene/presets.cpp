@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "femxdem/error.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "scene/embedded_file.hpp"
 
@@ -45,14 +46,15 @@ std::vector<std::string> sections_of(const nlohmann::json& scene) {
   if (!scene.is_object()) return {};
   const auto k = scene.find("kind");
   if (k != scene.end() && !k->is_string()) return {};
-  const std::string kind = k == scene.end() ? "ve-biaxial" : k->get<std::string>();
+  const std::optional<SceneKind> kind =
+      k == scene.end() ? kDefaultSceneKind : scene_kind_from_name(k->get<std::string>());
   const std::vector<std::string> ve = {"ve", "bonds", "contact", "dem", "driver"};
-  if (kind == "ve-biaxial") {
+  if (kind == SceneKind::VeBiaxial) {
     auto s = ve;
     s.push_back("test");
     return s;
   }
-  if (kind == "fem-biaxial") {
+  if (kind == SceneKind::FemBiaxial) {
     std::string material = "dem_ve";
     if (scene.contains("material") && scene["material"].is_object() &&
         scene["material"].contains("type") && scene["material"]["type"].is_string())

@@ -28,17 +28,6 @@ void check_scene_shape(const nlohmann::json& scene, const std::string& where) {
                      " is null, which is not a value (leave the key out for its default)");
 }
 
-std::string scene_kind(const nlohmann::json& scene, const std::string& where) {
-  check_scene_shape(scene, where);
-  const auto it = scene.find("kind");
-  if (it == scene.end()) return "ve-biaxial";
-  const std::string kind = it->is_string() ? it->get<std::string>() : it->dump();
-  if (kind != "ve-biaxial" && kind != "fem-biaxial")
-    throw InputError(where + ": kind = " + (it->is_string() ? "\"" + kind + "\"" : kind) +
-                     " is not one of \"ve-biaxial\", \"fem-biaxial\"");
-  return kind;
-}
-
 std::vector<std::string> embedded_scene_names() {
   std::vector<std::string> names;
   for (const auto& s : kScenes) {

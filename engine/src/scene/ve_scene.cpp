@@ -9,6 +9,7 @@
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/packing_io.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
@@ -131,7 +132,10 @@ VeScene parse_ve_scene(const LoadedScene& given) {
   resolve_scene_preset(scene.json, scene.where);
   SceneReader r(scene.json, scene.where);
   VeScene s;
-  r.choice("kind", "ve-biaxial", {"ve-biaxial"});
+  {
+    const std::string kind = scene_kind_name(SceneKind::VeBiaxial);
+    r.choice("kind", kind, {kind});
+  }
   r.text("description", "");
   r.choice("preset", "", preset_names());
   read_ve_sections(r, scene, s);

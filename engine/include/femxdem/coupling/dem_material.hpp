@@ -10,6 +10,7 @@
 
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
+#include "femxdem/dem/ve_source.hpp"
 #include "femxdem/fem/material.hpp"
 
 namespace femxdem {
@@ -20,7 +21,7 @@ struct DemMaterialStats {
   std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
 };
 
-class DemMaterial final : public fem::Material {
+class DemMaterial final : public fem::Material, public dem::VeSource {
  public:
   // `weak_pstar_factor` scales every bond's p* in the imperfection element
   // (the documented trigger for localisation; 1 = no imperfection).
@@ -61,10 +62,11 @@ class DemMaterial final : public fem::Material {
   void save(CheckpointWriter& w) const override;
   void load(CheckpointReader& r) override;
 
-  const dem::VeState& committed(int point) const {
+  const dem::VeSource* ve_source() const override { return this; }
+  const dem::VeState& committed(int point) const override {
     return committed_[static_cast<std::size_t>(point)];
   }
-  const dem::VeModel& model() const { return model_; }
+  const dem::VeModel& model() const override { return model_; }
   DemMaterialStats stats() const;
 
  private:

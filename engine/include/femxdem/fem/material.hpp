@@ -32,6 +32,7 @@
 // Errors: an inadmissible ΔF (e.g. det(I + ΔF) ≤ 0) may throw
 // SimulationError; the solver then counts the Newton attempt as failed and
 // cuts the load step. Anything else must be reported, never absorbed.
+#include <atomic>
 #include <span>
 #include <string>
 #include <vector>
@@ -41,6 +42,9 @@
 namespace femxdem {
 class CheckpointWriter;
 class CheckpointReader;
+namespace dem {
+class VeSource;  // the only DEM name the FEM knows: an interface, never included here
+}
 }  // namespace femxdem
 
 namespace femxdem::fem {
@@ -137,6 +141,26 @@ class Material {
   // checkpointed").
   virtual void save(CheckpointWriter& w) const;
   virtual void load(CheckpointReader& r);
+
+  // The material's Volume Elements, one per point, if it has any (the DEM
+  // coupling); null for the closed-form laws. Views and recorders read VEs
+  // through this instead of casting to the concrete material.
+  virtual const dem::VeSource* ve_source() const { return nullptr; }
+
+  // A flag another thread may raise to abandon the step in progress
+  // (run/macro_run.hpp: MacroRun::request_stop, e.g. the explorer's window
+  // closing during a long step). A material whose calls are long checks it
+  // between its units of work (DemMaterial: before each VE call) and throws
+  // RunStopped; the committed state is left as it was. Null = never stops.
+  void set_stop_flag(const std::atomic<bool>* flag) { stop_flag_ = flag; }
+
+ protected:
+  bool stop_requested() const {
+    return stop_flag_ != nullptr && stop_flag_->load(std::memory_order_relaxed);
+  }
+
+ private:
+  const std::atomic<bool>* stop_flag_ = nullptr;
 };
 
 }  // namespace femxdem::fem

@@ -35,5 +35,11 @@ MacroScene parse_macro_scene(const LoadedScene& scene);
 // Gauss point starts from.
 std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
                                                    dem::PreparationReport* report = nullptr);
+// The DEM coupling of a "dem_ve" scene (InputError for another material).
+class DemMaterial;
+std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene,
+                                               dem::PreparationReport* report = nullptr);
+// The same from a VE prepared before (make_ve_state(scene.ve)).
+std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeState prepared);
 
 }  // namespace femxdem

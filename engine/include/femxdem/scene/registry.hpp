@@ -30,8 +30,4 @@ LoadedScene load_scene(const std::string& path_or_name);
 // the scene parsers check it.
 void check_scene_shape(const nlohmann::json& scene, const std::string& where);
 
-// The scene's "kind": "ve-biaxial" (the default) or "fem-biaxial";
-// InputError naming `where` for anything else (another string, a number).
-std::string scene_kind(const nlohmann::json& scene, const std::string& where);
-
 }  // namespace femxdem

@@ -1,0 +1,104 @@
+// The macro-run object every front end drives (run/macro_run.hpp): opening
+// a scene and a checkpoint, the DEM material without a cast, and the stop
+// flag that ends a step between VE calls.
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/run/checkpoint.hpp"
+#include "femxdem/run/macro_run.hpp"
+#include "femxdem/scene/registry.hpp"
+
+using namespace femxdem;
+
+namespace {
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("MacroRun: a DEM scene gives its DEM material, a closed-form one none", "[run]") {
+  const MacroRun tiny(load_scene("femxdem-tiny"));
+  REQUIRE(tiny.dem() != nullptr);
+  CHECK(static_cast<const fem::Material*>(tiny.dem()) == &tiny.material());
+  CHECK(tiny.material().ve_source() != nullptr);
+  CHECK(tiny.run().fem.step == 0);
+  CHECK(tiny.fingerprint() == scene_fingerprint(tiny.scene_json()));
+  const MacroRun elastic(load_scene("elastic-biaxial"));
+  CHECK(elastic.dem() == nullptr);
+  CHECK(elastic.material().ve_source() == nullptr);
+  CHECK_THROWS_AS(MacroRun(load_scene("cgm2-ve-small")), InputError);  // not a macro scene
+}
+
+TEST_CASE("MacroRun: reopened from its checkpoint it is the run that wrote it", "[run]") {
+  const LoadedScene loaded = load_scene("femxdem-tiny");
+  MacroRun a(loaded);
+  a.advance();
+  const std::string dir = (std::filesystem::temp_directory_path() / "femxdem_macro_run").string();
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/checkpoint.bin";
+  a.write_checkpoint(path);
+  const CheckpointFile ck = read_checkpoint(path, a.fingerprint(), a.name());
+  MacroRunStart start;
+  start.checkpoint = &ck;
+  MacroRun b(loaded, start);
+  CHECK(b.run().fem.step == a.run().fem.step);
+  CHECK(same_bits(b.run().fem.u, a.run().fem.u));
+  a.advance();
+  b.advance();
+  CHECK(same_bits(b.run().fem.u, a.run().fem.u));
+  CHECK(b.dem()->stats().ve_calls == a.dem()->stats().ve_calls);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("MacroRun: after a stop no VE call is made", "[run]") {
+  MacroRun run(load_scene("femxdem-tiny"));
+  run.advance();
+  const auto calls = run.dem()->stats().ve_calls;
+  // Asked to stop while the next step is in progress (as its first Newton
+  // attempt ends): that step either ends there or gives up at its next VE
+  // batch; either way nothing is computed after it.
+  run.run().on_attempt = [&](const fem::StepReport&, double, fem::AttemptOutcome) {
+    run.request_stop();
+  };
+  try {
+    run.advance();
+  } catch (const RunStopped&) {
+  }
+  CHECK(run.stop_requested());
+  const auto after_stop = run.dem()->stats().ve_calls;
+  CHECK(after_stop > calls);  // the first attempt's calls were made
+  CHECK_THROWS_AS(run.advance(), RunStopped);
+  CHECK(run.dem()->stats().ve_calls == after_stop);
+}
+
+TEST_CASE("MacroRun: a stop before a step computes nothing", "[run]") {
+  MacroRun run(load_scene("femxdem-tiny"));
+  run.request_stop();
+  CHECK_THROWS_AS(run.advance(), RunStopped);
+  CHECK(run.dem()->stats().ve_calls == 0);
+  CHECK(run.run().history.size() == 1);  // step 0 only
+  CHECK(run.run().fem.step == 0);
+}
+
+TEST_CASE(
+    "DemMaterial: with the stop flag raised a trial batch throws RunStopped and changes nothing",
+    "[run]") {
+  MacroRun run(load_scene("femxdem-tiny"));
+  DemMaterial& m = *run.dem();
+  std::atomic<bool> stop{true};
+  m.set_stop_flag(&stop);
+  std::vector<Mat2> dF(4, Mat2::Zero()), sigma(4);
+  dF[0](0, 0) = 1e-4;
+  CHECK_THROWS_AS(m.trial(fem::point_requests(dF), sigma), RunStopped);
+  CHECK(m.stats().ve_calls == 0);
+  stop = false;
+  m.trial(fem::point_requests(dF), sigma);  // lowered again, it computes
+  CHECK(m.stats().ve_calls == 4);
+}
