@@ -3,7 +3,7 @@
 // function of the pair's history and this step's kinematic increments. The
 // DEM step and the unit tests call the very same code.
 //
-// Sign conventions (physics.md): fn > 0 is compression; ft is the tangential
+// Sign conventions (docs/model.md §3, docs/conventions.md): fn > 0 is compression; ft is the tangential
 // force on disc i along t = ẑ × n (n points from i to j); m is the rolling
 // moment on disc i. Disc j receives the opposite force and −m.
 #include <cmath>

@@ -7,7 +7,7 @@
 namespace femxdem::dem {
 
 // User-facing DEM parameters (scene keys under "dem" / "contact").
-// Defaults are physics.md's table.
+// Defaults: the parameter table of docs/model.md §7 (which says which are stand-ins).
 struct DemSettings {
   double sigma3 = 100e3;               // confining pressure, force scale [Pa]
   double stiffness_level = 1000;       // κ = kn/σ3 [-]

@@ -21,7 +21,7 @@
 //
 // Kinematics: ΔF = ∂Δu/∂x_n, the gradient of the displacement since the last
 // committed configuration x_n with respect to x_n, so F_step = I + ΔF and a
-// DEM cell is deformed as h ← (I + ΔF)·h_committed (physics.md). Stress is
+// DEM cell is deformed as h ← (I + ΔF)·h_committed (docs/model.md §2). Stress is
 // Cauchy, tension positive, on the current configuration, in-plane 2×2.
 //
 // Threads and determinism: the solver sends all requests of an evaluation in
