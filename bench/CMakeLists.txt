@@ -1,6 +1,9 @@
 # Benchmarks run through `femxdem bench ...` (headless/); scripts here drive
 # longer studies and write their tables into docs/.
 
+# The speed-accuracy study's library, linked by `femxdem bench tradeoff`.
+add_subdirectory(tradeoff)
+
 # RunRecorder::record with every Gauss point watched against one
 # (docs/speed-accuracy.md, "What a macro run keeps per Gauss point").
 add_executable(femxdem_record_cost record_cost.cpp)

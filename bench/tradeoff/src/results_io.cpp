@@ -13,7 +13,9 @@ namespace {
 constexpr int kFormat = 1;
 
 // JSON has no NaN: absent metrics are written as null.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 double number_of(const nlohmann::json& j, const char* key, const std::string& where) {
   if (!j.contains(key)) throw InputError(where + ": `" + key + "` is missing");
   const auto& v = j.at(key);
