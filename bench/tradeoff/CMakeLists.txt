@@ -17,5 +17,8 @@ if(FEMXDEM_BUILD_TESTS)
   add_executable(femxdem_tradeoff_tests tests/tradeoff_test.cpp)
   # femxdem_catch_main: tests/CMakeLists.txt.
   target_link_libraries(femxdem_tradeoff_tests PRIVATE femxdem_tradeoff femxdem_catch_main)
-  catch_discover_tests(femxdem_tradeoff_tests TEST_PREFIX "tradeoff." PROPERTIES TIMEOUT 600)
+  # Debian's Catch2 2 splits a test name at ";" into ctest tests that match no
+  # test case and pass having run nothing: such a test fails here instead.
+  catch_discover_tests(femxdem_tradeoff_tests TEST_PREFIX "tradeoff."
+    PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No test cases matched")
 endif()

@@ -88,7 +88,7 @@ Study two_seeds_and(Level level, const std::string& knob, const std::string& val
 
 }  // namespace
 
-TEST_CASE("errors are relative to the seed-1 baseline; scatter is the seeds' deviation",
+TEST_CASE("errors are relative to the seed-1 baseline, and scatter is the seeds' deviation",
           "[tradeoff]") {
   const Study study = two_seeds_and(Level::ve, "dem.time_step_factor", "0.4");
   const std::vector<Metrics> results = {metrics(3.0, 0.01, 2.0, -0.02, 10),
