@@ -11,7 +11,9 @@ target_include_directories(femxdem_engine_internal INTERFACE ${CMAKE_CURRENT_SOU
 target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # OpenMP threads the loops over elements and Gauss points (#pragma omp only,
 # no omp_* calls, so without it the engine is the same code on one thread:
-# the browser build, gui/web/).
+# the browser build, gui/web/). The test engine.no_omp_calls
+# (check_no_omp_calls.cmake) holds the engine to it; what sets thread counts
+# lives with its caller (headless/, bench/tradeoff/).
 if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(femxdem_engine PUBLIC OpenMP::OpenMP_CXX)
 endif()

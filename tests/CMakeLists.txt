@@ -20,5 +20,19 @@ foreach(script ${FEMXDEM_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:femxdem> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The engine threads with #pragma omp only (engine/CMakeLists.txt): an omp_*
+# call or <omp.h> under engine/ fails this test. The second test runs the
+# check on a fixture with such a call and passes only if the check names it,
+# so that a check that sees nothing cannot pass unnoticed.
+add_test(NAME engine.no_omp_calls
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/engine
+          -P ${PROJECT_SOURCE_DIR}/engine/check_no_omp_calls.cmake)
+add_test(NAME engine.no_omp_calls_detected
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/omp_rule
+          -P ${PROJECT_SOURCE_DIR}/engine/check_no_omp_calls.cmake)
+set_tests_properties(engine.no_omp_calls_detected PROPERTIES
+  PASS_REGULAR_EXPRESSION "calls_omp\\.cpp:5: #include <omp\\.h>.*calls_omp\\.cpp:8: omp_set_num_threads")
+
 add_subdirectory(render)
 add_subdirectory(fuzz)
