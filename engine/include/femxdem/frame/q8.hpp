@@ -12,13 +12,13 @@ namespace femxdem::frame {
 using Q8Nodes = std::array<Vec2, 8>;
 using Q8Connectivity = std::array<std::int32_t, 8>;
 
-// Reference coordinates of the 8 nodes.
+// Reference coordinates of the 8 nodes: fem::kQ8Nodes (fem/q8.hpp), as
+// compile-time constants for the frame builders.
 inline constexpr double kQ8Xi[8] = {-1, 1, 1, -1, 0, 1, 0, -1};
 inline constexpr double kQ8Eta[8] = {-1, -1, 1, 1, -1, 0, 1, 0};
 
-// Shape functions N[8] and their derivatives dN/dξ, dN/dη.
+// Shape functions N[8]: fem::q8_shape, the solver's element.
 void q8_shape(double xi, double eta, double n[8]);
-void q8_shape_derivs(double xi, double eta, double dxi[8], double deta[8]);
 // x(ξ, η) = Σ N_k x_k.
 Vec2 q8_map(const Q8Nodes& x, double xi, double eta);
 // Inverse isoparametric map by Newton's method from the element centre.
