@@ -37,6 +37,5 @@ add_custom_target(femxdem_embedded_scenes DEPENDS ${FEMXDEM_EMBED_DIR}/embedded_
                                                   ${FEMXDEM_EMBED_DIR}/embedded_presets.inc)
 add_dependencies(femxdem_engine femxdem_embedded_scenes)
 target_include_directories(femxdem_engine PRIVATE ${FEMXDEM_EMBED_DIR})
-target_compile_definitions(femxdem_engine PUBLIC FEMXDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  # Eigen must not thread on its own: results must not depend on the threads.
-  EIGEN_DONT_PARALLELIZE)
+# Eigen must not thread on its own: results must not depend on the threads.
+target_compile_definitions(femxdem_engine PUBLIC EIGEN_DONT_PARALLELIZE)

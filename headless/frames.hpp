@@ -56,14 +56,9 @@ class FrameWriter {
   FramesOptions o_;
   std::string dir_, scene_;
   FrameLayout layout_;
-  std::vector<bool> done_;          // [eps]
+  std::vector<bool> done_;  // [eps]
   frame::RunRecorder recorder_;
   int written_ = 0;
 };
-
-// The same as a free function for a caller holding the writer elsewhere.
-inline void maybe_write_frames(FrameWriter& w, const fem::BiaxialRun& run, const fem::Material& m) {
-  w.after_step(run, m);
-}
 
 }  // namespace femxdem::cli
