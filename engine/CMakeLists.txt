@@ -11,7 +11,9 @@ target_include_directories(femxdem_engine_internal INTERFACE ${CMAKE_CURRENT_SOU
 target_link_libraries(femxdem_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # OpenMP threads the loops over elements and Gauss points (#pragma omp only,
 # no omp_* calls, so without it the engine is the same code on one thread:
-# the browser build, gui/web/).
+# the browser build, gui/web/). The test engine.no_omp_calls
+# (check_no_omp_calls.cmake) holds the engine to it; what sets thread counts
+# lives with its caller (headless/, bench/tradeoff/).
 if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(femxdem_engine PUBLIC OpenMP::OpenMP_CXX)
 endif()
@@ -35,6 +37,5 @@ add_custom_target(femxdem_embedded_scenes DEPENDS ${FEMXDEM_EMBED_DIR}/embedded_
                                                   ${FEMXDEM_EMBED_DIR}/embedded_presets.inc)
 add_dependencies(femxdem_engine femxdem_embedded_scenes)
 target_include_directories(femxdem_engine PRIVATE ${FEMXDEM_EMBED_DIR})
-target_compile_definitions(femxdem_engine PUBLIC FEMXDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  # Eigen must not thread on its own: results must not depend on the threads.
-  EIGEN_DONT_PARALLELIZE)
+# Eigen must not thread on its own: results must not depend on the threads.
+target_compile_definitions(femxdem_engine PUBLIC EIGEN_DONT_PARALLELIZE)
