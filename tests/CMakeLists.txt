@@ -7,7 +7,10 @@ file(GLOB FEMXDEM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/
 add_executable(femxdem_unit_tests ${FEMXDEM_UNIT_TESTS})
 target_link_libraries(femxdem_unit_tests PRIVATE femxdem_engine femxdem_engine_internal femxdem_catch_main)
 target_compile_definitions(femxdem_unit_tests PRIVATE FEMXDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-catch_discover_tests(femxdem_unit_tests PROPERTIES TIMEOUT 600)
+# A test name with ";" is split by ctest into names that match nothing: such
+# a test would pass without running. "No test cases matched" fails it.
+catch_discover_tests(femxdem_unit_tests PROPERTIES TIMEOUT 600
+                     FAIL_REGULAR_EXPRESSION "No test cases matched")
 
 # Command-line tests drive the real binary: exit codes, messages, files left behind.
 file(GLOB FEMXDEM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -25,6 +28,11 @@ endforeach()
 # call or <omp.h> under engine/ fails this test. The second test runs the
 # check on a fixture with such a call and passes only if the check names it,
 # so that a check that sees nothing cannot pass unnoticed.
+# The module layers of docs/architecture.md: no include goes up or sideways,
+# no front end includes the engine's private headers.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME architecture.module_graph
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/arch/module_graph.py ${PROJECT_SOURCE_DIR})
 add_test(NAME engine.no_omp_calls
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/engine
           -P ${PROJECT_SOURCE_DIR}/engine/check_no_omp_calls.cmake)

@@ -106,7 +106,7 @@ TEST_CASE("corner neighbours join, cells two apart do not", "[analysis][band]") 
   CHECK(b.length == Approx(std::sqrt(2.0)).epsilon(1e-9));
 }
 
-TEST_CASE("a homogeneous field has no band; one element gives no angle", "[analysis][band]") {
+TEST_CASE("a homogeneous field has no band, one element gives no angle", "[analysis][band]") {
   Field f = band_field(1.0, 2.0, 4, 8, 45.0, 0.1);
   std::fill(f.v.begin(), f.v.end(), 0.3);
   CHECK(detect_band(f.c, f.v, f.area, f.box).empty());

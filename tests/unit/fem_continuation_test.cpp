@@ -196,7 +196,7 @@ TEST_CASE("continuing DEM trials apply only the correction and commit the last i
   CHECK(dem_test::state_differences(m.committed(p), it3).empty());
 }
 
-TEST_CASE("re-run answers stall at their noise floor; continued iterates converge", "[fem]") {
+TEST_CASE("re-run answers stall at their noise floor, continued iterates converge", "[fem]") {
   // Linear elasticity: with its own (exact) operator Newton needs two
   // iterations. The event offsets (1e-4·E) put a floor under a re-run
   // evaluation far above the tolerance.

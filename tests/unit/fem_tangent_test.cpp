@@ -166,7 +166,7 @@ TEST_CASE("cto_aeo: CTO while hardening, then the mean hardening CTO frozen from
   CHECK(run.history[6].q_over_sigma3 == Approx(Ep * ep - k * 3e-3).epsilon(0.02));
 }
 
-TEST_CASE("tangent strategy aeo freezes the first CTO; end_step bookkeeping", "[fem]") {
+TEST_CASE("tangent strategy aeo freezes the first CTO, and end_step bookkeeping", "[fem]") {
   LinearElastic mat(LinearElasticParams{100.0, 0.3, 0.0, 1.0});
   mat.allocate(two_points());
   TangentSettings s;

@@ -177,7 +177,7 @@ void check_same_ve(const dem::VeState& a, const dem::VeState& b) {
 
 }  // namespace
 
-TEST_CASE("frame: only watched points keep a VE; every point keeps its scalars", "[frame][slow]") {
+TEST_CASE("frame: only watched points keep a VE, every point keeps its scalars", "[frame][slow]") {
   TinyRun t("femxdem-tiny", {9});
   t.step();
   const RunSnapshot s = t.snapshot();
