@@ -2,27 +2,28 @@
 
 namespace femxdem::dem {
 
-void DiscArrays::resize(std::size_t n) {
-  for (auto* v : {&sx, &sy, &vx, &vy, &omega, &theta, &dtheta, &r, &inv_mass, &inv_inertia, &fx,
-                  &fy, &torque}) {
-    v->resize(n, 0.0);
-  }
-  cluster.resize(n, -1);
-}
+// Every field from its list, so a new field is resized with the others.
+#define FEMXDEM_RESIZE_(type, name, fill) name.resize(n, type{fill});
 
-void BondArrays::push(std::int32_t a, std::int32_t b, double p, bool is_strong) {
-  i.push_back(a);
-  j.push_back(b);
-  pstar.push_back(p);
-  strong.push_back(is_strong ? 1 : 0);
-  broken.push_back(0);
-  broken_step.push_back(-1);
+void DiscArrays::resize(std::size_t n) {
+  FEMXDEM_DISC_FIELDS(FEMXDEM_RESIZE_)
 }
 
 void ContactArrays::resize(std::size_t n) {
-  for (auto* v : {&i, &j, &shx, &shy, &bond}) v->resize(n, 0);
-  active.resize(n, 0);
-  for (auto* v : {&ft, &m, &fn, &bx, &by}) v->resize(n, 0.0);
+  FEMXDEM_CONTACT_FIELDS(FEMXDEM_RESIZE_)
+}
+
+#undef FEMXDEM_RESIZE_
+
+void BondArrays::push(std::int32_t a, std::int32_t b, double p, bool is_strong) {
+  // Every field gets its list value first, so a new field stays as long as the others.
+#define FEMXDEM_PUSH_(type, name, fill) name.push_back(type{fill});
+  FEMXDEM_BOND_FIELDS(FEMXDEM_PUSH_)
+#undef FEMXDEM_PUSH_
+  i.back() = a;
+  j.back() = b;
+  pstar.back() = p;
+  strong.back() = is_strong ? 1 : 0;
 }
 
 }  // namespace femxdem::dem
