@@ -1,110 +1,82 @@
-// A VE state in the checkpoint byte format (io/checkpoint_format.hpp).
+// A VE state in the checkpoint byte format (io/checkpoint_format.hpp),
+// written and read field by field in the order of the field lists
+// (dem/state.hpp), so a field added there is saved, loaded and
+// length-checked with no change here. Adding one changes the layout: raise
+// kCheckpointVersion (io/checkpoint_format.hpp) with it.
 #include "femxdem/dem/state_io.hpp"
+
+#include <type_traits>
 
 #include "femxdem/dem/state.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 
 namespace femxdem::dem {
 
-// A field added to one of these structs must be added to save_ve_state and
-// load_ve_state too (and kCheckpointVersion raised): these break the build
-// until the sizes are updated here.
-static_assert(sizeof(DiscArrays) == 14 * sizeof(std::vector<double>),
-              "DiscArrays changed: update state_io.cpp");
-static_assert(sizeof(BondArrays) == 6 * sizeof(std::vector<double>),
-              "BondArrays changed: update state_io.cpp");
-static_assert(sizeof(ContactArrays) == 11 * sizeof(std::vector<double>),
-              "ContactArrays changed: update state_io.cpp");
+namespace {
+
+template <class T>
+inline constexpr bool kNoEncoding = false;
+
+// Arrays as a u64 count and their elements, matrices as their doubles,
+// scalars as themselves: the layout docs/checkpoint.md describes.
+template <class T>
+void write_leaf(CheckpointWriter& w, const T& v) {
+  if constexpr (is_array_field_v<T>)
+    w.pod_vector(v);
+  else if constexpr (std::is_same_v<T, Mat2>)
+    w.matrix(v);
+  else if constexpr (std::is_same_v<T, double>)
+    w.f64(v);
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    w.i64(v);
+  else
+    static_assert(kNoEncoding<T>, "a VeState field of a type with no checkpoint encoding");
+}
+
+template <class T>
+void read_leaf(CheckpointReader& r, T& v) {
+  if constexpr (is_array_field_v<T>)
+    r.pod_vector(v);
+  else if constexpr (std::is_same_v<T, Mat2>)
+    r.matrix(v);
+  else if constexpr (std::is_same_v<T, double>)
+    v = r.f64();
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    v = r.i64();
+  else
+    static_assert(kNoEncoding<T>, "a VeState field of a type with no checkpoint encoding");
+}
+
+// True when every array of the group has the same length (its N, B or C).
+template <class S>
+bool same_lengths(const S& s) {
+  bool first = true, same = true;
+  std::size_t n = 0;
+  for_each_field(s, [&](const char*, const auto& v) {
+    if constexpr (is_array_field_v<std::remove_cvref_t<decltype(v)>>) {
+      if (first) n = v.size();
+      same = same && v.size() == n;
+      first = false;
+    }
+  });
+  return same;
+}
+
+}  // namespace
 
 void save_ve_state(CheckpointWriter& w, const VeState& s) {
   w.section("VEST");
-  w.matrix(s.h);
-  w.matrix(s.h_origin);
-  const DiscArrays& d = s.discs;
-  for (const auto* v : {&d.sx, &d.sy, &d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.r,
-                        &d.inv_mass, &d.inv_inertia, &d.fx, &d.fy, &d.torque})
-    w.pod_vector(*v);
-  w.pod_vector(d.cluster);
-  const BondArrays& b = s.bonds;
-  w.pod_vector(b.i);
-  w.pod_vector(b.j);
-  w.pod_vector(b.pstar);
-  w.pod_vector(b.strong);
-  w.pod_vector(b.broken);
-  w.pod_vector(b.broken_step);
-  const ContactArrays& c = s.contacts;
-  w.pod_vector(c.i);
-  w.pod_vector(c.j);
-  w.pod_vector(c.shx);
-  w.pod_vector(c.shy);
-  w.pod_vector(c.bond);
-  w.pod_vector(c.active);
-  w.pod_vector(c.ft);
-  w.pod_vector(c.m);
-  w.pod_vector(c.fn);
-  w.pod_vector(c.bx);
-  w.pod_vector(c.by);
-  w.pod_vector(s.neighbor_ref.sx);
-  w.pod_vector(s.neighbor_ref.sy);
-  w.matrix(s.neighbor_ref.h);
-  w.f64(s.neighbor_ref.skin);
-  w.matrix(s.stress);
-  w.matrix(s.affine_stiffness);
-  w.i64(s.step);
-  w.i64(s.rebuilds);
+  for_each_leaf([&](FieldName, const auto& v) { write_leaf(w, v); }, s);
 }
 
 void load_ve_state(CheckpointReader& r, VeState& s) {
   r.section("VEST");
-  r.matrix(s.h);
-  r.matrix(s.h_origin);
-  DiscArrays& d = s.discs;
-  for (auto* v : {&d.sx, &d.sy, &d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.r, &d.inv_mass,
-                  &d.inv_inertia, &d.fx, &d.fy, &d.torque})
-    r.pod_vector(*v);
-  r.pod_vector(d.cluster);
-  BondArrays& b = s.bonds;
-  r.pod_vector(b.i);
-  r.pod_vector(b.j);
-  r.pod_vector(b.pstar);
-  r.pod_vector(b.strong);
-  r.pod_vector(b.broken);
-  r.pod_vector(b.broken_step);
-  ContactArrays& c = s.contacts;
-  r.pod_vector(c.i);
-  r.pod_vector(c.j);
-  r.pod_vector(c.shx);
-  r.pod_vector(c.shy);
-  r.pod_vector(c.bond);
-  r.pod_vector(c.active);
-  r.pod_vector(c.ft);
-  r.pod_vector(c.m);
-  r.pod_vector(c.fn);
-  r.pod_vector(c.bx);
-  r.pod_vector(c.by);
-  r.pod_vector(s.neighbor_ref.sx);
-  r.pod_vector(s.neighbor_ref.sy);
-  r.matrix(s.neighbor_ref.h);
-  s.neighbor_ref.skin = r.f64();
-  r.matrix(s.stress);
-  r.matrix(s.affine_stiffness);
-  s.step = r.i64();
-  s.rebuilds = r.i64();
+  for_each_leaf([&](FieldName, auto& v) { read_leaf(r, v); }, s);
   // The arrays of one kind must agree in length.
-  const std::size_t n = d.r.size();
-  for (const auto* v : {&d.sx, &d.sy, &d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.inv_mass,
-                        &d.inv_inertia, &d.fx, &d.fy, &d.torque})
-    if (v->size() != n) r.fail("corrupt VE state (disc arrays of different lengths)");
-  if (d.cluster.size() != n) r.fail("corrupt VE state (disc arrays of different lengths)");
-  const std::size_t nb = b.i.size();
-  if (b.j.size() != nb || b.pstar.size() != nb || b.strong.size() != nb || b.broken.size() != nb ||
-      b.broken_step.size() != nb)
-    r.fail("corrupt VE state (bond arrays of different lengths)");
-  const std::size_t nc = c.i.size();
-  for (std::size_t len : {c.j.size(), c.shx.size(), c.shy.size(), c.bond.size(), c.active.size(),
-                          c.ft.size(), c.m.size(), c.fn.size(), c.bx.size(), c.by.size()})
-    if (len != nc) r.fail("corrupt VE state (contact arrays of different lengths)");
-  if (s.neighbor_ref.sx.size() != s.neighbor_ref.sy.size())
+  if (!same_lengths(s.discs)) r.fail("corrupt VE state (disc arrays of different lengths)");
+  if (!same_lengths(s.bonds)) r.fail("corrupt VE state (bond arrays of different lengths)");
+  if (!same_lengths(s.contacts)) r.fail("corrupt VE state (contact arrays of different lengths)");
+  if (!same_lengths(s.neighbor_ref))
     r.fail("corrupt VE state (neighbour reference arrays of different lengths)");
 }
 
