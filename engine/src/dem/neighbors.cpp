@@ -2,15 +2,24 @@
 // coordinates (bins as wide as the cut-off measured perpendicular to the
 // cell edges, so any sheared cell is handled), minimum-image search, and
 // transfer of contact histories from the previous list.
+#include "femxdem/dem/neighbors.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "femxdem/dem/step.hpp"
 #include "femxdem/error.hpp"
 
 namespace femxdem::dem {
 namespace {
+
+// The merge below sets the five pair fields of every new list entry by hand
+// (the history fields come from the list); a pair field added to
+// dem/state.hpp must be set there too.
+#define FEMXDEM_COUNT_(type, name, fill) +1
+static_assert(0 FEMXDEM_CONTACT_PAIR_FIELDS(FEMXDEM_COUNT_) == 5,
+              "a contact pair field was added or removed: set it in rebuild_neighbors");
+#undef FEMXDEM_COUNT_
 
 inline std::uint64_t pair_key(std::int32_t i, std::int32_t j) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
@@ -97,8 +106,6 @@ void rebuild_neighbors(const VeModel& model, VeState& st, VeWorkspace& ws) {
   // Candidate pairs within r_i + r_j + skin, found from each disc i towards j > i.
   std::vector<std::uint64_t>& keys = ws.keys;
   keys.clear();
-  ws.cand_shx.clear();
-  ws.cand_shy.clear();
   int off0[3], off1[3];
   const int no0 = bin_offsets(nb0, off0), no1 = bin_offsets(nb1, off1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -148,18 +155,19 @@ void rebuild_neighbors(const VeModel& model, VeState& st, VeWorkspace& ws) {
       fresh.bond[k] = static_cast<std::int32_t>(bnd);
     }
     if (o < old.size() && pair_key(old.i[o], old.j[o]) == keys[k]) {
-      // Same pair, same (unique) nearest image: its real branch vector of the
-      // last evaluation is still the right base for the next increment.
-      fresh.active[k] = old.active[o];
-      fresh.ft[k] = old.ft[o];
-      fresh.m[k] = old.m[o];
-      fresh.fn[k] = old.fn[o];
-      fresh.bx[k] = old.bx[o];
-      fresh.by[k] = old.by[o];
+      // Same pair, same (unique) nearest image: its whole history carries
+      // over; its real branch vector of the last evaluation is still the
+      // right base for the next increment.
+#define FEMXDEM_CARRY_(type, name, fill) fresh.name[k] = old.name[o];
+      FEMXDEM_CONTACT_HISTORY_FIELDS(FEMXDEM_CARRY_)
+#undef FEMXDEM_CARRY_
     } else {
+      // A new pair starts from the list's values, and from its current
+      // branch vector as the base of its first increment.
+#define FEMXDEM_START_(type, name, fill) fresh.name[k] = type{fill};
+      FEMXDEM_CONTACT_HISTORY_FIELDS(FEMXDEM_START_)
+#undef FEMXDEM_START_
       const double ax = d.sx[j] + fresh.shx[k] - d.sx[i], ay = d.sy[j] + fresh.shy[k] - d.sy[i];
-      fresh.active[k] = 0;
-      fresh.ft[k] = fresh.m[k] = fresh.fn[k] = 0.0;
       fresh.bx[k] = h(0, 0) * ax + h(0, 1) * ay;
       fresh.by[k] = h(1, 0) * ax + h(1, 1) * ay;
     }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dem/forces.hpp"
+#include "femxdem/dem/neighbors.hpp"
 #include "femxdem/error.hpp"
 
 namespace femxdem::dem {

@@ -7,6 +7,7 @@
 
 #include "dem/forces.hpp"
 #include "femxdem/dem/driver.hpp"
+#include "femxdem/dem/neighbors.hpp"
 #include "femxdem/dem/packing_io.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/scene/presets.hpp"

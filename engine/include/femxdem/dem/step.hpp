@@ -1,8 +1,7 @@
 #pragma once
 // One explicit DEM time step of a Volume Element in its deforming periodic cell.
-#include <vector>
-
 #include "femxdem/dem/model.hpp"
+#include "femxdem/dem/neighbors.hpp"
 #include "femxdem/dem/state.hpp"
 
 namespace femxdem::dem {
@@ -15,22 +14,11 @@ struct CellMotion {
   double spin = 0;  // [rad]
 };
 
-// Scratch space reused across steps so the step loop never allocates.
-struct VeWorkspace {
-  std::vector<std::int32_t> bin_head, bin_next;
-  std::vector<std::uint64_t> keys;
-  std::vector<std::int32_t> cand_shx, cand_shy;
-  ContactArrays scratch;
-};
-
-// Advances the state by one time step. Throws SimulationError (naming the
-// disc or contact) on non-finite values or runaway overlap.
+// Advances the state by one time step, rebuilding the neighbour list
+// (dem/neighbors.hpp, `ws` its scratch) when it may have expired. Throws
+// SimulationError (naming the disc or contact) on non-finite values or
+// runaway overlap.
 void ve_step(const VeModel& model, VeState& state, VeWorkspace& ws, const CellMotion& motion);
-
-// Rebuilds the neighbour list (contact candidates within the skin, plus every
-// intact bond) and carries contact histories over. Called by ve_step when the
-// list could have become invalid; public for preparation and tests.
-void rebuild_neighbors(const VeModel& model, VeState& state, VeWorkspace& ws);
 
 // Observes the forces of the current configuration without changing the
 // state's future: fills discs.fx/fy/torque, state.stress and the normal force
