@@ -7,10 +7,12 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dem/forces.hpp"
 #include "femxdem/dem/model.hpp"
+#include "femxdem/dem/neighbors.hpp"
 #include "femxdem/dem/state.hpp"
 #include "femxdem/dem/step.hpp"
 
@@ -126,58 +128,22 @@ inline bool same_bits(const Mat2& a, const Mat2& b) {
   return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
 }
 
+template <class T>
+requires std::is_arithmetic_v<T>
+bool same_bits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
 // Empty string when every field of the two states is bit-identical; else the
-// names of the fields that differ.
+// names of the fields that differ ("discs.vx contacts.ft "). Every field of
+// the field lists (dem/state.hpp), so a new field is compared too.
 inline std::string state_differences(const dem::VeState& a, const dem::VeState& b) {
   std::ostringstream out;
-  auto check = [&](bool same, const char* name) {
-    if (!same) out << name << ' ';
-  };
-  const auto &da = a.discs, &db = b.discs;
-  check(same_bits(da.sx, db.sx), "discs.sx");
-  check(same_bits(da.sy, db.sy), "discs.sy");
-  check(same_bits(da.vx, db.vx), "discs.vx");
-  check(same_bits(da.vy, db.vy), "discs.vy");
-  check(same_bits(da.omega, db.omega), "discs.omega");
-  check(same_bits(da.theta, db.theta), "discs.theta");
-  check(same_bits(da.dtheta, db.dtheta), "discs.dtheta");
-  check(same_bits(da.r, db.r), "discs.r");
-  check(same_bits(da.inv_mass, db.inv_mass), "discs.inv_mass");
-  check(same_bits(da.inv_inertia, db.inv_inertia), "discs.inv_inertia");
-  check(same_bits(da.fx, db.fx), "discs.fx");
-  check(same_bits(da.fy, db.fy), "discs.fy");
-  check(same_bits(da.torque, db.torque), "discs.torque");
-  check(same_bits(da.cluster, db.cluster), "discs.cluster");
-  const auto &ba = a.bonds, &bb = b.bonds;
-  check(same_bits(ba.i, bb.i), "bonds.i");
-  check(same_bits(ba.j, bb.j), "bonds.j");
-  check(same_bits(ba.pstar, bb.pstar), "bonds.pstar");
-  check(same_bits(ba.strong, bb.strong), "bonds.strong");
-  check(same_bits(ba.broken, bb.broken), "bonds.broken");
-  check(same_bits(ba.broken_step, bb.broken_step), "bonds.broken_step");
-  const auto &ca = a.contacts, &cb = b.contacts;
-  check(same_bits(ca.i, cb.i), "contacts.i");
-  check(same_bits(ca.j, cb.j), "contacts.j");
-  check(same_bits(ca.shx, cb.shx), "contacts.shx");
-  check(same_bits(ca.shy, cb.shy), "contacts.shy");
-  check(same_bits(ca.bond, cb.bond), "contacts.bond");
-  check(same_bits(ca.active, cb.active), "contacts.active");
-  check(same_bits(ca.ft, cb.ft), "contacts.ft");
-  check(same_bits(ca.m, cb.m), "contacts.m");
-  check(same_bits(ca.fn, cb.fn), "contacts.fn");
-  check(same_bits(ca.bx, cb.bx), "contacts.bx");
-  check(same_bits(ca.by, cb.by), "contacts.by");
-  check(same_bits(a.neighbor_ref.sx, b.neighbor_ref.sx), "neighbor_ref.sx");
-  check(same_bits(a.neighbor_ref.sy, b.neighbor_ref.sy), "neighbor_ref.sy");
-  check(same_bits(a.neighbor_ref.h, b.neighbor_ref.h), "neighbor_ref.h");
-  check(std::memcmp(&a.neighbor_ref.skin, &b.neighbor_ref.skin, sizeof(double)) == 0,
-        "neighbor_ref.skin");
-  check(same_bits(a.h, b.h), "h");
-  check(same_bits(a.h_origin, b.h_origin), "h_origin");
-  check(same_bits(a.stress, b.stress), "stress");
-  check(same_bits(a.affine_stiffness, b.affine_stiffness), "affine_stiffness");
-  check(a.step == b.step, "step");
-  check(a.rebuilds == b.rebuilds, "rebuilds");
+  dem::for_each_leaf(
+      [&](dem::FieldName name, const auto& x, const auto& y) {
+        if (!same_bits(x, y)) out << name.str() << ' ';
+      },
+      a, b);
   return out.str();
 }
 

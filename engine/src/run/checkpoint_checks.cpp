@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "femxdem/dem/state.hpp"
 #include "femxdem/fem/biaxial.hpp"
@@ -48,6 +50,31 @@ bool cell(const Mat2& h) {
   return h.allFinite() && h.determinant() > 0;
 }
 
+// The checks every array of a VE group gets from its type, over the group's
+// field list, so a field added to the list is checked too: doubles finite,
+// bytes 0/1 (every std::uint8_t field is a flag; one that is not needs its
+// own check). Integer fields are indices and counts with their own meaning:
+// check_ve_state checks each by name.
+template <class S>
+bool finite_values(const S& s) {
+  bool ok = true;
+  dem::for_each_field(s, [&](const char*, const auto& v) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, std::vector<double>>)
+      ok = ok && finite(v);
+  });
+  return ok;
+}
+
+template <class S>
+bool flag_values(const S& s) {
+  bool ok = true;
+  dem::for_each_field(s, [&](const char*, const auto& v) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, std::vector<std::uint8_t>>)
+      ok = ok && flags(v);
+  });
+  return ok;
+}
+
 }  // namespace
 
 void check_ve_state(const dem::VeState& s, const CheckpointReader& r) {
@@ -56,9 +83,8 @@ void check_ve_state(const dem::VeState& s, const CheckpointReader& r) {
   const dem::DiscArrays& d = s.discs;
   const std::size_t n = d.size();
   if (n < 2) bad("fewer than 2 discs");
-  for (const auto* v : {&d.sx, &d.sy, &d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.r,
-                        &d.inv_mass, &d.inv_inertia, &d.fx, &d.fy, &d.torque})
-    if (!finite(*v)) bad("a disc value is not finite");
+  if (!finite_values(d)) bad("a disc value is not finite");
+  if (!flag_values(d)) bad("disc flags");
   for (std::size_t i = 0; i < n; ++i) {
     if (!(d.r[i] > 0) || !(d.inv_mass[i] > 0) || !(d.inv_inertia[i] > 0))
       bad("disc " + std::to_string(i) + ": radius or mass not positive");
@@ -67,14 +93,13 @@ void check_ve_state(const dem::VeState& s, const CheckpointReader& r) {
   }
   const dem::BondArrays& b = s.bonds;
   if (!sorted_pairs(b.i, b.j, n)) bad("bond disc indices out of range or unsorted");
-  if (!finite(b.pstar) || !flags(b.strong) || !flags(b.broken)) bad("bond values");
+  if (!finite_values(b) || !flag_values(b)) bad("bond values");
   for (std::size_t k = 0; k < b.size(); ++k)
     if (!(b.pstar[k] >= 0) || b.broken_step[k] < -1) bad("bond strength or breakage step");
   const dem::ContactArrays& c = s.contacts;
   if (!sorted_pairs(c.i, c.j, n)) bad("contact disc indices out of range or unsorted");
-  if (!flags(c.active)) bad("contact flags");
-  for (const auto* v : {&c.ft, &c.m, &c.fn, &c.bx, &c.by})
-    if (!finite(*v)) bad("a contact value is not finite");
+  if (!flag_values(c)) bad("contact flags");
+  if (!finite_values(c)) bad("a contact value is not finite");
   for (std::size_t k = 0; k < c.size(); ++k) {
     const std::int32_t bond = c.bond[k];
     if (bond < -1 || bond >= static_cast<std::int32_t>(b.size()) ||
@@ -85,9 +110,16 @@ void check_ve_state(const dem::VeState& s, const CheckpointReader& r) {
     if (std::abs(c.shx[k]) > 2 || std::abs(c.shy[k]) > 2)
       bad("contact " + std::to_string(k) + ": periodic image beyond the nearest ones");
   }
+  // The reference's arrays are one entry per disc (load_ve_state has only
+  // checked that they agree with each other).
   const dem::NeighborReference& ref = s.neighbor_ref;
-  if (ref.sx.size() != n || ref.sy.size() != n || !finite(ref.sx) || !finite(ref.sy) ||
-      !cell(ref.h) || !std::isfinite(ref.skin) || ref.skin < 0)
+  bool ref_arrays = true;
+  dem::for_each_field(ref, [&](const char*, const auto& v) {
+    if constexpr (dem::is_array_field_v<std::remove_cvref_t<decltype(v)>>)
+      ref_arrays = ref_arrays && v.size() == n;
+  });
+  if (!ref_arrays || !finite_values(ref) || !cell(ref.h) || !std::isfinite(ref.skin) ||
+      ref.skin < 0)
     bad("neighbour-list reference");
   if (!s.stress.allFinite() || !s.affine_stiffness.allFinite()) bad("stress not finite");
   if (s.step < 0 || s.rebuilds < 0) bad("negative counters");
