@@ -41,43 +41,46 @@ inline Mesh structured_mesh(int nx, int ny, double w, double h) {
   return m;
 }
 
-// Pushes one disc without calling the engine's resize helpers.
+// Appends one element to every array of a field list, with the list's value
+// for a new element (header-only, no engine call), so the arrays of a group
+// stay the same length whatever fields the lists hold.
+#define FRAME_TEST_PUSH_(type, name, fill) group.name.push_back(type{fill});
+
+// Pushes one disc; the fields not given keep their list values.
 inline void add_disc(femxdem::dem::VeState& s, double sx, double sy, double r, int cluster = -1) {
-  auto& d = s.discs;
-  d.sx.push_back(sx);
-  d.sy.push_back(sy);
-  d.r.push_back(r);
-  d.cluster.push_back(cluster);
-  for (auto* v : {&d.vx, &d.vy, &d.omega, &d.theta, &d.dtheta, &d.inv_mass, &d.inv_inertia, &d.fx,
-                  &d.fy, &d.torque})
-    v->push_back(0);
+  auto& group = s.discs;
+  FEMXDEM_DISC_FIELDS(FRAME_TEST_PUSH_)
+  group.sx.back() = sx;
+  group.sy.back() = sy;
+  group.r.back() = r;
+  group.cluster.back() = cluster;
 }
 
 inline int add_bond(femxdem::dem::VeState& s, int i, int j, bool strong, bool broken) {
-  auto& b = s.bonds;
-  b.i.push_back(i);
-  b.j.push_back(j);
-  b.pstar.push_back(strong ? 2.0 : 0.5);
-  b.strong.push_back(strong ? 1 : 0);
-  b.broken.push_back(broken ? 1 : 0);
-  b.broken_step.push_back(broken ? 10 : -1);
-  return static_cast<int>(b.i.size()) - 1;
+  auto& group = s.bonds;
+  FEMXDEM_BOND_FIELDS(FRAME_TEST_PUSH_)
+  group.i.back() = i;
+  group.j.back() = j;
+  group.pstar.back() = strong ? 2.0 : 0.5;
+  group.strong.back() = strong ? 1 : 0;
+  group.broken.back() = broken ? 1 : 0;
+  group.broken_step.back() = broken ? 10 : -1;
+  return static_cast<int>(group.size()) - 1;
 }
 
 inline void add_contact(femxdem::dem::VeState& s, int i, int j, int shx, int shy, int bond,
                         bool active, double fn) {
-  auto& c = s.contacts;
-  c.i.push_back(i);
-  c.j.push_back(j);
-  c.shx.push_back(shx);
-  c.shy.push_back(shy);
-  c.bond.push_back(bond);
-  c.active.push_back(active ? 1 : 0);
-  c.fn.push_back(fn);
-  c.ft.push_back(0);
-  c.m.push_back(0);
-  c.bx.push_back(0);
-  c.by.push_back(0);
+  auto& group = s.contacts;
+  FEMXDEM_CONTACT_FIELDS(FRAME_TEST_PUSH_)
+  group.i.back() = i;
+  group.j.back() = j;
+  group.shx.back() = shx;
+  group.shy.back() = shy;
+  group.bond.back() = bond;
+  group.active.back() = active ? 1 : 0;
+  group.fn.back() = fn;
 }
+
+#undef FRAME_TEST_PUSH_
 
 }  // namespace frame_test

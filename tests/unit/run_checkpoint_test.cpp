@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 
+#include "dem_test_helpers.hpp"
 #include "fem_test_helpers.hpp"
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/dem/state.hpp"
@@ -109,49 +110,8 @@ TEST_CASE("VeState save/load round-trips every array bit-exactly", "[checkpoint]
   dem::load_ve_state(r, back);
   CHECK(r.at_end());
   CHECK(ve_bytes(back) == bytes);
-  const dem::DiscArrays &a = s.discs, &b = back.discs;
-  CHECK(same_bits(a.sx, b.sx));
-  CHECK(same_bits(a.sy, b.sy));
-  CHECK(same_bits(a.vx, b.vx));
-  CHECK(same_bits(a.vy, b.vy));
-  CHECK(same_bits(a.omega, b.omega));
-  CHECK(same_bits(a.theta, b.theta));
-  CHECK(same_bits(a.dtheta, b.dtheta));
-  CHECK(same_bits(a.r, b.r));
-  CHECK(same_bits(a.inv_mass, b.inv_mass));
-  CHECK(same_bits(a.inv_inertia, b.inv_inertia));
-  CHECK(same_bits(a.fx, b.fx));
-  CHECK(same_bits(a.fy, b.fy));
-  CHECK(same_bits(a.torque, b.torque));
-  CHECK(same_bits(a.cluster, b.cluster));
-  CHECK(same_bits(s.bonds.i, back.bonds.i));
-  CHECK(same_bits(s.bonds.j, back.bonds.j));
-  CHECK(same_bits(s.bonds.pstar, back.bonds.pstar));
-  CHECK(same_bits(s.bonds.strong, back.bonds.strong));
-  CHECK(same_bits(s.bonds.broken, back.bonds.broken));
-  CHECK(same_bits(s.bonds.broken_step, back.bonds.broken_step));
-  const dem::ContactArrays &c = s.contacts, &d = back.contacts;
-  CHECK(same_bits(c.i, d.i));
-  CHECK(same_bits(c.j, d.j));
-  CHECK(same_bits(c.shx, d.shx));
-  CHECK(same_bits(c.shy, d.shy));
-  CHECK(same_bits(c.bond, d.bond));
-  CHECK(same_bits(c.active, d.active));
-  CHECK(same_bits(c.ft, d.ft));
-  CHECK(same_bits(c.m, d.m));
-  CHECK(same_bits(c.fn, d.fn));
-  CHECK(same_bits(c.bx, d.bx));
-  CHECK(same_bits(c.by, d.by));
-  CHECK(same_bits(s.neighbor_ref.sx, back.neighbor_ref.sx));
-  CHECK(same_bits(s.neighbor_ref.sy, back.neighbor_ref.sy));
-  CHECK(same_bits(s.neighbor_ref.h, back.neighbor_ref.h));
-  CHECK(std::memcmp(&s.neighbor_ref.skin, &back.neighbor_ref.skin, 8) == 0);
-  CHECK(same_bits(s.h, back.h));
-  CHECK(same_bits(s.h_origin, back.h_origin));
-  CHECK(same_bits(s.stress, back.stress));
-  CHECK(same_bits(s.affine_stiffness, back.affine_stiffness));
-  CHECK(s.step == back.step);
-  CHECK(s.rebuilds == back.rebuilds);
+  // Every field of the lists (dem/state.hpp), bit for bit.
+  CHECK(dem_test::state_differences(s, back) == "");
 
   // A payload cut anywhere is refused, never read past its end.
   for (std::size_t cut : {std::size_t{0}, std::size_t{3}, bytes.size() / 2, bytes.size() - 1}) {
