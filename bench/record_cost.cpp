@@ -10,9 +10,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "femxdem/dem/state.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
@@ -24,23 +26,17 @@ using namespace femxdem;
 
 namespace {
 
-template <class T>
-std::size_t bytes(const std::vector<T>& v) {
-  return v.size() * sizeof(T);
-}
-
-// Heap bytes of one VE copy (its arrays; the struct itself is small).
+// Heap bytes of one VE copy (its arrays, every one in the field lists of
+// dem/state.hpp; the struct itself is small).
 std::size_t ve_bytes(const dem::VeState& s) {
-  const auto& d = s.discs;
-  const auto& b = s.bonds;
-  const auto& c = s.contacts;
-  return bytes(d.sx) + bytes(d.sy) + bytes(d.vx) + bytes(d.vy) + bytes(d.omega) + bytes(d.theta) +
-         bytes(d.dtheta) + bytes(d.r) + bytes(d.inv_mass) + bytes(d.inv_inertia) + bytes(d.fx) +
-         bytes(d.fy) + bytes(d.torque) + bytes(d.cluster) + bytes(b.i) + bytes(b.j) +
-         bytes(b.pstar) + bytes(b.strong) + bytes(b.broken) + bytes(b.broken_step) + bytes(c.i) +
-         bytes(c.j) + bytes(c.shx) + bytes(c.shy) + bytes(c.bond) + bytes(c.active) + bytes(c.ft) +
-         bytes(c.m) + bytes(c.fn) + bytes(c.bx) + bytes(c.by) + bytes(s.neighbor_ref.sx) +
-         bytes(s.neighbor_ref.sy) + sizeof(dem::VeState);
+  std::size_t n = sizeof(dem::VeState);
+  dem::for_each_leaf(
+      [&n](dem::FieldName, const auto& v) {
+        if constexpr (dem::is_array_field_v<std::remove_cvref_t<decltype(v)>>)
+          n += v.size() * sizeof(v[0]);
+      },
+      s);
+  return n;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
