@@ -14,8 +14,10 @@ namespace femxdem::dem {
 
 namespace {
 
+// False, but only once T is known: the static_asserts below fire for a
+// field type with no encoding, not for every use of the templates.
 template <class T>
-inline constexpr bool kNoEncoding = false;
+struct NoEncoding : std::false_type {};
 
 // Arrays as a u64 count and their elements, matrices as their doubles,
 // scalars as themselves: the layout docs/checkpoint.md describes.
@@ -30,7 +32,7 @@ void write_leaf(CheckpointWriter& w, const T& v) {
   else if constexpr (std::is_same_v<T, std::int64_t>)
     w.i64(v);
   else
-    static_assert(kNoEncoding<T>, "a VeState field of a type with no checkpoint encoding");
+    static_assert(NoEncoding<T>::value, "a VeState field of a type with no checkpoint encoding");
 }
 
 template <class T>
@@ -44,7 +46,7 @@ void read_leaf(CheckpointReader& r, T& v) {
   else if constexpr (std::is_same_v<T, std::int64_t>)
     v = r.i64();
   else
-    static_assert(kNoEncoding<T>, "a VeState field of a type with no checkpoint encoding");
+    static_assert(NoEncoding<T>::value, "a VeState field of a type with no checkpoint encoding");
 }
 
 // True when every array of the group has the same length (its N, B or C).
