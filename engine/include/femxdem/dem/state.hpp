@@ -230,11 +230,13 @@ struct FieldName {
   }
 };
 
-// f(FieldName, leaf...) for every leaf of one or two VeStates, in
+// f(FieldName, leaf...) for every leaf of one or more VeStates, in
 // checkpoint order: VeState's own matrices and counters, and every field of
 // its four groups in their place. A leaf is a std::vector, a Mat2 or a scalar.
 template <class F, class... S>
-requires(std::is_same_v<std::remove_const_t<S>, VeState>&&...) void for_each_leaf(F&& f, S&... s) {
+void for_each_leaf(F&& f, S&... s) {
+  static_assert((std::is_same_v<std::remove_const_t<S>, VeState> && ...),
+                "for_each_leaf visits VeStates");
   auto field = [&f]<class M, class... More>(const char* name, M& m, More&... more) {
     if constexpr (HasFieldList<M>) {
       auto leaf = [&f, name](const char* leaf_name, auto&... l) {
