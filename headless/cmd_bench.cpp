@@ -1,9 +1,11 @@
 // `femxdem bench dem`: DEM steps per second of the prepared CGM2 VE being
 // sheared, on one thread; the full contact law against what a scene can
 // switch off, measured side by side in one run.
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "commands.hpp"
 #include "femxdem/dem/step.hpp"
@@ -86,6 +88,16 @@ int bench_dem_command(const BenchDemOptions& o) {
   std::printf("contact_updates_per_second %.0f\n", full.contacts_per_second);
   std::printf("dem_steps_per_second %.0f\n", full.steps_per_second);
   return 0;
+}
+
+Command add_bench_dem_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchDemOptions>();
+  CLI::App* cmd = bench.add_subcommand("dem", "DEM steps per second of the CGM2 VE, one thread");
+  cmd->add_option("--discs", o->discs, "Discs in the VE (default: the scene's, 400)")
+      ->check(CLI::Range(10, 100000));
+  cmd->add_option("--preset", o->preset, "Preset applied to the CGM2 VE (cgm2-ve)");
+  cmd->add_option("--steps", o->steps, "Timed DEM steps")->check(CLI::Range(100, 100000000));
+  return {cmd, [o] { return bench_dem_command(*o); }};
 }
 
 }  // namespace femxdem::cli

@@ -25,10 +25,12 @@
 // continue noise (RMS and largest over --samples directions), the drift of
 // the iterate under a zero correction (further relaxation), and how many
 // relaxations were capped.
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <random>
 
 #include "commands.hpp"
@@ -260,6 +262,23 @@ int bench_floor_command(const BenchFloorOptions& o) {
   std::printf("# %.1f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
+}
+
+Command add_bench_floor_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchFloorOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "floor",
+      "Noise floor of a VE's stress under a tiny change of its increment (docs/solver.md)");
+  cmd->add_option("--scene", o->scene, "Single-VE scene (default cgm2-ve)");
+  cmd->add_option("--preset", o->preset, "Preset applied to the scene");
+  cmd->add_option("--set", o->sets, "Override a scene key: key=value (repeatable)");
+  cmd->add_option("--eps", o->eps, "Axial strains [%] of the probed states")->delimiter(',');
+  cmd->add_option("--step", o->step, "Axial size of the increment (default 2e-3)");
+  cmd->add_option("--eta", o->eta, "Relative change of the increment (default 1e-6)");
+  cmd->add_option("--correction", o->correction,
+                  "Continued: correction size relative to the increment (default 0.1)");
+  cmd->add_option("--samples", o->samples, "Random directions per state (default 6)");
+  return {cmd, [o] { return bench_floor_command(*o); }};
 }
 
 }  // namespace femxdem::cli

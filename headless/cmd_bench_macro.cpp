@@ -3,8 +3,10 @@
 // from the same prepared VE (the preparation is not timed).
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 #include "commands.hpp"
 #include "femxdem/coupling/dem_material.hpp"
@@ -63,6 +65,16 @@ int bench_macro_command(const BenchMacroOptions& o) {
                 static_cast<double>(t.stats.dem_steps) / t.seconds, one / t.seconds);
   }
   return 0;
+}
+
+Command add_bench_macro_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchMacroOptions>();
+  CLI::App* cmd = bench.add_subcommand("macro", "Macro steps at 1 and 2 threads (FEM×DEM scene)");
+  cmd->add_option("--scene", o->scene, "Macro scene (file or embedded name)");
+  cmd->add_option("--steps", o->steps, "Load steps timed per thread count")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--preset", o->preset, "Preset applied to the scene");
+  return {cmd, [o] { return bench_macro_command(*o); }};
 }
 
 }  // namespace femxdem::cli

@@ -11,12 +11,14 @@
 //     comparison to mean anything).
 // Both runs are written in full under OUT/a and OUT/b (femxdem report works
 // on them); the table goes to stdout and OUT/solver.md.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
@@ -149,6 +151,21 @@ int bench_solver_command(const BenchSolverOptions& o) {
   std::printf("band_common %.4f\nangle_difference_deg %.3f\nmax_q_difference %.4f\nflagged %d %d\n",
               common, dangle, dq, a.flagged, b.flagged);
   return 0;
+}
+
+Command add_bench_solver_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchSolverOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "solver",
+      "One scene, two converging strategies: band and q/sigma3 compared (docs/solver.md)");
+  cmd->add_option("--scene", o->scene, "Macro scene (default cgm2-teaching)");
+  cmd->add_option("--preset", o->preset, "Preset applied to the scene");
+  cmd->add_option("--out", o->out, "Output folder (default out/bench-solver)");
+  cmd->add_option("--a", o->a_sets, "Strategy A: a key=value override (repeatable)");
+  cmd->add_option("--b", o->b_sets,
+                  "Strategy B: a key=value override (repeatable; default "
+                  "macro.tangent.operator=cto: the CTO at every iteration)");
+  return {cmd, [o] { return bench_solver_command(*o); }};
 }
 
 }  // namespace femxdem::cli

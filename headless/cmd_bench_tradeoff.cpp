@@ -6,12 +6,14 @@
 // file holds the same fingerprint (its scene) is not run again.
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "commands.hpp"
 #include "femxdem/error.hpp"
@@ -136,6 +138,22 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
   std::printf("output: %s, %s, %s\n", (out / "tradeoff.csv").string().c_str(),
               (out / "tradeoff.md").string().c_str(), png.c_str());
   return 0;
+}
+
+// Speed against accuracy (issue 6).
+Command add_bench_tradeoff_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchTradeoffOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "tradeoff",
+      "Speed against accuracy of every knob: DIR/tradeoff.csv, .md and a Pareto plot .png");
+  cmd->add_option("--out", o->out, "Output folder (default out/tradeoff)");
+  cmd->add_flag("--full", o->full, "The whole study (about an hour on 2 cores)");
+  cmd->add_option("--jobs", o->jobs, "Study points run at once (default: threads)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", o->resume,
+                "Keep the points DIR/points/ holds from a stopped run of the same study");
+  cmd->add_flag("--smoke", o->smoke, "")->group("");  // testing: 2 cheap points
+  return {cmd, [o] { return bench_tradeoff_command(*o); }};
 }
 
 }  // namespace femxdem::cli

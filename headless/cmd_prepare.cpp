@@ -1,5 +1,7 @@
 // `femxdem prepare`: writes the scene's prepared VE as a packing file.
+#include <CLI/CLI.hpp>
 #include <cstdio>
+#include <memory>
 
 #include "commands.hpp"
 #include "femxdem/dem/packing_io.hpp"
@@ -19,6 +21,16 @@ int prepare_command(const PrepareOptions& o) {
               state.discs.size(), state.bonds.size(), state.stress(0, 0), state.stress(1, 1),
               0.5 * (state.stress(0, 1) + state.stress(1, 0)));
   return 0;
+}
+
+Command add_prepare_command(CLI::App& app) {
+  auto o = std::make_shared<PrepareOptions>();
+  CLI::App* cmd = app.add_subcommand("prepare", "Prepare the scene's VE and write the packing");
+  cmd->add_option("scene", o->scene, "Scene file or embedded name")->required();
+  cmd->add_option("--out", o->out, "Packing file to write")->required();
+  cmd->add_option("--set", o->sets, "Override a scene key: key=value (repeatable)");
+  cmd->add_option("--preset", o->preset, "Speed-accuracy preset applied before --set");
+  return {cmd, [o] { return prepare_command(*o); }};
 }
 
 }  // namespace femxdem::cli

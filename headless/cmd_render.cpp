@@ -7,6 +7,7 @@
 // stores the scene's name and fingerprint; the scene is the one given with
 // --scene/--set, else the embedded scene of that name, else the scene.json the
 // run wrote beside the checkpoint, whichever has the checkpoint's fingerprint.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 
 #include "commands.hpp"
 #include "femxdem/error.hpp"
@@ -147,6 +149,33 @@ int render_command(const RenderOptions& o) {
   std::printf("frame: %s\n", path.c_str());
   return 0;
 #endif
+}
+
+Command add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state "
+      "(OUT/frames/render_stepNNNNNN.png)");
+  cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file (run --checkpoint-every)")
+      ->required();
+  cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder)");
+  cmd->add_option("--scene", o->scene,
+                  "The run's scene file or embedded name (default: the checkpoint's scene, "
+                  "embedded or the scene.json beside the checkpoint)");
+  cmd->add_option("--set", o->sets, "The run's scene overrides: key=value (repeatable)");
+  cmd->add_option("--preset", o->preset, "The run's --preset");
+  cmd->add_option("--frame-size", o->frames.size, "Frame size WxH in pixels (default 1600x500)");
+  cmd->add_option("--frame-gauss", o->frames.gauss,
+                  "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
+                  "comma-separated (default: the most strained point)")
+      ->delimiter(',');
+  cmd->add_option(
+      "--frame-field", o->frames.field,
+      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
+  cmd->add_option("--frame-views", o->frames.views,
+                  "Views in the frame: any of macro,ve,plots (default all)");
+  return {cmd, [o] { return render_command(*o); }};
 }
 
 }  // namespace femxdem::cli

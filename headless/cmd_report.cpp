@@ -1,11 +1,13 @@
 // `femxdem report DIR [DIR...] [--out OUT] [--eps 0.3,1.15,6.0]`: the paper's
 // figures as PNG (drawn headless with the explorer's renderer) and
 // OUT/report.md with the measured numbers (docs/analysis.md).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "commands.hpp"
@@ -238,6 +240,24 @@ int report_command(const ReportOptions& o) {
   report.commit();
   std::printf("report: %s (%d figures)\n", (out / "report.md").string().c_str(), drawn);
   return 0;
+}
+
+Command add_report_command(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "report",
+      "fem-biaxial: the paper's figures (PNG) and report.md from finished runs (docs/analysis.md)");
+  cmd->add_option("dirs", o->dirs, "Output folders of macro runs (or their checkpoint files)")
+      ->required();
+  cmd->add_option("--out", o->out, "Folder for the figures and report.md (default: the first DIR)");
+  cmd->add_option("--eps", o->eps, "e11 [%] of the maps and VE figures (default 0.3,1.15,6.0)")
+      ->delimiter(',');
+  cmd->add_option("--panel-scale", o->panel_scale, "Panel size factor (default 1)")
+      ->check(CLI::Range(0.5, 3.0));
+  cmd->add_flag("--allow-incomplete", o->allow_incomplete,
+                "Report a run that failed or has not finished (refused otherwise), with a "
+                "warning in report.md and on stderr");
+  return {cmd, [o] { return report_command(*o); }};
 }
 
 }  // namespace femxdem::cli

@@ -1,9 +1,11 @@
 // `femxdem run`: runs a scene and writes its outputs atomically.
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <utility>
 
 #include "commands.hpp"
@@ -126,6 +128,48 @@ int run_command(const RunOptions& o) {
     return run_ve_scene(loaded, out);
   }
   return run_macro_scene(loaded, out, o);  // scene_kind allows no third kind
+}
+
+Command add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scene (default: the embedded default scene)");
+  cmd->add_option("scene", o->scene, "Scene file (.json) or embedded scene name");
+  cmd->add_option("--out", o->out, "Output folder (default: out/<scene name>)");
+  cmd->add_option("--set", o->sets, "Override a scene key: key=value (repeatable)");
+  cmd->add_option(
+      "--preset", o->preset,
+      "Speed-accuracy preset applied to the scene before --set (see `femxdem presets`)");
+  cmd->add_option("--threads", o->threads, "OpenMP threads (results do not depend on it)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                  "fem-biaxial: write OUT/checkpoint.bin every N committed load steps")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--resume", o->resume,
+                  "fem-biaxial: continue from a checkpoint file (same scene and --set; "
+                  "--out defaults to the checkpoint's folder)");
+  cmd->add_option("--newton-log", o->newton_log,
+                  "fem-biaxial: write every Newton iteration (committed, cut or failed attempts) "
+                  "as CSV to this file (appended on --resume)");
+  // Testing only (hidden): exit abruptly with code 137, as `kill -9` would,
+  // once N load steps are done (after that step's checkpoint, if any).
+  cmd->add_option("--stop-after-steps", o->stop_after_steps, "")
+      ->check(CLI::Range(1, 100000000))
+      ->group("");
+  cmd->add_option("--frames", o->frames.eps,
+                  "fem-biaxial: write PNG frames of the explorer's views at these e11 [%] "
+                  "(comma-separated) into OUT/frames/")
+      ->delimiter(',');
+  cmd->add_option("--frame-size", o->frames.size, "Frame size WxH in pixels (default 1600x500)");
+  cmd->add_option("--frame-gauss", o->frames.gauss,
+                  "Gauss points whose VE the frames show, ELEMENT:GP (gauss.csv numbering), "
+                  "comma-separated (default: the most strained point)")
+      ->delimiter(',');
+  cmd->add_option(
+      "--frame-field", o->frames.field,
+      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
+  cmd->add_option("--frame-views", o->frames.views,
+                  "Views in a frame: any of macro,ve,plots (default all)");
+  return {cmd, [o] { return run_command(*o); }};
 }
 
 }  // namespace femxdem::cli

@@ -1,11 +1,43 @@
 #pragma once
-// The subcommands of the femxdem batch runner. Each returns the exit code.
+// The subcommands of the femxdem batch runner. Each registers itself (its
+// options, and what it runs) from its own file with an add_*_command function;
+// main.cpp lists those calls and maps errors to exit codes. A command returns
+// its exit code.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "frames_options.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace femxdem::cli {
+
+// A registered subcommand: its CLI11 node (true once the command line named
+// it) and its action, bound to the options the parse fills in. main() runs
+// the parsed one after the whole command line has parsed, so that --help or a
+// bad option anywhere runs nothing, inside the handler that turns exceptions
+// into exit codes (docs/reliability.md).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+// Top-level subcommands (each in its cmd_*.cpp).
+Command add_run_command(CLI::App& app);      // cmd_run.cpp
+Command add_render_command(CLI::App& app);   // cmd_render.cpp
+Command add_report_command(CLI::App& app);   // cmd_report.cpp
+Command add_prepare_command(CLI::App& app);  // cmd_prepare.cpp
+Command add_presets_command(CLI::App& app);  // cmd_presets.cpp
+Command add_scenes_command(CLI::App& app);   // cmd_scenes.cpp
+// `femxdem bench NAME`: added under the bench node.
+Command add_bench_dem_command(CLI::App& bench);       // cmd_bench.cpp
+Command add_bench_macro_command(CLI::App& bench);     // cmd_bench_macro.cpp
+Command add_bench_floor_command(CLI::App& bench);     // cmd_bench_floor.cpp
+Command add_bench_solver_command(CLI::App& bench);    // cmd_bench_solver.cpp
+Command add_bench_tradeoff_command(CLI::App& bench);  // cmd_bench_tradeoff.cpp
 
 struct RunOptions {
   std::string scene;              // path or embedded name; empty = default scene
