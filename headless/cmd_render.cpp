@@ -165,16 +165,7 @@ Command add_render_command(CLI::App& app) {
                   "embedded or the scene.json beside the checkpoint)");
   cmd->add_option("--set", o->sets, "The run's scene overrides: key=value (repeatable)");
   cmd->add_option("--preset", o->preset, "The run's --preset");
-  cmd->add_option("--frame-size", o->frames.size, "Frame size WxH in pixels (default 1600x500)");
-  cmd->add_option("--frame-gauss", o->frames.gauss,
-                  "Gauss points whose VE the frame shows, ELEMENT:GP (gauss.csv numbering), "
-                  "comma-separated (default: the most strained point)")
-      ->delimiter(',');
-  cmd->add_option(
-      "--frame-field", o->frames.field,
-      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
-  cmd->add_option("--frame-views", o->frames.views,
-                  "Views in the frame: any of macro,ve,plots (default all)");
+  add_frame_options(*cmd, o->frames, FrameCount::One);
   return {cmd, [o] { return render_command(*o); }};
 }
 

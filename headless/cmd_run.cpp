@@ -159,16 +159,7 @@ Command add_run_command(CLI::App& app) {
                   "fem-biaxial: write PNG frames of the explorer's views at these e11 [%] "
                   "(comma-separated) into OUT/frames/")
       ->delimiter(',');
-  cmd->add_option("--frame-size", o->frames.size, "Frame size WxH in pixels (default 1600x500)");
-  cmd->add_option("--frame-gauss", o->frames.gauss,
-                  "Gauss points whose VE the frames show, ELEMENT:GP (gauss.csv numbering), "
-                  "comma-separated (default: the most strained point)")
-      ->delimiter(',');
-  cmd->add_option(
-      "--frame-field", o->frames.field,
-      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
-  cmd->add_option("--frame-views", o->frames.views,
-                  "Views in a frame: any of macro,ve,plots (default all)");
+  add_frame_options(*cmd, o->frames, FrameCount::Several);
   return {cmd, [o] { return run_command(*o); }};
 }
 

@@ -1,0 +1,25 @@
+#include "frames_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace femxdem::cli {
+
+void add_frame_options(CLI::App& command, FramesOptions& o, FrameCount count) {
+  const bool one = count == FrameCount::One;
+  command.add_option("--frame-size", o.size, "Frame size WxH in pixels (default 1600x500)");
+  command
+      .add_option("--frame-gauss", o.gauss,
+                  std::string("Gauss points whose VE ") +
+                      (one ? "the frame shows" : "the frames show") +
+                      ", ELEMENT:GP (gauss.csv numbering), comma-separated (default: the most "
+                      "strained point)")
+      ->delimiter(',');
+  command.add_option(
+      "--frame-field", o.field,
+      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
+  command.add_option("--frame-views", o.views,
+                     std::string("Views in ") + (one ? "the frame" : "a frame") +
+                         ": any of macro,ve,plots (default all)");
+}
+
+}  // namespace femxdem::cli
