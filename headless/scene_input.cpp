@@ -9,7 +9,7 @@ namespace femxdem::cli {
 LoadedScene load_scene_with_overrides(const std::string& scene,
                                       const std::vector<std::string>& sets,
                                       const std::string& preset) {
-  LoadedScene loaded = load_scene(scene.empty() ? default_scene_name() : scene);
+  LoadedScene loaded = load_scene(scene.empty() ? default_scene(FrontEnd::Cli) : scene);
   if (!preset.empty()) {
     try {
       apply_preset(loaded.json, preset);

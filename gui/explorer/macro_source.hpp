@@ -18,10 +18,6 @@
 
 namespace femxdem::explorer {
 
-// The scene the explorer opens with no arguments (and scripts/explore.sh
-// renders headless). One constant: switch it here.
-inline constexpr const char* kDefaultScene = "cgm2-teaching";
-
 class MacroSource final : public SimulationSource {
  public:
   // Parses the scene (cheap; throws InputError on a bad or non-macro scene).

@@ -25,6 +25,7 @@
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
+#include "femxdem/scene/registry.hpp"
 #include "macro_source.hpp"
 #include "panels.hpp"
 #include "sim_thread.hpp"
@@ -34,7 +35,7 @@ namespace {
 using namespace femxdem;
 
 struct Options {
-  std::string scene = explorer::kDefaultScene;
+  std::string scene = default_scene(FrontEnd::Explorer);
   std::string event_log;
   int width = 1280, height = 800;
   double quit_after = 0;  // seconds, 0 = never (tests)
@@ -59,7 +60,7 @@ void usage() {
       "Live explorer of a FEM×DEM biaxial run (default scene: %s).\n"
       "Without a display use the headless mode:\n"
       "  femxdem run SCENE --frames 0.3,1.15,6.0 --out DIR\n",
-      explorer::kDefaultScene);
+      default_scene(FrontEnd::Explorer));
 }
 
 bool parse(int argc, char** argv, Options& o) {
@@ -71,7 +72,7 @@ bool parse(int argc, char** argv, Options& o) {
       usage();
       std::exit(0);
     } else if (a == "--print-default-scene") {
-      std::printf("%s\n", explorer::kDefaultScene);
+      std::printf("%s\n", default_scene(FrontEnd::Explorer));
       std::exit(0);
     } else if (a == "--play") {
       o.play = true;

@@ -8,9 +8,10 @@
 //   Built with FEMXDEM_WEB_THREADS=OFF it steps cooperatively in the page's
 //   main loop instead (SimStepper): any static server will do, but the page
 //   does not respond while a load step computes.
-// - Default scene femxdem-tiny (a load step takes about a second here); the
+// - Default scene femxdem-tiny (a load step takes about a second here; the
 //   desktop default cgm2-teaching takes tens of seconds per load step in
-//   one thread. Any embedded scene can be asked for.
+//   one thread): default_scene(FrontEnd::Browser), femxdem/scene/registry.hpp.
+//   Any embedded scene can be asked for.
 // - Options come from the page's URL (shell.html turns ?scene=NAME&select=E:G
 //   &play&steps=N into --scene NAME --select E:G --play --steps N); the
 //   event log goes to standard output, i.e. the browser console.
@@ -29,6 +30,7 @@
 #include "event_log.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
+#include "femxdem/scene/registry.hpp"
 #include "macro_source.hpp"
 #include "panels.hpp"
 #include "sim_stepper.hpp"
@@ -40,12 +42,11 @@ namespace {
 
 using namespace femxdem;
 
-constexpr const char* kWebDefaultScene = "femxdem-tiny";
 // Simulation time per frame beyond the first step (a step is indivisible).
 constexpr double kStepBudgetMs = 10;
 
 struct Options {
-  std::string scene = kWebDefaultScene;
+  std::string scene = default_scene(FrontEnd::Browser);
   std::int32_t select = -1;
   bool play = false;
   int steps = 0;

@@ -1,5 +1,6 @@
 // Every shipped scene parses and validates: the scenes the README, the
 // explorer, the tests and the benchmarks name must never rot.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "femxdem/error.hpp"
@@ -53,4 +54,19 @@ TEST_CASE("a macro scene refuses sigma3 inside macro and VE keys for closed-form
   s = load_scene("femxdem-tiny");
   s.json["material"]["E"] = 1e6;
   CHECK_THROWS_WITH(parse_macro_scene(s), Catch::Contains("material.E is not a known key"));
+}
+
+TEST_CASE("each front end's default scene is embedded and of a kind it can run", "[scenes]") {
+  const auto names = embedded_scene_names();
+  for (const FrontEnd f : {FrontEnd::Cli, FrontEnd::Explorer, FrontEnd::Browser}) {
+    const std::string name = default_scene(f);
+    INFO("default scene " << name);
+    REQUIRE(std::find(names.begin(), names.end(), name) != names.end());
+    // The explorers show macro runs only; `femxdem run` runs either kind.
+    if (f != FrontEnd::Cli) CHECK(scene_kind(load_scene(name).json, name) == "fem-biaxial");
+  }
+  // What the README says: a bare `femxdem run` runs cgm2-ve ("Using femxdem",
+  // and docs/scenes.md), the main job's explorer cgm2-teaching.
+  CHECK(std::string(default_scene(FrontEnd::Cli)) == "cgm2-ve");
+  CHECK(std::string(default_scene(FrontEnd::Explorer)) == "cgm2-teaching");
 }

@@ -48,8 +48,28 @@ std::vector<std::string> embedded_scene_names() {
   return names;
 }
 
-const char* default_scene_name() {
-  return "cgm2-ve";
+const char* default_scene(FrontEnd front_end) {
+  switch (front_end) {
+    case FrontEnd::Cli:
+      // The paper's CGM2 Volume Element alone (400 discs to 6 %, about 12 s):
+      // what `femxdem run` with no scene has always run, as the README
+      // ("Using femxdem") and docs/scenes.md document, a quick answer to a
+      // bare command. Not the README's main job: scripts/explore.sh runs the
+      // explorer's scene and names it.
+      return "cgm2-ve";
+    case FrontEnd::Explorer:
+      // The explorer shows macro runs only ("kind": "fem-biaxial"); this is
+      // the reduced CGM2 FEM×DEM biaxial test that forms its shear band to
+      // 6 % in 2–3 minutes on 2 cores: the README's main job, live or, with
+      // no display, as headless frames (scripts/explore.sh).
+      return "cgm2-teaching";
+    case FrontEnd::Browser:
+      // One engine thread in WebAssembly: a femxdem-tiny load step takes
+      // about a second there, a cgm2-teaching one tens of seconds, too long
+      // for a page that must answer (docs/explorer.md, "In a browser").
+      return "femxdem-tiny";
+  }
+  return "cgm2-ve";  // not reached: every FrontEnd is a case above
 }
 
 LoadedScene load_scene(const std::string& arg) {

@@ -15,7 +15,16 @@ struct LoadedScene {
 };
 
 std::vector<std::string> embedded_scene_names();
-const char* default_scene_name();  // the main job's scene
+
+// The front ends that open a scene when none is named.
+enum class FrontEnd {
+  Cli,       // `femxdem run` with no scene, and `femxdem` alone
+  Explorer,  // femxdem-explorer, and scripts/explore.sh's headless frames of it
+  Browser,   // the explorer in a browser (gui/web)
+};
+// The embedded scene each front end opens when none is named. The one place
+// that names them: the table, with each choice's reason, is in registry.cpp.
+const char* default_scene(FrontEnd front_end);
 
 // A path to a .json file, or the name of an embedded scene ("cgm2-ve" or
 // "cgm2-ve.json"). Throws InputError if neither exists, the path is a folder
