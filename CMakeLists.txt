@@ -14,6 +14,9 @@ set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(FEMXDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FEMXDEM_BUILD_GUI "Build the desktop explorer (needs GLFW + Dear ImGui)" ON)
+option(FEMXDEM_BUILD_OFFSCREEN
+  "Build headless frames (femxdem render, run --frames, the report's figures) when OSMesa, EGL and the renderer's libraries are found"
+  ON)
 option(FEMXDEM_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 # Determinism: no fused multiply-add contraction, so results do not depend on
@@ -39,10 +42,14 @@ find_package(CLI11 REQUIRED)
 enable_testing()
 
 add_subdirectory(engine)
+# The renderer (gui/render) draws for the desktop explorer and for the CLI's
+# headless frames alike, so it comes first and on its own: the headless GL
+# context (headless/offscreen) and with it `femxdem render`, `run --frames`
+# and the report's figures are built whenever their libraries are there,
+# whether the desktop explorer is (FEMXDEM_BUILD_GUI) or not.
+add_subdirectory(gui/render)
 add_subdirectory(headless)
-if(FEMXDEM_BUILD_GUI)
-  add_subdirectory(gui)
-endif()
+add_subdirectory(gui)
 add_subdirectory(bench)
 if(FEMXDEM_BUILD_TESTS)
   add_subdirectory(tests)

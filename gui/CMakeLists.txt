@@ -1,17 +1,12 @@
-# The explorer's graphics: one renderer (render/), the headless context that
-# drives it (../headless/offscreen/), the renderer's test data and PNG tool (demo/),
-# and the desktop GUI (explorer/). The engine itself never touches GL.
-
-# Dear ImGui from Debian's libimgui-dev (static library, no CMake package).
-find_path(FEMXDEM_IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
-find_library(FEMXDEM_IMGUI_LIBRARY NAMES imgui REQUIRED)
-# Debian builds imgui against the system stb (stb_truetype, stb_rect_pack).
-find_library(FEMXDEM_STB_LIBRARY NAMES stb REQUIRED)
-add_library(femxdem_imgui INTERFACE)
-target_include_directories(femxdem_imgui SYSTEM INTERFACE ${FEMXDEM_IMGUI_INCLUDE_DIR})
-target_link_libraries(femxdem_imgui INTERFACE ${FEMXDEM_IMGUI_LIBRARY} ${FEMXDEM_STB_LIBRARY})
-
-add_subdirectory(render)
-add_subdirectory(${PROJECT_SOURCE_DIR}/headless/offscreen ${PROJECT_BINARY_DIR}/headless/offscreen)
-add_subdirectory(demo)
-add_subdirectory(explorer)
+# The explorer's side of the graphics: the desktop GUI (explorer/, with
+# FEMXDEM_BUILD_GUI) and the renderer's test data and PNG tool (demo/, with
+# the headless context it draws through). The renderer itself (render/) and
+# the headless context (../headless/offscreen/) are added before this, from
+# the top level and headless/: the CLI's frames need them, GUI or not. The
+# engine itself never touches GL.
+if(TARGET femxdem_offscreen)
+  add_subdirectory(demo)
+endif()
+if(FEMXDEM_BUILD_GUI)
+  add_subdirectory(explorer)
+endif()

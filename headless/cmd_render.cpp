@@ -108,7 +108,7 @@ int render_command(const RenderOptions& o) {
 
 #ifndef FEMXDEM_HAVE_OFFSCREEN
   (void)layout;
-  throw InputError("render: this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)");
+  throw InputError(std::string("render: ") + kNoRenderer);
 #else
   try {  // GL is checked before the VE is prepared
     const std::string gl = offscreen::Context::shared().description();

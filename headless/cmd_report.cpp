@@ -55,7 +55,7 @@ bool draw(const Figure& f, const std::string& path, std::string* error) {
 #else
   (void)f;
   (void)path;
-  if (error) *error = "this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)";
+  if (error) *error = kNoRenderer;
   return false;
 #endif
 }

@@ -121,7 +121,7 @@ FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir, con
     throw InputError(std::string("--frames: ") + e.what());
   }
 #else
-  throw InputError("--frames: this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)");
+  throw InputError(std::string("--frames: ") + kNoRenderer);
 #endif
 }
 

@@ -20,6 +20,12 @@ struct FramesOptions {
   bool requested() const { return !eps.empty(); }
 };
 
+// Why a femxdem without FEMXDEM_HAVE_OFFSCREEN draws nothing (--frames,
+// render, the report's figures); the tests look for "built without the renderer".
+inline constexpr const char* kNoRenderer =
+    "this femxdem was built without the renderer (FEMXDEM_BUILD_OFFSCREEN=OFF, or OSMesa, EGL "
+    "or Dear ImGui not found)";
+
 // --frame-size, --frame-gauss, --frame-field and --frame-views, registered
 // once for the two commands that draw frames so that they cannot drift
 // apart; `run` writes several frames, `render` one, and the help says so.

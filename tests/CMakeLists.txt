@@ -13,8 +13,8 @@ catch_discover_tests(femxdem_unit_tests PROPERTIES TIMEOUT 600)
 file(GLOB FEMXDEM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${FEMXDEM_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
-  # render_*.sh draw frames: they need the renderer, built with the GUI part.
-  if(name MATCHES "^render_" AND NOT FEMXDEM_BUILD_GUI)
+  # render_*.sh draw frames: they need the headless renderer (headless/CMakeLists.txt).
+  if(name MATCHES "^render_" AND NOT TARGET femxdem_offscreen)
     continue()
   endif()
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:femxdem> ${PROJECT_SOURCE_DIR})

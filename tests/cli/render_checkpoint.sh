@@ -3,8 +3,8 @@
 # checkpoints; rendering the last one gives one PNG of the requested size
 # (checked in its IHDR chunk) in OUT/frames/ (default: beside the checkpoint);
 # missing and corrupt checkpoints and bad options are refused with exit code 2.
-# Needs the renderer (built with FEMXDEM_BUILD_GUI, as in CI): without it the
-# test fails.
+# Needs the headless renderer (headless/CMakeLists.txt; ctest leaves this
+# test out of a build without it).
 set -u
 bin=$1
 src=$2

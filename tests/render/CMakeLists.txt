@@ -2,7 +2,7 @@
 # end-to-end test under Xvfb. A separate executable: it links OSMesa/EGL
 # (femxdem_offscreen), which the plain unit tests must not.
 if(NOT TARGET femxdem_offscreen)
-  message(STATUS "tests/render: no renderer (FEMXDEM_BUILD_GUI=OFF), pixel tests skipped")
+  message(STATUS "tests/render: no headless renderer (headless/CMakeLists.txt), pixel tests skipped")
   return()
 endif()
 
