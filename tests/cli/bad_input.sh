@@ -2,11 +2,7 @@
 # Bad input gets a clear message naming the key (or line) and the allowed
 # range, exit code 2, and leaves no output behind.
 set -u
-bin=$1
-src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
+. "$(dirname "$0")/lib/harness.sh"
 
 expect_error() {  # name, expected-regex, femxdem args...
   local name=$1 pattern=$2
@@ -15,15 +11,15 @@ expect_error() {  # name, expected-regex, femxdem args...
   "$bin" "$@" --out "$out" >"$work/$name.stdout" 2>"$work/$name.stderr"
   local code=$?
   if [ "$code" -ne 2 ]; then
-    echo "FAIL $name: exit code $code, expected 2"; fails=$((fails + 1)); return
+    fail "$name: exit code $code, expected 2"; return
   fi
   if ! grep -Eq "$pattern" "$work/$name.stderr"; then
-    echo "FAIL $name: message does not match /$pattern/:"; cat "$work/$name.stderr"; fails=$((fails + 1)); return
+    fail "$name: message does not match /$pattern/:"; cat "$work/$name.stderr"; return
   fi
   if [ -e "$out" ]; then
-    echo "FAIL $name: output folder $out was created"; fails=$((fails + 1)); return
+    fail "$name: output folder $out was created"; return
   fi
-  echo "ok   $name: $(head -c 200 "$work/$name.stderr")"
+  ok "$name: $(head -c 200 "$work/$name.stderr")"
 }
 
 small="$src/assets/scenes/cgm2-ve-small.json"
@@ -51,5 +47,4 @@ bonds 0
 P
 expect_error negative_radius "bad-packing\.txt:5: disc radius must be in \(0, inf\)" run "$small" --set ve.packing_file="$work/bad-packing.txt"
 
-echo "$(( 12 - fails )) passed, $fails failed"
-[ "$fails" -eq 0 ]
+summary

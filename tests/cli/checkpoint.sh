@@ -4,8 +4,6 @@
 # never stopped (macro.csv without its measured wall_s column); corrupt,
 # truncated and other-scene checkpoints are refused with exit code 2.
 set -u
-bin=$1
-src=$2
 . "$(dirname "$0")/lib/harness.sh"
 
 # Every file of the reference folder $1 is in $2 with the same bytes (macro.csv

@@ -4,7 +4,6 @@
 # written once the run has started (a file-size limit) fails the run with 3
 # and a message, instead of the process dying of SIGXFSZ. Nothing aborts.
 set -u
-bin=$1
 . "$(dirname "$0")/lib/harness.sh"
 
 # expect CODE NAME REGEX ARGS...: the exit code, and stderr matching REGEX.

@@ -3,8 +3,6 @@
 # wrong: each now ends with exit 2, a message naming the key or file and what
 # is allowed, and no output folder.
 set -u
-bin=$1
-src=$2
 . "$(dirname "$0")/lib/harness.sh"
 
 refused() {  # NAME REGEX ARGS... (run with --out WORK/out-NAME appended for run)

@@ -6,9 +6,6 @@
 # Needs the headless renderer (headless/CMakeLists.txt; ctest leaves this
 # test out of a build without it).
 set -u
-bin=$1
-src=$2
-export GALLIUM_DRIVER=llvmpipe
 . "$(dirname "$0")/lib/harness.sh"
 
 # png_size FILE: prints "W H" from the IHDR chunk if FILE is a PNG, else nothing.

@@ -4,8 +4,6 @@
 # --allow-incomplete it reports, with a warning on stderr and at the top of
 # report.md.
 set -u
-export GALLIUM_DRIVER=llvmpipe
-bin=$1
 . "$(dirname "$0")/lib/harness.sh"
 
 expect() {  # CODE NAME REGEX ARGS...

@@ -5,7 +5,6 @@
 # failed run's files go to DIR/failed/ beside FAILED; a run resumed in
 # another folder leaves the same files as one that never stopped.
 set -u
-bin=$1
 . "$(dirname "$0")/lib/harness.sh"
 files() { (cd "$1" && find . -type f | sed 's|^\./||' | sort); }
 
