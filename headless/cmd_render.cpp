@@ -7,6 +7,7 @@
 // stores the scene's name and fingerprint; the scene is the one given with
 // --scene/--set, else the embedded scene of that name, else the scene.json the
 // run wrote beside the checkpoint, whichever has the checkpoint's fingerprint.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 
 #include "commands.hpp"
 #include "femxdem/error.hpp"
@@ -107,7 +109,7 @@ int render_command(const RenderOptions& o) {
 
 #ifndef FEMXDEM_HAVE_OFFSCREEN
   (void)layout;
-  throw InputError("render: this femxdem was built without the renderer (FEMXDEM_BUILD_GUI=OFF)");
+  throw InputError(std::string("render: ") + kNoRenderer);
 #else
   try {  // GL is checked before the VE is prepared
     const std::string gl = offscreen::Context::shared().description();
@@ -150,6 +152,24 @@ int render_command(const RenderOptions& o) {
   std::printf("frame: %s\n", path.c_str());
   return 0;
 #endif
+}
+
+Command add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state "
+      "(OUT/frames/render_stepNNNNNN.png)");
+  cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file (run --checkpoint-every)")
+      ->required();
+  cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder)");
+  cmd->add_option("--scene", o->scene,
+                  "The run's scene file or embedded name (default: the checkpoint's scene, "
+                  "embedded or the scene.json beside the checkpoint)");
+  cmd->add_option("--set", o->sets, "The run's scene overrides: key=value (repeatable)");
+  cmd->add_option("--preset", o->preset, "The run's --preset");
+  add_frame_options(*cmd, o->frames, FrameCount::One);
+  return {cmd, [o] { return render_command(*o); }};
 }
 
 }  // namespace femxdem::cli
