@@ -81,10 +81,10 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   std::fprintf(stderr, "femxdem: %s: %d x %d Q8 mesh, %d Gauss points, material %s\n",
                scene.name.c_str(), c.nx, c.ny, 4 * c.nx * c.ny, scene.material_type.c_str());
   dem::PreparationReport prep;
-  MacroRunStart start;
-  start.checkpoint = checkpoint ? &*checkpoint : nullptr;
-  start.preparation = &prep;
-  MacroRun macro(loaded, scene, start);
+  MacroRunStart opening;
+  opening.checkpoint = checkpoint ? &*checkpoint : nullptr;
+  opening.preparation = &prep;
+  MacroRun macro(loaded, scene, opening);
   fem::BiaxialRun& run = macro.run();
   fem::Material& material = macro.material();
   if (prep.capped) {

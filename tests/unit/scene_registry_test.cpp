@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "femxdem/error.hpp"
+#include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "femxdem/scene/ve_scene.hpp"
@@ -63,7 +64,7 @@ TEST_CASE("each front end's default scene is embedded and of a kind it can run",
     INFO("default scene " << name);
     REQUIRE(std::find(names.begin(), names.end(), name) != names.end());
     // The explorers show macro runs only; `femxdem run` runs either kind.
-    if (f != FrontEnd::Cli) CHECK(scene_kind(load_scene(name).json, name) == "fem-biaxial");
+    if (f != FrontEnd::Cli) CHECK(scene_kind(load_scene(name).json, name) == SceneKind::FemBiaxial);
   }
   // What the README says: a bare `femxdem run` runs cgm2-ve ("Using femxdem",
   // and docs/scenes.md), the main job's explorer cgm2-teaching.
