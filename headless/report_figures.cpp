@@ -543,6 +543,24 @@ std::string shown_note(const std::vector<ShownVe>& shown) {
   return note;
 }
 
+// Fig. 7 and 17: one panel per shown VE (made by `panel`), a "no snapshot"
+// panel where a point has none, or the figure skipped when nothing is shown.
+template <class MakePanel>
+void fill_ve_panels(Figure& f, const FigureInput& d, const std::vector<ShownVe>& shown,
+                    MakePanel&& panel) {
+  if (shown.empty()) {
+    f.skipped = no_snapshots(d);
+    return;
+  }
+  for (const ShownVe& v : shown) {
+    if (v.pick)
+      f.panels.emplace_back(panel(v));
+    else
+      f.panels.emplace_back(no_snapshot_panel(v));
+  }
+  f.note = shown_note(shown);
+}
+
 // Fig. 7: the VEs' force chains and broken bonds.
 Figure fig07_ve(const FigureInput& d, const std::vector<ShownVe>& shown) {
   Figure f = figure("fig07_ve.png",
@@ -551,20 +569,11 @@ Figure fig07_ve(const FigureInput& d, const std::vector<ShownVe>& shown) {
                     "~ normal force; red strong, "
                     "blue weak bond, green cohesionless), broken bonds as grey crosses",
                     2, 380, 380);
-  if (shown.empty()) {
-    f.skipped = no_snapshots(d);
-    return f;
-  }
-  for (const ShownVe& v : shown) {
-    if (!v.pick) {
-      f.panels.emplace_back(no_snapshot_panel(v));
-      continue;
-    }
+  fill_ve_panels(f, d, shown, [](const ShownVe& v) {
     frame::VeFrameOptions o;
     o.title = v.title;
-    f.panels.emplace_back(frame::build_ve_frame(v.state, o));
-  }
-  f.note = shown_note(shown);
+    return frame::build_ve_frame(v.state, o);
+  });
   return f;
 }
 
@@ -574,15 +583,7 @@ Figure fig17_fragments(const FigureInput& d, const std::vector<ShownVe>& shown) 
                     "Fig. 17: meso-grain fragments (one colour per fragment, stable across "
                     "strains), released grains white; inside (left) and outside (right) the band",
                     2, 380, 380);
-  if (shown.empty()) {
-    f.skipped = no_snapshots(d);
-    return f;
-  }
-  for (const ShownVe& v : shown) {
-    if (!v.pick) {
-      f.panels.emplace_back(no_snapshot_panel(v));
-      continue;
-    }
+  fill_ve_panels(f, d, shown, [](const ShownVe& v) {
     frame::VeFrameOptions o;
     o.fragment = analysis::fragment_identity(v.state);
     const analysis::FragmentCensus c = analysis::census(o.fragment, v.state.discs.cluster);
@@ -591,9 +592,8 @@ Figure fig17_fragments(const FigureInput& d, const std::vector<ShownVe>& shown) 
     o.periodic_images = false;  // each fragment once
     frame::VeFrame ve = frame::build_ve_frame(v.state, o);
     ve.contacts.clear();  // the fragments' colours, unhidden
-    f.panels.emplace_back(std::move(ve));
-  }
-  f.note = shown_note(shown);
+    return ve;
+  });
   return f;
 }
 
