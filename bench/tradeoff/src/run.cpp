@@ -14,6 +14,7 @@
 #include "femxdem/analysis/band.hpp"
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/run/macro_run.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/ve_scene.hpp"
 #include "femxdem/tradeoff.hpp"
@@ -37,16 +38,18 @@ std::string packing_key(const nlohmann::json& scene) {
 
 struct Parsed {
   Level level;
-  VeScene ve;        // the VE (single-VE scene, or the macro scene's VE)
-  MacroScene macro;  // macro points
-  VeScene prep;      // the VE as prepared: the point's packing, the reference's DEM and driver
+  LoadedScene scene;  // the point's scene (a macro point opens its MacroRun on it)
+  VeScene ve;         // the VE (single-VE scene, or the macro scene's VE)
+  MacroScene macro;   // macro points
+  VeScene prep;       // the VE as prepared: the point's packing, the reference's DEM and driver
   std::string key;
 };
 
 Parsed parse_point(const Study& study, const Point& p) {
   Parsed out;
   out.level = p.level;
-  LoadedScene scene = point_scene(study, p);
+  out.scene = point_scene(study, p);
+  const LoadedScene& scene = out.scene;
   LoadedScene reference = point_scene(study, Point{p.level, "", "", "", {}, "", true});
   LoadedScene prep = scene;
   for (const char* key : {"dem", "driver"}) {
@@ -103,19 +106,24 @@ Metrics run_ve_point(const Parsed& p, dem::VeState state) {
 
 Metrics run_macro_point(const Parsed& p, dem::VeState state) {
   Metrics m;
-  dem::assign_disc_masses(state.discs, p.ve.dem.density);
-  const dem::VeModel model = dem::make_ve_model(p.ve.dem, state.discs);
-  DemMaterial material(model, std::move(state), p.ve.driver, p.macro.weak_pstar_factor);
+  // The packing was prepared with the reference's DEM settings: its masses
+  // are this point's. Everything else — the weak element's friction, trials
+  // continued from the last iterate, the memory check — is the scene's, as
+  // `femxdem run` would open it (run/macro_run.hpp).
+  dem::assign_disc_masses(state.discs, p.macro.ve.dem.density);
+  MacroRunStart start;
+  start.prepared = &state;
+  MacroRun macro(p.scene, p.macro, start);
+  const fem::BiaxialRun& run = macro.run();
   const auto t0 = Clock::now();
-  fem::BiaxialRun run = fem::biaxial_start(p.macro.config, material);
   try {
-    while (!fem::biaxial_finished(run)) fem::biaxial_advance(run, material);
+    while (!macro.finished()) macro.advance();
   } catch (const SimulationError& e) {
     m.failed = true;
     m.failure = e.what();
   }
   m.wall_s = since(t0);
-  const DemMaterialStats st = material.stats();
+  const DemMaterialStats st = macro.dem()->stats();
   m.capped = st.capped_calls;
   m.dem_steps = st.dem_steps;
   const double target = p.macro.config.axial_strain_target;
@@ -136,7 +144,7 @@ Metrics run_macro_point(const Parsed& p, dem::VeState state) {
   if (n > 0) m.plateau_q = sum / n;
   m.eps_v_end = run.history.back().eps_v;
   std::vector<double> x, y, inv;
-  for (const auto& g : fem::biaxial_gauss_records(run, material)) {
+  for (const auto& g : fem::biaxial_gauss_records(run, macro.material())) {
     x.push_back(g.x);
     y.push_back(g.y);
     inv.push_back(g.eps_invariant);

@@ -1,0 +1,74 @@
+#pragma once
+// An append-only file of records, for what a run writes step by step and a
+// reader (the explorer, `femxdem render`) opens while it is still being
+// written: each committed step appends one record; a kill can tear only the
+// last one, which a reader drops. Nothing already written is ever rewritten,
+// so the cost per step is the record's bytes (a whole-file atomic rewrite,
+// as io/atomic_file.hpp does for small files, would cost the file's size
+// at every step).
+//
+// File layout (little-endian, as io/checkpoint_format.hpp):
+//
+//   header   8     magic "FXDMJRNL"
+//            4     u32 journal format version (kJournalVersion)
+//            8+n   kind: u64 length n and n bytes (e.g. "ve_paths"); a reader asks for its kind
+//            8     u64 fingerprint (the scene's: records of another scene are refused)
+//            8     u64 FNV-1a 64 of the header bytes before it
+//   records  4     magic "RECD"
+//            8     u64 payload size P
+//            P     payload (CheckpointWriter bytes; what they mean is the kind's)
+//            8     u64 FNV-1a 64 of the payload
+//
+// A record that is cut short or fails its checksum ends the journal: it and
+// anything after it are reported as a torn tail, never read.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace femxdem {
+
+inline constexpr char kJournalMagic[8] = {'F', 'X', 'D', 'M', 'J', 'R', 'N', 'L'};
+inline constexpr std::uint32_t kJournalVersion = 1;
+
+struct JournalContents {
+  std::uint64_t fingerprint = 0;
+  std::vector<std::string> records;  // the whole records, in order
+  std::uint64_t valid_bytes = 0;     // file size up to the end of the last whole record
+  bool torn_tail = false;            // bytes after the last whole record (a run killed mid-write)
+};
+
+// Reads the journal at `path`. InputError (naming the file) if it is missing,
+// not a journal, of another format version or kind, or its header is damaged.
+JournalContents read_journal(const std::string& path, const std::string& kind);
+
+// Appends records to a journal. Each append() is written and flushed to the
+// operating system before it returns (a killed process loses nothing
+// appended; a machine crash at most a torn tail).
+class JournalWriter {
+ public:
+  // A new journal (replacing any file at `path`). OutputError if it cannot
+  // be written.
+  JournalWriter(const std::string& path, const std::string& kind, std::uint64_t fingerprint);
+  // Continues the journal at `path` after its first `keep` records (a run
+  // resumed from a checkpoint taken after record keep − 1): the records
+  // after them, and a torn tail, are cut off. InputError if the file is not
+  // this kind's journal of this fingerprint or holds fewer than `keep`
+  // whole records.
+  JournalWriter(const std::string& path, const std::string& kind, std::uint64_t fingerprint,
+                std::size_t keep);
+  ~JournalWriter();
+  JournalWriter(const JournalWriter&) = delete;
+  JournalWriter& operator=(const JournalWriter&) = delete;
+
+  void append(const std::string& payload);
+  std::size_t records() const { return records_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  std::size_t records_ = 0;
+};
+
+}  // namespace femxdem
