@@ -278,3 +278,88 @@ TEST_CASE("frame: steps accepted unconverged are marked on the response curve", 
   CHECK(m.x[0] == Approx(100 * t.run.history[1].eps11));
   CHECK(m.y[0] == Approx(t.run.history[1].q_over_sigma3));
 }
+
+namespace {
+
+// Two snapshots show the same step alike: mesh, points, fields, watched VEs.
+void check_same_view(const RunSnapshot& a, const RunSnapshot& b) {
+  CHECK(a.step == b.step);
+  CHECK(a.eps11 == b.eps11);
+  REQUIRE(a.nodes.size() == b.nodes.size());
+  for (std::size_t k = 0; k < a.nodes.size(); ++k) CHECK(a.nodes[k] == b.nodes[k]);
+  REQUIRE(a.gauss_points.size() == b.gauss_points.size());
+  for (std::size_t k = 0; k < a.gauss_points.size(); ++k)
+    CHECK(a.gauss_points[k] == b.gauss_points[k]);
+  REQUIRE(a.fields.size() == b.fields.size());
+  for (std::size_t f = 0; f < a.fields.size(); ++f) CHECK(a.fields[f].values == b.fields[f].values);
+  REQUIRE(a.arrows.size() == b.arrows.size());
+  CHECK(a.has_ves() == b.has_ves());
+}
+
+}  // namespace
+
+TEST_CASE("frame: the timeline shows any past step as it was when it was live", "[frame][slow]") {
+  TinyRun t("femxdem-tiny", {5});
+  std::vector<RunSnapshot> live{t.snapshot()};
+  for (int k = 0; k < 3; ++k) {
+    t.step();
+    live.push_back(t.snapshot());
+  }
+  const RunSnapshot now = t.snapshot();
+  REQUIRE(now.history.size() == 4);
+  REQUIRE(now.ve_history.size() == 4);
+  for (int k = 0; k < 3; ++k) {
+    const RunSnapshot past = snapshot_at_step(now, k);
+    INFO("step " << k);
+    CHECK(past.shown == k);
+    CHECK(past.shown_index() == k);
+    check_same_view(past, live[static_cast<std::size_t>(k)]);
+    // The watched point's VE of that step, not the live one.
+    REQUIRE(past.has_ve(5));
+    check_same_ve(past.ve_of(5), live[static_cast<std::size_t>(k)].ve_of(5));
+    CHECK_FALSE(past.ve_of(5).step == now.ve_of(5).step);
+    // Plots mark the step shown; the curves keep everything computed since.
+    const PlotFrame g = run_global_plot(past);
+    const PlotFrame g_live = run_global_plot(live[static_cast<std::size_t>(k)]);
+    CHECK(g.series.front().x.size() == now.global.series.front().x.size());
+    CHECK(g.series.front().current == g_live.series.front().current);
+    const auto pp = run_point_plots(past, 5);
+    REQUIRE_FALSE(pp.empty());
+    CHECK(pp.front().series.front().current == k);
+  }
+  // The last entry (or one out of range) is the live state itself.
+  CHECK(snapshot_at_step(now, 3).shown == -1);
+  CHECK(snapshot_at_step(now, 99).shown == -1);
+  CHECK(run_point_plots(now, 5).front().series.front().current == 3);
+}
+
+TEST_CASE("frame: the timeline's VEs stay within their memory budget, the live one always kept",
+          "[frame][slow]") {
+  TinyRun t("femxdem-tiny", {0, 1});
+  const std::uint64_t one_step = t.rec.ve_history_bytes();  // two VEs at step 0
+  REQUIRE(one_step > 0);
+  t.rec.set_ve_history_budget(2 * one_step + one_step / 2);  // room for two steps' VEs
+  for (int k = 0; k < 3; ++k) t.step();
+  const RunSnapshot s = t.snapshot();
+  REQUIRE(s.ve_history.size() == 4);
+  CHECK_FALSE(s.ve_history[0]);
+  CHECK_FALSE(s.ve_history[1]);
+  CHECK(s.ve_history[2]);
+  CHECK(s.ve_history[3]);
+  CHECK(t.rec.ve_history_bytes() <= 2 * one_step + one_step / 2);
+  // A dropped step still shows its fields; its VEs are simply absent.
+  const RunSnapshot past = snapshot_at_step(s, 0);
+  CHECK(past.has_ves());
+  CHECK_FALSE(past.has_ve(0));
+  // A budget below one step keeps the live step's VEs all the same.
+  TinyRun u("femxdem-tiny", {0});
+  u.rec.set_ve_history_budget(1);
+  u.step();
+  u.step();
+  const RunSnapshot s2 = u.snapshot();
+  REQUIRE(s2.ve_history.size() == 3);
+  CHECK_FALSE(s2.ve_history[0]);
+  CHECK_FALSE(s2.ve_history[1]);
+  CHECK(s2.ve_history[2]);
+  CHECK(s2.has_ve(0));
+}

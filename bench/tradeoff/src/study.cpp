@@ -62,13 +62,15 @@ Study make_study(Subset subset) {
   // Reduced macro problem: cgm2 physics (meso-grains, element 1 weakened),
   // 2 × 4 mesh, 60-disc VEs, to 2 % (past the peak near 1.1 %, into the
   // softening: a run to 1 % peaks at its last step), with solver settings
-  // finer than the teaching preset's.
+  // finer than the teaching preset's. Every step converged, as in every
+  // shipped scene (docs/solver.md): a knob whose run cannot converge fails
+  // and says so, instead of being measured on steps out of balance.
   s.macro_reference = kMacroProblem;
   for (const char* kv :
        {"driver.inertial_number=0.005", "driver.fixed_relax_steps=400",
         "driver.max_relax_steps=3000", "macro.load_step=0.0005", "macro.newton.tol_force=0.01",
-        "macro.newton.tol_disp=0.05", "macro.newton.max_iterations=10", "macro.newton.max_cuts=2",
-        "macro.newton.accept_unconverged=true", "macro.newton.max_correction_ratio=0.5",
+        "macro.newton.tol_disp=0.05", "macro.newton.max_iterations=30", "macro.newton.max_cuts=3",
+        "macro.newton.accept_unconverged=false", "macro.newton.max_correction_ratio=0.5",
         "macro.tangent.operator=\"cto_aeo\"", "macro.tangent.epsilon=0.0001"})
     s.macro_reference.push_back(kv);
   Builder b{s};

@@ -52,6 +52,62 @@ bool has_column(const StepRecord& r, PointColumn c) {
   return !r.values.empty() && std::isfinite(r.values[static_cast<std::size_t>(c)]);
 }
 
+// The macro view's fields at the Gauss points of one step, the strain
+// invariant first (keys: RunSnapshot::field_keys).
+void step_fields(const StepRecord& now, const std::vector<fem::GaussRecord>& last,
+                 const std::vector<double>& bonds0, std::vector<MacroField>& fields,
+                 std::vector<std::string>& keys) {
+  const std::size_t np = last.size();
+  fields.clear();
+  keys.clear();
+  auto add = [&](const char* key, const char* label, ColorMap map, auto value) {
+    MacroField f;
+    f.name = label;
+    f.location = FieldLocation::Gauss;
+    f.map = map;
+    f.values.resize(np);
+    for (std::size_t p = 0; p < np; ++p) f.values[p] = value(static_cast<std::int32_t>(p));
+    fields.push_back(std::move(f));
+    keys.push_back(key);
+  };
+  add("eps_invariant", "strain invariant [%]", ColorMap::Viridis,
+      [&](std::int32_t p) { return 100 * now.at(p, kColEpsInvariant); });
+  if (has_column(now, kColVoidRatio))
+    add("void_ratio", "void ratio", ColorMap::Viridis,
+        [&](std::int32_t p) { return now.at(p, kColVoidRatio); });
+  if (has_column(now, kColBrokenInter) && has_column(now, kColBrokenIntra))
+    add("broken_fraction", "broken bonds / initial", ColorMap::Viridis, [&](std::int32_t p) {
+      const double b0 = bonds0[static_cast<std::size_t>(p)];
+      return b0 > 0 ? (now.at(p, kColBrokenInter) + now.at(p, kColBrokenIntra)) / b0 : 0.0;
+    });
+  add("s22", "s22 [kPa]", ColorMap::Viridis,
+      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS22); });
+  add("s11", "s11 [kPa]", ColorMap::Viridis,
+      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS11); });
+  add("s12", "s12 [kPa]", ColorMap::CoolWarm,
+      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS12); });
+  // β of eqs. 17–19 (as gauss.csv's beta_deg): stress against the last strain increment.
+  add("beta_deg", "non-coaxiality beta [deg]", ColorMap::CoolWarm, [&](std::int32_t p) {
+    const fem::GaussRecord& g = last[static_cast<std::size_t>(p)];
+    Mat2 sig, de;
+    sig << g.s11, g.s12, g.s12, g.s22;
+    de << g.de11, g.de12, g.de12, g.de22;
+    return non_coaxiality_deg(sig, de);
+  });
+}
+
+// Bytes of a VE's arrays (what a kept copy costs).
+std::uint64_t ve_bytes(const dem::VeState& ve) {
+  std::uint64_t n = sizeof(dem::VeState);
+  dem::for_each_leaf(
+      [&n](const dem::FieldName&, const auto& leaf) {
+        if constexpr (dem::is_array_field_v<std::remove_cvref_t<decltype(leaf)>>)
+          n += leaf.size() * sizeof(leaf[0]);
+      },
+      ve);
+  return n;
+}
+
 }  // namespace
 
 void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& material) {
@@ -73,6 +129,11 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
       bonds0_[p] = rec->at(static_cast<std::int32_t>(p), kColStrongBonds) +
                    rec->at(static_cast<std::int32_t>(p), kColWeakBonds);
   }
+  rec->nodes = run.fem.x;
+  rec->gauss_points.resize(last_.size());
+  for (std::size_t p = 0; p < last_.size(); ++p) rec->gauss_points[p] = Vec2(last_[p].x, last_[p].y);
+  step_fields(*rec, last_, bonds0_, rec->fields, field_keys_);
+  rec->history_rows = run.history.size();
   if (const dem::VeSource* dem = material.ve_source()) {
     if (history_.empty()) {  // scalars of every point: any point clicked later needs them
       ve_step0_.resize(np);
@@ -93,6 +154,26 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
     ve_.reset();
   }
   history_.push_back(std::move(rec));
+  ve_history_.push_back(nullptr);
+  ve_history_size_.push_back(0);
+  keep_ve_history();
+}
+
+void RunRecorder::keep_ve_history() {
+  ve_bytes_ -= ve_history_size_.back();
+  std::uint64_t n = 0;
+  if (ve_)
+    for (const auto& v : *ve_)
+      if (v) n += ve_bytes(*v);
+  ve_history_.back() = n > 0 ? ve_ : nullptr;
+  ve_history_size_.back() = n;
+  ve_bytes_ += n;
+  // Oldest first, never the last step's (the live view's).
+  while (ve_bytes_ > ve_budget_ && ve_dropped_ + 1 < ve_history_.size()) {
+    ve_bytes_ -= ve_history_size_[ve_dropped_];
+    ve_history_size_[ve_dropped_] = 0;
+    ve_history_[ve_dropped_++].reset();
+  }
 }
 
 void RunRecorder::watch(const std::vector<std::int32_t>& gps) {
@@ -117,6 +198,7 @@ void RunRecorder::watch(std::int32_t gp, const fem::BiaxialRun& run,
   auto ve = std::make_shared<VeSet>(*ve_);  // the other points' VEs shared, not copied
   (*ve)[static_cast<std::size_t>(gp)] = std::make_shared<const dem::VeState>(dem->committed(gp));
   ve_ = std::move(ve);
+  keep_ve_history();
 }
 
 void RunRecorder::unwatch(std::int32_t gp) {
@@ -136,54 +218,15 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   out.sigma3 = run.config.sigma3;
   out.finished = fem::biaxial_finished(run);
-  out.nodes = run.fem.x;
+  const StepRecord& now = *history_.back();
+  out.nodes = now.nodes;
   out.elements.resize(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
     for (int k = 0; k < 8; ++k)
       out.elements[e][static_cast<std::size_t>(k)] = mesh.elements[e][static_cast<std::size_t>(k)];
-  out.gauss_points.resize(last_.size());
-  for (std::size_t p = 0; p < last_.size(); ++p) out.gauss_points[p] = Vec2(last_[p].x, last_[p].y);
-
-  // Fields at the Gauss points, the strain invariant first.
-  const StepRecord& now = *history_.back();
-  const std::size_t np = last_.size();
-  out.fields.clear();
-  out.field_keys.clear();
-  auto add = [&](const char* key, const char* label, ColorMap map, auto value) {
-    MacroField f;
-    f.name = label;
-    f.location = FieldLocation::Gauss;
-    f.map = map;
-    f.values.resize(np);
-    for (std::size_t p = 0; p < np; ++p) f.values[p] = value(static_cast<std::int32_t>(p));
-    out.fields.push_back(std::move(f));
-    out.field_keys.push_back(key);
-  };
-  add("eps_invariant", "strain invariant [%]", ColorMap::Viridis,
-      [&](std::int32_t p) { return 100 * now.at(p, kColEpsInvariant); });
-  if (has_column(now, kColVoidRatio))
-    add("void_ratio", "void ratio", ColorMap::Viridis,
-        [&](std::int32_t p) { return now.at(p, kColVoidRatio); });
-  if (has_column(now, kColBrokenInter) && has_column(now, kColBrokenIntra))
-    add("broken_fraction", "broken bonds / initial", ColorMap::Viridis, [&](std::int32_t p) {
-      const double b0 = bonds0_[static_cast<std::size_t>(p)];
-      return b0 > 0 ? (now.at(p, kColBrokenInter) + now.at(p, kColBrokenIntra)) / b0 : 0.0;
-    });
-  add("s22", "s22 [kPa]", ColorMap::Viridis,
-      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS22); });
-  add("s11", "s11 [kPa]", ColorMap::Viridis,
-      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS11); });
-  add("s12", "s12 [kPa]", ColorMap::CoolWarm,
-      [&](std::int32_t p) { return 1e-3 * now.at(p, kColS12); });
-  // β of eqs. 17–19 (as gauss.csv's beta_deg): stress against the last strain increment.
-  add("beta_deg", "non-coaxiality beta [deg]", ColorMap::CoolWarm, [&](std::int32_t p) {
-    const fem::GaussRecord& g = last_[static_cast<std::size_t>(p)];
-    Mat2 sig, de;
-    sig << g.s11, g.s12, g.s12, g.s22;
-    de << g.de11, g.de12, g.de12, g.de22;
-    return non_coaxiality_deg(sig, de);
-  });
-
+  out.gauss_points = now.gauss_points;
+  out.fields = now.fields;
+  out.field_keys = field_keys_;
   out.arrows = biaxial_arrows(out.nodes, 5);
 
   // Global response from the run's history (sub-steps included).
@@ -212,6 +255,28 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.ve_start_step = ve_step0_;
   out.normals_initial = normals0_;
   out.history = history_;
+  out.ve_history = ve_history_;
+  out.shown = -1;
+}
+
+RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {
+  RunSnapshot out = s;
+  if (k < 0 || k + 1 >= static_cast<int>(s.history.size())) return out;
+  const StepRecord& r = *s.history[static_cast<std::size_t>(k)];
+  out.shown = k;
+  out.step = r.step;
+  out.eps11 = r.eps11;
+  out.nodes = r.nodes;
+  out.gauss_points = r.gauss_points;
+  out.fields = r.fields;
+  out.arrows = biaxial_arrows(out.nodes, 5);
+  out.ve = static_cast<std::size_t>(k) < s.ve_history.size()
+               ? s.ve_history[static_cast<std::size_t>(k)]
+               : nullptr;
+  if (!out.ve && s.ve) out.ve = std::make_shared<const VeSet>(s.ve->size());  // a DEM run, none kept
+  for (PlotSeries& se : out.global.series)
+    if (se.current >= 0) se.current = static_cast<int>(r.history_rows) - 1;
+  return out;
 }
 
 ContactRose contact_rose(const dem::VeState& ve) {
@@ -268,7 +333,7 @@ PlotFrame run_global_plot(const RunSnapshot& s) {
 std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp) {
   std::vector<PlotFrame> out;
   if (gp < 0 || static_cast<std::size_t>(gp) >= s.gauss_count() || s.history.empty()) return out;
-  const int cur = static_cast<int>(s.history.size()) - 1;
+  const int cur = s.shown_index();
   std::vector<double> x;
   for (const auto& r : s.history) x.push_back(r->eps11);
   auto series = [&](const char* label, Rgba color, auto value) {
@@ -285,7 +350,7 @@ std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp) {
                                   [&](const StepRecord& r) { return r.at(gp, kColS22) / s3; }),
                            series("s12", {20, 150, 60, 255},
                                   [&](const StepRecord& r) { return r.at(gp, kColS12) / s3; })}));
-  const StepRecord& now = *s.history.back();
+  const StepRecord& now = *s.history[static_cast<std::size_t>(cur)];
   if (has_column(now, kColVoidRatio))
     out.push_back(make_plot("void ratio at " + where, "e11 [%]", "",
                             {series("void ratio", {120, 60, 160, 255}, [&](const StepRecord& r) {

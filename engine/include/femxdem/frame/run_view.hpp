@@ -46,11 +46,18 @@ enum PointColumn : int {
   kPointColumns
 };
 
-// Every Gauss point at one committed step; shared and never modified once made.
+// One committed step as the views show it: every Gauss point's scalars and
+// what the macro view draws, so the timeline can show any step of the run so
+// far; shared and never modified once made. About (13 + 2 + fields) doubles
+// per Gauss point and 2 per node: 37 KB a step for cgm2's 200 points.
 struct StepRecord {
   int step = 0;                // committed nominal steps
   double eps11 = 0;            // axial strain [%], compression positive
   std::vector<double> values;  // [gauss points × kPointColumns]
+  std::vector<Vec2> nodes;         // current positions [m]
+  std::vector<Vec2> gauss_points;  // current positions [m]
+  std::vector<MacroField> fields;  // as RunSnapshot::fields at this step
+  std::size_t history_rows = 0;    // rows of BiaxialRun::history up to this step (sub-steps too)
   double at(std::int32_t gp, PointColumn c) const {
     return values[static_cast<std::size_t>(gp) * kPointColumns + static_cast<std::size_t>(c)];
   }
@@ -92,6 +99,11 @@ struct RunSnapshot {
   // started from a checkpoint), of every point: the polar plot's "initial". Null without DEM.
   std::shared_ptr<const std::vector<ContactRose>> normals_initial;
   std::vector<std::shared_ptr<const StepRecord>> history;  // step 0 first
+  // [history] the watched points' VEs kept at each step (null: none kept,
+  // RunRecorder::set_ve_history_budget); ve is the last one's.
+  std::vector<std::shared_ptr<const VeSet>> ve_history;
+  // The history entry shown (snapshot_at_step); −1: the last, the run's live state.
+  int shown = -1;
   // Cost of the last step.
   double step_ms = 0;
   int iterations = 0;
@@ -100,6 +112,8 @@ struct RunSnapshot {
   // The material has VEs (a DEM material), whether or not a point is watched.
   bool has_ves() const { return ve != nullptr; }
   // Gauss point gp's VE is in the snapshot (the point is watched).
+  // Index into history of the step shown.
+  int shown_index() const { return shown >= 0 ? shown : static_cast<int>(history.size()) - 1; }
   bool has_ve(std::int32_t gp) const {
     return ve && gp >= 0 && static_cast<std::size_t>(gp) < ve->size() &&
            (*ve)[static_cast<std::size_t>(gp)] != nullptr;
@@ -133,6 +147,11 @@ class RunRecorder {
   // iterations. record() must have been called at least once.
   void fill(const fem::BiaxialRun& run, RunSnapshot& out) const;
   std::size_t steps_recorded() const { return history_.size(); }
+  // The watched VEs of past steps are kept for the timeline up to this many
+  // bytes (default 512 MiB; a cgm2 VE of 400 discs is 130 KB); beyond it the
+  // oldest steps' VEs are dropped (the last step's always stays).
+  void set_ve_history_budget(std::uint64_t bytes) { ve_budget_ = bytes; }
+  std::uint64_t ve_history_bytes() const { return ve_bytes_; }
 
  private:
   std::vector<std::shared_ptr<const StepRecord>> history_;
@@ -142,9 +161,22 @@ class RunRecorder {
   std::shared_ptr<const std::vector<ContactRose>> normals0_;  // [gp] at step 0
   std::vector<std::int32_t> watched_;                         // sorted, unique
   std::shared_ptr<const VeSet> ve_;                           // of the last recorded step
+  std::vector<std::shared_ptr<const VeSet>> ve_history_;      // [history_], null once dropped
+  std::vector<std::uint64_t> ve_history_size_;                // [history_] bytes of each
+  std::uint64_t ve_budget_ = 512ull << 20, ve_bytes_ = 0;
+  std::size_t ve_dropped_ = 0;                                // ve_history_[0, this) dropped
+  void keep_ve_history();                                     // ve_ as the last step's, in budget
+  std::vector<std::string> field_keys_;                       // of the records' fields
   std::vector<std::string> scalar_names_;
   int recorded_step_ = -1;
 };
+
+// The snapshot as it was at history entry k (0 = step 0), for the timeline:
+// the mesh, fields and watched VEs of that step, the plots with that step
+// marked (and the curves computed since). What is not per step (scene,
+// message, steps_total, finished, the solver's last step) stays the live one.
+// k out of range: the live state.
+RunSnapshot snapshot_at_step(const RunSnapshot& s, int k);
 
 // The contact-normal histogram of a VE as a rose (contact_normal_histogram).
 ContactRose contact_rose(const dem::VeState& ve);
