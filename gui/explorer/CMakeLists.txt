@@ -19,7 +19,7 @@ elseif(FEMXDEM_WEB_THREADS)  # -pthread is set for the whole browser build (gui/
 endif()
 
 # The four windows, over any SimControl.
-add_library(femxdem_explorer_panels STATIC panels.cpp preset_selector.cpp analysis_controls.cpp)
+add_library(femxdem_explorer_panels STATIC panels.cpp preset_selector.cpp analysis_controls.cpp timeline.cpp)
 target_link_libraries(femxdem_explorer_panels PUBLIC femxdem_explorer_core femxdem_render)
 
 if(NOT EMSCRIPTEN)

@@ -71,10 +71,11 @@ void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps,
   if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
   const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
-  controls(snap, ctrl_w, H, fps);
-  macro_view(snap, ctrl_w, macro_w, H, frame);
-  ve_view(snap, right_x, right_w, ve_h);
-  plots_view(snap, right_x, ve_h, right_w, H - ve_h);
+  controls(snap, ctrl_w, H, fps);  // the live run, and the timeline's choice
+  const SimSnapshot& view = timeline_.shown(snap);
+  macro_view(view, ctrl_w, macro_w, H, frame);
+  ve_view(view, right_x, right_w, ve_h);
+  plots_view(view, right_x, ve_h, right_w, H - ve_h);
 }
 
 void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double fps) {
@@ -99,6 +100,8 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::Text("last step %.0f ms, %d iterations", snap.step_ms, snap.iterations);
   ImGui::Text("GUI %.0f frames/s%s", fps, sim_.playing() ? ", running" : "");
   if (snap.finished) ImGui::TextUnformatted("run finished");
+  ImGui::Separator();
+  timeline_.controls(snap, log_);
   if (!snap.message.empty()) ImGui::TextWrapped("%s", snap.message.c_str());
   ImGui::Separator();
   ImGui::TextUnformatted("Field");
@@ -132,7 +135,7 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   }
   const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
   const int vw = static_cast<int>(sz.x), vh = static_cast<int>(sz.y);
-  const ViewKey fkey{snap.version, field_, selected_, analysis_.key(), 0};
+  const ViewKey fkey{snap.version, field_, selected_, analysis_.key(), 0, snap.shown};
   if (!(fkey == macro_fk_)) {
     frame::MacroInput in = frame::run_macro_input(snap, field_, selected_);
     analysis_.decorate(snap, in);
@@ -140,7 +143,7 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
     macro_fk_ = fkey;
     macro_k_ = {};  // new frame data: draw again
   }
-  const ViewKey key{snap.version, field_, selected_, vw, vh};
+  const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown};
   if (!(key == macro_k_)) {
     macro_t_.ensure(vw, vh, 4);
     renderer_.render(mf_, macro_t_);
@@ -189,13 +192,14 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Volume element", nullptr, kFixed);
   if (snap.has_ve(selected_)) {
-    const ViewKey fkey{snap.version, selected_, 0, 0, 0};
+    const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
     if (!(fkey == ve_fk_)) {
       vf_ = frame::run_ve_frame(snap, selected_);
       ve_fk_ = fkey;
     }
     const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
-    const ViewKey key{snap.version, selected_, 0, static_cast<int>(sz.x), static_cast<int>(sz.y)};
+    const ViewKey key{snap.version,           selected_, 0, static_cast<int>(sz.x),
+                      static_cast<int>(sz.y), snap.shown};
     if (!(key == ve_k_)) {
       ve_t_.ensure(key.w, key.h, 4);
       renderer_.render(*vf_, ve_t_);
@@ -208,12 +212,23 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
                  vf_->counts.active);
       ve_logged_ = selected_;
     }
+    if (ve_step_logged_ != snap.ve_of(selected_).step) {  // the timeline moved: another VE
+      log_.write("ve panel step %lld point %d dem step %lld contacts %d",
+                 static_cast<long long>(snap.step), selected_,
+                 static_cast<long long>(snap.ve_of(selected_).step), vf_->counts.active);
+      ve_step_logged_ = snap.ve_of(selected_).step;
+    }
   } else if (snap.gauss_points.empty()) {
     ImGui::TextUnformatted("");
   } else if (!snap.has_ves()) {
     ImGui::TextWrapped("The material of %s has no Volume Element.", snap.scene.c_str());
   } else if (selected_ < 0 || static_cast<std::size_t>(selected_) >= snap.gauss_count()) {
     ImGui::TextUnformatted("Click a Gauss point in the macro view to see its VE.");
+  } else if (snap.shown >= 0) {  // a past step: only VEs watched then (and kept) are there
+    ImGui::TextWrapped(
+        "VE of element %d gp %d at step %lld: not kept (the point was selected later, or the "
+        "timeline's memory budget dropped it). Its VE is shown from the step it was selected on.",
+        selected_ / 4 + 1, selected_ % 4 + 1, static_cast<long long>(snap.step));
   } else {  // clicked mid-step: the simulation thread copies its VE when the step ends
     ImGui::TextWrapped("VE of element %d gp %d: shown after the current step.", selected_ / 4 + 1,
                        selected_ % 4 + 1);
@@ -228,7 +243,7 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Plots", nullptr, kFixed);
   if (!snap.gauss_points.empty()) {
-    const ViewKey fkey{snap.version, selected_, analysis_.key(), 0, 0};
+    const ViewKey fkey{snap.version, selected_, analysis_.key(), 0, 0, snap.shown};
     if (!(fkey == plot_fk_)) {
       plots_.clear();
       plots_.push_back(frame::run_global_plot(snap));
@@ -243,8 +258,12 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
     const int rows = (static_cast<int>(plots_.size()) + cols - 1) / cols;
     const ImVec2 cell =
         view_size(ImVec2((avail.x - (cols - 1) * sp) / cols, (avail.y - (rows - 1) * sp) / rows));
-    const ViewKey key{snap.version, selected_, static_cast<int>(plots_.size()),
-                      static_cast<int>(cell.x), static_cast<int>(cell.y)};
+    const ViewKey key{snap.version,
+                      selected_,
+                      static_cast<int>(plots_.size()),
+                      static_cast<int>(cell.x),
+                      static_cast<int>(cell.y),
+                      snap.shown};
     const bool redraw = !(key == plot_k_);
     for (std::size_t k = 0; k < plots_.size() && k < plot_t_.size(); ++k) {
       if (redraw) {

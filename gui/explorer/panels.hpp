@@ -19,6 +19,7 @@
 #include "femxdem/frame/ve.hpp"
 #include "femxdem/render/renderer.hpp"
 #include "sim_control.hpp"
+#include "timeline.hpp"
 
 namespace femxdem::explorer {
 
@@ -55,6 +56,7 @@ class ExplorerPanels {
   struct ViewKey {
     std::uint64_t version = 0;
     int a = 0, b = 0, w = 0, h = 0;
+    int shown = -1;  // the timeline's step (−1: live)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);
@@ -72,6 +74,7 @@ class ExplorerPanels {
   ViewKey macro_k_, ve_k_, plot_k_;
   // Frame data, rebuilt only when the snapshot, field or selection changes.
   ViewKey macro_fk_, ve_fk_, plot_fk_;
+  Timeline timeline_;         // the step the views show (timeline.hpp)
   AnalysisOverlay analysis_;  // band outline, polar histogram (analysis_overlay.hpp)
   frame::MacroFrame mf_;
   std::optional<frame::VeFrame> vf_;
@@ -81,6 +84,7 @@ class ExplorerPanels {
   float run_to_ = 3.0f;
   bool shot_ = false, ready_logged_ = false, layout_logged_ = false;
   std::int32_t ve_logged_ = -2;
+  std::int64_t ve_step_logged_ = -1;  // DEM step of the VE last logged
   std::int64_t step_logged_ = -1;
   int frames_since_step_ = 0;  // frames drawn since the shown step changed
   std::string status_;

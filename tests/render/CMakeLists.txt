@@ -36,6 +36,12 @@ if(TARGET femxdem-explorer)
               ${CMAKE_CURRENT_BINARY_DIR}/gui_click)
     set_tests_properties(render.gui_click PROPERTIES
       ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
+    # The timeline: back to step 0 and forward with real key presses.
+    add_test(NAME render.gui_timeline
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_timeline.sh $<TARGET_FILE:femxdem-explorer>
+              ${CMAKE_CURRENT_BINARY_DIR}/gui_timeline)
+    set_tests_properties(render.gui_timeline PROPERTIES
+      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 90 LABELS gl)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
     add_test(NAME render.gui_pixels
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_pixels.sh $<TARGET_FILE:femxdem-explorer>

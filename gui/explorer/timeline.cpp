@@ -1,0 +1,71 @@
+#include "timeline.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace femxdem::explorer {
+
+void Timeline::go_to(int k, int last) {
+  if (k >= last) {
+    follow_ = true;
+    return;
+  }
+  follow_ = false;
+  index_ = std::max(0, k);
+}
+
+void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
+  const int last = static_cast<int>(live.history.size()) - 1;
+  if (last < 0) return;
+  int k = follow_ ? last : std::min(index_, last);
+  ImGui::TextUnformatted("Timeline");
+  ImGui::SetNextItemWidth(-1);
+  // The slider's text: the step shown and its strain (the live step is marked).
+  char label[64];
+  const frame::StepRecord& r = *live.history[static_cast<std::size_t>(k)];
+  std::snprintf(label, sizeof label, "step %d  e11 %.3f %%%s", r.step, r.eps11,
+                k == last ? "  (live)" : "");
+  if (ImGui::SliderInt("##timeline", &k, 0, last, label, ImGuiSliderFlags_AlwaysClamp))
+    go_to(k, last);
+  const auto button = [](const char* text) {
+    const bool hit = ImGui::Button(text);
+    ImGui::SameLine();
+    return hit;
+  };
+  if (button("|<")) go_to(0, last);
+  if (button("<")) go_to(k - 1, last);
+  if (button(">")) go_to(k + 1, last);
+  if (ImGui::Button(">| live")) go_to(last, last);
+  // Keys: not while the user types a number (the Run-to field).
+  if (!ImGui::GetIO().WantTextInput) {
+    const auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
+    if (pressed(ImGuiKey_LeftArrow)) go_to(k - 1, last);
+    if (pressed(ImGuiKey_RightArrow)) go_to(k + 1, last);
+    if (pressed(ImGuiKey_Home)) go_to(0, last);
+    if (pressed(ImGuiKey_End)) go_to(last, last);
+  }
+  if (!follow_)
+    ImGui::TextWrapped("showing a past step; the run is at step %lld (End: follow it)",
+                       static_cast<long long>(live.step));
+  const int now = index();
+  if (now != logged_) {
+    const int shown_k = now < 0 ? last : now;
+    log.write("timeline step %d eps11 %.4f%s",
+              live.history[static_cast<std::size_t>(shown_k)]->step,
+              live.history[static_cast<std::size_t>(shown_k)]->eps11, now < 0 ? " live" : "");
+    logged_ = now;
+  }
+}
+
+const frame::RunSnapshot& Timeline::shown(const frame::RunSnapshot& live) {
+  if (follow_ || index_ + 1 >= static_cast<int>(live.history.size())) return live;
+  if (cached_version_ != live.version || cached_index_ != index_) {
+    cached_ = frame::snapshot_at_step(live, index_);
+    cached_version_ = live.version;
+    cached_index_ = index_;
+  }
+  return cached_;
+}
+
+}  // namespace femxdem::explorer
