@@ -48,6 +48,7 @@ void MacroSource::reset() {
   MacroRunStart start;
   start.stop = stop_;
   macro_ = std::make_unique<MacroRun>(current_, scene_, start);
+  recorder_.attach(macro_->run());  // the Newton attempts, for the solver view
   recorder_.record(macro_->run(), macro_->material());
   last_ms_ = 0;
   last_iterations_ = 0;

@@ -102,6 +102,12 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (snap.finished) ImGui::TextUnformatted("run finished");
   ImGui::Separator();
   timeline_.controls(snap, log_);
+  const std::string solver = frame::run_solver_summary(timeline_.shown(snap));
+  if (!solver.empty()) ImGui::TextWrapped("%s", solver.c_str());
+  if (solver != solver_logged_) {
+    log_.write("solver %s", solver.c_str());
+    solver_logged_ = solver;
+  }
   if (!snap.message.empty()) ImGui::TextWrapped("%s", snap.message.c_str());
   ImGui::Separator();
   ImGui::TextUnformatted("Field");
@@ -247,6 +253,7 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
     if (!(fkey == plot_fk_)) {
       plots_.clear();
       plots_.push_back(frame::run_global_plot(snap));
+      plots_.push_back(frame::run_solver_plot(snap));
       for (auto& p : frame::run_point_plots(snap, selected_)) plots_.push_back(std::move(p));
       if (auto polar = analysis_.polar(snap, selected_)) plots_.push_back(std::move(*polar));
       plot_fk_ = fkey;

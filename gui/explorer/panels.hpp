@@ -70,7 +70,7 @@ class ExplorerPanels {
   PanelOptions opt_;
   render::Renderer renderer_;
   render::Target macro_t_, ve_t_;
-  std::array<render::Target, 6> plot_t_;
+  std::array<render::Target, 8> plot_t_;
   ViewKey macro_k_, ve_k_, plot_k_;
   // Frame data, rebuilt only when the snapshot, field or selection changes.
   ViewKey macro_fk_, ve_fk_, plot_fk_;
@@ -88,6 +88,7 @@ class ExplorerPanels {
   std::int64_t step_logged_ = -1;
   int frames_since_step_ = 0;  // frames drawn since the shown step changed
   std::string status_;
+  std::string solver_logged_;  // the solver line last written to the log
 };
 
 }  // namespace femxdem::explorer

@@ -80,7 +80,8 @@ TEST_CASE("explorer: MacroSource snapshots of femxdem-tiny are consistent", "[ex
     CHECK(s.step == k);
     CHECK(s.eps11 == Approx(0.05 * k));
     CHECK(s.gauss_count() == 32);
-    for (const auto& f : s.fields) CHECK(f.values.size() == 32);
+    for (const auto& f : s.fields)
+      CHECK(f.values.size() == (f.location == frame::FieldLocation::Node ? s.nodes.size() : 32));
     CHECK(s.selected_gp == 9);
     REQUIRE(s.has_ve(9));
     CHECK(s.ve_of(9).discs.size() == 60);

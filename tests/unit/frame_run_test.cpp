@@ -57,11 +57,13 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
   CHECK(s0.history.size() == 1);
   REQUIRE(s0.field_keys.size() == s0.fields.size());
   CHECK(s0.field_keys == std::vector<std::string>{"eps_invariant", "void_ratio", "broken_fraction",
-                                                  "s22", "s11", "s12", "beta_deg"});
+                                                  "s22", "s11", "s12", "beta_deg", "deps_invariant",
+                                                  "broken_last_step", "out_of_balance"});
   for (const auto& f : s0.fields) {
     CAPTURE(f.name);
-    CHECK(f.values.size() == np);
-    CHECK(f.location == FieldLocation::Gauss);
+    const bool nodal = &f == &s0.fields.back();  // the out-of-balance force
+    CHECK(f.values.size() == (nodal ? s0.nodes.size() : np));
+    CHECK(f.location == (nodal ? FieldLocation::Node : FieldLocation::Gauss));
   }
   REQUIRE(s0.has_ves());
   REQUIRE(s0.ve->size() == np);
@@ -147,7 +149,8 @@ TEST_CASE("frame: run snapshot of an elastic scene has no VE and fewer fields", 
   CHECK_FALSE(s.has_ves());
   CHECK_FALSE(s.has_ve(0));
   CHECK_FALSE(s.normals_initial);
-  CHECK(s.field_keys == std::vector<std::string>{"eps_invariant", "s22", "s11", "s12", "beta_deg"});
+  CHECK(s.field_keys == std::vector<std::string>{"eps_invariant", "s22", "s11", "s12", "beta_deg",
+                                                 "deps_invariant", "out_of_balance"});
   const auto pp = run_point_plots(s, 0);
   CHECK(pp.size() == 1);
   const FrameSet fs = run_frame_set(s, 0, {0});
@@ -189,7 +192,7 @@ TEST_CASE("frame: only watched points keep a VE, every point keeps its scalars",
   check_same_ve(s.ve_of(9), t.dem().committed(9));
   // Fields, history, VE start steps and initial fabrics: every point.
   for (const auto& f : s.fields) {
-    REQUIRE(f.values.size() == np);
+    REQUIRE(f.values.size() == (f.location == FieldLocation::Node ? s.nodes.size() : np));
     for (double v : f.values) CHECK(std::isfinite(v));
   }
   REQUIRE(s.history.size() == 2);
@@ -362,4 +365,63 @@ TEST_CASE("frame: the timeline's VEs stay within their memory budget, the live o
   CHECK_FALSE(s2.ve_history[1]);
   CHECK(s2.ve_history[2]);
   CHECK(s2.has_ve(0));
+}
+
+TEST_CASE("frame: the solver's fields and view agree with what Newton measured", "[frame][slow]") {
+  TinyRun t("femxdem-tiny", {9});
+  t.rec.attach(t.run);
+  for (int k = 0; k < 3; ++k) t.step();
+  const RunSnapshot s = t.snapshot();
+  // The out-of-balance field: its root sum of squares is 100·FNORM/RNORM of
+  // the committed iterate, the ratio macro.csv reports for that step.
+  const int oob = run_field_index(s, "out_of_balance");
+  REQUIRE(oob >= 0);
+  double sum2 = 0;
+  for (double v : s.fields[static_cast<std::size_t>(oob)].values) sum2 += v * v;
+  CHECK(std::sqrt(sum2) == Approx(100 * t.run.history.back().force_ratio).epsilon(1e-9));
+  CHECK(t.run.history.back().force_ratio <= s.tol_force);
+  // The strain increment invariant is the invariant of the last step's ΔF (symmetric part).
+  const int dinv = run_field_index(s, "deps_invariant");
+  REQUIRE(dinv >= 0);
+  const auto g = fem::biaxial_gauss_records(t.run, *t.material);
+  for (std::size_t p = 0; p < g.size(); ++p) {
+    Mat2 de;
+    de << g[p].de11, g[p].de12, g[p].de12, g[p].de22;
+    // Plane strain: e33 = 0, so the deviator has −tr/3 out of plane too.
+    const double t3 = de.trace() / 3;
+    const Mat2 d3 = de - t3 * Mat2::Identity();
+    const double inv = std::sqrt(2.0 / 3.0 * (d3.squaredNorm() + t3 * t3));
+    CHECK(s.fields[static_cast<std::size_t>(dinv)].values[p] == Approx(100 * inv).margin(1e-12));
+  }
+  // Bonds broken in each step add up to the bonds broken by the end.
+  const int blast = run_field_index(s, "broken_last_step");
+  REQUIRE(blast >= 0);
+  for (std::int32_t p = 0; p < 32; ++p) {
+    double sum = 0;
+    for (int k = 0; k <= 3; ++k)
+      sum += snapshot_at_step(s, k)
+                 .fields[static_cast<std::size_t>(blast)]
+                 .values[static_cast<std::size_t>(p)];
+    const auto broken = [&](int k) {
+      return s.history[static_cast<std::size_t>(k)]->at(p, kColBrokenInter) +
+             s.history[static_cast<std::size_t>(k)]->at(p, kColBrokenIntra);
+    };
+    CHECK(sum == broken(3) - broken(0));
+  }
+  // The solver record of each step: its attempts and iterations as the run's history says.
+  for (int k = 1; k <= 3; ++k) {
+    const StepSolver& v = s.history[static_cast<std::size_t>(k)]->solver;
+    const fem::MacroRecord& h = t.run.history[static_cast<std::size_t>(k)];
+    CHECK(v.substeps == 1);
+    CHECK(v.iterations == h.newton_iterations);
+    CHECK(v.converged);
+    REQUIRE_FALSE(v.attempts.empty());
+    CHECK(v.attempts.back().outcome == "converged");
+    CHECK(v.attempts.back().force_ratio.back() == h.force_ratio);
+    CHECK(v.ve_calls > 0);
+    const PlotFrame plot = run_solver_plot(snapshot_at_step(s, k));
+    CHECK(plot.series.front().y.size() == v.attempts.back().force_ratio.size());
+  }
+  CHECK(run_solver_summary(snapshot_at_step(s, 0)) == "step 0: initial state");
+  CHECK(run_solver_summary(s).find("converged") != std::string::npos);
 }

@@ -10,6 +10,8 @@
 #include "femxdem/dem/ve_source.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/non_coaxiality.hpp"
+#include "femxdem/fem/strain_measures.hpp"
+#include "femxdem/fem/tangent.hpp"
 
 namespace femxdem::frame {
 
@@ -54,8 +56,9 @@ bool has_column(const StepRecord& r, PointColumn c) {
 
 // The macro view's fields at the Gauss points of one step, the strain
 // invariant first (keys: RunSnapshot::field_keys).
-void step_fields(const StepRecord& now, const std::vector<fem::GaussRecord>& last,
-                 const std::vector<double>& bonds0, std::vector<MacroField>& fields,
+void step_fields(const StepRecord& now, const StepRecord* before,
+                 const std::vector<fem::GaussRecord>& last, const std::vector<double>& bonds0,
+                 const fem::BiaxialRun& run, std::vector<MacroField>& fields,
                  std::vector<std::string>& keys) {
   const std::size_t np = last.size();
   fields.clear();
@@ -94,6 +97,48 @@ void step_fields(const StepRecord& now, const std::vector<fem::GaussRecord>& las
     de << g.de11, g.de12, g.de12, g.de22;
     return non_coaxiality_deg(sig, de);
   });
+  // Where the band is active now: the last step's strain increment, much
+  // sharper than the total strain once the band has formed.
+  add("deps_invariant", "strain increment invariant [%]", ColorMap::Viridis, [&](std::int32_t p) {
+    const fem::GaussRecord& g = last[static_cast<std::size_t>(p)];
+    Mat2 de;
+    de << g.de11, g.de12, g.de12, g.de22;
+    return 100 * fem::equivalent_deviatoric_strain(de);
+  });
+  if (has_column(now, kColBrokenInter) && has_column(now, kColBrokenIntra))
+    add("broken_last_step", "bonds broken in the last step", ColorMap::Viridis,
+        [&](std::int32_t p) {
+          const auto broken = [p](const StepRecord& r) {
+            return r.at(p, kColBrokenInter) + r.at(p, kColBrokenIntra);
+          };
+          return before ? broken(now) - broken(*before) : 0.0;
+        });
+  // Where the residual sits: the out-of-balance force at each node (free
+  // DOFs; the fixed ones carry reactions) in % of RNORM, the norm of the
+  // reactions: the root of the sum of squares is 100·FNORM/RNORM, the
+  // number Newton compares with tol_force.
+  MacroField oob;
+  oob.name = "out-of-balance force [% of RNORM]";
+  oob.location = FieldLocation::Node;
+  oob.map = ColorMap::Viridis;
+  const auto nn = run.fem.x.size();
+  oob.values.assign(nn, 0.0);
+  const Eigen::VectorXd& res = run.fem.residual;
+  if (res.size() == static_cast<Eigen::Index>(2 * nn)) {
+    double r2 = 0;
+    for (Eigen::Index d = 0; d < res.size(); ++d)
+      if (run.dofs.free_index[static_cast<std::size_t>(d)] < 0) r2 += res(d) * res(d);
+    const double rnorm = std::sqrt(r2);
+    for (std::size_t n = 0; n < nn && rnorm > 0; ++n) {
+      double f2 = 0;
+      for (std::size_t d = 2 * n; d < 2 * n + 2; ++d)
+        if (run.dofs.free_index[d] >= 0)
+          f2 += res(static_cast<Eigen::Index>(d)) * res(static_cast<Eigen::Index>(d));
+      oob.values[n] = 100 * std::sqrt(f2) / rnorm;
+    }
+  }
+  fields.push_back(std::move(oob));
+  keys.push_back("out_of_balance");
 }
 
 // Bytes of a VE's arrays (what a kept copy costs).
@@ -131,9 +176,29 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
   }
   rec->nodes = run.fem.x;
   rec->gauss_points.resize(last_.size());
-  for (std::size_t p = 0; p < last_.size(); ++p) rec->gauss_points[p] = Vec2(last_[p].x, last_[p].y);
-  step_fields(*rec, last_, bonds0_, rec->fields, field_keys_);
+  for (std::size_t p = 0; p < last_.size(); ++p)
+    rec->gauss_points[p] = Vec2(last_[p].x, last_[p].y);
+  step_fields(*rec, history_.empty() ? nullptr : history_.back().get(), last_, bonds0_, run,
+              rec->fields, field_keys_);
   rec->history_rows = run.history.size();
+  if (!history_.empty()) {  // how the solver got here: the rows and attempts since the last record
+    StepSolver& sv = rec->solver;
+    for (std::size_t k = history_.back()->history_rows; k < run.history.size(); ++k) {
+      const fem::MacroRecord& h = run.history[k];
+      ++sv.substeps;
+      sv.iterations += h.newton_iterations;
+      sv.wall_s += h.wall_s;
+      sv.converged = sv.converged && h.converged;
+      sv.cuts = h.cuts;
+      sv.op = h.op;
+    }
+  }
+  rec->solver.attempts = std::move(attempts_);
+  attempts_.clear();
+  const dem::VeSource* ves = material.ve_source();
+  const std::int64_t calls = ves ? ves->ve_calls() : -1;
+  if (ves && ve_calls_ >= 0) rec->solver.ve_calls = calls - ve_calls_;
+  ve_calls_ = calls;
   if (const dem::VeSource* dem = material.ve_source()) {
     if (history_.empty()) {  // scalars of every point: any point clicked later needs them
       ve_step0_.resize(np);
@@ -157,6 +222,27 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
   ve_history_.push_back(nullptr);
   ve_history_size_.push_back(0);
   keep_ve_history();
+}
+
+void RunRecorder::attach(fem::BiaxialRun& run) {
+  fem::AttemptCallback before = std::move(run.on_attempt);
+  run.on_attempt = [this, before](const fem::StepReport& rep, double fraction,
+                                  fem::AttemptOutcome o) {
+    if (before) before(rep, fraction, o);
+    SolverAttempt a;
+    a.fraction = fraction;
+    a.outcome = o == fem::AttemptOutcome::Cut      ? "cut"
+                : o == fem::AttemptOutcome::ToAeo  ? "to_aeo"
+                : o == fem::AttemptOutcome::Failed ? "failed"
+                : rep.converged                    ? "converged"
+                                                   : "flagged";
+    for (const fem::IterationNorms& it : rep.history) {
+      a.force_ratio.push_back(it.force_ratio);
+      a.disp_ratio.push_back(it.disp_ratio);
+      a.op.push_back(it.restart ? "restart" : fem::operator_name(it.op));
+    }
+    attempts_.push_back(std::move(a));
+  };
 }
 
 void RunRecorder::keep_ve_history() {
@@ -217,6 +303,8 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.steps_total = run.nominal_steps_total;
   out.eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   out.sigma3 = run.config.sigma3;
+  out.tol_force = run.config.newton.tol_force;
+  out.tol_disp = run.config.newton.tol_disp;
   out.finished = fem::biaxial_finished(run);
   const StepRecord& now = *history_.back();
   out.nodes = now.nodes;
@@ -273,7 +361,8 @@ RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {
   out.ve = static_cast<std::size_t>(k) < s.ve_history.size()
                ? s.ve_history[static_cast<std::size_t>(k)]
                : nullptr;
-  if (!out.ve && s.ve) out.ve = std::make_shared<const VeSet>(s.ve->size());  // a DEM run, none kept
+  if (!out.ve && s.ve)
+    out.ve = std::make_shared<const VeSet>(s.ve->size());  // a DEM run, none kept
   for (PlotSeries& se : out.global.series)
     if (se.current >= 0) se.current = static_cast<int>(r.history_rows) - 1;
   return out;
@@ -328,6 +417,55 @@ VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp) {
 
 PlotFrame run_global_plot(const RunSnapshot& s) {
   return make_plot(s.global.title, s.global.xlabel, s.global.ylabel, s.global.series);
+}
+
+PlotFrame run_solver_plot(const RunSnapshot& s) {
+  PlotSeries f{"FNORM/RNORM", {30, 80, 200, 255}, {}, {}, -1, true, 5};
+  PlotSeries u{"UNORM/DNORM", {200, 120, 0, 255}, {}, {}, -1, true, 5};
+  const int k = s.shown_index();
+  std::string title = "Newton iterations";
+  if (k >= 0 && static_cast<std::size_t>(k) < s.history.size()) {
+    const StepRecord& r = *s.history[static_cast<std::size_t>(k)];
+    title += ", step " + std::to_string(r.step);
+    int n = 0;
+    for (const SolverAttempt& a : r.solver.attempts) {
+      if (n > 0) {  // a gap: the next attempt starts again from the committed state
+        f.x.push_back(kNaN), f.y.push_back(kNaN);
+        u.x.push_back(kNaN), u.y.push_back(kNaN);
+      }
+      for (std::size_t i = 0; i < a.force_ratio.size(); ++i) {
+        ++n;
+        f.x.push_back(n), f.y.push_back(a.force_ratio[i]);
+        u.x.push_back(n), u.y.push_back(a.disp_ratio[i]);
+      }
+    }
+  }
+  std::vector<PlotSeries> series{f, u};
+  const double n_max = std::max(1.0, f.x.empty() ? 1.0 : static_cast<double>(f.x.size()));
+  auto tolerance = [&](const char* label, Rgba color, double tol) {
+    if (tol > 0)
+      series.push_back(PlotSeries{label, color, {1, n_max}, {tol, tol}, -1, true, 0, {}, 1, 5});
+  };
+  tolerance("tol force", {30, 80, 200, 160}, s.tol_force);
+  tolerance("tol disp", {200, 120, 0, 160}, s.tol_disp);
+  return make_log_plot(title, "iteration", "", std::move(series), false, true);
+}
+
+std::string run_solver_summary(const RunSnapshot& s) {
+  const int k = s.shown_index();
+  if (k < 0 || static_cast<std::size_t>(k) >= s.history.size()) return "";
+  const StepRecord& r = *s.history[static_cast<std::size_t>(k)];
+  if (r.solver.substeps == 0) return "step " + std::to_string(r.step) + ": initial state";
+  const StepSolver& v = r.solver;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "step %d: %d sub-step%s, %d iterations, %s, %d cut%s, %s, %.2f s",
+                r.step, v.substeps, v.substeps == 1 ? "" : "s", v.iterations, v.op.c_str(), v.cuts,
+                v.cuts == 1 ? "" : "s", v.converged ? "converged" : "FLAGGED (unconverged)",
+                v.wall_s);
+  std::string out = buf;
+  if (v.ve_calls >= 0) out += ", " + std::to_string(v.ve_calls) + " VE calls";
+  if (!v.attempts.empty()) out += ", " + std::to_string(v.attempts.size()) + " attempt(s)";
+  return out;
 }
 
 std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp) {

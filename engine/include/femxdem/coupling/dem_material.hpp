@@ -67,6 +67,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
     return committed_[static_cast<std::size_t>(point)];
   }
   const dem::VeModel& model() const override { return model_; }
+  std::int64_t ve_calls() const override { return total_.ve_calls; }
   DemMaterialStats stats() const;
 
  private:

@@ -46,18 +46,39 @@ enum PointColumn : int {
   kPointColumns
 };
 
+// How the solver reached one committed step: every Newton attempt since the
+// step before (cut, switched to the AEO, or committed), each iteration's
+// norms. Filled when the recorder is attached to the run (RunRecorder::attach).
+struct SolverAttempt {
+  double fraction = 1;                          // of the nominal load step
+  std::string outcome;                          // converged, flagged, cut, to_aeo, failed
+  std::vector<double> force_ratio, disp_ratio;  // FNORM/RNORM, UNORM/DNORM per iteration
+  std::vector<std::string> op;                  // per iteration: cto, aeo, elastic, restart
+};
+struct StepSolver {
+  std::vector<SolverAttempt> attempts;
+  int substeps = 0;            // committed sub-steps (history rows) of this step
+  int iterations = 0;          // Newton iterations of those sub-steps
+  int cuts = 0;                // load-step halvings in effect at the last sub-step
+  bool converged = true;       // every sub-step converged (false: one was accepted unconverged)
+  std::string op;              // operator of the last sub-step
+  double wall_s = 0;           // wall time of the step, failed attempts included [s]
+  std::int64_t ve_calls = -1;  // VE increments computed in the step (−1: no VEs)
+};
+
 // One committed step as the views show it: every Gauss point's scalars and
 // what the macro view draws, so the timeline can show any step of the run so
 // far; shared and never modified once made. About (13 + 2 + fields) doubles
 // per Gauss point and 2 per node: 37 KB a step for cgm2's 200 points.
 struct StepRecord {
-  int step = 0;                // committed nominal steps
-  double eps11 = 0;            // axial strain [%], compression positive
-  std::vector<double> values;  // [gauss points × kPointColumns]
+  int step = 0;                    // committed nominal steps
+  double eps11 = 0;                // axial strain [%], compression positive
+  std::vector<double> values;      // [gauss points × kPointColumns]
   std::vector<Vec2> nodes;         // current positions [m]
   std::vector<Vec2> gauss_points;  // current positions [m]
   std::vector<MacroField> fields;  // as RunSnapshot::fields at this step
   std::size_t history_rows = 0;    // rows of BiaxialRun::history up to this step (sub-steps too)
+  StepSolver solver;               // how it was reached (empty at step 0)
   double at(std::int32_t gp, PointColumn c) const {
     return values[static_cast<std::size_t>(gp) * kPointColumns + static_cast<std::size_t>(c)];
   }
@@ -89,8 +110,9 @@ struct RunSnapshot {
       fields;  // per Gauss point, eps_invariant first; strains in %, stresses in kPa
   std::vector<std::string>
       field_keys;  // [fields] "eps_invariant", "void_ratio", "broken_fraction", "s22", "s11", "s12"
-  std::vector<Arrow> arrows;  // σ3 on the sides, platen on top
-  PlotData global;            // q/σ3 and εv against ε11
+  std::vector<Arrow> arrows;           // σ3 on the sides, platen on top
+  PlotData global;                     // q/σ3 and εv against ε11
+  double tol_force = 0, tol_disp = 0;  // the Newton tolerances (macro.newton)
   // The selected Gauss point (as the source knows it) and the watched points' VEs.
   std::int32_t selected_gp = -1;
   std::shared_ptr<const VeSet> ve;          // [gauss points] null without DEM
@@ -131,6 +153,10 @@ struct RunSnapshot {
 class RunRecorder {
  public:
   void record(const fem::BiaxialRun& run, const fem::Material& material);
+  // Collects every Newton attempt of `run` from now on for the steps'
+  // StepSolver (installs BiaxialRun::on_attempt, calling any observer that
+  // was there first). The recorder must outlive the run's stepping and not move.
+  void attach(fem::BiaxialRun& run);
   // Watches these points from the next record() on (e.g. before the first).
   // Points out of the mesh are an InputError at that record().
   void watch(const std::vector<std::int32_t>& gps);
@@ -164,9 +190,11 @@ class RunRecorder {
   std::vector<std::shared_ptr<const VeSet>> ve_history_;      // [history_], null once dropped
   std::vector<std::uint64_t> ve_history_size_;                // [history_] bytes of each
   std::uint64_t ve_budget_ = 512ull << 20, ve_bytes_ = 0;
-  std::size_t ve_dropped_ = 0;                                // ve_history_[0, this) dropped
-  void keep_ve_history();                                     // ve_ as the last step's, in budget
-  std::vector<std::string> field_keys_;                       // of the records' fields
+  std::size_t ve_dropped_ = 0;           // ve_history_[0, this) dropped
+  void keep_ve_history();                // ve_ as the last step's, in budget
+  std::vector<std::string> field_keys_;  // of the records' fields
+  std::vector<SolverAttempt> attempts_;  // since the last record (attach)
+  std::int64_t ve_calls_ = -1;           // at the last record
   std::vector<std::string> scalar_names_;
   int recorded_step_ = -1;
 };
@@ -194,6 +222,14 @@ MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selecte
 VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp);
 // q/σ3 and εv against ε11 with the current step marked.
 PlotFrame run_global_plot(const RunSnapshot& s);
+// The Newton iterations of the step shown (every attempt in order, a gap
+// between attempts): FNORM/RNORM and UNORM/DNORM on a log axis with the two
+// tolerances as dashed lines. Empty series at step 0 or without attach().
+PlotFrame run_solver_plot(const RunSnapshot& s);
+// One line on the step shown: sub-steps, iterations, operator, cuts,
+// converged or flagged, wall time, VE calls.
+std::string run_solver_summary(const RunSnapshot& s);
+
 // History of Gauss point `gp`: stress/σ3; void ratio; contact counts (the last
 // two only when the material provides them). Empty if gp is out of range.
 std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp);
