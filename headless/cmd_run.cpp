@@ -109,6 +109,10 @@ int run_command(const RunOptions& o) {
   // A resumed run continues in the folder of its checkpoint unless told
   // otherwise; a failed run's checkpoint (DIR/failed/) continues in DIR.
   std::string out = o.out;
+  if (o.branch && (o.resume.empty() || o.out.empty()))
+    throw InputError(
+        "--branch needs --resume CHECKPOINT and --out DIR (a new folder: a branch "
+        "never writes into its parent's)");
   if (out.empty() && !o.resume.empty()) {
     std::filesystem::path dir = std::filesystem::path(o.resume).parent_path();
     if (dir.empty()) dir = ".";
@@ -150,6 +154,10 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--resume", o->resume,
                   "fem-biaxial: continue from a checkpoint file (same scene and --set; "
                   "--out defaults to the checkpoint's folder)");
+  cmd->add_flag("--branch", o->branch,
+                "fem-biaxial, with --resume and --out: continue the checkpoint's run with changed "
+                "Newton settings (macro.newton.* via --set or --preset) into a new folder; "
+                "everything else must match the checkpoint's scene.json");
   cmd->add_option("--newton-log", o->newton_log,
                   "fem-biaxial: write every Newton iteration (committed, cut or failed attempts) "
                   "as CSV to this file (appended on --resume)");

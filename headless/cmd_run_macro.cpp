@@ -6,12 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "commands.hpp"
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
+#include "femxdem/run/branch.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_output.hpp"
 #include "femxdem/run/macro_run.hpp"
@@ -56,6 +58,34 @@ bool same_folder(const fs::path& a, const fs::path& b) {
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
+// The resolved scene a run folder was written with (its scene.json).
+nlohmann::json read_scene_copy(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw InputError("--branch: " + path.string() +
+                     " is missing: a branch compares the scene with the one its checkpoint's "
+                     "folder was run with");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("--branch: " + path.string() + ": not JSON (" + e.what() + ")");
+  }
+}
+
+// OUT/branch.json: where the branch starts and what it changed.
+void write_branch_record(const fs::path& out, const std::string& checkpoint, int step,
+                         const std::vector<BranchChange>& changes) {
+  nlohmann::json j;
+  j["parent_checkpoint"] = fs::absolute(checkpoint).lexically_normal().string();
+  j["parent_step"] = step;
+  j["changes"] = nlohmann::json::array();
+  for (const BranchChange& c : changes)
+    j["changes"].push_back({{"key", c.key}, {"parent", c.parent}, {"branch", c.branch}});
+  AtomicFile f((out / "branch.json").string());
+  f.stream() << j.dump(2) << '\n';
+  f.commit();
+}
+
 }  // namespace
 
 int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& o) {
@@ -71,10 +101,20 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   FrameWriter frames(o.frames, out_dir, scene.name);  // the options and GL, before computing
   std::optional<CheckpointFile> checkpoint;
   fs::path ckpt_dir;
+  std::vector<BranchChange> branch;  // --branch: what differs from the checkpoint's scene
   if (!o.resume.empty()) {
-    checkpoint = read_checkpoint(o.resume, scene_fingerprint(loaded.json), scene.name);
     ckpt_dir = fs::path(o.resume).parent_path();
     if (ckpt_dir.empty()) ckpt_dir = ".";
+    std::uint64_t expected = scene_fingerprint(loaded.json);
+    if (o.branch) {
+      if (same_folder(out, ckpt_dir))
+        throw InputError("--branch: --out " + out.string() +
+                         " is the checkpoint's folder; a branch goes into a new folder");
+      const nlohmann::json parent = read_scene_copy(ckpt_dir / "scene.json");
+      branch = branch_changes(parent, loaded.json);
+      expected = scene_fingerprint(parent);  // the checkpoint must be that scene's
+    }
+    checkpoint = read_checkpoint(o.resume, expected, scene.name);
   }
   check_macro_memory(scene);  // before the message below (MacroRun checks it again)
 
@@ -107,13 +147,18 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                                                               : RunFolder::Start::ResumeElsewhere;
   RunFolder folder(out, start, scene.name);
   if (checkpoint)
-    std::fprintf(stderr, "femxdem: resuming from %s at step %d (%d of %d load steps done)\n",
-                 o.resume.c_str(), run.fem.step, run.nominal_steps_done, run.nominal_steps_total);
+    std::fprintf(stderr, "femxdem: %s from %s at step %d (%d of %d load steps done)\n",
+                 o.branch ? "branching" : "resuming", o.resume.c_str(), run.fem.step,
+                 run.nominal_steps_done, run.nominal_steps_total);
+  for (const BranchChange& c : branch)
+    std::fprintf(stderr, "femxdem: branch: %s = %s (was %s)\n", c.key.c_str(),
+                 c.branch.dump().c_str(), c.parent.dump().c_str());
   return folder.run([&] {
     if (checkpoint) {
       earlier_vtk(run.output, out, ckpt_dir, true);
       recorder.copy_earlier();
     }
+    if (o.branch) write_branch_record(out, o.resume, run.fem.step, branch);
     {
       AtomicFile scene_copy((out / "scene.json").string());
       scene_copy.stream() << loaded.json.dump(2) << '\n';

@@ -47,9 +47,10 @@ struct RunOptions {
   int threads = 0;                // 0 = OpenMP default
   int checkpoint_every = 0;       // fem-biaxial: write OUT/checkpoint.bin every N steps (0 = never)
   std::string resume;             // fem-biaxial: continue from this checkpoint file
-  int stop_after_steps = 0;       // testing: exit abruptly (code 137, like a kill) after N steps
-  FramesOptions frames;           // fem-biaxial: --frames … (frames.hpp)
-  std::string newton_log;         // fem-biaxial: every Newton iteration as CSV (newton_log.hpp)
+  bool branch = false;  // with resume: changed Newton settings, into a new --out (run/branch.hpp)
+  int stop_after_steps = 0;  // testing: exit abruptly (code 137, like a kill) after N steps
+  FramesOptions frames;      // fem-biaxial: --frames … (frames.hpp)
+  std::string newton_log;    // fem-biaxial: every Newton iteration as CSV (newton_log.hpp)
 };
 int run_command(const RunOptions& options);
 

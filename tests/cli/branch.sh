@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Branching (run/branch.hpp): `femxdem run --resume CKPT --branch --out NEW`
+# continues a checkpoint's run with changed Newton settings into a new folder.
+# A branch that changes nothing is the uninterrupted run (macro.csv without
+# its wall_s column); a changed setting is recorded in branch.json and
+# scene.json; the parent folder is never written; anything but macro.newton.*
+# is refused naming the key, as are a missing parent scene.json and --out
+# pointing at the parent. The branch's own checkpoints resume as usual.
+set -u
+. "$(dirname "$0")/lib/harness.sh"
+cd "$work"
+csv() { cut -d, -f1-8,10- "$1"; }  # macro.csv without wall_s
+hash_dir() { (cd "$1" && find . -type f | sort | xargs sha256sum); }
+
+"$bin" run femxdem-tiny --out full >/dev/null 2>&1 || die "reference run"
+"$bin" run femxdem-tiny --out a --checkpoint-every 1 --stop-after-steps 1 >/dev/null 2>&1
+[ -f a/checkpoint.bin ] || die "parent checkpoint at step 1"
+before=$(hash_dir a)
+
+if "$bin" run femxdem-tiny --resume a/checkpoint.bin --branch --out same >/dev/null 2>&1 &&
+  cmp -s <(csv full/macro.csv) <(csv same/macro.csv) &&
+  python3 -c 'import json,sys; j=json.load(open("same/branch.json")); sys.exit(not (j["changes"] == [] and j["parent_step"] == 1))'; then
+  ok "a branch that changes nothing is the uninterrupted run"
+else
+  fail "a branch that changes nothing is the uninterrupted run"
+fi
+
+if "$bin" run femxdem-tiny --resume a/checkpoint.bin --branch --out b --checkpoint-every 1 \
+  --set macro.newton.max_cuts=5 --set macro.newton.max_iterations=44 >b.log 2>&1 &&
+  grep -q 'branch: macro.newton.max_cuts = 5 (was ' b.log &&
+  python3 - <<'PY'
+import json, sys
+j = json.load(open("b/branch.json"))
+keys = sorted(c["key"] for c in j["changes"])
+s = json.load(open("b/scene.json"))
+sys.exit(not (keys == ["macro.newton.max_cuts", "macro.newton.max_iterations"]
+              and s["macro"]["newton"]["max_iterations"] == 44))
+PY
+then
+  ok "changed Newton settings are recorded in branch.json and scene.json"
+else
+  fail "changed Newton settings are recorded in branch.json and scene.json"
+  cat b.log
+fi
+[ "$(hash_dir a)" = "$before" ] && ok "the parent folder is untouched" || fail "the parent folder is untouched"
+
+# The branch's checkpoint is its own scene's: a plain resume of it works.
+rm -rf b2 && cp -r b b2 && rm -f b2/INCOMPLETE
+if "$bin" run femxdem-tiny --resume b2/checkpoint.bin --set macro.newton.max_cuts=5 \
+  --set macro.newton.max_iterations=44 >/dev/null 2>&1; then
+  ok "the branch's checkpoint resumes"
+else
+  fail "the branch's checkpoint resumes"
+fi
+
+refuse() {  # NAME REGEX ARGS...: exit 2, the message, no output folder
+  local name=$1 pattern=$2
+  shift 2
+  rm -rf refused
+  "$bin" run femxdem-tiny "$@" >refuse.log 2>&1
+  local rc=$?
+  if [ $rc -eq 2 ] && grep -q -- "$pattern" refuse.log && [ ! -e refused ]; then
+    ok "$name"
+  else
+    fail "$name (exit $rc)"
+    cat refuse.log
+  fi
+}
+refuse "a changed load step is refused, naming the key" '"macro.load_step" differs' \
+  --resume a/checkpoint.bin --branch --out refused --set macro.load_step=0.00025
+refuse "a changed physics key is refused, naming the key" '"contact.friction" differs' \
+  --resume a/checkpoint.bin --branch --out refused --set contact.friction=0.3
+refuse "--branch without --out is refused" 'needs --resume CHECKPOINT and --out' \
+  --resume a/checkpoint.bin --branch
+mkdir -p lonely && cp a/checkpoint.bin lonely/
+refuse "a checkpoint without its folder's scene.json is refused" 'lonely/scene.json' \
+  --resume lonely/checkpoint.bin --branch --out refused
+rm -rf refuse.log
+"$bin" run femxdem-tiny --resume a/checkpoint.bin --branch --out a >refuse.log 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "is the checkpoint's folder" refuse.log && [ "$(hash_dir a)" = "$before" ] &&
+  ok "--out at the parent's folder is refused" || fail "--out at the parent's folder is refused (exit $rc)"
+summary
