@@ -29,21 +29,26 @@ DemMaterial::DemMaterial(dem::VeModel model, dem::VeState prepared, dem::DriverS
       weak_factor_(weak_pstar_factor),
       continue_(continue_trials) {}
 
+dem::VeState DemMaterial::start_state(bool weak) const {
+  return point_start_state(prepared_, weak, weak_factor_);
+}
+
 void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
-  committed_.assign(points.size(), prepared_);
+  committed_.clear();
+  committed_.reserve(points.size());
   weak_.assign(points.size(), 0);
   for (std::size_t p = 0; p < points.size(); ++p) {
-    if (!points[p].weak) continue;
-    weak_[p] = 1;
-    for (double& ps : committed_[p].bonds.pstar) ps *= weak_factor_;
+    weak_[p] = points[p].weak ? 1 : 0;
+    committed_.push_back(start_state(points[p].weak));
   }
   last_trials_.assign(points.size(), {});
+  committed_paths_.clear();
 }
 
 void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                               std::vector<dem::VeState>& results) {
+                               std::vector<TrialResult>& results) {
   const auto n = static_cast<std::int64_t>(requests.size());
-  results.assign(requests.size(), dem::VeState{});
+  results.assign(requests.size(), TrialResult{});
   stats_.assign(requests.size(), DemMaterialStats{});
   const bool from_iterate = continue_ && !iterate_.empty();
   // Each request computes its own VE from its point's start state and
@@ -63,22 +68,24 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
       const auto& req = requests[k];
       const auto p = static_cast<std::size_t>(req.point);
       dem::VeState st;
+      VePath path;
       Mat2 dF = req.dF;
       if (from_iterate) {
         // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
         st = iterate_[p].state;
+        path = iterate_[p].path;
         dF = (Mat2::Identity() + req.dF) * (Mat2::Identity() + iterate_[p].dF).inverse() -
              Mat2::Identity();
       } else {
         st = committed_[p];
       }
-      dem::VeWorkspace ws;
-      const dem::IncrementReport rep = dem::apply_increment(model_of(p), st, ws, dF, driver_);
+      const dem::IncrementReport rep = apply_ve_increment(model_of(p), st, dF, driver_);
+      path.push_back(dF);  // the increment exactly as applied
       sigma[k] = symmetric(st.stress);
       stats_[k].ve_calls = 1;
       stats_[k].dem_steps = rep.ramp_steps + rep.relax_steps;
       stats_[k].capped_calls = rep.capped ? 1 : 0;
-      results[k] = std::move(st);
+      results[k] = TrialResult{req.dF, std::move(st), std::move(path)};
     } catch (...) {
       errors[k] = std::current_exception();
     }
@@ -94,13 +101,11 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
 }
 
 void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
-  std::vector<dem::VeState> results;
+  std::vector<TrialResult> results;
   run_requests(requests, sigma, results);
   for (auto& v : last_trials_) v.clear();
-  for (std::size_t k = 0; k < requests.size(); ++k) {
-    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back(
-        {requests[k].dF, std::move(results[k])});
-  }
+  for (std::size_t k = 0; k < requests.size(); ++k)
+    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back(std::move(results[k]));
 }
 
 void DemMaterial::begin_attempt() {
@@ -112,27 +117,28 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
     fem::Material::advance(dF, sigma);
     return;
   }
-  std::vector<dem::VeState> results;
+  std::vector<TrialResult> results;
   run_requests(fem::point_requests(dF), sigma, results);  // throws before anything changes
-  iterate_.resize(dF.size());
-  for (std::size_t p = 0; p < dF.size(); ++p)
-    iterate_[p] = TrialResult{dF[p], std::move(results[p])};
+  iterate_ = std::move(results);
   for (auto& v : last_trials_) v.clear();
 }
 
 void DemMaterial::commit(std::span<const Mat2> dF) {
   const auto n = static_cast<std::int64_t>(committed_.size());
+  std::vector<VePath> paths(committed_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
     bool found = false;
     if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) {
       committed_[k] = std::move(iterate_[k].state);
+      paths[k] = std::move(iterate_[k].path);
       found = true;
     }
     for (auto& t : last_trials_[k]) {
       if (!found && same_bits(t.dF, dF[k])) {
         committed_[k] = std::move(t.state);
+        paths[k] = std::move(t.path);
         found = true;
         break;
       }
@@ -140,12 +146,13 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
     if (!found) {
       // No trial ran this ΔF (a solver that commits without a final trial):
       // compute it now. The solver only commits admissible ΔF it has seen work.
-      dem::VeWorkspace ws;
-      dem::apply_increment(model_of(k), committed_[k], ws, dF[k], driver_);
+      apply_ve_increment(model_of(k), committed_[k], dF[k], driver_);
+      paths[k] = VePath{dF[k]};
     }
   }
   for (auto& v : last_trials_) v.clear();
   iterate_.clear();
+  if (record_paths_) committed_paths_.push_back(std::move(paths));
 }
 
 void DemMaterial::committed_stress(std::span<Mat2> sigma) const {
@@ -224,6 +231,7 @@ void DemMaterial::load(CheckpointReader& r) {
   committed_ = std::move(states);
   for (auto& v : last_trials_) v.clear();
   iterate_.clear();
+  committed_paths_.clear();  // the loaded VEs' paths are recorded with the run that made them
   stats_.clear();
   total_ = total;
 }

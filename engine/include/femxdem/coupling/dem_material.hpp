@@ -4,10 +4,15 @@
 // A trial copies the committed VE, applies ΔF with the quasi-static driver
 // and returns its Love–Weber stress (symmetric part); commit() swaps in the
 // end state of the matching unperturbed trial, so no VE is computed twice.
+// It can also hand out, for each commit, the exact chain of VE increments
+// that produced every point's committed VE (coupling/ve_path.hpp), which a
+// run records so that any point can be replayed (docs/replay.md).
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
+#include "femxdem/coupling/ve_path.hpp"
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
 #include "femxdem/dem/ve_source.hpp"
@@ -69,17 +74,41 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   const dem::VeModel& model() const override { return model_; }
   DemMaterialStats stats() const;
 
+  // What a point's VE starts from and runs with, for a point inside the
+  // imperfection element (`weak`) or not: allocate() and every VE call use
+  // these, and so does a replay (run/ve_replay.hpp).
+  dem::VeState start_state(bool weak) const;
+  const dem::VeModel& model_for(bool weak) const {
+    return weak && weak_model_ ? *weak_model_ : model_;
+  }
+  const dem::DriverSettings& driver() const { return driver_; }
+  const dem::VeState& prepared() const { return prepared_; }
+  // Whether point p is in the imperfection element (after allocate()).
+  bool weak(int point) const { return weak_[static_cast<std::size_t>(point)] != 0; }
+
+  // Committed paths (coupling/ve_path.hpp). Off by default; once on, every
+  // commit() queues one entry per point, [commit][point], the increments
+  // that produced its new committed VE, until take_committed_paths() hands
+  // them out (every commit since the last call, in order, and clears the
+  // queue): a caller that turns recording on drains it after each step.
+  void record_committed_paths(bool on) {
+    record_paths_ = on;
+    committed_paths_.clear();
+  }
+  std::vector<std::vector<VePath>> take_committed_paths() {
+    return std::exchange(committed_paths_, {});
+  }
+
  private:
   struct TrialResult {
-    Mat2 dF;
+    Mat2 dF = Mat2::Zero();
     dem::VeState state;
+    VePath path;  // the increments that took the committed VE to `state`
   };
   dem::VeModel model_;
   std::optional<dem::VeModel> weak_model_;
   std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
-  const dem::VeModel& model_of(std::size_t point) const {
-    return weak_model_ && weak_[point] ? *weak_model_ : model_;
-  }
+  const dem::VeModel& model_of(std::size_t point) const { return model_for(weak_[point] != 0); }
   dem::VeState prepared_;
   dem::DriverSettings driver_;
   double weak_factor_;
@@ -90,10 +119,13 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   bool continue_ = false;
   std::vector<TrialResult> iterate_;
   // Runs every request from its start state (the iterate or the committed
-  // VE) into results; sigma and the stats as trial() documents.
+  // VE) into results (end state and path); sigma and the stats as trial()
+  // documents. results[k].dF is requests[k].dF.
   void run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                    std::vector<dem::VeState>& results);
-  std::vector<DemMaterialStats> stats_;  // per request slot of the last batch
+                    std::vector<TrialResult>& results);
+  bool record_paths_ = false;
+  std::vector<std::vector<VePath>> committed_paths_;  // [commit][point], see take_committed_paths
+  std::vector<DemMaterialStats> stats_;               // per request slot of the last batch
   DemMaterialStats total_;
 };
 
