@@ -8,7 +8,8 @@ namespace femxdem {
 class SceneReader;
 
 struct MacroOutputSettings {
-  bool fabric = true;  // write fabric.csv (DEM material only)
+  bool fabric = true;    // write fabric.csv (DEM material only)
+  bool ve_paths = true;  // write ve_paths.bin and ve_start.bin (DEM only; docs/replay.md)
   enum class Points { None, List, Band, All };
   Points points = Points::None;  // which Gauss points get VE snapshots
   std::vector<int> gauss;        // Points::List: global indices 4·(E−1) + (G−1)
@@ -20,7 +21,7 @@ struct MacroOutputSettings {
   bool snapshots() const { return points != Points::None && !eps11.empty(); }
 };
 
-// Reads "macro.output" (fabric, ve_snapshots {gauss, eps11, band_k},
+// Reads "macro.output" (fabric, ve_paths, ve_snapshots {gauss, eps11, band_k},
 // gauss_points); element ids are checked against `elements`. InputError
 // naming the key and range.
 MacroOutputSettings read_macro_output(SceneReader& output, int elements);

@@ -1,0 +1,72 @@
+#pragma once
+// Rebuilds the committed VE of one Gauss point at any recorded committed step
+// of a finished (or running, or failed) DEM macro run from its folder, by
+// replaying that point alone (docs/replay.md): the point's start VE (the
+// prepared VE of DIR/ve_start.bin — or, if that file is missing, prepared
+// again from the scene — with the imperfection element's p* scaling), then
+// every committed path DIR/ve_paths.bin recorded for it, in order, with the
+// point's model (the weak friction model in the imperfection element) and
+// the scene's driver. DemMaterial's own code makes the start state and the
+// VE calls (DemMaterial::start_state, model_for, coupling/ve_path.hpp), so
+// the replayed VE is bit-identical to the run's.
+//
+// Cost: only the committed chain of the point, not the CTO's perturbed
+// trials nor the other points: about (Newton iterations + restarts) VE calls
+// per committed step.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "femxdem/dem/state.hpp"
+#include "femxdem/run/ve_paths.hpp"
+
+namespace femxdem {
+
+class DemMaterial;
+struct MacroScene;
+
+class VeReplay {
+ public:
+  // Progress of a replay: sub-steps done, of `total`. Called after each.
+  using Progress = std::function<void(int done, int total)>;
+  // Called with the VE at step 0 and after each replayed sub-step.
+  using AtStep = std::function<void(int step, const dem::VeState& ve)>;
+
+  // The run in `dir` of `scene` (parsed; `fingerprint` that of its resolved
+  // JSON, run/checkpoint.hpp: scene_fingerprint). InputError naming the file
+  // for a missing or foreign ve_paths.bin, a ve_start.bin of another scene,
+  // a start VE that is not the one the paths were recorded from, a scene
+  // whose mesh or material does not match.
+  VeReplay(const MacroScene& scene, std::uint64_t fingerprint, const std::string& dir);
+  ~VeReplay();
+  VeReplay(const VeReplay&) = delete;
+  VeReplay& operator=(const VeReplay&) = delete;
+
+  const VePathsLog& log() const { return log_; }
+  std::size_t points() const { return log_.points(); }
+  // The committed steps a replay reaches (0 first), as macro.csv numbers them.
+  std::vector<int> steps() const { return log_.steps(); }
+  int last_step() const { return log_.substeps.empty() ? 0 : log_.substeps.back().step; }
+  // True if ve_start.bin was missing and the VE was prepared again.
+  bool prepared_again() const { return prepared_again_; }
+
+  // The committed VE of `point` (global index 4·element + gp) at committed
+  // step `step`. InputError if either is not recorded. RunStopped, between
+  // two VE calls, once `stop` is raised.
+  dem::VeState replay(int point, int step, const Progress& progress = {},
+                      const std::atomic<bool>* stop = nullptr) const;
+  // The same, calling at_step at step 0 and at every recorded step up to `step`.
+  dem::VeState replay(int point, int step, const AtStep& at_step, const Progress& progress = {},
+                      const std::atomic<bool>* stop = nullptr) const;
+
+ private:
+  VePathsLog log_;
+  std::unique_ptr<DemMaterial> material_;  // the scene's models, driver, prepared VE; no points
+  bool prepared_again_ = false;
+  std::string dir_;
+};
+
+}  // namespace femxdem

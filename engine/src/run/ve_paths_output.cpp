@@ -1,0 +1,129 @@
+// The run's replay files (run/ve_paths_output.hpp).
+#include "femxdem/run/ve_paths_output.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/io/record_journal.hpp"
+#include "femxdem/run/ve_paths.hpp"
+
+namespace femxdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_folder(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+std::size_t gauss_points(const fem::BiaxialRun& run) {
+  return static_cast<std::size_t>(run.problem.mesh.gauss_count());
+}
+
+}  // namespace
+
+VePathsRecorder::VePathsRecorder(bool on, DemMaterial* dem, std::string out_dir,
+                                 std::string scene_name, std::uint64_t fingerprint)
+    : dem_(on ? dem : nullptr),
+      dir_(std::move(out_dir)),
+      scene_(std::move(scene_name)),
+      fingerprint_(fingerprint) {
+  if (dem_) dem_->record_committed_paths(true);
+}
+
+VePathsRecorder::~VePathsRecorder() {
+  if (dem_) dem_->record_committed_paths(false);
+}
+
+void VePathsRecorder::resume(const fem::BiaxialRun& run, const std::string& from_dir) {
+  resumed_ = true;
+  from_dir_ = from_dir;
+  if (!dem_) return;
+  const std::string path = (fs::path(from_dir) / kVePathsFile).string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    note_ = path +
+            " is missing (a run of an earlier femxdem, or one killed as it started): "
+            "this run records no VE paths, its VEs cannot be replayed (docs/replay.md)";
+    dem_->record_committed_paths(false);
+    dem_ = nullptr;
+    return;
+  }
+  const VePathsLog log = read_ve_paths(from_dir, fingerprint_);
+  if (log.nominal_steps < run.nominal_steps_done)
+    throw InputError("--resume: " + path + " holds " + std::to_string(log.nominal_steps) +
+                     " load steps, the checkpoint " + std::to_string(run.nominal_steps_done) +
+                     "; resume from the checkpoint in the folder it was written in, with that "
+                     "folder's files");
+  if (log.points() != gauss_points(run))
+    throw InputError("--resume: " + path + " holds " + std::to_string(log.points()) +
+                     " Gauss points, the scene has " + std::to_string(gauss_points(run)));
+  if (log.header.start_hash != ve_start_hash(dem_->prepared()))
+    throw InputError("--resume: " + path +
+                     " was recorded from another prepared VE than the one this femxdem prepares "
+                     "for the scene (another build or platform?)");
+}
+
+void VePathsRecorder::start(const fem::BiaxialRun& run) {
+  if (!dem_) return;
+  write_ve_start(dir_, fingerprint_, dem_->prepared());
+  const std::string path = (fs::path(dir_) / kVePathsFile).string();
+  if (!resumed_) {
+    journal_ = std::make_unique<JournalWriter>(path, kVePathsKind, fingerprint_);
+    VePathsHeader h;
+    h.scene = scene_;
+    h.weak.resize(gauss_points(run));
+    for (std::size_t p = 0; p < h.weak.size(); ++p) h.weak[p] = dem_->weak(static_cast<int>(p));
+    h.start_hash = ve_start_hash(dem_->prepared());
+    journal_->append(ve_paths_header_record(h));
+    return;
+  }
+  if (!same_folder(dir_, from_dir_)) {
+    std::error_code ec;
+    const fs::path source = fs::path(from_dir_) / kVePathsFile;
+    fs::copy_file(source, path, fs::copy_options::overwrite_existing, ec);
+    if (ec)
+      throw OutputError("cannot copy " + source.string() + " to " + path + ": " + ec.message());
+  }
+  // The header and the records of the steps up to the checkpoint; records
+  // written after it (the run went on before it was killed) are cut off.
+  journal_ = std::make_unique<JournalWriter>(path, kVePathsKind, fingerprint_,
+                                             static_cast<std::size_t>(run.nominal_steps_done) + 1);
+}
+
+void VePathsRecorder::append(const fem::BiaxialRun& run, int nominal_step,
+                             const std::vector<std::vector<VePath>>& paths) {
+  // Each commit added one history row (fem::biaxial_advance): the last
+  // rows are those of the sub-steps taken.
+  const std::size_t n = paths.size();
+  if (n + 1 > run.history.size())
+    throw std::logic_error("VePathsRecorder: more commits than macro.csv rows");
+  std::vector<int> steps(n);
+  std::vector<double> eps11(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const fem::MacroRecord& r = run.history[run.history.size() - n + k];
+    steps[k] = r.step;
+    eps11[k] = r.eps11;
+  }
+  if (n > 0 && steps.back() != run.fem.step)
+    throw std::logic_error("VePathsRecorder: the last commit is not the run's step");
+  journal_->append(ve_paths_step_record(nominal_step, steps, eps11, paths));
+}
+
+void VePathsRecorder::after_step(const fem::BiaxialRun& run) {
+  if (!journal_) return;
+  append(run, run.nominal_steps_done, dem_->take_committed_paths());
+}
+
+void VePathsRecorder::after_failure(const fem::BiaxialRun& run) {
+  if (!journal_) return;
+  // The step that failed was not counted in nominal_steps_done; a record
+  // is written only if it committed sub-steps before failing.
+  const std::vector<std::vector<VePath>> paths = dem_->take_committed_paths();
+  if (!paths.empty()) append(run, run.nominal_steps_done + 1, paths);
+}
+
+}  // namespace femxdem

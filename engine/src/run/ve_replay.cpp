@@ -1,0 +1,68 @@
+// Replaying one Gauss point's VE (run/ve_replay.hpp).
+#include "femxdem/run/ve_replay.hpp"
+
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/ve_path.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/ve_scene.hpp"
+
+namespace femxdem {
+
+VeReplay::VeReplay(const MacroScene& scene, std::uint64_t fingerprint, const std::string& dir)
+    : log_(read_ve_paths(dir, fingerprint)), dir_(dir) {
+  const std::string file = dir + "/" + kVePathsFile;
+  if (!scene.uses_dem())
+    throw InputError(scene.where + ": material.type is \"" + scene.material_type +
+                     "\"; only DEM runs record VE paths");
+  const std::size_t points = 4 * static_cast<std::size_t>(scene.config.nx * scene.config.ny);
+  if (log_.points() != points)
+    throw InputError(file + ": holds " + std::to_string(log_.points()) +
+                     " Gauss points, the scene's mesh has " + std::to_string(points));
+  dem::VeState prepared;
+  if (!read_ve_start(dir, fingerprint, prepared)) {
+    prepared = make_ve_state(scene.ve);  // ve_start.bin missing: the run's preparation again
+    prepared_again_ = true;
+  }
+  if (ve_start_hash(prepared) != log_.header.start_hash)
+    throw InputError(file + ": recorded from another prepared VE than " +
+                     (prepared_again_ ? "the one this femxdem prepares for the scene "
+                                        "(ve_start.bin is missing)"
+                                      : dir + "/" + kVeStartFile));
+  material_ = make_dem_material(scene, std::move(prepared));
+}
+
+VeReplay::~VeReplay() = default;
+
+dem::VeState VeReplay::replay(int point, int step, const Progress& progress,
+                              const std::atomic<bool>* stop) const {
+  return replay(point, step, AtStep{}, progress, stop);
+}
+
+dem::VeState VeReplay::replay(int point, int step, const AtStep& at_step, const Progress& progress,
+                              const std::atomic<bool>* stop) const {
+  if (point < 0 || static_cast<std::size_t>(point) >= points())
+    throw InputError("replay: Gauss point " + std::to_string(point) + " is not in the mesh (" +
+                     std::to_string(points()) + " points)");
+  if (step < 0 || step > last_step())
+    throw InputError(dir_ + "/" + kVePathsFile + ": holds committed steps 0 … " +
+                     std::to_string(last_step()) + ", not step " + std::to_string(step));
+  const auto p = static_cast<std::size_t>(point);
+  const bool weak = log_.header.weak[p] != 0;
+  const dem::VeModel& model = material_->model_for(weak);
+  dem::VeState ve = material_->start_state(weak);
+  if (at_step) at_step(0, ve);
+  int total = 0;
+  while (total < static_cast<int>(log_.substeps.size()) &&
+         log_.substeps[static_cast<std::size_t>(total)].step <= step)
+    ++total;
+  for (int k = 0; k < total; ++k) {
+    const VePathsSubstep& s = log_.substeps[static_cast<std::size_t>(k)];
+    apply_ve_path(model, ve, s.path(p), material_->driver(), stop);
+    if (at_step) at_step(s.step, ve);
+    if (progress) progress(k + 1, total);
+  }
+  return ve;
+}
+
+}  // namespace femxdem
