@@ -7,6 +7,7 @@
 // stores the scene's name and fingerprint; the scene is the one given with
 // --scene/--set, else the embedded scene of that name, else the scene.json the
 // run wrote beside the checkpoint, whichever has the checkpoint's fingerprint.
+// Given a run folder instead, render_replay.cpp draws replayed VEs.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
@@ -23,6 +24,7 @@
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_run.hpp"
+#include "femxdem/run/ve_paths.hpp"
 #include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
@@ -91,6 +93,16 @@ LoadedScene checkpoint_scene(const CheckpointFile& ck, const RenderOptions& o) {
 }  // namespace
 
 int render_command(const RenderOptions& o) {
+  // A run folder (it has the replay journal, or --step asks for one) is
+  // replayed; any other folder is refused as a checkpoint file below.
+  std::error_code ec0;
+  if (fs::is_directory(o.checkpoint, ec0) &&
+      (o.step >= 0 || fs::exists(fs::path(o.checkpoint) / kVePathsFile, ec0)))
+    return render_replay_command(o);
+  if (o.step >= 0)
+    throw InputError(
+        "--step: a checkpoint holds one step; --step is for a run folder "
+        "(femxdem render DIR --step N, docs/replay.md)");
   // Options first: nothing is loaded or computed for a typo.
   const FrameLayout layout = check_frame_options(o.frames);
   fs::path out = o.out;
@@ -158,11 +170,18 @@ Command add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render",
-      "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state "
+      "fem-biaxial: write one PNG frame of the explorer's views for a checkpoint's state, or "
+      "of the VEs of chosen Gauss points at any step of a run folder, replayed "
       "(OUT/frames/render_stepNNNNNN.png)");
-  cmd->add_option("checkpoint", o->checkpoint, "Checkpoint file (run --checkpoint-every)")
+  cmd->add_option("checkpoint", o->checkpoint,
+                  "Checkpoint file (run --checkpoint-every), or a DEM run's output folder "
+                  "(its ve_paths.bin: the VE view of --frame-gauss at --step, docs/replay.md)")
       ->required();
-  cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder)");
+  cmd->add_option("--step", o->step,
+                  "Run folder only: the committed step (macro.csv's step column; default the "
+                  "last recorded)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder, or DIR)");
   cmd->add_option("--scene", o->scene,
                   "The run's scene file or embedded name (default: the checkpoint's scene, "
                   "embedded or the scene.json beside the checkpoint)");

@@ -16,6 +16,7 @@
 #include "femxdem/run/macro_output.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/run/memory_budget.hpp"
+#include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "frames.hpp"
 #include "newton_log.hpp"
@@ -93,9 +94,14 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                  "ve.max_compression_steps before equilibrium\n");
   }
   MacroOutputRecorder recorder(scene.output, out_dir);  // fabric.csv, ve/ (macro_output.hpp)
+  // ve_paths.bin, ve_start.bin: any point's VE replayable (docs/replay.md)
+  VePathsRecorder paths(scene.output.ve_paths, macro.dem(), out_dir, scene.name,
+                        macro.fingerprint());
   if (checkpoint) {
     earlier_vtk(run.output, out, ckpt_dir, false);
     recorder.resume(run, material, ckpt_dir.string());
+    paths.resume(run, ckpt_dir.string());
+    if (!paths.note().empty()) std::fprintf(stderr, "femxdem: warning: %s\n", paths.note().c_str());
     frames.resume(run);
   } else if (o.checkpoint_every > 0) {
     macro.checkpoint_payload();  // fails now, not after N steps, if it cannot
@@ -114,6 +120,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       earlier_vtk(run.output, out, ckpt_dir, true);
       recorder.copy_earlier();
     }
+    paths.start(run);
     {
       AtomicFile scene_copy((out / "scene.json").string());
       scene_copy.stream() << loaded.json.dump(2) << '\n';
@@ -148,6 +155,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       progress.update(static_cast<double>(r.nominal_steps_done) / r.nominal_steps_total, detail);
       frames.after_step(r, material);
       recorder.after_step(r, material);
+      paths.after_step(r);  // before the step's checkpoint: a resume finds its record
       if (!checkpoint_due(r)) maybe_stop(r);
     };
     fem::BiaxialRunOptions run_options;
@@ -164,6 +172,12 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       fem::biaxial_run(run, material, out_dir, after_step, run_options);
     } catch (...) {
       recorder.flush();  // like macro.csv: the steps committed before the failure (into failed/)
+      try {
+        paths.after_failure(run);  // the sub-steps of macro.csv's last rows
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "femxdem: warning: %s\n",
+                     e.what());  // the first error is the one to report
+      }
       throw;
     }
     recorder.finish();

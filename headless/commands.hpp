@@ -67,8 +67,11 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir,
 
 // `femxdem render CHECKPOINT` (cmd_render.cpp): one PNG of the explorer's
 // views for a macro-run checkpoint, as `run --frames` draws them.
+// `femxdem render DIR --step N --frame-gauss E:G` (render_replay.cpp): the
+// VEs of those points at committed step N, replayed from the run folder.
 struct RenderOptions {
-  std::string checkpoint;         // checkpoint.bin of a fem-biaxial run
+  std::string checkpoint;         // checkpoint.bin of a fem-biaxial run, or a run folder
+  int step = -1;                  // run folder: the committed step (−1: the last recorded)
   std::string out;                // folder; the PNG is OUT/frames/render_stepNNNNNN.png
                                   // (empty: the checkpoint's folder)
   std::string scene;              // the run's scene (empty: found from the checkpoint)
@@ -77,6 +80,7 @@ struct RenderOptions {
   FramesOptions frames;           // size, gauss, field, views (eps unused)
 };
 int render_command(const RenderOptions& options);
+int render_replay_command(const RenderOptions& options);  // checkpoint is a folder
 
 // `femxdem report DIR [DIR...]` (cmd_report.cpp): the paper's figures (PNG)
 // and report.md from finished macro runs; docs/analysis.md.
