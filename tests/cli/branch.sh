@@ -42,6 +42,16 @@ else
   fail "changed Newton settings are recorded in branch.json and scene.json"
   cat b.log
 fi
+# Its VEs replay (docs/replay.md): the journal holds the parent's steps, then its own.
+if "$bin" render b --step 3 --frame-gauss 3:2 --out b_replay >b_replay.log 2>&1 &&
+  [ -n "$(find b_replay -name '*.png' | head -1)" ]; then
+  ok "the branch's VEs replay from its folder"
+else
+  fail "the branch's VEs replay from its folder"
+  cat b_replay.log
+fi
+cmp -s full/ve_paths.bin same/ve_paths.bin && ok "an unchanged branch's ve_paths.bin is the uninterrupted run's" ||
+  fail "an unchanged branch's ve_paths.bin is the uninterrupted run's"
 [ "$(hash_dir a)" = "$before" ] && ok "the parent folder is untouched" || fail "the parent folder is untouched"
 
 # The branch's checkpoint is its own scene's: a plain resume of it works.
