@@ -10,7 +10,9 @@ namespace femxdem::frame {
 
 namespace {
 
-V2 to_v2(const Vec2& p) { return {static_cast<float>(p.x()), static_cast<float>(p.y())}; }
+V2 to_v2(const Vec2& p) {
+  return {static_cast<float>(p.x()), static_cast<float>(p.y())};
+}
 
 void check_input(const MacroInput& in) {
   const auto nn = static_cast<std::int64_t>(in.nodes.size());
@@ -27,9 +29,10 @@ void check_input(const MacroInput& in) {
   const std::size_t want =
       f.location == FieldLocation::Node ? in.nodes.size() : in.gauss_points.size();
   if (!f.values.empty() && f.values.size() != want)
-    throw InputError("macro frame: field '" + f.name + "' has " + std::to_string(f.values.size()) +
-                     " values, expected " + std::to_string(want) +
-                     (f.location == FieldLocation::Node ? " (one per node)" : " (one per Gauss point)"));
+    throw InputError(
+        "macro frame: field '" + f.name + "' has " + std::to_string(f.values.size()) +
+        " values, expected " + std::to_string(want) +
+        (f.location == FieldLocation::Node ? " (one per node)" : " (one per Gauss point)"));
 }
 
 // Value of the field at the 9 fan vertices of element e (8 nodes + centre) for
@@ -90,10 +93,14 @@ MacroFrame build_macro_frame(const MacroInput& in) {
     if (!(hi >= lo)) lo = 0, hi = 1;
   }
   // A constant field (or one varying only by round-off, as a homogeneous
-  // elastic state does) gets a range of ±1 % around its value.
+  // elastic state does) gets a range of ±1 % around its value; a field that
+  // is zero everywhere (every field at step 0, the bonds broken in a step
+  // without breakage) ±1, so its ticks read −1 … 1 rather than digits of
+  // round-off.
   if (!(hi - lo > 1e-9 * std::max(std::fabs(lo), std::fabs(hi)))) {
     lo = hi = 0.5 * (lo + hi);
-    const double d = std::max(std::fabs(lo) * 0.01, 1e-12);
+    const double d = std::fabs(lo) > 1e-9 ? std::fabs(lo) * 0.01 : 1.0;
+    if (std::fabs(lo) <= 1e-9) lo = hi = 0;
     lo -= d;
     hi += d;
   }

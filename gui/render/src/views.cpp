@@ -1,12 +1,27 @@
 // The three views, drawn from frame data with the primitives of renderer.cpp.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/renderer.hpp"
 
 namespace femxdem::render {
+
+namespace {
+
+// `s`, cut at the end with ".." until it is at most `max_w` pixels wide: a
+// narrow plot keeps the start of its title ("contacts at element 3, g..")
+// rather than losing both ends to the frame's edges.
+std::string fitted(const std::string& s, float max_w) {
+  if (Renderer::text_width(s) <= max_w || s.size() < 4) return s;
+  std::string t = s;
+  while (t.size() > 1 && Renderer::text_width(t + "..") > max_w) t.pop_back();
+  return t + "..";
+}
+
+}  // namespace
 
 using frame::Rgba;
 using frame::V2;
@@ -15,7 +30,9 @@ namespace colors = frame::colors;
 namespace {
 
 // Crisp one-pixel lines: axis-aligned edges on pixel centres.
-float px(float v) { return std::floor(v) + 0.5f; }
+float px(float v) {
+  return std::floor(v) + 0.5f;
+}
 
 constexpr Rgba kGrid{225, 225, 225, 255};
 
@@ -27,8 +44,11 @@ void draw_colorbar(Renderer& r, const frame::ColorBar& cb, const frame::Rect& ba
   r.field_triangles({{x0, y1}, {x1, y1}, {x1, y0}, {x0, y1}, {x1, y0}, {x0, y0}},
                     {lo, lo, hi, lo, hi, hi}, cb.map, cb.lo, cb.hi);
   std::vector<ColorVertex> v;
-  Renderer::add_polyline(v, {{x0 - 0.5f, y0 - 0.5f}, {x1 + 0.5f, y0 - 0.5f}, {x1 + 0.5f, y1 + 0.5f},
-                             {x0 - 0.5f, y1 + 0.5f}},
+  Renderer::add_polyline(v,
+                         {{x0 - 0.5f, y0 - 0.5f},
+                          {x1 + 0.5f, y0 - 0.5f},
+                          {x1 + 0.5f, y1 + 0.5f},
+                          {x0 - 0.5f, y1 + 0.5f}},
                          true, 1, colors::ink);
   const float th = Renderer::text_height();
   for (const auto& t : cb.ticks) {
@@ -93,8 +113,8 @@ void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
   discs(d);
   std::vector<ColorVertex> v;
   for (const auto& c : f.contacts)
-    add_segment(v, l.xf.to_pixel(c.a), l.xf.to_pixel(c.b), std::max(c.width * scale, s.min_contact_px),
-                c.color, false);
+    add_segment(v, l.xf.to_pixel(c.a), l.xf.to_pixel(c.b),
+                std::max(c.width * scale, s.min_contact_px), c.color, false);
   for (const auto& m : f.broken) add_marker(v, l.xf.to_pixel(m.pos), m.size_px, m.shape, m.color);
   {
     std::vector<V2> p;
@@ -102,7 +122,8 @@ void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
     add_polyline(v, p, f.cell.closed, f.cell.width_px, f.cell.color, f.cell.dash_px);
   }
   triangles(v);
-  text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
+  text(0.5f * t.width(), 3, fitted(f.title, static_cast<float>(t.width()) - 4), colors::ink,
+       Align::Center);
   char buf[160];
   std::snprintf(buf, sizeof buf, "strong %d  weak %d  cohesionless %d  broken %d", f.counts.strong,
                 f.counts.weak, f.counts.cohesionless, f.counts.broken);
@@ -169,25 +190,62 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
   triangles(v);
   glDisable(GL_SCISSOR_TEST);
   discs(marks);
-  // Legend (text only), title and axis labels.
-  float ly = ay0 + 4;
+  // Legend (text only) in the corner of the axes where it hides the fewest
+  // data points (top left first), then title and axis labels, fitted.
   v.clear();
-  if (s.text)
+  if (s.text) {
+    float lw = 0, lh = 4;
+    for (const auto& se : f.series)
+      if (!se.label.empty()) lw = std::max(lw, 34 + text_width(se.label)), lh += th + 2;
+    const float corners[4][2] = {
+        {ax0, ay0}, {ax1 - lw - 4, ay0}, {ax0, ay1 - lh - 2}, {ax1 - lw - 4, ay1 - lh - 2}};
+    int best = 0;
+    std::size_t best_hidden = SIZE_MAX;
+    for (int c = 0; c < 4; ++c) {
+      const float x0 = corners[c][0], y0 = corners[c][1];
+      std::size_t hidden = 0;
+      const auto inside = [&](V2 q) {
+        return q.x >= x0 && q.x <= x0 + lw + 4 && q.y >= y0 && q.y <= y0 + lh + 2;
+      };
+      // Along the drawn lines (every 3 px), not only at the data points: a
+      // curve of three points crosses a corner between them.
+      for (const auto& se : f.series) {
+        const std::size_t n = std::min(se.x.size(), se.y.size());
+        for (std::size_t k = 0; k < n; ++k) {
+          if (!std::isfinite(se.x[k]) || !std::isfinite(se.y[k])) continue;
+          const V2 q = l.xf.to_pixel(se.x[k], se.y[k]);
+          hidden += inside(q);
+          if (!se.line || k + 1 >= n || !std::isfinite(se.x[k + 1]) || !std::isfinite(se.y[k + 1]))
+            continue;
+          const V2 r = l.xf.to_pixel(se.x[k + 1], se.y[k + 1]);
+          const int steps = std::min(400, static_cast<int>(std::hypot(r.x - q.x, r.y - q.y) / 3));
+          for (int i = 1; i < steps; ++i) {
+            const float u = static_cast<float>(i) / static_cast<float>(steps);
+            hidden += inside({q.x + u * (r.x - q.x), q.y + u * (r.y - q.y)});
+          }
+        }
+      }
+      if (hidden < best_hidden) best = c, best_hidden = hidden;
+    }
+    const float lx = corners[best][0];
+    float ly = corners[best][1] + 4;
     for (const auto& se : f.series) {
       if (se.label.empty()) continue;
       if (se.dash_px > 0)
-        add_polyline(v, {{ax0 + 8, ly + 0.5f * th}, {ax0 + 26, ly + 0.5f * th}}, false, se.width_px,
+        add_polyline(v, {{lx + 8, ly + 0.5f * th}, {lx + 26, ly + 0.5f * th}}, false, se.width_px,
                      se.color, 0.5f * se.dash_px);
       else
-        add_segment(v, {ax0 + 8, ly + 0.5f * th}, {ax0 + 26, ly + 0.5f * th}, se.width_px, se.color,
+        add_segment(v, {lx + 8, ly + 0.5f * th}, {lx + 26, ly + 0.5f * th}, se.width_px, se.color,
                     false);
-      text(ax0 + 30, ly, se.label);
+      text(lx + 30, ly, se.label);
       ly += th + 2;
     }
+  }
   triangles(v);
-  text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
-  text(ax0 - 6, ay0 - th - 4, f.ylabel, colors::ink, Align::Left);
-  text(0.5f * (ax0 + ax1), ay1 + 8 + th, f.xlabel, colors::ink, Align::Center);
+  const float W = static_cast<float>(t.width());
+  text(0.5f * W, 3, fitted(f.title, W - 4), colors::ink, Align::Center);
+  text(ax0 - 6, ay0 - th - 4, fitted(f.ylabel, W - (ax0 - 6) - 2), colors::ink, Align::Left);
+  text(0.5f * (ax0 + ax1), ay1 + 8 + th, fitted(f.xlabel, W - 4), colors::ink, Align::Center);
   end();
 }
 
