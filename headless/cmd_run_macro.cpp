@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/frame/step_journal.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/run/branch.hpp"
 #include "femxdem/run/checkpoint.hpp"
@@ -134,6 +135,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                  "ve.max_compression_steps before equilibrium\n");
   }
   MacroOutputRecorder recorder(scene.output, out_dir);  // fabric.csv, ve/ (macro_output.hpp)
+  // steps.bin: every committed step as the explorer shows it (frame/step_journal.hpp)
+  frame::RunRecorder steps_rec;
+  frame::StepJournalWriter steps(out_dir, macro.fingerprint());
   // ve_paths.bin, ve_start.bin: any point's VE replayable (docs/replay.md)
   VePathsRecorder paths(scene.output.ve_paths, macro.dem(), out_dir, scene.name,
                         macro.fingerprint());
@@ -142,6 +146,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     recorder.resume(run, material, ckpt_dir.string());
     if (o.branch) paths.set_parent_fingerprint(checkpoint->fingerprint);
     paths.resume(run, ckpt_dir.string());
+    steps_rec.seed_step_zero(
+        steps.resume(ckpt_dir.string(), checkpoint->fingerprint, run.nominal_steps_done));
+    if (!steps.note().empty()) std::fprintf(stderr, "femxdem: warning: %s\n", steps.note().c_str());
     if (!paths.note().empty()) std::fprintf(stderr, "femxdem: warning: %s\n", paths.note().c_str());
     frames.resume(run);
   } else if (o.checkpoint_every > 0) {
@@ -174,6 +181,18 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     }
     NewtonLog newton_log(o.newton_log, checkpoint.has_value());
     newton_log.attach(run);
+    steps_rec.attach(run);  // after the log: it calls the log's observer too
+    frame::RunSnapshot snap;
+    const auto record_step = [&](const fem::BiaxialRun& r, bool first) {
+      steps_rec.record(r, material);
+      steps_rec.fill(r, snap);
+      snap.scene = scene.name;
+      if (first)
+        steps.start(snap, steps_rec);
+      else
+        steps.append(snap);
+    };
+    record_step(run, true);
     frames.after_step(run, material);  // step 0 (or the resumed step)
     if (!checkpoint) recorder.after_step(run, material);
     const std::string checkpoint_path = (out / "checkpoint.bin").string();
@@ -202,6 +221,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       frames.after_step(r, material);
       recorder.after_step(r, material);
       paths.after_step(r);  // before the step's checkpoint: a resume finds its record
+      record_step(r, false);
       if (!checkpoint_due(r)) maybe_stop(r);
     };
     fem::BiaxialRunOptions run_options;

@@ -26,7 +26,7 @@ struct OwnedNames {
 const OwnedNames kOwned[] = {
     {"",
      R"((macro|gauss|fabric)\.csv|ve\.csv|scene\.json|checkpoint\.bin|(mesh|gauss_points)\.pvd|)"
-     R"(ve_(paths|start)\.bin)"},
+     R"(ve_(paths|start)\.bin|steps\.bin|branch\.json)"},
     {"vtk", R"((mesh|gauss)_[0-9]+\.vtu)"},
     {"ve", R"(index\.csv|ve_eps[0-9.]+_e[0-9]+_gp[0-9]\.txt)"},
     {"snapshots", R"(ve_eps[0-9.]+\.txt)"},

@@ -12,7 +12,11 @@ same_outputs() {
   local ref=$1 got=$2 name=$3 bad=0 f
   while IFS= read -r f; do
     if [ ! -f "$got/$f" ]; then echo "  $name: $f missing"; bad=1; continue; fi
-    if [ "$f" = macro.csv ]; then
+    # steps.bin holds each step's measured wall time too: the unit test
+    # "step journal: a resumed run's journal is the uninterrupted run's" compares the rest.
+    if [ "$f" = steps.bin ]; then
+      [ -s "$got/$f" ] || { echo "  $name: $f empty"; bad=1; }
+    elif [ "$f" = macro.csv ]; then
       cmp -s <(cut -d, -f1-8,10- "$ref/$f") <(cut -d, -f1-8,10- "$got/$f") || { echo "  $name: $f differs"; bad=1; }
     else
       cmp -s "$ref/$f" "$got/$f" || { echo "  $name: $f differs"; bad=1; }

@@ -38,13 +38,13 @@ else
   fail "file-size limit: exit $code: $(head -c 300 "$work/limited.err")"
 fi
 
-# A macro run whose gauss.csv (~33 KB) exceeds a 24 KB limit at its end: the
+# A macro run whose gauss.csv (~33 KB) or steps.bin (~41 KB) exceeds a 24 KB limit: the
 # run fails (3), and what it wrote is in failed/, not left as a result.
 (ulimit -f 24; "$bin" run femxdem-tiny --out "$work/macro" >"$work/macro.out" 2>"$work/macro.err")
 code=$?
 top=$(ls -A "$work/macro" 2>/dev/null)
-if [ $code -eq 3 ] && grep -q "run failed: .*gauss.csv" "$work/macro.err" && [ "$top" = failed ] &&
-   grep -q "gauss.csv" "$work/macro/failed/FAILED"; then
+if [ $code -eq 3 ] && grep -Eq "run failed: .*(gauss\.csv|steps\.bin)" "$work/macro.err" && [ "$top" = failed ] &&
+   grep -Eq "gauss\.csv|steps\.bin" "$work/macro/failed/FAILED"; then
   ok "macro run over a file-size limit: exit 3, only failed/ left"
 else
   fail "macro run over a file-size limit: exit $code, folder: $top: $(tail -c 300 "$work/macro.err")"

@@ -106,7 +106,11 @@ snap='macro.output.ve_snapshots={"gauss":"band","eps11":[0.0005,0.0015]}'
 if "$bin" run femxdem-tiny --set "$snap" --resume "$work/a/checkpoint.bin" --out "$work/b" >"$work/b.log" 2>&1; then
   bad=""
   for f in $(files "$work/ref"); do
-    if [ "$f" = macro.csv ]; then
+    # steps.bin holds each step's measured wall time too: the unit test
+    # "step journal: a resumed run's journal is the uninterrupted run's" compares the rest.
+    if [ "$f" = steps.bin ]; then
+      [ -s "$work/b/$f" ] || bad="$bad $f"
+    elif [ "$f" = macro.csv ]; then
       cmp -s <(cut -d, -f1-8,10- "$work/ref/$f") <(cut -d, -f1-8,10- "$work/b/$f") || bad="$bad $f"
     else
       cmp -s "$work/ref/$f" "$work/b/$f" || bad="$bad $f"

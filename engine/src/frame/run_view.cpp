@@ -168,7 +168,7 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
   rec->step = run.fem.step;
   rec->eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   rec->values = point_values(last_, scalar_names_);
-  if (history_.empty()) {  // step 0: references for broken fractions and broken-bond marks
+  if (bonds0_.empty()) {  // step 0: references for broken fractions and broken-bond marks
     bonds0_.assign(np, kNaN);
     for (std::size_t p = 0; p < np; ++p)
       bonds0_[p] = rec->at(static_cast<std::int32_t>(p), kColStrongBonds) +
@@ -200,7 +200,7 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
   if (ves && ve_calls_ >= 0) rec->solver.ve_calls = calls - ve_calls_;
   ve_calls_ = calls;
   if (const dem::VeSource* dem = material.ve_source()) {
-    if (history_.empty()) {  // scalars of every point: any point clicked later needs them
+    if (ve_step0_.empty()) {  // scalars of every point: any point clicked later needs them
       ve_step0_.resize(np);
       auto roses = std::make_shared<std::vector<ContactRose>>(np);
       for (std::size_t p = 0; p < np; ++p) {
@@ -222,6 +222,12 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
   ve_history_.push_back(nullptr);
   ve_history_size_.push_back(0);
   keep_ve_history();
+}
+
+void RunRecorder::seed_step_zero(StepZero z) {
+  bonds0_ = std::move(z.bonds);
+  ve_step0_ = std::move(z.ve_step);
+  normals0_ = std::move(z.normals);
 }
 
 void RunRecorder::attach(fem::BiaxialRun& run) {
@@ -318,26 +324,7 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.arrows = biaxial_arrows(out.nodes, 5);
 
   // Global response from the run's history (sub-steps included).
-  out.global = {"global response", "e11 [%]", "", {}};
-  PlotSeries q{"q/s3", {30, 80, 200, 255}, {}, {}, -1},
-      ev{"ev [%]", {200, 120, 0, 255}, {}, {}, -1};
-  for (const auto& r : run.history) {
-    q.x.push_back(100 * r.eps11);
-    q.y.push_back(r.q_over_sigma3);
-    ev.x.push_back(100 * r.eps11);
-    ev.y.push_back(100 * r.eps_v);
-  }
-  q.current = ev.current = static_cast<int>(run.history.size()) - 1;
-  // Steps accepted without converging (newton.accept_unconverged, opt-in):
-  // never a silent part of the curve.
-  PlotSeries flagged{"unconverged", colors::unconverged, {}, {}, -1, false, 7};
-  for (const auto& r : run.history)
-    if (!r.converged) {
-      flagged.x.push_back(100 * r.eps11);
-      flagged.y.push_back(r.q_over_sigma3);
-    }
-  out.global.series = {std::move(q), std::move(ev)};
-  if (!flagged.x.empty()) out.global.series.push_back(std::move(flagged));
+  out.global = global_response(run.history);
 
   out.ve = ve_;
   out.ve_start_step = ve_step0_;
@@ -345,6 +332,30 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.history = history_;
   out.ve_history = ve_history_;
   out.shown = -1;
+}
+
+PlotData global_response(const std::vector<fem::MacroRecord>& rows) {
+  PlotData g{"global response", "e11 [%]", "", {}};
+  PlotSeries q{"q/s3", {30, 80, 200, 255}, {}, {}, -1},
+      ev{"ev [%]", {200, 120, 0, 255}, {}, {}, -1};
+  for (const auto& r : rows) {
+    q.x.push_back(100 * r.eps11);
+    q.y.push_back(r.q_over_sigma3);
+    ev.x.push_back(100 * r.eps11);
+    ev.y.push_back(100 * r.eps_v);
+  }
+  q.current = ev.current = static_cast<int>(rows.size()) - 1;
+  // Steps accepted without converging (newton.accept_unconverged, opt-in):
+  // never a silent part of the curve.
+  PlotSeries flagged{"unconverged", colors::unconverged, {}, {}, -1, false, 7};
+  for (const auto& r : rows)
+    if (!r.converged) {
+      flagged.x.push_back(100 * r.eps11);
+      flagged.y.push_back(r.q_over_sigma3);
+    }
+  g.series = {std::move(q), std::move(ev)};
+  if (!flagged.x.empty()) g.series.push_back(std::move(flagged));
+  return g;
 }
 
 RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {

@@ -157,6 +157,19 @@ class RunRecorder {
   // StepSolver (installs BiaxialRun::on_attempt, calling any observer that
   // was there first). The recorder must outlive the run's stepping and not move.
   void attach(fem::BiaxialRun& run);
+  // What the recorder takes from step 0 as reference for later steps: each
+  // point's intact bonds (broken fractions), DEM step (broken-bond marks)
+  // and contact-normal rose (the polar plot's "initial"). A recorder of a
+  // run resumed from a checkpoint is seeded with those of the run's own step
+  // 0 (from its steps.bin) before its first record(), so that its fields are
+  // those of the uninterrupted run; unseeded, they are its first step's.
+  struct StepZero {
+    std::vector<double> bonds;
+    std::vector<std::int64_t> ve_step;
+    std::shared_ptr<const std::vector<ContactRose>> normals;
+  };
+  StepZero step_zero() const { return {bonds0_, ve_step0_, normals0_}; }
+  void seed_step_zero(StepZero z);
   // Watches these points from the next record() on (e.g. before the first).
   // Points out of the mesh are an InputError at that record().
   void watch(const std::vector<std::int32_t>& gps);
@@ -198,6 +211,11 @@ class RunRecorder {
   std::vector<std::string> scalar_names_;
   int recorded_step_ = -1;
 };
+
+// The global response plot of a run's history rows (sub-steps included):
+// q/σ3 and εv [%] against ε11 [%], the last row current, rows accepted
+// unconverged marked (series "unconverged").
+PlotData global_response(const std::vector<fem::MacroRecord>& rows);
 
 // The snapshot as it was at history entry k (0 = step 0), for the timeline:
 // the mesh, fields and watched VEs of that step, the plots with that step

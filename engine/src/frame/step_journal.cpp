@@ -1,0 +1,278 @@
+#include "femxdem/frame/step_journal.hpp"
+
+#include <filesystem>
+
+#include "femxdem/error.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
+#include "femxdem/io/record_journal.hpp"
+
+namespace femxdem::frame {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr std::uint32_t kLayout = 1;
+
+std::string path_in(const std::string& dir) {
+  return (fs::path(dir) / kStepsFile).string();
+}
+
+void write_vec2s(CheckpointWriter& w, const std::vector<Vec2>& v) {
+  w.matrices(v);
+}
+void write_strings(CheckpointWriter& w, const std::vector<std::string>& v) {
+  w.u64(v.size());
+  for (const auto& s : v) w.str(s);
+}
+std::vector<std::string> read_strings(CheckpointReader& r) {
+  std::vector<std::string> v(r.u64());
+  for (auto& s : v) s = r.str();
+  return v;
+}
+void write_doubles(CheckpointWriter& w, const std::vector<double>& v) {
+  w.pod_vector(v);
+}
+std::vector<double> read_doubles(CheckpointReader& r) {
+  std::vector<double> v;
+  r.pod_vector(v);
+  return v;
+}
+
+std::string header_record(const RunSnapshot& s, const RunRecorder::StepZero& z) {
+  CheckpointWriter w;
+  w.section("STPH");
+  w.u32(kLayout);
+  w.str(s.scene);
+  w.u64(s.elements.size());
+  for (const auto& e : s.elements)
+    for (std::int32_t n : e) w.i32(n);
+  write_strings(w, s.field_keys);
+  w.f64(s.sigma3);
+  w.f64(s.tol_force);
+  w.f64(s.tol_disp);
+  w.i64(s.steps_total);
+  w.boolean(s.has_ves());
+  write_doubles(w, z.bonds);
+  w.pod_vector(z.ve_step);
+  std::vector<double> roses;
+  if (z.normals)
+    for (const ContactRose& r : *z.normals) roses.insert(roses.end(), r.begin(), r.end());
+  write_doubles(w, roses);
+  return w.bytes();
+}
+
+struct Header {
+  RunRecorder::StepZero zero;
+  bool has_ves = false;
+};
+
+// Reads record 0 into s (what a snapshot holds of it) and returns the rest.
+Header read_header(const std::string& bytes, const std::string& path, RunSnapshot& s) {
+  CheckpointReader r(bytes.data(), bytes.size(), path);
+  r.section("STPH");
+  if (r.u32() != kLayout) r.fail("another layout of steps.bin");
+  s.scene = r.str();
+  s.elements.resize(r.u64());
+  for (auto& e : s.elements)
+    for (std::int32_t& n : e) n = r.i32();
+  s.field_keys = read_strings(r);
+  s.sigma3 = r.f64();
+  s.tol_force = r.f64();
+  s.tol_disp = r.f64();
+  s.steps_total = r.i64();
+  Header h;
+  h.has_ves = r.boolean();
+  h.zero.bonds = read_doubles(r);
+  r.pod_vector(h.zero.ve_step);
+  const std::vector<double> roses = read_doubles(r);
+  if (h.has_ves) {
+    auto rs = std::make_shared<std::vector<ContactRose>>(roses.size() / 36);
+    for (std::size_t p = 0; p < rs->size(); ++p)
+      std::copy(roses.begin() + static_cast<long>(36 * p),
+                roses.begin() + static_cast<long>(36 * p + 36), (*rs)[p].begin());
+    h.zero.normals = std::move(rs);
+  }
+  return h;
+}
+
+// The step's record: its StepRecord and the history rows since `rows`.
+std::string step_record(const RunSnapshot& s, std::size_t rows) {
+  const StepRecord& r = *s.history.back();
+  CheckpointWriter w;
+  w.section("STEP");
+  w.i32(r.step);
+  w.f64(r.eps11);
+  write_doubles(w, r.values);
+  write_vec2s(w, r.nodes);
+  write_vec2s(w, r.gauss_points);
+  w.u64(r.fields.size());
+  for (const MacroField& f : r.fields) {
+    w.str(f.name);
+    w.u8(static_cast<std::uint8_t>(f.location));
+    w.u8(static_cast<std::uint8_t>(f.map));
+    write_doubles(w, f.values);
+  }
+  w.u64(r.history_rows);
+  const StepSolver& v = r.solver;
+  w.i32(v.substeps);
+  w.i32(v.iterations);
+  w.i32(v.cuts);
+  w.boolean(v.converged);
+  w.str(v.op);
+  w.f64(v.wall_s);
+  w.i64(v.ve_calls);
+  w.u64(v.attempts.size());
+  for (const SolverAttempt& a : v.attempts) {
+    w.f64(a.fraction);
+    w.str(a.outcome);
+    write_doubles(w, a.force_ratio);
+    write_doubles(w, a.disp_ratio);
+    write_strings(w, a.op);
+  }
+  // The global curve's rows this step added: x, q/σ3, εv (as plotted) and converged.
+  const PlotSeries& q = s.global.series.at(0);
+  const PlotSeries& ev = s.global.series.at(1);
+  const std::size_t n = q.x.size();
+  // A row was accepted unconverged if the "unconverged" series marks it.
+  const PlotSeries* flagged = s.global.series.size() > 2 ? &s.global.series[2] : nullptr;
+  const auto converged = [&](std::size_t k) {
+    if (!flagged) return true;
+    for (std::size_t i = 0; i < flagged->x.size(); ++i)
+      if (flagged->x[i] == q.x[k] && flagged->y[i] == q.y[k]) return false;
+    return true;
+  };
+  w.u64(n - std::min(rows, n));
+  for (std::size_t k = rows; k < n; ++k) {
+    w.f64(q.x[k]);
+    w.f64(q.y[k]);
+    w.f64(ev.y[k]);
+    w.boolean(converged(k));
+  }
+  return w.bytes();
+}
+
+}  // namespace
+
+StepJournalWriter::StepJournalWriter(std::string dir, std::uint64_t fingerprint)
+    : dir_(std::move(dir)), fingerprint_(fingerprint) {}
+
+StepJournalWriter::~StepJournalWriter() = default;
+
+RunRecorder::StepZero StepJournalWriter::resume(const std::string& from_dir,
+                                                std::uint64_t from_fingerprint, int steps) {
+  resumed_ = true;
+  const std::string path = path_in(from_dir);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    note_ = path + " is missing (a run of an earlier femxdem): this run writes no steps.bin, " +
+            "femxdem-explorer --open cannot show it";
+    off_ = true;
+    return {};
+  }
+  JournalContents j = read_journal(path, kStepsKind);
+  if (j.fingerprint != from_fingerprint)
+    throw InputError("--resume: " + path + " is a steps journal of another scene");
+  const auto keep = static_cast<std::size_t>(steps) + 2;  // the header, steps 0 … steps
+  if (j.records.size() < keep)
+    throw InputError("--resume: " + path + " holds " + std::to_string(j.records.size()) +
+                     " records, the checkpoint needs " + std::to_string(keep));
+  j.records.resize(keep);
+  kept_ = std::move(j.records);
+  RunSnapshot unused;
+  return read_header(kept_[0], path, unused).zero;
+}
+
+void StepJournalWriter::start(const RunSnapshot& s, const RunRecorder& recorder) {
+  if (off_) return;
+  journal_ = std::make_unique<JournalWriter>(path_in(dir_), kStepsKind, fingerprint_);
+  if (!resumed_) {
+    journal_->append(header_record(s, recorder.step_zero()));
+    journal_->append(step_record(s, 0));
+  } else {
+    for (const std::string& rec : kept_) journal_->append(rec);
+    kept_.clear();
+  }
+  rows_ = s.global.series.empty() ? 0 : s.global.series[0].x.size();
+}
+
+void StepJournalWriter::append(const RunSnapshot& s) {
+  if (!journal_) return;
+  journal_->append(step_record(s, rows_));
+  rows_ = s.global.series[0].x.size();
+}
+
+RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint) {
+  const std::string path = path_in(dir);
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(path + " is missing: the folder holds no run written by femxdem run " +
+                     "(or one of an earlier femxdem, which did not write it)");
+  const JournalContents j = read_journal(path, kStepsKind);
+  if (fingerprint && j.fingerprint != fingerprint)
+    throw InputError(path + ": a steps journal of another scene");
+  if (j.records.size() < 2) throw InputError(path + ": holds no committed step yet");
+  RunSnapshot s;
+  const Header h = read_header(j.records[0], path, s);
+  s.ve_start_step = h.zero.ve_step;
+  s.normals_initial = h.zero.normals;
+  std::vector<fem::MacroRecord> rows;
+  for (std::size_t k = 1; k < j.records.size(); ++k) {
+    CheckpointReader r(j.records[k].data(), j.records[k].size(), path);
+    r.section("STEP");
+    auto rec = std::make_shared<StepRecord>();
+    rec->step = r.i32();
+    rec->eps11 = r.f64();
+    rec->values = read_doubles(r);
+    r.matrices(rec->nodes);
+    r.matrices(rec->gauss_points);
+    rec->fields.resize(r.u64());
+    for (MacroField& f : rec->fields) {
+      f.name = r.str();
+      f.location = static_cast<FieldLocation>(r.u8());
+      f.map = static_cast<ColorMap>(r.u8());
+      f.values = read_doubles(r);
+    }
+    rec->history_rows = r.u64();
+    StepSolver& v = rec->solver;
+    v.substeps = r.i32();
+    v.iterations = r.i32();
+    v.cuts = r.i32();
+    v.converged = r.boolean();
+    v.op = r.str();
+    v.wall_s = r.f64();
+    v.ve_calls = r.i64();
+    v.attempts.resize(r.u64());
+    for (SolverAttempt& a : v.attempts) {
+      a.fraction = r.f64();
+      a.outcome = r.str();
+      a.force_ratio = read_doubles(r);
+      a.disp_ratio = read_doubles(r);
+      a.op = read_strings(r);
+    }
+    const std::uint64_t n = r.u64();
+    for (std::uint64_t i = 0; i < n; ++i) {
+      fem::MacroRecord m;
+      m.eps11 = r.f64() / 100;
+      m.q_over_sigma3 = r.f64();
+      m.eps_v = r.f64() / 100;
+      m.converged = r.boolean();
+      rows.push_back(m);
+    }
+    if (rec->fields.size() != s.field_keys.size()) r.fail("a step with another field list");
+    s.history.push_back(std::move(rec));
+  }
+  const StepRecord& last = *s.history.back();
+  s.step = last.step;
+  s.eps11 = last.eps11;
+  s.nodes = last.nodes;
+  s.gauss_points = last.gauss_points;
+  s.fields = last.fields;
+  s.arrows = biaxial_arrows(s.nodes, 5);
+  s.global = global_response(rows);
+  // One record per nominal step (a cut step's sub-steps are in one record).
+  s.finished = static_cast<std::int64_t>(s.history.size()) - 1 >= s.steps_total;
+  s.ve_history.assign(s.history.size(), nullptr);
+  if (h.has_ves) s.ve = std::make_shared<const VeSet>(s.gauss_points.size());
+  return s;
+}
+
+}  // namespace femxdem::frame
