@@ -28,6 +28,7 @@
 #include "femxdem/scene/registry.hpp"
 #include "macro_source.hpp"
 #include "panels.hpp"
+#include "run_dir_source.hpp"
 #include "sim_thread.hpp"
 
 namespace {
@@ -36,6 +37,7 @@ using namespace femxdem;
 
 struct Options {
   std::string scene = default_scene(FrontEnd::Explorer);
+  std::string open;  // a run folder to explore instead (--open DIR)
   std::string event_log;
   int width = 1280, height = 800;
   double quit_after = 0;  // seconds, 0 = never (tests)
@@ -53,11 +55,13 @@ extern "C" void on_signal(int) {
 
 void usage() {
   std::printf(
-      "usage: femxdem-explorer [--scene FILE|NAME] [--size WxH] [--select E:G] [--play]\n"
+      "usage: femxdem-explorer [--scene FILE|NAME | --open RUN_DIR] [--size WxH] [--select E:G]\n"
+      "                        [--play]\n"
       "                        [--event-log FILE] [--quit-after SECONDS] [--screenshot FILE]\n"
       "                        [--screenshot-after-steps N --macro-screenshot FILE]\n"
       "                        [--print-default-scene]\n"
-      "Live explorer of a FEM×DEM biaxial run (default scene: %s).\n"
+      "Live explorer of a FEM×DEM biaxial run (default scene: %s), or (--open) of a run\n"
+      "folder written by femxdem run, without recomputing it.\n"
       "Without a display use the headless mode:\n"
       "  femxdem run SCENE --frames 0.3,1.15,6.0 --out DIR\n",
       default_scene(FrontEnd::Explorer));
@@ -81,6 +85,8 @@ bool parse(int argc, char** argv, Options& o) {
       return false;
     } else if (a == "--scene") {
       o.scene = v;
+    } else if (a == "--open") {
+      o.open = v;
     } else if (a == "--event-log") {
       o.event_log = v;
     } else if (a == "--size") {
@@ -154,8 +160,19 @@ int main(int argc, char** argv) {
   }
   // The scene is read (and checked) before any window: a bad --scene is a
   // plain error message, with or without a display.
-  std::unique_ptr<explorer::MacroSource> source =
-      explorer::open_for_shell(opt.scene, opt.select, "--select");
+  std::unique_ptr<explorer::SimulationSource> source;
+  if (!opt.open.empty()) {
+    try {
+      auto dir = std::make_unique<explorer::RunDirSource>(opt.open);
+      if (opt.select >= 0) dir->select(opt.select);  // checked against the mesh at start()
+      source = std::move(dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
+      return 2;
+    }
+  } else {
+    source = explorer::open_for_shell(opt.scene, opt.select, "--select");
+  }
   if (!source) return 2;
   explorer::EventLog log(opt.event_log);
   std::signal(SIGTERM, on_signal);

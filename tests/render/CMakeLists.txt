@@ -42,6 +42,12 @@ if(TARGET femxdem-explorer)
               ${CMAKE_CURRENT_BINARY_DIR}/gui_timeline)
     set_tests_properties(render.gui_timeline PROPERTIES
       ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 90 LABELS gl)
+    # --open DIR: a run folder explored without recomputing, its VEs replayed.
+    add_test(NAME render.gui_open
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_open.sh $<TARGET_FILE:femxdem-explorer>
+              $<TARGET_FILE:femxdem> ${CMAKE_CURRENT_BINARY_DIR}/gui_open)
+    set_tests_properties(render.gui_open PROPERTIES
+      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 120 LABELS gl)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
     add_test(NAME render.gui_pixels
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_pixels.sh $<TARGET_FILE:femxdem-explorer>

@@ -1,0 +1,55 @@
+#pragma once
+// The explorer on a run folder written by `femxdem run` (finished, stopped,
+// failed or still being written): `femxdem-explorer --open DIR`. Nothing is
+// recomputed: every committed step comes from DIR/steps.bin
+// (frame/step_journal.hpp) — the timeline, fields, plots and the solver's
+// view of each step — and the VE of a clicked point is rebuilt by replaying
+// that point alone from DIR/ve_paths.bin (run/ve_replay.hpp), at every step
+// at once, so the timeline then shows it at any step.
+//
+// Step / Play read the folder again and show the steps a running run has
+// added since (false, "nothing new", when there are none); Reset re-reads it
+// from the start. The run's scene is DIR/scene.json.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "femxdem/run/ve_replay.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "sim_source.hpp"
+
+namespace femxdem::explorer {
+
+class RunDirSource final : public SimulationSource {
+ public:
+  // Reads DIR/scene.json and checks DIR/steps.bin is there (InputError
+  // naming the file otherwise); the journal itself is read by start().
+  explicit RunDirSource(std::string dir);
+  std::string name() const override { return name_; }
+  void start() override { reset(); }
+  void reset() override;
+  bool step() override;
+  void select(std::int32_t gp) override;
+  void snapshot(SimSnapshot& out) const override;
+  void request_stop() override { stop_.store(true); }
+
+  int gauss_count() const { return static_cast<int>(live_.gauss_points.size()); }
+
+ private:
+  // The VEs of `gp` at every recorded step, by replay (once per point).
+  void replay(std::int32_t gp);
+  void publish_ves();
+  std::string dir_, name_;
+  LoadedScene loaded_;
+  MacroScene scene_;
+  std::uint64_t fingerprint_ = 0;
+  std::unique_ptr<VeReplay> replay_;  // null: no ve_paths.bin (message_ says why)
+  SimSnapshot live_;                  // as read from steps.bin
+  // Replayed VEs: point → (committed step → VE).
+  std::map<std::int32_t, std::map<int, std::shared_ptr<const dem::VeState>>> ves_;
+  std::int32_t selected_ = -1;
+  std::string message_;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace femxdem::explorer

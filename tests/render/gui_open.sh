@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# `femxdem-explorer --open DIR` on a run folder: femxdem-tiny run headless by
+# `femxdem run`, opened with element 3, gp 2 selected. Nothing is recomputed,
+# yet the timeline must show the same steps, and the VE panel the same VE at
+# each step (its DEM step and contact count), as the live explorer running
+# the same scene: the opened run's VEs are replayed from ve_paths.bin.
+#   gui_open.sh EXPLORER FEMXDEM WORKDIR
+set -euo pipefail
+if [ "${1:-}" != "--inner" ]; then
+  exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
+fi
+shift
+exe=$1
+femxdem=$2
+work=$3
+rm -rf "$work"
+mkdir -p "$work"
+export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
+"$femxdem" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
+[ -s "$work/run/steps.bin" ] || { echo "no steps.bin"; exit 1; }
+
+# key NAME: held for a while (ImGui 1.86 polls the key state once a frame).
+key() {
+  xdotool keydown "$1"
+  sleep 0.5
+  xdotool keyup "$1"
+  sleep 0.3
+}
+wait_for() {  # LOG PATTERN TENTHS
+  for _ in $(seq "$3"); do
+    grep -q "$2" "$1" 2>/dev/null && return 0
+    kill -0 "$pid" 2>/dev/null || { echo "explorer exited early"; cat "$1"; return 1; }
+    sleep 0.1
+  done
+  echo "timed out waiting for '$2'"; cat "$1"; return 1
+}
+# explore LOG ARGS...: Home then End; the VE panel lines of steps 0 and 3.
+explore() {
+  local log=$1
+  shift
+  "$exe" --size 900x600 --select 3:2 --event-log "$log" --quit-after 40 "$@" &
+  pid=$!
+  wait_for "$log" '^ve panel step 3 point 9 ' 250
+  xdotool windowfocus --sync "$(xdotool search --sync --name '^femxdem-explorer$' | head -1)" 2>/dev/null || true
+  key Home
+  wait_for "$log" '^ve panel step 0 point 9 ' 40
+  kill -TERM $pid
+  wait $pid || true
+}
+explore "$work/live.log" --scene femxdem-tiny --play
+explore "$work/open.log" --open "$work/run"
+grep -q '^ready scene=femxdem-tiny gauss=32$' "$work/open.log" || { echo "open: no ready line"; cat "$work/open.log"; exit 1; }
+for s in 0 3; do
+  a=$(grep "^ve panel step $s point 9 " "$work/live.log" | head -1)
+  b=$(grep "^ve panel step $s point 9 " "$work/open.log" | head -1)
+  echo "live:   $a"
+  echo "opened: $b"
+  [ -n "$a" ] && [ "$a" = "$b" ] || { echo "step $s: the opened run's VE differs from the live one"; exit 1; }
+done
+# The solver's line of the last step is the live one's but for the wall time.
+sa=$(grep '^solver step 3:' "$work/live.log" | head -1 | sed 's/[0-9.]* s,.*//')
+sb=$(grep '^solver step 3:' "$work/open.log" | head -1 | sed 's/[0-9.]* s,.*//')
+[ -n "$sa" ] && [ "$sa" = "$sb" ] || { echo "solver lines differ: '$sa' / '$sb'"; exit 1; }
+echo "opened run shows the live run's steps and VEs"
