@@ -6,34 +6,17 @@
 # the same scene: the opened run's VEs are replayed from ve_paths.bin.
 #   gui_open.sh EXPLORER FEMXDEM WORKDIR
 set -euo pipefail
-if [ "${1:-}" != "--inner" ]; then
-  exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
-fi
+[ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 shift
+. "$(dirname "$0")/lib/gui_harness.sh"
 exe=$1
 femxdem=$2
 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
 "$femxdem" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
 [ -s "$work/run/steps.bin" ] || { echo "no steps.bin"; exit 1; }
 
-# key NAME: held for a while (ImGui 1.86 polls the key state once a frame).
-key() {
-  xdotool keydown "$1"
-  sleep 0.5
-  xdotool keyup "$1"
-  sleep 0.3
-}
-wait_for() {  # LOG PATTERN TENTHS
-  for _ in $(seq "$3"); do
-    grep -q "$2" "$1" 2>/dev/null && return 0
-    kill -0 "$pid" 2>/dev/null || { echo "explorer exited early"; cat "$1"; return 1; }
-    sleep 0.1
-  done
-  echo "timed out waiting for '$2'"; cat "$1"; return 1
-}
 # explore LOG ARGS...: Home then End; the VE panel lines of steps 0 and 3.
 explore() {
   local log=$1
@@ -41,7 +24,7 @@ explore() {
   "$exe" --size 900x600 --select 3:2 --event-log "$log" --quit-after 40 "$@" &
   pid=$!
   wait_for "$log" '^ve panel step 3 point 9 ' 250
-  xdotool windowfocus --sync "$(xdotool search --sync --name '^femxdem-explorer$' | head -1)" 2>/dev/null || true
+  focus_explorer
   key Home
   wait_for "$log" '^ve panel step 0 point 9 ' 40
   kill -TERM $pid

@@ -358,17 +358,21 @@ PlotData global_response(const std::vector<fem::MacroRecord>& rows) {
   return g;
 }
 
+void show_step_record(RunSnapshot& s, const StepRecord& r) {
+  s.step = r.step;
+  s.eps11 = r.eps11;
+  s.nodes = r.nodes;
+  s.gauss_points = r.gauss_points;
+  s.fields = r.fields;
+  s.arrows = biaxial_arrows(s.nodes, 5);
+}
+
 RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {
   RunSnapshot out = s;
   if (k < 0 || k + 1 >= static_cast<int>(s.history.size())) return out;
   const StepRecord& r = *s.history[static_cast<std::size_t>(k)];
   out.shown = k;
-  out.step = r.step;
-  out.eps11 = r.eps11;
-  out.nodes = r.nodes;
-  out.gauss_points = r.gauss_points;
-  out.fields = r.fields;
-  out.arrows = biaxial_arrows(out.nodes, 5);
+  show_step_record(out, r);
   out.ve = static_cast<std::size_t>(k) < s.ve_history.size()
                ? s.ve_history[static_cast<std::size_t>(k)]
                : nullptr;

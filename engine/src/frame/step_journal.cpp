@@ -260,13 +260,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     if (rec->fields.size() != s.field_keys.size()) r.fail("a step with another field list");
     s.history.push_back(std::move(rec));
   }
-  const StepRecord& last = *s.history.back();
-  s.step = last.step;
-  s.eps11 = last.eps11;
-  s.nodes = last.nodes;
-  s.gauss_points = last.gauss_points;
-  s.fields = last.fields;
-  s.arrows = biaxial_arrows(s.nodes, 5);
+  show_step_record(s, *s.history.back());
   s.global = global_response(rows);
   // One record per nominal step (a cut step's sub-steps are in one record).
   s.finished = static_cast<std::int64_t>(s.history.size()) - 1 >= s.steps_total;

@@ -217,6 +217,10 @@ class RunRecorder {
 // unconverged marked (series "unconverged").
 PlotData global_response(const std::vector<fem::MacroRecord>& rows);
 
+// Sets what the macro view shows of one step (step, ε11, mesh, points,
+// fields, loading arrows) from its record.
+void show_step_record(RunSnapshot& s, const StepRecord& r);
+
 // The snapshot as it was at history entry k (0 = step 0), for the timeline:
 // the mesh, fields and watched VEs of that step, the plots with that step
 // marked (and the curves computed since). What is not per step (scene,
