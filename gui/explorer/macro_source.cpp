@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cstdio>
 
+#include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/run/ve_paths_output.hpp"
+#include "femxdem/run/ve_replay.hpp"
 #include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
 
@@ -50,6 +53,16 @@ void MacroSource::reset() {
   macro_ = std::make_unique<MacroRun>(current_, scene_, start);
   recorder_.attach(macro_->run());  // the Newton attempts, for the solver view
   recorder_.record(macro_->run(), macro_->material());
+  paths_ = VePathsLog();
+  paths_error_.clear();
+  replayed_.clear();
+  replay_ = frame::ReplayProgress();
+  if (DemMaterial* dem = macro_->dem()) {
+    // From step 0 on, drained after each step (drain_paths): any point can be replayed.
+    dem->record_committed_paths(true);
+    paths_ = ve_paths_log(
+        ve_paths_header(*dem, macro_->name(), static_cast<std::size_t>(gauss_count())));
+  }
   last_ms_ = 0;
   last_iterations_ = 0;
   message_.clear();
@@ -74,11 +87,13 @@ bool MacroSource::step() {
   } catch (const SimulationError& e) {
     failed_ = true;
     message_ = std::string("step failed: ") + e.what();
+    drain_paths(run.nominal_steps_done + 1, false);  // as the file keeps them (docs/replay.md)
     return true;  // the state changed (it says so); nothing more to do
   } catch (const RunStopped&) {
     message_ = "stopped";  // closing: the run is left mid-step, never shown again
     return false;
   }
+  drain_paths(run.nominal_steps_done, true);
   recorder_.record(run, macro_->material());
   last_iterations_ = 0;
   for (std::size_t k = rows; k < run.history.size(); ++k)
@@ -86,6 +101,70 @@ bool MacroSource::step() {
   last_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return true;
+}
+
+void MacroSource::drain_paths(int nominal_step, bool always) {
+  DemMaterial* dem = macro_->dem();
+  if (!dem) return;
+  std::vector<std::vector<VePath>> paths = dem->take_committed_paths();
+  if (!paths_error_.empty() || (paths.empty() && !always)) return;
+  try {
+    append_ve_paths_step(paths_, macro_->run(), nominal_step, paths);
+  } catch (const std::exception& e) {
+    // Later records would not continue it: replays stop at the last good step.
+    paths_error_ = std::string("VE paths not kept from step ") + std::to_string(nominal_step) +
+                   " on: " + e.what();
+  }
+}
+
+void MacroSource::replay(std::int32_t gp, int step, const std::function<void()>& progress) {
+  if (!macro_ || !macro_->dem() || gp < 0 || gp >= gauss_count() || step < 0) return;
+  for (const frame::ReplayedVe& r : replayed_)
+    if (r.gp == gp && r.step == step) return;  // in the snapshots already
+  replay_ = frame::ReplayProgress();
+  replay_.gp = gp;
+  replay_.step = step;
+  // The committed (sub-)step macro.csv numbers the end of nominal step `step` with.
+  int committed = 0;
+  bool reached = step == 0;
+  for (const VePathsSubstep& s : paths_.substeps) {
+    if (s.nominal > step) break;
+    committed = s.step;
+    reached = reached || s.nominal == step;
+    ++replay_.total;  // so that the first progress says "0/n"
+  }
+  try {
+    if (step > macro_->run().nominal_steps_done)
+      throw InputError("step " + std::to_string(step) + " is not computed yet");
+    if (!reached) {
+      throw InputError(paths_error_.empty() ? "no VE paths kept for step " + std::to_string(step)
+                                            : paths_error_);
+    }
+    const VeReplay replayer(macro_->scene(), paths_, macro_->dem()->prepared());
+    using clock = std::chrono::steady_clock;
+    auto shown = clock::now();
+    if (progress) progress();  // "0/n": the replay has started
+    dem::VeState ve = replayer.replay(
+        gp, committed,
+        [&](int done, int total) {
+          replay_.done = done;
+          replay_.total = total;
+          // A snapshot is a copy of the whole view state: a few a second suffice.
+          if (progress && clock::now() - shown >= std::chrono::milliseconds(100)) {
+            progress();
+            shown = clock::now();
+          }
+        },
+        stop_.get());
+    replayed_.push_back({step, gp, std::make_shared<const dem::VeState>(std::move(ve))});
+    if (replayed_.size() > kReplayedKept) replayed_.erase(replayed_.begin());
+    replay_ = frame::ReplayProgress();
+  } catch (const RunStopped&) {
+    replay_ = frame::ReplayProgress();
+    message_ = "stopped";  // closing
+  } catch (const std::exception& e) {
+    replay_.error = e.what();
+  }
 }
 
 void MacroSource::snapshot(SimSnapshot& out) const {
@@ -100,6 +179,8 @@ void MacroSource::snapshot(SimSnapshot& out) const {
   out.selected_gp = selected_;
   out.step_ms = last_ms_;
   out.iterations = last_iterations_;
+  out.replayed = replayed_;
+  out.replay = replay_;
 }
 
 std::unique_ptr<MacroSource> open_for_shell(const std::string& scene, int select,

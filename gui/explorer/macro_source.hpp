@@ -5,8 +5,13 @@
 // the Gauss-point fields, the per-point history recorded at each step and
 // the committed VEs (shared, immutable) of the points selected so far: only
 // those are watched (frame::RunRecorder), so a step copies a few VEs, not
-// all of them; a point clicked again shows at once.
+// all of them; a point clicked again shows at once. Every committed VE path
+// of every point is kept in memory (run/ve_paths_output.hpp: a few KB per
+// load step for femxdem-tiny, tens of KB for cgm2's 200 points), so the VE
+// of a point at a past step it was not watched at is rebuilt on request,
+// bit for bit, by replaying that point alone (run/ve_replay.hpp).
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +19,7 @@
 
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/run/macro_run.hpp"
+#include "femxdem/run/ve_paths.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "sim_source.hpp"
@@ -37,6 +43,13 @@ class MacroSource final : public SimulationSource {
   // before start() are watched from step 0; an earlier selection stays watched.
   void select(std::int32_t gp) override;
   void snapshot(SimSnapshot& out) const override;
+  // Replays gp to committed nominal step `step` (≤ the run's) from the
+  // paths kept in memory, unless that VE is already in the snapshots; the
+  // last kReplayedKept replayed VEs stay there. A stop request (the window
+  // closing) ends it between two VE calls. A replay that cannot be done
+  // says why in RunSnapshot::replay.error; the run itself is not affected.
+  void replay(std::int32_t gp, int step, const std::function<void()>& progress) override;
+  static constexpr std::size_t kReplayedKept = 32;
 
   // Thread-safe: the step in progress gives up at its next VE call (the
   // window closes within a VE call, not a load step).
@@ -48,6 +61,10 @@ class MacroSource final : public SimulationSource {
   int gauss_count() const { return 4 * scene_.config.nx * scene_.config.ny; }
 
  private:
+  // The paths the material committed since the last call, as nominal step
+  // n's record: after every step (`always`), after a failed one only if it
+  // committed sub-steps, as VePathsRecorder writes the file.
+  void drain_paths(int nominal_step, bool always);
   LoadedScene loaded_;   // the scene as loaded, before any preset of the selector
   std::string preset_;   // the selector's preset, "" = none
   LoadedScene current_;  // loaded_ with the preset of the current run
@@ -59,6 +76,10 @@ class MacroSource final : public SimulationSource {
   frame::RunRecorder recorder_;
   std::int32_t selected_ = -1;
   std::vector<std::int32_t> watched_;  // every point selected so far, watched again after a reset
+  VePathsLog paths_;                   // every committed path of this run (reset() starts it again)
+  std::string paths_error_;            // why paths_ stopped growing (a record refused), if it did
+  std::vector<frame::ReplayedVe> replayed_;  // oldest first
+  frame::ReplayProgress replay_;             // the replay running, or the last one's error
   double last_ms_ = 0;
   int last_iterations_ = 0;
   std::string message_;

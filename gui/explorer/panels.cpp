@@ -192,7 +192,8 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
 
 // The selected point's committed VE from the snapshot. Only watched points
 // (those selected so far) have one: a point clicked while a step runs is
-// watched when the step ends, and shown then.
+// watched when the step ends, and shown then. At a past step the VE of a
+// point not watched then is replayed on request (SimulationSource::replay).
 void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, 0));
   ImGui::SetNextWindowSize(ImVec2(w, h));
@@ -218,11 +219,13 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
                  vf_->counts.active);
       ve_logged_ = selected_;
     }
-    if (ve_step_logged_ != snap.ve_of(selected_).step) {  // the timeline moved: another VE
+    // The timeline moved, or another point (a replayed one) is shown: another VE.
+    const std::array<std::int64_t, 3> shown_ve{selected_, snap.step, snap.ve_of(selected_).step};
+    if (ve_step_logged_ != shown_ve) {
       log_.write("ve panel step %lld point %d dem step %lld contacts %d",
                  static_cast<long long>(snap.step), selected_,
                  static_cast<long long>(snap.ve_of(selected_).step), vf_->counts.active);
-      ve_step_logged_ = snap.ve_of(selected_).step;
+      ve_step_logged_ = shown_ve;
     }
   } else if (snap.gauss_points.empty()) {
     ImGui::TextUnformatted("");
@@ -230,11 +233,31 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
     ImGui::TextWrapped("The material of %s has no Volume Element.", snap.scene.c_str());
   } else if (selected_ < 0 || static_cast<std::size_t>(selected_) >= snap.gauss_count()) {
     ImGui::TextUnformatted("Click a Gauss point in the macro view to see its VE.");
-  } else if (snap.shown >= 0) {  // a past step: only VEs watched then (and kept) are there
-    ImGui::TextWrapped(
-        "VE of element %d gp %d at step %lld: not kept (the point was selected later, or the "
-        "timeline's memory budget dropped it). Its VE is shown from the step it was selected on.",
-        selected_ / 4 + 1, selected_ % 4 + 1, static_cast<long long>(snap.step));
+  } else if (snap.shown >= 0) {
+    // A past step that did not keep this point's VE (it was selected later,
+    // or the timeline's memory budget dropped it): the simulation side
+    // replays the point to that step, once per point and step; the
+    // snapshot that carries the VE shows it above.
+    const std::pair<std::int32_t, std::int64_t> want{selected_, snap.step};
+    if (replay_posted_ != want) {
+      Request r{K::Replay, selected_};
+      r.step = static_cast<int>(snap.step);
+      sim_.post(r);
+      replay_posted_ = want;
+      log_.write("replay point %d step %lld", selected_, static_cast<long long>(snap.step));
+    }
+    const int e = selected_ / 4 + 1, g = selected_ % 4 + 1;
+    const auto k = static_cast<long long>(snap.step);
+    const frame::ReplayProgress& rp = snap.replay;
+    if (rp.gp == selected_ && rp.step == snap.step && !rp.error.empty())
+      ImGui::TextWrapped("VE of element %d gp %d at step %lld: cannot replay it: %s", e, g, k,
+                         rp.error.c_str());
+    else if (rp.gp == selected_ && rp.step == snap.step)
+      ImGui::TextWrapped("replaying element %d gp %d to step %lld: %d/%d sub-steps", e, g, k,
+                         rp.done, rp.total);
+    else  // not started yet: the simulation applies it once the step it computes ends
+      ImGui::TextWrapped("replaying element %d gp %d to step %lld: waiting for the simulation", e,
+                         g, k);
   } else {  // clicked mid-step: the simulation thread copies its VE when the step ends
     ImGui::TextWrapped("VE of element %d gp %d: shown after the current step.", selected_ / 4 + 1,
                        selected_ % 4 + 1);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis_overlay.hpp"
@@ -84,7 +85,8 @@ class ExplorerPanels {
   float run_to_ = 3.0f;
   bool shot_ = false, ready_logged_ = false, layout_logged_ = false;
   std::int32_t ve_logged_ = -2;
-  std::int64_t ve_step_logged_ = -1;  // DEM step of the VE last logged
+  std::array<std::int64_t, 3> ve_step_logged_{-1, -1, -1};  // point, step, DEM step last logged
+  std::pair<std::int32_t, std::int64_t> replay_posted_{-1, -1};  // (point, step) last requested
   std::int64_t step_logged_ = -1;
   int frames_since_step_ = 0;  // frames drawn since the shown step changed
   std::string status_;

@@ -69,6 +69,10 @@ void SimDriver::apply(const std::deque<Request>& requests) {
         guarded([&] { src_->set_preset(r.preset); });
         changed_ = true;
         break;
+      case Request::Kind::Replay:
+        guarded([&] { src_->replay(r.gp, r.step, progress_); });
+        changed_ = true;
+        break;
     }
   }
 }

@@ -8,6 +8,7 @@
 // Reset; it never propagates.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -16,11 +17,12 @@
 namespace femxdem::explorer {
 
 struct Request {
-  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset };
+  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset, Replay };
   Kind kind;
-  std::int32_t gp = -1;  // Select
+  std::int32_t gp = -1;  // Select, Replay
   double eps11 = 0;      // RunTo
   std::string preset{};  // Preset: used from the next Reset ("" = the scene's own)
+  int step = -1;         // Replay: gp's VE at this committed nominal step
 };
 
 class SimDriver {
@@ -31,8 +33,9 @@ class SimDriver {
   SimSnapshot placeholder();
   // The source's expensive set-up, once.
   void start();
-  // Requests in order: Select and Reset act at once; Play, Pause, StepOnce
-  // and RunTo decide what step() does.
+  // Requests in order: Select, Reset and Replay act at once (a Replay
+  // takes as long as replaying the point takes, SimulationSource::replay);
+  // Play, Pause, StepOnce and RunTo decide what step() does.
   void apply(const std::deque<Request>& requests);
   // step() has work: playing (and short of a RunTo target), or StepOnce
   // requests pending, and no error since the last Reset.
@@ -40,6 +43,9 @@ class SimDriver {
   // One step of the source if busy(). Stops playing at the end of the run.
   void step();
   bool playing() const { return playing_; }
+  // Called during a Replay whenever its progress changed enough to show
+  // (SimThread publishes a snapshot); none: the replay is shown when done.
+  void on_replay_progress(std::function<void()> f) { progress_ = std::move(f); }
   // Any thread (SimThread's destructor): the source's step in progress gives up.
   void request_stop() { src_->request_stop(); }
   // Something a snapshot shows changed since the last snapshot().
@@ -60,6 +66,7 @@ class SimDriver {
   double last_eps11_ = 0;  // of the last snapshot
   std::string error_;      // of the failed source call; cleared by Reset
   bool changed_ = false;
+  std::function<void()> progress_;
 };
 
 }  // namespace femxdem::explorer

@@ -4,6 +4,7 @@
 // with the headless frames). MacroSource (macro_source.hpp) drives the real
 // coupled FEM×DEM run.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "femxdem/frame/run_view.hpp"
@@ -28,6 +29,14 @@ class SimulationSource {
   // The Gauss point the snapshots report as selected (−1: none).
   virtual void select(std::int32_t gp) = 0;
   virtual void snapshot(SimSnapshot& out) const = 0;
+  // Rebuilds gp's VE at committed nominal step `step`, a past step that did
+  // not keep it, into the snapshots (RunSnapshot::replayed); how far it is
+  // goes into RunSnapshot::replay, and `progress` (if set) is called
+  // whenever that is worth showing, with snapshot() callable from it.
+  // Between steps only. Default: nothing (a source without VEs).
+  virtual void replay(std::int32_t gp, int step, const std::function<void()>& progress) {
+    (void)gp, (void)step, (void)progress;
+  }
   // Any thread: give up the step in progress as soon as possible (the
   // window is closing). The source is not stepped again.
   virtual void request_stop() {}

@@ -6,7 +6,11 @@
 // lasts. A load step is one indivisible call (fem::biaxial_advance), so a
 // frame that steps takes at least one whole load step: the page is frozen
 // for that long (about a second for femxdem-tiny in the browser), and
-// responsive between steps and whenever the run is paused.
+// responsive between steps and whenever the run is paused. A Replay request
+// (a past step's VE of a point not watched then) is one blocking call too:
+// the page shows the VE panel's "replaying ..." line of the frame that
+// posted it, freezes for the replay (about as long as the point's share of
+// the steps replayed) and shows the VE; no sub-step progress in between.
 #include <deque>
 #include <memory>
 
@@ -24,7 +28,7 @@ class SimStepper final : public SimControl {
   // drawn a frame with the "preparing" placeholder); later calls apply the
   // requests, then step until budget_ms has passed (at least one step if
   // there is work). A request that changes the snapshot (Select, Reset,
-  // Preset) is shown first: that call returns without stepping, the next
+  // Preset, Replay) is shown first: that call returns without stepping, the next
   // one steps. Returns true if a new snapshot is ready.
   bool pump(double budget_ms);
 

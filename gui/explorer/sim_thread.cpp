@@ -4,6 +4,9 @@ namespace femxdem::explorer {
 
 SimThread::SimThread(std::unique_ptr<SimulationSource> src) : driver_(std::move(src)) {
   shared_ = driver_.placeholder();  // until the source has started
+  // A replay is one long request: its progress is published as it goes
+  // (from the simulation thread, which is the one calling).
+  driver_.on_replay_progress([this] { publish(); });
   thread_ = std::thread([this] { run(); });
 }
 

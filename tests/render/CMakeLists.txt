@@ -42,6 +42,12 @@ if(TARGET femxdem-explorer)
               ${CMAKE_CURRENT_BINARY_DIR}/gui_timeline)
     set_tests_properties(render.gui_timeline PROPERTIES
       ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 90 LABELS gl)
+    # A point never watched, clicked at a past step: its VE replayed and shown.
+    add_test(NAME render.gui_replay
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_replay.sh $<TARGET_FILE:femxdem-explorer>
+              ${CMAKE_CURRENT_BINARY_DIR}/gui_replay)
+    set_tests_properties(render.gui_replay PROPERTIES
+      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 90 LABELS gl)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
     add_test(NAME render.gui_pixels
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_pixels.sh $<TARGET_FILE:femxdem-explorer>

@@ -9,8 +9,10 @@
 
 #include "analysis_overlay.hpp"
 #include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/dem/state_io.hpp"
 #include "femxdem/frame/analysis_views.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
 #include "macro_source.hpp"
 #include "sim_stepper.hpp"
 #include "sim_thread.hpp"
@@ -59,6 +61,88 @@ void check_requests(SimControl& t, Tick tick) {
   t.post({Request::Kind::Play});
   s = wait_for(t, tick, [&](const SimSnapshot& x) { return x.finished && !t.playing(); });
   CHECK(s.step == 3);
+}
+
+// Every field of a VE (dem::save_ve_state's bytes): equal bytes, equal bits.
+std::string ve_bytes(const dem::VeState& ve) {
+  CheckpointWriter w;
+  dem::save_ve_state(w, ve);
+  return w.bytes();
+}
+
+// The VE of point 20 at step 1 from a run that watched it from step 0.
+const dem::VeState& watched_20_at_1() {
+  static const dem::VeState ve = [] {
+    auto src = MacroSource::from_name("femxdem-tiny");
+    src->select(20);  // before start(): watched from step 0
+    src->start();
+    for (int k = 0; k < 3; ++k) REQUIRE(src->step());
+    SimSnapshot s;
+    src->snapshot(s);
+    const SimSnapshot at1 = frame::snapshot_at_step(s, 1);
+    REQUIRE(at1.step == 1);
+    REQUIRE(at1.has_ve(20));
+    return at1.ve_of(20);
+  }();
+  return ve;
+}
+
+// femxdem-tiny run 3 steps with point 9 watched; then point 20, never
+// watched, is replayed to step 1 through the driver: the snapshot of step 1
+// then has its VE, bit for bit the VE a run watching it kept.
+template <class Tick>
+void check_replay_request(SimControl& t, Tick tick) {
+  wait_for(t, tick, [](const SimSnapshot& x) { return !x.gauss_points.empty(); });
+  t.post({Request::Kind::Select, 9});
+  for (int k = 0; k < 3; ++k) t.post({Request::Kind::StepOnce});
+  SimSnapshot s = wait_for(t, tick, [](const SimSnapshot& x) { return x.step == 3; });
+  CHECK(frame::snapshot_at_step(s, 1).has_ve(9));
+  CHECK_FALSE(frame::snapshot_at_step(s, 1).has_ve(20));  // never watched
+  CHECK(s.replayed.empty());
+  Request r{Request::Kind::Replay, 20};
+  r.step = 1;
+  t.post(r);
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return !x.replayed.empty(); });
+  CHECK(s.replay.gp == -1);  // done, no error
+  CHECK(s.replay.error.empty());
+  REQUIRE(s.replayed.size() == 1);
+  CHECK(s.replayed[0].gp == 20);
+  CHECK(s.replayed[0].step == 1);
+  const SimSnapshot at1 = frame::snapshot_at_step(s, 1);
+  REQUIRE(at1.has_ve(20));
+  CHECK(at1.has_ve(9));                                   // the kept VE is still there
+  CHECK_FALSE(frame::snapshot_at_step(s, 2).has_ve(20));  // step 2 was not replayed
+  CHECK_FALSE(s.has_ve(20));                              // nor the live step
+  const dem::VeState& want = watched_20_at_1();
+  const dem::VeState& got = at1.ve_of(20);
+  CHECK(got.step == want.step);
+  CHECK(got.discs.sx == want.discs.sx);
+  CHECK(got.discs.sy == want.discs.sy);
+  CHECK(got.contacts.i == want.contacts.i);
+  CHECK(got.contacts.ft == want.contacts.ft);
+  CHECK(got.bonds.broken == want.bonds.broken);
+  CHECK(ve_bytes(got) == ve_bytes(want));
+  // Not the step-0 or step-3 VE: the replay stopped at step 1.
+  CHECK(got.step > 0);
+  // Asked again: served from the snapshot, nothing replayed twice.
+  t.post(r);
+  t.post({Request::Kind::Select, 9});  // something to publish after it
+  for (int k = 0; k < 3; ++k) tick();
+  t.latest(s);
+  CHECK(s.replayed.size() == 1);
+  // A step not computed yet says so; the run is unaffected.
+  r.step = 7;
+  t.post(r);
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return !x.replay.error.empty(); });
+  CHECK(s.replay.gp == 20);
+  CHECK(s.replay.step == 7);
+  CHECK_THAT(s.replay.error, Catch::Contains("not computed yet"));
+  CHECK(s.step == 3);
+  CHECK(s.message.empty());
+  // A reset forgets the replayed VEs (another run).
+  t.post({Request::Kind::Reset});
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return x.history.size() == 1; });
+  CHECK(s.replayed.empty());
 }
 
 }  // namespace
@@ -196,4 +280,48 @@ TEST_CASE("explorer: the stepper shows a selection before it computes the next s
   t.latest(s);
   CHECK(s.step == 1);
   CHECK(s.has_ve(7));
+}
+
+TEST_CASE("explorer: the simulation thread replays a point not watched at a past step",
+          "[explorer][slow]") {
+  SimThread t(MacroSource::from_name("femxdem-tiny"));
+  check_replay_request(t, [] { std::this_thread::sleep_for(std::chrono::milliseconds(50)); });
+}
+
+TEST_CASE("explorer: the cooperative stepper replays a point not watched at a past step",
+          "[explorer][slow]") {
+  SimStepper t(MacroSource::from_name("femxdem-tiny"));
+  check_replay_request(t, [&] { t.pump(10); });
+}
+
+TEST_CASE("explorer: a replay reports its progress, and a stop request ends it",
+          "[explorer][slow]") {
+  auto src = MacroSource::from_name("femxdem-tiny");
+  src->start();
+  for (int k = 0; k < 3; ++k) REQUIRE(src->step());
+  // The progress callback may snapshot the source: it says which replay runs.
+  int calls = 0;
+  src->replay(21, 3, [&] {
+    SimSnapshot s;
+    src->snapshot(s);
+    CHECK(s.replay.gp == 21);
+    CHECK(s.replay.step == 3);
+    CHECK(s.replay.error.empty());
+    CHECK(s.replay.total == 3);  // femxdem-tiny's sub-steps to step 3, known from the start
+    CHECK(s.replay.done <= s.replay.total);
+    ++calls;
+  });
+  CHECK(calls >= 1);  // at least "started"
+  SimSnapshot s;
+  src->snapshot(s);
+  REQUIRE(s.replayed.size() == 1);
+  // The live step's VE, replayed: equal to the material's committed one.
+  CHECK(ve_bytes(*s.replayed[0].ve) == ve_bytes(src->macro_run()->dem()->committed(21)));
+  // Closing the window stops a replay: no VE, no error, the source says "stopped".
+  src->request_stop();
+  src->replay(22, 2, {});
+  src->snapshot(s);
+  CHECK(s.replayed.size() == 1);
+  CHECK(s.replay.gp == -1);
+  CHECK(s.message == "stopped");
 }

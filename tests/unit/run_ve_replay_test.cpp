@@ -305,3 +305,45 @@ TEST_CASE("replay: a step that fails after committing sub-steps leaves them in t
   for (int p : {0, 12, 31})
     CHECK(dem_test::state_differences(replay.replay(p, 3), m.dem()->committed(p)) == "");
 }
+
+TEST_CASE("replay: from the paths kept in memory, as from the file", "[run][replay]") {
+  // The explorer replays the run it steps: the same records as the file,
+  // decoded by the same code, give the same VEs bit for bit at every step.
+  const LoadedScene l = tiny();
+  MacroRun m(l);
+  m.dem()->record_committed_paths(true);
+  const auto points = static_cast<std::size_t>(m.run().problem.mesh.gauss_count());
+  VePathsLog log = ve_paths_log(ve_paths_header(*m.dem(), m.name(), points));
+  CHECK(log.points() == 32);
+  CHECK(log.nominal_steps == 0);
+  Committed committed;
+  keep(m, committed);
+  while (!m.finished()) {
+    m.advance();
+    append_ve_paths_step(log, m.run(), m.run().nominal_steps_done, m.dem()->take_committed_paths());
+    keep(m, committed);
+  }
+  CHECK(log.nominal_steps == 3);
+  const VeReplay replay(m.scene(), log, m.dem()->prepared());
+  CHECK(replay.steps() == std::vector<int>{0, 1, 2, 3});
+  CHECK(check_replay(replay, committed) == 32 * 4);
+
+  // The file of the same run holds the same paths.
+  const std::string dir = scratch("memory");
+  run_recorded(l, dir);
+  const VeReplay from_file(parse_macro_scene(l), scene_fingerprint(l.json), dir);
+  REQUIRE(from_file.log().substeps.size() == log.substeps.size());
+  for (std::size_t k = 0; k < log.substeps.size(); ++k) {
+    CHECK(from_file.log().substeps[k].step == log.substeps[k].step);
+    CHECK(from_file.log().substeps[k].begin == log.substeps[k].begin);
+    CHECK(from_file.log().substeps[k].increments == log.substeps[k].increments);
+  }
+
+  // A record out of order, or of another prepared VE, is refused.
+  VePathsLog copy = log;
+  CHECK_THROWS_WITH(append_ve_paths_record(copy, ve_paths_step_record(7, {}, {}, {})),
+                    Catch::Contains("VE paths (in memory)") && Catch::Contains("nominal step 7"));
+  dem::VeState other = m.dem()->prepared();
+  other.discs.r[0] *= 1.0 + 1e-12;
+  CHECK_THROWS_WITH(VeReplay(m.scene(), log, other), Catch::Contains("another prepared VE"));
+}

@@ -363,6 +363,18 @@ RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {
                : nullptr;
   if (!out.ve && s.ve)
     out.ve = std::make_shared<const VeSet>(s.ve->size());  // a DEM run, none kept
+  // Replayed VEs fill the step's gaps; the kept set is shared with the live
+  // snapshot, so it is copied (pointers only) before it is changed.
+  std::shared_ptr<VeSet> filled;
+  for (const ReplayedVe& rv : s.replayed) {
+    if (rv.step != r.step || !rv.ve || !out.ve || rv.gp < 0 ||
+        static_cast<std::size_t>(rv.gp) >= out.ve->size() ||
+        (*out.ve)[static_cast<std::size_t>(rv.gp)])
+      continue;
+    if (!filled) filled = std::make_shared<VeSet>(*out.ve);
+    (*filled)[static_cast<std::size_t>(rv.gp)] = rv.ve;
+  }
+  if (filled) out.ve = std::move(filled);
   for (PlotSeries& se : out.global.series)
     if (se.current >= 0) se.current = static_cast<int>(r.history_rows) - 1;
   return out;

@@ -136,6 +136,17 @@ std::vector<int> VePathsLog::steps() const {
   return out;
 }
 
+VePathsLog ve_paths_log(const VePathsHeader& h) {
+  VePathsLog log;
+  log.header = decode_header(ve_paths_header_record(h), "VE paths header (in memory)");
+  return log;
+}
+
+void append_ve_paths_record(VePathsLog& log, const std::string& record, const std::string& where) {
+  decode_step(record, log.points(), log.nominal_steps + 1, where, log.substeps);
+  ++log.nominal_steps;
+}
+
 VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
   const std::string path = file_in(dir, kVePathsFile);
   const JournalContents j = read_scene_journal(path, kVePathsKind, fingerprint);
@@ -144,9 +155,7 @@ VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
   VePathsLog log;
   log.header = decode_header(j.records[0], path + " (header)");
   for (std::size_t n = 1; n < j.records.size(); ++n)
-    decode_step(j.records[n], log.points(), static_cast<int>(n),
-                path + " (record " + std::to_string(n) + ")", log.substeps);
-  log.nominal_steps = static_cast<int>(j.records.size()) - 1;
+    append_ve_paths_record(log, j.records[n], path + " (record " + std::to_string(n) + ")");
   log.torn_tail = j.torn_tail;
   return log;
 }

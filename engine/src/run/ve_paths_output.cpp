@@ -25,6 +25,38 @@ std::size_t gauss_points(const fem::BiaxialRun& run) {
 
 }  // namespace
 
+VePathsHeader ve_paths_header(const DemMaterial& dem, const std::string& scene_name,
+                              std::size_t points) {
+  VePathsHeader h;
+  h.scene = scene_name;
+  h.weak.resize(points);
+  for (std::size_t p = 0; p < h.weak.size(); ++p) h.weak[p] = dem.weak(static_cast<int>(p));
+  h.start_hash = ve_start_hash(dem.prepared());
+  return h;
+}
+
+std::string ve_paths_run_record(const fem::BiaxialRun& run, int nominal_step,
+                                const std::vector<std::vector<VePath>>& paths) {
+  const std::size_t n = paths.size();
+  if (n + 1 > run.history.size())
+    throw std::logic_error("VE paths: more commits than macro.csv rows");
+  std::vector<int> steps(n);
+  std::vector<double> eps11(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const fem::MacroRecord& r = run.history[run.history.size() - n + k];
+    steps[k] = r.step;
+    eps11[k] = r.eps11;
+  }
+  if (n > 0 && steps.back() != run.fem.step)
+    throw std::logic_error("VE paths: the last commit is not the run's step");
+  return ve_paths_step_record(nominal_step, steps, eps11, paths);
+}
+
+void append_ve_paths_step(VePathsLog& log, const fem::BiaxialRun& run, int nominal_step,
+                          const std::vector<std::vector<VePath>>& paths) {
+  append_ve_paths_record(log, ve_paths_run_record(run, nominal_step, paths));
+}
+
 VePathsRecorder::VePathsRecorder(bool on, DemMaterial* dem, std::string out_dir,
                                  std::string scene_name, std::uint64_t fingerprint)
     : dem_(on ? dem : nullptr),
@@ -74,12 +106,7 @@ void VePathsRecorder::start(const fem::BiaxialRun& run) {
   const std::string path = (fs::path(dir_) / kVePathsFile).string();
   if (!resumed_) {
     journal_ = std::make_unique<JournalWriter>(path, kVePathsKind, fingerprint_);
-    VePathsHeader h;
-    h.scene = scene_;
-    h.weak.resize(gauss_points(run));
-    for (std::size_t p = 0; p < h.weak.size(); ++p) h.weak[p] = dem_->weak(static_cast<int>(p));
-    h.start_hash = ve_start_hash(dem_->prepared());
-    journal_->append(ve_paths_header_record(h));
+    journal_->append(ve_paths_header_record(ve_paths_header(*dem_, scene_, gauss_points(run))));
     return;
   }
   const auto keep = static_cast<std::size_t>(run.nominal_steps_done) + 1;
@@ -104,28 +131,9 @@ void VePathsRecorder::start(const fem::BiaxialRun& run) {
   journal_ = std::make_unique<JournalWriter>(path, kVePathsKind, fingerprint_, keep);
 }
 
-void VePathsRecorder::append(const fem::BiaxialRun& run, int nominal_step,
-                             const std::vector<std::vector<VePath>>& paths) {
-  // Each commit added one history row (fem::biaxial_advance): the last
-  // rows are those of the sub-steps taken.
-  const std::size_t n = paths.size();
-  if (n + 1 > run.history.size())
-    throw std::logic_error("VePathsRecorder: more commits than macro.csv rows");
-  std::vector<int> steps(n);
-  std::vector<double> eps11(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const fem::MacroRecord& r = run.history[run.history.size() - n + k];
-    steps[k] = r.step;
-    eps11[k] = r.eps11;
-  }
-  if (n > 0 && steps.back() != run.fem.step)
-    throw std::logic_error("VePathsRecorder: the last commit is not the run's step");
-  journal_->append(ve_paths_step_record(nominal_step, steps, eps11, paths));
-}
-
 void VePathsRecorder::after_step(const fem::BiaxialRun& run) {
   if (!journal_) return;
-  append(run, run.nominal_steps_done, dem_->take_committed_paths());
+  journal_->append(ve_paths_run_record(run, run.nominal_steps_done, dem_->take_committed_paths()));
 }
 
 void VePathsRecorder::after_failure(const fem::BiaxialRun& run) {
@@ -133,7 +141,7 @@ void VePathsRecorder::after_failure(const fem::BiaxialRun& run) {
   // The step that failed was not counted in nominal_steps_done; a record
   // is written only if it committed sub-steps before failing.
   const std::vector<std::vector<VePath>> paths = dem_->take_committed_paths();
-  if (!paths.empty()) append(run, run.nominal_steps_done + 1, paths);
+  if (!paths.empty()) journal_->append(ve_paths_run_record(run, run.nominal_steps_done + 1, paths));
 }
 
 }  // namespace femxdem

@@ -10,25 +10,39 @@
 namespace femxdem {
 
 VeReplay::VeReplay(const MacroScene& scene, std::uint64_t fingerprint, const std::string& dir)
-    : log_(read_ve_paths(dir, fingerprint)), dir_(dir) {
-  const std::string file = dir + "/" + kVePathsFile;
-  if (!scene.uses_dem())
-    throw InputError(scene.where + ": material.type is \"" + scene.material_type +
-                     "\"; only DEM runs record VE paths");
-  const std::size_t points = 4 * static_cast<std::size_t>(scene.config.nx * scene.config.ny);
-  if (log_.points() != points)
-    throw InputError(file + ": holds " + std::to_string(log_.points()) +
-                     " Gauss points, the scene's mesh has " + std::to_string(points));
+    : log_(read_ve_paths(dir, fingerprint)), where_(dir + "/" + kVePathsFile) {
+  check_scene(scene);
   dem::VeState prepared;
   if (!read_ve_start(dir, fingerprint, prepared)) {
     prepared = make_ve_state(scene.ve);  // ve_start.bin missing: the run's preparation again
     prepared_again_ = true;
   }
+  make_material(scene, std::move(prepared),
+                prepared_again_ ? "the one this femxdem prepares for the scene "
+                                  "(ve_start.bin is missing)"
+                                : dir + "/" + kVeStartFile);
+}
+
+VeReplay::VeReplay(const MacroScene& scene, VePathsLog log, dem::VeState prepared)
+    : log_(std::move(log)), where_("VE paths (in memory)") {
+  check_scene(scene);
+  make_material(scene, std::move(prepared), "the prepared VE given");
+}
+
+void VeReplay::check_scene(const MacroScene& scene) const {
+  if (!scene.uses_dem())
+    throw InputError(scene.where + ": material.type is \"" + scene.material_type +
+                     "\"; only DEM runs record VE paths");
+  const std::size_t points = 4 * static_cast<std::size_t>(scene.config.nx * scene.config.ny);
+  if (log_.points() != points)
+    throw InputError(where_ + ": holds " + std::to_string(log_.points()) +
+                     " Gauss points, the scene's mesh has " + std::to_string(points));
+}
+
+void VeReplay::make_material(const MacroScene& scene, dem::VeState prepared,
+                             const std::string& start) {
   if (ve_start_hash(prepared) != log_.header.start_hash)
-    throw InputError(file + ": recorded from another prepared VE than " +
-                     (prepared_again_ ? "the one this femxdem prepares for the scene "
-                                        "(ve_start.bin is missing)"
-                                      : dir + "/" + kVeStartFile));
+    throw InputError(where_ + ": recorded from another prepared VE than " + start);
   material_ = make_dem_material(scene, std::move(prepared));
 }
 
@@ -45,8 +59,8 @@ dem::VeState VeReplay::replay(int point, int step, const AtStep& at_step, const 
     throw InputError("replay: Gauss point " + std::to_string(point) + " is not in the mesh (" +
                      std::to_string(points()) + " points)");
   if (step < 0 || step > last_step())
-    throw InputError(dir_ + "/" + kVePathsFile + ": holds committed steps 0 … " +
-                     std::to_string(last_step()) + ", not step " + std::to_string(step));
+    throw InputError(where_ + ": holds committed steps 0 … " + std::to_string(last_step()) +
+                     ", not step " + std::to_string(step));
   const auto p = static_cast<std::size_t>(point);
   const bool weak = log_.header.weak[p] != 0;
   const dem::VeModel& model = material_->model_for(weak);

@@ -91,6 +91,22 @@ using ContactRose = std::array<double, 36>;
 // null for the others. Each VE is shared and never modified once copied.
 using VeSet = std::vector<std::shared_ptr<const dem::VeState>>;
 
+// The VE of a point at a past step that did not keep it (the point was not
+// watched then), rebuilt on demand by whoever made the snapshot (the
+// explorer replays the point, run/ve_replay.hpp). Shared, never modified.
+struct ReplayedVe {
+  int step = 0;  // committed nominal steps (StepRecord::step)
+  std::int32_t gp = -1;
+  std::shared_ptr<const dem::VeState> ve;
+};
+// How far the replay being computed is, or why the last one failed.
+struct ReplayProgress {
+  std::int32_t gp = -1;     // the point replayed; −1: none running, none failed
+  int step = 0;             // to this committed nominal step
+  int done = 0, total = 0;  // VE sub-steps replayed, of (0 until the first is)
+  std::string error;        // non-empty: the replay of (gp, step) failed, why
+};
+
 // A consistent copy of everything the views show, taken between two steps.
 // Copying is cheap: the VEs and the history are shared immutable blocks.
 struct RunSnapshot {
@@ -124,6 +140,10 @@ struct RunSnapshot {
   // [history] the watched points' VEs kept at each step (null: none kept,
   // RunRecorder::set_ve_history_budget); ve is the last one's.
   std::vector<std::shared_ptr<const VeSet>> ve_history;
+  // VEs replayed at past steps (a few; snapshot_at_step shows the step's
+  // where ve_history has none), and the replay in progress.
+  std::vector<ReplayedVe> replayed;
+  ReplayProgress replay;
   // The history entry shown (snapshot_at_step); −1: the last, the run's live state.
   int shown = -1;
   // Cost of the last step.
@@ -200,7 +220,8 @@ class RunRecorder {
 };
 
 // The snapshot as it was at history entry k (0 = step 0), for the timeline:
-// the mesh, fields and watched VEs of that step, the plots with that step
+// the mesh, fields and watched VEs of that step (and those of s.replayed at
+// that step, for points it kept none of), the plots with that step
 // marked (and the curves computed since). What is not per step (scene,
 // message, steps_total, finished, the solver's last step) stays the live one.
 // k out of range: the live state.

@@ -76,6 +76,17 @@ struct VePathsLog {
   std::vector<int> steps() const;
 };
 
+// The same log kept in memory (the explorer, run/ve_replay.hpp's in-memory
+// constructor): built from the records a file would hold, decoded by the
+// code that reads the file, so a replay from memory and one from the file
+// see the same paths. ve_paths_log: the log after the header record `h`;
+// append_ve_paths_record: one step record (ve_paths_step_record's bytes),
+// InputError naming `where` if it does not decode or does not hold nominal
+// step log.nominal_steps + 1 continuing the log's committed steps.
+VePathsLog ve_paths_log(const VePathsHeader& h);
+void append_ve_paths_record(VePathsLog& log, const std::string& record,
+                            const std::string& where = "VE paths (in memory)");
+
 // Reads DIR/ve_paths.bin. InputError naming the file: missing, not such a
 // journal, written for another scene (its fingerprint is not `fingerprint`),
 // or a record that does not decode (a damaged file whose checksums pass).

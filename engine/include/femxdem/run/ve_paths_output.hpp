@@ -17,11 +17,31 @@
 
 #include "femxdem/coupling/ve_path.hpp"
 #include "femxdem/fem/biaxial.hpp"
+#include "femxdem/run/ve_paths.hpp"
 
 namespace femxdem {
 
 class DemMaterial;
 class JournalWriter;
+
+// The records of a run's journal, for the file (VePathsRecorder) and for a
+// log kept in memory (the explorer) alike. The header of `dem`'s run of
+// scene `scene_name` with `points` Gauss points (after allocate()):
+VePathsHeader ve_paths_header(const DemMaterial& dem, const std::string& scene_name,
+                              std::size_t points);
+// The record of nominal step `nominal_step` of `run` holding `paths`, the
+// sub-steps `dem.take_committed_paths()` handed out after it: each commit
+// added one history row (fem::biaxial_advance), so the sub-steps' committed
+// steps and strains are the last rows of run.history.
+std::string ve_paths_run_record(const fem::BiaxialRun& run, int nominal_step,
+                                const std::vector<std::vector<VePath>>& paths);
+// Appends that record to `log` (append_ve_paths_record): a log in memory
+// decoded from the bytes the file would hold. Decoded, a committed sub-step
+// takes about what its record does (docs/replay.md, Disk cost: 16 bytes +
+// 4 per point + 32 per VE increment): 3 KB per step for femxdem-tiny's 32
+// points, tens of KB for cgm2's 200.
+void append_ve_paths_step(VePathsLog& log, const fem::BiaxialRun& run, int nominal_step,
+                          const std::vector<std::vector<VePath>>& paths);
 
 class VePathsRecorder {
  public:
@@ -59,8 +79,6 @@ class VePathsRecorder {
   const std::string& note() const { return note_; }
 
  private:
-  void append(const fem::BiaxialRun& run, int nominal_step,
-              const std::vector<std::vector<VePath>>& paths);
   DemMaterial* dem_;
   std::string dir_, scene_;
   std::uint64_t fingerprint_;

@@ -1,6 +1,7 @@
 #pragma once
 // Rebuilds the committed VE of one Gauss point at any recorded committed step
-// of a finished (or running, or failed) DEM macro run from its folder, by
+// of a finished (or running, or failed) DEM macro run from its folder (or
+// from the paths a running one keeps in memory), by
 // replaying that point alone (docs/replay.md): the point's start VE (the
 // prepared VE of DIR/ve_start.bin — or, if that file is missing, prepared
 // again from the scene — with the imperfection element's p* scaling), then
@@ -41,6 +42,11 @@ class VeReplay {
   // a start VE that is not the one the paths were recorded from, a scene
   // whose mesh or material does not match.
   VeReplay(const MacroScene& scene, std::uint64_t fingerprint, const std::string& dir);
+  // A run kept in memory (the explorer replays a point of the run it is
+  // stepping): `log` built with ve_paths_log / append_ve_paths_step from
+  // the run's DemMaterial, `prepared` that material's prepared VE. The same
+  // checks as for a folder, errors naming "VE paths (in memory)".
+  VeReplay(const MacroScene& scene, VePathsLog log, dem::VeState prepared);
   ~VeReplay();
   VeReplay(const VeReplay&) = delete;
   VeReplay& operator=(const VeReplay&) = delete;
@@ -66,7 +72,12 @@ class VeReplay {
   VePathsLog log_;
   std::unique_ptr<DemMaterial> material_;  // the scene's models, driver, prepared VE; no points
   bool prepared_again_ = false;
-  std::string dir_;
+  std::string where_;  // DIR/ve_paths.bin, or "VE paths (in memory)", for errors
+  // What both constructors check: a DEM scene with the log's points; then
+  // the prepared VE the log was recorded from (`start` names where it came
+  // from, for the error), and the material.
+  void check_scene(const MacroScene& scene) const;
+  void make_material(const MacroScene& scene, dem::VeState prepared, const std::string& start);
 };
 
 }  // namespace femxdem
