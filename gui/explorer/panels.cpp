@@ -238,8 +238,10 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
     // or the timeline's memory budget dropped it): the simulation side
     // replays the point to that step, once per point and step; the
     // snapshot that carries the VE shows it above.
-    const std::pair<std::int32_t, std::int64_t> want{selected_, snap.step};
-    if (replay_posted_ != want) {
+    // The run's step-0 record tells a run from the next one (a Reset).
+    const ReplayKey want{selected_, snap.step,
+                         snap.history.empty() ? nullptr : snap.history.front().get()};
+    if (!(replay_posted_ == want)) {
       Request r{K::Replay, selected_};
       r.step = static_cast<int>(snap.step);
       sim_.post(r);

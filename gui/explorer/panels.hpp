@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "analysis_overlay.hpp"
@@ -86,7 +85,13 @@ class ExplorerPanels {
   bool shot_ = false, ready_logged_ = false, layout_logged_ = false;
   std::int32_t ve_logged_ = -2;
   std::array<std::int64_t, 3> ve_step_logged_{-1, -1, -1};  // point, step, DEM step last logged
-  std::pair<std::int32_t, std::int64_t> replay_posted_{-1, -1};  // (point, step) last requested
+  struct ReplayKey {  // a replay asked for: point, step, of which run
+    std::int32_t gp = -1;
+    std::int64_t step = -1;
+    const void* run = nullptr;
+    bool operator==(const ReplayKey&) const = default;
+  };
+  ReplayKey replay_posted_;  // the last one, asked once, not every frame
   std::int64_t step_logged_ = -1;
   int frames_since_step_ = 0;  // frames drawn since the shown step changed
   std::string status_;
