@@ -43,18 +43,22 @@ key() {
   xdotool keyup "$1"
   sleep 0.2
 }
-key Home
-wait_for '^timeline step 0 eps11 0.0000$' 30
-# One step only: held past ImGui's key-repeat delay (0.275 s) → repeats,
-# and the run idles at ~30 frames a second, so 0.2 s is seen and not repeated.
-xdotool keydown Right
-sleep 0.2
-xdotool keyup Right
-sleep 0.5
-wait_for '^timeline step 1 eps11 0.0500$' 30
+last_step() { grep '^timeline step' "$log" | tail -1; }
+# Step 1, by Home then one short → (held past ImGui's key-repeat delay,
+# 0.275 s, → repeats; a loaded machine may also miss a short tap): tried
+# again until the timeline sits at step 1.
+at1=0
+for _ in 1 2 3 4 5 6; do
+  key Home
+  wait_for '^timeline step 0 eps11 0.0000$' 30
+  xdotool keydown Right
+  sleep 0.2
+  xdotool keyup Right
+  sleep 0.7
+  if [ "$(last_step)" = "timeline step 1 eps11 0.0500" ]; then at1=1; break; fi
+done
+[ $at1 = 1 ] || { echo "the timeline did not stop at step 1"; cat "$log"; exit 1; }
 wait_for '^ve panel step 1 point 9 ' 30
-[ "$(grep '^timeline step' "$log" | tail -1)" = "timeline step 1 eps11 0.0500" ] ||
-  { echo "the timeline did not stop at step 1"; cat "$log"; exit 1; }
 # The Gauss points' pixels were logged at step 0; at step 1 (ε11 = 0.05 %)
 # they have moved by far less than a pixel.
 read -r x y < <(awk -v p=$point '$1 == "gp" && $2 == p {print $4, $5; exit}' "$log")
