@@ -86,6 +86,18 @@ void RunDirSource::replay(std::int32_t gp) {
   }
 }
 
+void RunDirSource::replay(std::int32_t gp, int step, const std::function<void()>& progress) {
+  (void)progress;  // a whole point at once, as select() does
+  replay_state_ = {};
+  if (!replay_) {
+    replay_state_ = {gp, step, 0, 0,
+                     message_.empty() ? "the folder has no VE paths (ve_paths.bin)" : message_};
+    return;
+  }
+  replay(gp);
+  if (!ves_.count(gp)) replay_state_ = {gp, step, 0, 0, message_.empty() ? "stopped" : message_};
+}
+
 void RunDirSource::select(std::int32_t gp) {
   selected_ = gp;
   replay(gp);
@@ -96,6 +108,7 @@ void RunDirSource::snapshot(SimSnapshot& out) const {
   if (out.scene.empty()) out.scene = name_;
   out.message = message_;
   out.selected_gp = selected_;
+  out.replay = replay_state_;
   // Each history entry's VEs: those replayed at its committed step.
   if (live_.has_ves()) {
     out.ve_history.assign(live_.history.size(), nullptr);

@@ -30,6 +30,9 @@ class RunDirSource final : public SimulationSource {
   void reset() override;
   bool step() override;
   void select(std::int32_t gp) override;
+  // The panels ask for a VE a step lacks: the point is replayed at every
+  // step (or the snapshot says why it cannot be).
+  void replay(std::int32_t gp, int step, const std::function<void()>& progress) override;
   void snapshot(SimSnapshot& out) const override;
   void request_stop() override { stop_.store(true); }
 
@@ -49,6 +52,7 @@ class RunDirSource final : public SimulationSource {
   std::map<std::int32_t, std::map<int, std::shared_ptr<const dem::VeState>>> ves_;
   std::int32_t selected_ = -1;
   std::string message_;
+  frame::ReplayProgress replay_state_;  // why the last requested replay could not run
   std::atomic<bool> stop_{false};
 };
 
