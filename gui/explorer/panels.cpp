@@ -123,6 +123,11 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     ImGui::Text("selected: %s", frame::gauss_point_label(selected_).c_str());
   else
     ImGui::TextWrapped("Click a Gauss point in the macro view to see its VE.");
+  if (compare_ >= 0)
+    ImGui::TextWrapped("compared with: %s (dashed; right-click it again to stop)",
+                       frame::gauss_point_label(compare_).c_str());
+  else
+    ImGui::TextWrapped("Right-click another point to compare it side by side.");
   if (!opt_.shell_note.empty()) {
     ImGui::Separator();
     ImGui::TextWrapped("%s", opt_.shell_note.c_str());
@@ -180,6 +185,16 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
                         frame::gauss_point_label(pr.gauss_point).c_str(), pr.gauss_point,
                         f.name.c_str(), f.values[static_cast<std::size_t>(pr.gauss_point)]);
     }
+    if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Right)) {
+      // The point compared with the selected one (its VE beside it, its
+      // histories dashed on the same plots); again on it: no comparison.
+      compare_ = compare_ == pr.gauss_point ? -1 : pr.gauss_point;
+      if (compare_ >= 0) {
+        sim_.post({K::Select, compare_});                       // watched from now on ...
+        if (selected_ >= 0) sim_.post({K::Select, selected_});  // ... the selection unchanged
+      }
+      log_.write("compare point %d", compare_);
+    }
     if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
       selected_ = pr.gauss_point;
       sim_.post({K::Select, selected_});
@@ -204,7 +219,10 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
       vf_ = frame::run_ve_frame(snap, selected_);
       ve_fk_ = fkey;
     }
-    const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
+    // Side by side with the compared point (right click), when it has a VE here.
+    const bool two = compare_ >= 0 && compare_ != selected_ && snap.has_ve(compare_);
+    ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
+    if (two) sz.x = std::max(16.0f, 0.5f * (sz.x - ImGui::GetStyle().ItemSpacing.x));
     const ViewKey key{snap.version,           selected_, 0, static_cast<int>(sz.x),
                       static_cast<int>(sz.y), snap.shown};
     if (!(key == ve_k_)) {
@@ -213,6 +231,20 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
       ve_k_ = key;
     }
     show_target(ve_t_);
+    if (two) {
+      const ViewKey key2{snap.version, compare_, 0, key.w, key.h, snap.shown};
+      if (!(key2 == ve2_k_)) {
+        const frame::VeFrame f2 = frame::run_ve_frame(snap, compare_);
+        ve2_t_.ensure(key.w, key.h, 4);
+        renderer_.render(f2, ve2_t_);
+        ve2_k_ = key2;
+        log_.write("ve compare step %lld point %d dem step %lld contacts %d",
+                   static_cast<long long>(snap.step), compare_,
+                   static_cast<long long>(snap.ve_of(compare_).step), f2.counts.active);
+      }
+      ImGui::SameLine();
+      show_target(ve2_t_);
+    }
     if (ve_logged_ != selected_) {
       log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_,
                  selected_ / 4 + 1, selected_ % 4 + 1, snap.ve_of(selected_).discs.size(),
@@ -274,12 +306,13 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Plots", nullptr, kFixed);
   if (!snap.gauss_points.empty()) {
-    const ViewKey fkey{snap.version, selected_, analysis_.key(), 0, 0, snap.shown};
+    const ViewKey fkey{snap.version, selected_, analysis_.key(), compare_, 0, snap.shown};
     if (!(fkey == plot_fk_)) {
       plots_.clear();
       plots_.push_back(frame::run_global_plot(snap));
       plots_.push_back(frame::run_solver_plot(snap));
-      for (auto& p : frame::run_point_plots(snap, selected_)) plots_.push_back(std::move(p));
+      for (auto& p : frame::run_point_plots(snap, selected_, compare_))
+        plots_.push_back(std::move(p));
       if (auto polar = analysis_.polar(snap, selected_)) plots_.push_back(std::move(*polar));
       plot_fk_ = fkey;
       plot_k_ = {};

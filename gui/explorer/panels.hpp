@@ -69,9 +69,9 @@ class ExplorerPanels {
   EventLog& log_;
   PanelOptions opt_;
   render::Renderer renderer_;
-  render::Target macro_t_, ve_t_;
+  render::Target macro_t_, ve_t_, ve2_t_;  // ve2_t_: the compared point's VE
   std::array<render::Target, 8> plot_t_;
-  ViewKey macro_k_, ve_k_, plot_k_;
+  ViewKey macro_k_, ve_k_, ve2_k_, plot_k_;
   // Frame data, rebuilt only when the snapshot, field or selection changes.
   ViewKey macro_fk_, ve_fk_, plot_fk_;
   Timeline timeline_;         // the step the views show (timeline.hpp)
@@ -80,6 +80,7 @@ class ExplorerPanels {
   std::optional<frame::VeFrame> vf_;
   std::vector<frame::PlotFrame> plots_;
   std::int32_t selected_ = -1;
+  std::int32_t compare_ = -1;  // shown beside the selected point (right click), −1 none
   int field_ = 0;
   float run_to_ = 3.0f;
   bool shot_ = false, ready_logged_ = false, layout_logged_ = false;

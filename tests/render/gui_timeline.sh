@@ -3,7 +3,8 @@
 # explorer under its own Xvfb with point 9 selected, then go back with real
 # key presses (xdotool): Home shows step 0, → step 1, End the live step again.
 # The event log must show each step and the VE panel showing that step's VE
-# (its DEM step changes with it), and the run's own end state is untouched.
+# (its DEM step changes with it); a right click on another point then shows
+# its VE beside the selected one's (side by side).
 #   gui_timeline.sh EXPLORER WORKDIR
 set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
@@ -37,8 +38,16 @@ for _ in $(seq 30); do [ "$(count '^ve panel step 3 point 9 ')" -ge 2 ] && break
 # The DEM steps of the VEs shown differ (three different VEs, not one redrawn).
 steps=$(awk '$1 == "ve" && $3 == "step" {print $9}' "$log" | sort -u | wc -l)
 [ "$steps" -ge 3 ] || { echo "expected 3 distinct VEs, got $steps"; cat "$log"; exit 1; }
+# Side by side: a right click on point 20 compares it with the selected one.
+read -r x y < <(awk '$1 == "gp" && $2 == 20 {print $4, $5; exit}' "$log")
+wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
+xdotool mousemove --window "$wid" "$x" "$y"
+sleep 0.3
+xdotool click 3
+wait_for "$log" '^compare point 20$' 30
+wait_for "$log" '^ve compare step 3 point 20 dem step [0-9]* contacts [0-9]*$' 50
 kill -TERM $pid
 wait $pid || true
 trap - EXIT
 echo "timeline confirmed:"
-grep -E '^(timeline|ve panel step)' "$log"
+grep -E '^(timeline|ve panel step|compare|ve compare)' "$log"

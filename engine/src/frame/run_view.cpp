@@ -535,6 +535,30 @@ std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp) {
   return out;
 }
 
+std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp, std::int32_t other) {
+  std::vector<PlotFrame> a = run_point_plots(s, gp);
+  if (other < 0 || other == gp) return a;
+  std::vector<PlotFrame> b = run_point_plots(s, other);
+  const auto tag = [](std::int32_t p) {
+    return " " + std::to_string(p / 4 + 1) + ":" + std::to_string(p % 4 + 1);
+  };
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    std::vector<PlotSeries> series;
+    for (PlotSeries se : a[k].series) {
+      se.label += tag(gp);
+      series.push_back(std::move(se));
+    }
+    for (PlotSeries se : b[k].series) {  // the compared point dashed, same colours
+      se.label += tag(other);
+      se.dash_px = 6;
+      series.push_back(std::move(se));
+    }
+    const std::string title = a[k].title + " vs" + tag(other);
+    a[k] = make_plot(title, a[k].xlabel, a[k].ylabel, std::move(series));
+  }
+  return a;
+}
+
 FrameSet run_frame_set(const RunSnapshot& s, int field, const std::vector<std::int32_t>& gps,
                        const RunViews& views) {
   FrameSet f;

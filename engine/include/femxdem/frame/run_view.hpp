@@ -276,6 +276,10 @@ std::string run_solver_summary(const RunSnapshot& s);
 // History of Gauss point `gp`: stress/σ3; void ratio; contact counts (the last
 // two only when the material provides them). Empty if gp is out of range.
 std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp);
+// The same with a second point's histories overlaid, dashed in the same
+// colours, labels tagged "E:G" (the paper's Figs. 7 and 17: one point in the
+// band, one outside). other < 0 or == gp: run_point_plots(s, gp).
+std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp, std::int32_t other);
 
 // Everything one headless frame shows: the macro view (the first of `gps`
 // highlighted), the VE of each of `gps` that has one, the global plot and the
