@@ -7,42 +7,25 @@
 # panel step 1 point 20 ..."), while the timeline stays at step 1.
 #   gui_replay.sh EXPLORER WORKDIR
 set -euo pipefail
-if [ "${1:-}" != "--inner" ]; then
-  exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
-fi
+[ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 shift
+. "$(dirname "$0")/lib/gui_harness.sh"
 exe=$1
 work=$2
 mkdir -p "$work"
 log="$work/events.log"
 rm -f "$log"
-export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
 point=20  # element 6, gp 1 (4·(6−1) + (1−1))
 
 "$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 40 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 
-wait_for() {  # PATTERN TENTHS
-  for _ in $(seq "$2"); do
-    grep -q "$1" "$log" 2>/dev/null && return 0
-    kill -0 $pid 2>/dev/null || { echo "explorer exited early"; cat "$log" 2>/dev/null; return 1; }
-    sleep 0.1
-  done
-  echo "timed out waiting for '$1'"; cat "$log" 2>/dev/null; return 1
-}
 
-wait_for '^snapshot step 3 ' 250
-wait_for "^gp $point at " 50
+wait_for "$log" '^snapshot step 3 ' 250
+wait_for "$log" "^gp $point at " 50
 wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
-# Held for a while: ImGui polls key state once a frame (gui_timeline.sh).
-key() {
-  xdotool keydown "$1"
-  sleep 0.5
-  xdotool keyup "$1"
-  sleep 0.2
-}
 last_step() { grep '^timeline step' "$log" | tail -1; }
 # Step 1, by Home then one short → (held past ImGui's key-repeat delay,
 # 0.275 s, → repeats; a loaded machine may also miss a short tap): tried
@@ -50,7 +33,7 @@ last_step() { grep '^timeline step' "$log" | tail -1; }
 at1=0
 for _ in 1 2 3 4 5 6; do
   key Home
-  wait_for '^timeline step 0 eps11 0.0000$' 30
+  wait_for "$log" '^timeline step 0 eps11 0.0000$' 30
   xdotool keydown Right
   sleep 0.2
   xdotool keyup Right
@@ -58,7 +41,7 @@ for _ in 1 2 3 4 5 6; do
   if [ "$(last_step)" = "timeline step 1 eps11 0.0500" ]; then at1=1; break; fi
 done
 [ $at1 = 1 ] || { echo "the timeline did not stop at step 1"; cat "$log"; exit 1; }
-wait_for '^ve panel step 1 point 9 ' 30
+wait_for "$log" '^ve panel step 1 point 9 ' 30
 # The Gauss points' pixels were logged at step 0; at step 1 (ε11 = 0.05 %)
 # they have moved by far less than a pixel.
 read -r x y < <(awk -v p=$point '$1 == "gp" && $2 == p {print $4, $5; exit}' "$log")
@@ -66,9 +49,9 @@ echo "clicking point $point at window pixel ($x, $y) of window $wid"
 xdotool mousemove --window "$wid" "$x" "$y"
 sleep 0.3
 xdotool click 1
-wait_for "^select element 6 gp 1 point $point\$" 50
-wait_for "^replay point $point step 1\$" 30
-wait_for "^ve panel step 1 point $point dem step [0-9]* contacts [0-9]*\$" 100
+wait_for "$log" "^select element 6 gp 1 point $point\$" 50
+wait_for "$log" "^replay point $point step 1\$" 30
+wait_for "$log" "^ve panel step 1 point $point dem step [0-9]* contacts [0-9]*\$" 100
 # Asked once, not every frame.
 [ "$(grep -c "^replay point $point step 1\$" "$log")" -eq 1 ] ||
   { echo "replay requested more than once"; cat "$log"; exit 1; }
