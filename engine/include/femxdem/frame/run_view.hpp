@@ -113,7 +113,7 @@ struct RunSnapshot {
   std::uint64_t version = 0;  // bumped on each publish (explorer)
   std::string scene;          // scene name
   std::string message;    // state of the source ("preparing the VE", a failed step), empty if fine
-  std::int64_t step = 0;  // committed nominal steps
+  std::int64_t step = 0;  // committed steps (fem.step: a cut step counts its sub-steps)
   std::int64_t steps_total = 0;  // nominal steps to the target
   double eps11 = 0;              // axial strain [%]
   double sigma3 = 0;             // confining pressure [Pa]
