@@ -43,9 +43,12 @@ else
   cat b.log
 fi
 # Its VEs replay (docs/replay.md): the journal holds the parent's steps, then its own.
+# (A build without the headless renderer, as the debug-asan preset, skips it.)
 if "$bin" render b --step 3 --frame-gauss 3:2 --out b_replay >b_replay.log 2>&1 &&
   [ -n "$(find b_replay -name '*.png' | head -1)" ]; then
   ok "the branch's VEs replay from its folder"
+elif grep -q "built without the renderer" b_replay.log; then
+  echo "skip the branch's VEs replay from its folder (no renderer in this build)"
 else
   fail "the branch's VEs replay from its folder"
   cat b_replay.log
