@@ -27,6 +27,7 @@ for s in "${scenes[@]}"; do
     "$bin" run "$s" --set "$snap" --resume "$dir/checkpoint.bin" --checkpoint-every 2 --newton-log "$dir/newton.csv"
   else
     echo "paper-runs: $s: starting in $dir"
+    mkdir -p "$dir"  # the newton log is written there from the first step
     "$bin" run "$s" --set "$snap" --out "$dir" --checkpoint-every 2 --newton-log "$dir/newton.csv"
   fi
   echo "paper-runs: $s: $(( $(date +%s) - start )) s this session"
