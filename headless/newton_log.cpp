@@ -28,11 +28,7 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
   const fem::BiaxialRun* r = &run;
   run.on_attempt = [this, f, r](const fem::StepReport& rep, double fraction,
                                 fem::AttemptOutcome o) {
-    const char* outcome = o == fem::AttemptOutcome::Cut      ? "cut"
-                          : o == fem::AttemptOutcome::ToAeo  ? "to_aeo"
-                          : o == fem::AttemptOutcome::Failed ? "failed"
-                          : rep.converged                    ? "converged"
-                                                             : "flagged";
+    const char* outcome = fem::attempt_outcome_name(o, rep.converged);
     ++attempt_;
     // The attempt belongs to the sub-step after the committed ones so far.
     const int step = r->fem.step + 1;

@@ -8,6 +8,20 @@
 
 namespace femxdem::fem {
 
+const char* attempt_outcome_name(AttemptOutcome o, bool converged) {
+  switch (o) {
+    case AttemptOutcome::Cut:
+      return "cut";
+    case AttemptOutcome::ToAeo:
+      return "to_aeo";
+    case AttemptOutcome::Failed:
+      return "failed";
+    case AttemptOutcome::Committed:
+      break;
+  }
+  return converged ? "converged" : "flagged";
+}
+
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                        const TangentSettings& ts, TangentState& tangent, Material& material,
                        FemState& state, const Eigen::VectorXd& du_fixed,

@@ -237,11 +237,7 @@ void RunRecorder::attach(fem::BiaxialRun& run) {
     if (before) before(rep, fraction, o);
     SolverAttempt a;
     a.fraction = fraction;
-    a.outcome = o == fem::AttemptOutcome::Cut      ? "cut"
-                : o == fem::AttemptOutcome::ToAeo  ? "to_aeo"
-                : o == fem::AttemptOutcome::Failed ? "failed"
-                : rep.converged                    ? "converged"
-                                                   : "flagged";
+    a.outcome = fem::attempt_outcome_name(o, rep.converged);
     for (const fem::IterationNorms& it : rep.history) {
       a.force_ratio.push_back(it.force_ratio);
       a.disp_ratio.push_back(it.disp_ratio);

@@ -29,6 +29,10 @@ using SubstepCallback = std::function<void(const StepReport&, const SubstepInfo&
 // iteration norms of cut attempts appear nowhere else).
 enum class AttemptOutcome { Committed, Cut, ToAeo, Failed };
 using AttemptCallback = std::function<void(const StepReport&, double fraction, AttemptOutcome)>;
+// How an attempt ended, as the newton log and the explorer name it: "cut",
+// "to_aeo", "failed", and for a committed one "converged" or "flagged"
+// (accepted unconverged, newton.accept_unconverged).
+const char* attempt_outcome_name(AttemptOutcome o, bool converged);
 
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                        const TangentSettings& ts, TangentState& tangent, Material& material,
