@@ -301,23 +301,17 @@ bool RunRecorder::watched(std::int32_t gp) const {
 void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   if (history_.empty()) throw InputError("RunRecorder::fill: nothing recorded yet");
   const fem::Mesh& mesh = run.problem.mesh;
-  out.step = run.fem.step;
+  show_step_record(out, *history_.back());  // step, ε11, mesh, points, fields, arrows
   out.steps_total = run.nominal_steps_total;
-  out.eps11 = run.history.empty() ? 0.0 : 100 * run.history.back().eps11;
   out.sigma3 = run.config.sigma3;
   out.tol_force = run.config.newton.tol_force;
   out.tol_disp = run.config.newton.tol_disp;
   out.finished = fem::biaxial_finished(run);
-  const StepRecord& now = *history_.back();
-  out.nodes = now.nodes;
   out.elements.resize(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
     for (int k = 0; k < 8; ++k)
       out.elements[e][static_cast<std::size_t>(k)] = mesh.elements[e][static_cast<std::size_t>(k)];
-  out.gauss_points = now.gauss_points;
-  out.fields = now.fields;
   out.field_keys = field_keys_;
-  out.arrows = biaxial_arrows(out.nodes, 5);
 
   // Global response from the run's history (sub-steps included).
   out.global = global_response(run.history);
