@@ -31,36 +31,25 @@ if(TARGET femxdem-explorer)
   find_program(FEMXDEM_XVFB_RUN xvfb-run)
   find_program(FEMXDEM_XDOTOOL xdotool)
   if(FEMXDEM_XVFB_RUN AND FEMXDEM_XDOTOOL)
-    add_test(NAME render.gui_click
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_click.sh $<TARGET_FILE:femxdem-explorer>
-              ${CMAKE_CURRENT_BINARY_DIR}/gui_click)
-    set_tests_properties(render.gui_click PROPERTIES
-      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
-    # The timeline: back to step 0 and forward with real key presses.
-    add_test(NAME render.gui_timeline
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_timeline.sh $<TARGET_FILE:femxdem-explorer>
-              ${CMAKE_CURRENT_BINARY_DIR}/gui_timeline)
-    set_tests_properties(render.gui_timeline PROPERTIES
-      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 90 LABELS gl)
+    # render.NAME runs NAME.sh with ARGS then its scratch folder, under Xvfb
+    # with Mesa's llvmpipe (the scripts re-execute themselves in xvfb-run).
+    function(femxdem_gui_test name timeout)
+      add_test(NAME render.${name}
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${ARGN} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+      set_tests_properties(render.${name} PROPERTIES
+        ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT ${timeout} LABELS gl)
+    endfunction()
+    # A real click selects a point and shows its VE.
+    femxdem_gui_test(gui_click 60 $<TARGET_FILE:femxdem-explorer>)
+    # The timeline: back to step 0 and forward with real key presses; side by side.
+    femxdem_gui_test(gui_timeline 90 $<TARGET_FILE:femxdem-explorer>)
     # --open DIR: a run folder explored without recomputing, its VEs replayed.
-    add_test(NAME render.gui_open
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_open.sh $<TARGET_FILE:femxdem-explorer>
-              $<TARGET_FILE:femxdem> ${CMAKE_CURRENT_BINARY_DIR}/gui_open)
-    set_tests_properties(render.gui_open PROPERTIES
-      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 120 LABELS gl)
+    femxdem_gui_test(gui_open 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # A point never watched, clicked at a past step: its VE replayed and shown.
-    add_test(NAME render.gui_replay
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_replay.sh $<TARGET_FILE:femxdem-explorer>
-              ${CMAKE_CURRENT_BINARY_DIR}/gui_replay)
-    set_tests_properties(render.gui_replay PROPERTIES
-      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 90 LABELS gl)
+    femxdem_gui_test(gui_replay 90 $<TARGET_FILE:femxdem-explorer>)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
-    add_test(NAME render.gui_pixels
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui_pixels.sh $<TARGET_FILE:femxdem-explorer>
-              $<TARGET_FILE:femxdem> $<TARGET_FILE:femxdem_image_compare>
-              ${CMAKE_CURRENT_BINARY_DIR}/gui_pixels)
-    set_tests_properties(render.gui_pixels PROPERTIES
-      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT 60 LABELS gl)
+    femxdem_gui_test(gui_pixels 60 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
+                     $<TARGET_FILE:femxdem_image_compare>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
