@@ -188,9 +188,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       steps_rec.fill(r, snap);
       snap.scene = scene.name;
       if (first)
-        steps.start(snap, steps_rec);
+        steps.start(snap, steps_rec, r.history);
       else
-        steps.append(snap);
+        steps.append(snap, r.history);
     };
     record_step(run, true);
     frames.after_step(run, material);  // step 0 (or the resumed step)

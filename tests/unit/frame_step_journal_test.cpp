@@ -42,9 +42,9 @@ struct Recorded {
     rec.fill(m.run(), snap);
     snap.scene = m.name();
     if (first)
-      writer.start(snap, rec);
+      writer.start(snap, rec, m.run().history);
     else
-      writer.append(snap);
+      writer.append(snap, m.run().history);
   }
 };
 

@@ -95,7 +95,8 @@ Header read_header(const std::string& bytes, const std::string& path, RunSnapsho
 }
 
 // The step's record: its StepRecord and the history rows since `rows`.
-std::string step_record(const RunSnapshot& s, std::size_t rows) {
+std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord>& history,
+                        std::size_t rows) {
   const StepRecord& r = *s.history.back();
   CheckpointWriter w;
   w.section("STEP");
@@ -128,24 +129,14 @@ std::string step_record(const RunSnapshot& s, std::size_t rows) {
     write_doubles(w, a.disp_ratio);
     write_strings(w, a.op);
   }
-  // The global curve's rows this step added: x, q/σ3, εv (as plotted) and converged.
-  const PlotSeries& q = s.global.series.at(0);
-  const PlotSeries& ev = s.global.series.at(1);
-  const std::size_t n = q.x.size();
-  // A row was accepted unconverged if the "unconverged" series marks it.
-  const PlotSeries* flagged = s.global.series.size() > 2 ? &s.global.series[2] : nullptr;
-  const auto converged = [&](std::size_t k) {
-    if (!flagged) return true;
-    for (std::size_t i = 0; i < flagged->x.size(); ++i)
-      if (flagged->x[i] == q.x[k] && flagged->y[i] == q.y[k]) return false;
-    return true;
-  };
-  w.u64(n - std::min(rows, n));
-  for (std::size_t k = rows; k < n; ++k) {
-    w.f64(q.x[k]);
-    w.f64(q.y[k]);
-    w.f64(ev.y[k]);
-    w.boolean(converged(k));
+  // The history rows this step added (sub-steps included), as BiaxialRun keeps them.
+  const std::size_t end = std::min(r.history_rows, history.size());
+  w.u64(end - std::min(rows, end));
+  for (std::size_t k = rows; k < end; ++k) {
+    w.f64(history[k].eps11);
+    w.f64(history[k].q_over_sigma3);
+    w.f64(history[k].eps_v);
+    w.boolean(history[k].converged);
   }
   return w.bytes();
 }
@@ -181,23 +172,24 @@ RunRecorder::StepZero StepJournalWriter::resume(const std::string& from_dir,
   return read_header(kept_[0], path, unused).zero;
 }
 
-void StepJournalWriter::start(const RunSnapshot& s, const RunRecorder& recorder) {
+void StepJournalWriter::start(const RunSnapshot& s, const RunRecorder& recorder,
+                              const std::vector<fem::MacroRecord>& history) {
   if (off_) return;
   journal_ = std::make_unique<JournalWriter>(path_in(dir_), kStepsKind, fingerprint_);
   if (!resumed_) {
     journal_->append(header_record(s, recorder.step_zero()));
-    journal_->append(step_record(s, 0));
+    journal_->append(step_record(s, history, 0));
   } else {
     for (const std::string& rec : kept_) journal_->append(rec);
     kept_.clear();
   }
-  rows_ = s.global.series.empty() ? 0 : s.global.series[0].x.size();
+  rows_ = s.history.back()->history_rows;
 }
 
-void StepJournalWriter::append(const RunSnapshot& s) {
+void StepJournalWriter::append(const RunSnapshot& s, const std::vector<fem::MacroRecord>& history) {
   if (!journal_) return;
-  journal_->append(step_record(s, rows_));
-  rows_ = s.global.series[0].x.size();
+  journal_->append(step_record(s, history, rows_));
+  rows_ = s.history.back()->history_rows;
 }
 
 RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint) {
@@ -251,9 +243,9 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     const std::uint64_t n = r.u64();
     for (std::uint64_t i = 0; i < n; ++i) {
       fem::MacroRecord m;
-      m.eps11 = r.f64() / 100;
+      m.eps11 = r.f64();
       m.q_over_sigma3 = r.f64();
-      m.eps_v = r.f64() / 100;
+      m.eps_v = r.f64();
       m.converged = r.boolean();
       rows.push_back(m);
     }

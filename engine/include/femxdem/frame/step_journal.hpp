@@ -50,10 +50,12 @@ class StepJournalWriter {
   // empty when nothing is recorded).
   RunRecorder::StepZero resume(const std::string& from_dir, std::uint64_t from_fingerprint,
                                int steps);
-  // After the recorder recorded step 0, or the resumed step.
-  void start(const RunSnapshot& s, const RunRecorder& recorder);
+  // After the recorder recorded step 0, or the resumed step; `history` is
+  // the run's (BiaxialRun::history), whose rows the records carry.
+  void start(const RunSnapshot& s, const RunRecorder& recorder,
+             const std::vector<fem::MacroRecord>& history);
   // After the recorder recorded each later committed nominal step.
-  void append(const RunSnapshot& s);
+  void append(const RunSnapshot& s, const std::vector<fem::MacroRecord>& history);
   const std::string& note() const { return note_; }
 
  private:
