@@ -6,10 +6,13 @@
 
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/run/branch.hpp"
+#include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
 #include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
+#include "femxdem/scene/reader.hpp"
 
 namespace femxdem::explorer {
 
@@ -67,6 +70,101 @@ void MacroSource::reset() {
   last_iterations_ = 0;
   message_.clear();
   failed_ = false;
+  kept_.clear();
+  overlays_.clear();
+  branches_ = 0;
+  branch_note_.clear();
+  keep_state();
+}
+
+void MacroSource::keep_state() {
+  if (!macro_ || failed_) return;
+  const int n = macro_->run().nominal_steps_done;
+  if (!kept_.wants(n)) return;
+  kept_.keep(n, macro_->checkpoint_payload(), recorder_);
+}
+
+void MacroSource::reopen(const std::string& payload, int step, const LoadedScene& scene,
+                         MacroScene parsed) {
+  // The VE every point started from, prepared once for the run (not again).
+  std::optional<dem::VeState> prepared;
+  if (const DemMaterial* dem = macro_->dem()) prepared = dem->prepared();
+  CheckpointFile file;
+  file.path = "(kept in memory at step " + std::to_string(step) + ")";
+  file.payload = payload;
+  file.scene_name = parsed.name;
+  file.step = step;
+  MacroRunStart start;
+  start.checkpoint = &file;
+  start.stop = stop_;
+  start.prepared = prepared ? &*prepared : nullptr;
+  auto next = std::make_unique<MacroRun>(scene, std::move(parsed), start);
+  macro_ = std::move(next);
+  current_ = scene;
+  scene_ = macro_->scene();
+  recorder_.attach(macro_->run());
+  recorder_.rebase_ve_calls(macro_->material());
+  if (DemMaterial* dem = macro_->dem()) dem->record_committed_paths(true);
+  if (paths_.nominal_steps >= step) {  // else it stopped growing earlier (paths_error_ says why)
+    truncate_ve_paths(paths_, step);
+    paths_error_.clear();
+  }
+  failed_ = false;
+}
+
+void MacroSource::branch(int step, const std::vector<std::string>& set) {
+  if (!macro_) throw InputError("the run is not set up yet");
+  const int live = macro_->run().nominal_steps_done;
+  if (step < 0 || step > live)
+    throw InputError("step " + std::to_string(step) + " is not computed (the run is at step " +
+                     std::to_string(live) + ")");
+  // Everything is checked before the run changes: the settings, and a
+  // state to go back to. A failed step may have committed sub-steps of
+  // its nominal step, so only a run that did not fail is its own state.
+  LoadedScene next = current_;
+  for (const std::string& a : set) apply_override(next.json, a);
+  const std::vector<BranchChange> changes = branch_changes(current_.json, next.json);
+  MacroScene parsed = parse_macro_scene(next);
+  const bool from_live = step == live && !failed_;
+  const KeptState* kept = from_live ? nullptr : kept_.at_or_before(step);
+  if (!from_live && !kept)
+    throw InputError("no state is kept at or before step " + std::to_string(step));
+
+  overlays_.push_back(frame::global_overlay(
+      macro_->run().history, branches_ == 0 ? "first run" : "branch " + std::to_string(branches_),
+      branches_));
+  if (overlays_.size() > kMaxOverlays) overlays_.erase(overlays_.begin());
+  std::string payload;
+  if (from_live) {
+    payload = macro_->checkpoint_payload();
+  } else {
+    // Back to the kept state, then on to `step` with the run's own
+    // settings: deterministic, so the state the run had there.
+    const frame::RunRecorder recorder = kept->recorder;
+    const int from = kept->step;
+    reopen(kept->payload, from, current_, scene_);
+    recorder_ = recorder;  // reopen attached it to the run already
+    recorder_.rebase_ve_calls(macro_->material());
+    while (macro_->run().nominal_steps_done < step) {
+      macro_->advance();
+      drain_paths(macro_->run().nominal_steps_done, true);
+      recorder_.record(macro_->run(), macro_->material());
+    }
+    payload = macro_->checkpoint_payload();
+  }
+  reopen(payload, step, next, std::move(parsed));
+  kept_.drop_after(step);  // the future of the run left behind
+  std::erase_if(replayed_, [&](const frame::ReplayedVe& r) { return r.step > step; });
+  replay_ = frame::ReplayProgress();
+  ++branches_;
+  branch_note_ = "branch " + std::to_string(branches_) + " from step " + std::to_string(step);
+  if (changes.empty()) branch_note_ += " (settings unchanged)";
+  for (std::size_t k = 0; k < changes.size(); ++k)
+    branch_note_ += (k == 0 ? ": " : ", ") + changes[k].key + " = " + changes[k].branch.dump() +
+                    " (was " + changes[k].parent.dump() + ")";
+  message_.clear();  // the branch note shows instead (snapshot)
+  last_ms_ = 0;
+  last_iterations_ = 0;
 }
 
 void MacroSource::select(std::int32_t gp) {
@@ -95,6 +193,7 @@ bool MacroSource::step() {
   }
   drain_paths(run.nominal_steps_done, true);
   recorder_.record(run, macro_->material());
+  keep_state();
   last_iterations_ = 0;
   for (std::size_t k = rows; k < run.history.size(); ++k)
     last_iterations_ += run.history[k].newton_iterations;
@@ -175,12 +274,13 @@ void MacroSource::snapshot(SimSnapshot& out) const {
   }
   recorder_.fill(macro_->run(), out);
   out.finished = out.finished || failed_;
-  out.message = message_;
+  out.message = message_.empty() ? branch_note_ : message_;
   out.selected_gp = selected_;
   out.step_ms = last_ms_;
   out.iterations = last_iterations_;
   out.replayed = replayed_;
   out.replay = replay_;
+  out.overlays = overlays_;
 }
 
 std::unique_ptr<MacroSource> open_for_shell(const std::string& scene, int select,

@@ -22,6 +22,7 @@
 #include "femxdem/run/ve_paths.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "kept_states.hpp"
 #include "sim_source.hpp"
 
 namespace femxdem::explorer {
@@ -50,6 +51,17 @@ class MacroSource final : public SimulationSource {
   // says why in RunSnapshot::replay.error; the run itself is not affected.
   void replay(std::int32_t gp, int step, const std::function<void()>& progress) override;
   static constexpr std::size_t kReplayedKept = 32;
+  // Goes back to committed nominal step `step` — the kept state at or before
+  // it (kept_states.hpp), then the steps in between recomputed with the
+  // run's own settings — and goes on from there with `set` applied: a new
+  // branch, whose settings a later Reset keeps. The run left behind is an
+  // overlay on the global plot (the last kMaxOverlays). InputError, before
+  // anything changes, for a step out of range or a refused setting.
+  void branch(int step, const std::vector<std::string>& set) override;
+  static constexpr std::size_t kMaxOverlays = 6;
+  // The states "continue from this step" goes back to (tests, memory).
+  const KeptStates& kept_states() const { return kept_; }
+  void set_kept_budget(std::uint64_t bytes) { kept_.set_budget(bytes); }
 
   // Thread-safe: the step in progress gives up at its next VE call (the
   // window closes within a VE call, not a load step).
@@ -65,6 +77,11 @@ class MacroSource final : public SimulationSource {
   // n's record: after every step (`always`), after a failed one only if it
   // committed sub-steps, as VePathsRecorder writes the file.
   void drain_paths(int nominal_step, bool always);
+  // Keeps the run's state now, if the kept states want this step.
+  void keep_state();
+  // Opens the run from a checkpoint payload of this scene with `scene`,
+  // `parsed` (the same VEs, prepared once) as the current run.
+  void reopen(const std::string& payload, int step, const LoadedScene& scene, MacroScene parsed);
   LoadedScene loaded_;   // the scene as loaded, before any preset of the selector
   std::string preset_;   // the selector's preset, "" = none
   LoadedScene current_;  // loaded_ with the preset of the current run
@@ -79,6 +96,10 @@ class MacroSource final : public SimulationSource {
   VePathsLog paths_;                   // every committed path of this run (reset() starts it again)
   std::string paths_error_;            // why paths_ stopped growing (a record refused), if it did
   std::vector<frame::ReplayedVe> replayed_;  // oldest first
+  KeptStates kept_;                          // for branch()
+  std::vector<frame::PlotSeries> overlays_;  // the runs branched from, oldest first
+  int branches_ = 0;                         // since the last Reset
+  std::string branch_note_;                  // what the current branch changed
   frame::ReplayProgress replay_;             // the replay running, or the last one's error
   double last_ms_ = 0;
   int last_iterations_ = 0;

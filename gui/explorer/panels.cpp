@@ -83,7 +83,10 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Controls", nullptr, kFixed);
   ImGui::Text("scene: %s", snap.scene.c_str());
-  if (ImGui::Button(sim_.playing() ? "Pause" : "Play"))
+  // Space plays and pauses too (not while a number is typed).
+  const bool space = !ImGui::GetIO().WantTextInput &&
+                     ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false);
+  if (ImGui::Button(sim_.playing() ? "Pause" : "Play") || space)
     sim_.post({sim_.playing() ? K::Pause : K::Play});
   ImGui::SameLine();
   if (ImGui::Button("Step")) sim_.post({K::StepOnce});
@@ -102,7 +105,15 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (snap.finished) ImGui::TextUnformatted("run finished");
   ImGui::Separator();
   timeline_.controls(snap, log_);
-  const std::string solver = frame::run_solver_summary(timeline_.shown(snap));
+  const SimSnapshot& shown = timeline_.shown(snap);
+  branch_.draw(sim_, snap, static_cast<int>(shown.step), log_);
+  // A branch (or a Reset) moves the run back: the timeline follows it.
+  if (snap.overlays.size() != overlays_logged_) {
+    log_.write("overlays %zu", snap.overlays.size());
+    if (snap.overlays.size() > overlays_logged_) timeline_.go_to(INT32_MAX, 0);
+    overlays_logged_ = snap.overlays.size();
+  }
+  const std::string solver = frame::run_solver_summary(shown);
   if (!solver.empty()) ImGui::TextWrapped("%s", solver.c_str());
   if (solver != solver_logged_) {
     log_.write("solver %s", solver.c_str());

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis_overlay.hpp"
+#include "branch_controls.hpp"
 #include "event_log.hpp"
 #include "femxdem/frame/macro.hpp"
 #include "femxdem/frame/plot.hpp"
@@ -74,7 +75,9 @@ class ExplorerPanels {
   ViewKey macro_k_, ve_k_, ve2_k_, plot_k_;
   // Frame data, rebuilt only when the snapshot, field or selection changes.
   ViewKey macro_fk_, ve_fk_, plot_fk_;
-  Timeline timeline_;         // the step the views show (timeline.hpp)
+  Timeline timeline_;      // the step the views show (timeline.hpp)
+  BranchControls branch_;  // "continue from this step" (branch_controls.hpp)
+  std::size_t overlays_logged_ = 0;
   AnalysisOverlay analysis_;  // band outline, polar histogram (analysis_overlay.hpp)
   frame::MacroFrame mf_;
   std::optional<frame::VeFrame> vf_;

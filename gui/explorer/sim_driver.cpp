@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include "femxdem/error.hpp"
+
 namespace femxdem::explorer {
 
 SimDriver::SimDriver(std::unique_ptr<SimulationSource> src)
@@ -69,6 +71,19 @@ void SimDriver::apply(const std::deque<Request>& requests) {
         guarded([&] { src_->set_preset(r.preset); });
         changed_ = true;
         break;
+      case Request::Kind::Branch:
+        stop();
+        note_.clear();
+        try {
+          src_->branch(r.step, r.set);
+        } catch (const InputError& e) {
+          note_ =
+              std::string("cannot continue from step ") + std::to_string(r.step) + ": " + e.what();
+        } catch (const std::exception& e) {  // the run itself failed: as any source error
+          error_ = std::string("error: ") + e.what();
+        }
+        changed_ = true;
+        break;
       case Request::Kind::Replay:
         guarded([&] { src_->replay(r.gp, r.step, progress_); });
         changed_ = true;
@@ -98,6 +113,7 @@ void SimDriver::step() {
 void SimDriver::snapshot(SimSnapshot& out) {
   out = SimSnapshot();
   src_->snapshot(out);
+  if (!note_.empty()) out.message = note_ + (out.message.empty() ? "" : "\n" + out.message);
   if (!error_.empty()) out.message = error_, out.finished = true;
   out.version = ++version_;
   last_eps11_ = out.eps11;

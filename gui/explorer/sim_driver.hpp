@@ -11,18 +11,20 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim_source.hpp"
 
 namespace femxdem::explorer {
 
 struct Request {
-  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset, Replay };
+  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset, Replay, Branch };
   Kind kind;
   std::int32_t gp = -1;  // Select, Replay
   double eps11 = 0;      // RunTo
   std::string preset{};  // Preset: used from the next Reset ("" = the scene's own)
-  int step = -1;         // Replay: gp's VE at this committed nominal step
+  int step = -1;         // Replay: gp's VE at this committed nominal step; Branch: from it
+  std::vector<std::string> set{};  // Branch: "key=value" changes (macro.newton.*)
 };
 
 class SimDriver {
@@ -33,8 +35,11 @@ class SimDriver {
   SimSnapshot placeholder();
   // The source's expensive set-up, once.
   void start();
-  // Requests in order: Select, Reset and Replay act at once (a Replay
-  // takes as long as replaying the point takes, SimulationSource::replay);
+  // Requests in order: Select, Reset, Replay and Branch act at once (a
+  // Replay takes as long as replaying the point takes,
+  // SimulationSource::replay; a Branch as recomputing from the last kept
+  // state before its step); a Branch that fails (a bad setting) leaves the
+  // run as it was and says why in the snapshots;
   // Play, Pause, StepOnce and RunTo decide what step() does.
   void apply(const std::deque<Request>& requests);
   // step() has work: playing (and short of a RunTo target), or StepOnce
@@ -65,6 +70,7 @@ class SimDriver {
   int pending_steps_ = 0;  // StepOnce requests not done yet
   double last_eps11_ = 0;  // of the last snapshot
   std::string error_;      // of the failed source call; cleared by Reset
+  std::string note_;       // why the last Branch was refused (the run goes on); cleared by the next
   bool changed_ = false;
   std::function<void()> progress_;
 };

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "femxdem/error.hpp"
 #include "femxdem/frame/run_view.hpp"
 
 namespace femxdem::explorer {
@@ -36,6 +38,15 @@ class SimulationSource {
   // Between steps only. Default: nothing (a source without VEs).
   virtual void replay(std::int32_t gp, int step, const std::function<void()>& progress) {
     (void)gp, (void)step, (void)progress;
+  }
+  // Continues the run from committed nominal step `step` (≤ the run's)
+  // with the scene changed by `set` ("key=value" as femxdem run --set; a
+  // branch may change only the Newton settings, run/branch.hpp); the curve
+  // of the run left behind stays on the global plot. Between steps only.
+  // Default: InputError (a source that does not compute).
+  virtual void branch(int step, const std::vector<std::string>& set) {
+    (void)step, (void)set;
+    throw InputError(name() + ": this view is not computed here, it cannot continue from a step");
   }
   // Any thread: give up the step in progress as soon as possible (the
   // window is closing). The source is not stepped again.

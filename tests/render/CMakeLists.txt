@@ -47,6 +47,8 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_open 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # A point never watched, clicked at a past step: its VE replayed and shown.
     femxdem_gui_test(gui_replay 90 $<TARGET_FILE:femxdem-explorer>)
+    # Continue from a past step (key B), the first run left as an overlay.
+    femxdem_gui_test(gui_branch 90 $<TARGET_FILE:femxdem-explorer>)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
     femxdem_gui_test(gui_pixels 60 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare>)

@@ -325,3 +325,126 @@ TEST_CASE("explorer: a replay reports its progress, and a stop request ends it",
   CHECK(s.replay.gp == -1);
   CHECK(s.message == "stopped");
 }
+
+namespace {
+
+// The rows of a run's history that bear on the physics (not the wall time), as text to compare.
+std::vector<std::string> physics_rows(const fem::BiaxialRun& run) {
+  std::vector<std::string> out;
+  char line[256];
+  for (const fem::MacroRecord& r : run.history) {
+    std::snprintf(line, sizeof line, "%d %a %a %a %d %s %d %a %a %a %d %a", r.step, r.eps11,
+                  r.q_over_sigma3, r.eps_v, r.newton_iterations, r.op.c_str(), r.converged,
+                  r.load_step, r.force_ratio, r.disp_ratio, r.cuts, r.axial_force);
+    out.push_back(line);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("explorer: continuing from a past step with the same settings repeats the run",
+          "[explorer][slow]") {
+  // Bit for bit: the history rows and the watched VE at the end. With every
+  // step's state kept, and with only step 0's (a tiny budget), where the
+  // steps before the branch point are recomputed first.
+  for (const std::uint64_t budget : {std::uint64_t{256} << 20, std::uint64_t{1}}) {
+    CAPTURE(budget);
+    auto src = MacroSource::from_name("femxdem-tiny");
+    src->set_kept_budget(budget);
+    src->select(9);
+    src->start();
+    while (src->step()) {
+    }
+    const std::vector<std::string> parent = physics_rows(*src->run());
+    SimSnapshot end;
+    src->snapshot(end);
+    REQUIRE(end.step == 3);
+    REQUIRE(end.has_ve(9));
+    const std::string ve_end = ve_bytes(end.ve_of(9));
+    // Over the budget, every other state goes and the spacing doubles: steps
+    // 0 and 2 are kept, the branch from step 1 recomputes it from step 0.
+    const KeptStates& kept = src->kept_states();
+    CHECK(kept.every() == (budget == 1 ? 2 : 1));
+    CHECK(kept.size() == (budget == 1 ? 2u : 4u));
+    CHECK(kept.at_or_before(1)->step == (budget == 1 ? 0 : 1));
+
+    src->branch(1, {});
+    SimSnapshot b;
+    src->snapshot(b);
+    CHECK(b.step == 1);
+    CHECK(b.history.size() == 2);
+    CHECK(b.message.find("branch 1 from step 1") != std::string::npos);
+    REQUIRE(b.overlays.size() == 1);  // the run left behind, on the global plot
+    CHECK(b.overlays[0].y.size() == parent.size());
+    CHECK(frame::run_global_plot(b).series.size() == b.global.series.size() + 1);
+    CHECK(src->run()->history.size() == 2);  // rows of steps 0, 1
+    while (src->step()) {
+    }
+    CHECK(physics_rows(*src->run()) == parent);
+    SimSnapshot again;
+    src->snapshot(again);
+    REQUIRE(again.has_ve(9));
+    CHECK(ve_bytes(again.ve_of(9)) == ve_end);
+    // The VE paths kept for replays were cut back to the branch point and
+    // continued: a point never watched replays as a run that watched it.
+    src->replay(20, 1, {});
+    src->snapshot(again);
+    REQUIRE(again.replayed.size() == 1);
+    CHECK(ve_bytes(*again.replayed[0].ve) == ve_bytes(watched_20_at_1()));
+    // The solver view of a recomputed step is the parent's too.
+    CHECK(again.history[3]->solver.iterations == end.history[3]->solver.iterations);
+    CHECK(again.history[3]->solver.ve_calls == end.history[3]->solver.ve_calls);
+  }
+}
+
+TEST_CASE("explorer: a branch changes the Newton settings from its step on, nothing else",
+          "[explorer][slow]") {
+  auto src = MacroSource::from_name("femxdem-tiny");
+  src->start();
+  while (src->step()) {
+  }
+  const std::vector<std::string> parent = physics_rows(*src->run());
+  int parent_iterations = 0;
+  double least = 1;  // the smallest FNORM/RNORM the run converged with
+  for (const fem::MacroRecord& r : src->run()->history) {
+    if (r.step >= 2) parent_iterations += r.newton_iterations;
+    if (r.step >= 1) least = std::min(least, r.force_ratio);
+  }
+  const double tol = least / 2;  // tighter than any step met
+
+  // Refused before anything changes: another key, a value out of range, a step not computed.
+  CHECK_THROWS_WITH(src->branch(1, {"macro.load_step=0.001"}),
+                    Catch::Contains("macro.load_step") && Catch::Contains("macro.newton"));
+  CHECK_THROWS_WITH(src->branch(1, {"macro.newton.tol_force=2"}), Catch::Contains("tol_force"));
+  CHECK_THROWS_WITH(src->branch(4, {}), Catch::Contains("not computed"));
+  CHECK(physics_rows(*src->run()) == parent);
+  SimSnapshot s;
+  src->snapshot(s);
+  CHECK(s.overlays.empty());
+
+  char set[64];
+  std::snprintf(set, sizeof set, "macro.newton.tol_force=%.17g", tol);
+  src->branch(1, {set});
+  CHECK(src->macro_run()->scene().config.newton.tol_force == tol);
+  CHECK(src->macro_run()->scene_json()["macro"]["newton"]["tol_force"] == tol);
+  src->snapshot(s);
+  CHECK(s.newton.tol_force == tol);
+  CHECK(s.message.find("macro.newton.tol_force") != std::string::npos);
+  CHECK(physics_rows(*src->run()) == std::vector<std::string>(parent.begin(), parent.begin() + 2));
+  while (src->step()) {
+  }
+  // Every step after the branch point met the new tolerance, at more iterations.
+  int branch_iterations = 0;
+  for (const fem::MacroRecord& r : src->run()->history) {
+    if (r.step < 2) continue;
+    branch_iterations += r.newton_iterations;
+    CHECK(r.force_ratio <= tol);
+  }
+  CHECK(branch_iterations > parent_iterations);
+  // Reset starts again with the branch's settings, and forgets the overlays.
+  src->reset();
+  src->snapshot(s);
+  CHECK(s.overlays.empty());
+  CHECK(s.newton.tol_force == tol);
+}

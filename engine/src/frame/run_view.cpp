@@ -230,6 +230,11 @@ void RunRecorder::seed_step_zero(StepZero z) {
   normals0_ = std::move(z.normals);
 }
 
+void RunRecorder::rebase_ve_calls(const fem::Material& material) {
+  const dem::VeSource* ves = material.ve_source();
+  ve_calls_ = ves ? ves->ve_calls() : -1;
+}
+
 void RunRecorder::attach(fem::BiaxialRun& run) {
   fem::AttemptCallback before = std::move(run.on_attempt);
   run.on_attempt = [this, before](const fem::StepReport& rep, double fraction,
@@ -306,6 +311,7 @@ void RunRecorder::fill(const fem::BiaxialRun& run, RunSnapshot& out) const {
   out.sigma3 = run.config.sigma3;
   out.tol_force = run.config.newton.tol_force;
   out.tol_disp = run.config.newton.tol_disp;
+  out.newton = run.config.newton;
   out.finished = fem::biaxial_finished(run);
   out.elements.resize(mesh.elements.size());
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
@@ -346,6 +352,20 @@ PlotData global_response(const std::vector<fem::MacroRecord>& rows) {
   g.series = {std::move(q), std::move(ev)};
   if (!flagged.x.empty()) g.series.push_back(std::move(flagged));
   return g;
+}
+
+PlotSeries global_overlay(const std::vector<fem::MacroRecord>& rows, std::string label, int k) {
+  static constexpr std::array<Rgba, 4> kColours{
+      {{120, 120, 120, 255}, {160, 60, 160, 255}, {40, 150, 120, 255}, {190, 90, 40, 255}}};
+  PlotSeries q{
+      std::move(label), kColours[static_cast<std::size_t>(k) % kColours.size()], {}, {}, -1};
+  for (const auto& r : rows) {
+    q.x.push_back(100 * r.eps11);
+    q.y.push_back(r.q_over_sigma3);
+  }
+  q.dash_px = 6;
+  q.width_px = 1.5f;
+  return q;
 }
 
 void show_step_record(RunSnapshot& s, const StepRecord& r) {
@@ -433,7 +453,10 @@ VeFrame run_ve_frame(const RunSnapshot& s, std::int32_t gp) {
 }
 
 PlotFrame run_global_plot(const RunSnapshot& s) {
-  return make_plot(s.global.title, s.global.xlabel, s.global.ylabel, s.global.series);
+  // Earlier branches first, so that the live curves are drawn over them.
+  std::vector<PlotSeries> series = s.overlays;
+  series.insert(series.end(), s.global.series.begin(), s.global.series.end());
+  return make_plot(s.global.title, s.global.xlabel, s.global.ylabel, std::move(series));
 }
 
 PlotFrame run_solver_plot(const RunSnapshot& s) {

@@ -147,6 +147,14 @@ void append_ve_paths_record(VePathsLog& log, const std::string& record, const st
   ++log.nominal_steps;
 }
 
+void truncate_ve_paths(VePathsLog& log, int nominal_steps) {
+  if (nominal_steps < 0 || nominal_steps > log.nominal_steps)
+    throw InputError("VE paths: cannot go back to step " + std::to_string(nominal_steps) +
+                     ", the log holds steps 0 to " + std::to_string(log.nominal_steps));
+  std::erase_if(log.substeps, [&](const VePathsSubstep& s) { return s.nominal > nominal_steps; });
+  log.nominal_steps = nominal_steps;
+}
+
 VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
   const std::string path = file_in(dir, kVePathsFile);
   const JournalContents j = read_scene_journal(path, kVePathsKind, fingerprint);

@@ -129,6 +129,13 @@ struct RunSnapshot {
   std::vector<Arrow> arrows;           // σ3 on the sides, platen on top
   PlotData global;                     // q/σ3 and εv against ε11
   double tol_force = 0, tol_disp = 0;  // the Newton tolerances (macro.newton)
+  // The run's Newton settings (the explorer's "continue from this step"
+  // starts from them); a run read from a folder has only the tolerances above.
+  fem::NewtonSettings newton;
+  // Curves of earlier branches of this run, drawn dashed on the global plot
+  // under the live one (the explorer's "continue from this step" leaves the
+  // run it branched from there). Not per step: the same at every step shown.
+  std::vector<PlotSeries> overlays;
   // The selected Gauss point (as the source knows it) and the watched points' VEs.
   std::int32_t selected_gp = -1;
   std::shared_ptr<const VeSet> ve;          // [gauss points] null without DEM
@@ -177,6 +184,10 @@ class RunRecorder {
   // StepSolver (installs BiaxialRun::on_attempt, calling any observer that
   // was there first). The recorder must outlive the run's stepping and not move.
   void attach(fem::BiaxialRun& run);
+  // The run goes on with another material object holding the same state (a
+  // run reopened from a checkpoint): the next step's VE calls are counted
+  // from this one's counter.
+  void rebase_ve_calls(const fem::Material& material);
   // What the recorder takes from step 0 as reference for later steps: each
   // point's intact bonds (broken fractions), DEM step (broken-bond marks)
   // and contact-normal rose (the polar plot's "initial"). A recorder of a
@@ -236,6 +247,10 @@ class RunRecorder {
 // q/σ3 and εv [%] against ε11 [%], the last row current, rows accepted
 // unconverged marked (series "unconverged").
 PlotData global_response(const std::vector<fem::MacroRecord>& rows);
+
+// The q/σ3 curve of a run's history rows as an overlay (RunSnapshot::overlays):
+// dashed, in the k-th of a few colours, none of them the live curve's.
+PlotSeries global_overlay(const std::vector<fem::MacroRecord>& rows, std::string label, int k);
 
 // Sets what the macro view shows of one step (step, ε11, mesh, points,
 // fields, loading arrows) from its record.

@@ -86,6 +86,10 @@ struct VePathsLog {
 VePathsLog ve_paths_log(const VePathsHeader& h);
 void append_ve_paths_record(VePathsLog& log, const std::string& record,
                             const std::string& where = "VE paths (in memory)");
+// The log as it was after nominal step `nominal_steps` (a run going back to
+// that step: the explorer's "continue from this step"); InputError if the
+// log does not reach it.
+void truncate_ve_paths(VePathsLog& log, int nominal_steps);
 
 // Reads DIR/ve_paths.bin. InputError naming the file: missing, not such a
 // journal, written for another scene (its fingerprint is not `fingerprint`),

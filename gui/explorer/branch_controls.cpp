@@ -1,0 +1,94 @@
+#include "branch_controls.hpp"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace femxdem::explorer {
+
+namespace {
+
+constexpr const char* kPredictors[] = {"tangent", "previous_step"};
+constexpr const char* kDispTests[] = {"correction", "estimated_error"};
+
+bool same(const fem::NewtonSettings& a, const fem::NewtonSettings& b) {
+  return a.tol_force == b.tol_force && a.tol_disp == b.tol_disp &&
+         a.max_iterations == b.max_iterations && a.max_cuts == b.max_cuts &&
+         a.predictor == b.predictor && a.disp_test == b.disp_test;
+}
+
+// A float field's value as the scene key takes it: the shortest decimal that
+// reads back as the float shown, so that an untouched field is no change.
+std::string decimal(float v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.9g", static_cast<double>(v));
+  return s;
+}
+
+}  // namespace
+
+void BranchControls::take(const fem::NewtonSettings& s) {
+  base_ = s;
+  tol_force_ = static_cast<float>(s.tol_force);
+  tol_disp_ = static_cast<float>(s.tol_disp);
+  max_iterations_ = s.max_iterations;
+  max_cuts_ = s.max_cuts;
+  predictor_ = s.predictor == fem::Predictor::PreviousStep ? 1 : 0;
+  disp_test_ = s.disp_test == fem::DispTest::EstimatedError ? 1 : 0;
+  seen_ = true;
+}
+
+std::vector<std::string> BranchControls::changes(const fem::NewtonSettings& base) const {
+  std::vector<std::string> out;
+  // A field left as shown is no change (the float shown need not be the double).
+  if (tol_force_ != static_cast<float>(base.tol_force))
+    out.push_back("macro.newton.tol_force=" + decimal(tol_force_));
+  if (tol_disp_ != static_cast<float>(base.tol_disp))
+    out.push_back("macro.newton.tol_disp=" + decimal(tol_disp_));
+  if (max_iterations_ != base.max_iterations)
+    out.push_back("macro.newton.max_iterations=" + std::to_string(max_iterations_));
+  if (max_cuts_ != base.max_cuts)
+    out.push_back("macro.newton.max_cuts=" + std::to_string(max_cuts_));
+  if (predictor_ != (base.predictor == fem::Predictor::PreviousStep ? 1 : 0))
+    out.push_back(std::string("macro.newton.predictor=") + kPredictors[predictor_]);
+  if (disp_test_ != (base.disp_test == fem::DispTest::EstimatedError ? 1 : 0))
+    out.push_back(std::string("macro.newton.disp_test=") + kDispTests[disp_test_]);
+  return out;
+}
+
+void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_step, EventLog& log) {
+  if (live.history.empty() || live.tol_force <= 0) return;  // nothing computed, or a folder's run
+  // Follow the live run's settings until the user edits a field.
+  if (!seen_ || (!same(live.newton, base_) && changes(base_).empty())) take(live.newton);
+  bool go = false;
+  if (ImGui::CollapsingHeader("Continue from this step")) {
+    ImGui::PushItemWidth(110);
+    ImGui::InputFloat("tol force", &tol_force_, 0, 0, "%.4g");
+    ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");
+    ImGui::InputInt("iterations", &max_iterations_);
+    ImGui::InputInt("cuts", &max_cuts_);
+    ImGui::Combo("predictor", &predictor_, kPredictors, 2);
+    ImGui::Combo("disp test", &disp_test_, kDispTests, 2);
+    ImGui::PopItemWidth();
+    char label[64];
+    std::snprintf(label, sizeof label, "Continue from step %d", shown_step);
+    go = ImGui::Button(label);
+    ImGui::SameLine();
+    if (ImGui::Button("Undo edits")) take(live.newton);
+    ImGui::TextDisabled("(the run goes on from there; key B)");
+  }
+  // ImGui 1.86 indexes keys by the back end's codes: GLFW's (desktop and
+  // browser alike) are ASCII for letters.
+  if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('B', false)) go = true;
+  if (!go) return;
+  Request r{Request::Kind::Branch};
+  r.step = shown_step;
+  r.set = changes(live.newton);
+  std::string text;
+  for (const std::string& s : r.set) text += " " + s;
+  log.write("branch from step %d%s", shown_step,
+            text.empty() ? " (settings unchanged)" : text.c_str());
+  sim.post(r);
+}
+
+}  // namespace femxdem::explorer
