@@ -7,7 +7,7 @@
 # The source driving the coupled run and what drives it: SimDriver (the
 # requests' meaning), SimStepper (stepped by the GUI loop) and, where there
 # are threads, SimThread. A library so tests drive it without a window.
-add_library(femxdem_explorer_core STATIC macro_source.cpp kept_states.cpp run_dir_source.cpp sim_driver.cpp sim_stepper.cpp analysis_overlay.cpp)
+add_library(femxdem_explorer_core STATIC macro_source.cpp kept_states.cpp open_source.cpp run_dir_source.cpp sim_driver.cpp sim_stepper.cpp analysis_overlay.cpp)
 target_include_directories(femxdem_explorer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(femxdem_explorer_core PUBLIC femxdem_engine)
 if(NOT EMSCRIPTEN)
@@ -19,7 +19,7 @@ elseif(FEMXDEM_WEB_THREADS)  # -pthread is set for the whole browser build (gui/
 endif()
 
 # The four windows, over any SimControl.
-add_library(femxdem_explorer_panels STATIC panels.cpp branch_controls.cpp preset_selector.cpp analysis_controls.cpp timeline.cpp)
+add_library(femxdem_explorer_panels STATIC panels.cpp branch_controls.cpp open_dialog.cpp preset_selector.cpp analysis_controls.cpp timeline.cpp)
 target_link_libraries(femxdem_explorer_panels PUBLIC femxdem_explorer_core femxdem_render)
 
 if(NOT EMSCRIPTEN)

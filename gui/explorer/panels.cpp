@@ -35,7 +35,7 @@ constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_N
 
 ExplorerPanels::ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t selected,
                                PanelOptions opt)
-    : sim_(sim), log_(log), opt_(std::move(opt)), selected_(selected) {
+    : sim_(sim), log_(log), opt_(std::move(opt)), open_(opt_.runs_folder), selected_(selected) {
   if (selected_ >= 0) sim_.post({K::Select, selected_});
 }
 
@@ -66,7 +66,25 @@ void ExplorerPanels::log_snapshot(const SimSnapshot& snap) {
   }
 }
 
+void ExplorerPanels::on_new_source(const SimSnapshot& snap) {
+  const bool first = source_seen_ == 0;
+  source_seen_ = snap.source;
+  if (first) return;  // the source the explorer started with
+  log_.write("opened %s", snap.scene.c_str());
+  compare_ = -1;
+  replay_posted_ = {};
+  overlays_logged_ = 0;
+  ready_logged_ = layout_logged_ = false;  // the new mesh's points are logged again
+  step_logged_ = -1;
+  ve_logged_ = -2;
+  ve_step_logged_ = {-1, -1, -1};
+  timeline_.go_to(INT32_MAX, 0);
+  // The selection carries over where the new mesh has the point.
+  if (selected_ >= 0) sim_.post({K::Select, selected_});
+}
+
 void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps, int frame) {
+  if (snap.source != source_seen_) on_new_source(snap);
   log_snapshot(snap);
   if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
   const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
@@ -83,6 +101,8 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Controls", nullptr, kFixed);
   ImGui::Text("scene: %s", snap.scene.c_str());
+  open_.draw(sim_, log_);
+  ImGui::SameLine();
   // Space plays and pauses too (not while a number is typed).
   const bool space = !ImGui::GetIO().WantTextInput &&
                      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false);

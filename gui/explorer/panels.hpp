@@ -19,6 +19,7 @@
 #include "femxdem/frame/plot.hpp"
 #include "femxdem/frame/ve.hpp"
 #include "femxdem/render/renderer.hpp"
+#include "open_dialog.hpp"
 #include "sim_control.hpp"
 #include "timeline.hpp"
 
@@ -27,6 +28,7 @@ namespace femxdem::explorer {
 struct PanelOptions {
   bool screenshot_button = true;  // files are the desktop's business
   std::string shell_note;         // a line under the controls (e.g. the web build's limits)
+  std::string runs_folder;        // where File → Open looks for run folders ("" = working folder)
 };
 
 class ExplorerPanels {
@@ -65,6 +67,8 @@ class ExplorerPanels {
   void ve_view(const SimSnapshot& snap, float x, float w, float h);
   void plots_view(const SimSnapshot& snap, float x, float y, float w, float h);
   void log_snapshot(const SimSnapshot& snap);
+  // Another run was opened: selections and timeline start again on it.
+  void on_new_source(const SimSnapshot& snap);
 
   SimControl& sim_;
   EventLog& log_;
@@ -75,8 +79,10 @@ class ExplorerPanels {
   ViewKey macro_k_, ve_k_, ve2_k_, plot_k_;
   // Frame data, rebuilt only when the snapshot, field or selection changes.
   ViewKey macro_fk_, ve_fk_, plot_fk_;
-  Timeline timeline_;      // the step the views show (timeline.hpp)
-  BranchControls branch_;  // "continue from this step" (branch_controls.hpp)
+  Timeline timeline_;              // the step the views show (timeline.hpp)
+  BranchControls branch_;          // "continue from this step" (branch_controls.hpp)
+  OpenDialog open_;                // File → Open (open_dialog.hpp)
+  std::uint64_t source_seen_ = 0;  // the snapshots' source last drawn
   std::size_t overlays_logged_ = 0;
   AnalysisOverlay analysis_;  // band outline, polar histogram (analysis_overlay.hpp)
   frame::MacroFrame mf_;

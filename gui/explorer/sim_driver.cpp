@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "femxdem/error.hpp"
+#include "open_source.hpp"
 
 namespace femxdem::explorer {
 
@@ -12,6 +13,7 @@ SimDriver::SimDriver(std::unique_ptr<SimulationSource> src)
 SimSnapshot SimDriver::placeholder() {
   SimSnapshot s;
   s.version = ++version_;
+  s.source = source_;
   s.scene = name_;
   s.message = "preparing " + name_ + "...";
   return s;
@@ -36,6 +38,31 @@ void SimDriver::stop() {
   pending_steps_ = 0;
 }
 
+void SimDriver::request_stop() {
+  std::lock_guard<std::mutex> lock(src_mutex_);
+  stop_requested_ = true;
+  src_->request_stop();
+}
+
+void SimDriver::open(const std::string& path) {
+  std::unique_ptr<SimulationSource> next;
+  try {
+    next = open_source(path);
+    next->start();  // the expensive part (preparing a VE), before the swap
+  } catch (const std::exception& e) {
+    note_ = "cannot open " + path + ": " + e.what();  // the source there stays
+    return;
+  }
+  stop();
+  error_.clear();
+  note_.clear();
+  std::lock_guard<std::mutex> lock(src_mutex_);
+  if (stop_requested_) next->request_stop();
+  src_ = std::move(next);
+  name_ = src_->name();
+  ++source_;
+}
+
 void SimDriver::start() {
   guarded([this] { src_->start(); });
   changed_ = true;
@@ -43,6 +70,9 @@ void SimDriver::start() {
 
 void SimDriver::apply(const std::deque<Request>& requests) {
   for (const auto& r : requests) {
+    // A refused Branch or Open is said until the user does something else
+    // (a click on a point or its replay leaves it).
+    if (r.kind != Request::Kind::Select && r.kind != Request::Kind::Replay) note_.clear();
     switch (r.kind) {
       case Request::Kind::Play:
         playing_ = true;
@@ -73,7 +103,6 @@ void SimDriver::apply(const std::deque<Request>& requests) {
         break;
       case Request::Kind::Branch:
         stop();
-        note_.clear();
         try {
           src_->branch(r.step, r.set);
         } catch (const InputError& e) {
@@ -82,6 +111,10 @@ void SimDriver::apply(const std::deque<Request>& requests) {
         } catch (const std::exception& e) {  // the run itself failed: as any source error
           error_ = std::string("error: ") + e.what();
         }
+        changed_ = true;
+        break;
+      case Request::Kind::Open:
+        open(r.path);
         changed_ = true;
         break;
       case Request::Kind::Replay:
@@ -116,6 +149,7 @@ void SimDriver::snapshot(SimSnapshot& out) {
   if (!note_.empty()) out.message = note_ + (out.message.empty() ? "" : "\n" + out.message);
   if (!error_.empty()) out.message = error_, out.finished = true;
   out.version = ++version_;
+  out.source = source_;
   last_eps11_ = out.eps11;
   // A RunTo target reached by the step just shown: say so at once.
   if (playing_ && run_to_ >= 0 && last_eps11_ >= run_to_ - 1e-9) playing_ = false, run_to_ = -1;

@@ -10,6 +10,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,14 @@
 namespace femxdem::explorer {
 
 struct Request {
-  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset, Replay, Branch };
+  enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset, Replay, Branch, Open };
   Kind kind;
   std::int32_t gp = -1;  // Select, Replay
   double eps11 = 0;      // RunTo
   std::string preset{};  // Preset: used from the next Reset ("" = the scene's own)
   int step = -1;         // Replay: gp's VE at this committed nominal step; Branch: from it
   std::vector<std::string> set{};  // Branch: "key=value" changes (macro.newton.*)
+  std::string path{};              // Open: a run folder or a scene (open_source.hpp)
 };
 
 class SimDriver {
@@ -39,7 +41,9 @@ class SimDriver {
   // Replay takes as long as replaying the point takes,
   // SimulationSource::replay; a Branch as recomputing from the last kept
   // state before its step); a Branch that fails (a bad setting) leaves the
-  // run as it was and says why in the snapshots;
+  // run as it was and says why in the snapshots; Open replaces the source
+  // (started at once, paused; the snapshots' `source` counts up), or says
+  // why it cannot and keeps the one there;
   // Play, Pause, StepOnce and RunTo decide what step() does.
   void apply(const std::deque<Request>& requests);
   // step() has work: playing (and short of a RunTo target), or StepOnce
@@ -52,7 +56,7 @@ class SimDriver {
   // (SimThread publishes a snapshot); none: the replay is shown when done.
   void on_replay_progress(std::function<void()> f) { progress_ = std::move(f); }
   // Any thread (SimThread's destructor): the source's step in progress gives up.
-  void request_stop() { src_->request_stop(); }
+  void request_stop();
   // Something a snapshot shows changed since the last snapshot().
   bool changed() const { return changed_; }
   // A snapshot of the source (versions count up), built without any lock.
@@ -61,8 +65,12 @@ class SimDriver {
  private:
   template <class F>
   bool guarded(F&& f);
+  void open(const std::string& path);
   void stop();
-  std::unique_ptr<SimulationSource> src_;
+  std::unique_ptr<SimulationSource> src_;  // replaced by Open only, under src_mutex_
+  std::mutex src_mutex_;                   // request_stop() may come from another thread
+  bool stop_requested_ = false;            // under src_mutex_: a source opened later stops too
+  std::uint64_t source_ = 1;
   std::string name_;
   std::uint64_t version_ = 0;
   bool playing_ = false;

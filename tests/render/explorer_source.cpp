@@ -3,8 +3,11 @@
 // selected point), and both drivers apply queued requests between steps with
 // the same meaning (SimDriver): SimThread (desktop) and SimStepper (browser,
 // pumped by the GUI loop; here by the test).
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "analysis_overlay.hpp"
@@ -14,6 +17,7 @@
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 #include "macro_source.hpp"
+#include "open_source.hpp"
 #include "sim_stepper.hpp"
 #include "sim_thread.hpp"
 
@@ -447,4 +451,59 @@ TEST_CASE("explorer: a branch changes the Newton settings from its step on, noth
   src->snapshot(s);
   CHECK(s.overlays.empty());
   CHECK(s.newton.tol_force == tol);
+}
+
+TEST_CASE("explorer: Open replaces the source, or says why it cannot and keeps it",
+          "[explorer][slow]") {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / "femxdem-explorer-open-test";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp / "a");
+  fs::create_directories(tmp / "b" / "c");
+  fs::create_directories(tmp / "d" / "e" / "f");
+  for (const fs::path p : {tmp / "a", tmp / "b" / "c", tmp / "d" / "e" / "f"})
+    std::ofstream(p / "steps.bin") << "not a journal";
+
+  // The dialog lists run folders one level down, and the macro scenes only.
+  std::vector<std::string> listed;
+  for (const OpenChoice& c : open_choices(tmp.string())) listed.push_back(c.path);
+  const auto has = [&](const std::string& p) {
+    return std::find(listed.begin(), listed.end(), p) != listed.end();
+  };
+  CHECK(has((tmp / "a").string()));
+  CHECK(has((tmp / "b" / "c").string()));
+  CHECK_FALSE(has((tmp / "d" / "e" / "f").string()));
+  CHECK(has("femxdem-tiny"));
+  CHECK(has("cgm2-teaching"));
+  CHECK_FALSE(has("cgm2-ve"));  // a single-VE scene: not for the explorer
+
+  SimStepper t(MacroSource::from_name("femxdem-tiny"));
+  const auto tick = [&] { t.pump(10); };
+  SimSnapshot s = wait_for(t, tick, [](const SimSnapshot& x) { return !x.gauss_points.empty(); });
+  const std::uint64_t first = s.source;
+  t.post({Request::Kind::StepOnce});
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return x.step == 1; });
+
+  // What cannot be opened: said, and the run there goes on.
+  for (const std::string bad : {(tmp / "nothing").string(), (tmp / "a").string()}) {
+    Request r{Request::Kind::Open};
+    r.path = bad;
+    t.post(r);
+    s = wait_for(t, tick, [&](const SimSnapshot& x) {
+      return x.message.find("cannot open " + bad) != std::string::npos;
+    });
+    CHECK(s.source == first);
+    CHECK(s.step == 1);
+  }
+  t.post({Request::Kind::StepOnce});
+  s = wait_for(t, tick, [](const SimSnapshot& x) { return x.step == 2; });
+  CHECK(s.message.empty());  // the note goes with the next request
+
+  Request r{Request::Kind::Open};
+  r.path = "femxdem-tiny";
+  t.post(r);
+  s = wait_for(t, tick, [&](const SimSnapshot& x) { return x.source == first + 1; });
+  CHECK(s.step == 0);
+  CHECK(s.scene == "femxdem-tiny");
+  fs::remove_all(tmp);
 }

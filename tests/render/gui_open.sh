@@ -3,7 +3,8 @@
 # `femxdem run`, opened with element 3, gp 2 selected. Nothing is recomputed,
 # yet the timeline must show the same steps, and the VE panel the same VE at
 # each step (its DEM step and contact count), as the live explorer running
-# the same scene: the opened run's VEs are replayed from ve_paths.bin.
+# the same scene: the opened run's VEs are replayed from ve_paths.bin. The
+# same through the GUI's Open... dialog (a real click, the folder typed).
 #   gui_open.sh EXPLORER FEMXDEM WORKDIR
 set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
@@ -17,12 +18,29 @@ mkdir -p "$work"
 "$femxdem" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
 [ -s "$work/run/steps.bin" ] || { echo "no steps.bin"; exit 1; }
 
-# explore LOG ARGS...: Home then End; the VE panel lines of steps 0 and 3.
+# explore LOG [--dialog] ARGS...: Home then End; the VE panel lines of
+# steps 0 and 3. --dialog: the run folder is opened with Open... first.
 explore() {
   local log=$1
   shift
-  "$exe" --size 900x600 --select 3:2 --event-log "$log" --quit-after 40 "$@" &
+  local dialog=0
+  [ "$1" = --dialog ] && { dialog=1; shift; }
+  "$exe" --size 900x600 --select 3:2 --event-log "$log" --quit-after 60 "$@" &
   pid=$!
+  if [ $dialog = 1 ]; then
+    wait_for "$log" '^open button at ' 250
+    wait_for "$log" '^ve panel step 0 point 9 ' 250  # the live scene is up
+    read -r x y < <(awk '$1 == "open" && $2 == "button" {print $4, $5; exit}' "$log")
+    wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
+    xdotool mousemove --window "$wid" "$x" "$y"
+    sleep 0.3
+    xdotool click 1
+    sleep 0.8
+    xdotool type --delay 20 "$work/run"
+    key Return
+    wait_for "$log" "^open $work/run\$" 50
+    wait_for "$log" '^opened femxdem-tiny$' 100
+  fi
   wait_for "$log" '^ve panel step 3 point 9 ' 250
   focus_explorer
   key Home
@@ -32,13 +50,18 @@ explore() {
 }
 explore "$work/live.log" --scene femxdem-tiny --play
 explore "$work/open.log" --open "$work/run"
+explore "$work/dialog.log" --dialog --scene femxdem-tiny
 grep -q '^ready scene=femxdem-tiny gauss=32$' "$work/open.log" || { echo "open: no ready line"; cat "$work/open.log"; exit 1; }
 for s in 0 3; do
   a=$(grep "^ve panel step $s point 9 " "$work/live.log" | head -1)
   b=$(grep "^ve panel step $s point 9 " "$work/open.log" | head -1)
+  # After the dialog: the lines logged once the folder was opened.
+  c=$(sed -n '/^opened femxdem-tiny$/,$p' "$work/dialog.log" | grep "^ve panel step $s point 9 " | head -1)
   echo "live:   $a"
   echo "opened: $b"
+  echo "dialog: $c"
   [ -n "$a" ] && [ "$a" = "$b" ] || { echo "step $s: the opened run's VE differs from the live one"; exit 1; }
+  [ "$a" = "$c" ] || { echo "step $s: the run opened with Open... differs from the live one"; exit 1; }
 done
 # The solver's line of the last step is the live one's but for the wall time.
 sa=$(grep '^solver step 3:' "$work/live.log" | head -1 | sed 's/[0-9.]* s,.*//')

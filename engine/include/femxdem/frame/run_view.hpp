@@ -111,6 +111,7 @@ struct ReplayProgress {
 // Copying is cheap: the VEs and the history are shared immutable blocks.
 struct RunSnapshot {
   std::uint64_t version = 0;  // bumped on each publish (explorer)
+  std::uint64_t source = 0;   // which run made it (the explorer: File → Open changes it)
   std::string scene;          // scene name
   std::string message;    // state of the source ("preparing the VE", a failed step), empty if fine
   std::int64_t step = 0;  // committed steps (fem.step: a cut step counts its sub-steps)
