@@ -461,7 +461,7 @@ TEST_CASE("explorer: Open replaces the source, or says why it cannot and keeps i
   fs::create_directories(tmp / "a");
   fs::create_directories(tmp / "b" / "c");
   fs::create_directories(tmp / "d" / "e" / "f");
-  for (const fs::path p : {tmp / "a", tmp / "b" / "c", tmp / "d" / "e" / "f"})
+  for (const fs::path& p : {tmp / "a", tmp / "b" / "c", tmp / "d" / "e" / "f"})
     std::ofstream(p / "steps.bin") << "not a journal";
 
   // The dialog lists run folders one level down, and the macro scenes only.
@@ -485,7 +485,7 @@ TEST_CASE("explorer: Open replaces the source, or says why it cannot and keeps i
   s = wait_for(t, tick, [](const SimSnapshot& x) { return x.step == 1; });
 
   // What cannot be opened: said, and the run there goes on.
-  for (const std::string bad : {(tmp / "nothing").string(), (tmp / "a").string()}) {
+  for (const std::string& bad : {(tmp / "nothing").string(), (tmp / "a").string()}) {
     Request r{Request::Kind::Open};
     r.path = bad;
     t.post(r);
