@@ -4,7 +4,9 @@
 # the build on a free localhost port and runs tests/web/web_check.py in
 # headless Chromium (WebGL2 on SwiftShader): the engine steps femxdem-tiny in
 # WebAssembly, a real click selects a Gauss point, the screenshot shows the
-# mesh and the VE's force chains. Exit status non-zero on any failure.
+# mesh and the VE's force chains; then the run folder bundled with the page
+# is opened, its timeline dragged back and a point clicked at a past step.
+# Exit status non-zero on any failure.
 # Output (screenshot, Chromium's log): build-web/test-web/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,6 +31,7 @@ for _ in $(seq 50); do  # until the server answers
 done
 status=0
 python3 tests/web/web_check.py "http://127.0.0.1:$port/femxdem-explorer.html?scene=femxdem-tiny&steps=3" \
-  "$build/test-web" || status=$?
+  "$build/test-web" --bundled "http://127.0.0.1:$port/femxdem-explorer.html?open=/runs/femxdem-tiny&select=3:2" ||
+  status=$?
 echo "test-web: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - t0 )) s (build included)"
 exit $status

@@ -57,7 +57,7 @@ std::vector<std::string> BranchControls::changes(const fem::NewtonSettings& base
 }
 
 void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_step, EventLog& log) {
-  if (live.history.empty() || live.tol_force <= 0) return;  // nothing computed, or a folder's run
+  if (live.history.empty() || !live.live) return;  // nothing computed yet, or a folder's run
   // Follow the live run's settings until the user edits a field.
   if (!seen_ || (!same(live.newton, base_) && changes(base_).empty())) take(live.newton);
   bool go = false;

@@ -281,6 +281,7 @@ void MacroSource::snapshot(SimSnapshot& out) const {
   out.replayed = replayed_;
   out.replay = replay_;
   out.overlays = overlays_;
+  out.live = true;
 }
 
 std::unique_ptr<MacroSource> open_for_shell(const std::string& scene, int select,

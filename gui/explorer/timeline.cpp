@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 
 namespace femxdem::explorer {
 
@@ -24,10 +25,18 @@ void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
   // The slider's text: the step shown and its strain (the live step is marked).
   char label[64];
   const frame::StepRecord& r = *live.history[static_cast<std::size_t>(k)];
-  std::snprintf(label, sizeof label, "step %d  e11 %.3f %%%s", r.step, r.eps11,
+  // The slider takes it as its format: a per cent sign doubled, as printf wants it.
+  std::snprintf(label, sizeof label, "step %d  e11 %.3f %%%%%s", r.step, r.eps11,
                 k == last ? "  (live)" : "");
   if (ImGui::SliderInt("##timeline", &k, 0, last, label, ImGuiSliderFlags_AlwaysClamp))
     go_to(k, last);
+  {  // where it is (when it moves), for the end-to-end tests' drags
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const std::array<int, 3> at{static_cast<int>(a.x), static_cast<int>(b.x),
+                                static_cast<int>(0.5f * (a.y + b.y))};
+    if (at != slider_logged_) log.write("timeline slider at %d %d %d", at[0], at[1], at[2]);
+    slider_logged_ = at;
+  }
   const auto button = [](const char* text) {
     const bool hit = ImGui::Button(text);
     ImGui::SameLine();

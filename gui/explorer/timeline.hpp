@@ -5,6 +5,7 @@
 // (or dragging to the last step) follows the run again. The step shown is
 // frame::snapshot_at_step of the latest snapshot, rebuilt only when either
 // changes.
+#include <array>
 #include <cstdint>
 
 #include "event_log.hpp"
@@ -32,6 +33,7 @@ class Timeline {
   int cached_index_ = -1;
   frame::RunSnapshot cached_;
   int logged_ = -2;
+  std::array<int, 3> slider_logged_{};  // x0, x1, y last logged
 };
 
 }  // namespace femxdem::explorer

@@ -84,4 +84,16 @@ target_link_options(femxdem-explorer PRIVATE
 if(FEMXDEM_WEB_THREADS)
   target_compile_definitions(femxdem-explorer PRIVATE FEMXDEM_WEB_THREADS)
 endif()
+# Small run folders bundled with the page, at /runs in its file system
+# (femxdem-tiny, run by the native femxdem: scripts/build-web.sh makes the
+# folder and passes it here), explored as femxdem-explorer --open does.
+set(FEMXDEM_WEB_RUNS_DIR "" CACHE PATH "Run folders to bundle at /runs (scripts/build-web.sh)")
+if(FEMXDEM_WEB_RUNS_DIR)
+  if(NOT IS_DIRECTORY "${FEMXDEM_WEB_RUNS_DIR}")
+    message(FATAL_ERROR "FEMXDEM_WEB_RUNS_DIR='${FEMXDEM_WEB_RUNS_DIR}' is not a folder")
+  endif()
+  target_link_options(femxdem-explorer PRIVATE "SHELL:--embed-file ${FEMXDEM_WEB_RUNS_DIR}@/runs")
+  file(GLOB_RECURSE bundled CONFIGURE_DEPENDS "${FEMXDEM_WEB_RUNS_DIR}/*")
+  set_property(TARGET femxdem-explorer APPEND PROPERTY LINK_DEPENDS ${bundled})
+endif()
 set_property(TARGET femxdem-explorer APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell.html)

@@ -11,7 +11,9 @@
 // - Default scene femxdem-tiny (a load step takes about a second here; the
 //   desktop default cgm2-teaching takes tens of seconds per load step in
 //   one thread): default_scene(FrontEnd::Browser), femxdem/scene/registry.hpp.
-//   Any embedded scene can be asked for.
+//   Any embedded scene can be asked for, and a small run folder bundled
+//   with the page (/runs/femxdem-tiny: ?open=/runs/femxdem-tiny, or Open...)
+//   is explored as femxdem-explorer --open explores one.
 // - Options come from the page's URL (shell.html turns ?scene=NAME&select=E:G
 //   &play&steps=N into --scene NAME --select E:G --play --steps N); the
 //   event log goes to standard output, i.e. the browser console.
@@ -33,6 +35,7 @@
 #include "femxdem/scene/registry.hpp"
 #include "macro_source.hpp"
 #include "panels.hpp"
+#include "run_dir_source.hpp"
 #include "sim_stepper.hpp"
 #ifdef FEMXDEM_WEB_THREADS
 #include "sim_thread.hpp"
@@ -42,11 +45,16 @@ namespace {
 
 using namespace femxdem;
 
+// Where the build bundles its small run folders (gui/web/CMakeLists.txt:
+// femxdem-tiny run by the native femxdem, scripts/build-web.sh).
+constexpr const char* kBundledRuns = "/runs";
+
 // Simulation time per frame beyond the first step (a step is indivisible).
 constexpr double kStepBudgetMs = 10;
 
 struct Options {
   std::string scene = default_scene(FrontEnd::Browser);
+  std::string open;  // a run folder in the page's file system (?open=/runs/femxdem-tiny)
   std::int32_t select = -1;
   bool play = false;
   int steps = 0;
@@ -67,6 +75,8 @@ bool parse(int argc, char** argv, Options& o) {
     ++k;
     if (a == "--scene") {
       o.scene = v;
+    } else if (a == "--open") {
+      o.open = v;
     } else if (a == "--select") {
       int e = 0, g = 0;
       if (std::sscanf(v, "%d:%d", &e, &g) != 2 || e < 1 || g < 1 || g > 4) {
@@ -82,7 +92,8 @@ bool parse(int argc, char** argv, Options& o) {
         return false;
       }
     } else {
-      std::fprintf(stderr, "femxdem-explorer: unknown option '%s' (scene, select, play, steps)\n",
+      std::fprintf(stderr,
+                   "femxdem-explorer: unknown option '%s' (scene, open, select, play, steps)\n",
                    a.c_str());
       return false;
     }
@@ -137,8 +148,19 @@ void on_frame(void*) {
 int main(int argc, char** argv) {
   Options opt;
   if (!parse(argc, argv, opt)) return 2;
-  std::unique_ptr<explorer::MacroSource> source =
-      explorer::open_for_shell(opt.scene, opt.select, "select");
+  std::unique_ptr<explorer::SimulationSource> source;
+  if (!opt.open.empty()) {
+    try {  // a bundled run (kBundledRuns): explored without recomputing
+      auto dir = std::make_unique<explorer::RunDirSource>(opt.open);
+      if (opt.select >= 0) dir->select(opt.select);  // checked against the mesh at start()
+      source = std::move(dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
+      return 2;
+    }
+  } else {
+    source = explorer::open_for_shell(opt.scene, opt.select, "select");
+  }
   if (!source) return 2;
   if (!glfwInit()) {
     std::fprintf(stderr, "femxdem-explorer: glfwInit failed\n");
@@ -168,6 +190,7 @@ int main(int argc, char** argv) {
   render::imgui_gl3_init();
   explorer::PanelOptions po;
   po.screenshot_button = false;
+  po.runs_folder = kBundledRuns;  // what Open... lists
 #ifdef FEMXDEM_WEB_THREADS
   a.sim = std::make_unique<explorer::SimThread>(std::move(source));
   po.shell_note =

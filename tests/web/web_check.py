@@ -15,9 +15,16 @@ DevTools protocol (--remote-debugging-pipe: no extra packages), and checks:
   3. the screenshot shows the mesh: at least 20 % of the macro view's pixels
      are colour-map colours (saturated; the panels are grey, white, black),
      and the VE view has force-chain colours (red, blue or green segments).
-Writes the screenshot to OUT/explorer-web.png, Chromium's output to
-OUT/chromium.log. Exit status 0 = pass.
-  web_check.py URL OUT [--chromium PATH] [--timeout S]
+Then, with --bundled URL2 (?open=/runs/femxdem-tiny&select=3:2), the run
+folder bundled with the page is explored without recomputing it:
+  4. it opens at its last step (3) with point 9's VE replayed;
+  5. a real drag of the timeline slider (pressed at its right end, moved to
+     its left end) goes back to step 0, and the VE panel shows point 9's VE
+     at step 0 (another DEM step than at step 3);
+  6. a click on point 20 (never selected) at step 0 shows its VE there.
+Writes the screenshots to OUT/explorer-web.png and OUT/explorer-web-open.png,
+Chromium's output to OUT/chromium.log. Exit status 0 = pass.
+  web_check.py URL OUT [--bundled URL2] [--chromium PATH] [--timeout S]
 """
 import argparse
 import base64
@@ -140,6 +147,62 @@ def png_rgb(data):
     return w, h, rows
 
 
+def click(browser, x, y):
+    # ImGui needs to see the pointer over the item for a frame before the press.
+    browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=x, y=y)
+    time.sleep(0.5)
+    browser.call("Input.dispatchMouseEvent", type="mousePressed", x=x, y=y, button="left", clickCount=1)
+    time.sleep(0.2)
+    browser.call("Input.dispatchMouseEvent", type="mouseReleased", x=x, y=y, button="left", clickCount=1)
+
+
+def explore_bundled(browser, a, wait_for, failures):
+    """Checks 4-6 on the page that opens the bundled run folder."""
+    browser.open(a.bundled)
+    wait_for(lambda s: s == "ready scene=femxdem-tiny gauss=32", "the bundled run to open")
+    wait_for(lambda s: s == "snapshot step 3 eps11 %.4f" % (300 * LOAD_STEP), "the bundled run's last step")
+    at3 = wait_for(lambda s: s.startswith("ve panel step 3 point %d dem step " % POINT),
+                   "point %d's VE at step 3 (replayed)" % POINT)
+    wait_for(lambda s: s.startswith("timeline slider at "), "the timeline slider")
+    time.sleep(1)  # the layout settled: the slider where it was logged last
+    slider = [s for s in (browser.evaluate("(window.femxdemLog || []).join('\\n')") or "").splitlines()
+              if s.startswith("timeline slider at ")][-1]
+    print("       %s" % slider)
+    x0, x1, y = (int(v) for v in slider.split()[3:6])
+    # A real drag: pressed near the right end (the last step), moved to the left end.
+    browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=x1 - 4, y=y)
+    time.sleep(0.5)
+    browser.call("Input.dispatchMouseEvent", type="mousePressed", x=x1 - 4, y=y, button="left",
+                 buttons=1, clickCount=1)
+    time.sleep(0.3)
+    for k in range(1, 11):
+        xx = x1 - 4 - (x1 - x0) * k // 10
+        browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=max(x0, xx), y=y, button="left", buttons=1)
+        time.sleep(0.1)
+    time.sleep(0.3)
+    browser.call("Input.dispatchMouseEvent", type="mouseReleased", x=x0, y=y, button="left", clickCount=1)
+    try:
+        wait_for(lambda s: s == "timeline step 0 eps11 0.0000", "the timeline dragged back to step 0")
+    finally:
+        shot = base64.b64decode(browser.call("Page.captureScreenshot", format="png")["data"])
+        with open(os.path.join(a.out, "explorer-web-drag.png"), "wb") as f:
+            f.write(shot)
+    at0 = wait_for(lambda s: s.startswith("ve panel step 0 point %d dem step " % POINT),
+                   "point %d's VE at step 0" % POINT)
+    if at0.split()[8] == at3.split()[8]:
+        failures.append("the VE view did not change with the timeline: '%s' / '%s'" % (at3, at0))
+    gp = wait_for(lambda s: s.startswith("gp 20 at "), "gauss point 20's position")
+    click(browser, *(int(v) for v in gp.split()[3:5]))
+    wait_for(lambda s: s == "select element 6 gp 1 point 20", "the click to select point 20")
+    wait_for(lambda s: s.startswith("ve panel step 0 point 20 dem step "), "point 20's VE at step 0")
+    time.sleep(0.5)
+    shot = base64.b64decode(browser.call("Page.captureScreenshot", format="png")["data"])
+    path = os.path.join(a.out, "explorer-web-open.png")
+    with open(path, "wb") as f:
+        f.write(shot)
+    print("screenshot %s" % path)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("url")
@@ -147,6 +210,7 @@ def main():
     ap.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--size", default="1280x800")
+    ap.add_argument("--bundled", help="the page on the bundled run folder (checks 4-6)")
     a = ap.parse_args()
     width, height = (int(v) for v in a.size.split("x"))
     os.makedirs(a.out, exist_ok=True)
@@ -158,10 +222,11 @@ def main():
     def log():
         return browser.evaluate("(window.femxdemLog || []).join('\\n')") or ""
 
-    def wait_for(pred, what):
+    def wait_for(pred, what, after=0):
+        """The first log line from index `after` on that satisfies pred."""
         while time.time() - t0 < a.timeout:
             text = log()
-            hit = [line for line in text.splitlines() if pred(line)]
+            hit = [line for line in text.splitlines()[after:] if pred(line)]
             if hit:
                 print("%5.1f s  %s" % (time.time() - t0, hit[0]))
                 return hit[0]
@@ -226,6 +291,8 @@ def main():
         colours = len({p for row in rows for p in row[::4]})
         if colours < 50:
             failures.append("the page looks blank (%d colours)" % colours)
+        if a.bundled:
+            explore_bundled(browser, a, wait_for, failures)
     except Exception as e:  # noqa: BLE001 - any failure is a test failure, reported
         failures.append(str(e))
     finally:

@@ -119,6 +119,9 @@ struct RunSnapshot {
   double eps11 = 0;              // axial strain [%]
   double sigma3 = 0;             // confining pressure [Pa]
   bool finished = false;
+  // Computed here, live (the explorer can continue it from a past step);
+  // false for a run read from its folder.
+  bool live = false;
   // Macro mesh.
   std::vector<Vec2> nodes;               // [nn] current positions [m]
   std::vector<Q8Connectivity> elements;  // [ne]
