@@ -22,6 +22,7 @@
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "femxdem/frame/step_journal.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/run/ve_paths.hpp"
@@ -147,8 +148,29 @@ int render_command(const RenderOptions& o) {
   frame::RunSnapshot s;
   s.scene = ck.scene_name;
   std::vector<std::int32_t> gps;
-  const frame::FrameSet set =
-      recorded_frame_set(recorder, run, material, o.frames, layout.views, s, gps);
+  frame::FrameSet set = recorded_frame_set(recorder, run, material, o.frames, layout.views, s, gps);
+  // The run's steps.bin beside the checkpoint, if it reaches the checkpoint's
+  // step: the histories and curves as the run had them there (the frame
+  // `femxdem run --frames` drew, pixel for pixel), the VEs the checkpoint's.
+  const fs::path ck_dir = fs::path(o.checkpoint).parent_path();
+  std::error_code jec;
+  if (fs::is_regular_file((ck_dir.empty() ? fs::path(".") : ck_dir) / frame::kStepsFile, jec)) {
+    try {
+      const frame::RunSnapshot live = frame::read_step_journal(
+          (ck_dir.empty() ? fs::path(".") : ck_dir).string(), ck.fingerprint);
+      if (run.nominal_steps_done < static_cast<int>(live.history.size())) {
+        frame::RunSnapshot j = frame::snapshot_live_at(live, run.nominal_steps_done);
+        j.ve = s.ve;  // the checkpoint's committed VEs of the points drawn
+        j.scene = s.scene;
+        set = frame::run_frame_set(j, frame::run_field_index(s, o.frames.field), gps,
+                                   layout.views);
+        std::fprintf(stderr, "femxdem: histories from %s\n",
+                     ((ck_dir.empty() ? fs::path(".") : ck_dir) / frame::kStepsFile).c_str());
+      }
+    } catch (const InputError& e) {  // another run's, or damaged: the checkpoint alone
+      std::fprintf(stderr, "femxdem: note: %s not used: %s\n", frame::kStepsFile, e.what());
+    }
+  }
 
   std::error_code ec;
   fs::create_directories(out / "frames", ec);

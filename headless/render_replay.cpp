@@ -1,9 +1,12 @@
-// `femxdem render DIR --step N --frame-gauss E:G[,E:G]`: the VE view of those
-// Gauss points at committed step N of the run in DIR, each VE rebuilt by
-// replaying that one point from DIR/ve_paths.bin (run/ve_replay.hpp,
-// docs/replay.md) — any point at any step, not only those with a snapshot or
-// a checkpoint. Only the VE view: the macro field and the plots need the
-// whole run's state at that step, which a checkpoint holds (render CHECKPOINT).
+// `femxdem render DIR --step N --frame-gauss E:G[,E:G]`: the frame of
+// committed step N of the run in DIR, each VE rebuilt by replaying that one
+// point from DIR/ve_paths.bin (run/ve_replay.hpp, docs/replay.md) — any point
+// at any step, not only those with a snapshot or a checkpoint. The macro
+// field and the plots come from DIR/steps.bin (frame/step_journal.hpp) as the
+// run had them at that step: the frame `femxdem run --frames` drew there,
+// pixel for pixel (tests/cli/render_replay.sh). A folder without steps.bin
+// (a run of an earlier femxdem) gives the VE view only.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,6 +14,7 @@
 #include "commands.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "femxdem/frame/step_journal.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_replay.hpp"
 #include "femxdem/scene/macro_scene.hpp"
@@ -49,28 +53,61 @@ int render_replay_command(const RenderOptions& o) {
   const fs::path dir(o.checkpoint);
   // Options first: nothing is loaded or computed for a typo.
   FramesOptions frames = o.frames;
-  if (frames.views == FramesOptions{}.views) frames.views = "ve";
+  std::error_code ec;
+  const bool journal = fs::is_regular_file(dir / frame::kStepsFile, ec);
+  if (!journal && frames.views == FramesOptions{}.views) frames.views = "ve";
   const FrameLayout layout = check_frame_options(frames);
-  if (layout.views.macro || layout.views.plots)
+  if (!journal && (layout.views.macro || layout.views.plots))
+    throw InputError("--frame-views: " + (dir / frame::kStepsFile).string() +
+                     " is missing (a run of an earlier femxdem), so rendering this folder draws "
+                     "the VE view only (replayed); render a checkpoint for the macro field and "
+                     "the plots");
+  if (!journal && frames.gauss.empty())
     throw InputError(
-        "--frame-views: rendering a run folder draws the VE view only (replayed); "
-        "the macro field and the plots need the run's state at that step: render a "
-        "checkpoint for them");
-  if (frames.gauss.empty())
-    throw InputError(
-        "--frame-gauss: rendering a run folder needs the Gauss points whose VEs to "
-        "replay, ELEMENT:GP (gauss.csv numbering)");
+        "--frame-gauss: rendering a run folder without steps.bin needs the Gauss points whose "
+        "VEs to replay, ELEMENT:GP (gauss.csv numbering)");
   const fs::path out = o.out.empty() ? dir : fs::path(o.out);
   check_output_folder(out);
 
   const LoadedScene loaded = run_scene(dir, o);
   const MacroScene scene = parse_macro_scene(loaded);
   const VeReplay replay(scene, scene_fingerprint(loaded.json), dir.string());
-  const std::vector<std::int32_t> points = frame_gauss_points(frames, replay.points());
+  std::vector<std::int32_t> points = frame_gauss_points(frames, replay.points());
   const int step = o.step >= 0 ? o.step : replay.last_step();
   if (step > replay.last_step())
     throw InputError("--step " + std::to_string(step) + ": " + (dir / kVePathsFile).string() +
                      " holds committed steps 0 … " + std::to_string(replay.last_step()));
+  // With steps.bin: the run's state when committed step `step` ended its
+  // nominal load step (the explorer's steps), as it was live then.
+  frame::RunSnapshot s;
+  int field = 0;
+  if (journal) {
+    int nominal = 0;
+    for (std::size_t k = 0; k < replay.log().substeps.size(); ++k) {
+      const VePathsSubstep& sub = replay.log().substeps[k];
+      if (sub.step != step) continue;
+      const bool ends = k + 1 == replay.log().substeps.size() ||
+                        replay.log().substeps[k + 1].nominal != sub.nominal;
+      if (!ends)
+        throw InputError("--step " + std::to_string(step) + " is a sub-step inside load step " +
+                         std::to_string(sub.nominal) +
+                         " (a cut step); steps.bin holds the load steps' ends");
+      nominal = sub.nominal;
+    }
+    const frame::RunSnapshot live =
+        frame::read_step_journal(dir.string(), scene_fingerprint(loaded.json));
+    if (nominal + 1 > static_cast<int>(live.history.size()))
+      throw InputError("--step " + std::to_string(step) + ": " + (dir / frame::kStepsFile).string() +
+                       " holds load steps 0 … " + std::to_string(live.history.size() - 1));
+    s = frame::snapshot_live_at(live, nominal);
+    field = frame::run_field_index(s, frames.field);
+    if (field < 0)
+      throw InputError("--frame-field: '" + frames.field + "' is not a field of this run");
+    if (points.empty() && !s.fields.empty()) {  // as --frames: the most strained point
+      const auto& v = s.fields.front().values;
+      points.push_back(static_cast<std::int32_t>(std::max_element(v.begin(), v.end()) - v.begin()));
+    }
+  }
 
 #ifndef FEMXDEM_HAVE_OFFSCREEN
   (void)layout;
@@ -86,13 +123,15 @@ int render_replay_command(const RenderOptions& o) {
     std::fprintf(stderr, "femxdem: %s is missing: the VE was prepared again from the scene\n",
                  (dir / kVeStartFile).string().c_str());
 
-  frame::RunSnapshot s;
-  s.scene = replay.log().header.scene;
-  s.step = step;
-  for (const VePathsSubstep& sub : replay.log().substeps)
-    if (sub.step == step) s.eps11 = 100 * sub.eps11;
+  if (!journal) {
+    s.scene = replay.log().header.scene;
+    s.step = step;
+    for (const VePathsSubstep& sub : replay.log().substeps)
+      if (sub.step == step) s.eps11 = 100 * sub.eps11;
+    s.ve_start_step.assign(replay.points(), 0);
+  }
+  if (s.ve_start_step.size() != replay.points()) s.ve_start_step.assign(replay.points(), 0);
   auto ves = std::make_shared<frame::VeSet>(replay.points());
-  s.ve_start_step.assign(replay.points(), 0);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::int32_t p = points[k];
     if ((*ves)[static_cast<std::size_t>(p)]) continue;  // listed twice
@@ -100,7 +139,7 @@ int render_replay_command(const RenderOptions& o) {
     const dem::VeState ve = replay.replay(
         p, step,
         [&](int at, const dem::VeState& v) {
-          if (at == 0) s.ve_start_step[static_cast<std::size_t>(p)] = v.step;
+          if (at == 0 && !journal) s.ve_start_step[static_cast<std::size_t>(p)] = v.step;
         },
         [&](int done, int total) {
           progress.update(static_cast<double>(done) / total,
@@ -110,9 +149,8 @@ int render_replay_command(const RenderOptions& o) {
     (*ves)[static_cast<std::size_t>(p)] = std::make_shared<const dem::VeState>(ve);
   }
   s.ve = ves;
-  const frame::FrameSet set = frame::run_frame_set(s, 0, points, layout.views);
+  const frame::FrameSet set = frame::run_frame_set(s, field, points, layout.views);
 
-  std::error_code ec;
   fs::create_directories(out / "frames", ec);
   if (ec) throw OutputError("--out " + out.string() + ": cannot create frames/: " + ec.message());
   char name[64];

@@ -61,9 +61,18 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
   // Follow the live run's settings until the user edits a field.
   if (!seen_ || (!same(live.newton, base_) && changes(base_).empty())) take(live.newton);
   bool go = false;
-  if (ImGui::CollapsingHeader("Continue from this step")) {
+  // Where the header and the first field are, for scripted screenshots and tests.
+  const auto where = [&](const char* what) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    log.write("%s at %d %d", what, static_cast<int>(0.5f * (a.x + b.x)),
+              static_cast<int>(0.5f * (a.y + b.y)));
+  };
+  const bool open = ImGui::CollapsingHeader("Continue from this step");
+  if (!header_logged_) where("branch header"), header_logged_ = true;
+  if (open) {
     ImGui::PushItemWidth(110);
     ImGui::InputFloat("tol force", &tol_force_, 0, 0, "%.4g");
+    if (!field_logged_) where("branch tol force"), field_logged_ = true;
     ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");
     ImGui::InputInt("iterations", &max_iterations_);
     ImGui::InputInt("cuts", &max_cuts_);

@@ -26,6 +26,7 @@ class BranchControls {
  private:
   void take(const fem::NewtonSettings& s);
   bool seen_ = false;
+  bool header_logged_ = false, field_logged_ = false;
   fem::NewtonSettings base_;  // the live run's settings the fields started from
   float tol_force_ = 0, tol_disp_ = 0;
   int max_iterations_ = 0, max_cuts_ = 0;

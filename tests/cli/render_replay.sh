@@ -25,7 +25,8 @@ is_png() { [ "$(od -An -tx1 -N8 "$1" 2>/dev/null | tr -d ' \n')" = 89504e470d0a1
 
 # 1. The run writes both files; a journal starts with its magic.
 run=$work/run
-"$bin" run femxdem-tiny --out "$run" --checkpoint-every 3 >"$work/run.log" 2>&1 || die "run femxdem-tiny"
+"$bin" run femxdem-tiny --out "$run" --checkpoint-every 3 --frames 0.1,0.15 --frame-gauss 3:2 \
+  >"$work/run.log" 2>&1 || die "run femxdem-tiny"
 if [ "$(head -c 8 "$run/ve_paths.bin")" = FXDMJRNL ] && [ "$(head -c 8 "$run/ve_start.bin")" = FXDMJRNL ]; then
   ok "run: ve_paths.bin ($(wc -c <"$run/ve_paths.bin") bytes) and ve_start.bin ($(wc -c <"$run/ve_start.bin") bytes)"
 else
@@ -51,10 +52,34 @@ else
   fail "render CHECKPOINT"; cat "$work/ck.log"
 fi
 
+# 2b. The frames of the run folder (steps.bin: the macro field and the
+# plots as the run had them; the VE replayed) and of its checkpoint (the
+# histories from steps.bin beside it) are the frames the live run drew at
+# those steps, byte for byte.
+for k in 2 3; do
+  e=$([ $k = 2 ] && echo 0.100 || echo 0.150)
+  "$bin" render "$run" --step $k --frame-gauss 3:2 --out "$work/full" >"$work/full$k.log" 2>&1 ||
+    { fail "render DIR --step $k (all views)"; cat "$work/full$k.log"; }
+  if cmp -s "$run/frames/frame_eps$e.png" "$work/full/frames/render_step00000$k.png"; then
+    ok "render DIR --step $k: the live run's frame at e11 = $e %, byte for byte"
+  else
+    fail "render DIR --step $k differs from the live frame frame_eps$e.png"
+  fi
+done
+"$bin" render "$run/checkpoint.bin" --frame-gauss 3:2 --out "$work/ckf" >"$work/ckf.log" 2>&1 ||
+  { fail "render CHECKPOINT --frame-gauss 3:2"; cat "$work/ckf.log"; }
+if cmp -s "$run/frames/frame_eps0.150.png" "$work/ckf/frames/render_step000003.png"; then
+  ok "render CHECKPOINT: the live run's frame at its step, byte for byte"
+else
+  fail "render CHECKPOINT differs from the live frame frame_eps0.150.png"; cat "$work/ckf.log"
+fi
+
 # 3. Refusals.
 expect_refusal step_beyond 'holds committed steps 0 … 3' render "$run" --step 9 --frame-gauss 1:1 --out "$work/x"
-expect_refusal views 'draws the VE view only' render "$run" --frame-views macro,ve --frame-gauss 1:1 --out "$work/x"
-expect_refusal no_gauss '--frame-gauss: rendering a run folder needs' render "$run" --out "$work/x"
+mkdir -p "$work/old"  # a folder of an earlier femxdem: no steps.bin
+cp "$run/scene.json" "$run/ve_paths.bin" "$run/ve_start.bin" "$work/old/"
+expect_refusal views 'steps.bin is missing .*the VE view only' render "$work/old" --frame-views macro,ve --frame-gauss 1:1 --out "$work/x"
+expect_refusal no_gauss '--frame-gauss: rendering a run folder without steps.bin needs' render "$work/old" --out "$work/x"
 expect_refusal gauss_out '--frame-gauss 9:1: the mesh has 8 elements' render "$run" --frame-gauss 9:1 --out "$work/x"
 expect_refusal other_scene 've_paths.bin: written for another scene' \
   render "$run" --scene femxdem-tiny --set seed=2 --frame-gauss 1:1 --out "$work/x"

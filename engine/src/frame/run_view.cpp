@@ -18,6 +18,7 @@ namespace femxdem::frame {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Material scalar name → point column (DemMaterial::scalar_names()).
 struct ScalarColumn {
@@ -402,6 +403,34 @@ RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {
   if (filled) out.ve = std::move(filled);
   for (PlotSeries& se : out.global.series)
     if (se.current >= 0) se.current = static_cast<int>(r.history_rows) - 1;
+  return out;
+}
+
+RunSnapshot snapshot_live_at(const RunSnapshot& s, int k) {
+  if (k < 0 || k + 1 >= static_cast<int>(s.history.size())) return s;
+  RunSnapshot out = snapshot_at_step(s, k);
+  out.shown = -1;  // the live step of the run cut there
+  out.finished = false;
+  const std::size_t n = static_cast<std::size_t>(k) + 1;
+  out.history.resize(n);
+  if (out.ve_history.size() > n) out.ve_history.resize(n);
+  std::erase_if(out.replayed, [&](const ReplayedVe& r) { return r.step > k; });
+  // The curves end at the step, as they did then: the rows up to it (the
+  // response curves), the markers (unconverged steps) at strains not past it.
+  const std::size_t rows = s.history[static_cast<std::size_t>(k)]->history_rows;
+  double last_x = -kInf;
+  for (PlotSeries& se : out.global.series)
+    if (se.current >= 0 && se.x.size() >= rows && rows > 0) {
+      se.x.resize(rows), se.y.resize(rows);
+      last_x = std::max(last_x, se.x.back());
+    }
+  for (PlotSeries& se : out.global.series) {
+    if (se.current >= 0) continue;
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < se.x.size(); ++i)
+      if (se.x[i] <= last_x) x.push_back(se.x[i]), y.push_back(se.y[i]);
+    se.x = std::move(x), se.y = std::move(y);
+  }
   return out;
 }
 

@@ -268,6 +268,12 @@ void show_step_record(RunSnapshot& s, const StepRecord& r);
 // k out of range: the live state.
 RunSnapshot snapshot_at_step(const RunSnapshot& s, int k);
 
+// The snapshot as it was when history entry k was the live step: that of
+// snapshot_at_step with the history and the curves ending at k (what
+// `femxdem run --frames` drew at that step; `femxdem render DIR --step`
+// draws a run folder's steps with it). k out of range: s.
+RunSnapshot snapshot_live_at(const RunSnapshot& s, int k);
+
 // The contact-normal histogram of a VE as a rose (contact_normal_histogram).
 ContactRose contact_rose(const dem::VeState& ve);
 
