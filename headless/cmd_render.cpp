@@ -197,7 +197,8 @@ Command add_render_command(CLI::App& app) {
       "(OUT/frames/render_stepNNNNNN.png)");
   cmd->add_option("checkpoint", o->checkpoint,
                   "Checkpoint file (run --checkpoint-every), or a DEM run's output folder "
-                  "(its ve_paths.bin: the VE view of --frame-gauss at --step, docs/replay.md)")
+                  "(its steps.bin and ve_paths.bin: the frame of --step, the VEs replayed, "
+                  "docs/replay.md)")
       ->required();
   cmd->add_option("--step", o->step,
                   "Run folder only: the committed step (macro.csv's step column; default the "
