@@ -162,8 +162,7 @@ int render_command(const RenderOptions& o) {
         frame::RunSnapshot j = frame::snapshot_live_at(live, run.nominal_steps_done);
         j.ve = s.ve;  // the checkpoint's committed VEs of the points drawn
         j.scene = s.scene;
-        set = frame::run_frame_set(j, frame::run_field_index(s, o.frames.field), gps,
-                                   layout.views);
+        set = frame::run_frame_set(j, frame::run_field_index(s, o.frames.field), gps, layout.views);
         std::fprintf(stderr, "femxdem: histories from %s\n",
                      ((ck_dir.empty() ? fs::path(".") : ck_dir) / frame::kStepsFile).c_str());
       }

@@ -48,17 +48,22 @@ FrameLayout check_frame_options(const FramesOptions& o) {
     throw InputError("--frame-size: expected WxH with 64 ≤ W, H ≤ 8192, got '" + o.size + "'");
   for (const auto& g : o.gauss)
     if (parse_gauss(g) < 0)
-      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g + "'");
+      throw InputError("--frame-gauss: expected ELEMENT:GP (element from 1, gp 1..4), got '" + g +
+                       "'");
   std::string v = o.views + ",";
   for (std::size_t a = 0, b; (b = v.find(',', a)) != std::string::npos; a = b + 1) {
     const std::string w = v.substr(a, b - a);
-    if (w == "macro") l.views.macro = true;
-    else if (w == "ve") l.views.ve = true;
-    else if (w == "plots") l.views.plots = true;
+    if (w == "macro")
+      l.views.macro = true;
+    else if (w == "ve")
+      l.views.ve = true;
+    else if (w == "plots")
+      l.views.plots = true;
     else if (!w.empty())
       throw InputError("--frame-views: '" + w + "' is not one of macro, ve, plots");
   }
-  if (!l.views.macro && !l.views.ve && !l.views.plots) throw InputError("--frame-views: no view chosen");
+  if (!l.views.macro && !l.views.ve && !l.views.plots)
+    throw InputError("--frame-views: no view chosen");
   static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22",
                                         "s11",           "s12",        "beta_deg"};
   if (std::find(std::begin(kFields), std::end(kFields), o.field) == std::end(kFields))
@@ -103,7 +108,8 @@ frame::FrameSet recorded_frame_set(frame::RunRecorder& recorder, const fem::Biax
   return frame::run_frame_set(s, field, shown, views);
 }
 
-FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir, const std::string& scene_name)
+FrameWriter::FrameWriter(const FramesOptions& o, const std::string& out_dir,
+                         const std::string& scene_name)
     : o_(o), dir_(out_dir), scene_(scene_name) {
   if (!o_.requested()) return;
   for (double e : o_.eps)
@@ -181,17 +187,19 @@ void FrameWriter::write(const fem::BiaxialRun& run, const fem::Material& materia
     throw OutputError("--frames: cannot write " + path + ": " + err);
 #endif
   ++written_;
-  std::fprintf(stderr, "\nfemxdem: frame at e11 = %.3f %% (step %lld, e11 = %.3f %%, %s): %s\n", eps,
-               static_cast<long long>(s.step), s.eps11, frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str(),
-               path.c_str());
+  std::fprintf(stderr, "\nfemxdem: frame at e11 = %.3f %% (step %lld, e11 = %.3f %%, %s): %s\n",
+               eps, static_cast<long long>(s.step), s.eps11,
+               frame::gauss_point_label(gps.empty() ? 0 : gps[0]).c_str(), path.c_str());
 }
 
 int FrameWriter::finish() const {
   for (std::size_t k = 0; k < o_.eps.size(); ++k)
     if (!done_[k])
-      std::fprintf(stderr, "femxdem: warning: no frame at e11 = %.3f %%: the run ended before it\n", o_.eps[k]);
+      std::fprintf(stderr, "femxdem: warning: no frame at e11 = %.3f %%: the run ended before it\n",
+                   o_.eps[k]);
   if (written_ > 0)
-    std::printf("frames: %s (%d files)\n", (std::filesystem::path(dir_) / "frames").string().c_str(), written_);
+    std::printf("frames: %s (%d files)\n",
+                (std::filesystem::path(dir_) / "frames").string().c_str(), written_);
   return written_;
 }
 

@@ -1,12 +1,15 @@
 #include "progress.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace femxdem::cli {
 
 Progress::Progress(std::string label)
-    : label_(std::move(label)), start_(std::chrono::steady_clock::now()), last_(start_),
+    : label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_),
       tty_(::isatty(2) != 0) {}
 
 void Progress::update(double fraction, const std::string& detail) {

@@ -97,8 +97,9 @@ int render_replay_command(const RenderOptions& o) {
     const frame::RunSnapshot live =
         frame::read_step_journal(dir.string(), scene_fingerprint(loaded.json));
     if (nominal + 1 > static_cast<int>(live.history.size()))
-      throw InputError("--step " + std::to_string(step) + ": " + (dir / frame::kStepsFile).string() +
-                       " holds load steps 0 … " + std::to_string(live.history.size() - 1));
+      throw InputError("--step " + std::to_string(step) + ": " +
+                       (dir / frame::kStepsFile).string() + " holds load steps 0 … " +
+                       std::to_string(live.history.size() - 1));
     s = frame::snapshot_live_at(live, nominal);
     field = frame::run_field_index(s, frames.field);
     if (field < 0)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The explorer screenshot of docs/explorer.md, made by driving the desktop
 # explorer under its own Xvfb with real input (xdotool), as a user would:
-# cgm2-teaching played to 6 % with element 1, gp 1 selected (the weak element,
-# where the band starts) and element 4, gp 1 compared beside it (right
-# click, outside the band); then back to step 8 (the slider clicked), the
+# cgm2-teaching with element 1, gp 1 selected (the weak element, where the
+# band starts) and element 4, gp 1 compared beside it (a right click at
+# step 0, outside the band), played to 6 % (Space); then back to step 8 (the slider clicked), the
 # Continue-from-this-step section opened, tol force set to 0.02 and the run
 # continued from there (key B, Space) to 6 % again, the first run dashed.
 #   bash scripts/explorer-screenshot.sh [OUT.png]      (default docs/img/explorer.png)
@@ -19,13 +19,13 @@ pid=
 . tests/render/lib/gui_harness.sh
 work=$(mktemp -d)
 log=$work/events.log
-"$exe" --scene ${FEMXDEM_SHOT_SCENE:-cgm2-teaching} --size 1600x900 --select 1:1 --play --event-log "$log" \
+"$exe" --scene ${FEMXDEM_SHOT_SCENE:-cgm2-teaching} --size 1600x900 --select 1:1 --event-log "$log" \
   --screenshot "$out" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true; rm -rf "$work"' EXIT
 at() { awk -v w="$1" 'index($0, w " at ") == 1 {n = split($0, f, " "); x = f[n - 1]; y = f[n]} END {print x, y}' "$log"; }
 click() { echo "click $1 $2 ${3:-1}"; xdotool mousemove --window "$wid" "$1" "$2"; sleep 0.3; xdotool click "${3:-1}"; sleep 0.5; }
-wait_for "$log" "^snapshot step ${FEMXDEM_SHOT_LAST:-30} " 3000
+wait_for "$log" '^gp 12 at ' 600
 wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
 focus_explorer
 read -r x y < <(at "gp 12")
@@ -35,9 +35,12 @@ for _ in 1 2 3; do  # right click: compared beside the selected point (again if 
   sleep 1
 done
 grep -q '^compare point 12$' "$log" || echo "explorer-screenshot: the right click was missed; no comparison" >&2
+key space
+wait_for "$log" "^snapshot step ${FEMXDEM_SHOT_LAST:-30} " 3000
 read -r x0 x1 ys < <(grep '^timeline slider at ' "$log" | tail -1 | awk '{print $4, $5, $6}')
 click $(( x0 + (x1 - x0) * 8 / 30 + 2 )) "$ys"
 wait_for "$log" '^timeline step 8 ' 50
+sleep 1  # the panel settled at the past step: the header where it was logged last
 read -r x y < <(at "branch header")
 click "$x" "$y"
 wait_for "$log" '^branch tol force at ' 50
@@ -50,10 +53,9 @@ key b
 wait_for "$log" '^branch from step 8 macro.newton.tol_force=0.02$' 50
 wait_for "$log" '^overlays 1$' 300
 key space
-sleep 2
-n=$(grep -c '^snapshot step 30 ' "$log" || true)
+end="^snapshot step [0-9]* eps11 ${FEMXDEM_SHOT_END:-6.0000}\$"  # fem.step counts cut sub-steps
 for _ in $(seq 6000); do  # the branch to 6 % again
-  [ "$(grep -c '^snapshot step 30 ' "$log" || true)" -gt "$n" ] && break
+  [ "$(grep -c "$end" "$log" || true)" -ge 2 ] && break
   sleep 0.1
 done
 sleep 2

@@ -2,7 +2,9 @@
 
 #include <imgui.h>
 
+#include <array>
 #include <cstdio>
+#include <cstdlib>
 
 namespace femxdem::explorer {
 
@@ -21,7 +23,10 @@ bool same(const fem::NewtonSettings& a, const fem::NewtonSettings& b) {
 // reads back as the float shown, so that an untouched field is no change.
 std::string decimal(float v) {
   char s[32];
-  std::snprintf(s, sizeof s, "%.9g", static_cast<double>(v));
+  for (int digits = 1; digits <= 9; ++digits) {  // 9 digits always read back
+    std::snprintf(s, sizeof s, "%.*g", digits, static_cast<double>(v));
+    if (std::strtof(s, nullptr) == v) break;
+  }
   return s;
 }
 
@@ -61,18 +66,21 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
   // Follow the live run's settings until the user edits a field.
   if (!seen_ || (!same(live.newton, base_) && changes(base_).empty())) take(live.newton);
   bool go = false;
-  // Where the header and the first field are, for scripted screenshots and tests.
-  const auto where = [&](const char* what) {
+  // Where the header and the first field are (when they move: the lines
+  // above them change), for scripted screenshots and tests.
+  const auto where = [&](const char* what, std::array<int, 2>& logged) {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    log.write("%s at %d %d", what, static_cast<int>(0.5f * (a.x + b.x)),
-              static_cast<int>(0.5f * (a.y + b.y)));
+    const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
+                                static_cast<int>(0.5f * (a.y + b.y))};
+    if (at != logged) log.write("%s at %d %d", what, at[0], at[1]);
+    logged = at;
   };
   const bool open = ImGui::CollapsingHeader("Continue from this step");
-  if (!header_logged_) where("branch header"), header_logged_ = true;
+  where("branch header", header_at_);
   if (open) {
     ImGui::PushItemWidth(110);
     ImGui::InputFloat("tol force", &tol_force_, 0, 0, "%.4g");
-    if (!field_logged_) where("branch tol force"), field_logged_ = true;
+    where("branch tol force", field_at_);
     ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");
     ImGui::InputInt("iterations", &max_iterations_);
     ImGui::InputInt("cuts", &max_cuts_);
@@ -80,7 +88,7 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
     ImGui::Combo("disp test", &disp_test_, kDispTests, 2);
     ImGui::PopItemWidth();
     char label[64];
-    std::snprintf(label, sizeof label, "Continue from step %d", shown_step);
+    std::snprintf(label, sizeof label, "Continue from load step %d", shown_step);
     go = ImGui::Button(label);
     ImGui::SameLine();
     if (ImGui::Button("Undo edits")) take(live.newton);

@@ -6,6 +6,7 @@
 // left behind stays on the global plot, dashed. The fields start from the
 // live run's settings and follow them (after a branch or a Reset) until
 // edited. Key B does the same as the button.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,9 @@ namespace femxdem::explorer {
 
 class BranchControls {
  public:
-  // Inside a window. `shown_step` is the committed nominal step the views
-  // show (the timeline's), `live` the run's latest snapshot.
+  // Inside a window. `shown_step` is the load step the views show (the
+  // timeline's history entry; fem.step differs once a step was cut), `live`
+  // the run's latest snapshot.
   void draw(SimControl& sim, const SimSnapshot& live, int shown_step, EventLog& log);
   // The "key=value" changes the fields make to `base` (none if equal).
   std::vector<std::string> changes(const fem::NewtonSettings& base) const;
@@ -26,8 +28,8 @@ class BranchControls {
  private:
   void take(const fem::NewtonSettings& s);
   bool seen_ = false;
-  bool header_logged_ = false, field_logged_ = false;
-  fem::NewtonSettings base_;  // the live run's settings the fields started from
+  std::array<int, 2> header_at_{}, field_at_{};  // where they were logged last
+  fem::NewtonSettings base_;                     // the live run's settings the fields started from
   float tol_force_ = 0, tol_disp_ = 0;
   int max_iterations_ = 0, max_cuts_ = 0;
   int predictor_ = 0, disp_test_ = 0;  // indices into the choices (branch_controls.cpp)

@@ -126,7 +126,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::Separator();
   timeline_.controls(snap, log_);
   const SimSnapshot& shown = timeline_.shown(snap);
-  branch_.draw(sim_, snap, static_cast<int>(shown.step), log_);
+  branch_.draw(sim_, snap, shown.shown_index(), log_);  // the load step shown
   // A branch (or a Reset) moves the run back: the timeline follows it.
   if (snap.overlays.size() != overlays_logged_) {
     log_.write("overlays %zu", snap.overlays.size());
@@ -306,7 +306,7 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
                          snap.history.empty() ? nullptr : snap.history.front().get()};
     if (!(replay_posted_ == want)) {
       Request r{K::Replay, selected_};
-      r.step = static_cast<int>(snap.step);
+      r.step = snap.shown_index();  // the load step (history entry), not fem.step
       sim_.post(r);
       replay_posted_ = want;
       log_.write("replay point %d step %lld", selected_, static_cast<long long>(snap.step));

@@ -47,6 +47,8 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_open 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # A point never watched, clicked at a past step: its VE replayed and shown.
     femxdem_gui_test(gui_replay 90 $<TARGET_FILE:femxdem-explorer>)
+    # Closing the window during a load step: gone within 1 s.
+    femxdem_gui_test(gui_close 90 $<TARGET_FILE:femxdem-explorer>)
     # Continue from a past step (key B), the first run left as an overlay.
     femxdem_gui_test(gui_branch 90 $<TARGET_FILE:femxdem-explorer>)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.

@@ -393,7 +393,7 @@ RunSnapshot snapshot_at_step(const RunSnapshot& s, int k) {
   // snapshot, so it is copied (pointers only) before it is changed.
   std::shared_ptr<VeSet> filled;
   for (const ReplayedVe& rv : s.replayed) {
-    if (rv.step != r.step || !rv.ve || !out.ve || rv.gp < 0 ||
+    if (rv.step != k || !rv.ve || !out.ve || rv.gp < 0 ||
         static_cast<std::size_t>(rv.gp) >= out.ve->size() ||
         (*out.ve)[static_cast<std::size_t>(rv.gp)])
       continue;

@@ -71,10 +71,10 @@ struct StepSolver {
 // far; shared and never modified once made. About (13 + 2 + fields) doubles
 // per Gauss point and 2 per node: 37 KB a step for cgm2's 200 points.
 struct StepRecord {
-  int step = 0;                    // committed nominal steps
-  double eps11 = 0;                // axial strain [%], compression positive
-  std::vector<double> values;      // [gauss points × kPointColumns]
-  std::vector<Vec2> nodes;         // current positions [m]
+  int step = 0;                // committed steps (fem.step: a cut load step counts its sub-steps)
+  double eps11 = 0;            // axial strain [%], compression positive
+  std::vector<double> values;  // [gauss points × kPointColumns]
+  std::vector<Vec2> nodes;     // current positions [m]
   std::vector<Vec2> gauss_points;  // current positions [m]
   std::vector<MacroField> fields;  // as RunSnapshot::fields at this step
   std::size_t history_rows = 0;    // rows of BiaxialRun::history up to this step (sub-steps too)
@@ -95,7 +95,7 @@ using VeSet = std::vector<std::shared_ptr<const dem::VeState>>;
 // watched then), rebuilt on demand by whoever made the snapshot (the
 // explorer replays the point, run/ve_replay.hpp). Shared, never modified.
 struct ReplayedVe {
-  int step = 0;  // committed nominal steps (StepRecord::step)
+  int step = 0;  // the load step: its history entry (RunSnapshot::history index)
   std::int32_t gp = -1;
   std::shared_ptr<const dem::VeState> ve;
 };
