@@ -27,8 +27,8 @@
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "macro_source.hpp"
+#include "open_source.hpp"
 #include "panels.hpp"
-#include "run_dir_source.hpp"
 #include "sim_thread.hpp"
 
 namespace {
@@ -160,19 +160,8 @@ int main(int argc, char** argv) {
   }
   // The scene is read (and checked) before any window: a bad --scene is a
   // plain error message, with or without a display.
-  std::unique_ptr<explorer::SimulationSource> source;
-  if (!opt.open.empty()) {
-    try {
-      auto dir = std::make_unique<explorer::RunDirSource>(opt.open);
-      if (opt.select >= 0) dir->select(opt.select);  // checked against the mesh at start()
-      source = std::move(dir);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
-      return 2;
-    }
-  } else {
-    source = explorer::open_for_shell(opt.scene, opt.select, "--select");
-  }
+  std::unique_ptr<explorer::SimulationSource> source =
+      explorer::open_for_shell(opt.scene, opt.open, opt.select, "--select");
   if (!source) return 2;
   explorer::EventLog log(opt.event_log);
   std::signal(SIGTERM, on_signal);

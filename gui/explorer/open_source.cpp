@@ -1,6 +1,7 @@
 #include "open_source.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 
@@ -18,6 +19,20 @@ std::unique_ptr<SimulationSource> open_source(const std::string& what) {
   std::error_code ec;
   if (fs::is_directory(what, ec)) return std::make_unique<RunDirSource>(what);
   return MacroSource::from_name(what);
+}
+
+std::unique_ptr<SimulationSource> open_for_shell(const std::string& scene,
+                                                 const std::string& open_dir, int select,
+                                                 const char* select_option) {
+  if (open_dir.empty()) return open_for_shell(scene, select, select_option);
+  try {
+    auto dir = std::make_unique<RunDirSource>(open_dir);
+    if (select >= 0) dir->select(select);  // checked against the mesh at start()
+    return dir;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
+    return nullptr;
+  }
 }
 
 std::vector<OpenChoice> open_choices(const std::string& dir) {

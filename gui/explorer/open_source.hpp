@@ -16,6 +16,14 @@ namespace femxdem::explorer {
 // naming what is wrong (not a run folder, an unknown scene, a non-macro one).
 std::unique_ptr<SimulationSource> open_source(const std::string& what);
 
+// For the explorer's shells (desktop, browser) at start: the run folder
+// `open_dir` if given (the point `select`, −1 none, replayed once it has
+// started), else the scene (open_for_shell, macro_source.hpp), checked
+// before any window; on failure it says why on stderr and returns null.
+std::unique_ptr<SimulationSource> open_for_shell(const std::string& scene,
+                                                 const std::string& open_dir, int select,
+                                                 const char* select_option);
+
 struct OpenChoice {
   std::string path;   // what open_source takes
   std::string label;  // as listed

@@ -118,8 +118,15 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::SameLine();
   if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
   ImGui::Separator();
-  ImGui::Text("step %lld / %lld   e11 = %.3f %%", static_cast<long long>(snap.step),
-              static_cast<long long>(snap.steps_total), snap.eps11);
+  // Load steps (the timeline's entries); fem.step counts a cut step's sub-steps too.
+  const long long load_steps = static_cast<long long>(snap.history.size()) - 1;
+  if (load_steps >= 0 && load_steps != snap.step)
+    ImGui::Text("load step %lld / %lld (%lld committed)   e11 = %.3f %%", load_steps,
+                static_cast<long long>(snap.steps_total), static_cast<long long>(snap.step),
+                snap.eps11);
+  else
+    ImGui::Text("step %lld / %lld   e11 = %.3f %%", static_cast<long long>(snap.step),
+                static_cast<long long>(snap.steps_total), snap.eps11);
   ImGui::Text("last step %.0f ms, %d iterations", snap.step_ms, snap.iterations);
   ImGui::Text("GUI %.0f frames/s%s", fps, sim_.playing() ? ", running" : "");
   if (snap.finished) ImGui::TextUnformatted("run finished");

@@ -34,8 +34,8 @@
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "macro_source.hpp"
+#include "open_source.hpp"
 #include "panels.hpp"
-#include "run_dir_source.hpp"
 #include "sim_stepper.hpp"
 #ifdef FEMXDEM_WEB_THREADS
 #include "sim_thread.hpp"
@@ -148,19 +148,8 @@ void on_frame(void*) {
 int main(int argc, char** argv) {
   Options opt;
   if (!parse(argc, argv, opt)) return 2;
-  std::unique_ptr<explorer::SimulationSource> source;
-  if (!opt.open.empty()) {
-    try {  // a bundled run (kBundledRuns): explored without recomputing
-      auto dir = std::make_unique<explorer::RunDirSource>(opt.open);
-      if (opt.select >= 0) dir->select(opt.select);  // checked against the mesh at start()
-      source = std::move(dir);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
-      return 2;
-    }
-  } else {
-    source = explorer::open_for_shell(opt.scene, opt.select, "select");
-  }
+  std::unique_ptr<explorer::SimulationSource> source =
+      explorer::open_for_shell(opt.scene, opt.open, opt.select, "select");
   if (!source) return 2;
   if (!glfwInit()) {
     std::fprintf(stderr, "femxdem-explorer: glfwInit failed\n");
