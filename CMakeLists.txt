@@ -38,6 +38,18 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# MPI (OpenMPI: libopenmpi-dev) is optional: found, `femxdem run` spreads the
+# VEs over mpirun's ranks (headless/parallel/); not found, or FEMXDEM_MPI=OFF,
+# the same program on one process. Never in the browser build (above).
+option(FEMXDEM_MPI "Build MPI ranks into femxdem when MPI is found" ON)
+set(FEMXDEM_WITH_MPI OFF)
+if(FEMXDEM_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(FEMXDEM_WITH_MPI ON)
+  endif()
+endif()
+message(STATUS "femxdem: MPI ranks ${FEMXDEM_WITH_MPI}")
 
 enable_testing()
 

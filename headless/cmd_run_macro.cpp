@@ -23,6 +23,7 @@
 #include "femxdem/scene/macro_scene.hpp"
 #include "frames.hpp"
 #include "newton_log.hpp"
+#include "parallel/ranks.hpp"
 #include "progress.hpp"
 #include "run_folder.hpp"
 
@@ -127,6 +128,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   opening.checkpoint = checkpoint ? &*checkpoint : nullptr;
   opening.preparation = &prep;
   MacroRun macro(loaded, scene, opening);
+  // Under mpirun: the VEs over the ranks, rank 0 keeping a copy of each
+  // committed one, so everything below reads the run as on one process.
+  const std::unique_ptr<Distribution> ranks = distribute(macro);
   fem::BiaxialRun& run = macro.run();
   fem::Material& material = macro.material();
   if (prep.capped) {
@@ -258,6 +262,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                   static_cast<long long>(st.ve_calls), static_cast<long long>(st.dem_steps),
                   static_cast<long long>(st.capped_calls));
     }
+    if (ranks) std::fprintf(stderr, "femxdem: %s\n", ranks->summary().c_str());
     std::printf("output: %s\n", (out / "macro.csv").string().c_str());
     if (o.checkpoint_every > 0) std::printf("checkpoint: %s\n", checkpoint_path.c_str());
     return 0;

@@ -11,9 +11,14 @@
 
 #include "commands.hpp"
 #include "femxdem/error.hpp"
+#include "parallel/ranks.hpp"
 
 int main(int argc, char** argv) {
   using namespace femxdem;
+  // Under mpirun, every rank but 0 only computes VEs for rank 0's runs
+  // (parallel/ranks.hpp); rank 0 goes on as the one-process program.
+  cli::Ranks ranks(argc, argv);
+  if (ranks.rank() > 0) return ranks.serve();
   CLI::App app{"femxdem: FEM×DEM multi-scale simulator of cemented granular materials"};
   app.require_subcommand(0, 1);
 

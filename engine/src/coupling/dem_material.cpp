@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 
 #include "femxdem/dem/measures.hpp"
 #include "femxdem/dem/state_io.hpp"
@@ -42,31 +43,66 @@ void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
     committed_.push_back(start_state(points[p].weak));
   }
   last_trials_.assign(points.size(), {});
+  iterate_.clear();
   committed_paths_.clear();
+  local_.assign(points.size(), 1);
+  if (dist_) set_distribution(dist_);
 }
 
-void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                               std::vector<TrialResult>& results) {
+void DemMaterial::set_distribution(VeDistribution* dist) {
+  dist_ = dist;
+  for (std::size_t p = 0; p < local_.size(); ++p)
+    local_[p] = !dist || dist->local(static_cast<int>(p)) ? 1 : 0;
+  forget_trials();
+  if (dist_) dist_->push(committed_);
+}
+
+void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
+  if (local.size() != committed_.size())
+    throw std::invalid_argument("DemMaterial::set_local_points: one flag per point");
+  local_ = std::move(local);
+  forget_trials();
+}
+
+void DemMaterial::set_committed(int point, dem::VeState state) {
+  committed_[static_cast<std::size_t>(point)] = std::move(state);
+  forget_trials();
+}
+
+void DemMaterial::forget_trials() {
+  for (auto& v : last_trials_) v.clear();
+  iterate_.clear();
+}
+
+void DemMaterial::set_continue_trials(bool on) {
+  continue_ = on;
+  if (dist_) dist_->set_continue_trials(on);
+  begin_attempt();
+}
+
+void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                                std::span<DemMaterialStats> stats,
+                                std::span<std::exception_ptr> errors,
+                                std::vector<TrialResult>& results) {
   const auto n = static_cast<std::int64_t>(requests.size());
   results.assign(requests.size(), TrialResult{});
-  stats_.assign(requests.size(), DemMaterialStats{});
   const bool from_iterate = continue_ && !iterate_.empty();
   // Each request computes its own VE from its point's start state and
   // writes only its own slots: the result does not depend on the threads.
-  // Exceptions may not leave an OpenMP region: each slot keeps its own and
-  // the first (in request order, so deterministically) is rethrown after.
-  std::vector<std::exception_ptr> errors(requests.size());
+  // Exceptions may not leave an OpenMP region: each slot keeps its own.
   // Dynamic: a VE call's cost varies with |ΔF| (the ramp length) and with
   // the point's state, so equal static shares leave a thread idle.
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::int64_t r = 0; r < n; ++r) {
     const auto k = static_cast<std::size_t>(r);
+    const auto& req = requests[k];
+    const auto p = static_cast<std::size_t>(req.point);
+    results[k].dF = req.dF;
+    if (!local_[p]) continue;  // computed where the distribution put it
     try {
       // Between VE calls, the run may be asked to stop: the calls not begun
       // are skipped and the batch ends in RunStopped (committed_ untouched).
       if (stop_requested()) throw RunStopped();
-      const auto& req = requests[k];
-      const auto p = static_cast<std::size_t>(req.point);
       dem::VeState st;
       VePath path;
       Mat2 dF = req.dF;
@@ -82,14 +118,45 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
       const dem::IncrementReport rep = apply_ve_increment(model_of(p), st, dF, driver_);
       path.push_back(dF);  // the increment exactly as applied
       sigma[k] = symmetric(st.stress);
-      stats_[k].ve_calls = 1;
-      stats_[k].dem_steps = rep.ramp_steps + rep.relax_steps;
-      stats_[k].capped_calls = rep.capped ? 1 : 0;
+      stats[k].ve_calls = 1;
+      stats[k].dem_steps = rep.ramp_steps + rep.relax_steps;
+      stats[k].capped_calls = rep.capped ? 1 : 0;
       results[k] = TrialResult{req.dF, std::move(st), std::move(path)};
     } catch (...) {
       errors[k] = std::current_exception();
     }
   }
+}
+
+void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                               std::vector<TrialResult>& results, bool advance) {
+  stats_.assign(requests.size(), DemMaterialStats{});
+  std::vector<std::exception_ptr> errors(requests.size());
+  // The remote requests go out first, so that they are computed while the
+  // local ones are; the answers come back into the same slots.
+  std::vector<fem::TrialRequest> remote;
+  std::vector<std::size_t> slots;
+  if (dist_) {
+    for (std::size_t k = 0; k < requests.size(); ++k) {
+      if (local_[static_cast<std::size_t>(requests[k].point)]) continue;
+      remote.push_back(requests[k]);
+      slots.push_back(k);
+    }
+  }
+  if (!remote.empty()) dist_->start(remote, advance);
+  compute_local(requests, sigma, stats_, errors, results);
+  if (!remote.empty()) {
+    std::vector<RemoteAnswer> answers(remote.size());
+    dist_->finish(answers);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      const std::size_t k = slots[i];
+      sigma[k] = answers[i].sigma;
+      stats_[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
+      errors[k] = answers[i].error;
+    }
+  }
+  // The first failure in request order, whichever process computed it, so
+  // the failure a run reports does not depend on the partition.
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
@@ -100,16 +167,38 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   }
 }
 
-void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
-  std::vector<TrialResult> results;
-  run_requests(requests, sigma, results);
+void DemMaterial::keep(std::span<const fem::TrialRequest> requests,
+                       std::vector<TrialResult>& results, bool advance) {
   for (auto& v : last_trials_) v.clear();
+  if (advance && continue_) {
+    iterate_.assign(committed_.size(), TrialResult{});
+    for (std::size_t k = 0; k < requests.size(); ++k)
+      iterate_[static_cast<std::size_t>(requests[k].point)] = std::move(results[k]);
+    return;
+  }
   for (std::size_t k = 0; k < requests.size(); ++k)
     last_trials_[static_cast<std::size_t>(requests[k].point)].push_back(std::move(results[k]));
 }
 
+void DemMaterial::run_local(std::span<const fem::TrialRequest> requests, bool advance,
+                            std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
+                            std::span<std::exception_ptr> errors) {
+  std::vector<TrialResult> results;
+  compute_local(requests, sigma, stats, errors, results);
+  for (const auto& e : errors)
+    if (e) return;  // as trial() and advance(): a failed batch keeps nothing
+  keep(requests, results, advance);
+}
+
+void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
+  std::vector<TrialResult> results;
+  run_requests(requests, sigma, results, false);
+  keep(requests, results, false);
+}
+
 void DemMaterial::begin_attempt() {
   iterate_.clear();
+  if (dist_) dist_->begin_attempt();
 }
 
 void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
@@ -117,18 +206,19 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
     fem::Material::advance(dF, sigma);
     return;
   }
+  const std::vector<fem::TrialRequest> requests = fem::point_requests(dF);
   std::vector<TrialResult> results;
-  run_requests(fem::point_requests(dF), sigma, results);  // throws before anything changes
-  iterate_ = std::move(results);
-  for (auto& v : last_trials_) v.clear();
+  run_requests(requests, sigma, results, true);  // throws before anything changes
+  keep(requests, results, true);
 }
 
-void DemMaterial::commit(std::span<const Mat2> dF) {
+std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
   const auto n = static_cast<std::int64_t>(committed_.size());
   std::vector<VePath> paths(committed_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
+    if (!local_[k]) continue;
     bool found = false;
     if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) {
       committed_[k] = std::move(iterate_[k].state);
@@ -152,6 +242,12 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
   }
   for (auto& v : last_trials_) v.clear();
   iterate_.clear();
+  return paths;
+}
+
+void DemMaterial::commit(std::span<const Mat2> dF) {
+  std::vector<VePath> paths = commit_local(dF);
+  if (dist_) dist_->commit(dF, committed_, paths);  // the remote points' new VEs, bit-exact
   if (record_paths_) committed_paths_.push_back(std::move(paths));
 }
 
@@ -229,8 +325,8 @@ void DemMaterial::load(CheckpointReader& r) {
              std::to_string(prepared_.discs.size()));
   }
   committed_ = std::move(states);
-  for (auto& v : last_trials_) v.clear();
-  iterate_.clear();
+  forget_trials();
+  if (dist_) dist_->push(committed_);
   committed_paths_.clear();  // the loaded VEs' paths are recorded with the run that made them
   stats_.clear();
   total_ = total;

@@ -8,10 +8,12 @@
 // that produced every point's committed VE (coupling/ve_path.hpp), which a
 // run records so that any point can be replayed (docs/replay.md).
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_path.hpp"
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
@@ -46,10 +48,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void commit(std::span<const Mat2> dF) override;
   bool continues_trials() const override { return continue_; }
   // Between attempts only (bench floor measures both ways on one state).
-  void set_continue_trials(bool on) {
-    continue_ = on;
-    begin_attempt();
-  }
+  void set_continue_trials(bool on);
   void begin_attempt() override;
   void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
   void committed_stress(std::span<Mat2> sigma) const override;
@@ -73,6 +72,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   }
   const dem::VeModel& model() const override { return model_; }
   std::int64_t ve_calls() const override { return total_.ve_calls; }
+  int point_count() const { return static_cast<int>(committed_.size()); }
   DemMaterialStats stats() const;
 
   // What a point's VE starts from and runs with, for a point inside the
@@ -100,6 +100,29 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
     return std::exchange(committed_paths_, {});
   }
 
+  // Spread over processes (coupling/ve_distribution.hpp), after allocate():
+  // the points that are not dist->local() are computed where the
+  // distribution puts them, and their committed VEs are pushed there now
+  // (and again on load()). Null: every point here. Not owned; it must
+  // outlive the material or be unset first.
+  void set_distribution(VeDistribution* dist);
+
+  // The other side, in a process that computes some points for a material
+  // elsewhere (a distribution's worker), after allocate(): only the points
+  // with local[p] != 0 are computed here.
+  void set_local_points(std::vector<std::uint8_t> local);
+  // Runs the local `requests` as trial() (advance = false) or advance()
+  // would, but hands each request's failure back in errors[k] instead of
+  // throwing it; the results are kept only if none failed.
+  void run_local(std::span<const fem::TrialRequest> requests, bool advance, std::span<Mat2> sigma,
+                 std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors);
+  // commit() of the local points only; returns their paths ([points], empty
+  // for the others).
+  std::vector<VePath> commit_local(std::span<const Mat2> dF);
+  // Replaces point p's committed VE (a distribution's push); trials and
+  // iterates are forgotten.
+  void set_committed(int point, dem::VeState state);
+
  private:
   struct TrialResult {
     Mat2 dF = Mat2::Zero();
@@ -120,10 +143,23 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   bool continue_ = false;
   std::vector<TrialResult> iterate_;
   // Runs every request from its start state (the iterate or the committed
-  // VE) into results (end state and path); sigma and the stats as trial()
-  // documents. results[k].dF is requests[k].dF.
+  // VE) into results (end state and path; none for a remote point); sigma
+  // and the stats as trial() documents. results[k].dF is requests[k].dF.
+  // Throws the first failure in request order.
   void run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                    std::vector<TrialResult>& results);
+                    std::vector<TrialResult>& results, bool advance);
+  // The local requests of a batch (OpenMP over them); the others are
+  // skipped. Never throws a request's failure: errors[k] holds it.
+  void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                     std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
+                     std::vector<TrialResult>& results);
+  // Keeps a batch's end states: the iterate (advance of a continuing
+  // material) or the trials the next commit looks in.
+  void keep(std::span<const fem::TrialRequest> requests, std::vector<TrialResult>& results,
+            bool advance);
+  void forget_trials();
+  VeDistribution* dist_ = nullptr;
+  std::vector<std::uint8_t> local_;  // [points] computed in this process
   bool record_paths_ = false;
   std::vector<std::vector<VePath>> committed_paths_;  // [commit][point], see take_committed_paths
   std::vector<DemMaterialStats> stats_;               // per request slot of the last batch

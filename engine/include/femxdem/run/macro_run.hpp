@@ -62,6 +62,8 @@ class MacroRun {
   // The resolved scene JSON (presets and --set applied) and its fingerprint
   // (run/checkpoint.hpp: checkpoints of this run carry it).
   const nlohmann::json& scene_json() const { return loaded_.json; }
+  // The scene as loaded (another process opening the same run: MPI ranks).
+  const LoadedScene& loaded() const { return loaded_; }
   std::uint64_t fingerprint() const { return fingerprint_; }
 
   fem::BiaxialRun& run() { return run_; }

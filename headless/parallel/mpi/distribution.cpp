@@ -1,0 +1,257 @@
+// Rank 0's side of the distribution (ranks.hpp): a VeDistribution
+// (coupling/ve_distribution.hpp) whose remote points are the workers', cyclic
+// (wire.hpp: owner_of). Rank 0 computes its own share between start() and
+// finish(); the answers are read rank by rank into the slots of their
+// requests, so nothing the solver sees depends on which rank answered first.
+#include <mpi.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "../ranks.hpp"
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/ve_distribution.hpp"
+#include "femxdem/dem/state_io.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
+#include "femxdem/run/macro_run.hpp"
+#include "wire.hpp"
+
+namespace femxdem::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using mpi::Command;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+class MpiDistribution final : public VeDistribution, public Distribution {
+ public:
+  MpiDistribution(MacroRun& run, int ranks)
+      : dem_(*run.dem()),
+        ranks_(ranks),
+        points_(dem_.point_count()),
+        owners_(std::min(ranks, points_)),
+        begin_pending_(static_cast<std::size_t>(ranks), 0),
+        busy_(static_cast<std::size_t>(ranks), 0.0),
+        step_busy_(static_cast<std::size_t>(ranks), 0.0) {
+    const LoadedScene& loaded = run.loaded();
+    for (int r = 1; r < owners_; ++r) {
+      CheckpointWriter w = header(Command::Open, r);
+      w.str(loaded.json.dump());
+      w.str(loaded.name);
+      w.str(loaded.where);
+      w.str(loaded.folder);
+      w.u32(static_cast<std::uint32_t>(omp_get_max_threads()));
+      dem::save_ve_state(w, dem_.prepared());
+      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+    }
+    const mpi::Traffic before = mpi::traffic();
+    dem_.set_distribution(this);  // pushes every worker's committed VEs
+    push_bytes_ = mpi::traffic().bytes - before.bytes;
+  }
+
+  ~MpiDistribution() override {
+    // The material goes on alone, on its copy of every committed VE.
+    dem_.set_distribution(nullptr);
+    for (int r = 1; r < owners_; ++r)
+      mpi::send_bytes(r, mpi::kCommandTag, header(Command::Close, r).bytes());
+    write_times();
+  }
+
+  bool local(int point) const override { return mpi::owner_of(point, ranks_) == 0; }
+
+  void start(std::span<const fem::TrialRequest> requests, bool advance) override {
+    const mpi::Traffic before = mpi::traffic();
+    slots_.assign(static_cast<std::size_t>(owners_), {});
+    points_of_.assign(requests.size(), 0);
+    for (std::size_t i = 0; i < requests.size(); ++i) {
+      points_of_[i] = requests[i].point;
+      slots_[static_cast<std::size_t>(mpi::owner_of(requests[i].point, ranks_))].push_back(i);
+    }
+    for (int r = 1; r < owners_; ++r) {
+      const auto& mine = slots_[static_cast<std::size_t>(r)];
+      if (mine.empty()) continue;
+      CheckpointWriter w = header(Command::Batch, r);
+      w.boolean(advance);
+      w.u64(mine.size());
+      for (const std::size_t i : mine) {
+        w.i32(requests[i].point);
+        w.matrix(requests[i].dF);
+      }
+      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+    }
+    ++batches_;
+    batch_bytes_ += mpi::traffic().bytes - before.bytes;
+    batch_messages_ += mpi::traffic().messages - before.messages;
+    local_start_ = Clock::now();
+  }
+
+  void finish(std::span<RemoteAnswer> answers) override {
+    add_busy(0, seconds_since(local_start_));  // rank 0 computed its own share meanwhile
+    const mpi::Traffic before = mpi::traffic();
+    const auto t0 = Clock::now();
+    for (int r = 1; r < owners_; ++r) {
+      const auto& mine = slots_[static_cast<std::size_t>(r)];
+      if (mine.empty()) continue;
+      const std::string msg = mpi::receive_bytes(r, mpi::kAnswerTag);
+      CheckpointReader in(msg.data(), msg.size(), "MPI answer of rank " + std::to_string(r));
+      add_busy(r, in.f64());
+      if (in.u64() != mine.size())
+        throw std::runtime_error("rank " + std::to_string(r) + " answered another batch");
+      for (const std::size_t i : mine) {
+        RemoteAnswer& a = answers[i];
+        in.matrix(a.sigma);
+        a.dem_steps = in.i64();
+        a.capped = in.boolean();
+        const auto kind = static_cast<mpi::Failure>(in.u8());
+        if (kind != mpi::Failure::None)
+          a.error = mpi::rethrowable(kind, in.str(), r, points_of_[i]);
+      }
+    }
+    wait_s_ += seconds_since(t0);
+    batch_bytes_ += mpi::traffic().bytes - before.bytes;
+    batch_messages_ += mpi::traffic().messages - before.messages;
+  }
+
+  void begin_attempt() override {
+    // Told with the next message each worker gets: no message of its own.
+    std::fill(begin_pending_.begin(), begin_pending_.end(), 1);
+  }
+
+  void commit(std::span<const Mat2> dF, std::span<dem::VeState> committed,
+              std::span<VePath> paths) override {
+    const mpi::Traffic before = mpi::traffic();
+    const auto t0 = Clock::now();
+    for (int r = 1; r < owners_; ++r) {
+      CheckpointWriter w = header(Command::Commit, r);
+      w.u64(static_cast<std::uint64_t>((points_ - r + ranks_ - 1) / ranks_));
+      for (int p = r; p < points_; p += ranks_) {
+        w.i32(p);
+        w.matrix(dF[static_cast<std::size_t>(p)]);
+      }
+      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+    }
+    for (int r = 1; r < owners_; ++r) {
+      const std::string msg = mpi::receive_bytes(r, mpi::kAnswerTag);
+      CheckpointReader in(msg.data(), msg.size(), "MPI commit of rank " + std::to_string(r));
+      add_busy(r, in.f64());
+      const std::uint64_t n = in.u64();
+      for (std::uint64_t i = 0; i < n; ++i) {
+        const auto p = static_cast<std::size_t>(in.i32());
+        if (mpi::owner_of(static_cast<int>(p), ranks_) != r)
+          throw std::runtime_error("rank " + std::to_string(r) + " committed another's point");
+        in.matrices(paths[p]);
+        dem::load_ve_state(in, committed[p]);
+      }
+    }
+    commit_s_ += seconds_since(t0);
+    commit_bytes_ += mpi::traffic().bytes - before.bytes;
+    ++commits_;
+    step_rows_.push_back(step_busy_);
+    std::fill(step_busy_.begin(), step_busy_.end(), 0.0);
+  }
+
+  void push(std::span<const dem::VeState> committed) override {
+    for (int r = 1; r < owners_; ++r) {
+      CheckpointWriter w = header(Command::Push, r);
+      w.u64(static_cast<std::uint64_t>((points_ - r + ranks_ - 1) / ranks_));
+      for (int p = r; p < points_; p += ranks_) {
+        w.i32(p);
+        dem::save_ve_state(w, committed[static_cast<std::size_t>(p)]);
+      }
+      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+    }
+  }
+
+  void set_continue_trials(bool on) override {
+    for (int r = 1; r < owners_; ++r) {
+      CheckpointWriter w = header(Command::Continue, r);
+      w.boolean(on);
+      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+    }
+  }
+
+  std::string summary() const override {
+    double max_busy = 0, sum_busy = 0;
+    for (int r = 0; r < owners_; ++r) {
+      max_busy = std::max(max_busy, busy_[static_cast<std::size_t>(r)]);
+      sum_busy += busy_[static_cast<std::size_t>(r)];
+    }
+    const double mean_busy = owners_ > 0 ? sum_busy / owners_ : 0;
+    std::ostringstream s;
+    s.precision(3);
+    s << "mpi: " << ranks_ << " ranks (" << owners_ << " with Gauss points, cyclic), " << batches_
+      << " VE batches, " << commits_ << " commits\n";
+    s << "mpi: VE batches: " << batch_messages_ << " messages, " << batch_bytes_ << " bytes ("
+      << (batches_ ? double(batch_bytes_) / batches_ : 0)
+      << " bytes/batch); commits: " << commit_bytes_ << " bytes (VEs back to rank 0), " << commit_s_
+      << " s; start push: " << push_bytes_ << " bytes\n";
+    s << "mpi: VE time per rank: max " << max_busy << " s, mean " << mean_busy << " s (max/mean "
+      << (mean_busy > 0 ? max_busy / mean_busy : 1) << "); rank 0 waited " << wait_s_
+      << " s for answers";
+    return s.str();
+  }
+
+ private:
+  CheckpointWriter header(Command c, int rank) {
+    CheckpointWriter w;
+    w.u8(static_cast<std::uint8_t>(c));
+    w.boolean(begin_pending_[static_cast<std::size_t>(rank)] != 0);
+    begin_pending_[static_cast<std::size_t>(rank)] = 0;
+    return w;
+  }
+
+  void add_busy(int rank, double s) {
+    busy_[static_cast<std::size_t>(rank)] += s;
+    step_busy_[static_cast<std::size_t>(rank)] += s;
+  }
+
+  // FEMXDEM_MPI_TIMES=FILE: each commit's VE seconds per rank, as CSV (the
+  // load-balance measurement of docs/performance.md).
+  void write_times() const {
+    const char* path = std::getenv("FEMXDEM_MPI_TIMES");
+    if (!path || !*path) return;
+    std::ofstream out(path);
+    out << "commit,rank,ve_s\n";
+    for (std::size_t c = 0; c < step_rows_.size(); ++c)
+      for (int r = 0; r < owners_; ++r)
+        out << c + 1 << ',' << r << ',' << step_rows_[c][static_cast<std::size_t>(r)] << '\n';
+  }
+
+  DemMaterial& dem_;
+  int ranks_, points_, owners_;  // owners_: ranks 0 … owners_ − 1 have points
+  std::vector<std::uint8_t> begin_pending_;
+  std::vector<std::vector<std::size_t>> slots_;  // [rank] the last start()'s requests
+  std::vector<int> points_of_;                   // [request] its point, for failures
+  Clock::time_point local_start_;
+  std::vector<double> busy_, step_busy_;
+  std::vector<std::vector<double>> step_rows_;
+  std::int64_t batches_ = 0, commits_ = 0;
+  std::int64_t batch_bytes_ = 0, batch_messages_ = 0, commit_bytes_ = 0, push_bytes_ = 0;
+  double wait_s_ = 0, commit_s_ = 0;
+};
+
+}  // namespace
+
+int rank_count() {
+  int initialized = 0, ranks = 1;
+  MPI_Initialized(&initialized);
+  if (initialized) MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  return ranks;
+}
+
+std::unique_ptr<Distribution> distribute(MacroRun& run) {
+  const int ranks = rank_count();
+  if (ranks < 2 || !run.dem()) return nullptr;
+  return std::make_unique<MpiDistribution>(run, ranks);
+}
+
+}  // namespace femxdem::cli

@@ -1,0 +1,53 @@
+#pragma once
+// The messages between rank 0 and the workers (ranks.hpp): byte strings in
+// the checkpoint format's little-endian encoding (io/checkpoint_format.hpp),
+// so VEs travel bit-exact with the code that checkpoints them. Every message
+// is one MPI_BYTE send; rank 0 sends commands (kCommandTag), a worker answers
+// some of them (kAnswerTag). Only MPI_COMM_WORLD, only rank 0 ↔ worker.
+#include <cstdint>
+#include <exception>
+#include <string>
+
+namespace femxdem::cli::mpi {
+
+enum class Command : std::uint8_t {
+  Open = 1,      // a run: the resolved scene, the prepared VE, the thread count
+  Push = 2,      // committed VEs of the worker's points (start, resume)
+  Batch = 3,     // VE calls (trial or advance) → answer: stresses, failures
+  Commit = 4,    // ΔF of the worker's points → answer: committed VEs and paths
+  Continue = 5,  // set_continue_trials
+  Close = 6,     // the run is over
+  Quit = 7,      // the job is over
+};
+
+inline constexpr int kCommandTag = 1;
+inline constexpr int kAnswerTag = 2;
+
+// What went over the wire from this process (both directions, counted by
+// the sender and the receiver alike so rank 0 sees the whole traffic).
+struct Traffic {
+  std::int64_t messages = 0;
+  std::int64_t bytes = 0;
+};
+Traffic& traffic();
+
+void send_bytes(int dest, int tag, const std::string& bytes);
+std::string receive_bytes(int source, int tag);
+
+// A VE call's failure on the wire: a kind and the message. A SimulationError
+// (an inadmissible ΔF: the solver cuts the step, as in a serial run) comes
+// back as the same SimulationError, word for word, so the run goes on as a
+// serial one would; any other failure ends the run, its message naming the
+// rank and the Gauss point.
+enum class Failure : std::uint8_t { None = 0, Simulation = 1, Input = 2, Memory = 3, Other = 4 };
+Failure failure_of(const std::exception_ptr& e, std::string& what);
+std::exception_ptr rethrowable(Failure kind, const std::string& what, int rank, int point);
+
+// The owner of Gauss point p among `ranks` ranks: cyclic, so that
+// neighbouring points (an element's four, a shear band's) go to different
+// ranks (docs/performance.md, "Over MPI ranks": the load-balance policy).
+inline int owner_of(int point, int ranks) {
+  return point % ranks;
+}
+
+}  // namespace femxdem::cli::mpi
