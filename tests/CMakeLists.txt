@@ -44,3 +44,16 @@ set_tests_properties(engine.no_omp_calls_detected PROPERTIES
 
 add_subdirectory(render)
 add_subdirectory(fuzz)
+
+# MPI tests (tests/mpi/*.sh): femxdem under mpirun on loopback, only when it
+# is built with MPI ranks (headless/CMakeLists.txt). Short: femxdem-tiny.
+if(FEMXDEM_WITH_MPI)
+  file(GLOB FEMXDEM_MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.sh)
+  foreach(script ${FEMXDEM_MPI_TESTS})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME mpi.${name} COMMAND bash ${script} $<TARGET_FILE:femxdem> ${PROJECT_SOURCE_DIR})
+    # Root in CI containers: OpenMPI refuses it unless told.
+    set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "FEMXDEM_MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+endif()

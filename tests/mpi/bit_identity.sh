@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# femxdem-tiny over 2 and 3 MPI ranks (3 ranks × 2 threads: hybrid), and over
+# more ranks than Gauss points, leaves the same files, byte for byte, as the
+# one-process run (docs/performance.md "Over MPI ranks"): macro.csv (but
+# wall_s), gauss.csv, the VTK files, fabric.csv, the replay files and the
+# checkpoint (but its history's wall times).
+set -u
+. "$(dirname "$0")/lib/mpi_harness.sh"
+
+"$bin" run femxdem-tiny --out "$work/serial" --threads 1 --checkpoint-every 3 >"$work/serial.log" 2>&1 ||
+  { cat "$work/serial.log"; die "one-process run"; }
+[ -s "$work/serial/checkpoint.bin" ] || die "one-process run: no checkpoint.bin"
+
+check() {
+  local name=$1 n=$2 owners=$3
+  shift 3
+  if ! ranks "$n" run femxdem-tiny --out "$work/$name" --checkpoint-every 3 "$@" >"$work/$name.log" 2>&1; then
+    fail "$name: exit $?: $(grep -m3 femxdem "$work/$name.log")"; return
+  fi
+  spread_over "$work/$name.log" "$n" "$owners" || { fail "$name: not spread over $n ranks"; return; }
+  same_run "$work/serial" "$work/$name" && ok "$name: bit-identical to the one-process run" ||
+    fail "$name: differs from the one-process run"
+}
+check np2 2 2 --threads 1
+check np3-hybrid 3 3 --threads 2
+
+# More ranks than Gauss points: a 1 x 1 mesh (4 points) over 6 ranks, 2 idle.
+small=(--set macro.nx=1 --set macro.ny=1 --set macro.weak_element=1)
+"$bin" run femxdem-tiny "${small[@]}" --out "$work/small" >"$work/small.log" 2>&1 ||
+  { cat "$work/small.log"; die "one-process run, 1 x 1 mesh"; }
+if ranks 6 run femxdem-tiny "${small[@]}" --out "$work/small6" >"$work/small6.log" 2>&1 &&
+  spread_over "$work/small6.log" 6 4 && same_run "$work/small" "$work/small6"; then
+  ok "6 ranks, 4 Gauss points: bit-identical, idle ranks end too"
+else
+  fail "6 ranks, 4 Gauss points: $(grep -m3 -E "femxdem|differs" "$work/small6.log")"
+fi
+summary

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# A rank that fails ends the whole MPI job, within seconds, never a hang
+# (docs/reliability.md): a VE call that throws on a worker (the test hook
+# FEMXDEM_TEST_FAIL_POINT) ends the run with exit 3 and a message naming the
+# rank and the Gauss point, its outputs moved to failed/; a worker killed by
+# SIGKILL (FEMXDEM_TEST_KILL_RANK) ends the job with a non-zero exit.
+set -u
+. "$(dirname "$0")/lib/mpi_harness.sh"
+
+start=$(date +%s)
+FEMXDEM_TEST_FAIL_POINT=5 ranks 3 run femxdem-tiny --out "$work/f" >"$work/f.log" 2>&1
+code=$?
+took=$(($(date +%s) - start))
+if [ $code -eq 3 ] && grep -q "error: rank 2, Gauss point 5 (element 2, gp 1): injected failure" "$work/f.log" &&
+  [ -f "$work/f/failed/FAILED" ] && [ $took -lt 60 ]; then
+  ok "a VE failure on rank 2: exit 3 in ${took} s, named: $(grep -m1 'rank 2' "$work/f.log")"
+else
+  fail "a VE failure on rank 2: exit $code after ${took} s: $(grep -m3 femxdem "$work/f.log")"
+fi
+
+start=$(date +%s)
+FEMXDEM_TEST_KILL_RANK=1 ranks 2 run femxdem-tiny --out "$work/k" >"$work/k.log" 2>&1
+code=$?
+took=$(($(date +%s) - start))
+if [ $code -ne 0 ] && [ $code -ne 124 ] && [ $took -lt 60 ] && grep -q "rank 1 .*signal 9" "$work/k.log"; then
+  ok "a killed worker: the job ended in ${took} s, exit $code"
+else
+  fail "a killed worker: exit $code after ${took} s: $(tail -5 "$work/k.log")"
+fi
+summary

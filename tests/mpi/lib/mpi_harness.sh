@@ -1,0 +1,48 @@
+# The preamble of the MPI tests (tests/mpi/*.sh, registered only when femxdem
+# is built with MPI): the CLI tests' harness (tests/cli/lib/harness.sh) plus
+#   ranks N ARGS...   femxdem ARGS under `mpirun -np N` on loopback, never
+#                     longer than 120 s (a hang is a failure, exit 124);
+#   same_run REF GOT  every output of REF is in GOT with the same bytes, but
+#                     what holds measured wall time: macro.csv's wall_s column,
+#                     steps.bin, and checkpoint.bin's history section (HIST).
+. "$(dirname "$0")/../cli/lib/harness.sh"
+mpirun=${FEMXDEM_MPIRUN:-mpirun}
+# Loopback: more ranks than cores, no core binding (ranks × threads share 2 cores).
+# The ranks inherit the environment (the test hooks FEMXDEM_TEST_*).
+ranks() {
+  local n=$1
+  shift
+  timeout 120 "$mpirun" --oversubscribe --bind-to none -np "$n" "$bin" "$@"
+}
+
+# The checkpoint without its HIST section (the history rows, with their wall_s;
+# macro.csv compares them without it): bytes before "HIST" and from "OUTP" on.
+checkpoint_without_history() {
+  local f=$1 hist outp
+  hist=$(grep -abo HIST "$f" | head -1 | cut -d: -f1)
+  outp=$(grep -abo OUTP "$f" | head -1 | cut -d: -f1)
+  [ -n "$hist" ] && [ -n "$outp" ] || { echo "no HIST/OUTP section in $f" >&2; return 1; }
+  head -c "$hist" "$f"
+  tail -c +"$((outp + 1))" "$f" | head -c -8  # without the checksum (over HIST too)
+}
+
+same_run() {
+  local ref=$1 got=$2 bad=0 f
+  while IFS= read -r f; do
+    if [ ! -f "$got/$f" ]; then echo "  $f missing in $got"; bad=1; continue; fi
+    case "$f" in
+      steps.bin) [ -s "$got/$f" ] || { echo "  $f empty"; bad=1; } ;;
+      macro.csv) cmp -s <(cut -d, -f1-8,10- "$ref/$f") <(cut -d, -f1-8,10- "$got/$f") || { echo "  $f differs"; bad=1; } ;;
+      checkpoint.bin) cmp -s <(checkpoint_without_history "$ref/$f") <(checkpoint_without_history "$got/$f") ||
+        { echo "  $f differs"; bad=1; } ;;
+      *) cmp -s "$ref/$f" "$got/$f" || { echo "  $f differs"; bad=1; } ;;
+    esac
+  done < <(cd "$ref" && find . -type f | sed 's|^\./||' | sort)
+  [ $bad -eq 0 ]
+}
+
+# The run really was spread: rank 0 says how many ranks had Gauss points
+# (a run that fell back to one process would be identical without proving anything).
+spread_over() {
+  grep -q "mpi: $2 ranks ($3 with Gauss points" "$1"
+}
