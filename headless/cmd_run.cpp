@@ -161,6 +161,11 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--newton-log", o->newton_log,
                   "fem-biaxial: write every Newton iteration (committed, cut or failed attempts) "
                   "as CSV to this file (appended on --resume)");
+  cmd->add_option("--balance", o->balance,
+                  "fem-biaxial under mpirun: Gauss points to ranks cyclic, or cyclic then "
+                  "re-partitioned between steps by each point's cost (results do not depend on it)")
+      ->check(CLI::IsMember({"cost", "cyclic"}))
+      ->capture_default_str();
   // Testing only (hidden): exit abruptly with code 137, as `kill -9` would,
   // once N load steps are done (after that step's checkpoint, if any).
   cmd->add_option("--stop-after-steps", o->stop_after_steps, "")

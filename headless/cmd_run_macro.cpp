@@ -130,7 +130,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   MacroRun macro(loaded, scene, opening);
   // Under mpirun: the VEs over the ranks, rank 0 keeping a copy of each
   // committed one, so everything below reads the run as on one process.
-  const std::unique_ptr<Distribution> ranks = distribute(macro);
+  const std::unique_ptr<Distribution> ranks =
+      distribute(macro, o.balance == "cyclic" ? Balance::Cyclic : Balance::Cost);
   fem::BiaxialRun& run = macro.run();
   fem::Material& material = macro.material();
   if (prep.capped) {

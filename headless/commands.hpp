@@ -51,6 +51,8 @@ struct RunOptions {
   int stop_after_steps = 0;  // testing: exit abruptly (code 137, like a kill) after N steps
   FramesOptions frames;      // fem-biaxial: --frames … (frames.hpp)
   std::string newton_log;    // fem-biaxial: every Newton iteration as CSV (newton_log.hpp)
+  std::string balance =
+      "cost";  // under mpirun: which rank computes which point (parallel/ranks.hpp)
 };
 int run_command(const RunOptions& options);
 

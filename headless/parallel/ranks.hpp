@@ -45,9 +45,17 @@ class Distribution {
 // The ranks of the job (1 without MPI or mpirun).
 int rank_count();
 
+// Which rank computes which Gauss point (docs/performance.md, "Over MPI
+// ranks"): cyclic (point p on rank p mod N) for good, or cyclic at first and
+// then, between steps, re-partitioned by each point's cost in the step just
+// committed (its DEM steps: deterministic) when that shortens the slowest
+// rank's share by more than a tenth, the VEs that change rank sent along.
+// Neither changes a result, only the time.
+enum class Balance { Cyclic, Cost };
+
 // Spreads `run`'s VEs over the ranks: null under one rank or for a scene
 // without VEs (nothing to spread). Call on rank 0 after opening the run and
 // before stepping it; the run must outlive the handle.
-std::unique_ptr<Distribution> distribute(MacroRun& run);
+std::unique_ptr<Distribution> distribute(MacroRun& run, Balance balance = Balance::Cost);
 
 }  // namespace femxdem::cli

@@ -11,7 +11,7 @@ int Ranks::serve() {
 int rank_count() {
   return 1;
 }
-std::unique_ptr<Distribution> distribute(MacroRun&) {
+std::unique_ptr<Distribution> distribute(MacroRun&, Balance) {
   return nullptr;
 }
 

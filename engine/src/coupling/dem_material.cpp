@@ -1,5 +1,6 @@
 #include "femxdem/coupling/dem_material.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
 #include <stdexcept>
@@ -46,15 +47,21 @@ void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
   iterate_.clear();
   committed_paths_.clear();
   local_.assign(points.size(), 1);
+  step_cost_.assign(points.size(), 0);
+  last_step_cost_.assign(points.size(), 0);
   if (dist_) set_distribution(dist_);
 }
 
 void DemMaterial::set_distribution(VeDistribution* dist) {
   dist_ = dist;
-  for (std::size_t p = 0; p < local_.size(); ++p)
-    local_[p] = !dist || dist->local(static_cast<int>(p)) ? 1 : 0;
+  refresh_local();
   forget_trials();
   if (dist_) dist_->push(committed_);
+}
+
+void DemMaterial::refresh_local() {
+  for (std::size_t p = 0; p < local_.size(); ++p)
+    local_[p] = !dist_ || dist_->local(static_cast<int>(p)) ? 1 : 0;
 }
 
 void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
@@ -160,10 +167,12 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  for (const auto& st : stats_) {
+  for (std::size_t k = 0; k < stats_.size(); ++k) {
+    const DemMaterialStats& st = stats_[k];
     total_.ve_calls += st.ve_calls;
     total_.dem_steps += st.dem_steps;
     total_.capped_calls += st.capped_calls;
+    step_cost_[static_cast<std::size_t>(requests[k].point)] += st.dem_steps;
   }
 }
 
@@ -249,6 +258,9 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
   std::vector<VePath> paths = commit_local(dF);
   if (dist_) dist_->commit(dF, committed_, paths);  // the remote points' new VEs, bit-exact
   if (record_paths_) committed_paths_.push_back(std::move(paths));
+  last_step_cost_.swap(step_cost_);
+  std::fill(step_cost_.begin(), step_cost_.end(), 0);
+  if (dist_ && dist_->rebalance(last_step_cost_, committed_)) refresh_local();
 }
 
 void DemMaterial::committed_stress(std::span<Mat2> sigma) const {

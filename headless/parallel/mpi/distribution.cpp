@@ -1,6 +1,6 @@
 // Rank 0's side of the distribution (ranks.hpp): a VeDistribution
 // (coupling/ve_distribution.hpp) whose remote points are the workers', cyclic
-// (wire.hpp: owner_of). Rank 0 computes its own share between start() and
+// at first, then by cost (ranks.hpp: Balance). Rank 0 computes its own share between start() and
 // finish(); the answers are read rank by rank into the slots of their
 // requests, so nothing the solver sees depends on which rank answered first.
 #include <mpi.h>
@@ -34,14 +34,20 @@ double seconds_since(Clock::time_point t) {
 
 class MpiDistribution final : public VeDistribution, public Distribution {
  public:
-  MpiDistribution(MacroRun& run, int ranks)
+  MpiDistribution(MacroRun& run, int ranks, Balance balance)
       : dem_(*run.dem()),
         ranks_(ranks),
         points_(dem_.point_count()),
         owners_(std::min(ranks, points_)),
+        balance_(balance),
+        rotate_(test_rotate()),
+        owner_(static_cast<std::size_t>(points_)),
         begin_pending_(static_cast<std::size_t>(ranks), 0),
         busy_(static_cast<std::size_t>(ranks), 0.0),
-        step_busy_(static_cast<std::size_t>(ranks), 0.0) {
+        step_busy_(static_cast<std::size_t>(ranks), 0.0),
+        batch_busy_(static_cast<std::size_t>(ranks), 0.0) {
+    for (int p = 0; p < points_; ++p)
+      owner_[static_cast<std::size_t>(p)] = mpi::cyclic_owner(p, ranks_);
     const LoadedScene& loaded = run.loaded();
     for (int r = 1; r < owners_; ++r) {
       CheckpointWriter w = header(Command::Open, r);
@@ -66,7 +72,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     write_times();
   }
 
-  bool local(int point) const override { return mpi::owner_of(point, ranks_) == 0; }
+  bool local(int point) const override { return owner_[static_cast<std::size_t>(point)] == 0; }
 
   void start(std::span<const fem::TrialRequest> requests, bool advance) override {
     const mpi::Traffic before = mpi::traffic();
@@ -74,7 +80,8 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     points_of_.assign(requests.size(), 0);
     for (std::size_t i = 0; i < requests.size(); ++i) {
       points_of_[i] = requests[i].point;
-      slots_[static_cast<std::size_t>(mpi::owner_of(requests[i].point, ranks_))].push_back(i);
+      slots_[static_cast<std::size_t>(owner_[static_cast<std::size_t>(requests[i].point)])]
+          .push_back(i);
     }
     for (int r = 1; r < owners_; ++r) {
       const auto& mine = slots_[static_cast<std::size_t>(r)];
@@ -95,6 +102,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   }
 
   void finish(std::span<RemoteAnswer> answers) override {
+    std::fill(batch_busy_.begin(), batch_busy_.end(), 0.0);
     add_busy(0, seconds_since(local_start_));  // rank 0 computed its own share meanwhile
     const mpi::Traffic before = mpi::traffic();
     const auto t0 = Clock::now();
@@ -117,6 +125,14 @@ class MpiDistribution final : public VeDistribution, public Distribution {
       }
     }
     wait_s_ += seconds_since(t0);
+    // Every batch ends when its slowest rank does: what the others wait.
+    double max_s = 0, sum_s = 0;
+    for (int r = 0; r < owners_; ++r) {
+      max_s = std::max(max_s, batch_busy_[static_cast<std::size_t>(r)]);
+      sum_s += batch_busy_[static_cast<std::size_t>(r)];
+    }
+    batch_max_s_ += max_s;
+    batch_mean_s_ += sum_s / owners_;
     batch_bytes_ += mpi::traffic().bytes - before.bytes;
     batch_messages_ += mpi::traffic().messages - before.messages;
   }
@@ -131,9 +147,10 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     const mpi::Traffic before = mpi::traffic();
     const auto t0 = Clock::now();
     for (int r = 1; r < owners_; ++r) {
+      const std::vector<int> mine = points_of(r);
       CheckpointWriter w = header(Command::Commit, r);
-      w.u64(static_cast<std::uint64_t>((points_ - r + ranks_ - 1) / ranks_));
-      for (int p = r; p < points_; p += ranks_) {
+      w.u64(mine.size());
+      for (const int p : mine) {
         w.i32(p);
         w.matrix(dF[static_cast<std::size_t>(p)]);
       }
@@ -146,7 +163,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
       const std::uint64_t n = in.u64();
       for (std::uint64_t i = 0; i < n; ++i) {
         const auto p = static_cast<std::size_t>(in.i32());
-        if (mpi::owner_of(static_cast<int>(p), ranks_) != r)
+        if (owner_[p] != r)
           throw std::runtime_error("rank " + std::to_string(r) + " committed another's point");
         in.matrices(paths[p]);
         dem::load_ve_state(in, committed[p]);
@@ -159,11 +176,70 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     std::fill(step_busy_.begin(), step_busy_.end(), 0.0);
   }
 
+  bool rebalance(std::span<const std::int64_t> dem_steps,
+                 std::span<const dem::VeState> committed) override {
+    cost_rows_.emplace_back(dem_steps.begin(), dem_steps.end());
+    cost_owners_.push_back(owner_);
+    if (balance_ != Balance::Cost || owners_ < 2) return false;
+    // Longest processing time first: the costliest point to the rank with
+    // the least so far; ties to the lower point, then the lower rank, so the
+    // partition is a function of the costs alone.
+    std::vector<int> order(static_cast<std::size_t>(points_));
+    for (int p = 0; p < points_; ++p) order[static_cast<std::size_t>(p)] = p;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return dem_steps[static_cast<std::size_t>(a)] > dem_steps[static_cast<std::size_t>(b)];
+    });
+    std::vector<std::int64_t> load(static_cast<std::size_t>(owners_), 0), now(load);
+    std::vector<int> next(owner_.size());
+    for (const int p : order) {
+      const auto r =
+          static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+      next[static_cast<std::size_t>(p)] = static_cast<int>(r);
+      load[r] += dem_steps[static_cast<std::size_t>(p)];
+    }
+    for (int p = 0; p < points_; ++p)
+      now[static_cast<std::size_t>(owner_[static_cast<std::size_t>(p)])] +=
+          dem_steps[static_cast<std::size_t>(p)];
+    const std::int64_t slowest_now = *std::max_element(now.begin(), now.end());
+    const std::int64_t slowest_next = *std::max_element(load.begin(), load.end());
+    // Moving VEs costs their bytes: only for a gain of more than a tenth.
+    bool worth = 10 * slowest_next < 9 * slowest_now;
+    if (rotate_) {  // the test hook: every point to the next rank, every step
+      for (std::size_t p = 0; p < next.size(); ++p) next[p] = (owner_[p] + 1) % owners_;
+      worth = true;
+    }
+    if (!worth || next == owner_) return false;
+    const mpi::Traffic before = mpi::traffic();
+    for (int r = 1; r < owners_; ++r) {
+      CheckpointWriter w = header(Command::Own, r);
+      std::vector<int> mine, gained;
+      for (int p = 0; p < points_; ++p) {
+        if (next[static_cast<std::size_t>(p)] != r) continue;
+        mine.push_back(p);
+        if (owner_[static_cast<std::size_t>(p)] != r) gained.push_back(p);
+      }
+      w.u64(mine.size());
+      for (const int p : mine) w.i32(p);
+      w.u64(gained.size());
+      for (const int p : gained) {
+        w.i32(p);
+        dem::save_ve_state(w, committed[static_cast<std::size_t>(p)]);
+      }
+      moved_ves_ += static_cast<std::int64_t>(gained.size());
+      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+    }
+    owner_ = std::move(next);
+    ++rebalances_;
+    rebalance_bytes_ += mpi::traffic().bytes - before.bytes;
+    return true;
+  }
+
   void push(std::span<const dem::VeState> committed) override {
     for (int r = 1; r < owners_; ++r) {
+      const std::vector<int> mine = points_of(r);
       CheckpointWriter w = header(Command::Push, r);
-      w.u64(static_cast<std::uint64_t>((points_ - r + ranks_ - 1) / ranks_));
-      for (int p = r; p < points_; p += ranks_) {
+      w.u64(mine.size());
+      for (const int p : mine) {
         w.i32(p);
         dem::save_ve_state(w, committed[static_cast<std::size_t>(p)]);
       }
@@ -188,15 +264,19 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     const double mean_busy = owners_ > 0 ? sum_busy / owners_ : 0;
     std::ostringstream s;
     s.precision(3);
-    s << "mpi: " << ranks_ << " ranks (" << owners_ << " with Gauss points, cyclic), " << batches_
-      << " VE batches, " << commits_ << " commits\n";
+    s << "mpi: " << ranks_ << " ranks (" << owners_ << " with Gauss points, "
+      << (balance_ == Balance::Cost ? "cyclic, then by cost" : "cyclic") << "), " << batches_
+      << " VE batches, " << commits_ << " commits, " << rebalances_ << " re-partitions ("
+      << moved_ves_ << " VEs moved, " << rebalance_bytes_ << " bytes)\n";
     s << "mpi: VE batches: " << batch_messages_ << " messages, " << batch_bytes_ << " bytes ("
       << (batches_ ? double(batch_bytes_) / batches_ : 0)
       << " bytes/batch); commits: " << commit_bytes_ << " bytes (VEs back to rank 0), " << commit_s_
       << " s; start push: " << push_bytes_ << " bytes\n";
     s << "mpi: VE time per rank: max " << max_busy << " s, mean " << mean_busy << " s (max/mean "
-      << (mean_busy > 0 ? max_busy / mean_busy : 1) << "); rank 0 waited " << wait_s_
-      << " s for answers";
+      << (mean_busy > 0 ? max_busy / mean_busy : 1)
+      << "); batch by batch, the slowest rank's VE time " << batch_max_s_ << " s against the mean "
+      << batch_mean_s_ << " s (" << (batch_mean_s_ > 0 ? batch_max_s_ / batch_mean_s_ : 1)
+      << "); rank 0 waited " << wait_s_ << " s for answers";
     return s.str();
   }
 
@@ -212,10 +292,27 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   void add_busy(int rank, double s) {
     busy_[static_cast<std::size_t>(rank)] += s;
     step_busy_[static_cast<std::size_t>(rank)] += s;
+    batch_busy_[static_cast<std::size_t>(rank)] += s;
   }
 
-  // FEMXDEM_MPI_TIMES=FILE: each commit's VE seconds per rank, as CSV (the
-  // load-balance measurement of docs/performance.md).
+  std::vector<int> points_of(int rank) const {
+    std::vector<int> mine;
+    for (int p = 0; p < points_; ++p)
+      if (owner_[static_cast<std::size_t>(p)] == rank) mine.push_back(p);
+    return mine;
+  }
+
+  // Test hook (tests/mpi): FEMXDEM_TEST_REBALANCE=rotate moves every point
+  // to the next rank at every step, so that moving VEs is exercised on a
+  // run too small and too even to need it.
+  static bool test_rotate() {
+    const char* v = std::getenv("FEMXDEM_TEST_REBALANCE");
+    return v && std::string(v) == "rotate";
+  }
+
+  // FEMXDEM_MPI_TIMES=FILE: each commit's VE seconds per rank, and
+  // FILE.points: each commit's DEM steps and rank per point, as CSV (the
+  // load-balance measurements of docs/performance.md).
   void write_times() const {
     const char* path = std::getenv("FEMXDEM_MPI_TIMES");
     if (!path || !*path) return;
@@ -224,16 +321,28 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     for (std::size_t c = 0; c < step_rows_.size(); ++c)
       for (int r = 0; r < owners_; ++r)
         out << c + 1 << ',' << r << ',' << step_rows_[c][static_cast<std::size_t>(r)] << '\n';
+    std::ofstream points(std::string(path) + ".points");
+    points << "commit,point,rank,dem_steps\n";
+    for (std::size_t c = 0; c < cost_rows_.size(); ++c)
+      for (std::size_t p = 0; p < cost_rows_[c].size(); ++p)
+        points << c + 1 << ',' << p << ',' << cost_owners_[c][p] << ',' << cost_rows_[c][p] << '\n';
   }
 
   DemMaterial& dem_;
   int ranks_, points_, owners_;  // owners_: ranks 0 … owners_ − 1 have points
+  Balance balance_;
+  bool rotate_;
+  std::vector<int> owner_;  // [point] its rank
   std::vector<std::uint8_t> begin_pending_;
   std::vector<std::vector<std::size_t>> slots_;  // [rank] the last start()'s requests
   std::vector<int> points_of_;                   // [request] its point, for failures
   Clock::time_point local_start_;
-  std::vector<double> busy_, step_busy_;
+  std::vector<double> busy_, step_busy_, batch_busy_;
   std::vector<std::vector<double>> step_rows_;
+  std::vector<std::vector<std::int64_t>> cost_rows_;  // [commit][point] DEM steps
+  std::vector<std::vector<int>> cost_owners_;         // [commit][point] its rank in that step
+  std::int64_t rebalances_ = 0, moved_ves_ = 0, rebalance_bytes_ = 0;
+  double batch_max_s_ = 0, batch_mean_s_ = 0;
   std::int64_t batches_ = 0, commits_ = 0;
   std::int64_t batch_bytes_ = 0, batch_messages_ = 0, commit_bytes_ = 0, push_bytes_ = 0;
   double wait_s_ = 0, commit_s_ = 0;
@@ -248,10 +357,10 @@ int rank_count() {
   return ranks;
 }
 
-std::unique_ptr<Distribution> distribute(MacroRun& run) {
+std::unique_ptr<Distribution> distribute(MacroRun& run, Balance balance) {
   const int ranks = rank_count();
   if (ranks < 2 || !run.dem()) return nullptr;
-  return std::make_unique<MpiDistribution>(run, ranks);
+  return std::make_unique<MpiDistribution>(run, ranks, balance);
 }
 
 }  // namespace femxdem::cli

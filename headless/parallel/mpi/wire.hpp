@@ -18,6 +18,7 @@ enum class Command : std::uint8_t {
   Continue = 5,  // set_continue_trials
   Close = 6,     // the run is over
   Quit = 7,      // the job is over
+  Own = 8,       // a new partition: the worker's points, the VEs it gains
 };
 
 inline constexpr int kCommandTag = 1;
@@ -43,10 +44,10 @@ enum class Failure : std::uint8_t { None = 0, Simulation = 1, Input = 2, Memory 
 Failure failure_of(const std::exception_ptr& e, std::string& what);
 std::exception_ptr rethrowable(Failure kind, const std::string& what, int rank, int point);
 
-// The owner of Gauss point p among `ranks` ranks: cyclic, so that
+// The first owner of Gauss point p among `ranks` ranks: cyclic, so that
 // neighbouring points (an element's four, a shear band's) go to different
 // ranks (docs/performance.md, "Over MPI ranks": the load-balance policy).
-inline int owner_of(int point, int ranks) {
+inline int cyclic_owner(int point, int ranks) {
   return point % ranks;
 }
 

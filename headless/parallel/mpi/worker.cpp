@@ -56,6 +56,9 @@ class Worker {
         case Command::Push:
           push(r);
           break;
+        case Command::Own:
+          own(r);
+          break;
         case Command::Batch:
           batch(r);
           break;
@@ -95,7 +98,7 @@ class Worker {
     const auto n = static_cast<std::size_t>(dem_->point_count());
     std::vector<std::uint8_t> local(n, 0);
     for (std::size_t p = 0; p < n; ++p)
-      local[p] = mpi::owner_of(static_cast<int>(p), ranks_) == rank_ ? 1 : 0;
+      local[p] = mpi::cyclic_owner(static_cast<int>(p), ranks_) == rank_ ? 1 : 0;
     dem_->set_local_points(std::move(local));
   }
 
@@ -107,6 +110,16 @@ class Worker {
       dem::load_ve_state(r, st);
       dem_->set_committed(p, std::move(st));
     }
+  }
+
+  // A new partition: the points this rank owns from now on, then (as Push)
+  // the committed VEs of those it did not own before.
+  void own(CheckpointReader& r) {
+    std::vector<std::uint8_t> local(static_cast<std::size_t>(dem_->point_count()), 0);
+    const std::uint64_t n = r.u64();
+    for (std::uint64_t i = 0; i < n; ++i) local[static_cast<std::size_t>(r.i32())] = 1;
+    dem_->set_local_points(std::move(local));
+    push(r);
   }
 
   void batch(CheckpointReader& r) {

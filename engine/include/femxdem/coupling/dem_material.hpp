@@ -122,6 +122,10 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // Replaces point p's committed VE (a distribution's push); trials and
   // iterates are forgotten.
   void set_committed(int point, dem::VeState state);
+  // What each point's VE calls cost in the last committed step: DEM steps,
+  // summed over its trials and iterates (the same in every run: what a
+  // distribution balances on).
+  std::span<const std::int64_t> step_dem_steps() const { return last_step_cost_; }
 
  private:
   struct TrialResult {
@@ -160,6 +164,10 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void forget_trials();
   VeDistribution* dist_ = nullptr;
   std::vector<std::uint8_t> local_;  // [points] computed in this process
+  void refresh_local();
+  // [points] DEM steps of the VE calls since the last commit, and of the
+  // step that commit closed.
+  std::vector<std::int64_t> step_cost_, last_step_cost_;
   bool record_paths_ = false;
   std::vector<std::vector<VePath>> committed_paths_;  // [commit][point], see take_committed_paths
   std::vector<DemMaterialStats> stats_;               // per request slot of the last batch

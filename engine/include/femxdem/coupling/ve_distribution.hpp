@@ -50,6 +50,13 @@ class VeDistribution {
   virtual void push(std::span<const dem::VeState> committed) = 0;
   // DemMaterial::set_continue_trials, where the remote points live.
   virtual void set_continue_trials(bool on) = 0;
+  // Between steps, right after commit(): may move points between processes
+  // (local() changes), given what each point cost in the step just
+  // committed (`dem_steps`: DEM steps over all its VE calls, the same in
+  // every run, so the partition is too) and every committed VE to send
+  // along. True if local() changed.
+  virtual bool rebalance(std::span<const std::int64_t> dem_steps,
+                         std::span<const dem::VeState> committed) = 0;
 };
 
 }  // namespace femxdem

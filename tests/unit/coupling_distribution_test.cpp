@@ -1,0 +1,118 @@
+// The seam MPI ranks go through (coupling/ve_distribution.hpp), without MPI:
+// a loopback distribution whose "remote" points (the odd ones) are computed
+// by a second material in the same process, as a worker rank would. The
+// distributed run must be the one-process run bit for bit — displacements,
+// every committed VE (the material's checkpoint bytes), the paths — with
+// trials that restart from the committed VE and with continuing ones.
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/io/checkpoint_format.hpp"
+#include "femxdem/run/macro_run.hpp"
+#include "femxdem/scene/registry.hpp"
+
+using namespace femxdem;
+
+namespace {
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+std::string material_bytes(const DemMaterial& m) {
+  CheckpointWriter w;
+  m.save(w);
+  return w.bytes();
+}
+
+// The odd points live in `worker`, a material of the same scene.
+class Loopback final : public VeDistribution {
+ public:
+  explicit Loopback(DemMaterial& worker) : worker_(worker) {
+    std::vector<std::uint8_t> mine(static_cast<std::size_t>(worker.point_count()));
+    for (std::size_t p = 0; p < mine.size(); ++p) mine[p] = p % 2;
+    worker_.set_local_points(mine);
+  }
+  bool local(int point) const override { return point % 2 == 0; }
+  void start(std::span<const fem::TrialRequest> requests, bool advance) override {
+    for (const auto& q : requests) REQUIRE_FALSE(local(q.point));
+    answers_.assign(requests.size(), RemoteAnswer{});
+    std::vector<Mat2> sigma(requests.size());
+    std::vector<DemMaterialStats> stats(requests.size());
+    std::vector<std::exception_ptr> errors(requests.size());
+    worker_.run_local(requests, advance, sigma, stats, errors);
+    for (std::size_t i = 0; i < requests.size(); ++i)
+      answers_[i] =
+          RemoteAnswer{sigma[i], stats[i].dem_steps, stats[i].capped_calls != 0, errors[i]};
+    ++batches;
+  }
+  void finish(std::span<RemoteAnswer> answers) override {
+    REQUIRE(answers.size() == answers_.size());
+    std::copy(answers_.begin(), answers_.end(), answers.begin());
+  }
+  void begin_attempt() override { worker_.begin_attempt(); }
+  void commit(std::span<const Mat2> dF, std::span<dem::VeState> committed,
+              std::span<VePath> paths) override {
+    std::vector<VePath> mine = worker_.commit_local(dF);
+    for (std::size_t p = 1; p < committed.size(); p += 2) {
+      committed[p] = worker_.committed(static_cast<int>(p));
+      paths[p] = std::move(mine[p]);
+    }
+  }
+  void push(std::span<const dem::VeState> committed) override {
+    for (std::size_t p = 1; p < committed.size(); p += 2)
+      worker_.set_committed(static_cast<int>(p), committed[p]);
+  }
+  void set_continue_trials(bool on) override { worker_.set_continue_trials(on); }
+  bool rebalance(std::span<const std::int64_t> dem_steps, std::span<const dem::VeState>) override {
+    for (const std::int64_t s : dem_steps) CHECK(s >= 0);
+    return false;
+  }
+  int batches = 0;
+
+ private:
+  DemMaterial& worker_;
+  std::vector<RemoteAnswer> answers_;
+};
+
+void check_distributed_run(const std::string& trial_start) {
+  LoadedScene loaded = load_scene("femxdem-tiny");
+  loaded.json["material"]["trial_start"] = trial_start;
+  MacroRun serial(loaded);
+  serial.dem()->record_committed_paths(true);
+  MacroRunStart start;
+  start.prepared = &serial.dem()->prepared();
+  MacroRun spread(loaded, start), worker(loaded, start);
+  Loopback loopback(*worker.dem());
+  spread.dem()->set_distribution(&loopback);
+  spread.dem()->record_committed_paths(true);
+  for (int k = 0; k < 2; ++k) {
+    serial.advance();
+    spread.advance();
+  }
+  CHECK(loopback.batches > 0);
+  CHECK(same_bits(spread.run().fem.u, serial.run().fem.u));
+  CHECK(material_bytes(*spread.dem()) == material_bytes(*serial.dem()));
+  CHECK(spread.dem()->take_committed_paths() == serial.dem()->take_committed_paths());
+  // Unset, the material goes on alone from its copy of every committed VE.
+  spread.dem()->set_distribution(nullptr);
+  serial.advance();
+  spread.advance();
+  CHECK(material_bytes(*spread.dem()) == material_bytes(*serial.dem()));
+}
+
+}  // namespace
+
+TEST_CASE("VeDistribution: a run with half its points elsewhere is the one-process run",
+          "[coupling]") {
+  SECTION("trials from the committed VE") {
+    check_distributed_run("committed");
+  }
+  SECTION("continuing trials") {
+    check_distributed_run("last_iterate");
+  }
+}
