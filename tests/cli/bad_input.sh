@@ -35,6 +35,7 @@ expect_error nan_value "sigma3 must be a number" run "$small" --set sigma3=NaN
 expect_error time_step_above_critical "dem\.time_step_factor = 2 .*above the critical time step.*allowed range" run "$small" --set dem.time_step_factor=2
 expect_error missing_packing "ve\.packing_file .*no such file" run "$small" --set ve.packing_file=/nonexistent/packing.txt
 expect_error missing_scene "no such file, and no embedded scene" run "$work/nope.json"
+expect_error bad_balance "balance: even not in \{cost,cyclic\}" run femxdem-tiny --balance even
 
 # A packing file with a negative radius: the message names the file and line.
 cat >"$work/bad-packing.txt" <<'P'

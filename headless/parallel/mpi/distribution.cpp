@@ -76,6 +76,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
 
   void start(std::span<const fem::TrialRequest> requests, bool advance) override {
     const mpi::Traffic before = mpi::traffic();
+    const auto t0 = Clock::now();
     slots_.assign(static_cast<std::size_t>(owners_), {});
     points_of_.assign(requests.size(), 0);
     for (std::size_t i = 0; i < requests.size(); ++i) {
@@ -99,6 +100,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     batch_bytes_ += mpi::traffic().bytes - before.bytes;
     batch_messages_ += mpi::traffic().messages - before.messages;
     local_start_ = Clock::now();
+    send_s_ += std::chrono::duration<double>(local_start_ - t0).count();
   }
 
   void finish(std::span<RemoteAnswer> answers) override {
@@ -276,7 +278,9 @@ class MpiDistribution final : public VeDistribution, public Distribution {
       << (mean_busy > 0 ? max_busy / mean_busy : 1)
       << "); batch by batch, the slowest rank's VE time " << batch_max_s_ << " s against the mean "
       << batch_mean_s_ << " s (" << (batch_mean_s_ > 0 ? batch_max_s_ / batch_mean_s_ : 1)
-      << "); rank 0 waited " << wait_s_ << " s for answers";
+      << "); rank 0 waited " << wait_s_ << " s for answers, sent batches in " << send_s_
+      << " s, and spent " << seconds_since(opened_) - busy_[0] - wait_s_ - send_s_ - commit_s_
+      << " s outside VE calls and messages (FEM, outputs)";
     return s.str();
   }
 
@@ -342,7 +346,8 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   std::vector<std::vector<std::int64_t>> cost_rows_;  // [commit][point] DEM steps
   std::vector<std::vector<int>> cost_owners_;         // [commit][point] its rank in that step
   std::int64_t rebalances_ = 0, moved_ves_ = 0, rebalance_bytes_ = 0;
-  double batch_max_s_ = 0, batch_mean_s_ = 0;
+  double batch_max_s_ = 0, batch_mean_s_ = 0, send_s_ = 0;
+  Clock::time_point opened_ = Clock::now();
   std::int64_t batches_ = 0, commits_ = 0;
   std::int64_t batch_bytes_ = 0, batch_messages_ = 0, commit_bytes_ = 0, push_bytes_ = 0;
   double wait_s_ = 0, commit_s_ = 0;
