@@ -3,7 +3,8 @@
 # (docs/reliability.md): a VE call that throws on a worker (the test hook
 # FEMXDEM_TEST_FAIL_POINT) ends the run with exit 3 and a message naming the
 # rank and the Gauss point, its outputs moved to failed/; a worker killed by
-# SIGKILL (FEMXDEM_TEST_KILL_RANK) ends the job with a non-zero exit.
+# SIGKILL (FEMXDEM_TEST_KILL_RANK) ends the job with a non-zero exit; bad
+# input ends it with exit 2.
 set -u
 . "$(dirname "$0")/lib/mpi_harness.sh"
 
@@ -26,5 +27,16 @@ if [ $code -ne 0 ] && [ $code -ne 124 ] && [ $took -lt 60 ] && grep -q "rank 1 .
   ok "a killed worker: the job ended in ${took} s, exit $code"
 else
   fail "a killed worker: exit $code after ${took} s: $(tail -5 "$work/k.log")"
+fi
+
+# Bad input on rank 0 (before any VE is spread): exit 2, and the idle workers end too.
+start=$(date +%s)
+ranks 2 run femxdem-tiny --set macro.nx=0 --out "$work/bad" >"$work/bad.log" 2>&1
+code=$?
+took=$(($(date +%s) - start))
+if [ $code -eq 2 ] && grep -q "macro.nx" "$work/bad.log" && [ ! -e "$work/bad" ] && [ $took -lt 60 ]; then
+  ok "bad input under mpirun: exit 2 in ${took} s, nothing written"
+else
+  fail "bad input under mpirun: exit $code after ${took} s: $(head -3 "$work/bad.log")"
 fi
 summary
