@@ -94,7 +94,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
         w.i32(requests[i].point);
         w.matrix(requests[i].dF);
       }
-      mpi::send_bytes(r, mpi::kCommandTag, w.bytes());
+      pending_.send(r, mpi::kCommandTag, w.bytes());
     }
     ++batches_;
     batch_bytes_ += mpi::traffic().bytes - before.bytes;
@@ -126,6 +126,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
           a.error = mpi::rethrowable(kind, in.str(), r, points_of_[i]);
       }
     }
+    pending_.wait();  // every request was received: its worker answered
     wait_s_ += seconds_since(t0);
     // Every batch ends when its slowest rank does: what the others wait.
     double max_s = 0, sum_s = 0;
@@ -336,7 +337,8 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   int ranks_, points_, owners_;  // owners_: ranks 0 … owners_ − 1 have points
   Balance balance_;
   bool rotate_;
-  std::vector<int> owner_;  // [point] its rank
+  std::vector<int> owner_;     // [point] its rank
+  mpi::PendingSends pending_;  // the last start()'s requests
   std::vector<std::uint8_t> begin_pending_;
   std::vector<std::vector<std::size_t>> slots_;  // [rank] the last start()'s requests
   std::vector<int> points_of_;                   // [request] its point, for failures

@@ -23,6 +23,25 @@ void send_bytes(int dest, int tag, const std::string& bytes) {
   traffic().bytes += static_cast<std::int64_t>(bytes.size());
 }
 
+void PendingSends::send(int dest, int tag, std::string bytes) {
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::length_error("MPI message over 2 GiB");
+  buffers_.push_back(std::move(bytes));
+  const std::string& b = buffers_.back();
+  requests_.emplace_back();
+  MPI_Isend(b.data(), static_cast<int>(b.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD,
+            &requests_.back());
+  ++traffic().messages;
+  traffic().bytes += static_cast<std::int64_t>(b.size());
+}
+
+void PendingSends::wait() {
+  if (requests_.empty()) return;
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+  requests_.clear();
+  buffers_.clear();
+}
+
 std::string receive_bytes(int source, int tag) {
   MPI_Status status;
   MPI_Probe(source, tag, MPI_COMM_WORLD, &status);

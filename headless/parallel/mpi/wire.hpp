@@ -4,9 +4,13 @@
 // so VEs travel bit-exact with the code that checkpoints them. Every message
 // is one MPI_BYTE send; rank 0 sends commands (kCommandTag), a worker answers
 // some of them (kAnswerTag). Only MPI_COMM_WORLD, only rank 0 ↔ worker.
+#include <mpi.h>
+
 #include <cstdint>
+#include <deque>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace femxdem::cli::mpi {
 
@@ -34,6 +38,20 @@ Traffic& traffic();
 
 void send_bytes(int dest, int tag, const std::string& bytes);
 std::string receive_bytes(int source, int tag);
+
+// Sends that return at once (MPI_Isend), so that rank 0 starts its own share
+// of a batch while a large request (past the eager limit) is still on its
+// way; the bytes are kept until wait().
+class PendingSends {
+ public:
+  void send(int dest, int tag, std::string bytes);
+  void wait();
+  ~PendingSends() { wait(); }
+
+ private:
+  std::deque<std::string> buffers_;  // a deque: pushing does not move the others
+  std::vector<MPI_Request> requests_;
+};
 
 // A VE call's failure on the wire: a kind and the message. A SimulationError
 // (an inadmissible ΔF: the solver cuts the step, as in a serial run) comes
