@@ -8,12 +8,16 @@
 # bench/mpi-balance.py, LPT partition); B batches (one per Newton iteration,
 # one more per CTO iteration); S committed steps; each batch costs rank 0 two
 # point-to-point messages per rank with points (request, answer) and its
-# bytes; each commit sends every VE back to rank 0 (c_commit bytes); t0 is
+# bytes; each commit sends every VE back to rank 0 (c_commit bytes, at the
+# measured BETA_COMMIT rather than β); t0 is
 # rank 0's own serial time per step (FEM assembly and solve, outputs).
 import math
 
 ALPHA = {"10 GbE (TCP, 30 us)": 30e-6, "InfiniBand (2 us)": 2e-6}
 BETA = 1.2e9  # bytes/s into rank 0 (10 Gb/s)
+# A commit's VEs into rank 0: measured 12.9 MB in 0.070 s on loopback (cgm2 step 1, 2 ranks),
+# bound by serialising and loading the VEs, not by the wire: 185 MB/s.
+BETA_COMMIT = 185e6
 BYTES_PER_CALL = 78  # request 36 B + answer 42 B (measured: 1.38 MB / 17 600 remote calls)
 VE_BYTES_400 = 147e3  # a committed 400-disc VE on the wire (cgm2 checkpoint: 29.4 MB / 200)
 # Imbalance by points per rank (post-peak, cgm2-teaching, LPT on the previous step's cost).
@@ -32,11 +36,11 @@ def project(name, N, W, B, S, t0, ranks=(16, 64, 256, 1024)):
     calls_per_batch = 195 * N / 200  # cgm2: 194 600 VE calls / ~1 000 batches
     print(f"\n{name}: N = {N} Gauss points, W = {W:.0f} core-s, B = {B} batches, S = {S} steps, "
           f"t0 = {t0} s/step")
-    print(f"{'P':>5} {'VE':>8} {'messages':>20} {'commit':>8} {'rank 0':>8} {'total':>16}")
+    print(f"{'P':>5} {'VE':>8} {'messages TCP / IB':>20} {'commit':>8} {'rank 0':>8} {'total TCP / IB':>16}")
     for P in ranks:
         Pp = min(P, N)
         ve = W / Pp * imbalance(N / Pp)
-        commit = S * N * VE_BYTES_400 / BETA
+        commit = S * N * VE_BYTES_400 / BETA_COMMIT
         serial = S * t0
         cols = []
         for label, a in ALPHA.items():
@@ -50,6 +54,7 @@ if __name__ == "__main__":
     # cgm2, session 6: 2.1e8 DEM steps at 48 800 steps/s per core (bench dem), 828 Newton
     # iterations (+ CTO batches: ~1 000 batches), 120 steps. t0 measured (docs).
     import sys
+    # t0: rank 0 outside VE calls and messages, measured 0.525 s for cgm2's step 0 and 1.
     t0_cgm2 = float(sys.argv[1]) if len(sys.argv) > 1 else 0.5
     project("cgm2", 200, 2.1e8 / 48800, 1000, 120, t0_cgm2)
     # cgm2-fine: 4× the points and VE work, the same iterations per step (an assumption).
