@@ -53,7 +53,11 @@ if(FEMXDEM_WITH_MPI)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME mpi.${name} COMMAND bash ${script} $<TARGET_FILE:femxdem> ${PROJECT_SOURCE_DIR})
     # Root in CI containers: OpenMPI refuses it unless told.
+    set(frames 0)
+    if(TARGET femxdem_offscreen)
+      set(frames 1)  # bit_identity.sh compares a frame too
+    endif()
     set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "FEMXDEM_MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+      "FEMXDEM_MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;FEMXDEM_TEST_FRAMES=${frames}")
   endforeach()
 endif()

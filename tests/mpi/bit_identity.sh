@@ -8,7 +8,11 @@
 set -u
 . "$(dirname "$0")/lib/mpi_harness.sh"
 
-"$bin" run femxdem-tiny --out "$work/serial" --threads 1 --checkpoint-every 3 >"$work/serial.log" 2>&1 ||
+# With the headless renderer built (FEMXDEM_TEST_FRAMES=1, tests/CMakeLists.txt),
+# a frame too: rank 0 draws it from its copies of the VEs.
+frames=()
+[ "${FEMXDEM_TEST_FRAMES:-0}" = 1 ] && frames=(--frames 0.1)
+"$bin" run femxdem-tiny --out "$work/serial" --threads 1 --checkpoint-every 3 "${frames[@]}" >"$work/serial.log" 2>&1 ||
   { cat "$work/serial.log"; die "one-process run"; }
 [ -s "$work/serial/checkpoint.bin" ] || die "one-process run: no checkpoint.bin"
 
@@ -22,7 +26,9 @@ check() {
   same_run "$work/serial" "$work/$name" && ok "$name: bit-identical to the one-process run" ||
     fail "$name: differs from the one-process run"
 }
-check np2 2 2 --threads 1
+check np2 2 2 --threads 1 "${frames[@]}"
+[ ${#frames[@]} -eq 0 ] || { [ -s "$work/np2/frames/frame_eps0.100.png" ] && ok "np2: its frame is the one-process frame" ||
+  fail "np2: no frame"; }
 check np3-hybrid 3 3 --threads 2
 check np2-cyclic 2 2 --threads 1 --balance cyclic
 # Every point moves to the next rank at every step (the test hook): the VEs

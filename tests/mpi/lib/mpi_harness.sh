@@ -4,7 +4,8 @@
 #                     longer than 120 s (a hang is a failure, exit 124);
 #   same_run REF GOT  every output of REF is in GOT with the same bytes, but
 #                     what holds measured wall time: macro.csv's wall_s column,
-#                     steps.bin, and checkpoint.bin's history section (HIST).
+#                     steps.bin, and checkpoint.bin's history section (HIST);
+#                     REF's frames/ only if GOT has frames.
 . "$(dirname "$0")/../cli/lib/harness.sh"
 mpirun=${FEMXDEM_MPIRUN:-mpirun}
 # Loopback: more ranks than cores, no core binding (ranks × threads share 2 cores).
@@ -29,6 +30,8 @@ checkpoint_without_history() {
 same_run() {
   local ref=$1 got=$2 bad=0 f
   while IFS= read -r f; do
+    # Frames are compared where GOT was asked for them too.
+    case "$f" in frames/*) [ -d "$got/frames" ] || continue ;; esac
     if [ ! -f "$got/$f" ]; then echo "  $f missing in $got"; bad=1; continue; fi
     case "$f" in
       steps.bin) [ -s "$got/$f" ] || { echo "  $f empty"; bad=1; } ;;
