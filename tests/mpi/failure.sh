@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A rank that fails ends the whole MPI job, within seconds, never a hang
-# (docs/reliability.md): a VE call that throws on a worker (the test hook
+# (docs/reliability.md): a VE call that throws on a worker or on rank 0 (the test hook
 # FEMXDEM_TEST_FAIL_POINT) ends the run with exit 3 and a message naming the
 # rank and the Gauss point, its outputs moved to failed/; a worker killed by
 # SIGKILL (FEMXDEM_TEST_KILL_RANK) ends the job with a non-zero exit; bad
@@ -17,6 +17,15 @@ if [ $code -eq 3 ] && grep -q "error: rank 2, Gauss point 5 (element 2, gp 1): i
   ok "a VE failure on rank 2: exit 3 in ${took} s, named: $(grep -m1 'rank 2' "$work/f.log")"
 else
   fail "a VE failure on rank 2: exit $code after ${took} s: $(grep -m3 femxdem "$work/f.log")"
+fi
+
+# The same on rank 0's own share (point 0 is rank 0's): named as rank 0.
+FEMXDEM_TEST_FAIL_POINT=0 ranks 2 run femxdem-tiny --out "$work/f0" >"$work/f0.log" 2>&1
+code=$?
+if [ $code -eq 3 ] && grep -q "error: rank 0, Gauss point 0 (element 1, gp 0): injected failure" "$work/f0.log"; then
+  ok "a VE failure on rank 0: exit 3, named"
+else
+  fail "a VE failure on rank 0: exit $code: $(grep -m3 femxdem "$work/f0.log")"
 fi
 
 start=$(date +%s)

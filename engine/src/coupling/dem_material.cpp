@@ -110,6 +110,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       // Between VE calls, the run may be asked to stop: the calls not begun
       // are skipped and the batch ends in RunStopped (committed_ untouched).
       if (stop_requested()) throw RunStopped();
+      if (dist_) dist_->before_local_call(req.point);
       dem::VeState st;
       VePath path;
       Mat2 dF = req.dF;
@@ -152,6 +153,10 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   }
   if (!remote.empty()) dist_->start(remote, advance);
   compute_local(requests, sigma, stats_, errors, results);
+  if (dist_) {
+    for (std::size_t k = 0; k < requests.size(); ++k)
+      if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
+  }
   if (!remote.empty()) {
     std::vector<RemoteAnswer> answers(remote.size());
     dist_->finish(answers);

@@ -18,6 +18,7 @@
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/dem/state_io.hpp"
+#include "femxdem/error.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "wire.hpp"
@@ -41,6 +42,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
         owners_(std::min(ranks, points_)),
         balance_(balance),
         rotate_(test_rotate()),
+        fail_point_(test_fail_point()),
         owner_(static_cast<std::size_t>(points_)),
         begin_pending_(static_cast<std::size_t>(ranks), 0),
         busy_(static_cast<std::size_t>(ranks), 0.0),
@@ -250,6 +252,24 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     }
   }
 
+  std::exception_ptr local_failure(int point, std::exception_ptr e) const override {
+    try {
+      std::rethrow_exception(e);
+    } catch (const RunStopped&) {
+      return e;  // not a failure
+    } catch (...) {
+    }
+    std::string what;
+    const mpi::Failure kind = mpi::failure_of(e, what);
+    // A SimulationError stays word for word (a Newton cut, as on one process).
+    return kind == mpi::Failure::Simulation ? e : mpi::rethrowable(kind, what, 0, point);
+  }
+
+  void before_local_call(int point) const override {
+    if (point == fail_point_)
+      throw std::runtime_error("injected failure (FEMXDEM_TEST_FAIL_POINT)");
+  }
+
   void set_continue_trials(bool on) override {
     for (int r = 1; r < owners_; ++r) {
       CheckpointWriter w = header(Command::Continue, r);
@@ -310,6 +330,11 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   // Test hook (tests/mpi): FEMXDEM_TEST_REBALANCE=rotate moves every point
   // to the next rank at every step, so that moving VEs is exercised on a
   // run too small and too even to need it.
+  static int test_fail_point() {
+    const char* v = std::getenv("FEMXDEM_TEST_FAIL_POINT");
+    return v && *v ? std::atoi(v) : -1;
+  }
+
   static bool test_rotate() {
     const char* v = std::getenv("FEMXDEM_TEST_REBALANCE");
     return v && std::string(v) == "rotate";
@@ -337,6 +362,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   int ranks_, points_, owners_;  // owners_: ranks 0 … owners_ − 1 have points
   Balance balance_;
   bool rotate_;
+  int fail_point_;             // the test hook FEMXDEM_TEST_FAIL_POINT, -1 = none
   std::vector<int> owner_;     // [point] its rank
   mpi::PendingSends pending_;  // the last start()'s requests
   std::vector<std::uint8_t> begin_pending_;

@@ -57,6 +57,12 @@ class VeDistribution {
   // along. True if local() changed.
   virtual bool rebalance(std::span<const std::int64_t> dem_steps,
                          std::span<const dem::VeState> committed) = 0;
+  // A local VE call's failure as the run reports it (the MPI ranks name the
+  // rank and the Gauss point); by default unchanged.
+  virtual std::exception_ptr local_failure(int /*point*/, std::exception_ptr e) const { return e; }
+  // Called before each local VE call, from any of the material's threads;
+  // may throw to fail that call (the MPI test hook FEMXDEM_TEST_FAIL_POINT).
+  virtual void before_local_call(int /*point*/) const {}
 };
 
 }  // namespace femxdem
