@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# femxdem-tiny over 2 and 3 MPI ranks (3 ranks × 2 threads: hybrid; points
-# assigned cyclic, by cost, or moved to another rank at every step), and over
+# femxdem-tiny over 2 ranks and over 3 ranks × 2 threads (hybrid, its points
+# moved to another rank at every step), and over
 # more ranks than Gauss points, leaves the same files, byte for byte, as the
 # one-process run (docs/performance.md "Over MPI ranks"): macro.csv (but
 # wall_s), gauss.csv, the VTK files, fabric.csv, the replay files and the
@@ -29,13 +29,14 @@ check() {
 check np2 2 2 --threads 1 "${frames[@]}"
 [ ${#frames[@]} -eq 0 ] || { [ -s "$work/np2/frames/frame_eps0.100.png" ] && ok "np2: its frame is the one-process frame" ||
   fail "np2: no frame"; }
-check np3-hybrid 3 3 --threads 2
-check np2-cyclic 2 2 --threads 1 --balance cyclic
-# Every point moves to the next rank at every step (the test hook): the VEs
-# that change rank travel bit-exact, and the trials after a move start from them.
-FEMXDEM_TEST_REBALANCE=rotate check np3-moving 3 3 --threads 1
-grep -q "3 re-partitions (64 VEs moved" "$work/np3-moving.log" && ok "np3-moving: 64 VEs moved in 3 re-partitions" ||
-  fail "np3-moving: the VEs did not move: $(grep -m1 re-partitions "$work/np3-moving.log")"
+# 3 ranks × 2 threads, every point moved to the next rank at every step (the
+# test hook; at 2 ranks the cost partition never gains enough to move, so np2
+# is the cyclic one): the VEs that change rank travel bit-exact, and the
+# trials after a move start from them.
+FEMXDEM_TEST_REBALANCE=rotate check np3-hybrid-moving 3 3 --threads 2
+grep -q "3 re-partitions (64 VEs moved" "$work/np3-hybrid-moving.log" &&
+  ok "np3-hybrid-moving: 64 VEs moved in 3 re-partitions" ||
+  fail "np3-hybrid-moving: the VEs did not move: $(grep -m1 re-partitions "$work/np3-hybrid-moving.log")"
 
 # More ranks than Gauss points: a 1 x 1 mesh (4 points) over 6 ranks, 2 idle.
 small=(--set macro.nx=1 --set macro.ny=1 --set macro.weak_element=1)
