@@ -68,6 +68,8 @@ void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
   if (local.size() != committed_.size())
     throw std::invalid_argument("DemMaterial::set_local_points: one flag per point");
   local_ = std::move(local);
+  for (std::size_t p = 0; p < local_.size(); ++p)
+    if (!local_[p]) committed_[p] = dem::VeState{};  // a worker holds only its own points
   forget_trials();
 }
 

@@ -109,7 +109,8 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
 
   // The other side, in a process that computes some points for a material
   // elsewhere (a distribution's worker), after allocate(): only the points
-  // with local[p] != 0 are computed here.
+  // with local[p] != 0 are computed here, and the others' committed VEs are
+  // dropped (the material elsewhere holds them; set_committed brings one back).
   void set_local_points(std::vector<std::uint8_t> local);
   // Runs the local `requests` as trial() (advance = false) or advance()
   // would, but hands each request's failure back in errors[k] instead of
