@@ -133,7 +133,8 @@ int render_replay_command(const RenderOptions& o) {
   }
   if (s.ve_start_step.size() != replay.points()) s.ve_start_step.assign(replay.points(), 0);
   auto ves = std::make_shared<frame::VeSet>(replay.points());
-  for (std::size_t k = 0; k < points.size(); ++k) {
+  // Without the VE view nothing is replayed (the point's histories come from steps.bin).
+  for (std::size_t k = 0; k < points.size() && layout.views.ve; ++k) {
     const std::int32_t p = points[k];
     if ((*ves)[static_cast<std::size_t>(p)]) continue;  // listed twice
     Progress progress("replay " + frame::gauss_point_label(p));
