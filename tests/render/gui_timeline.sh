@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Desktop end-to-end test of the timeline: run femxdem-tiny to its end in the
 # explorer under its own Xvfb with point 9 selected, then go back with real
-# key presses (xdotool): Home shows step 0, → step 1, End the live step again.
+# key presses (xdotool): Home shows step 0, → step 1, End the live step again;
+# then a real drag of the slider from its right end to its left end shows step 0.
 # The event log must show each step and the VE panel showing that step's VE
 # (its DEM step changes with it); a right click on another point then shows
 # its VE beside the selected one's (side by side).
@@ -38,9 +39,30 @@ for _ in $(seq 30); do [ "$(count '^ve panel step 3 point 9 ')" -ge 2 ] && break
 # The DEM steps of the VEs shown differ (three different VEs, not one redrawn).
 steps=$(awk '$1 == "ve" && $3 == "step" {print $9}' "$log" | sort -u | wc -l)
 [ "$steps" -ge 3 ] || { echo "expected 3 distinct VEs, got $steps"; cat "$log"; exit 1; }
+# A real drag of the slider, from its right end (the live step) to its left
+# end: back at step 0, the step-0 VE shown again.
+read -r x0 x1 ys < <(grep '^timeline slider at ' "$log" | tail -1 | awk '{print $4, $5, $6}')
+wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
+before=$(count '^ve panel step 0 point 9 ')
+at0=$(count '^timeline step 0 eps11 0.0000$')
+xdotool mousemove --window "$wid" $((x1 - 4)) "$ys"
+sleep 0.3
+xdotool mousedown 1
+for k in 1 2 3 4 5 6 7 8 9 10; do
+  xdotool mousemove --window "$wid" $((x1 - 4 - (x1 - x0) * k / 10)) "$ys"
+  sleep 0.1
+done
+sleep 0.3
+xdotool mouseup 1
+for _ in $(seq 30); do [ "$(count '^timeline step 0 eps11 0.0000$')" -gt "$at0" ] && break; sleep 0.1; done
+[ "$(count '^timeline step 0 eps11 0.0000$')" -gt "$at0" ] || { echo "the drag did not reach step 0"; cat "$log"; exit 1; }
+for _ in $(seq 30); do [ "$(count '^ve panel step 0 point 9 ')" -gt "$before" ] && break; sleep 0.1; done
+[ "$(count '^ve panel step 0 point 9 ')" -gt "$before" ] || { echo "the drag did not show the step-0 VE"; cat "$log"; exit 1; }
+at3=$(count '^timeline step 3 eps11 0.1500 live$')
+key End
+for _ in $(seq 30); do [ "$(count '^timeline step 3 eps11 0.1500 live$')" -gt "$at3" ] && break; sleep 0.1; done
 # Side by side: a right click on point 20 compares it with the selected one.
 read -r x y < <(awk '$1 == "gp" && $2 == 20 {print $4, $5; exit}' "$log")
-wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
 xdotool mousemove --window "$wid" "$x" "$y"
 sleep 0.3
 xdotool click 3
