@@ -152,22 +152,22 @@ int render_command(const RenderOptions& o) {
   // The run's steps.bin beside the checkpoint, if it reaches the checkpoint's
   // step: the histories and curves as the run had them there (the frame
   // `femxdem run --frames` drew, pixel for pixel), the VEs the checkpoint's.
-  const fs::path ck_dir = fs::path(o.checkpoint).parent_path();
+  fs::path ck_dir = fs::path(o.checkpoint).parent_path();
+  if (ck_dir.empty()) ck_dir = ".";
+  const fs::path steps = ck_dir / frame::kStepsFile;
   std::error_code jec;
-  if (fs::is_regular_file((ck_dir.empty() ? fs::path(".") : ck_dir) / frame::kStepsFile, jec)) {
+  if (fs::is_regular_file(steps, jec)) {
     try {
-      const frame::RunSnapshot live = frame::read_step_journal(
-          (ck_dir.empty() ? fs::path(".") : ck_dir).string(), ck.fingerprint);
+      const frame::RunSnapshot live = frame::read_step_journal(ck_dir.string(), ck.fingerprint);
       if (run.nominal_steps_done < static_cast<int>(live.history.size())) {
         frame::RunSnapshot j = frame::snapshot_live_at(live, run.nominal_steps_done);
         j.ve = s.ve;  // the checkpoint's committed VEs of the points drawn
         j.scene = s.scene;
         set = frame::run_frame_set(j, frame::run_field_index(s, o.frames.field), gps, layout.views);
-        std::fprintf(stderr, "femxdem: histories from %s\n",
-                     ((ck_dir.empty() ? fs::path(".") : ck_dir) / frame::kStepsFile).c_str());
+        std::fprintf(stderr, "femxdem: histories from %s\n", steps.c_str());
       }
     } catch (const InputError& e) {  // another run's, or damaged: the checkpoint alone
-      std::fprintf(stderr, "femxdem: note: %s not used: %s\n", frame::kStepsFile, e.what());
+      std::fprintf(stderr, "femxdem: note: %s not used: %s\n", steps.c_str(), e.what());
     }
   }
 

@@ -11,24 +11,11 @@ set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
-exe=$1
-work=$2
-mkdir -p "$work"
-log="$work/events.log"
-rm -f "$log"
+gui_work "$1" "$2"
 
 "$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 60 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
-# Until LOG has at least N lines matching PATTERN (within TENTHS).
-wait_count() {
-  for _ in $(seq "$4"); do
-    [ "$(grep -c "$2" "$1" 2>/dev/null || true)" -ge "$3" ] && return 0
-    kill -0 "$pid" 2>/dev/null || { echo "explorer exited early"; cat "$1"; return 1; }
-    sleep 0.1
-  done
-  echo "timed out waiting for $3 x '$2'"; cat "$1"; return 1
-}
 
 wait_for "$log" '^snapshot step 3 ' 250
 focus_explorer

@@ -10,11 +10,7 @@ set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
-exe=$1
-work=$2
-mkdir -p "$work"
-log="$work/events.log"
-rm -f "$log"
+gui_work "$1" "$2"
 "$exe" --scene cgm2-teaching --size 900x600 --play --event-log "$log" --quit-after 120 &
 pid=$!
 trap 'kill -9 $pid 2>/dev/null || true' EXIT

@@ -11,11 +11,7 @@ set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
-exe=$1
-work=$2
-mkdir -p "$work"
-log="$work/events.log"
-rm -f "$log"
+gui_work "$1" "$2"
 
 "$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 40 &
 pid=$!
