@@ -35,8 +35,11 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
     for (std::size_t k = 0; k < rep.history.size(); ++k) {
       const fem::IterationNorms& it = rep.history[k];
       std::fprintf(f, "%d,%d,%.6g,%zu,%s,%.6g,%.6g,%.6g,%s\n", step, attempt_, fraction, k + 1,
-                   it.restart ? "restart" : fem::operator_name(it.op), it.force_ratio,
-                   it.disp_ratio, it.disp_error, k + 1 == rep.history.size() ? outcome : "");
+                   it.restart     ? "restart"
+                   : it.refreshed ? "cto_refresh"
+                                  : fem::operator_name(it.op),
+                   it.force_ratio, it.disp_ratio, it.disp_error,
+                   k + 1 == rep.history.size() ? outcome : "");
     }
     if (rep.history.empty())
       std::fprintf(f, "%d,%d,%.6g,0,,,,,%s\n", step, attempt_, fraction, outcome);

@@ -46,6 +46,9 @@ void validate(const NewtonSettings& s) {
   if (s.final_restarts < 0 || s.final_restarts > 10)
     throw InputError("newton.final_restarts must be in [0, 10], got " +
                      std::to_string(s.final_restarts));
+  if (s.refresh_on_stall < 0 || s.refresh_on_stall > 100)
+    throw InputError("newton.refresh_on_stall must be in [0, 100], got " +
+                     std::to_string(s.refresh_on_stall));
   if (s.anderson_depth > 0 && s.aitken)
     throw InputError("newton.anderson_depth = " + std::to_string(s.anderson_depth) +
                      " and newton.aitken = true: choose one acceleration (set aitken false or "
@@ -182,17 +185,46 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   std::vector<double> corrections;  // UNORM of each iteration (DispTest::EstimatedError)
   int restarts = 0;                 // NewtonSettings::final_restarts done so far
   bool restart_next = false;        // the next iteration re-runs sol.dF from the committed state
+  std::vector<Tangent4> refreshed;  // NewtonSettings::refresh_on_stall: the CTO in use, if any
+  int stall_from = 0;               // history index where the current stall window starts
+  double refreshed_at = 0;          // FNORM/RNORM of the iterate the CTO was computed at
+  bool refresh_off = false;         // a refreshed CTO diverged: the frozen operator only
+  bool revert_next = false;         // the next iteration goes back to du_at_refresh
+  Eigen::VectorXd du_at_refresh;    // the iterate the refreshed CTO was computed at
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
       IterationNorms it;
       it.op = current_operator(ts, tangent);
       it.restart = restart_next;
+      // refresh_on_stall: a frozen operator whose residual fell by less than
+      // 10 % over the last refresh_on_stall iterations gets a CTO at the
+      // current iterate (kept for the rest of the attempt, refreshed on the
+      // next stall).
+      const int window = ns.refresh_on_stall;
+      const int done = static_cast<int>(rep.history.size());
+      const bool stalled =
+          window > 0 && !refresh_off && frozen_operator(it.op) && !restart_next && evaluated &&
+          done - stall_from >= window &&
+          rep.history[done - 1].force_ratio > 0.9 * rep.history[done - window].force_ratio;
+      if (stalled) {
+        perturbation_cto(material, sol.dF, std::span<const Mat2>(), ts.epsilon, refreshed);
+        refreshed_at = rep.history[done - 1].force_ratio;
+        du_at_refresh = sol.du;
+        stall_from = done;
+        it.refreshed = true;
+      }
+      if (!refreshed.empty()) it.op = Operator::Cto;
       Eigen::VectorXd delta(ndof);
       if (it.restart) {
         // The same ΔF again, from the committed VE: no correction.
         delta.setZero();
         material.begin_attempt();
         restart_next = false;
+      } else if (revert_next) {
+        // Back to the iterate the diverged CTO corrections started from
+        // (refresh_on_stall); a continued VE keeps what it did on the way.
+        delta = du_at_refresh - sol.du;
+        revert_next = false;
       } else if (k == 1 && predict) {
         // NewtonSettings::predictor: the last step's displacement increment,
         // scaled to this step's prescribed one, as the first iterate.
@@ -201,10 +233,13 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         // Continuing trials: the CTO's unperturbed evaluation is run beside
         // the perturbed ones (a zero correction from the iterate), so that the
         // further relaxation every continued trial gets is not read as stiffness.
-        compute_operator(
-            ts, tangent, material, sol.dF,
-            evaluated && !continuing ? std::span<const Mat2>(sol.sigma) : std::span<const Mat2>(),
-            C);
+        if (!refreshed.empty())
+          C = refreshed;
+        else
+          compute_operator(
+              ts, tangent, material, sol.dF,
+              evaluated && !continuing ? std::span<const Mat2>(sol.sigma) : std::span<const Mat2>(),
+              C);
         for (int p = 0; p < np; ++p)
           A[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
         split_tangent(tangent_triplets(pb, state.geometry, A), dofs, nfixed, Kff, Kfd);
@@ -286,6 +321,18 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         return rep;
       }
       rep.usable = true;
+      // A refreshed CTO whose corrections blew the residual up fifty-fold met
+      // a negative tangent (a softening slope, where Newton diverges): the
+      // next iteration goes back to where it was computed and the attempt
+      // goes on with the frozen operator, which still contracts there. (After
+      // a DEM peak a refreshed CTO's first corrections can raise FNORM/RNORM
+      // up to 15-fold before it converges: docs/solver.md.)
+      if (!refreshed.empty() && it.force_ratio > 50 * refreshed_at) {
+        refreshed.clear();
+        refresh_off = true;
+        revert_next = true;
+        continue;
+      }
       if (it.force_ratio <= ns.tol_force && it.disp_error <= ns.tol_disp) {
         // A converged continued iterate is re-run from the committed state
         // (final_restarts); a converged re-run itself needs no other.

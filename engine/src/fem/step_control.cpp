@@ -76,8 +76,8 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
             << " x tol_force = " << ns.accept_limit * ns.tol_force << ")";
       msg << ". Try: raise newton.max_iterations (now " << ns.max_iterations
           << ") or newton.max_cuts, reduce load_step, set material.trial_start \"last_iterate\" "
-             "(a DEM material) and newton.predictor \"previous_step\", change tangent.operator "
-             "(docs/solver.md); "
+             "(a DEM material) and newton.predictor \"previous_step\", set newton.refresh_on_stall "
+             "(5 in the standard and paper presets), change tangent.operator (docs/solver.md); "
           << (ns.accept_unconverged
                   ? "or raise newton.accept_limit (0 = no limit)."
                   : "newton.accept_unconverged would accept and flag such steps (for exploration "

@@ -251,7 +251,9 @@ void RunRecorder::attach(fem::BiaxialRun& run) {
     for (const fem::IterationNorms& it : rep.history) {
       a.force_ratio.push_back(it.force_ratio);
       a.disp_ratio.push_back(it.disp_ratio);
-      a.op.push_back(it.restart ? "restart" : fem::operator_name(it.op));
+      a.op.push_back(it.restart     ? "restart"
+                     : it.refreshed ? "cto_refresh"
+                                    : fem::operator_name(it.op));
     }
     attempts_.push_back(std::move(a));
   };

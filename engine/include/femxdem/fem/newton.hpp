@@ -120,6 +120,21 @@ struct NewtonSettings {
   // VE makes the committed state a function of the committed ΔF and the
   // short tail of corrections after the last re-run. In [0, 10]; 0 = off.
   int final_restarts = 0;
+  // If > 0: with a frozen operator (AEO, elastic), an attempt whose
+  // FNORM/RNORM has fallen by less than 10 % over this many iterations
+  // computes one perturbation CTO at its current iterate and corrects with it
+  // from then on (modified Newton: 5 VE trials per point per stall, where the
+  // CTO at every iteration costs them at every iteration); a later stall
+  // refreshes it again. After a DEM peak the frozen AEO is far stiffer than a
+  // band sliding at its residual strength, and its corrections contract the
+  // residual by only 1–3 % per iteration there (docs/solver.md). Not a cure
+  // for a true softening slope: with a negative tangent a CTO diverges where
+  // the stiff frozen operator still contracts, so a refreshed CTO whose
+  // corrections raise FNORM/RNORM fifty-fold is dropped, the iterate goes
+  // back to where it was computed, and the attempt goes on with the frozen
+  // operator alone (unit test on the softening toy). 0 = off.
+  // In [0, 100].
+  int refresh_on_stall = 0;
 };
 
 void validate(const NewtonSettings& s);
@@ -128,8 +143,9 @@ struct IterationNorms {
   Operator op = Operator::Cto;  // operator used for this iteration's correction
   double fnorm = 0, rnorm = 0, unorm = 0, dnorm = 0;
   double force_ratio = 0, disp_ratio = 0;  // FNORM/RNORM, UNORM/DNORM
-  double disp_error = 0;  // what the displacement test compared (NewtonSettings::disp_test)
-  bool restart = false;   // a re-run of the increment from the committed state (final_restarts)
+  double disp_error = 0;   // what the displacement test compared (NewtonSettings::disp_test)
+  bool restart = false;    // a re-run of the increment from the committed state (final_restarts)
+  bool refreshed = false;  // a CTO was computed for this correction (refresh_on_stall)
 };
 
 struct StepReport {
