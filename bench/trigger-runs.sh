@@ -2,7 +2,8 @@
 # What places the band (docs/fidelity.md "Triggers and boundaries"): cgm2 at
 # one preset over a few packings with the shipped trigger (p* halved in
 # element 1, smooth top), no imperfection, a trigger that also halves μ
-# there, and a rough top platen. Resumable like bench/seed-runs.sh, seed by
+# there, a different packing in element 1 (material.weak_packing_seed, the
+# same p* and μ: Shahin et al. 2016's trigger), and a rough top platen. Resumable like bench/seed-runs.sh, seed by
 # seed across the variants; then one report over all of them (each variant
 # an ensemble of its own).
 #   bash bench/trigger-runs.sh OUT_ROOT [--preset P] [--seeds 1,2]
@@ -23,7 +24,7 @@ done
 bin=${FEMXDEM_BIN:-build/headless/femxdem}
 # The shipped one is the ensemble's cgm2 run; the tagged variants change one thing each.
 variants=("shipped" "none macro.weak_element=0" "mu material.weak_friction_factor=0.5"
-  "rough macro.top_platen=rough")
+  "packing material.weak_packing_seed=1000 material.weak_pstar_factor=1" "rough macro.top_platen=rough")
 IFS=, read -r -a seed_list <<<"$seeds"
 for seed in "${seed_list[@]}"; do
   for v in "${variants[@]}"; do

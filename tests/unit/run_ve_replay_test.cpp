@@ -163,6 +163,38 @@ TEST_CASE("replay: trials from the committed VE, the weak element's models, cut 
   CHECK(check_replay(replay, committed) == 32 * 3);
 }
 
+TEST_CASE("replay: the weak element's own packing (material.weak_packing_seed)", "[run][replay]") {
+  // Shahin et al.'s trigger: the imperfection element's VEs come from
+  // another packing of the same discs count, prepared like the scene's. Its
+  // points start from that packing, every other point from the scene's, and
+  // the replay (which prepares it again from the scene) rebuilds them all.
+  const std::string dir = scratch("weak_packing");
+  const LoadedScene l = tiny({{"material", {{"weak_pstar_factor", 1.0}, {"weak_packing_seed", 7}}},
+                              {"macro", {{"axial_strain_target", 0.001}, {"weak_element", 2}}}});
+  const MacroScene scene = parse_macro_scene(l);
+  REQUIRE(scene.weak_packing_seed == 7);
+  const auto material = make_dem_material(scene);
+  LoadedScene other = l;
+  other.json["seed"] = 7;
+  const dem::VeState seven = make_ve_state(parse_macro_scene(other).ve);
+  const dem::VeState weak = material->start_state(true), strong = material->start_state(false);
+  REQUIRE(weak.discs.size() == strong.discs.size());
+  CHECK(weak.h == seven.h);
+  CHECK(weak.discs.sx == seven.discs.sx);
+  CHECK(weak.discs.r == seven.discs.r);
+  CHECK(weak.discs.sx != strong.discs.sx);
+  CHECK(strong.discs.sx == material->prepared().discs.sx);
+  const Committed committed = run_recorded(l, dir);
+  const VeReplay replay(scene, scene_fingerprint(l.json), dir);
+  CHECK(std::count(replay.log().header.weak.begin(), replay.log().header.weak.end(), 1) == 4);
+  CHECK(check_replay(replay, committed) == 32 * 3);
+  // Without an imperfection element the key has nothing to act on.
+  const LoadedScene none =
+      tiny({{"material", {{"weak_packing_seed", 7}}}, {"macro", {{"weak_element", 0}}}});
+  CHECK_THROWS_WITH(parse_macro_scene(none), Catch::Contains("material.weak_packing_seed") &&
+                                                 Catch::Contains("macro.weak_element"));
+}
+
 TEST_CASE("replay: continuing trials with cut steps", "[run][replay]") {
   const std::string dir = scratch("cuts");
   const LoadedScene l = tiny(

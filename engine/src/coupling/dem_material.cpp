@@ -46,8 +46,17 @@ DemMaterial::DemMaterial(dem::VeModel model, dem::VeState prepared, dem::DriverS
       weak_factor_(weak_pstar_factor),
       continue_(continue_trials) {}
 
+void DemMaterial::set_weak_packing(dem::VeState prepared) {
+  if (prepared.discs.size() != prepared_.discs.size())
+    throw InputError("material.weak_packing_seed: the imperfection element's packing has " +
+                     std::to_string(prepared.discs.size()) + " discs, the scene's " +
+                     std::to_string(prepared_.discs.size()));
+  weak_prepared_ = std::move(prepared);
+}
+
 dem::VeState DemMaterial::start_state(bool weak) const {
-  return point_start_state(prepared_, weak, weak_factor_);
+  return point_start_state(weak && weak_prepared_ ? *weak_prepared_ : prepared_, weak,
+                           weak_factor_);
 }
 
 void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {

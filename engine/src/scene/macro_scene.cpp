@@ -36,6 +36,8 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
     s.weak_friction_factor = material.number("weak_friction_factor", 1.0, 0, 1);
     if (!(s.weak_friction_factor > 0))
       material.fail("weak_friction_factor", "must be in (0, 1], got 0");
+    s.weak_packing_seed =
+        static_cast<std::uint64_t>(material.integer("weak_packing_seed", 0, 0, 2147483647));
     s.continue_trials = material.choice("trial_start", "committed",
                                         {"committed", "last_iterate"}) == "last_iterate";
     material.finish();
@@ -68,6 +70,10 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
       out.fail("ve_snapshots", "needs a DEM material (material.type \"dem_ve\")");
   }
   r.finish();
+  if (s.weak_packing_seed != 0 && s.config.weak_element == 0)
+    r.fail("material.weak_packing_seed",
+           "= " + std::to_string(s.weak_packing_seed) +
+               " needs an imperfection element: set macro.weak_element in [1, nx*ny]");
   s.ve.increment = s.config.load_step;  // a VE call's strain is of a load step's order
   s.ve.increment_key = "macro.load_step";
   if (s.uses_dem()) check_ve_sections(r, s.ve);
@@ -92,15 +98,26 @@ std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene,
 
 std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeState prepared) {
   const dem::VeModel model = dem::make_ve_model(scene.ve.dem, prepared.discs);
+  // material.weak_packing_seed: the imperfection element's VEs are prepared
+  // like every other, from another seed. Each process prepares it from the
+  // scene (ve_start.bin holds the scene's packing only): preparation is
+  // deterministic, so replay and MPI workers get the same VE.
+  std::optional<dem::VeState> weak_packing;
+  if (scene.weak_packing_seed != 0) {
+    VeScene other = scene.ve;
+    other.packing.seed = scene.weak_packing_seed;
+    weak_packing = make_ve_state(other);
+  }
   std::optional<dem::VeModel> weak_model;
-  if (scene.weak_friction_factor != 1.0) {
+  if (scene.weak_friction_factor != 1.0 || weak_packing) {
     dem::DemSettings weak = scene.ve.dem;
     weak.friction *= scene.weak_friction_factor;
-    weak_model = dem::make_ve_model(weak, prepared.discs);
+    weak_model = dem::make_ve_model(weak, weak_packing ? weak_packing->discs : prepared.discs);
   }
   auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
                                                 scene.weak_pstar_factor, scene.continue_trials);
   if (weak_model) material->set_weak_model(*weak_model);
+  if (weak_packing) material->set_weak_packing(std::move(*weak_packing));
   return material;
 }
 

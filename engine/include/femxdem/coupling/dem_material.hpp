@@ -42,6 +42,10 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // The model of the imperfection element's VEs, if it differs from the
   // others' (material.weak_friction_factor: a lower μ); before allocate().
   void set_weak_model(dem::VeModel weak) { weak_model_ = std::move(weak); }
+  // The imperfection element's own packing (material.weak_packing_seed), with
+  // as many discs as the scene's; its model comes with set_weak_model.
+  // Before allocate().
+  void set_weak_packing(dem::VeState prepared);
 
   std::string name() const override { return "dem_ve"; }
   void allocate(const std::vector<fem::PointInfo>& points) override;
@@ -147,6 +151,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
   const dem::VeModel& model_of(std::size_t point) const { return model_for(weak_[point] != 0); }
   dem::VeState prepared_;
+  std::optional<dem::VeState> weak_prepared_;  // set_weak_packing
   dem::DriverSettings driver_;
   double weak_factor_;
   // Mutable: reading a point whose committed VE lives in another process

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // A macro (FEM) biaxial scene: the FEM problem under "macro", the material
 // under "material", and — for a DEM material — the VE keys shared with the
 // single-VE scenes (seed, sigma3, ve, bonds, contact, dem, driver). Keys,
@@ -21,6 +22,10 @@ struct MacroScene {
   nlohmann::json material_json;       // the "material" object (closed-form laws read it)
   double weak_pstar_factor = 1.0;     // dem_ve: p* scale in the imperfection element
   double weak_friction_factor = 1.0;  // dem_ve: μ scale in the imperfection element
+  // dem_ve: the packing seed of the imperfection element's VEs (0 = the
+  // scene's own packing): a different packing in one element, the trigger
+  // of Shahin et al. (2016), with or without the two factors above.
+  std::uint64_t weak_packing_seed = 0;
   bool continue_trials = false;  // dem_ve: material.trial_start "last_iterate" (docs/solver.md)
   VeScene ve;                    // dem_ve: how every Gauss point's VE is made
   MacroOutputSettings
