@@ -390,100 +390,102 @@ TEST_CASE("final_restarts: a converged continued attempt is re-run from the comm
   for (const auto& it : rep0.history) CHECK_FALSE(it.restart);
 }
 
+namespace {
+
+// The softening toy past e_p (slope −k) in a rough-top biaxial test, the
+// operator frozen from the first iteration (strategy aeo: elastic, far
+// stiffer than the branch past the peak, as the AEO after a DEM peak), no
+// cuts; with newton.refresh_on_stall = refresh. Counts the refreshed CTOs
+// and the attempts that dropped one for the frozen operator again.
+struct RefreshToyRun {
+  BiaxialRun run;
+  std::string failure;  // the SimulationError that stopped it, if any
+  int refreshes = 0, drops = 0;
+};
+
+RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations) {
+  const double E = 100.0, nu = 0.3, ep = 2e-3;
+  fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
+  BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.strategy = TangentStrategy::Aeo;
+  c.tangent.epsilon = 1e-7;
+  c.newton.tol_force = 1e-5;  // the toy's kink stalls tighter ones (above)
+  c.newton.tol_disp = 1e-5;
+  c.newton.max_iterations = max_iterations;
+  c.newton.max_cuts = 0;
+  c.newton.divergence_factor = 0;
+  c.newton.refresh_on_stall = refresh;
+  RefreshToyRun out{biaxial_start(c, mat), "", 0, 0};
+  out.run.on_attempt = [&out](const StepReport& rep, double, AttemptOutcome) {
+    for (std::size_t i = 0; i < rep.history.size(); ++i) {
+      out.refreshes += rep.history[i].refreshed ? 1 : 0;
+      if (i > 0 && rep.history[i - 1].op == Operator::Cto && rep.history[i].op == Operator::Aeo)
+        ++out.drops;
+    }
+  };
+  try {
+    while (!biaxial_finished(out.run)) biaxial_advance(out.run, mat);
+  } catch (const SimulationError& e) {
+    out.failure = e.what();
+  }
+  out.run.on_attempt = {};
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("refresh_on_stall: a frozen operator stalling on a plateau gets a CTO and converges",
           "[fem]") {
-  // The toy past e_p with a near-plastic slope (+0.02·E': k = −2) and a
-  // rough top; the operator is frozen from the first iteration (strategy
-  // aeo: elastic, 50 times stiffer than the plateau), as the AEO is after a
-  // DEM peak where the band slides at its residual strength. Its corrections
-  // then contract the residual by about 1 % per iteration: 200 iterations do
-  // not converge a step. A CTO computed where the residual stalls is the
-  // toy's tangent off its kink, and the step converges in a few more. The
-  // reference is the frozen operator given 1 000 iterations.
-  const double E = 100.0, nu = 0.3, ep = 2e-3, k = -2.0;
-  auto run_with = [&](int refresh, int max_iterations, int& refreshes) {
-    fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
-    BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
-    c.top_platen = TopPlaten::Rough;
-    c.tangent.strategy = TangentStrategy::Aeo;
-    c.tangent.epsilon = 1e-7;
-    c.newton.tol_force = 1e-5;  // the toy's kink stalls tighter ones (above)
-    c.newton.tol_disp = 1e-5;
-    c.newton.max_iterations = max_iterations;
-    c.newton.max_cuts = 0;
-    c.newton.divergence_factor = 0;
-    c.newton.refresh_on_stall = refresh;
-    BiaxialRun run = biaxial_start(c, mat);
-    run.on_attempt = [&](const StepReport& rep, double, AttemptOutcome) {
-      for (const IterationNorms& it : rep.history) refreshes += it.refreshed ? 1 : 0;
-    };
-    std::string failure;
-    try {
-      while (!biaxial_finished(run)) biaxial_advance(run, mat);
-    } catch (const SimulationError& e) {
-      failure = e.what();
-    }
-    return std::pair{std::move(run), failure};
-  };
-  int n_frozen = 0, n_refresh = 0, n_ref = 0;
-  const auto [frozen, frozen_failure] = run_with(0, 200, n_frozen);
-  const auto [refresh, refresh_failure] = run_with(3, 200, n_refresh);
-  const auto [ref, ref_failure] = run_with(0, 1000, n_ref);
-  CAPTURE(frozen_failure, refresh_failure, ref_failure);
-  CHECK(frozen_failure.find("no convergence in 200 iterations") != std::string::npos);
-  CHECK(n_frozen == 0);
-  REQUIRE(refresh_failure.empty());
-  REQUIRE(ref_failure.empty());
-  CHECK(n_refresh > 0);
-  REQUIRE(refresh.history.size() == ref.history.size());
+  // A near-plastic slope past e_p (+0.02·E': k = −2): the frozen operator is
+  // 50 times stiffer than the plateau, as the AEO is where a DEM band slides
+  // at its residual strength. Its corrections contract the residual by about
+  // 1 % per iteration: 200 iterations do not converge a step. A CTO computed
+  // where the residual stalls is the toy's tangent off its kink, and the
+  // step converges in a few more. The reference is the frozen operator given
+  // 1 000 iterations.
+  const RefreshToyRun frozen = run_refresh_toy(-2.0, 0, 200);
+  const RefreshToyRun refresh = run_refresh_toy(-2.0, 3, 200);
+  const RefreshToyRun ref = run_refresh_toy(-2.0, 0, 1000);
+  CAPTURE(frozen.failure, refresh.failure, ref.failure);
+  CHECK(frozen.failure.find("no convergence in 200 iterations") != std::string::npos);
+  CHECK(frozen.refreshes == 0);
+  REQUIRE(refresh.failure.empty());
+  REQUIRE(ref.failure.empty());
+  CHECK(refresh.refreshes > 0);
+  REQUIRE(refresh.run.history.size() == ref.run.history.size());
   int it_refresh = 0, it_ref = 0;
-  for (std::size_t s = 1; s < ref.history.size(); ++s) {
+  for (std::size_t s = 1; s < ref.run.history.size(); ++s) {
     CAPTURE(s);
-    CHECK(refresh.history[s].converged);
-    CHECK(refresh.history[s].q_over_sigma3 == Approx(ref.history[s].q_over_sigma3).epsilon(1e-4));
-    it_refresh += refresh.history[s].newton_iterations;
-    it_ref += ref.history[s].newton_iterations;
+    CHECK(refresh.run.history[s].converged);
+    CHECK(refresh.run.history[s].q_over_sigma3 ==
+          Approx(ref.run.history[s].q_over_sigma3).epsilon(1e-4));
+    it_refresh += refresh.run.history[s].newton_iterations;
+    it_ref += ref.run.history[s].newton_iterations;
   }
-  CAPTURE(it_refresh, it_ref, n_refresh);
+  CAPTURE(it_refresh, it_ref, refresh.refreshes);
   CHECK(it_refresh * 2 <= it_ref);
 }
 
 TEST_CASE("refresh_on_stall: on a softening slope the refreshed CTO is dropped for the frozen one",
           "[fem]") {
-  // The toy's softening slope (k = 10: −0.09·E' past e_p) with a rough top:
-  // the incremental problem has a negative tangent, a CTO correction there
-  // overshoots (alone it inverts an element within 3 iterations), and the
-  // stiff frozen operator still contracts. With refresh_on_stall the
-  // diverging CTO is dropped at once and the run ends as the frozen one.
-  const double E = 100.0, nu = 0.3, ep = 2e-3, k = 10.0;
-  auto run_with = [&](int refresh, int& refreshes) {
-    fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
-    BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
-    c.top_platen = TopPlaten::Rough;
-    c.tangent.strategy = TangentStrategy::Aeo;
-    c.tangent.epsilon = 1e-7;
-    c.newton.tol_force = 1e-5;
-    c.newton.tol_disp = 1e-5;
-    c.newton.max_iterations = 200;
-    c.newton.max_cuts = 0;
-    c.newton.divergence_factor = 0;
-    c.newton.refresh_on_stall = refresh;
-    BiaxialRun run = biaxial_start(c, mat);
-    run.on_attempt = [&](const StepReport& rep, double, AttemptOutcome) {
-      for (const IterationNorms& it : rep.history) refreshes += it.refreshed ? 1 : 0;
-    };
-    while (!biaxial_finished(run)) biaxial_advance(run, mat);
-    return run;
-  };
-  int n_frozen = 0, n_refresh = 0;
-  const BiaxialRun frozen = run_with(0, n_frozen);
-  const BiaxialRun refresh = run_with(3, n_refresh);
-  CHECK(n_refresh > 0);
-  REQUIRE(refresh.history.size() == frozen.history.size());
-  for (std::size_t s = 1; s < frozen.history.size(); ++s) {
+  // The toy's softening slope (k = 10: −0.09·E' past e_p): the incremental
+  // problem has a negative tangent, a CTO correction there overshoots (alone
+  // it inverts an element within 3 iterations), and the stiff frozen
+  // operator still contracts. With refresh_on_stall the diverging CTO is
+  // dropped, the iterate taken back, and the run ends as the frozen one.
+  const RefreshToyRun frozen = run_refresh_toy(10.0, 0, 200);
+  const RefreshToyRun refresh = run_refresh_toy(10.0, 3, 200);
+  CAPTURE(frozen.failure, refresh.failure);
+  REQUIRE(frozen.failure.empty());
+  REQUIRE(refresh.failure.empty());
+  CHECK(refresh.refreshes > 0);
+  CHECK(refresh.drops > 0);
+  REQUIRE(refresh.run.history.size() == frozen.run.history.size());
+  for (std::size_t s = 1; s < frozen.run.history.size(); ++s) {
     CAPTURE(s);
-    CHECK(refresh.history[s].converged);
-    CHECK(refresh.history[s].q_over_sigma3 ==
-          Approx(frozen.history[s].q_over_sigma3).epsilon(1e-4));
+    CHECK(refresh.run.history[s].converged);
+    CHECK(refresh.run.history[s].q_over_sigma3 ==
+          Approx(frozen.run.history[s].q_over_sigma3).epsilon(1e-4));
   }
 }
