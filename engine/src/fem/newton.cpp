@@ -326,7 +326,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       // next iteration goes back to where it was computed and the attempt
       // goes on with the frozen operator, which still contracts there. (After
       // a DEM peak a refreshed CTO's first corrections can raise FNORM/RNORM
-      // up to 15-fold before it converges: docs/solver.md.)
+      // up to 19-fold before it converges: docs/solver.md.)
       if (!refreshed.empty() && it.force_ratio > 50 * refreshed_at) {
         refreshed.clear();
         refresh_off = true;
