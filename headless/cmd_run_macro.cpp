@@ -215,7 +215,8 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       return o.checkpoint_every > 0 && r.nominal_steps_done % o.checkpoint_every == 0;
     };
 
-    Progress progress("biaxial");
+    Progress progress("biaxial",
+                      static_cast<double>(run.nominal_steps_done) / run.nominal_steps_total);
     auto after_step = [&](const fem::BiaxialRun& r) {
       const fem::MacroRecord& last = r.history.back();
       char detail[160];

@@ -6,17 +6,19 @@
 
 namespace femxdem::cli {
 
-Progress::Progress(std::string label)
+Progress::Progress(std::string label, double start_fraction)
     : label_(std::move(label)),
       start_(std::chrono::steady_clock::now()),
       last_(start_),
-      tty_(::isatty(2) != 0) {}
+      tty_(::isatty(2) != 0),
+      start_fraction_(start_fraction) {}
 
 void Progress::update(double fraction, const std::string& detail) {
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (elapsed < 1.0) return;
-  const double left = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  const double done = fraction - start_fraction_;
+  const double left = done > 0 ? elapsed * (1.0 - fraction) / done : 0.0;
   if (tty_) {
     if (std::chrono::duration<double>(now - last_).count() < 0.2 && fraction < 1.0) return;
     last_ = now;

@@ -8,7 +8,9 @@ namespace femxdem::cli {
 
 class Progress {
  public:
-  explicit Progress(std::string label);
+  // start_fraction: the part already done when this process began (a resumed
+  // run), so that the time left is extrapolated from this process's own pace.
+  explicit Progress(std::string label, double start_fraction = 0.0);
   void update(double fraction, const std::string& detail);
   void finish();
 
@@ -17,6 +19,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
   bool tty_ = false, shown_ = false;
   int last_decile_ = -1;
+  double start_fraction_ = 0.0;
 };
 
 }  // namespace femxdem::cli
