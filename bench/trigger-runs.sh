@@ -6,25 +6,41 @@
 # same p* and μ: Shahin et al. 2016's trigger), and a rough top platen. Resumable like bench/seed-runs.sh, seed by
 # seed across the variants; then one report over all of them (each variant
 # an ensemble of its own).
-#   bash bench/trigger-runs.sh OUT_ROOT [--preset P] [--seeds 1,2]
+#   bash bench/trigger-runs.sh OUT_ROOT [--preset P] [--seeds 1,2] [--variants shipped,none,...]
+# --variants: a subset of shipped, none, mu, packing, rough (default: all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ $# -ge 1 ] || { echo "usage: bash bench/trigger-runs.sh OUT_ROOT [--preset P] [--seeds 1,2]" >&2; exit 2; }
+usage="usage: bash bench/trigger-runs.sh OUT_ROOT [--preset P] [--seeds 1,2] [--variants shipped,none,mu,packing,rough]"
+[ $# -ge 1 ] || { echo "$usage" >&2; exit 2; }
 root=$1
 shift
 preset=standard
 seeds=1,2
+only=""
 while [ $# -gt 0 ]; do
   case $1 in
     --preset) preset=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
+    --variants) only=$2; shift 2 ;;
     *) echo "trigger-runs: unknown argument $1" >&2; exit 2 ;;
   esac
 done
 bin=${FEMXDEM_BIN:-build/headless/femxdem}
 # The shipped one is the ensemble's cgm2 run; the tagged variants change one thing each.
-variants=("shipped" "none macro.weak_element=0" "mu material.weak_friction_factor=0.5"
+all_variants=("shipped" "none macro.weak_element=0" "mu material.weak_friction_factor=0.5"
   "packing material.weak_packing_seed=1000 material.weak_pstar_factor=1" "rough macro.top_platen=rough")
+variants=()
+for v in "${all_variants[@]}"; do
+  if [ -z "$only" ] || [[ ",$only," == *",${v%% *},"* ]]; then variants+=("$v"); fi
+done
+if [ -n "$only" ]; then
+  IFS=, read -r -a wanted <<<"$only"
+  for w in "${wanted[@]}"; do
+    found=0
+    for v in "${all_variants[@]}"; do [ "${v%% *}" = "$w" ] && found=1; done
+    [ $found = 1 ] || { echo "trigger-runs: --variants: unknown variant '$w' (allowed: shipped, none, mu, packing, rough)" >&2; exit 2; }
+  done
+fi
 IFS=, read -r -a seed_list <<<"$seeds"
 for seed in "${seed_list[@]}"; do
   for v in "${variants[@]}"; do

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "femxdem/analysis/ensemble.hpp"
+#include "femxdem/analysis/run_data.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
 
@@ -123,6 +124,21 @@ void write_observables_json(const fs::path& path, const std::vector<analysis::Ru
       curve["q_over_sigma3"].push_back(number(runs[k].q_over_sigma3[i]));
       curve["eps_v"].push_back(number(i < runs[k].eps_v.size() ? runs[k].eps_v[i] : kNaN));
     }
+    // The band at the end as element numbers (1-based, as in report.md), so
+    // that a table over runs (bench/triggers.py) can say where each band runs.
+    json band = nullptr;
+    const analysis::RunData& d = runs[k];
+    if (!d.steps.empty() && d.has("eps_invariant") && d.elements > 0) {
+      const analysis::Band b = analysis::band_at(d, d.steps.size() - 1);
+      auto one_based = [](const std::vector<int>& v) {
+        json a = json::array();
+        for (int e : v) a.push_back(e + 1);
+        return a;
+      };
+      band = {{"eps11_pct", number(d.step_eps11.empty() ? kNaN : 100 * d.step_eps11.back())},
+              {"elements", one_based(b.elements)},
+              {"main_segment", one_based(b.segment)}};
+    }
     list.push_back({{"label", r.label},
                     {"dir", runs[k].dir},
                     {"group", r.group},
@@ -130,6 +146,7 @@ void write_observables_json(const fs::path& path, const std::vector<analysis::Ru
                     {"preset", r.preset},
                     {"seed", number(r.seed)},
                     {"observables", o},
+                    {"band_at_end", band},
                     {"curve", curve}});
   }
   j["definitions"] = defs;

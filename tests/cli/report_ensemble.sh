@@ -30,8 +30,13 @@ assert [r["seed"] for r in runs] == [1, 2, 1]
 for r in runs:
     assert len(r["curve"]["eps11"]) == len(r["curve"]["q_over_sigma3"]) > 1
     assert "peak" in r["observables"] and "band_angle" in r["observables"]
+    # The band at the end: 1-based element numbers, as many as band_elements
+    # counts, the main segment a part of it.
+    b = r["band_at_end"]
+    assert b and len(b["elements"]) == r["observables"]["band_elements"] > 0, b
+    assert set(b["main_segment"]) <= set(b["elements"]) and min(b["elements"]) >= 1, b
 PY
-ok "observables.json: three runs, s1 and s2 one ensemble, mu another"
+ok "observables.json: three runs, s1 and s2 one ensemble, mu another; each with its band"
 plateau() {
   awk -F, 'NR==1 { for (i = 1; i <= NF; ++i) { if ($i == "eps11") e = i; if ($i == "q_over_sigma3") q = i }; next }
            { x[NR] = $e; y[NR] = $q; n = NR }
