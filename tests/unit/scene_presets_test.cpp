@@ -69,6 +69,35 @@ TEST_CASE("cgm2-teaching is cgm2 with the teaching preset", "[presets]") {
   CHECK(m.weak_friction_factor == 0.5);  // teaching's own trigger (docs/solver.md)
 }
 
+TEST_CASE("the paper-fidelity scenes run the paper preset's solver and VE", "[presets]") {
+  // cgm1, cgm2, cgm3 (and cgm2-fine) are the paper preset applied to each
+  // case: what bench/paper-runs.sh runs must be what docs/solver.md measures
+  // for "paper" (session 13 found refresh_on_stall in the preset only).
+  const nlohmann::json& p = find_preset("paper").overrides;
+  for (const char* name : {"cgm1", "cgm2", "cgm3", "cgm2-fine"}) {
+    INFO(name);
+    const nlohmann::json plain = load_scene(name).json;
+    nlohmann::json with_preset = plain;
+    apply_preset(with_preset, "paper");
+    for (const char* block : {"newton", "tangent"})
+      CHECK(with_preset["macro"][block] == plain["macro"][block]);
+    for (const char* block : {"material", "dem"}) CHECK(with_preset[block] == plain[block]);
+    CHECK(plain["macro"]["load_step"] == p["macro"]["load_step"]);
+    CHECK(plain["ve"]["discs"] == p["ve"]["discs"]);
+    // The driver as parsed: the preset spells out two defaults the scenes leave out.
+    LoadedScene a = load_scene(name), b = a;
+    b.json = with_preset;
+    const dem::DriverSettings da = parse_macro_scene(a).ve.driver,
+                              db = parse_macro_scene(b).ve.driver;
+    CHECK(da.inertial_number == db.inertial_number);
+    CHECK(da.fixed_relax_steps == db.fixed_relax_steps);
+    CHECK(da.max_relax_steps == db.max_relax_steps);
+    CHECK(da.max_unbalanced == db.max_unbalanced);
+    CHECK(da.max_stress_change == db.max_stress_change);
+    CHECK(da.average_last_steps == db.average_last_steps);
+  }
+}
+
 TEST_CASE("no shipped scene or preset accepts unconverged steps", "[presets]") {
   // accept_unconverged is for exploration, by --set; a shipped result is a
   // converged one (docs/solver.md).
