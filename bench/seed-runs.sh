@@ -4,12 +4,15 @@
 # bit-identical to an uninterrupted run; one with report.md is skipped), then
 # `femxdem report` over the whole ensemble (mean ± std per scene,
 # docs/analysis.md) and the fidelity table (docs/fidelity.md).
-#   bash bench/seed-runs.sh OUT_ROOT [--preset P] [--seeds 1,2,3] [--tag T --set K=V ...] [SCENE ...]
+#   bash bench/seed-runs.sh OUT_ROOT [--preset P] [--seeds 1,2,3] [--tag T --set K=V ...] [--no-ensemble] [SCENE ...]
 #   (default: --preset standard --seeds 1,2,3 cgm1 cgm2 cgm3)
 # --set changes every run's scene (e.g. a trigger study); --tag names those
 # runs (folders SCENE-PRESET-TAG-sSEED, the ensemble report OUT_ROOT/ensemble-TAG).
 # Runs are ordered seed by seed, so that an interrupted ensemble has whole
-# seeds (all scenes) done first. FEMXDEM_BIN as in bench/paper-runs.sh.
+# seeds (all scenes) done first. --no-ensemble: only the runs (and their own
+# reports), not the ensemble report (bench/trigger-runs.sh, whose runs of the
+# shipped scene belong to the ensemble of all three cases). FEMXDEM_BIN as in
+# bench/paper-runs.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { echo "usage: bash bench/seed-runs.sh OUT_ROOT [--preset P] [--seeds 1,2,3] [SCENE ...]" >&2; exit 2; }
@@ -20,12 +23,14 @@ seeds=1,2,3
 scenes=()
 sets=()
 tag=
+ensemble=1
 while [ $# -gt 0 ]; do
   case $1 in
     --preset) preset=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
     --set) sets+=(--set "$2"); shift 2 ;;
     --tag) tag=$2; shift 2 ;;
+    --no-ensemble) ensemble=0; shift ;;
     *) scenes+=("$1"); shift ;;
   esac
 done
@@ -68,4 +73,5 @@ for seed in "${seed_list[@]}"; do
     fi
   done
 done
+[ $ensemble = 1 ] || exit 0
 "$bin" report "${dirs[@]}" --out "$root/ensemble${tag:+-$tag}" --eps 0.3,1.15,3.0,6.0 --allow-incomplete

@@ -47,7 +47,7 @@ for seed in "${seed_list[@]}"; do
     set -- $v
     tag=$1
     shift
-    args=(--preset "$preset" --seeds "$seed")
+    args=(--preset "$preset" --seeds "$seed" --no-ensemble)
     [ "$tag" = shipped ] || args+=(--tag "$tag")
     for kv in "$@"; do args+=(--set "$kv"); done
     bash bench/seed-runs.sh "$root" "${args[@]}" cgm2
