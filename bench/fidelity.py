@@ -28,9 +28,10 @@ import argparse
 import datetime
 import json
 import math
-import os
 import re
 import sys
+
+from docs_section import write_section
 
 CASES = {"uniform-weak": "CGM1", "meso-grains": "CGM2", "uniform-strong": "CGM3"}
 REPRODUCED, SCATTER, NOT, NA = "reproduced", "within scatter", "not reproduced", "n/a"
@@ -468,25 +469,9 @@ def main():
     for k, (sec, fig, quote, what, measured, paper, verdict, note) in enumerate(rows, 1):
         cells = [str(k), sec, fig, f"“{quote}”", what, measured, paper or "-", f"**{verdict}**", note]
         w("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
-    text = "\n".join(out) + "\n"
-    if a.out and os.path.exists(a.out):
-        # Only the generated part between the markers is replaced; the
-        # hand-written sections around it (parameters, triggers) stay.
-        with open(a.out) as f:
-            old = f.read()
-        if BEGIN in old and END in old:
-            text = old[:old.index(BEGIN)] + BEGIN + "\n" + text + old[old.index(END):]
-        else:
-            text = BEGIN + "\n" + text + END + "\n"
-    elif a.out:
-        text = BEGIN + "\n" + text + END + "\n"
-    if a.out:
-        tmp = a.out + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, a.out)
-    else:
-        sys.stdout.write(text)
+    # Only the generated part between the markers is replaced; the
+    # hand-written sections around it (parameters, triggers) stay.
+    write_section(a.out, BEGIN, END, "\n".join(out) + "\n", whole_file_if_unmarked=True)
 
 
 if __name__ == "__main__":

@@ -18,9 +18,10 @@ import argparse
 import datetime
 import json
 import math
-import os
 import re
 import sys
+
+from docs_section import write_section
 
 BEGIN, END = "<!-- trigger table: begin (bench/triggers.py) -->", "<!-- trigger table: end -->"
 WHAT = {
@@ -104,24 +105,7 @@ def main():
                  stats([x.get("band_width_cells") for x in o]), through_cell, "; ".join(bands),
                  str(flagged) + ("; " + ", ".join(short) if short else "")]
         w("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
-    text = "\n".join(out) + "\n"
-    if a.out and os.path.exists(a.out):
-        with open(a.out) as f:
-            old = f.read()
-        if BEGIN in old and END in old:
-            text = old[:old.index(BEGIN)] + BEGIN + "\n" + text + old[old.index(END):]
-        else:
-            sys.exit(f"triggers: {a.out} has no markers {BEGIN} … {END}: add them where the "
-                     "table goes")
-    elif a.out:
-        text = BEGIN + "\n" + text + END + "\n"
-    if a.out:
-        tmp = a.out + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, a.out)
-    else:
-        sys.stdout.write(text)
+    write_section(a.out, BEGIN, END, "\n".join(out) + "\n")
 
 
 if __name__ == "__main__":
