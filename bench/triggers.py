@@ -37,7 +37,7 @@ ORDER = ["", "none", "mu", "packing", "rough"]
 
 def variant_of(run):
     """The tag of bench/seed-runs.sh --tag: the label without scene, preset and seed."""
-    label = run["label"]
+    label = re.sub(r" \(failed\)$", "", run["label"])  # femxdem report's name for a run's failed/
     m = re.match(r"^(?P<scene>[^-]+)-(?P<preset>[^-]+)(?:-(?P<tag>.+))?-s(?P<seed>\d+)$", label)
     if not m:
         return None

@@ -51,6 +51,10 @@ grep -q "^Intro.$" "$work/page.md" && grep -q "^Outro.$" "$work/page.md" || die 
 ! grep -qx "old" "$work/page.md" || die "the old table was not replaced"
 row "shipped" >/dev/null || die "no table"
 ok "--out replaces only the text between the markers"
+make_obs "$work/failed.json" "cgm2-standard-s1 (failed)"
+python3 "$src/bench/triggers.py" "$work/failed.json" | grep -q "^| shipped.* | 3 | 2.2 ± 0.2 (3) |" ||
+  die "a run's failed/ folder (label 'NAME (failed)') is not counted with its variant"
+ok "a stopped run (its failed/ folder) counts with its variant"
 make_obs "$work/bad.json" "not-a-seed-run"
 python3 "$src/bench/triggers.py" "$work/bad.json" >/dev/null 2>"$work/bad.err" && die "a bad label succeeded"
 grep -q "not-a-seed-run" "$work/bad.err" || die "the error does not name the run"
