@@ -55,6 +55,18 @@ make_obs "$work/failed.json" "cgm2-standard-s1 (failed)"
 python3 "$src/bench/triggers.py" "$work/failed.json" | grep -q "^| shipped.* | 3 | 2.2 ± 0.2 (3) |" ||
   die "a run's failed/ folder (label 'NAME (failed)') is not counted with its variant"
 ok "a stopped run (its failed/ folder) counts with its variant"
+# A run that stopped at 3 %: its peak counts, its plateau and band do not.
+python3 - "$work/obs.json" "$work/stopped.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["runs"][0]["observables"].update({"eps11_end": 3.0, "plateau": 9.9, "band_through_weak": 1})
+json.dump(d, open(sys.argv[2], "w"))
+PY
+python3 "$src/bench/triggers.py" "$work/stopped.json" >"$work/stopped.md" || die "triggers.py (stopped run)"
+grep "^| shipped" "$work/stopped.md" | grep -q "| 2.2 ± 0.2 (3) | 1.2 ± 0 (3) | 1.1 ± 0 (2) |" ||
+  { grep "^| shipped" "$work/stopped.md"; die "a stopped run's plateau was counted"; }
+grep "^| shipped" "$work/stopped.md" | grep -q "| 1 of 2 | s1: stopped; s2" || die "a stopped run's band was counted"
+ok "a run that stopped after the peak gives its peak, not its plateau or band"
 make_obs "$work/bad.json" "not-a-seed-run"
 python3 "$src/bench/triggers.py" "$work/bad.json" >/dev/null 2>"$work/bad.err" && die "a bad label succeeded"
 grep -q "not-a-seed-run" "$work/bad.err" || die "the error does not name the run"
