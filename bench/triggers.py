@@ -10,9 +10,9 @@ tag, between the preset and the seed (cgm2-standard-none-s2: "none"; no tag:
 the shipped scene). For each variant: the number of packings, mean +/- sample
 std of the peak, its strain, the plateau, the band's angle and width, how
 many bands hold element 1 (the imperfection's element), and each packing's
-band at the end (plateau and band only from runs that reached 5.5 %: a run
-that stopped after the peak reads "stopped") (main segment, 1-based element numbers, as report.md gives
-them). With --out, only the text between this script's markers is replaced.
+band at the end (main segment, 1-based element numbers, as report.md gives
+them). Plateau and band come only from runs that reached 5.5 %: a run that
+stopped after the peak reads "stopped". With --out, only the text between this script's markers is replaced.
 Nothing here is typed from a run: rerun the script on new outputs.
 """
 import argparse
@@ -91,21 +91,22 @@ def main():
         o = [r["observables"] for r in g]
         # End-of-test numbers only from runs that reached the end (as bench/fidelity.py):
         # a run that stopped after the peak has no plateau and no final band.
-        end = [x for x in o if (x.get("eps11_end") or 0) >= END_REACHED]
+        reached = [(x.get("eps11_end") or 0) >= END_REACHED for x in o]
+        end = [x for x, ok in zip(o, reached) if ok]
         through = [x.get("band_through_weak") for x in end]
         through = [x for x in through if x is not None and math.isfinite(x)]
         through_cell = f"{int(sum(through))} of {len(through)}" if through and v != "none" else "—"
         bands = []
-        for r in g:
+        short = []
+        for r, ok in zip(g, reached):
             b = r.get("band_at_end")
             seg = "-".join(str(e) for e in b["main_segment"]) if b else "n/a"
-            if (r["observables"].get("eps11_end") or 0) < END_REACHED:
+            if not ok:
                 seg = "stopped"
+                short.append(f"s{int(r['seed'])} stops at "
+                             f"{r['observables'].get('eps11_end') or 0:.2f} %")
             bands.append(f"s{int(r['seed'])}: {seg}")
         flagged = sum(int(x.get("flagged_steps") or 0) for x in o)
-        ends = [x.get("eps11_end") for x in o]
-        short = [f"s{int(r['seed'])} stops at {e:.2f} %" for r, e in zip(g, ends)
-                 if e is not None and e < 5.5]
         cells = [WHAT.get(v, v), str(len(g)), stats([x.get("peak") for x in o]),
                  stats([x.get("eps_peak") for x in o]), stats([x.get("plateau") for x in end]),
                  stats([x.get("band_angle") for x in end]),
