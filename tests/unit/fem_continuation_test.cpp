@@ -403,7 +403,8 @@ struct RefreshToyRun {
   int refreshes = 0, drops = 0;
 };
 
-RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations) {
+RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations,
+                              StallTest stall_test = StallTest::Last) {
   const double E = 100.0, nu = 0.3, ep = 2e-3;
   fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
   BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
@@ -416,6 +417,7 @@ RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations) {
   c.newton.max_cuts = 0;
   c.newton.divergence_factor = 0;
   c.newton.refresh_on_stall = refresh;
+  c.newton.stall_test = stall_test;
   RefreshToyRun out{biaxial_start(c, mat), "", 0, 0};
   out.run.on_attempt = [&out](const StepReport& rep, double, AttemptOutcome) {
     for (std::size_t i = 0; i < rep.history.size(); ++i) {
@@ -465,6 +467,52 @@ TEST_CASE("refresh_on_stall: a frozen operator stalling on a plateau gets a CTO 
   }
   CAPTURE(it_refresh, it_ref, refresh.refreshes);
   CHECK(it_refresh * 2 <= it_ref);
+}
+
+TEST_CASE("stall_test: a burst after progress is a stall for \"last\", not for \"best\"", "[fem]") {
+  // cgm2 paper step 57 (docs/solver.md): FNORM/RNORM 0.056 falling to 0.023,
+  // then a bond breaking in a band VE lifts it to 0.057. The last value is
+  // above 0.9 of the window's first; the window's best is 41 % of it.
+  const std::vector<double> burst{0.056, 0.041, 0.030, 0.023, 0.057};
+  CHECK(stalled_window(burst, StallTest::Last));
+  CHECK_FALSE(stalled_window(burst, StallTest::Best));
+  // A slow contraction (2 % per iteration, the AEO on a plateau) is a stall
+  // for both; so is a window that only rises.
+  const std::vector<double> slow{0.050, 0.049, 0.048, 0.047, 0.046};
+  CHECK(stalled_window(slow, StallTest::Last));
+  CHECK(stalled_window(slow, StallTest::Best));
+  const std::vector<double> rising{0.050, 0.052, 0.055, 0.060, 0.070};
+  CHECK(stalled_window(rising, StallTest::Last));
+  CHECK(stalled_window(rising, StallTest::Best));
+  // 10 % of progress reached inside the window and kept: no stall for either.
+  const std::vector<double> progress{0.050, 0.049, 0.047, 0.045, 0.044};
+  CHECK_FALSE(stalled_window(progress, StallTest::Last));
+  CHECK_FALSE(stalled_window(progress, StallTest::Best));
+  // The bar is 0.9 of the first value exactly: reaching it is progress.
+  const std::vector<double> at_bar{0.1, 0.09};
+  CHECK_FALSE(stalled_window(at_bar, StallTest::Last));
+  CHECK_FALSE(stalled_window(at_bar, StallTest::Best));
+  // A window of one (refresh_on_stall = 1: a CTO at every frozen iteration).
+  CHECK(stalled_window(std::vector<double>{0.05}, StallTest::Last));
+  CHECK(stalled_window(std::vector<double>{0.05}, StallTest::Best));
+}
+
+TEST_CASE("stall_test best: the plateau toy still gets its CTO and converges", "[fem]") {
+  // The plateau's slow contraction has no burst: "best" refreshes where
+  // "last" does and converges the same steps to the same answer.
+  const RefreshToyRun last = run_refresh_toy(-2.0, 3, 200, StallTest::Last);
+  const RefreshToyRun best = run_refresh_toy(-2.0, 3, 200, StallTest::Best);
+  CAPTURE(last.failure, best.failure);
+  REQUIRE(last.failure.empty());
+  REQUIRE(best.failure.empty());
+  CHECK(best.refreshes > 0);
+  REQUIRE(best.run.history.size() == last.run.history.size());
+  for (std::size_t s = 1; s < last.run.history.size(); ++s) {
+    CAPTURE(s);
+    CHECK(best.run.history[s].converged);
+    CHECK(best.run.history[s].q_over_sigma3 ==
+          Approx(last.run.history[s].q_over_sigma3).epsilon(1e-4));
+  }
 }
 
 TEST_CASE("refresh_on_stall: on a softening slope the refreshed CTO is dropped for the frozen one",

@@ -19,6 +19,19 @@ const char* disp_test_name(DispTest t) {
   return t == DispTest::EstimatedError ? "estimated_error" : "correction";
 }
 
+const char* stall_test_name(StallTest t) {
+  return t == StallTest::Best ? "best" : "last";
+}
+
+bool stalled_window(std::span<const double> force_ratios, StallTest test) {
+  if (force_ratios.empty()) return false;
+  const double bar = 0.9 * force_ratios.front();
+  if (test == StallTest::Last) return force_ratios.back() > bar;
+  for (std::size_t i = 1; i < force_ratios.size(); ++i)
+    if (force_ratios[i] <= bar) return false;
+  return true;
+}
+
 void validate(const NewtonSettings& s) {
   if (!(s.tol_force > 0 && s.tol_force < 1))
     throw InputError("newton.tol_force must be in (0, 1), got " + std::to_string(s.tol_force));
@@ -197,15 +210,18 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       it.op = current_operator(ts, tangent);
       it.restart = restart_next;
       // refresh_on_stall: a frozen operator whose residual fell by less than
-      // 10 % over the last refresh_on_stall iterations gets a CTO at the
-      // current iterate (kept for the rest of the attempt, refreshed on the
-      // next stall).
+      // 10 % over the last refresh_on_stall iterations (newton.stall_test)
+      // gets a CTO at the current iterate (kept for the rest of the attempt,
+      // refreshed on the next stall).
       const int window = ns.refresh_on_stall;
       const int done = static_cast<int>(rep.history.size());
-      const bool stalled =
-          window > 0 && !refresh_off && frozen_operator(it.op) && !restart_next && evaluated &&
-          done - stall_from >= window &&
-          rep.history[done - 1].force_ratio > 0.9 * rep.history[done - window].force_ratio;
+      bool stalled = window > 0 && !refresh_off && frozen_operator(it.op) && !restart_next &&
+                     evaluated && done - stall_from >= window;
+      if (stalled) {
+        std::vector<double> ratios;
+        for (int i = done - window; i < done; ++i) ratios.push_back(rep.history[i].force_ratio);
+        stalled = stalled_window(ratios, ns.stall_test);
+      }
       if (stalled) {
         perturbation_cto(material, sol.dF, std::span<const Mat2>(), ts.epsilon, refreshed);
         refreshed_at = rep.history[done - 1].force_ratio;

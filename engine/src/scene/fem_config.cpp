@@ -45,6 +45,10 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.anderson_depth = n.integer("anderson_depth", c.newton.anderson_depth, 0, 50);
   c.newton.final_restarts = n.integer("final_restarts", c.newton.final_restarts, 0, 10);
   c.newton.refresh_on_stall = n.integer("refresh_on_stall", c.newton.refresh_on_stall, 0, 100);
+  c.newton.stall_test =
+      n.choice("stall_test", stall_test_name(c.newton.stall_test), {"last", "best"}) == "best"
+          ? StallTest::Best
+          : StallTest::Last;
   c.newton.disp_test = n.choice("disp_test", disp_test_name(c.newton.disp_test),
                                 {"correction", "estimated_error"}) == "estimated_error"
                            ? DispTest::EstimatedError

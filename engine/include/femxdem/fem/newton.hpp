@@ -26,6 +26,7 @@
 // (LDLᵀ) factorisation would solve the wrong system; LU is exact for all
 // operators and deterministic.
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,23 @@ const char* predictor_name(Predictor p);
 // small) both tests agree.
 enum class DispTest { Correction, EstimatedError };
 const char* disp_test_name(DispTest t);
+
+// When a frozen operator counts as stalled (newton.refresh_on_stall, a
+// window of W iterations whose first FNORM/RNORM is r0):
+//   last  the last FNORM/RNORM of the window is above 0.9·r0;
+//   best  every FNORM/RNORM of the window is above 0.9·r0 (no iterate made
+//         10 % of progress).
+// After a DEM peak the residual often falls steadily, then a bond breaking
+// in a band VE lifts one iterate back to where the window began (a burst);
+// "last" reads that as a stall and computes a CTO the frozen operator did
+// not need, "best" waits until the window no longer holds the progress
+// (docs/solver.md "Stalls or bursts").
+enum class StallTest { Last, Best };
+const char* stall_test_name(StallTest t);
+
+// Whether the FNORM/RNORM values of a window (oldest first; a window of one
+// always stalls, as refresh_on_stall = 1 asks) show a stall under the test.
+bool stalled_window(std::span<const double> force_ratios, StallTest test);
 
 // Defaults are our choice (the paper gives no values); all are scene keys.
 struct NewtonSettings {
@@ -135,6 +153,7 @@ struct NewtonSettings {
   // operator alone (unit test on the softening toy). 0 = off.
   // In [0, 100].
   int refresh_on_stall = 0;
+  StallTest stall_test = StallTest::Last;  // what refresh_on_stall counts as a stall
 };
 
 void validate(const NewtonSettings& s);
