@@ -54,50 +54,5 @@ for s in "${seed_list[@]}"; do
   done
 done
 "$bin" report "${dirs_a[@]}" "${dirs_b[@]}" --out "$root/report" --eps 1,3,6 --allow-incomplete >"$root/report.log" 2>&1
-python3 - "$root/report/observables.json" <<'PY'
-import json, sys
-runs = json.load(open(sys.argv[1]))["runs"]
-# label x-sN: strategy x (a or b), packing N. Curves are compared packing by
-# packing; the means at each strain are over the packings that both
-# strategies reach there (a run that stopped counts up to its last step).
-curves = {}
-for r in runs:
-    x, seed = r["label"].split("-s")
-    curves[(x, int(seed))] = r["curve"]
-seeds = sorted({s for (_, s) in curves})
-def interp(xs, ys, x0):
-    for k in range(len(xs) - 1):
-        if xs[k] <= x0 <= xs[k + 1]:
-            t = (x0 - xs[k]) / (xs[k + 1] - xs[k]) if xs[k + 1] > xs[k] else 0
-            return ys[k] + t * (ys[k + 1] - ys[k])
-    return None
-def mean_sd(v):
-    m = sum(v) / len(v) if v else float("nan")
-    sd = (sum((x - m) ** 2 for x in v) / (len(v) - 1)) ** 0.5 if len(v) > 1 else float("nan")
-    return m, sd
-stopped = [f"{x.upper()} packing {s} (to {100 * c['eps11'][-1]:.2f} %)" for (x, s), c in sorted(curves.items())
-           if c["eps11"] and c["eps11"][-1] < 0.0595]
-print("| e11 [%] | mean q/s3 A (std) | mean q/s3 B (std) | packings | |A - B| / mean | largest single-packing |A - B| / max |")
-print("|---|---|---|---|---|---|")
-worst = 0
-for k in range(1, 31):
-    e = 0.002 * k
-    pairs = []
-    for s in seeds:
-        if ("a", s) in curves and ("b", s) in curves:
-            qa = interp(curves[("a", s)]["eps11"], curves[("a", s)]["q_over_sigma3"], e)
-            qb = interp(curves[("b", s)]["eps11"], curves[("b", s)]["q_over_sigma3"], e)
-            if qa is not None and qb is not None:
-                pairs.append((qa, qb))
-    if not pairs:
-        continue
-    (ma, sa), (mb, sb) = mean_sd([p[0] for p in pairs]), mean_sd([p[1] for p in pairs])
-    gap = abs(ma - mb) / (0.5 * (ma + mb))
-    single = max(abs(a - b) / max(abs(a), abs(b)) for a, b in pairs)
-    worst = max(worst, gap)
-    if k % 3 == 0:
-        print(f"| {100*e:.1f} | {ma:.3f} ({sa:.3f}) | {mb:.3f} ({sb:.3f}) | {len(pairs)} | {100*gap:.1f} % | {100*single:.1f} % |")
-print(f"\nlargest gap of the mean curves (every 0.2 %, packings that both reach): {100*worst:.1f} %")
-if stopped:
-    print("stopped before 6 % (a step that cannot converge): " + ", ".join(stopped))
-PY
+# Packing by packing and as mean curves (the comparison's definitions: bench/pairs.py).
+python3 bench/pairs.py "$root/report/observables.json" --a a --b b

@@ -39,7 +39,9 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
                    : it.refreshed ? "cto_refresh"
                                   : fem::operator_name(it.op),
                    it.force_ratio, it.disp_ratio, it.disp_error,
-                   k + 1 == rep.history.size() ? outcome : "");
+                   k + 1 == rep.history.size() ? outcome
+                   : it.returned               ? "taken_back"
+                                               : "");
     }
     if (rep.history.empty())
       std::fprintf(f, "%d,%d,%.6g,0,,,,,%s\n", step, attempt_, fraction, outcome);

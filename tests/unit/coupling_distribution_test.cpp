@@ -85,6 +85,8 @@ class Loopback final : public VeDistribution {
     std::copy(answers_.begin(), answers_.end(), answers.begin());
   }
   void begin_attempt() override { worker_.begin_attempt(); }
+  void mark_iterate() override { worker_.mark_iterate(); }
+  void return_to_mark() override { worker_.return_to_mark(); }
   void commit(std::span<const Mat2> dF, std::span<VeSummary> summaries,
               std::span<VePath> paths) override {
     std::vector<VePath> mine = worker_.commit_local(dF);
@@ -160,5 +162,78 @@ TEST_CASE("VeDistribution: a run with half its points elsewhere is the one-proce
   }
   SECTION("continuing trials") {
     check_distributed_run("last_iterate");
+  }
+}
+
+namespace {
+
+// An attempt that advances to d1, marks, advances to d2 (and runs trials
+// there, as a CTO does), returns to the mark and advances to d3 must be the
+// attempt that went from d1 straight to d3: the same stresses, the same
+// committed VEs, the same paths, bit for bit — here and with half the points
+// in a loopback worker.
+void check_return_to_mark(bool distributed) {
+  LoadedScene loaded = load_scene("femxdem-tiny");
+  loaded.json["material"]["trial_start"] = "last_iterate";
+  MacroRun straight(loaded);
+  MacroRunStart start;
+  start.prepared = &straight.dem()->prepared();
+  MacroRun detour(loaded, start), worker(loaded, start);
+  Loopback loopback(*worker.dem());
+  if (distributed) detour.dem()->set_distribution(&loopback);
+  DemMaterial& a = *straight.dem();
+  DemMaterial& b = *detour.dem();
+  REQUIRE(a.continues_trials());
+  a.record_committed_paths(true);
+  b.record_committed_paths(true);
+  const auto n = static_cast<std::size_t>(a.point_count());
+  auto field = [n](double axial, double shear) {
+    std::vector<Mat2> dF(n);
+    for (std::size_t p = 0; p < n; ++p)
+      dF[p] << 0.4 * axial, shear * static_cast<double>(p % 3), 0.0, -axial;
+    return dF;
+  };
+  const std::vector<Mat2> d1 = field(1e-3, 1e-4), d2 = field(4e-3, -6e-4), d3 = field(1.2e-3, 2e-4);
+  std::vector<Mat2> sa(n), sb(n), trials(n);
+  auto same = [](const std::vector<Mat2>& x, const std::vector<Mat2>& y) {
+    return std::memcmp(x.data(), y.data(), sizeof(Mat2) * x.size()) == 0;
+  };
+  a.begin_attempt();
+  b.begin_attempt();
+  // A mark before the first advance is the committed state.
+  b.mark_iterate();
+  b.advance(d2, sb);
+  b.return_to_mark();
+  a.advance(d1, sa);
+  b.advance(d1, sb);
+  CHECK(same(sa, sb));
+  b.mark_iterate();
+  b.advance(d2, sb);
+  b.trial(fem::point_requests(d3), trials);
+  b.return_to_mark();
+  a.advance(d3, sa);
+  b.advance(d3, sb);
+  CHECK(same(sa, sb));
+  a.commit(d3);
+  b.commit(d3);
+  // Every committed VE (the material's checkpoint bytes also hold its call
+  // counters, which the detour raised).
+  for (std::size_t p = 0; p < n; ++p) {
+    CAPTURE(p);
+    CHECK(ve_bytes(a.committed(static_cast<int>(p))) == ve_bytes(b.committed(static_cast<int>(p))));
+  }
+  CHECK(a.take_committed_paths() == b.take_committed_paths());
+  if (distributed) b.set_distribution(nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("DemMaterial: return_to_mark takes the iterates since the mark back, bit for bit",
+          "[coupling]") {
+  SECTION("one process") {
+    check_return_to_mark(false);
+  }
+  SECTION("half the points in a loopback worker") {
+    check_return_to_mark(true);
   }
 }

@@ -403,10 +403,91 @@ struct RefreshToyRun {
   int refreshes = 0, drops = 0;
 };
 
+// The softening toy whose trials continue and remember their violent
+// iterates, as a DEM VE remembers the bonds an overshooting iterate broke: a
+// correction whose ΔF change exceeds `big` leaves a scar, an isotropic
+// pressure `scar` that stays in the iterate and is committed with it. Small
+// corrections (a frozen operator's) leave none. honour_return = false stands
+// for a material that cannot take its iterates back: return_to_mark keeps
+// the scars (what the solver did before it called return_to_mark).
+class ScarredToy final : public Material {
+ public:
+  ScarredToy(double k, double big, double scar, bool honour_return)
+      : toy_(100.0, 0.3, 1.0, 2e-3, k), big_(big), scar_(scar), honour_(honour_return) {}
+  std::string name() const override { return "scarred_toy"; }
+  void allocate(const std::vector<PointInfo>& points) override {
+    toy_.allocate(points);
+    committed_.assign(points.size(), 0.0);
+  }
+  bool continues_trials() const override { return true; }
+  void begin_attempt() override {
+    iterate_.clear();
+    marked_.clear();
+  }
+  void mark_iterate() override { marked_ = iterate_; }
+  void return_to_mark() override {
+    if (honour_) iterate_ = marked_;
+  }
+  void trial(std::span<const TrialRequest> req, std::span<Mat2> sigma) override {
+    for (std::size_t r = 0; r < req.size(); ++r)
+      sigma[r] = evaluate(static_cast<std::size_t>(req[r].point), req[r].dF).second;
+  }
+  void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override {
+    std::vector<Iterate> next(dF.size());
+    for (std::size_t p = 0; p < dF.size(); ++p) {
+      const auto [scars, s] = evaluate(p, dF[p]);
+      next[p] = Iterate{dF[p], scars};
+      sigma[p] = s;
+    }
+    iterate_ = std::move(next);
+  }
+  void commit(std::span<const Mat2> dF) override {
+    for (std::size_t p = 0; p < committed_.size(); ++p)
+      committed_[p] = !iterate_.empty() && same_bits(iterate_[p].dF, dF[p])
+                          ? iterate_[p].scars
+                          : evaluate(p, dF[p]).first;
+    toy_.commit(dF);
+    iterate_.clear();
+  }
+  void committed_stress(std::span<Mat2> sigma) const override {
+    toy_.committed_stress(sigma);
+    for (std::size_t p = 0; p < sigma.size(); ++p)
+      sigma[p] -= scar_ * committed_[p] * Mat2::Identity();
+  }
+  bool has_elastic_operator() const override { return true; }
+  void elastic_operator(std::span<Tangent4> C) const override {
+    for (auto& c : C) c = toy_.elastic();
+  }
+
+ private:
+  struct Iterate {
+    Mat2 dF;
+    double scars = 0;
+  };
+  // (scars, stress) after dF from the iterate (or the committed state).
+  std::pair<double, Mat2> evaluate(std::size_t p, const Mat2& dF) const {
+    const bool from_iterate = !iterate_.empty();
+    const Mat2 last = from_iterate ? iterate_[p].dF : Mat2::Zero();
+    double scars = from_iterate ? iterate_[p].scars : committed_[p];
+    if ((dF - last).norm() > big_) scars += 1;
+    Mat2 s;
+    const TrialRequest req{static_cast<int>(p), dF};
+    toy_.trial(std::span<const TrialRequest>(&req, 1), std::span<Mat2>(&s, 1));
+    return {scars, s - scar_ * scars * Mat2::Identity()};
+  }
+  mutable fem_test::SofteningToy toy_;
+  double big_, scar_;
+  bool honour_;
+  std::vector<double> committed_;
+  std::vector<Iterate> iterate_, marked_;
+};
+
 RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations,
-                              StallTest stall_test = StallTest::Last) {
+                              StallTest stall_test = StallTest::Last,
+                              Material* material = nullptr) {
   const double E = 100.0, nu = 0.3, ep = 2e-3;
-  fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
+  fem_test::SofteningToy toy(E, nu, 1.0, ep, k);
+  Material& mat = material ? *material : toy;
   BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
   c.top_platen = TopPlaten::Rough;
   c.tangent.strategy = TangentStrategy::Aeo;
@@ -467,6 +548,42 @@ TEST_CASE("refresh_on_stall: a frozen operator stalling on a plateau gets a CTO 
   }
   CAPTURE(it_refresh, it_ref, refresh.refreshes);
   CHECK(it_refresh * 2 <= it_ref);
+}
+
+TEST_CASE("refresh_on_stall: a dropped CTO's iterates are taken back whole, VEs included",
+          "[fem]") {
+  // The softening slope of the test above, with a material that continues
+  // its trials and keeps a scar from every violent correction (the
+  // diverging CTO's; the frozen operator's corrections are far smaller than
+  // `big`). The drop returns the material to the iterate the CTO was
+  // computed at, so the run ends as the frozen one, scars and all; a
+  // material that kept the diverged iterates' scars would end elsewhere.
+  const double big = 2e-3, scar = 0.02;
+  ScarredToy frozen_mat(10.0, big, scar, true), back_mat(10.0, big, scar, true),
+      kept_mat(10.0, big, scar, false);
+  const RefreshToyRun frozen = run_refresh_toy(10.0, 0, 200, StallTest::Last, &frozen_mat);
+  const RefreshToyRun back = run_refresh_toy(10.0, 3, 200, StallTest::Last, &back_mat);
+  const RefreshToyRun kept = run_refresh_toy(10.0, 3, 200, StallTest::Last, &kept_mat);
+  CAPTURE(frozen.failure, back.failure, kept.failure);
+  REQUIRE(frozen.failure.empty());
+  REQUIRE(back.failure.empty());
+  CHECK(back.drops > 0);
+  REQUIRE(back.run.history.size() == frozen.run.history.size());
+  double kept_gap = 0;
+  for (std::size_t s = 1; s < frozen.run.history.size(); ++s) {
+    CAPTURE(s);
+    CHECK(back.run.history[s].converged);
+    CHECK(back.run.history[s].q_over_sigma3 ==
+          Approx(frozen.run.history[s].q_over_sigma3).epsilon(1e-4));
+    if (s < kept.run.history.size())
+      kept_gap = std::max(kept_gap, std::fabs(kept.run.history[s].q_over_sigma3 -
+                                              frozen.run.history[s].q_over_sigma3));
+  }
+  // The scars the diverged iterates left change the answer (or stop the run):
+  // the test can tell a material that takes its iterates back from one that
+  // does not.
+  CAPTURE(kept_gap);
+  CHECK((!kept.failure.empty() || kept_gap > 1e-3));
 }
 
 TEST_CASE("stall_test: a burst after progress is a stall for \"last\", not for \"best\"", "[fem]") {

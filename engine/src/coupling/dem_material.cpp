@@ -292,7 +292,22 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
 
 void DemMaterial::begin_attempt() {
   iterate_.clear();
+  marked_.clear();
   if (dist_) dist_->begin_attempt();
+}
+
+void DemMaterial::mark_iterate() {
+  if (!continue_) return;  // every evaluation starts from the committed VE
+  marked_ = iterate_;      // empty before the attempt's first advance: the committed VEs
+  if (dist_) dist_->mark_iterate();
+}
+
+void DemMaterial::return_to_mark() {
+  if (!continue_) return;
+  iterate_ = marked_;
+  // The trials since were of the iterates taken back: none may be committed.
+  for (auto& v : last_trials_) v.clear();
+  if (dist_) dist_->return_to_mark();
 }
 
 void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {

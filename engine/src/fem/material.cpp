@@ -26,6 +26,18 @@ void Material::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
   trial(point_requests(dF), sigma);
 }
 
+void Material::mark_iterate() {
+  if (continues_trials())
+    throw SimulationError("material " + name() +
+                          " continues its trials but cannot mark an iterate");
+}
+
+void Material::return_to_mark() {
+  if (continues_trials())
+    throw SimulationError("material " + name() +
+                          " continues its trials but cannot return to a marked iterate");
+}
+
 void Material::save(CheckpointWriter&) const {
   throw InputError("material " + name() + " cannot be checkpointed");
 }

@@ -202,8 +202,8 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   int stall_from = 0;               // history index where the current stall window starts
   double refreshed_at = 0;          // FNORM/RNORM of the iterate the CTO was computed at
   bool refresh_off = false;         // a refreshed CTO diverged: the frozen operator only
-  bool revert_next = false;         // the next iteration goes back to du_at_refresh
-  Eigen::VectorXd du_at_refresh;    // the iterate the refreshed CTO was computed at
+  StepSolution at_refresh;          // the iterate the refreshed CTO was computed at
+  IterationNorms norms_at_refresh;  // and its norms
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
       IterationNorms it;
@@ -223,9 +223,13 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         stalled = stalled_window(ratios, ns.stall_test);
       }
       if (stalled) {
+        // Remembered (VEs included) so that a CTO whose corrections diverge
+        // can be taken back whole (below).
+        material.mark_iterate();
+        at_refresh = sol;
+        norms_at_refresh = rep.history[done - 1];
         perturbation_cto(material, sol.dF, std::span<const Mat2>(), ts.epsilon, refreshed);
-        refreshed_at = rep.history[done - 1].force_ratio;
-        du_at_refresh = sol.du;
+        refreshed_at = norms_at_refresh.force_ratio;
         stall_from = done;
         it.refreshed = true;
       }
@@ -236,11 +240,6 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         delta.setZero();
         material.begin_attempt();
         restart_next = false;
-      } else if (revert_next) {
-        // Back to the iterate the diverged CTO corrections started from
-        // (refresh_on_stall); a continued VE keeps what it did on the way.
-        delta = du_at_refresh - sol.du;
-        revert_next = false;
       } else if (k == 1 && predict) {
         // NewtonSettings::predictor: the last step's displacement increment,
         // scaled to this step's prescribed one, as the first iterate.
@@ -339,14 +338,23 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       rep.usable = true;
       // A refreshed CTO whose corrections blew the residual up fifty-fold met
       // a negative tangent (a softening slope, where Newton diverges): the
-      // next iteration goes back to where it was computed and the attempt
-      // goes on with the frozen operator, which still contracts there. (After
-      // a DEM peak a refreshed CTO's first corrections can raise FNORM/RNORM
-      // up to 19-fold before it converges: docs/solver.md.)
+      // attempt goes back to the iterate it was computed at, VEs included
+      // (Material::return_to_mark: a continued VE would otherwise keep the
+      // bonds the diverging iterates broke, and the frozen operator would
+      // start again from a residual ten to fifty times the stalled one), and
+      // goes on from there with the frozen operator, which still contracts
+      // there. (After a DEM peak a refreshed CTO's first corrections can
+      // raise FNORM/RNORM up to 19-fold before it converges: docs/solver.md.)
       if (!refreshed.empty() && it.force_ratio > 50 * refreshed_at) {
         refreshed.clear();
         refresh_off = true;
-        revert_next = true;
+        material.return_to_mark();
+        sol = at_refresh;
+        evaluated = true;
+        rep.force_ratio = norms_at_refresh.force_ratio;
+        rep.disp_ratio = norms_at_refresh.disp_ratio;
+        rep.disp_error = norms_at_refresh.disp_error;
+        rep.history.back().returned = true;
         continue;
       }
       if (it.force_ratio <= ns.tol_force && it.disp_error <= ns.tol_disp) {

@@ -49,7 +49,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
         rotate_(test_rotate()),
         fail_point_(test_fail_point()),
         owner_(static_cast<std::size_t>(points_)),
-        begin_pending_(static_cast<std::size_t>(ranks), 0),
+        iterate_ops_(static_cast<std::size_t>(ranks)),
         busy_(static_cast<std::size_t>(ranks), 0.0),
         step_busy_(static_cast<std::size_t>(ranks), 0.0),
         batch_busy_(static_cast<std::size_t>(ranks), 0.0) {
@@ -151,9 +151,15 @@ class MpiDistribution final : public VeDistribution, public Distribution {
     batch_messages_ += mpi::traffic().messages - before.messages;
   }
 
+  // Told with the next message each worker gets: no message of their own.
   void begin_attempt() override {
-    // Told with the next message each worker gets: no message of its own.
-    std::fill(begin_pending_.begin(), begin_pending_.end(), 1);
+    for (auto& ops : iterate_ops_) ops.assign(1, mpi::IterateOp::BeginAttempt);  // forgets the rest
+  }
+  void mark_iterate() override {
+    for (auto& ops : iterate_ops_) ops.push_back(mpi::IterateOp::Mark);
+  }
+  void return_to_mark() override {
+    for (auto& ops : iterate_ops_) ops.push_back(mpi::IterateOp::ReturnToMark);
   }
 
   void commit(std::span<const Mat2> dF, std::span<VeSummary> summaries,
@@ -351,8 +357,10 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   CheckpointWriter header(Command c, int rank) {
     CheckpointWriter w;
     w.u8(static_cast<std::uint8_t>(c));
-    w.boolean(begin_pending_[static_cast<std::size_t>(rank)] != 0);
-    begin_pending_[static_cast<std::size_t>(rank)] = 0;
+    auto& ops = iterate_ops_[static_cast<std::size_t>(rank)];
+    w.u64(ops.size());
+    for (const mpi::IterateOp op : ops) w.u8(static_cast<std::uint8_t>(op));
+    ops.clear();
     return w;
   }
 
@@ -443,9 +451,9 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   int fail_point_;             // the test hook FEMXDEM_TEST_FAIL_POINT, -1 = none
   std::vector<int> owner_;     // [point] its rank
   mpi::PendingSends pending_;  // the last start()'s requests
-  std::vector<std::uint8_t> begin_pending_;
-  std::vector<std::vector<std::size_t>> slots_;  // [rank] the last start()'s requests
-  std::vector<int> points_of_;                   // [request] its point, for failures
+  std::vector<std::vector<mpi::IterateOp>> iterate_ops_;  // [rank] not yet told (header)
+  std::vector<std::vector<std::size_t>> slots_;           // [rank] the last start()'s requests
+  std::vector<int> points_of_;                            // [request] its point, for failures
   Clock::time_point local_start_;
   std::vector<double> busy_, step_busy_, batch_busy_;
   std::vector<std::vector<double>> step_rows_;

@@ -35,8 +35,11 @@ Ranks::~Ranks() {
   if (!initialized) return;
   if (rank_ == 0) {
     for (int r = 1; r < size_; ++r) {
-      const char quit[2] = {static_cast<char>(mpi::Command::Quit), 0};
-      mpi::send_bytes(r, mpi::kCommandTag, std::string(quit, 2));
+      // The command, then no iterate changes (wire.hpp): what every command carries.
+      CheckpointWriter quit;
+      quit.u8(static_cast<std::uint8_t>(mpi::Command::Quit));
+      quit.u64(0);
+      mpi::send_bytes(r, mpi::kCommandTag, quit.bytes());
     }
   }
   MPI_Finalize();

@@ -31,6 +31,16 @@ enum class Command : std::uint8_t {
   Fetch = 9,     // points of the worker → answer: their committed VEs
 };
 
+// What every command carries first: the changes to the worker's Newton
+// iterates since its last command (DemMaterial::begin_attempt, mark_iterate,
+// return_to_mark), in the order rank 0 made them, to be applied before the
+// command; they need no message of their own.
+enum class IterateOp : std::uint8_t {
+  BeginAttempt = 1,
+  Mark = 2,
+  ReturnToMark = 3,
+};
+
 inline constexpr int kCommandTag = 1;
 inline constexpr int kAnswerTag = 2;
 

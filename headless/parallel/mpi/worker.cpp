@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,7 @@ class Worker {
       const std::string msg = mpi::receive_bytes(0, mpi::kCommandTag);
       CheckpointReader r(msg.data(), msg.size(), "MPI message");
       const auto cmd = static_cast<Command>(r.u8());
-      if (r.boolean() && dem_) dem_->begin_attempt();
+      apply_iterate_ops(r);
       switch (cmd) {
         case Command::Open:
           open(r);
@@ -85,6 +86,29 @@ class Worker {
   }
 
  private:
+  // The iterate changes rank 0 made since its last command (wire.hpp).
+  void apply_iterate_ops(CheckpointReader& r) {
+    const std::uint64_t n = r.u64();
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const auto op = static_cast<mpi::IterateOp>(r.u8());
+      if (!dem_) continue;
+      switch (op) {
+        case mpi::IterateOp::BeginAttempt:
+          dem_->begin_attempt();
+          break;
+        case mpi::IterateOp::Mark:
+          dem_->mark_iterate();
+          break;
+        case mpi::IterateOp::ReturnToMark:
+          dem_->return_to_mark();
+          break;
+        default:
+          throw std::runtime_error("MPI message: unknown iterate change " +
+                                   std::to_string(static_cast<int>(op)));
+      }
+    }
+  }
+
   void open(CheckpointReader& r) {
     LoadedScene loaded;
     loaded.json = nlohmann::json::parse(r.str());

@@ -56,6 +56,10 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void set_continue_trials(bool on);
   void begin_attempt() override;
   void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
+  // Copies of each point's iterate VE (fem::Material::mark_iterate); where
+  // the VEs live (set_distribution) the same is done there.
+  void mark_iterate() override;
+  void return_to_mark() override;
   void committed_stress(std::span<Mat2> sigma) const override;
 
   // Contact-stiffness operator of the committed VE: the affine (Voigt)
@@ -168,6 +172,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // before the attempt's first advance).
   bool continue_ = false;
   std::vector<TrialResult> iterate_;
+  std::vector<TrialResult> marked_;  // mark_iterate's copy of iterate_
   // Runs every request from its start state (the iterate or the committed
   // VE) into results (end state and path; none for a remote point); sigma
   // and the stats as trial() documents. results[k].dF is requests[k].dF.

@@ -56,6 +56,10 @@ class VeDistribution {
   virtual void finish(std::span<RemoteAnswer> answers) = 0;
   // A new Newton attempt: the remote iterates are forgotten.
   virtual void begin_attempt() = 0;
+  // fem::Material::mark_iterate and return_to_mark, where the remote points'
+  // iterates live; in the order they are called, before the next batch.
+  virtual void mark_iterate() = 0;
+  virtual void return_to_mark() = 0;
   // Commits every point not local with dF[p] where it lives, which keeps its
   // new committed VE; fills summaries[p] and, unless `paths` is empty,
   // paths[p] with the increments that made it.

@@ -112,6 +112,20 @@ class Material {
   virtual bool continues_trials() const { return false; }
   virtual void begin_attempt() {}
   virtual void advance(std::span<const Mat2> dF, std::span<Mat2> sigma);
+  // Taking iterates back, within one attempt. mark_iterate() remembers the
+  // state every point has at the attempt's current iterate (the committed
+  // state before its first advance()); return_to_mark() makes that the
+  // current iterate again, as if the advance() calls since had never run.
+  // The solver uses them where corrections diverged (a refreshed CTO on a
+  // softening band, newton.hpp refresh_on_stall): a continued VE remembers
+  // the bonds an overshooting iterate broke, and going back only in the
+  // displacements would keep them broken. begin_attempt() forgets the mark.
+  // A material whose trials do not continue has nothing to remember (every
+  // evaluation starts from the committed state): the defaults do nothing
+  // for it, and refuse (SimulationError) for one that continues without
+  // implementing them.
+  virtual void mark_iterate();
+  virtual void return_to_mark();
 
   // Cauchy stress of the committed states, one per point. Before the first
   // commit this is the initial stress (for a prepared VE: isotropic −σ3·I).

@@ -165,6 +165,9 @@ struct IterationNorms {
   double disp_error = 0;   // what the displacement test compared (NewtonSettings::disp_test)
   bool restart = false;    // a re-run of the increment from the committed state (final_restarts)
   bool refreshed = false;  // a CTO was computed for this correction (refresh_on_stall)
+  // This iterate diverged under a refreshed CTO and was taken back: the next
+  // correction starts from the iterate the CTO was computed at (refresh_on_stall).
+  bool returned = false;
 };
 
 struct StepReport {
