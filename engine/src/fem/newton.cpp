@@ -336,16 +336,19 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         return rep;
       }
       rep.usable = true;
-      // A refreshed CTO whose corrections blew the residual up fifty-fold met
-      // a negative tangent (a softening slope, where Newton diverges): the
-      // attempt goes back to the iterate it was computed at, VEs included
+      // A refreshed CTO whose corrections blew the residual up fifty-fold, or
+      // past the divergence test below, met a negative tangent (a softening
+      // slope, where Newton diverges): rather than the attempt being cut, it
+      // goes back to the iterate the CTO was computed at, VEs included
       // (Material::return_to_mark: a continued VE would otherwise keep the
       // bonds the diverging iterates broke, and the frozen operator would
       // start again from a residual ten to fifty times the stalled one), and
       // goes on from there with the frozen operator, which still contracts
       // there. (After a DEM peak a refreshed CTO's first corrections can
       // raise FNORM/RNORM up to 19-fold before it converges: docs/solver.md.)
-      if (!refreshed.empty() && it.force_ratio > 50 * refreshed_at) {
+      const bool diverging = ns.divergence_factor > 0 &&
+                             it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio);
+      if (!refreshed.empty() && (it.force_ratio > 50 * refreshed_at || diverging)) {
         refreshed.clear();
         refresh_off = true;
         material.return_to_mark();
@@ -374,8 +377,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         best_disp = it.disp_ratio;
         best_iteration = k;
         if (!continuing) best = sol;  // a continued attempt hands back its last iterate
-      } else if (ns.divergence_factor > 0 &&
-                 it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio)) {
+      } else if (diverging) {
         std::ostringstream msg;
         msg << "diverging at iteration " << k << " (FNORM/RNORM = " << it.force_ratio << ", best "
             << best_ratio << " at iteration " << best_iteration << ")";
