@@ -516,6 +516,17 @@ RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations,
   return out;
 }
 
+// `got` converged every step to `want`'s q/σ3 (the same step count).
+void check_same_converged_run(const RefreshToyRun& got, const RefreshToyRun& want) {
+  REQUIRE(got.run.history.size() == want.run.history.size());
+  for (std::size_t s = 1; s < want.run.history.size(); ++s) {
+    CAPTURE(s);
+    CHECK(got.run.history[s].converged);
+    CHECK(got.run.history[s].q_over_sigma3 ==
+          Approx(want.run.history[s].q_over_sigma3).epsilon(1e-4));
+  }
+}
+
 }  // namespace
 
 TEST_CASE("refresh_on_stall: a frozen operator stalling on a plateau gets a CTO and converges",
@@ -568,17 +579,11 @@ TEST_CASE("refresh_on_stall: a dropped CTO's iterates are taken back whole, VEs 
   REQUIRE(frozen.failure.empty());
   REQUIRE(back.failure.empty());
   CHECK(back.drops > 0);
-  REQUIRE(back.run.history.size() == frozen.run.history.size());
+  check_same_converged_run(back, frozen);
   double kept_gap = 0;
-  for (std::size_t s = 1; s < frozen.run.history.size(); ++s) {
-    CAPTURE(s);
-    CHECK(back.run.history[s].converged);
-    CHECK(back.run.history[s].q_over_sigma3 ==
-          Approx(frozen.run.history[s].q_over_sigma3).epsilon(1e-4));
-    if (s < kept.run.history.size())
-      kept_gap = std::max(kept_gap, std::fabs(kept.run.history[s].q_over_sigma3 -
-                                              frozen.run.history[s].q_over_sigma3));
-  }
+  for (std::size_t s = 1; s < std::min(kept.run.history.size(), frozen.run.history.size()); ++s)
+    kept_gap = std::max(kept_gap, std::fabs(kept.run.history[s].q_over_sigma3 -
+                                            frozen.run.history[s].q_over_sigma3));
   // The scars the diverged iterates left change the answer (or stop the run):
   // the test can tell a material that takes its iterates back from one that
   // does not.
@@ -587,31 +592,30 @@ TEST_CASE("refresh_on_stall: a dropped CTO's iterates are taken back whole, VEs 
 }
 
 TEST_CASE("stall_test: a burst after progress is a stall for \"last\", not for \"best\"", "[fem]") {
-  // cgm2 paper step 57 (docs/solver.md): FNORM/RNORM 0.056 falling to 0.023,
-  // then a bond breaking in a band VE lifts it to 0.057. The last value is
-  // above 0.9 of the window's first; the window's best is 41 % of it.
-  const std::vector<double> burst{0.056, 0.041, 0.030, 0.023, 0.057};
-  CHECK(stalled_window(burst, StallTest::Last));
-  CHECK_FALSE(stalled_window(burst, StallTest::Best));
-  // A slow contraction (2 % per iteration, the AEO on a plateau) is a stall
-  // for both; so is a window that only rises.
-  const std::vector<double> slow{0.050, 0.049, 0.048, 0.047, 0.046};
-  CHECK(stalled_window(slow, StallTest::Last));
-  CHECK(stalled_window(slow, StallTest::Best));
-  const std::vector<double> rising{0.050, 0.052, 0.055, 0.060, 0.070};
-  CHECK(stalled_window(rising, StallTest::Last));
-  CHECK(stalled_window(rising, StallTest::Best));
-  // 10 % of progress reached inside the window and kept: no stall for either.
-  const std::vector<double> progress{0.050, 0.049, 0.047, 0.045, 0.044};
-  CHECK_FALSE(stalled_window(progress, StallTest::Last));
-  CHECK_FALSE(stalled_window(progress, StallTest::Best));
-  // The bar is 0.9 of the first value exactly: reaching it is progress.
-  const std::vector<double> at_bar{0.1, 0.09};
-  CHECK_FALSE(stalled_window(at_bar, StallTest::Last));
-  CHECK_FALSE(stalled_window(at_bar, StallTest::Best));
-  // A window of one (refresh_on_stall = 1: a CTO at every frozen iteration).
-  CHECK(stalled_window(std::vector<double>{0.05}, StallTest::Last));
-  CHECK(stalled_window(std::vector<double>{0.05}, StallTest::Best));
+  struct Window {
+    const char* what;
+    std::vector<double> ratios;
+    bool last, best;  // stalled under each test
+  };
+  const std::vector<Window> windows{
+      // cgm2 paper step 57 (docs/solver.md): 0.056 falling to 0.023, then a
+      // bond breaking in a band VE lifts it to 0.057: the last value is above
+      // 0.9 of the window's first, the window's best 41 % of it.
+      {"burst after progress", {0.056, 0.041, 0.030, 0.023, 0.057}, true, false},
+      // The AEO on a plateau: 2 % per iteration.
+      {"slow contraction", {0.050, 0.049, 0.048, 0.047, 0.046}, true, true},
+      {"rising", {0.050, 0.052, 0.055, 0.060, 0.070}, true, true},
+      {"10 % reached and kept", {0.050, 0.049, 0.047, 0.045, 0.044}, false, false},
+      // The bar is 0.9 of the first value: reaching it is progress.
+      {"at the bar", {0.1, 0.09}, false, false},
+      // refresh_on_stall = 1: a CTO at every frozen iteration.
+      {"a window of one", {0.05}, true, true},
+  };
+  for (const Window& w : windows) {
+    CAPTURE(w.what);
+    CHECK(stalled_window(w.ratios, StallTest::Last) == w.last);
+    CHECK(stalled_window(w.ratios, StallTest::Best) == w.best);
+  }
 }
 
 TEST_CASE("stall_test best: the plateau toy still gets its CTO and converges", "[fem]") {
@@ -623,13 +627,7 @@ TEST_CASE("stall_test best: the plateau toy still gets its CTO and converges", "
   REQUIRE(last.failure.empty());
   REQUIRE(best.failure.empty());
   CHECK(best.refreshes > 0);
-  REQUIRE(best.run.history.size() == last.run.history.size());
-  for (std::size_t s = 1; s < last.run.history.size(); ++s) {
-    CAPTURE(s);
-    CHECK(best.run.history[s].converged);
-    CHECK(best.run.history[s].q_over_sigma3 ==
-          Approx(last.run.history[s].q_over_sigma3).epsilon(1e-4));
-  }
+  check_same_converged_run(best, last);
 }
 
 TEST_CASE("refresh_on_stall: on a softening slope the refreshed CTO is dropped for the frozen one",
@@ -646,11 +644,5 @@ TEST_CASE("refresh_on_stall: on a softening slope the refreshed CTO is dropped f
   REQUIRE(refresh.failure.empty());
   CHECK(refresh.refreshes > 0);
   CHECK(refresh.drops > 0);
-  REQUIRE(refresh.run.history.size() == frozen.run.history.size());
-  for (std::size_t s = 1; s < frozen.run.history.size(); ++s) {
-    CAPTURE(s);
-    CHECK(refresh.run.history[s].converged);
-    CHECK(refresh.run.history[s].q_over_sigma3 ==
-          Approx(frozen.run.history[s].q_over_sigma3).epsilon(1e-4));
-  }
+  check_same_converged_run(refresh, frozen);
 }
