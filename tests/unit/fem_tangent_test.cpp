@@ -4,11 +4,11 @@
 // differences, and the CTO → AEO switch at the peak.
 #include <catch2/catch.hpp>
 
+#include "fem_test_helpers.hpp"
 #include "femxdem/fem/assembly.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/kinematics.hpp"
 #include "femxdem/fem/tangent.hpp"
-#include "fem_test_helpers.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -22,7 +22,9 @@ std::vector<PointInfo> two_points() {
   return p;
 }
 
-double rel_diff(const Tangent4& a, const Tangent4& b) { return (a - b).norm() / b.norm(); }
+double rel_diff(const Tangent4& a, const Tangent4& b) {
+  return (a - b).norm() / b.norm();
+}
 
 }  // namespace
 
@@ -58,7 +60,7 @@ TEST_CASE("perturbation CTO of neo-Hookean converges to the analytic tangent as 
     perturbation_cto(mat, dFs, {}, eps, cto);
     const double err = rel_diff(cto[0], exact[0]);
     CAPTURE(eps, err, previous);
-    CHECK(err < 10 * eps);                                        // O(ε) with a modest constant
+    CHECK(err < 10 * eps);  // O(ε) with a modest constant
     if (previous > 0) CHECK(previous / err == Approx(10).epsilon(0.1));  // first order
     previous = err;
   }
@@ -84,7 +86,8 @@ TEST_CASE("dP/dF of P = J sigma F^-T matches finite differences (geometric terms
     Fp(kl / 2, kl % 2) += h;
     Fm(kl / 2, kl % 2) -= h;
     const Mat2 d = (first_piola(Fp, neo_hookean_stress(Fp, mu, lambda)) -
-                    first_piola(Fm, neo_hookean_stress(Fm, mu, lambda))) / (2 * h);
+                    first_piola(Fm, neo_hookean_stress(Fm, mu, lambda))) /
+                   (2 * h);
     for (int ij = 0; ij < 4; ++ij) Afd(ij, kl) = d(ij / 2, ij % 2);
   }
   CHECK(rel_diff(A, Afd) < 1e-8);
@@ -110,7 +113,8 @@ TEST_CASE("follower-pressure stiffness is minus the derivative of the pressure l
     Eigen::VectorXd dp = du, dm = du;
     dp(d) += h;
     dm(d) -= h;
-    const Eigen::VectorXd col = -(external_force(pb, pb.mesh.x0, dp) - external_force(pb, pb.mesh.x0, dm)) / (2 * h);
+    const Eigen::VectorXd col =
+        -(external_force(pb, pb.mesh.x0, dp) - external_force(pb, pb.mesh.x0, dm)) / (2 * h);
     worst = std::max(worst, (Eigen::VectorXd(K.col(d)) - col).norm());
   }
   CHECK(worst < 1e-8);
@@ -122,7 +126,9 @@ TEST_CASE("follower-pressure stiffness is minus the derivative of the pressure l
   CHECK(fx_left == Approx(c.sigma3 * c.height).epsilon(1e-13));
 }
 
-TEST_CASE("cto_aeo: CTO while hardening, then the mean hardening CTO frozen from the first drop of q", "[fem]") {
+TEST_CASE(
+    "cto_aeo: CTO while hardening, then the mean hardening CTO frozen from the first drop of q",
+    "[fem]") {
   // Toy: axial compressive stress rises with E' up to e_p = 3e-3 and then
   // falls with slope k = 0.1·E (fem_test_helpers.hpp).
   const double E = 100.0, nu = 0.3, ep = 3e-3, k = 10.0;
@@ -154,7 +160,8 @@ TEST_CASE("cto_aeo: CTO while hardening, then the mean hardening CTO frozen from
     for (int ij = 0; ij < 4; ++ij)
       for (int kk = 0; kk < 2; ++kk)
         for (int l = 0; l < 2; ++l)
-          for (int q = 0; q < 2; ++q) Ck(ij, 2 * kk + l) += mat.elastic()(ij, 2 * kk + q) * Fn(l, q);
+          for (int q = 0; q < 2; ++q)
+            Ck(ij, 2 * kk + l) += mat.elastic()(ij, 2 * kk + q) * Fn(l, q);
     expected += run.history[step].newton_iterations * Ck;
     iterations += run.history[step].newton_iterations;
   }
@@ -214,4 +221,31 @@ TEST_CASE("a failed CTO attempt freezes the AEO of the hardening CTOs so far", "
   CHECK(t.aeo[0](0, 0) == 3.0);
   CHECK(current_operator(s, t) == Operator::Aeo);
   CHECK_FALSE(freeze_aeo_after_cto_failure(s, t));  // once
+}
+
+TEST_CASE("below_peak: a drop below the largest q so far by more than peak_drop", "[fem]") {
+  struct Case {
+    const char* what;
+    std::vector<double> before;
+    double q, peak_drop;
+    bool peak;
+  };
+  const std::vector<Case> cases{
+      {"rising", {0.0, 1.0, 2.0}, 2.1, 0.0, false},
+      {"any drop with peak_drop 0", {0.0, 1.0, 2.0}, 1.999, 0.0, true},
+      // cgm2 standard calibrated, packing 2 (docs/solver.md): a 0.19 % dip at
+      // 0.9 % froze the AEO there, long before the peak at 1.3 %.
+      {"a dip smaller than peak_drop", {0.0, 2.4178, 2.4228}, 2.4183, 0.01, false},
+      {"a drop larger than peak_drop", {0.0, 2.4178, 2.8663}, 2.8200, 0.01, true},
+      // 0.4 % per step: never 1 % below the previous step, 1.2 % below the
+      // peak after three.
+      {"a slow decline, two steps", {0.0, 3.0, 2.988}, 2.976, 0.01, false},
+      {"a slow decline, three steps", {0.0, 3.0, 2.988, 2.976}, 2.964, 0.01, true},
+      {"equal to the bar is not below it", {0.0, 2.0}, 1.98, 0.01, false},
+      {"no step before", {}, 1.0, 0.0, false},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what);
+    CHECK(below_peak(c.before, c.q, c.peak_drop) == c.peak);
+  }
 }

@@ -10,7 +10,9 @@
 
 namespace femxdem::fem {
 
-const char* top_platen_name(TopPlaten t) { return t == TopPlaten::Rough ? "rough" : "smooth"; }
+const char* top_platen_name(TopPlaten t) {
+  return t == TopPlaten::Rough ? "rough" : "smooth";
+}
 
 TopPlaten parse_top_platen(const std::string& s) {
   if (s == "smooth") return TopPlaten::Smooth;
@@ -19,16 +21,22 @@ TopPlaten parse_top_platen(const std::string& s) {
 }
 
 void validate(const BiaxialConfig& c) {
-  if (!(c.width > 0) || !std::isfinite(c.width)) throw InputError("width must be finite and > 0 [m]");
-  if (!(c.height > 0) || !std::isfinite(c.height)) throw InputError("height must be finite and > 0 [m]");
-  if (c.nx < 1 || c.nx > 1000) throw InputError("nx must be in [1, 1000], got " + std::to_string(c.nx));
-  if (c.ny < 1 || c.ny > 1000) throw InputError("ny must be in [1, 1000], got " + std::to_string(c.ny));
+  if (!(c.width > 0) || !std::isfinite(c.width))
+    throw InputError("width must be finite and > 0 [m]");
+  if (!(c.height > 0) || !std::isfinite(c.height))
+    throw InputError("height must be finite and > 0 [m]");
+  if (c.nx < 1 || c.nx > 1000)
+    throw InputError("nx must be in [1, 1000], got " + std::to_string(c.nx));
+  if (c.ny < 1 || c.ny > 1000)
+    throw InputError("ny must be in [1, 1000], got " + std::to_string(c.ny));
   if (!(c.sigma3 > 0) || !std::isfinite(c.sigma3))
     throw InputError("sigma3 must be finite and > 0 [Pa], got " + std::to_string(c.sigma3));
   if (!(c.axial_strain_target > 0 && c.axial_strain_target <= 0.5))
-    throw InputError("axial_strain_target must be in (0, 0.5], got " + std::to_string(c.axial_strain_target));
+    throw InputError("axial_strain_target must be in (0, 0.5], got " +
+                     std::to_string(c.axial_strain_target));
   if (!(c.load_step > 0 && c.load_step <= c.axial_strain_target))
-    throw InputError("load_step must be in (0, axial_strain_target], got " + std::to_string(c.load_step));
+    throw InputError("load_step must be in (0, axial_strain_target], got " +
+                     std::to_string(c.load_step));
   if (!(std::ceil(c.axial_strain_target / c.load_step - 1e-9) <= kMaxLoadSteps))
     throw InputError("load_step must be at least axial_strain_target / " +
                      std::to_string(kMaxLoadSteps) + " (at most " + std::to_string(kMaxLoadSteps) +
@@ -36,7 +44,8 @@ void validate(const BiaxialConfig& c) {
   if (c.weak_element < 0 || c.weak_element > c.nx * c.ny)
     throw InputError("weak_element must be 0 (none) or an element id in [1, nx*ny = " +
                      std::to_string(c.nx * c.ny) + "], got " + std::to_string(c.weak_element));
-  if (c.output_every < 1) throw InputError("output_every must be >= 1, got " + std::to_string(c.output_every));
+  if (c.output_every < 1)
+    throw InputError("output_every must be >= 1, got " + std::to_string(c.output_every));
   validate(c.newton);
   validate(c.tangent);
 }
@@ -90,13 +99,14 @@ BiaxialRun biaxial_start(const BiaxialConfig& c, Material& material) {
   run.tangent = make_tangent_state(run.problem.mesh.gauss_count());
   run.initial_geometry = point_geometry(run.problem.mesh, run.problem.mesh.x0);
   run.area0 = mesh_area(run.problem.mesh, run.problem.mesh.x0);
-  run.nominal_steps_total =
-      static_cast<int>(std::ceil(c.axial_strain_target / c.load_step - 1e-9));
+  run.nominal_steps_total = static_cast<int>(std::ceil(c.axial_strain_target / c.load_step - 1e-9));
   run.history.push_back(biaxial_observe(run));
   return run;
 }
 
-bool biaxial_finished(const BiaxialRun& run) { return run.nominal_steps_done >= run.nominal_steps_total; }
+bool biaxial_finished(const BiaxialRun& run) {
+  return run.nominal_steps_done >= run.nominal_steps_total;
+}
 
 void biaxial_advance(BiaxialRun& run, Material& material) {
   if (biaxial_finished(run)) return;
@@ -104,10 +114,12 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
   // The last nominal step ends exactly on the target.
   const double start = c.load_step * run.nominal_steps_done;
   const double deps = std::min(c.load_step, c.axial_strain_target - start);
-  Eigen::VectorXd du_fixed = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(run.problem.fixed_dofs.size()));
+  Eigen::VectorXd du_fixed =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(run.problem.fixed_dofs.size()));
   for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {
     const int d = run.problem.fixed_dofs[k];
-    const bool top_uy = d % 2 == 1 && std::binary_search(run.problem.mesh.top.begin(), run.problem.mesh.top.end(), d / 2);
+    const bool top_uy = d % 2 == 1 && std::binary_search(run.problem.mesh.top.begin(),
+                                                         run.problem.mesh.top.end(), d / 2);
     if (top_uy) du_fixed(static_cast<Eigen::Index>(k)) = -deps * c.height;
   }
   auto on_substep = [&](const StepReport& rep, const SubstepInfo& info) {
@@ -120,14 +132,15 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
     r.force_ratio = rep.force_ratio;
     r.disp_ratio = rep.disp_ratio;
     r.cuts = info.cuts;
-    const double q_prev = run.history.back().q_over_sigma3;
-    const bool dropped = r.q_over_sigma3 < q_prev - c.tangent.peak_drop * std::fabs(q_prev);
+    std::vector<double> q_before(run.history.size());
+    for (std::size_t k = 0; k < q_before.size(); ++k) q_before[k] = run.history[k].q_over_sigma3;
+    const bool dropped = below_peak(q_before, r.q_over_sigma3, c.tangent.peak_drop);
     if (dropped && run.peak_step == 0) run.peak_step = run.fem.step;
     end_step(c.tangent, run.tangent, run.peak_step != 0, rep.converged);
     run.history.push_back(r);
   };
-  advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem, du_fixed,
-                    on_substep, run.on_attempt);
+  advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem,
+                    du_fixed, on_substep, run.on_attempt);
   ++run.nominal_steps_done;
 }
 

@@ -1,5 +1,6 @@
 #include "femxdem/fem/tangent.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -144,6 +145,12 @@ void compute_operator(const TangentSettings& s, TangentState& t, Material& m,
       return;
     }
   }
+}
+
+bool below_peak(std::span<const double> q_before, double q, double peak_drop) {
+  if (q_before.empty()) return false;
+  const double q_max = *std::max_element(q_before.begin(), q_before.end());
+  return q < q_max - peak_drop * std::fabs(q_max);
 }
 
 void begin_attempt(TangentState& t) {

@@ -16,13 +16,15 @@
 //   cto_aeo   the paper: CTO while hardening; from the peak on the AEO, frozen.
 //             AEO of a point = arithmetic mean of all CTOs of that point (one
 //             per Newton iteration) over the converged steps of the hardening
-//             regime. The peak is the first converged step whose q/σ3 drops
-//             below the previous step's value by more than peak_drop·|q/σ3|;
-//             that step's own CTOs are not averaged in. Each Gauss point has
+//             regime. The peak is the first converged step whose q/σ3 is
+//             below the largest value so far by more than peak_drop of it (0:
+//             any drop below the previous step); that step's own CTOs are not
+//             averaged in. Each Gauss point has
 //             its own AEO (the VEs drift apart once deformation localises).
 //   cto, elastic, analytic   that operator throughout.
 //   aeo       the AEO from the start: the CTO of the first Newton iteration of
 //             the first step, frozen for the whole run.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,8 +41,9 @@ TangentStrategy parse_strategy(const std::string& s);  // InputError on anything
 
 struct TangentSettings {
   TangentStrategy strategy = TangentStrategy::CtoThenAeo;
-  double epsilon = 1e-6;   // perturbation ε of eq. (3) on ΔF components, in (0, 0.01]
-  double peak_drop = 0.0;  // relative drop of q/σ3 that marks the peak, in [0, 1)
+  double epsilon = 1e-6;  // perturbation ε of eq. (3) on ΔF components, in (0, 0.01]
+  double peak_drop =
+      0.0;  // relative drop of q/σ3 below its largest value that marks the peak, in [0, 1)
   // cto_aeo: an attempt that does not converge with the CTO freezes the AEO
   // at once (the mean of the hardening CTOs so far) and is retried, same
   // size, with it. Near the peak a VE's perturbation tangent can lose all
@@ -50,6 +53,13 @@ struct TangentSettings {
 };
 
 void validate(const TangentSettings& s);
+
+// Whether q (q/σ3 of the step just converged) marks the peak after the
+// values of the steps before it: below their largest by more than
+// peak_drop of it. Before the first drop q has only risen, so with
+// peak_drop = 0 this is any drop below the previous step; with peak_drop > 0
+// a dip smaller than it does not count, and a slow decline adds up.
+bool below_peak(std::span<const double> q_before, double q, double peak_drop);
 
 // Checks that the material provides what the strategy needs (InputError).
 void check_material_supports(const TangentSettings& s, const Material& m);
