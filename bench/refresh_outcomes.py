@@ -7,10 +7,11 @@
 Per log, every attempt that computed a refreshed CTO (a `cto_refresh` row)
 is one of:
   converged   the attempt converged with it in use (or after it);
-  dropped     its corrections raised FNORM/RNORM fifty-fold and it was
-              dropped for the frozen operator (an `aeo` row after `cto` rows,
-              or a `taken_back` row): printed with FNORM/RNORM at the refresh,
-              on the first row after the drop, and at the attempt's end;
+  dropped     its corrections diverged and it was dropped for the frozen
+              operator (an `aeo` row after `cto` rows, or a `taken_back` row),
+              and the attempt was then cut; "dropped, converged" if it then
+              converged: printed with FNORM/RNORM at the refresh, on the first
+              row after the drop, and at the attempt's end;
   diverged    the attempt was cut or failed with the refreshed CTO still in
               use (the divergence test came first);
   exhausted   anything else that was cut or failed.
@@ -21,9 +22,22 @@ import csv
 import sys
 
 
+KINDS = ("converged", "dropped, converged", "dropped", "diverged", "exhausted")
+
+
 def attempts(path):
+    """The log's attempts in order, {(step, attempt): rows}. A resumed run
+    appends to its log, numbers its attempts from 1 again and redoes the
+    steps after its checkpoint: where the attempt number goes back, the
+    earlier rows of this step and the later ones are dropped."""
     groups = collections.OrderedDict()
+    last_attempt = 0
     for r in csv.DictReader(open(path)):
+        step, attempt = int(r["step"]), int(r["attempt"])
+        if attempt < last_attempt:
+            for key in [k for k in groups if int(k[0]) >= step]:
+                del groups[key]
+        last_attempt = attempt
         groups.setdefault((r["step"], r["attempt"]), []).append(r)
     return groups
 
@@ -38,10 +52,10 @@ def classify(rows):
     drop = next((i for i in range(first + 1, len(rows))
                  if rows[i - 1]["outcome"] == "taken_back" or (ops[i] == "aeo" and ops[i - 1] in ("cto", "cto_refresh"))),
                 None)
-    if end == "converged":
+    if drop is not None:
+        kind = "dropped, converged" if end == "converged" else "dropped"
+    elif end == "converged":
         kind = "converged"
-    elif drop is not None:
-        kind = "dropped"
     elif ops[-1] in ("cto", "cto_refresh"):
         kind = "diverged"
     else:
@@ -68,10 +82,10 @@ def main():
             if kind != "converged":
                 lines.append(f"    step {step} (fraction {rows[0]['fraction']}): {kind}: {detail}")
         totals.update(counts)
-        print(f"{path}: " + ", ".join(f"{k} {counts[k]}" for k in ("converged", "dropped", "diverged", "exhausted")))
+        print(f"{path}: " + ", ".join(f"{k} {counts[k]}" for k in KINDS))
         for line in lines:
             print(line)
-    print("all: " + ", ".join(f"{k} {totals[k]}" for k in ("converged", "dropped", "diverged", "exhausted")))
+    print("all: " + ", ".join(f"{k} {totals[k]}" for k in KINDS))
 
 
 if __name__ == "__main__":
