@@ -12,9 +12,10 @@ is one of:
               and the attempt was then cut; "dropped, converged" if it then
               converged: printed with FNORM/RNORM at the refresh, on the first
               row after the drop, and at the attempt's end;
-  diverged    the attempt was cut or failed with the refreshed CTO still in
-              use (the divergence test came first);
-  exhausted   anything else that was cut or failed.
+  diverged    the attempt was cut or failed by the divergence test with the
+              refreshed CTO still in use (its last FNORM/RNORM above
+              max(1, 10 x the attempt's best));
+  exhausted   anything else that was cut or failed (its iterations ran out).
 Then the totals over all logs.
 """
 import collections
@@ -56,10 +57,13 @@ def classify(rows):
         kind = "dropped, converged" if end == "converged" else "dropped"
     elif end == "converged":
         kind = "converged"
-    elif ops[-1] in ("cto", "cto_refresh"):
-        kind = "diverged"
     else:
-        kind = "exhausted"
+        # The divergence test (newton.divergence_factor, 10 shipped): the last
+        # FNORM/RNORM above max(1, 10 x the attempt's best before it).
+        ratios = [float(r["force_ratio"]) for r in rows]
+        best = min(ratios[:-1]) if len(ratios) > 1 else ratios[-1]
+        diverged = ratios[-1] > max(1.0, 10 * best)
+        kind = "diverged" if diverged and ops[-1] in ("cto", "cto_refresh") else "exhausted"
     detail = f"FNORM/RNORM {before:.3g} at the refresh"
     if drop is not None:
         detail += f", {float(rows[drop]['force_ratio']):.3g} after the drop"
