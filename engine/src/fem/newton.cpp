@@ -236,10 +236,16 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       if (!refreshed.empty()) it.op = Operator::Cto;
       Eigen::VectorXd delta(ndof);
       if (it.restart) {
-        // The same ΔF again, from the committed VE: no correction.
+        // The same ΔF again, from the committed VE: no correction. A
+        // refreshed CTO (and its mark) belonged to VEs the re-run forgets:
+        // the new descent starts with the frozen operator and its own stall
+        // window.
         delta.setZero();
         material.begin_attempt();
         restart_next = false;
+        refreshed.clear();
+        stall_from = done;
+        it.op = current_operator(ts, tangent);
       } else if (k == 1 && predict) {
         // NewtonSettings::predictor: the last step's displacement increment,
         // scaled to this step's prescribed one, as the first iterate.
