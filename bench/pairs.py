@@ -22,21 +22,14 @@ number comes from the report.
 import argparse
 import json
 
+from fidelity import interp, stats  # the fidelity table's curve interpolation and sample statistics
+
 END = 0.055  # a run that reached 5.5 % of the 6 % test has a band at the end
 
 
-def interp(xs, ys, x0):
-    for k in range(len(xs) - 1):
-        if xs[k] <= x0 <= xs[k + 1]:
-            t = (x0 - xs[k]) / (xs[k + 1] - xs[k]) if xs[k + 1] > xs[k] else 0
-            return ys[k] + t * (ys[k + 1] - ys[k])
-    return None
-
-
 def mean_sd(v):
-    m = sum(v) / len(v) if v else float("nan")
-    sd = (sum((x - m) ** 2 for x in v) / (len(v) - 1)) ** 0.5 if len(v) > 1 else float("nan")
-    return m, sd
+    s = stats(v)
+    return s["mean"], s["std"]
 
 
 def largest_difference(ca, cb):
