@@ -2,7 +2,7 @@
 """Two strategies (or a run and its perturbed twin) compared packing by
 packing, and as mean curves over the packings (docs/solver.md).
 
-    python3 bench/pairs.py OBSERVABLES.json [--a GROUP] [--b GROUP]
+    python3 bench/pairs.py OBSERVABLES.json [--a GROUP] [--b GROUP] [--subsets]
 
 OBSERVABLES.json is what `femxdem report DIR...` writes over the runs of
 both strategies; a run's strategy is its `group` (its label without the
@@ -16,11 +16,15 @@ first step, the largest |qA - qB| / max(|qA|, |qB|) over the range both
 reach; the band at the end (band_at_end.elements) in common as |A∩B| / |A∪B|
 and the difference of the main segments' angles, for pairs that both reach
 5.5 %. Then the mean curves every 0.2 % over the packings both reach there
-(a run that stopped counts up to its last step). Nothing is typed in: every
-number comes from the report.
+(a run that stopped counts up to its last step). --subsets: how the largest
+gap of the mean curves falls with the number of packings averaged (every
+subset of each size, of the packings whose runs both reach 6 %). Nothing is
+typed in: every number comes from the report.
 """
 import argparse
+import itertools
 import json
+import math
 
 from fidelity import interp, stats  # the fidelity table's curve interpolation and sample statistics
 
@@ -45,11 +49,64 @@ def largest_difference(ca, cb):
     return worst, at
 
 
+def pairs_by_strain(by, ga, gb, seeds):
+    """(eps11, [(qA, qB) of each packing both runs reach]) every 0.2 % to 6 %."""
+    out = []
+    for k in range(1, 31):
+        e = 0.002 * k
+        pairs = []
+        for s in seeds:
+            if (ga, s) in by and (gb, s) in by:
+                qa = interp(by[(ga, s)]["curve"]["eps11"], by[(ga, s)]["curve"]["q_over_sigma3"], e)
+                qb = interp(by[(gb, s)]["curve"]["eps11"], by[(gb, s)]["curve"]["q_over_sigma3"], e)
+                if qa is not None and qb is not None:
+                    pairs.append((qa, qb))
+        if pairs:
+            out.append((e, pairs))
+    return out
+
+
+def largest_mean_gap(by, ga, gb, seeds):
+    """The largest |mean A - mean B| / their mean over the strains, means over `seeds`."""
+    worst = 0.0
+    for _, pairs in pairs_by_strain(by, ga, gb, seeds):
+        ma = sum(p[0] for p in pairs) / len(pairs)
+        mb = sum(p[1] for p in pairs) / len(pairs)
+        worst = max(worst, abs(ma - mb) / (0.5 * (ma + mb)))
+    return worst
+
+
+def subset_table(by, ga, gb, seeds):
+    """How the mean-curve gap falls with the number of packings averaged:
+    for each n, the largest gap of the mean curves over every n-subset of the
+    packings whose two runs both reach 6 % (all of them, so that nothing
+    depends on a draw), as median and range. A gap that is packing noise
+    falls as 1/sqrt(n); the last column is that law from the single packings'
+    median."""
+    full = [s for s in seeds if all((g, s) in by and by[(g, s)]["curve"]["eps11"][-1] >= 0.0595 for g in (ga, gb))]
+    if len(full) < 2:
+        return
+    print("\n| packings averaged (n) | subsets | largest mean-curve gap: median | min – max | "
+          "median of n = 1 / √n |")
+    print("|---|---|---|---|---|")
+    first = None
+    for n in range(1, len(full) + 1):
+        gaps = sorted(largest_mean_gap(by, ga, gb, c) for c in itertools.combinations(full, n))
+        m = len(gaps)
+        med = gaps[m // 2] if m % 2 else 0.5 * (gaps[m // 2 - 1] + gaps[m // 2])
+        first = med if first is None else first
+        print(f"| {n} | {m} | {100 * med:.1f} % | {100 * gaps[0]:.1f} – {100 * gaps[-1]:.1f} % | "
+              f"{100 * first / math.sqrt(n):.1f} % |")
+    print(f"over packings {', '.join(map(str, full))} (both runs to 6 %)")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("observables")
     ap.add_argument("--a", help="group of strategy A")
     ap.add_argument("--b", help="group of strategy B")
+    ap.add_argument("--subsets", action="store_true",
+                    help="also the mean-curve gap over every subset of n packings, for each n")
     args = ap.parse_args()
     runs = json.load(open(args.observables))["runs"]
     groups = []
@@ -92,27 +149,19 @@ def main():
           "largest single-packing |A − B| / max |")
     print("|---|---|---|---|---|---|")
     worst = 0
-    for k in range(1, 31):
-        e = 0.002 * k
-        pairs = []
-        for s in seeds:
-            if (ga, s) in by and (gb, s) in by:
-                qa = interp(by[(ga, s)]["curve"]["eps11"], by[(ga, s)]["curve"]["q_over_sigma3"], e)
-                qb = interp(by[(gb, s)]["curve"]["eps11"], by[(gb, s)]["curve"]["q_over_sigma3"], e)
-                if qa is not None and qb is not None:
-                    pairs.append((qa, qb))
-        if not pairs:
-            continue
+    for e, pairs in pairs_by_strain(by, ga, gb, seeds):
         (ma, sa), (mb, sb) = mean_sd([p[0] for p in pairs]), mean_sd([p[1] for p in pairs])
         gap = abs(ma - mb) / (0.5 * (ma + mb))
         single = max(abs(x - y) / max(abs(x), abs(y)) for x, y in pairs)
         worst = max(worst, gap)
-        if k % 3 == 0:
+        if round(e / 0.002) % 3 == 0:
             print(f"| {100 * e:.1f} | {ma:.3f} ({sa:.3f}) | {mb:.3f} ({sb:.3f}) | {len(pairs)} | "
                   f"{100 * gap:.1f} % | {100 * single:.1f} % |")
     print(f"\nlargest gap of the mean curves (every 0.2 %, packings that both reach): {100 * worst:.1f} %")
     if stopped:
         print("stopped before 6 % (a step that cannot converge): " + ", ".join(stopped))
+    if args.subsets:
+        subset_table(by, ga, gb, seeds)
 
 
 if __name__ == "__main__":

@@ -37,4 +37,23 @@ python3 "$src/bench/pairs.py" "$work/obs.json" --a b --b a >"$work/swapped.md" |
 grep -q "^A = b, B = a" "$work/swapped.md" && ok "--a/--b" || fail "--a/--b"
 if python3 "$src/bench/pairs.py" "$work/obs.json" --a zzz >"$work/bad.md" 2>&1; then fail "unknown group accepted"
 else grep -q "\-\-a = zzz" "$work/bad.md" && ok "unknown group refused" || fail "unknown group message"; fi
+# --subsets on three packings whose B is A + d everywhere (A = 2.0; d = 0.2, -0.2, 0.4): a subset's
+# gap is |mean d| / (2 + mean d / 2). n = 1: 9.5, 10.5, 18.2 % (median 10.5); n = 2: 0 ({1,2}),
+# 14.0 ({1,3}), 4.9 % ({2,3}) (median 4.9); n = 3: 0.133 / 2.067 = 6.5 %; the 1/sqrt(n) law
+# from 10.5 %: 7.4 % and 6.1 %.
+python3 - "$work/sub.json" <<'PY'
+import json, sys
+eps = [0.002 * k for k in range(31)]
+def run(group, seed, q):
+    return {"label": f"{group}-s{seed}", "group": group, "seed": seed,
+            "curve": {"eps11": eps, "q_over_sigma3": [q] * 31},
+            "band_at_end": {"elements": [1]}, "observables": {"peak": q, "band_angle": 45.0}}
+runs = [run("a", s, 2.0) for s in (1, 2, 3)] + [run("b", s, 2.0 + d) for s, d in ((1, 0.2), (2, -0.2), (3, 0.4))]
+json.dump({"runs": runs}, open(sys.argv[1], "w"))
+PY
+python3 "$src/bench/pairs.py" "$work/sub.json" --subsets >"$work/sub.md" || die "pairs.py --subsets"
+grep -q "^| 1 | 3 | 10.5 % | 9.5 – 18.2 % | 10.5 % |" "$work/sub.md" && ok "subsets of one packing" || { cat "$work/sub.md"; fail "n = 1"; }
+grep -q "^| 2 | 3 | 4.9 % | 0.0 – 14.0 % | 7.4 % |" "$work/sub.md" && ok "subsets of two packings" || { grep "^| 2 |" "$work/sub.md"; fail "n = 2"; }
+grep -q "^| 3 | 1 | 6.5 % | 6.5 – 6.5 % | 6.1 % |" "$work/sub.md" && ok "all three packings" || { grep "^| 3 |" "$work/sub.md"; fail "n = 3"; }
+grep -q "subsets" "$work/table.md" && fail "subset table without --subsets" || ok "subset table only on request"
 summary
