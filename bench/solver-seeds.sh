@@ -54,5 +54,6 @@ for s in "${seed_list[@]}"; do
   done
 done
 "$bin" report "${dirs_a[@]}" "${dirs_b[@]}" --out "$root/report" --eps 1,3,6 --allow-incomplete >"$root/report.log" 2>&1
-# Packing by packing and as mean curves (the comparison's definitions: bench/pairs.py).
-python3 bench/pairs.py "$root/report/observables.json" --a a --b b
+# Packing by packing, as mean curves, and the mean-curve gap against the number
+# of packings averaged (the comparison's definitions: bench/pairs.py).
+python3 bench/pairs.py "$root/report/observables.json" --a a --b b --subsets
