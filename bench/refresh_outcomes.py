@@ -44,14 +44,18 @@ def attempts(path):
 
 
 def classify(rows):
+    end = rows[-1]["outcome"]
+    # An attempt whose last iterate was taken back ends on a row of its own
+    # (no norms, the outcome): the iterates are the rows with norms.
+    rows = [r for r in rows if r["force_ratio"]]
     ops = [r["operator"] for r in rows]
     if "cto_refresh" not in ops:
         return None, ""
     first = ops.index("cto_refresh")
     before = float(rows[first - 1]["force_ratio"]) if first > 0 else float("nan")
-    end = rows[-1]["outcome"]
-    drop = next((i for i in range(first + 1, len(rows))
-                 if rows[i - 1]["outcome"] == "taken_back" or (ops[i] == "aeo" and ops[i - 1] in ("cto", "cto_refresh"))),
+    drop = next((i for i in range(first + 1, len(rows) + 1)
+                 if rows[i - 1]["outcome"] == "taken_back" or
+                 (i < len(rows) and ops[i] == "aeo" and ops[i - 1] in ("cto", "cto_refresh"))),
                 None)
     if drop is not None:
         kind = "dropped, converged" if end == "converged" else "dropped"
@@ -66,8 +70,11 @@ def classify(rows):
         kind = "diverged" if diverged and ops[-1] in ("cto", "cto_refresh") else "exhausted"
     detail = f"FNORM/RNORM {before:.3g} at the refresh"
     if drop is not None:
-        detail += f", {float(rows[drop]['force_ratio']):.3g} after the drop"
-    detail += f", {float(rows[-1]['force_ratio']):.3g} at the end ({end or 'unfinished'})"
+        detail += (f", {float(rows[drop]['force_ratio']):.3g} after the drop" if drop < len(rows)
+                   else ", taken back on its last iteration")
+    # Taken back on its last iteration: the attempt ended at the iterate the CTO was computed at.
+    last = before if drop == len(rows) else float(rows[-1]["force_ratio"])
+    detail += f", {last:.3g} at the end ({end or 'unfinished'})"
     return kind, detail
 
 

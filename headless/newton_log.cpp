@@ -39,12 +39,15 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
                    : it.refreshed ? "cto_refresh"
                                   : fem::operator_name(it.op),
                    it.force_ratio, it.disp_ratio, it.disp_error,
-                   k + 1 == rep.history.size() ? outcome
-                   : it.returned               ? "taken_back"
-                                               : "");
+                   it.returned                   ? "taken_back"
+                   : k + 1 == rep.history.size() ? outcome
+                                                 : "");
     }
-    if (rep.history.empty())
-      std::fprintf(f, "%d,%d,%.6g,0,,,,,%s\n", step, attempt_, fraction, outcome);
+    // An attempt whose last iterate was taken back (or that has none) ends
+    // on a row of its own: no norms, the outcome.
+    if (rep.history.empty() || rep.history.back().returned)
+      std::fprintf(f, "%d,%d,%.6g,%zu,,,,,%s\n", step, attempt_, fraction, rep.history.size(),
+                   outcome);
     std::fflush(f);
   };
 }

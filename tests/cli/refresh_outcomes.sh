@@ -2,7 +2,8 @@
 # bench/refresh_outcomes.py on a synthetic Newton log whose answer is known:
 # an attempt that converged with its refreshed CTO, one whose CTO was taken
 # back and then converged, one taken back and cut, one cut by the divergence
-# test with the CTO in use, one that ran out of iterations; a resumed run's
+# test with the CTO in use, one that ran out of iterations, one taken back on
+# its last iteration (its outcome on a row without norms); a resumed run's
 # redone attempt is counted once; an attempt without a refresh is not counted.
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
@@ -43,16 +44,23 @@ step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outco
 4,4,0.25,1,aeo,0.03,1,1,
 4,4,0.25,2,cto_refresh,0.2,0.1,0.1,
 4,4,0.25,3,cto,1.5,0.5,0.5,failed
+5,5,1,1,aeo,0.03,1,1,
+5,5,1,2,cto_refresh,0.2,0.1,0.1,
+5,5,1,3,cto,3.0,0.5,0.5,taken_back
+5,5,1,3,,,,,cut
 CSV
 python3 "$src/bench/refresh_outcomes.py" "$work/newton.csv" >"$work/out.txt" || die "refresh_outcomes.py"
 # The process died in step 4 and the resumed one (attempt numbers from 1 again)
 # redid it from its first attempt: counted once. 4/5: 0.9 is below
 # max(1, 10 x 0.03), so not the divergence test: out of iterations; 4/7:
 # 1.5 > max(1, 10 x 0.03): diverged.
-grep -q "^all: converged 1, dropped, converged 1, dropped 1, diverged 1, exhausted 2$" "$work/out.txt" &&
+grep -q "^all: converged 1, dropped, converged 1, dropped 2, diverged 1, exhausted 2$" "$work/out.txt" &&
   ok "counts" || { cat "$work/out.txt"; fail "counts"; }
 grep -q "step 3 (fraction 1): dropped, converged: FNORM/RNORM 0.03 at the refresh, 0.028 after the drop, 0.019 at the end (converged)" "$work/out.txt" &&
   ok "taken back, then converged" || fail "taken back, then converged"
 grep -q "step 4 (fraction 1): dropped: FNORM/RNORM 0.04 at the refresh, 0.039 after the drop, 0.039 at the end (cut)" "$work/out.txt" &&
   ok "taken back, then cut" || fail "taken back, then cut"
+# Step 5: taken back on the last iteration; the outcome is on a row of its own, without norms.
+grep -q "step 5 (fraction 1): dropped: FNORM/RNORM 0.03 at the refresh, taken back on its last iteration, 0.03 at the end (cut)" "$work/out.txt" &&
+  ok "taken back on the last iteration" || { cat "$work/out.txt"; fail "taken back on the last iteration"; }
 summary

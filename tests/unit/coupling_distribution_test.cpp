@@ -8,6 +8,7 @@
 // the remote committed VEs stay in the worker until they are read.
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -223,6 +224,11 @@ void check_return_to_mark(bool distributed) {
     CHECK(ve_bytes(a.committed(static_cast<int>(p))) == ve_bytes(b.committed(static_cast<int>(p))));
   }
   CHECK(a.take_committed_paths() == b.take_committed_paths());
+  // A mark belongs to its attempt: after the commit, and in the next attempt
+  // before a mark, there is none to return to.
+  CHECK_THROWS_AS(b.return_to_mark(), std::logic_error);
+  b.begin_attempt();
+  CHECK_THROWS_AS(b.return_to_mark(), std::logic_error);
   if (distributed) b.set_distribution(nullptr);
 }
 

@@ -158,6 +158,8 @@ VeSummary DemMaterial::summary(int point) const {
 void DemMaterial::forget_trials() {
   for (auto& v : last_trials_) v.clear();
   iterate_.clear();
+  marked_.clear();  // a copy of every VE: not kept past the attempt
+  has_mark_ = false;
 }
 
 void DemMaterial::set_continue_trials(bool on) {
@@ -293,17 +295,23 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
 void DemMaterial::begin_attempt() {
   iterate_.clear();
   marked_.clear();
+  has_mark_ = false;
   if (dist_) dist_->begin_attempt();
 }
 
 void DemMaterial::mark_iterate() {
   if (!continue_) return;  // every evaluation starts from the committed VE
   marked_ = iterate_;      // empty before the attempt's first advance: the committed VEs
+  has_mark_ = true;
   if (dist_) dist_->mark_iterate();
 }
 
 void DemMaterial::return_to_mark() {
   if (!continue_) return;
+  // A mark belongs to one attempt: without one, the "mark" would silently be
+  // the committed VEs.
+  if (!has_mark_)
+    throw std::logic_error("DemMaterial::return_to_mark without a mark in this attempt");
   iterate_ = marked_;
   // The trials since were of the iterates taken back: none may be committed.
   for (auto& v : last_trials_) v.clear();
@@ -351,6 +359,8 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
   }
   for (auto& v : last_trials_) v.clear();
   iterate_.clear();
+  marked_.clear();
+  has_mark_ = false;
   return paths;
 }
 

@@ -204,6 +204,40 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   bool refresh_off = false;         // a refreshed CTO diverged: the frozen operator only
   StepSolution at_refresh;          // the iterate the refreshed CTO was computed at
   IterationNorms norms_at_refresh;  // and its norms
+  // What the attempt had learnt by then, restored with it: a taken-back
+  // iterate must leave no trace (the corrections feed the estimated
+  // displacement error, the best iterate the divergence test and keep_best).
+  struct {
+    std::size_t corrections = 0;
+    double best_ratio = 0, best_disp = 0;
+    int best_iteration = 0;
+    StepSolution best;
+  } before_refresh;
+  // A refreshed CTO whose corrections diverged (a softening slope, where
+  // Newton diverges) is taken back rather than the attempt being cut: the
+  // attempt goes back to the iterate the CTO was computed at, VEs included
+  // (Material::return_to_mark: a continued VE would otherwise keep the bonds
+  // the diverging iterates broke, and the frozen operator would start again
+  // from a residual ten to fifty times the stalled one), and goes on from
+  // there with the frozen operator, which still contracts there.
+  auto take_back = [&]() {
+    refreshed.clear();
+    refresh_off = true;
+    material.return_to_mark();
+    sol = at_refresh;
+    evaluated = true;
+    rep.force_ratio = norms_at_refresh.force_ratio;
+    rep.disp_ratio = norms_at_refresh.disp_ratio;
+    rep.disp_error = norms_at_refresh.disp_error;
+    rep.op = norms_at_refresh.op;
+    rep.usable = true;
+    corrections.resize(before_refresh.corrections);
+    best_ratio = before_refresh.best_ratio;
+    best_disp = before_refresh.best_disp;
+    best_iteration = before_refresh.best_iteration;
+    if (!continuing) best = before_refresh.best;
+    rep.history.back().returned = true;
+  };
   try {
     for (int k = 1; k <= ns.max_iterations; ++k) {
       IterationNorms it;
@@ -228,6 +262,11 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         material.mark_iterate();
         at_refresh = sol;
         norms_at_refresh = rep.history[done - 1];
+        before_refresh.corrections = corrections.size();
+        before_refresh.best_ratio = best_ratio;
+        before_refresh.best_disp = best_disp;
+        before_refresh.best_iteration = best_iteration;
+        if (!continuing) before_refresh.best = best;
         perturbation_cto(material, sol.dF, std::span<const Mat2>(), ts.epsilon, refreshed);
         refreshed_at = norms_at_refresh.force_ratio;
         stall_from = done;
@@ -239,11 +278,12 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         // The same ΔF again, from the committed VE: no correction. A
         // refreshed CTO (and its mark) belonged to VEs the re-run forgets:
         // the new descent starts with the frozen operator and its own stall
-        // window.
+        // window, and may refresh again.
         delta.setZero();
         material.begin_attempt();
         restart_next = false;
         refreshed.clear();
+        refresh_off = false;
         stall_from = done;
         it.op = current_operator(ts, tangent);
       } else if (k == 1 && predict) {
@@ -306,7 +346,14 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       rep.usable = false;
 
       displacement_gradients(pb.mesh, state.geometry, sol.du, sol.dF);
-      if (const int p = first_inverted(sol.dF); p >= 0) {
+      if (const int p = first_inverted(sol.dF); p >= 0 && !refreshed.empty()) {
+        // A refreshed CTO's correction that inverts an element diverged too
+        // (nothing was evaluated at it): the row shows it as infinite.
+        it.force_ratio = it.disp_ratio = it.disp_error = std::numeric_limits<double>::infinity();
+        rep.history.push_back(it);
+        take_back();
+        continue;
+      } else if (p >= 0) {
         rep.failure = "det F <= 0 at Gauss point " + std::to_string(p % 4 + 1) + " of element " +
                       std::to_string(p / 4 + 1) + " (iteration " + std::to_string(k) + ")";
         keep_best();
@@ -336,34 +383,27 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       rep.force_ratio = it.force_ratio;
       rep.disp_ratio = it.disp_ratio;
       rep.disp_error = it.disp_error;
-      if (!std::isfinite(it.fnorm) || !std::isfinite(it.dnorm) || !std::isfinite(it.rnorm)) {
+      const bool finite =
+          std::isfinite(it.fnorm) && std::isfinite(it.dnorm) && std::isfinite(it.rnorm);
+      if (!finite && !refreshed.empty()) {
+        take_back();
+        continue;
+      }
+      if (!finite) {
         rep.failure = "non-finite norms at iteration " + std::to_string(k);
         keep_best();
         return rep;
       }
       rep.usable = true;
       // A refreshed CTO whose corrections blew the residual up fifty-fold, or
-      // past the divergence test below, met a negative tangent (a softening
-      // slope, where Newton diverges): rather than the attempt being cut, it
-      // goes back to the iterate the CTO was computed at, VEs included
-      // (Material::return_to_mark: a continued VE would otherwise keep the
-      // bonds the diverging iterates broke, and the frozen operator would
-      // start again from a residual ten to fifty times the stalled one), and
-      // goes on from there with the frozen operator, which still contracts
-      // there. (After a DEM peak a refreshed CTO's first corrections can
-      // raise FNORM/RNORM up to 19-fold before it converges: docs/solver.md.)
-      const bool diverging = ns.divergence_factor > 0 &&
+      // past the divergence test below (which only judges an iterate that is
+      // not a new best), is taken back (take_back above). (After a DEM peak a
+      // refreshed CTO's first corrections can raise FNORM/RNORM up to 19-fold
+      // before it converges: docs/solver.md.)
+      const bool diverging = ns.divergence_factor > 0 && it.force_ratio >= best_ratio &&
                              it.force_ratio > std::max(1.0, ns.divergence_factor * best_ratio);
       if (!refreshed.empty() && (it.force_ratio > 50 * refreshed_at || diverging)) {
-        refreshed.clear();
-        refresh_off = true;
-        material.return_to_mark();
-        sol = at_refresh;
-        evaluated = true;
-        rep.force_ratio = norms_at_refresh.force_ratio;
-        rep.disp_ratio = norms_at_refresh.disp_ratio;
-        rep.disp_error = norms_at_refresh.disp_error;
-        rep.history.back().returned = true;
+        take_back();
         continue;
       }
       if (it.force_ratio <= ns.tol_force && it.disp_error <= ns.tol_disp) {

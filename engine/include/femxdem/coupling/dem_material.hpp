@@ -173,6 +173,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   bool continue_ = false;
   std::vector<TrialResult> iterate_;
   std::vector<TrialResult> marked_;  // mark_iterate's copy of iterate_
+  bool has_mark_ = false;            // mark_iterate was called in this attempt
   // Runs every request from its start state (the iterate or the committed
   // VE) into results (end state and path; none for a remote point); sigma
   // and the stats as trial() documents. results[k].dF is requests[k].dF.

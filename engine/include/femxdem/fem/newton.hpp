@@ -148,11 +148,11 @@ struct NewtonSettings {
   // residual by only 1–3 % per iteration there (docs/solver.md). Not a cure
   // for a true softening slope: with a negative tangent a CTO diverges where
   // the stiff frozen operator still contracts, so a refreshed CTO whose
-  // corrections raise FNORM/RNORM fifty-fold or trip the divergence test is
-  // dropped, the attempt goes back to the iterate it was computed at, VEs
-  // included (Material::return_to_mark), and goes on with the frozen
-  // operator alone (unit tests on the softening toy). 0 = off.
-  // In [0, 100].
+  // corrections raise FNORM/RNORM fifty-fold, trip the divergence test,
+  // invert an element or give non-finite norms is dropped, the attempt goes
+  // back to the iterate it was computed at, VEs included
+  // (Material::return_to_mark), and goes on with the frozen operator alone
+  // (unit tests on the softening toy). 0 = off. In [0, 100].
   int refresh_on_stall = 0;
   StallTest stall_test = StallTest::Last;  // what refresh_on_stall counts as a stall
 };
