@@ -14,6 +14,8 @@ const char* attempt_outcome_name(AttemptOutcome o, bool converged) {
       return "cut";
     case AttemptOutcome::ToAeo:
       return "to_aeo";
+    case AttemptOutcome::ToElastic:
+      return "to_elastic";
     case AttemptOutcome::Failed:
       return "failed";
     case AttemptOutcome::Committed:
@@ -35,6 +37,14 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
   int cuts = 0;
   auto t0 = Clock::now();
   StepSolution sol;
+  // TangentSettings::elastic_on_aeo_failure: the operator settings of the
+  // current attempt: the scene's, or, once the frozen AEO has failed at the
+  // smallest cut, the elastic operator's for the rest of this load step (the
+  // next one tries the AEO again: a failed AEO costs two attempts per load
+  // step, not per sub-step).
+  TangentSettings elastic_ts = ts;
+  elastic_ts.strategy = TangentStrategy::Elastic;
+  bool elastic_retry = false;
   while (done < total) {
     while (size > total - done) size /= 2;  // the largest power of 2 that fits
     cuts = 0;  // halvings in effect: size = total / 2^cuts (sizes stay powers of 2)
@@ -42,7 +52,8 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     const double fraction = static_cast<double>(size) / static_cast<double>(total);
     begin_attempt(tangent);
     const Eigen::VectorXd du = du_fixed * fraction;
-    StepReport rep = newton_solve_step(pb, dofs, ns, ts, tangent, material, state, du, sol);
+    StepReport rep = newton_solve_step(pb, dofs, ns, elastic_retry ? elastic_ts : ts, tangent,
+                                       material, state, du, sol);
     if (!rep.converged && rep.op == Operator::Cto && freeze_aeo_after_cto_failure(ts, tangent)) {
       if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToAeo);
       continue;  // the same sub-step again, with the AEO (TangentSettings::aeo_on_cto_failure)
@@ -58,6 +69,13 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
       size /= 2;
       continue;
     }
+    if (!rep.converged && !elastic_retry && ts.elastic_on_aeo_failure &&
+        ts.strategy == TangentStrategy::CtoThenAeo && tangent.frozen &&
+        material.has_elastic_operator() && !ns.accept_unconverged) {
+      if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToElastic);
+      elastic_retry = true;
+      continue;  // the same sub-step again, with the elastic operator
+    }
     // accept_limit: an unconverged iterate this far out of balance is no
     // solution, flagged or not.
     const bool acceptable =
@@ -68,7 +86,11 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
       std::ostringstream msg;
       msg << "macro step " << state.step + 1 << ": Newton-Raphson failed with the load step cut "
           << cuts << " time(s) (newton.max_cuts = " << ns.max_cuts << ", sub-step = " << fraction
-          << " of the nominal load step): " << rep.failure;
+          << " of the nominal load step"
+          << (elastic_retry ? ", the frozen AEO and then the elastic operator (tangent."
+                              "elastic_on_aeo_failure)"
+                            : "")
+          << "): " << rep.failure;
       if (ns.accept_unconverged && rep.usable)
         msg << "; its best FNORM/RNORM " << rep.force_ratio
             << " is beyond what accept_unconverged may take "

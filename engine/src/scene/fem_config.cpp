@@ -65,6 +65,8 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.tangent.epsilon = t.number("epsilon", c.tangent.epsilon, 0, 0.01, true);
   c.tangent.peak_drop = t.number("peak_drop", c.tangent.peak_drop, 0, 0.999);
   c.tangent.aeo_on_cto_failure = t.boolean("aeo_on_cto_failure", c.tangent.aeo_on_cto_failure);
+  c.tangent.elastic_on_aeo_failure =
+      t.boolean("elastic_on_aeo_failure", c.tangent.elastic_on_aeo_failure);
   t.finish();
   r.finish();
   // The step count is an int: a tiny load_step inside (0, 0.5] would

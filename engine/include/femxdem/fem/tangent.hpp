@@ -50,6 +50,14 @@ struct TangentSettings {
   // meaning (a point at the onset of softening, a bond about to break): the
   // paper's switch at the first drop of q comes one step too late for it.
   bool aeo_on_cto_failure = true;
+  // cto_aeo, the frozen AEO: a sub-step that does not converge with it at the
+  // smallest cut (where the run would stop) is tried once more, same size,
+  // with the material's elastic operator, which then serves the rest of the
+  // load step (for a DEM VE its contact-stiffness operator, stiffer than any
+  // tangent of the VE, where the AEO, averaged over many soft CTOs near the
+  // peak, can be too soft and overshoot); a refresh_on_stall CTO still comes
+  // where that stalls. Runs that converge without it are unchanged.
+  bool elastic_on_aeo_failure = true;
 };
 
 void validate(const TangentSettings& s);

@@ -50,8 +50,8 @@ enum PointColumn : int {
 // step before (cut, switched to the AEO, or committed), each iteration's
 // norms. Filled when the recorder is attached to the run (RunRecorder::attach).
 struct SolverAttempt {
-  double fraction = 1;                          // of the nominal load step
-  std::string outcome;                          // converged, flagged, cut, to_aeo, failed
+  double fraction = 1;  // of the nominal load step
+  std::string outcome;  // converged, flagged, cut, to_aeo, to_elastic, failed
   std::vector<double> force_ratio, disp_ratio;  // FNORM/RNORM, UNORM/DNORM per iteration
   std::vector<std::string> op;                  // per iteration: cto, aeo, elastic, restart
 };
