@@ -24,54 +24,26 @@ namespace {
 // factor 2 and diverge at any step size. Its elastic operator is 4·D, stiffer
 // than any of its tangents (as a VE's contact-stiffness operator is): its
 // corrections contract by at most 1 − 1/4 per iteration.
-class DipThenStiffToy final : public Material {
+class DipThenStiffToy final : public fem_test::AxialLawToy {
  public:
   DipThenStiffToy(double E, double nu, double e1, double e2)
-      : D_(linear_elastic_tangent(E, nu)), Ep_(E / (1 - nu * nu)), e1_(e1), e2_(e2) {}
+      : AxialLawToy(E, nu, 1.0), e1_(e1), e2_(e2) {}
   std::string name() const override { return "dip_then_stiff_toy"; }
-  void allocate(const std::vector<PointInfo>& points) override {
-    F_.assign(points.size(), Mat2::Identity());
-  }
-  void trial(std::span<const TrialRequest> req, std::span<Mat2> sigma) override {
-    for (std::size_t r = 0; r < req.size(); ++r)
-      sigma[r] = stress((Mat2::Identity() + req[r].dF) * F_[req[r].point]);
-  }
-  void commit(std::span<const Mat2> dF) override {
-    for (std::size_t p = 0; p < F_.size(); ++p) F_[p] = (Mat2::Identity() + dF[p]) * F_[p];
-  }
-  void committed_stress(std::span<Mat2> sigma) const override {
-    for (std::size_t p = 0; p < F_.size(); ++p) sigma[p] = stress(F_[p]);
-  }
   bool has_elastic_operator() const override { return true; }
   void elastic_operator(std::span<Tangent4> C) const override {
     for (auto& c : C) c = 4.0 * D_;
   }
-  // The axial compressive stress over σ3 at axial strain e with σ_xx = −σ3
-  // (the closed form a homogeneous biaxial test follows, small strain).
-  double q_over_sigma3(double e, double sigma3) const {
-    return axial_extra(e) / sigma3 + Ep_ * e / sigma3;
-  }
+  // q/σ3 at axial strain e (the closed form, small strain).
+  double q_over_sigma3(double e, double sigma3) const { return (Ep_ * e - axial_term(e)) / sigma3; }
 
  private:
-  // What the law adds to the elastic axial stress past e1 (compression > 0).
-  double axial_extra(double e) const {
+  // Minus what the law adds to the elastic axial compressive stress past e1.
+  double axial_term(double e) const override {
     if (e <= e1_) return 0;
-    if (e <= e2_) return -1.2 * Ep_ * (e - e1_);
-    return -1.2 * Ep_ * (e2_ - e1_) + 2.0 * Ep_ * (e - e2_);
+    if (e <= e2_) return 1.2 * Ep_ * (e - e1_);
+    return 1.2 * Ep_ * (e2_ - e1_) - 2.0 * Ep_ * (e - e2_);
   }
-  Mat2 stress(const Mat2& F) const {
-    const Mat2 H = F - Mat2::Identity();
-    const Mat2 eps = 0.5 * (H + H.transpose());
-    const Eigen::Vector4d e(eps(0, 0), eps(0, 1), eps(1, 0), eps(1, 1));
-    const Eigen::Vector4d s = D_ * e;
-    Mat2 sig;
-    sig << s(0) - 1.0, s(1), s(2), s(3) - 1.0;
-    sig(1, 1) -= axial_extra(-eps(1, 1));
-    return sig;
-  }
-  Tangent4 D_;
-  double Ep_, e1_, e2_;
-  std::vector<Mat2> F_;
+  double e1_, e2_;
 };
 
 struct Outcome {

@@ -45,16 +45,14 @@ inline Eigen::VectorXd first_step_increment(const fem::BiaxialRun& run,
 }
 
 // Linear elastic in total small strain ε = sym(F − I) (F the total gradient,
-// kept per point), with the axial stress softening past a compressive axial
-// strain e_p: σ = −p0·I + D:ε + t(e)·(e_y ⊗ e_y), e = −ε_yy,
-// t(e) = (E' + k)(e − e_p) for e > e_p, else 0, E' = E/(1 − ν²).
-// With the lateral stress fixed (σ_xx = −p0 = −σ3) the axial compressive
-// stress is then p0 + E'·e before e_p and falls with slope k after it.
-class SofteningToy final : public fem::Material {
+// kept per point), with an axial law on top: σ = −p0·I + D:ε + t(e)·(e_y ⊗ e_y),
+// e = −ε_yy the compressive axial strain, t given by the derived toy. With
+// the lateral stress fixed (σ_xx = −p0 = −σ3) the axial compressive stress is
+// p0 + E'·e − t(e), E' = E/(1 − ν²): the closed form of a homogeneous biaxial test.
+class AxialLawToy : public fem::Material {
  public:
-  SofteningToy(double E, double nu, double p0, double e_p, double k)
-      : D_(fem::linear_elastic_tangent(E, nu)), Ep_(E / (1 - nu * nu)), p0_(p0), ep_(e_p), k_(k) {}
-  std::string name() const override { return "softening_toy"; }
+  AxialLawToy(double E, double nu, double p0)
+      : D_(fem::linear_elastic_tangent(E, nu)), Ep_(E / (1 - nu * nu)), p0_(p0) {}
   void allocate(const std::vector<fem::PointInfo>& points) override {
     F_.assign(points.size(), Mat2::Identity());
   }
@@ -70,6 +68,11 @@ class SofteningToy final : public fem::Material {
   }
   const fem::Tangent4& elastic() const { return D_; }
 
+ protected:
+  virtual double axial_term(double e) const = 0;  // t(e)
+  fem::Tangent4 D_;
+  double Ep_, p0_;
+
  private:
   Mat2 stress(const Mat2& F) const {
     const Mat2 H = F - Mat2::Identity();
@@ -78,13 +81,23 @@ class SofteningToy final : public fem::Material {
     const Eigen::Vector4d s = D_ * e;
     Mat2 sig;
     sig << s(0) - p0_, s(1), s(2), s(3) - p0_;
-    const double ec = -eps(1, 1);
-    if (ec > ep_) sig(1, 1) += (Ep_ + k_) * (ec - ep_);
+    sig(1, 1) += axial_term(-eps(1, 1));
     return sig;
   }
-  fem::Tangent4 D_;
-  double Ep_, p0_, ep_, k_;
   std::vector<Mat2> F_;
+};
+
+// The axial stress softening past e_p: t(e) = (E' + k)(e − e_p) for e > e_p,
+// else 0, so the axial compressive stress falls with slope k after e_p.
+class SofteningToy final : public AxialLawToy {
+ public:
+  SofteningToy(double E, double nu, double p0, double e_p, double k)
+      : AxialLawToy(E, nu, p0), ep_(e_p), k_(k) {}
+  std::string name() const override { return "softening_toy"; }
+
+ private:
+  double axial_term(double e) const override { return e > ep_ ? (Ep_ + k_) * (e - ep_) : 0.0; }
+  double ep_, k_;
 };
 
 }  // namespace fem_test
