@@ -507,12 +507,7 @@ RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations,
         ++out.drops;
     }
   };
-  try {
-    while (!biaxial_finished(out.run)) biaxial_advance(out.run, mat);
-  } catch (const SimulationError& e) {
-    out.failure = e.what();
-  }
-  out.run.on_attempt = {};
+  out.failure = fem_test::run_to_end(out.run, mat);
   return out;
 }
 

@@ -65,12 +65,7 @@ Outcome run_toy(DipThenStiffToy& mat, bool fallback) {
   out.run.on_attempt = [&out](const StepReport&, double, AttemptOutcome o) {
     out.to_elastic += o == AttemptOutcome::ToElastic ? 1 : 0;
   };
-  try {
-    while (!biaxial_finished(out.run)) biaxial_advance(out.run, mat);
-  } catch (const SimulationError& e) {
-    out.failure = e.what();
-  }
-  out.run.on_attempt = {};
+  out.failure = fem_test::run_to_end(out.run, mat);
   return out;
 }
 

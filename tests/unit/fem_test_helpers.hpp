@@ -2,8 +2,10 @@
 // Shared inputs for the [fem] tests: a biaxial configuration for the
 // closed-form materials, and a toy softening material to exercise the AEO.
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/linear_elastic.hpp"
 #include "femxdem/fem/neo_hookean.hpp"
@@ -42,6 +44,20 @@ inline Eigen::VectorXd first_step_increment(const fem::BiaxialRun& run,
         (d % 2 == 1 && run.problem.mesh.x0[d / 2].y() == c.height) ? -c.load_step * c.height : 0.0;
   }
   return du;
+}
+
+// Advances the run to its end; the message of the SimulationError that
+// stopped it, or "" if it finished. Clears run.on_attempt afterwards (the
+// callbacks of the tests capture locals).
+inline std::string run_to_end(fem::BiaxialRun& run, fem::Material& mat) {
+  std::string failure;
+  try {
+    while (!fem::biaxial_finished(run)) fem::biaxial_advance(run, mat);
+  } catch (const femxdem::SimulationError& e) {
+    failure = e.what();
+  }
+  run.on_attempt = {};
+  return failure;
 }
 
 // Linear elastic in total small strain ε = sym(F − I) (F the total gradient,
