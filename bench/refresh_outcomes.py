@@ -15,7 +15,13 @@ is one of:
   diverged    the attempt was cut or failed by the divergence test with the
               refreshed CTO still in use (its last FNORM/RNORM above
               max(1, 10 x the attempt's best));
-  exhausted   anything else that was cut or failed (its iterations ran out).
+  exhausted   anything else that was cut or failed (its iterations ran out);
+  stopped     (logs with a `reason` column only) cut or failed for another
+              reason: a singular tangent, an inverted element, non-finite
+              norms, a VE that threw (the reason is printed).
+Logs of femxdem since session 16 name why each attempt ended (the `reason`
+column: diverging, max_iterations, ...): that is used where present; older
+logs are judged by the norms as above.
 Then the totals over all logs.
 """
 import collections
@@ -23,7 +29,7 @@ import csv
 import sys
 
 
-KINDS = ("converged", "dropped, converged", "dropped", "diverged", "exhausted")
+KINDS = ("converged", "dropped, converged", "dropped", "diverged", "exhausted", "stopped")
 
 
 def attempts(path):
@@ -45,6 +51,7 @@ def attempts(path):
 
 def classify(rows):
     end = rows[-1]["outcome"]
+    reason = rows[-1].get("reason") or ""
     # An attempt whose last iterate was taken back ends on a row of its own
     # (no norms, the outcome): the iterates are the rows with norms.
     rows = [r for r in rows if r["force_ratio"]]
@@ -61,6 +68,8 @@ def classify(rows):
         kind = "dropped, converged" if end == "converged" else "dropped"
     elif end == "converged":
         kind = "converged"
+    elif reason:
+        kind = {"diverging": "diverged", "max_iterations": "exhausted"}.get(reason, "stopped")
     else:
         # The divergence test (newton.divergence_factor, 10 shipped): the last
         # FNORM/RNORM above max(1, 10 x the attempt's best before it).
@@ -74,7 +83,7 @@ def classify(rows):
                    else ", taken back on its last iteration")
     # Taken back on its last iteration: the attempt ended at the iterate the CTO was computed at.
     last = before if drop == len(rows) else float(rows[-1]["force_ratio"])
-    detail += f", {last:.3g} at the end ({end or 'unfinished'})"
+    detail += f", {last:.3g} at the end ({end or 'unfinished'}{': ' + reason if reason else ''})"
     return kind, detail
 
 

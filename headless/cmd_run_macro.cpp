@@ -101,6 +101,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   const fs::path out(out_dir);
   check_output_folder(out);
   if (!o.newton_log.empty()) check_output_file(o.newton_log, "--newton-log");
+  if (!o.newton_log.empty() && !o.resume.empty()) NewtonLog::check_append(o.newton_log);
   FrameWriter frames(o.frames, out_dir, scene.name);  // the options and GL, before computing
   std::optional<CheckpointFile> checkpoint;
   fs::path ckpt_dir;

@@ -3,23 +3,42 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "femxdem/error.hpp"
 
 namespace femxdem::cli {
+
+namespace {
+// reason: fem::failure_kind_name of an attempt that did not converge, on its last row.
+constexpr const char* kHeader =
+    "step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome,reason";
+}  // namespace
+
+void NewtonLog::check_append(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0) return;
+  // Rows of another layout after these would make the file unreadable.
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  if (first != kHeader)
+    throw OutputError("--newton-log " + path +
+                      ": its columns are those of another femxdem version (header \"" + first +
+                      "\"); name a new file to resume into");
+}
 
 NewtonLog::NewtonLog(const std::string& path, bool append) {
   if (path.empty()) return;
   std::error_code ec;
   const bool header =
       !append || !std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0;
+  if (!header) check_append(path);
   file_.reset(std::fopen(path.c_str(), append ? "a" : "w"));
   if (!file_)
     throw OutputError("--newton-log " + path + ": cannot open (" + std::strerror(errno) + ")");
-  if (header)
-    std::fprintf(
-        file_.get(),
-        "step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome\n");
+  if (header) std::fprintf(file_.get(), "%s\n", kHeader);
 }
 
 void NewtonLog::attach(fem::BiaxialRun& run) {
@@ -29,25 +48,28 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
   run.on_attempt = [this, f, r](const fem::StepReport& rep, double fraction,
                                 fem::AttemptOutcome o) {
     const char* outcome = fem::attempt_outcome_name(o, rep.converged);
+    const char* reason = fem::failure_kind_name(rep.failure_kind);
     ++attempt_;
     // The attempt belongs to the sub-step after the committed ones so far.
     const int step = r->fem.step + 1;
     for (std::size_t k = 0; k < rep.history.size(); ++k) {
       const fem::IterationNorms& it = rep.history[k];
-      std::fprintf(f, "%d,%d,%.6g,%zu,%s,%.6g,%.6g,%.6g,%s\n", step, attempt_, fraction, k + 1,
+      const bool last = k + 1 == rep.history.size();
+      std::fprintf(f, "%d,%d,%.6g,%zu,%s,%.6g,%.6g,%.6g,%s,%s\n", step, attempt_, fraction, k + 1,
                    it.restart     ? "restart"
                    : it.refreshed ? "cto_refresh"
                                   : fem::operator_name(it.op),
                    it.force_ratio, it.disp_ratio, it.disp_error,
-                   it.returned                   ? "taken_back"
-                   : k + 1 == rep.history.size() ? outcome
-                                                 : "");
+                   it.returned ? "taken_back"
+                   : last      ? outcome
+                               : "",
+                   last && !it.returned ? reason : "");
     }
     // An attempt whose last iterate was taken back (or that has none) ends
     // on a row of its own: no norms, the outcome.
     if (rep.history.empty() || rep.history.back().returned)
-      std::fprintf(f, "%d,%d,%.6g,%zu,,,,,%s\n", step, attempt_, fraction, rep.history.size(),
-                   outcome);
+      std::fprintf(f, "%d,%d,%.6g,%zu,,,,,%s,%s\n", step, attempt_, fraction, rep.history.size(),
+                   outcome, reason);
     std::fflush(f);
   };
 }

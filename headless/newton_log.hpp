@@ -16,6 +16,10 @@ class NewtonLog {
   // Empty path: no log. Throws OutputError if the file cannot be opened (the
   // run has started: check_output_file has checked the path before).
   NewtonLog(const std::string& path, bool append);
+  // Throws OutputError if path holds a log another layout of columns (an
+  // older femxdem's) that a resumed run would append to: checked before the
+  // run touches its folder.
+  static void check_append(const std::string& path);
   // Installs the observer on the run (it must outlive the run's stepping).
   void attach(fem::BiaxialRun& run);
 

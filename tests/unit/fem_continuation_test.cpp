@@ -224,7 +224,7 @@ TEST_CASE("re-run answers stall at their noise floor, continued iterates converg
   for (const auto& it : continued.history) k.push_back(it.force_ratio);
   CAPTURE(r, k);
   CHECK_FALSE(restart.converged);
-  CHECK(restart.exhausted);
+  CHECK(restart.failure_kind == FailureKind::MaxIterations);
   for (std::size_t i = 1; i < r.size(); ++i) CHECK(r[i] > 1e-5);  // never near the tolerance
   REQUIRE(continued.converged);
   CHECK(continued.iterations <= 8);

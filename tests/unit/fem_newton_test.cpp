@@ -210,7 +210,7 @@ TEST_CASE("a diverging attempt stops early and hands back its best iterate", "[f
   for (const IterationNorms& it : rep.history) ratios.push_back(it.force_ratio);
   CAPTURE(rep.iterations, rep.failure, ratios);
   REQUIRE_FALSE(rep.converged);
-  REQUIRE(rep.diverged);
+  REQUIRE(rep.failure_kind == FailureKind::Diverging);
   CHECK(rep.iterations < 50);
   CHECK_THAT(rep.failure, Catch::Contains("diverging at iteration"));
   double best = 1e300;

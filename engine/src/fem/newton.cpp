@@ -23,6 +23,26 @@ const char* stall_test_name(StallTest t) {
   return t == StallTest::Best ? "best" : "last";
 }
 
+const char* failure_kind_name(FailureKind k) {
+  switch (k) {
+    case FailureKind::None:
+      return "";
+    case FailureKind::SingularTangent:
+      return "singular_tangent";
+    case FailureKind::InvertedElement:
+      return "inverted_element";
+    case FailureKind::NonFiniteNorms:
+      return "non_finite_norms";
+    case FailureKind::MaterialError:
+      return "material_error";
+    case FailureKind::Diverging:
+      return "diverging";
+    case FailureKind::MaxIterations:
+      return "max_iterations";
+  }
+  return "";
+}
+
 bool stalled_window(std::span<const double> force_ratios, StallTest test) {
   if (force_ratios.empty()) return false;
   const double bar = 0.9 * force_ratios.front();
@@ -316,6 +336,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         lu.compute(Kff);
         if (lu.info() != Eigen::Success) {
           rep.failure = "the tangent matrix is singular (" + lu.lastErrorMessage() + ")";
+          rep.failure_kind = FailureKind::SingularTangent;
           rep.usable = false;  // a CTO batch ran after the last residual evaluation
           keep_best();
           return rep;
@@ -356,6 +377,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       } else if (p >= 0) {
         rep.failure = "det F <= 0 at Gauss point " + std::to_string(p % 4 + 1) + " of element " +
                       std::to_string(p / 4 + 1) + " (iteration " + std::to_string(k) + ")";
+        rep.failure_kind = FailureKind::InvertedElement;
         keep_best();
         return rep;
       }
@@ -391,6 +413,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
       }
       if (!finite) {
         rep.failure = "non-finite norms at iteration " + std::to_string(k);
+        rep.failure_kind = FailureKind::NonFiniteNorms;
         keep_best();
         return rep;
       }
@@ -428,7 +451,7 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
         msg << "diverging at iteration " << k << " (FNORM/RNORM = " << it.force_ratio << ", best "
             << best_ratio << " at iteration " << best_iteration << ")";
         rep.failure = msg.str();
-        rep.diverged = true;
+        rep.failure_kind = FailureKind::Diverging;
         keep_best();
         return rep;
       }
@@ -436,11 +459,12 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   } catch (const SimulationError& e) {
     rep.usable = false;
     rep.failure = e.what();
+    rep.failure_kind = FailureKind::MaterialError;
     keep_best();
     return rep;
   }
   keep_best();
-  rep.exhausted = true;
+  rep.failure_kind = FailureKind::MaxIterations;
   std::ostringstream msg;
   msg << "no convergence in " << ns.max_iterations
       << " iterations (FNORM/RNORM = " << rep.force_ratio << " vs tol " << ns.tol_force

@@ -61,7 +61,7 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     // Exhausted its iterations close to the tolerances: a noise floor, which
     // a cut would not lower (NewtonSettings::accept_within).
     const bool near_floor = ns.accept_unconverged && ns.accept_within > 0 && rep.usable &&
-                            !rep.diverged && rep.exhausted &&
+                            rep.failure_kind == FailureKind::MaxIterations &&
                             rep.force_ratio <= ns.accept_within * ns.tol_force &&
                             rep.disp_ratio <= ns.accept_within * ns.tol_disp;
     if (!rep.converged && size > 1 && !near_floor) {

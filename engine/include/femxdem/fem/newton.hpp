@@ -171,6 +171,20 @@ struct IterationNorms {
   bool returned = false;
 };
 
+// Why an attempt did not converge; StepReport::failure says it in words. The
+// Newton log's `reason` column (failure_kind_name) tells a cut by divergence
+// from one whose iterations ran out, or one a VE or the mesh ended.
+enum class FailureKind {
+  None,             // converged
+  SingularTangent,  // the linear solve failed
+  InvertedElement,  // a correction made det F <= 0 at a Gauss point
+  NonFiniteNorms,
+  MaterialError,  // the material threw (a VE that cannot be evaluated)
+  Diverging,      // NewtonSettings::divergence_factor
+  MaxIterations,  // used all max_iterations
+};
+const char* failure_kind_name(FailureKind k);
+
 struct StepReport {
   bool converged = false;
   int iterations = 0;                                             // linear solves
@@ -179,10 +193,9 @@ struct StepReport {
   double disp_ratio = std::numeric_limits<double>::quiet_NaN();
   double disp_error = std::numeric_limits<double>::quiet_NaN();  // IterationNorms::disp_error
   std::vector<IterationNorms> history;
-  std::string failure;     // why it did not converge (empty if it did)
-  bool diverged = false;   // stopped early by divergence_factor
-  bool exhausted = false;  // used all max_iterations (no other failure)
-  bool usable = false;     // the last iterate is finite and evaluated
+  std::string failure;  // why it did not converge (empty if it did)
+  FailureKind failure_kind = FailureKind::None;
+  bool usable = false;  // the last iterate is finite and evaluated
 };
 
 // The last iterate of a converged attempt; of an unconverged one, the iterate
