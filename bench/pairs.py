@@ -17,14 +17,16 @@ reach; the band at the end (band_at_end.elements) in common as |A∩B| / |A∪B|
 and the difference of the main segments' angles, for pairs that both reach
 5.5 %. Then the mean curves every 0.2 % over the packings both reach there
 (a run that stopped counts up to its last step). --subsets: how the largest
-gap of the mean curves falls with the number of packings averaged (every
-subset of each size, of the packings whose runs both reach 6 %). Nothing is
+gap of the mean curves falls with the number of packings averaged (over the
+subsets of each size of the packings whose runs both reach 6 %: all of them
+up to --max-subsets, 5000, else that many drawn with a fixed seed). Nothing is
 typed in: every number comes from the report.
 """
 import argparse
 import itertools
 import json
 import math
+import random
 
 from fidelity import interp, stats  # the fidelity table's curve interpolation and sample statistics
 
@@ -76,26 +78,55 @@ def largest_mean_gap(by, ga, gb, seeds):
     return worst
 
 
-def subset_table(by, ga, gb, seeds):
+def subset_sizes(count):
+    """The subset sizes tabulated: every one up to 12 packings, then a spread."""
+    if count <= 12:
+        return list(range(1, count + 1))
+    return sorted({n for n in (1, 2, 3, 5, 8, 10, 15, 20, 25, 30, 35, 40, 50, 60, 80, 100) if n < count} | {count})
+
+
+def subset_table(by, ga, gb, seeds, max_subsets):
     """How the mean-curve gap falls with the number of packings averaged:
-    for each n, the largest gap of the mean curves over every n-subset of the
-    packings whose two runs both reach 6 % (all of them, so that nothing
-    depends on a draw), as median and range. A gap that is packing noise
-    falls as 1/sqrt(n); the last column is that law from the single packings'
-    median."""
+    for each n, the largest gap of the mean curves over the n-subsets of the
+    packings whose two runs both reach 6 %, as median and range: every subset
+    where there are at most max_subsets of them (nothing depends on a draw),
+    else max_subsets distinct ones drawn uniformly with a fixed seed (the same
+    table on every call). A gap that is packing noise falls as 1/sqrt(n); the
+    last column is that law from the single packings' median."""
     full = [s for s in seeds if all((g, s) in by and by[(g, s)]["curve"]["eps11"][-1] >= 0.0595 for g in (ga, gb))]
     if len(full) < 2:
         return
+    # Every run here reaches 6 %: each packing's A and B at every strain of the grid, once.
+    grid = [e for e, _ in pairs_by_strain(by, ga, gb, full)]
+    q = {(g, s): [interp(by[(g, s)]["curve"]["eps11"], by[(g, s)]["curve"]["q_over_sigma3"], e) for e in grid]
+         for g in (ga, gb) for s in full}
+
+    def gap(subset):
+        worst = 0.0
+        for k in range(len(grid)):
+            ma = sum(q[(ga, s)][k] for s in subset) / len(subset)
+            mb = sum(q[(gb, s)][k] for s in subset) / len(subset)
+            worst = max(worst, abs(ma - mb) / (0.5 * (ma + mb)))
+        return worst
+
     print("\n| packings averaged (n) | subsets | largest mean-curve gap: median | min – max | "
           "median of n = 1 / √n |")
     print("|---|---|---|---|---|")
     first = None
-    for n in range(1, len(full) + 1):
-        gaps = sorted(largest_mean_gap(by, ga, gb, c) for c in itertools.combinations(full, n))
+    for n in subset_sizes(len(full)):
+        total = math.comb(len(full), n)
+        if total <= max_subsets:
+            subsets, label = itertools.combinations(full, n), str(total)
+        else:
+            draw, picked = random.Random(1000 + n), set()
+            while len(picked) < max_subsets:
+                picked.add(tuple(sorted(draw.sample(full, n))))
+            subsets, label = sorted(picked), f"{max_subsets} drawn of {total:.3g}"
+        gaps = sorted(gap(c) for c in subsets)
         m = len(gaps)
         med = gaps[m // 2] if m % 2 else 0.5 * (gaps[m // 2 - 1] + gaps[m // 2])
         first = med if first is None else first
-        print(f"| {n} | {m} | {100 * med:.1f} % | {100 * gaps[0]:.1f} – {100 * gaps[-1]:.1f} % | "
+        print(f"| {n} | {label} | {100 * med:.1f} % | {100 * gaps[0]:.1f} – {100 * gaps[-1]:.1f} % | "
               f"{100 * first / math.sqrt(n):.1f} % |")
     print(f"over packings {', '.join(map(str, full))} (both runs to 6 %)")
 
@@ -106,7 +137,9 @@ def main():
     ap.add_argument("--a", help="group of strategy A")
     ap.add_argument("--b", help="group of strategy B")
     ap.add_argument("--subsets", action="store_true",
-                    help="also the mean-curve gap over every subset of n packings, for each n")
+                    help="also the mean-curve gap over the subsets of n packings, for each n")
+    ap.add_argument("--max-subsets", type=int, default=5000,
+                    help="subsets of one size beyond which that many are drawn (fixed seed) instead of all")
     args = ap.parse_args()
     runs = json.load(open(args.observables))["runs"]
     groups = []
@@ -161,7 +194,9 @@ def main():
     if stopped:
         print("stopped before 6 % (a step that cannot converge): " + ", ".join(stopped))
     if args.subsets:
-        subset_table(by, ga, gb, seeds)
+        if args.max_subsets < 1:
+            raise SystemExit(f"pairs.py: --max-subsets = {args.max_subsets}: must be at least 1")
+        subset_table(by, ga, gb, seeds, args.max_subsets)
 
 
 if __name__ == "__main__":

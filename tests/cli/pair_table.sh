@@ -55,5 +55,16 @@ python3 "$src/bench/pairs.py" "$work/sub.json" --subsets >"$work/sub.md" || die 
 grep -q "^| 1 | 3 | 10.5 % | 9.5 – 18.2 % | 10.5 % |" "$work/sub.md" && ok "subsets of one packing" || { cat "$work/sub.md"; fail "n = 1"; }
 grep -q "^| 2 | 3 | 4.9 % | 0.0 – 14.0 % | 7.4 % |" "$work/sub.md" && ok "subsets of two packings" || { grep "^| 2 |" "$work/sub.md"; fail "n = 2"; }
 grep -q "^| 3 | 1 | 6.5 % | 6.5 – 6.5 % | 6.1 % |" "$work/sub.md" && ok "all three packings" || { grep "^| 3 |" "$work/sub.md"; fail "n = 3"; }
+# More subsets of a size than --max-subsets: that many distinct ones are drawn, with a fixed seed
+# (the same table twice); their gaps are among the full enumeration's (n = 1: 9.5, 10.5, 18.2 %).
+python3 "$src/bench/pairs.py" "$work/sub.json" --subsets --max-subsets 2 >"$work/draw1.md" || die "--max-subsets 2"
+python3 "$src/bench/pairs.py" "$work/sub.json" --subsets --max-subsets 2 >"$work/draw2.md" || die "--max-subsets 2 (again)"
+cmp -s "$work/draw1.md" "$work/draw2.md" && ok "drawn subsets: the same table on every call" || fail "drawn subsets differ between calls"
+# Any two of the three: median and range of that pair.
+grep -Eq "^\| 1 \| 2 drawn of 3 \| (10\.0 % \| 9\.5 – 10\.5|13\.9 % \| 9\.5 – 18\.2|14\.[34] % \| 10\.5 – 18\.2) % \|" "$work/draw1.md" &&
+  ok "two of three single packings drawn" || { cat "$work/draw1.md"; fail "n = 1 drawn"; }
+grep -q "^| 3 | 1 | 6.5 % |" "$work/draw1.md" && ok "a size with fewer subsets than the limit: all" || fail "n = 3 with --max-subsets 2"
+if python3 "$src/bench/pairs.py" "$work/sub.json" --subsets --max-subsets 0 >"$work/bad2.md" 2>&1; then fail "--max-subsets 0 accepted"
+else grep -q "\-\-max-subsets = 0" "$work/bad2.md" && ok "--max-subsets 0 refused" || fail "--max-subsets 0 message"; fi
 grep -q "subsets" "$work/table.md" && fail "subset table without --subsets" || ok "subset table only on request"
 summary
