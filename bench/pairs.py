@@ -68,16 +68,6 @@ def pairs_by_strain(by, ga, gb, seeds):
     return out
 
 
-def largest_mean_gap(by, ga, gb, seeds):
-    """The largest |mean A - mean B| / their mean over the strains, means over `seeds`."""
-    worst = 0.0
-    for _, pairs in pairs_by_strain(by, ga, gb, seeds):
-        ma = sum(p[0] for p in pairs) / len(pairs)
-        mb = sum(p[1] for p in pairs) / len(pairs)
-        worst = max(worst, abs(ma - mb) / (0.5 * (ma + mb)))
-    return worst
-
-
 def subset_sizes(count):
     """The subset sizes tabulated: every one up to 12 packings, then a spread."""
     if count <= 12:

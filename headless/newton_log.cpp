@@ -14,11 +14,16 @@ namespace {
 // reason: fem::failure_kind_name of an attempt that did not converge, on its last row.
 constexpr const char* kHeader =
     "step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome,reason";
+
+// A file with something in it (a header at least), which an append continues.
+bool has_rows(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
+}
 }  // namespace
 
 void NewtonLog::check_append(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0) return;
+  if (!has_rows(path)) return;
   // Rows of another layout after these would make the file unreadable.
   std::ifstream in(path);
   std::string first;
@@ -31,9 +36,7 @@ void NewtonLog::check_append(const std::string& path) {
 
 NewtonLog::NewtonLog(const std::string& path, bool append) {
   if (path.empty()) return;
-  std::error_code ec;
-  const bool header =
-      !append || !std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0;
+  const bool header = !append || !has_rows(path);
   if (!header) check_append(path);
   file_.reset(std::fopen(path.c_str(), append ? "a" : "w"));
   if (!file_)
