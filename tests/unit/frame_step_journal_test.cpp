@@ -11,8 +11,10 @@
 
 #include "femxdem/error.hpp"
 #include "femxdem/frame/step_journal.hpp"
+#include "femxdem/io/record_journal.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_run.hpp"
+#include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
 
 using namespace femxdem;
@@ -74,6 +76,7 @@ void check_same_step(const StepRecord& a, const StepRecord& b) {
   REQUIRE(a.solver.attempts.size() == b.solver.attempts.size());
   for (std::size_t k = 0; k < a.solver.attempts.size(); ++k) {
     CHECK(a.solver.attempts[k].outcome == b.solver.attempts[k].outcome);
+    CHECK(a.solver.attempts[k].reason == b.solver.attempts[k].reason);
     CHECK(a.solver.attempts[k].force_ratio == b.solver.attempts[k].force_ratio);
     CHECK(a.solver.attempts[k].op == b.solver.attempts[k].op);
   }
@@ -171,4 +174,101 @@ TEST_CASE("step journal: a resumed run's journal is the uninterrupted run's", "[
   check_same_run(read_step_journal(dir), ref);
   // Unseeded, the broken fractions after the resume would count from step 1.
   CHECK_THROWS_AS(StepJournalWriter(dir, 1).resume(dir, 1, 1), InputError);  // another scene
+}
+
+TEST_CASE("step journal: each attempt that did not converge keeps why it ended", "[frame][slow]") {
+  // One iteration allowed against a tolerance it cannot meet: every nominal
+  // step is cut once, its two half steps accepted and flagged (the Newton
+  // log's forced-cut run, tests/cli/newton_log.sh).
+  LoadedScene scene = load_scene("femxdem-tiny");
+  for (const char* kv : {"macro.newton.max_iterations=1", "macro.newton.tol_force=1e-12",
+                         "macro.newton.tol_disp=1e-12", "macro.newton.max_cuts=1",
+                         "macro.newton.accept_unconverged=true", "macro.newton.accept_limit=0"})
+    apply_override(scene.json, kv);
+  const std::string dir = scratch("reasons");
+  MacroRun m(scene);
+  Recorded r(dir, m);
+  r.record(m, true);
+  while (!m.finished()) {
+    m.advance();
+    r.record(m, false);
+  }
+  const RunSnapshot back = read_step_journal(dir, m.fingerprint());
+  check_same_run(back, r.snap);
+  REQUIRE(back.history.size() == 4);
+  for (std::size_t k = 1; k < back.history.size(); ++k) {
+    INFO("step " << k);
+    const std::vector<SolverAttempt>& a = back.history[k]->solver.attempts;
+    REQUIRE(a.size() == 3);
+    CHECK(a[0].fraction == 1);
+    CHECK(a[0].outcome == "cut");
+    CHECK(a[0].reason == "max_iterations");
+    for (std::size_t i = 1; i < 3; ++i) {
+      CHECK(a[i].fraction == 0.5);
+      CHECK(a[i].outcome == "flagged");
+      CHECK(a[i].reason == "max_iterations");
+    }
+    // What the explorer's solver panel says of the step.
+    const std::string said = run_solver_summary(snapshot_at_step(back, static_cast<int>(k)));
+    CHECK_THAT(said, Catch::Contains("3 attempt(s): cut (max_iterations) -> 1/2 flagged "
+                                     "(max_iterations) -> 1/2 flagged (max_iterations)"));
+  }
+}
+
+TEST_CASE(
+    "step journal: a journal of layout 1 opens, and a run resumed into it goes on in layout 1",
+    "[frame][slow]") {
+  // A session-16 femxdem's journal of femxdem-tiny (tests/data/steps_layout1):
+  // no reasons, which read as empty.
+  const std::string old_dir = std::string(FEMXDEM_TEST_DATA) + "/steps_layout1";
+  const RunSnapshot old = read_step_journal(old_dir);
+  CHECK(old.scene == "femxdem-tiny");
+  REQUIRE(old.history.size() == 4);
+  CHECK(old.finished);
+  for (const auto& rec : old.history)
+    for (const SolverAttempt& a : rec->solver.attempts) {
+      CHECK(a.outcome == "converged");
+      CHECK(a.reason.empty());
+      CHECK_FALSE(a.force_ratio.empty());
+    }
+  CHECK(run_solver_summary(old).find("converged") != std::string::npos);
+
+  // Resumed after step 1 into a copy of it: the records kept are layout 1,
+  // so the records added must be too, or the journal would not read back.
+  const std::string dir = scratch("layout1");
+  std::filesystem::copy_file(old_dir + "/steps.bin", dir + "/steps.bin");
+  const std::uint64_t old_fingerprint = read_journal(dir + "/steps.bin", kStepsKind).fingerprint;
+  const LoadedScene scene = load_scene("femxdem-tiny");
+  const std::string ckpt = scratch("layout1-ckpt") + "/checkpoint.bin";
+  {
+    MacroRun m(scene);
+    m.advance();
+    m.write_checkpoint(ckpt);
+  }
+  MacroRun probe(scene);
+  const CheckpointFile file = read_checkpoint(ckpt, probe.fingerprint(), probe.name());
+  MacroRunStart start;
+  start.checkpoint = &file;
+  MacroRun m(scene, start);
+  Recorded r(dir, m);
+  r.rec.seed_step_zero(r.writer.resume(dir, old_fingerprint, 1));
+  r.record(m, true);
+  while (!m.finished()) {
+    m.advance();
+    r.record(m, false);
+  }
+  const RunSnapshot back = read_step_journal(dir);
+  REQUIRE(back.history.size() == 4);
+  CHECK(back.finished);
+  for (std::size_t k = 0; k < back.history.size(); ++k) {
+    INFO("step " << k);
+    CHECK(back.history[k]->step == old.history[k]->step);
+    CHECK(back.history[k]->eps11 == old.history[k]->eps11);
+    CHECK(back.history[k]->fields.size() == old.history[k]->fields.size());
+    for (const SolverAttempt& a : back.history[k]->solver.attempts) CHECK(a.reason.empty());
+  }
+  // The response curve's rows, one per sub-step, at the strains of the old run.
+  REQUIRE(back.global.series.size() == old.global.series.size());
+  REQUIRE_FALSE(old.global.series.empty());
+  CHECK(back.global.series.front().x == old.global.series.front().x);
 }

@@ -248,6 +248,7 @@ void RunRecorder::attach(fem::BiaxialRun& run) {
     SolverAttempt a;
     a.fraction = fraction;
     a.outcome = fem::attempt_outcome_name(o, rep.converged);
+    if (!rep.converged) a.reason = fem::failure_kind_name(rep.failure_kind);
     for (const fem::IterationNorms& it : rep.history) {
       a.force_ratio.push_back(it.force_ratio);
       a.disp_ratio.push_back(it.disp_ratio);
@@ -539,7 +540,21 @@ std::string run_solver_summary(const RunSnapshot& s) {
                 v.wall_s);
   std::string out = buf;
   if (v.ve_calls >= 0) out += ", " + std::to_string(v.ve_calls) + " VE calls";
-  if (!v.attempts.empty()) out += ", " + std::to_string(v.attempts.size()) + " attempt(s)";
+  if (v.attempts.empty()) return out;
+  out += ", " + std::to_string(v.attempts.size()) + " attempt(s)";
+  // What each attempt did and why it ended, when one did not simply converge:
+  // where a step was cut and whether it diverged or ran out of iterations.
+  const bool plain = v.attempts.size() == 1 && v.attempts.front().outcome == "converged";
+  if (plain) return out;
+  out += ":";
+  for (std::size_t k = 0; k < v.attempts.size(); ++k) {
+    const SolverAttempt& a = v.attempts[k];
+    out += k == 0 ? " " : " -> ";
+    if (a.fraction < 1 && a.fraction > 0)
+      out += "1/" + std::to_string(std::lround(1 / a.fraction)) + " ";
+    out += a.outcome;
+    if (!a.reason.empty()) out += " (" + a.reason + ")";
+  }
   return out;
 }
 

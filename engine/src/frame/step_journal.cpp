@@ -10,7 +10,12 @@ namespace femxdem::frame {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::uint32_t kLayout = 1;
+// Layout 2 (session 17) adds each attempt's reason; layout 1 journals (the
+// committed docs/runs/cgm2 one among them) still open, their reasons empty,
+// and a run resumed from one goes on writing layout 1, so that its records
+// all read alike.
+constexpr std::uint32_t kLayout = 2;
+constexpr std::uint32_t kOldestLayout = 1;
 
 std::string path_in(const std::string& dir) {
   return (fs::path(dir) / kStepsFile).string();
@@ -63,13 +68,18 @@ std::string header_record(const RunSnapshot& s, const RunRecorder::StepZero& z) 
 struct Header {
   RunRecorder::StepZero zero;
   bool has_ves = false;
+  std::uint32_t layout = kLayout;
 };
 
 // Reads record 0 into s (what a snapshot holds of it) and returns the rest.
 Header read_header(const std::string& bytes, const std::string& path, RunSnapshot& s) {
   CheckpointReader r(bytes.data(), bytes.size(), path);
   r.section("STPH");
-  if (r.u32() != kLayout) r.fail("another layout of steps.bin");
+  const std::uint32_t layout = r.u32();
+  if (layout < kOldestLayout || layout > kLayout)
+    r.fail("layout " + std::to_string(layout) + " of steps.bin (this femxdem reads layouts " +
+           std::to_string(kOldestLayout) + " to " + std::to_string(kLayout) +
+           "): written by another femxdem version");
   s.scene = r.str();
   s.elements.resize(r.u64());
   for (auto& e : s.elements)
@@ -80,6 +90,7 @@ Header read_header(const std::string& bytes, const std::string& path, RunSnapsho
   s.tol_disp = r.f64();
   s.steps_total = r.i64();
   Header h;
+  h.layout = layout;
   h.has_ves = r.boolean();
   h.zero.bonds = read_doubles(r);
   r.pod_vector(h.zero.ve_step);
@@ -96,7 +107,7 @@ Header read_header(const std::string& bytes, const std::string& path, RunSnapsho
 
 // The step's record: its StepRecord and the history rows since `rows`.
 std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord>& history,
-                        std::size_t rows) {
+                        std::size_t rows, std::uint32_t layout) {
   const StepRecord& r = *s.history.back();
   CheckpointWriter w;
   w.section("STEP");
@@ -128,6 +139,7 @@ std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord
     write_doubles(w, a.force_ratio);
     write_doubles(w, a.disp_ratio);
     write_strings(w, a.op);
+    if (layout >= 2) w.str(a.reason);
   }
   // The history rows this step added (sub-steps included), as BiaxialRun keeps them.
   const std::size_t end = std::min(r.history_rows, history.size());
@@ -144,7 +156,7 @@ std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord
 }  // namespace
 
 StepJournalWriter::StepJournalWriter(std::string dir, std::uint64_t fingerprint)
-    : dir_(std::move(dir)), fingerprint_(fingerprint) {}
+    : dir_(std::move(dir)), fingerprint_(fingerprint), layout_(kLayout) {}
 
 StepJournalWriter::~StepJournalWriter() = default;
 
@@ -169,7 +181,9 @@ RunRecorder::StepZero StepJournalWriter::resume(const std::string& from_dir,
   j.records.resize(keep);
   kept_ = std::move(j.records);
   RunSnapshot unused;
-  return read_header(kept_[0], path, unused).zero;
+  const Header h = read_header(kept_[0], path, unused);
+  layout_ = h.layout;
+  return h.zero;
 }
 
 void StepJournalWriter::start(const RunSnapshot& s, const RunRecorder& recorder,
@@ -178,7 +192,7 @@ void StepJournalWriter::start(const RunSnapshot& s, const RunRecorder& recorder,
   journal_ = std::make_unique<JournalWriter>(path_in(dir_), kStepsKind, fingerprint_);
   if (!resumed_) {
     journal_->append(header_record(s, recorder.step_zero()));
-    journal_->append(step_record(s, history, 0));
+    journal_->append(step_record(s, history, 0, layout_));
   } else {
     for (const std::string& rec : kept_) journal_->append(rec);
     kept_.clear();
@@ -188,7 +202,7 @@ void StepJournalWriter::start(const RunSnapshot& s, const RunRecorder& recorder,
 
 void StepJournalWriter::append(const RunSnapshot& s, const std::vector<fem::MacroRecord>& history) {
   if (!journal_) return;
-  journal_->append(step_record(s, history, rows_));
+  journal_->append(step_record(s, history, rows_, layout_));
   rows_ = s.history.back()->history_rows;
 }
 
@@ -239,6 +253,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
       a.force_ratio = read_doubles(r);
       a.disp_ratio = read_doubles(r);
       a.op = read_strings(r);
+      if (h.layout >= 2) a.reason = r.str();
     }
     const std::uint64_t n = r.u64();
     for (std::uint64_t i = 0; i < n; ++i) {
@@ -250,6 +265,8 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
       rows.push_back(m);
     }
     if (rec->fields.size() != s.field_keys.size()) r.fail("a step with another field list");
+    // Bytes left over: a record of another layout than the header's.
+    if (!r.at_end()) r.fail("a step record longer than its layout's");
     s.history.push_back(std::move(rec));
   }
   show_step_record(s, *s.history.back());

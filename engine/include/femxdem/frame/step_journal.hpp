@@ -12,7 +12,8 @@
 //              rose at step 0 (RunRecorder::StepZero)
 //   record k   committed nominal step k: its frame::StepRecord (every Gauss
 //              point's scalars, node and point positions, the fields, the
-//              solver's attempts) and the history rows (ε11, q/σ3, εv,
+//              solver's attempts, from layout 2 on with why each that did
+//              not converge ended) and the history rows (ε11, q/σ3, εv,
 //              converged) the step added, sub-steps included
 //
 // About 40 KB a step for cgm2 (200 points): 5 MB for a paper run. The VEs
@@ -64,6 +65,7 @@ class StepJournalWriter {
   std::unique_ptr<JournalWriter> journal_;
   std::vector<std::string> kept_;  // resume(): the records kept
   bool resumed_ = false, off_ = false;
+  std::uint32_t layout_;  // of the records written: the newest, or a resumed journal's
   std::size_t rows_ = 0;  // history rows written so far
   std::string note_;
 };
