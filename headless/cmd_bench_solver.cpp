@@ -9,6 +9,8 @@
 //     difference |qA − qB| / max(|qA|, |qB|) (steps after the first);
 //   - the steps each accepted without converging (must be none for the
 //     comparison to mean anything).
+// A strategy that stops (a step that cannot converge) leaves no comparison;
+// the other one still runs. The exit status is the first stopped one's.
 // Both runs are written in full under OUT/a and OUT/b (femxdem report works
 // on them); the table goes to stdout and OUT/solver.md.
 #include <CLI/CLI.hpp>
@@ -66,6 +68,11 @@ std::string elements_list(const std::vector<int>& e) {
 int bench_solver_command(const BenchSolverOptions& o) {
   std::filesystem::create_directories(o.out);
   Side sides[2] = {{"A", o.a_sets, {}, {}, 0, 0}, {"B", o.b_sets, {}, {}, 0, 0}};
+  // Both strategies run even when one stops: a strategy that cannot
+  // converge is a result, and the other one's run (the twin a study over
+  // packings needs) is still worth having.
+  int failed_rc = 0;
+  std::ostringstream failures;
   for (Side& s : sides) {
     RunOptions run;
     run.scene = o.scene;
@@ -75,24 +82,34 @@ int bench_solver_command(const BenchSolverOptions& o) {
     std::fprintf(stderr, "bench solver: strategy %s: femxdem run %s %s\n", s.label.c_str(),
                  o.scene.c_str(), joined(s.sets).c_str());
     const auto t0 = std::chrono::steady_clock::now();
-    const int rc = run_command(run);
+    int rc = 0;
+    try {
+      rc = run_command(run);
+    } catch (const SimulationError& e) {  // a step that cannot converge (run_command kept failed/)
+      std::fprintf(stderr, "femxdem: simulation failed: %s\n", e.what());
+      rc = 3;
+    }
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rc != 0) {
-      // A strategy that cannot converge is a result too: say so in solver.md.
-      std::ostringstream md;
-      md << "# bench solver: " << o.scene << "\n\nstrategy " << s.label << " (" << joined(s.sets)
-         << ") failed after " << s.seconds << " s (exit " << rc
-         << ", the message is on stderr): no comparison\n";
-      std::ofstream(std::filesystem::path(o.out) / "solver.md") << md.str();
-      std::fprintf(stderr, "bench solver: strategy %s failed (exit %d): no comparison\n",
-                   s.label.c_str(), rc);
-      return rc;
+      failures << "strategy " << s.label << " (" << joined(s.sets) << ") failed after " << s.seconds
+               << " s (exit " << rc << ", the message is on stderr; its converged steps are in "
+               << run.out << "/failed)\n";
+      std::fprintf(stderr, "bench solver: strategy %s failed (exit %d)\n", s.label.c_str(), rc);
+      if (failed_rc == 0) failed_rc = rc;
+      continue;
     }
     s.data = analysis::load_run(run.out);
     if (s.data.steps.empty()) throw InputError("bench solver: " + run.out + " has no Gauss output");
     s.band = analysis::band_at(s.data, s.data.steps.size() - 1);
     for (double c : s.data.converged)
       if (c == 0) ++s.flagged;
+  }
+  if (failed_rc != 0) {
+    std::ostringstream md;
+    md << "# bench solver: " << o.scene << "\n\n" << failures.str() << "\nno comparison\n";
+    std::ofstream(std::filesystem::path(o.out) / "solver.md") << md.str();
+    std::fprintf(stderr, "bench solver: no comparison\n");
+    return failed_rc;
   }
   const Side &a = sides[0], &b = sides[1];
   std::vector<int> both, either;

@@ -2,7 +2,8 @@
 # The solver benches and the no-silent-compromise rule on femxdem-tiny:
 #  - bench solver compares two strategies that both converge: the band of a
 #    run against itself is 100 % in common, 0° apart, 0 % in q; its table is
-#    written; two strategies' runs are complete run directories;
+#    written; two strategies' runs are complete run directories; when one
+#    strategy stops, the other still runs;
 #  - bench floor reports finite, non-negative noise on a small VE;
 #  - a step that cannot converge stops the run with exit 3 and a message
 #    naming the step, the norms and the knobs, and nothing flagged.
@@ -27,6 +28,20 @@ ok "bench solver writes solver.md and both runs"
 grep -qx 'flagged 0 0' "$work/two.log" || die "two strategies: flagged steps"
 awk '$1 == "max_q_difference" { exit !($2 >= 0 && $2 < 1) }' "$work/two.log" || die "q difference out of [0, 1)"
 ok "two strategies: both converge, q difference in [0, 1)"
+# A strategy that stops: the other one still runs (the twin a study over
+# packings needs), solver.md says which stopped, the exit is the stop's (3).
+set +e
+"$bin" bench solver --scene femxdem-tiny --out "$work/stop" --a macro.newton.max_iterations=1 \
+  --a macro.newton.max_cuts=0 >"$work/stop.log" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 3 ] || { cat "$work/stop.log"; die "bench solver with a stopping A: exit $rc, expected 3"; }
+[ -f "$work/stop/b/macro.csv" ] || { cat "$work/stop.log"; die "B not run after A stopped"; }
+[ -f "$work/stop/a/failed/FAILED" ] || die "A's stopped run has no failed/ folder"
+grep -q "strategy A (--set macro.newton.max_iterations=1 --set macro.newton.max_cuts=0) failed" "$work/stop/solver.md" &&
+  grep -q "no comparison" "$work/stop/solver.md" || { cat "$work/stop/solver.md"; die "solver.md of a stopped A"; }
+grep -q "strategy B" "$work/stop/solver.md" && die "solver.md says B failed"
+ok "a strategy that stops: the other one still runs, solver.md names the stopped one, exit 3"
 
 # bench floor on a small VE, one strain: three finite numbers per mode.
 "$bin" bench floor --scene cgm2-ve-small --eps 0.2 --samples 2 --eta 1e-2 >"$work/floor.txt" 2>/dev/null ||
