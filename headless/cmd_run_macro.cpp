@@ -185,7 +185,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       scene_copy.stream() << loaded.json.dump(2) << '\n';
       scene_copy.commit();
     }
-    NewtonLog newton_log(o.newton_log, checkpoint.has_value());
+    NewtonLog newton_log(o.newton_log, checkpoint.has_value(), run.fem.step);
     newton_log.attach(run);
     steps_rec.attach(run);  // after the log: it calls the log's observer too
     frame::RunSnapshot snap;

@@ -1,12 +1,15 @@
 #include "newton_log.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 
 namespace femxdem::cli {
 
@@ -19,6 +22,28 @@ constexpr const char* kHeader =
 bool has_rows(const std::string& path) {
   std::error_code ec;
   return std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
+}
+// A resume continues the log of the run it resumes: the rows of sub-steps
+// after `substeps` (the checkpoint's) were written by the run that went on
+// past the checkpoint before it was killed, and are computed again now, so
+// they go; the attempts go on being numbered from the last one kept.
+// Rewritten whole (AtomicFile): a kill meanwhile leaves the old log.
+int keep_rows_up_to(const std::string& path, int substeps) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the header (check_append has read it)
+  AtomicFile kept(path);
+  kept.stream() << line << '\n';
+  int attempt = 0;
+  while (std::getline(in, line)) {
+    // step,attempt,...: a row that does not parse (a torn last line) is dropped.
+    int step = 0, a = 0;
+    if (std::sscanf(line.c_str(), "%d,%d,", &step, &a) != 2 || step > substeps) continue;
+    kept.stream() << line << '\n';
+    attempt = std::max(attempt, a);
+  }
+  kept.commit();
+  return attempt;
 }
 }  // namespace
 
@@ -34,10 +59,13 @@ void NewtonLog::check_append(const std::string& path) {
                       "\"); name a new file to resume into");
 }
 
-NewtonLog::NewtonLog(const std::string& path, bool append) {
+NewtonLog::NewtonLog(const std::string& path, bool append, int substeps) {
   if (path.empty()) return;
   const bool header = !append || !has_rows(path);
-  if (!header) check_append(path);
+  if (!header) {
+    check_append(path);
+    attempt_ = keep_rows_up_to(path, substeps);
+  }
   file_.reset(std::fopen(path.c_str(), append ? "a" : "w"));
   if (!file_)
     throw OutputError("--newton-log " + path + ": cannot open (" + std::strerror(errno) + ")");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # --newton-log: every attempt's iterations, and the committed ones agree with
 # macro.csv (one committed attempt per sub-step row, same iteration count and
-# final FNORM/RNORM). A run forced to cut logs the cut attempts too.
+# final FNORM/RNORM). A run forced to cut logs the cut attempts too. A resume
+# continues the log as the uninterrupted run would have written it.
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
 check() {  # $1 = out dir, $2 = log
@@ -59,4 +60,16 @@ sed -i '1s/$/,reason/' "$work/c.csv"
   >"$work/c3.log" 2>&1 || { cat "$work/c3.log"; die "resume"; }
 check "$work/c" "$work/c.csv"
 ok "a log of another layout is refused before the resume; the same log resumes"
+# Killed after step 3 with the checkpoint at step 2: the log holds step 3's
+# rows, which the resume computes again. It drops them and numbers the
+# attempts on, so the log is the uninterrupted run's, row for row.
+"$bin" run femxdem-tiny --out "$work/d" --checkpoint-every 2 --stop-after-steps 3 --newton-log "$work/d.csv" \
+  >"$work/d.log" 2>&1 || true
+[ -f "$work/d/checkpoint.bin" ] || { cat "$work/d.log"; die "first part of the killed run: no checkpoint"; }
+grep -q '^3,' "$work/d.csv" || die "the killed run should have logged step 3 past its checkpoint"
+"$bin" run femxdem-tiny --out "$work/d" --resume "$work/d/checkpoint.bin" --newton-log "$work/d.csv" \
+  >"$work/d2.log" 2>&1 || { cat "$work/d2.log"; die "resume after the kill"; }
+check "$work/d" "$work/d.csv"
+cmp -s "$work/a.csv" "$work/d.csv" || { diff "$work/a.csv" "$work/d.csv" | head; die "the resumed log differs from the uninterrupted run's"; }
+ok "a run killed past its checkpoint: the resumed log is the uninterrupted run's, row for row"
 summary
