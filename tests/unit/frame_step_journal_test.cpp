@@ -48,6 +48,14 @@ struct Recorded {
     else
       writer.append(snap, m.run().history);
   }
+  // The step the run is at, then every later one to the end.
+  void record_to_end(MacroRun& m) {
+    record(m, true);
+    while (!m.finished()) {
+      m.advance();
+      record(m, false);
+    }
+  }
 };
 
 void check_same_step(const StepRecord& a, const StepRecord& b) {
@@ -112,11 +120,7 @@ TEST_CASE("step journal: a run folder reads back as the live run's snapshots", "
   const std::string dir = scratch("a");
   MacroRun m(load_scene("femxdem-tiny"));
   Recorded r(dir, m);
-  r.record(m, true);
-  while (!m.finished()) {
-    m.advance();
-    r.record(m, false);
-  }
+  r.record_to_end(m);
   const RunSnapshot back = read_step_journal(dir, m.fingerprint());
   check_same_run(back, r.snap);
   CHECK(back.finished);
@@ -139,11 +143,7 @@ TEST_CASE("step journal: a resumed run's journal is the uninterrupted run's", "[
   {
     MacroRun m(scene);
     Recorded r(ref_dir, m);
-    r.record(m, true);
-    while (!m.finished()) {
-      m.advance();
-      r.record(m, false);
-    }
+    r.record_to_end(m);
     ref = r.snap;
   }
   // A run checkpointed after step 1 and killed after writing step 2's record.
@@ -166,11 +166,7 @@ TEST_CASE("step journal: a resumed run's journal is the uninterrupted run's", "[
   REQUIRE(m.run().nominal_steps_done == 1);
   Recorded r(dir, m);
   r.rec.seed_step_zero(r.writer.resume(dir, m.fingerprint(), 1));
-  r.record(m, true);
-  while (!m.finished()) {
-    m.advance();
-    r.record(m, false);
-  }
+  r.record_to_end(m);
   check_same_run(read_step_journal(dir), ref);
   // Unseeded, the broken fractions after the resume would count from step 1.
   CHECK_THROWS_AS(StepJournalWriter(dir, 1).resume(dir, 1, 1), InputError);  // another scene
@@ -188,11 +184,7 @@ TEST_CASE("step journal: each attempt that did not converge keeps why it ended",
   const std::string dir = scratch("reasons");
   MacroRun m(scene);
   Recorded r(dir, m);
-  r.record(m, true);
-  while (!m.finished()) {
-    m.advance();
-    r.record(m, false);
-  }
+  r.record_to_end(m);
   const RunSnapshot back = read_step_journal(dir, m.fingerprint());
   check_same_run(back, r.snap);
   REQUIRE(back.history.size() == 4);
@@ -252,11 +244,7 @@ TEST_CASE(
   MacroRun m(scene, start);
   Recorded r(dir, m);
   r.rec.seed_step_zero(r.writer.resume(dir, old_fingerprint, 1));
-  r.record(m, true);
-  while (!m.finished()) {
-    m.advance();
-    r.record(m, false);
-  }
+  r.record_to_end(m);
   const RunSnapshot back = read_step_journal(dir);
   REQUIRE(back.history.size() == 4);
   CHECK(back.finished);
