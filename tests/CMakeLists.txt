@@ -57,7 +57,18 @@ if(FEMXDEM_WITH_MPI)
     if(TARGET femxdem_offscreen)
       set(frames 1)  # bit_identity.sh compares a frame too
     endif()
-    set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
-      "FEMXDEM_MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;FEMXDEM_TEST_FRAMES=${frames}")
+    set(mpi_env "FEMXDEM_MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;FEMXDEM_TEST_FRAMES=${frames}")
+    set(mpi_timeout 300)
+    if(FEMXDEM_SANITIZE)
+      set(mpi_timeout 900)  # a debug, sanitized femxdem is several times slower
+      # The debug-asan-mpi preset: OpenMPI's own unfreed allocations are not
+      # femxdem's leaks (tests/mpi/lsan.supp). The slow unwinder gives their
+      # stacks the MPI frames the suppressions match; the components stay
+      # loaded so that those frames have module names.
+      list(APPEND mpi_env "ASAN_OPTIONS=fast_unwind_on_malloc=0"
+        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mpi/lsan.supp"
+        "OMPI_MCA_mca_base_component_disable_dlclose=1")
+    endif()
+    set_tests_properties(mpi.${name} PROPERTIES TIMEOUT ${mpi_timeout} ENVIRONMENT "${mpi_env}")
   endforeach()
 endif()
