@@ -20,7 +20,7 @@ class NewtonLog {
   // the rows of later sub-steps, left by the run that was killed after the
   // checkpoint, are dropped, and attempts are numbered on from the last
   // kept, so that the log reads as the uninterrupted run's.
-  NewtonLog(const std::string& path, bool append, int substeps = 0);
+  NewtonLog(const std::string& path, bool append, int substeps);
   // Throws OutputError if path holds a log another layout of columns (an
   // older femxdem's) that a resumed run would append to: checked before the
   // run touches its folder.
