@@ -65,7 +65,7 @@ def project(name, N, W, B, S, t0, ranks=(16, 64, 256, 1024)):
 
 
 if __name__ == "__main__":
-    # cgm2, session 6: 2.1e8 DEM steps at 48 800 steps/s per core (bench dem), 828 Newton
+    # cgm2 (the run of c39b195, 2026-12-16): 2.1e8 DEM steps at 48 800 steps/s per core (bench dem), 828 Newton
     # iterations (+ CTO batches: ~1 000 batches), 120 steps. t0 measured (docs).
     # t0: rank 0 outside VE calls and messages, measured 0.525 s for cgm2's step 0 and 1.
     t0_cgm2 = float(sys.argv[1]) if len(sys.argv) > 1 else 0.5

@@ -19,7 +19,7 @@ is one of:
   stopped     (logs with a `reason` column only) cut or failed for another
               reason: a singular tangent, an inverted element, non-finite
               norms, a VE that threw (the reason is printed).
-Logs of femxdem since session 16 name why each attempt ended (the `reason`
+Logs of femxdem since a14c741 (2026-12-17) name why each attempt ended (the `reason`
 column: diverging, max_iterations, ...): that is used where present; older
 logs are judged by the norms as above.
 Then the totals over all logs.

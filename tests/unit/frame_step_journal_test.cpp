@@ -210,8 +210,9 @@ TEST_CASE("step journal: each attempt that did not converge keeps why it ended",
 TEST_CASE(
     "step journal: a journal of layout 1 opens, and a run resumed into it goes on in layout 1",
     "[frame][slow]") {
-  // A session-16 femxdem's journal of femxdem-tiny (tests/data/steps_layout1):
-  // no reasons, which read as empty.
+  // The layout-1 fixture (tests/data/steps_layout1), femxdem-tiny's journal as
+  // written by the binary of 492aa25 (2026-12-17): no reasons, which read as
+  // empty.
   const std::string old_dir = std::string(FEMXDEM_TEST_DATA) + "/steps_layout1";
   const RunSnapshot old = read_step_journal(old_dir);
   CHECK(old.scene == "femxdem-tiny");

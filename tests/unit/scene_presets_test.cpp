@@ -72,7 +72,7 @@ TEST_CASE("cgm2-teaching is cgm2 with the teaching preset", "[presets]") {
 TEST_CASE("the paper-fidelity scenes run the paper preset's solver and VE", "[presets]") {
   // cgm1, cgm2, cgm3 (and cgm2-fine) are the paper preset applied to each
   // case: what bench/paper-runs.sh runs must be what docs/solver.md measures
-  // for "paper" (session 13 found refresh_on_stall in the preset only).
+  // for "paper" (until 5c67e23 refresh_on_stall was in the preset only).
   const nlohmann::json& p = find_preset("paper").overrides;
   for (const char* name : {"cgm1", "cgm2", "cgm3", "cgm2-fine"}) {
     INFO(name);

@@ -10,7 +10,7 @@ namespace femxdem::frame {
 namespace {
 
 namespace fs = std::filesystem;
-// Layout 2 (session 17) adds each attempt's reason; layout 1 journals (the
+// Layout 2 (since 114122b) adds each attempt's reason; layout 1 journals (the
 // committed docs/runs/cgm2 one among them) still open, their reasons empty,
 // and a run resumed from one goes on writing layout 1, so that its records
 // all read alike.

@@ -54,7 +54,7 @@ struct SolverAttempt {
   std::string outcome;  // converged, flagged, cut, to_aeo, to_elastic, failed
   // Why an attempt that did not converge ended (fem::failure_kind_name:
   // diverging, max_iterations, ...), as the Newton log's reason column; empty
-  // when it converged, and in journals of layout 1 (before session 17).
+  // when it converged, and in journals of layout 1 (written before 114122b).
   std::string reason;
   std::vector<double> force_ratio, disp_ratio;  // FNORM/RNORM, UNORM/DNORM per iteration
   std::vector<std::string> op;                  // per iteration: cto, aeo, elastic, restart
