@@ -3,6 +3,16 @@
 file(GLOB_RECURSE FEMXDEM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(femxdem_engine STATIC ${FEMXDEM_ENGINE_SOURCES})
 target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The batched DEM kernels must compute the reference kernels' bits
+# (femxdem/dem/kernel.hpp): no fused multiply-add in their AVX clones, and no
+# errno from sqrt and no trapping division, which would keep them out of the
+# vector loop (none of these changes a value).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set_source_files_properties(
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/dem/forces_batched.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/dem/integrate_batched.cpp
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+endif()
 # Internal headers (engine/src/<module>/*.hpp) are private to the library:
 # its tests reach them through femxdem_engine_internal, as Box2D's tests do.
 target_include_directories(femxdem_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "femxdem/dem/kernel.hpp"
 #include "femxdem/dem/step.hpp"
 #include "femxdem/scene/ve_scene.hpp"
 #include "scene_input.hpp"
@@ -64,8 +65,10 @@ int bench_dem_command(const BenchDemOptions& o) {
   std::printf(
       "# bench dem: %d discs, %zu bonds, %d timed steps, one thread, pure shear at I = %g\n", discs,
       prepared.bonds.size(), o.steps, scene.driver.inertial_number);
-  std::printf("%-28s %14s %18s %18s\n", "contact law", "steps/s", "pair checks/s",
-              "contact updates/s");
+  std::printf("# batched kernel: %s clone on this processor; results bit-identical to scalar\n",
+              dem::batched_kernel_isa());
+  std::printf("%-28s %14s %14s %8s %18s %18s\n", "contact law", "scalar st/s", "batched st/s",
+              "ratio", "pair checks/s", "contact updates/s");
   struct Variant {
     const char* name;
     bool rolling, bonds;
@@ -74,18 +77,29 @@ int bench_dem_command(const BenchDemOptions& o) {
                               {"bonds, no rolling", false, true},
                               {"rolling, no bonds", true, false},
                               {"full (rolling + bonds)", true, true}};
-  BenchResult full;
+  const dem::ForceKernel saved = dem::force_kernel();
+  BenchResult full, full_scalar;
   for (const auto& v : variants) {
     dem::DemSettings dem = scene.dem;
     dem.rolling = v.rolling;
     dem.bonds = v.bonds;
     const dem::VeModel model = dem::make_ve_model(dem, prepared.discs);
+    // Side by side, from the same prepared state, in the same process.
+    dem::set_force_kernel(dem::ForceKernel::Scalar);
+    const BenchResult s = time_shearing(model, prepared, scene.driver, o.steps);
+    dem::set_force_kernel(dem::ForceKernel::Batched);
     const BenchResult r = time_shearing(model, prepared, scene.driver, o.steps);
-    std::printf("%-28s %14.0f %18.3g %18.3g\n", v.name, r.steps_per_second, r.pairs_per_second,
+    std::printf("%-28s %14.0f %14.0f %8.2f %18.3g %18.3g\n", v.name, s.steps_per_second,
+                r.steps_per_second, r.steps_per_second / s.steps_per_second, r.pairs_per_second,
                 r.contacts_per_second);
-    if (v.rolling && v.bonds) full = r;
+    if (v.rolling && v.bonds) {
+      full = r;
+      full_scalar = s;
+    }
   }
+  dem::set_force_kernel(saved);
   std::printf("contact_updates_per_second %.0f\n", full.contacts_per_second);
+  std::printf("scalar_dem_steps_per_second %.0f\n", full_scalar.steps_per_second);
   std::printf("dem_steps_per_second %.0f\n", full.steps_per_second);
   return 0;
 }

@@ -38,6 +38,7 @@ Command add_bench_macro_command(CLI::App& bench);     // cmd_bench_macro.cpp
 Command add_bench_floor_command(CLI::App& bench);     // cmd_bench_floor.cpp
 Command add_bench_solver_command(CLI::App& bench);    // cmd_bench_solver.cpp
 Command add_bench_tradeoff_command(CLI::App& bench);  // cmd_bench_tradeoff.cpp
+Command add_bench_relax_command(CLI::App& bench);     // cmd_bench_relax.cpp
 
 struct RunOptions {
   std::string scene;              // path or embedded name; empty = default scene

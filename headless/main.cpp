@@ -6,15 +6,31 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <new>
 #include <vector>
 
 #include "commands.hpp"
+#include "femxdem/dem/kernel.hpp"
 #include "femxdem/error.hpp"
 #include "parallel/ranks.hpp"
 
 int main(int argc, char** argv) {
   using namespace femxdem;
+  // FEMXDEM_DEM_KERNEL=scalar runs the reference DEM kernel (bit-identical
+  // results, slower; femxdem/dem/kernel.hpp). An environment variable, not an
+  // option, so that every MPI rank and every subcommand sees it alike.
+  if (const char* kernel = std::getenv("FEMXDEM_DEM_KERNEL"); kernel && *kernel) {
+    if (std::strcmp(kernel, "scalar") == 0)
+      dem::set_force_kernel(dem::ForceKernel::Scalar);
+    else if (std::strcmp(kernel, "batched") != 0) {
+      std::fprintf(stderr,
+                   "femxdem: error: FEMXDEM_DEM_KERNEL must be 'batched' or 'scalar', got '%s'\n",
+                   kernel);
+      return 2;
+    }
+  }
   // Under mpirun, every rank but 0 only computes VEs for rank 0's runs
   // (parallel/ranks.hpp); rank 0 goes on as the one-process program.
   cli::Ranks ranks(argc, argv);
@@ -28,9 +44,9 @@ int main(int argc, char** argv) {
                                      cli::add_prepare_command(app)};
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
-  for (auto add :
-       {cli::add_bench_dem_command, cli::add_bench_macro_command, cli::add_bench_floor_command,
-        cli::add_bench_solver_command, cli::add_bench_tradeoff_command})
+  for (auto add : {cli::add_bench_dem_command, cli::add_bench_macro_command,
+                   cli::add_bench_floor_command, cli::add_bench_solver_command,
+                   cli::add_bench_tradeoff_command, cli::add_bench_relax_command})
     commands.push_back(add(*bench));
   commands.push_back(cli::add_presets_command(app));
   commands.push_back(cli::add_scenes_command(app));

@@ -96,3 +96,25 @@ TEST_CASE("Gauss records: total strain, invariant and increments of a homogeneou
     CHECK(std::abs(r.ds11) < 1e-10);
   }
 }
+
+TEST_CASE("macro.csv field table matches docs/analysis.md", "[output][field_table]") {
+  // The documented column table is the one the field table makes, so a field
+  // added, renamed or re-documented in biaxial.hpp must be in the docs too.
+  const std::string doc = slurp(fs::path(FEMXDEM_TEST_DATA) / ".." / ".." / "docs" / "analysis.md");
+  const std::string begin = "<!-- macro-columns:begin -->\n", end = "<!-- macro-columns:end -->";
+  const auto a = doc.find(begin), b = doc.find(end);
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  CHECK(doc.substr(a + begin.size(), b - a - begin.size()) == macro_csv_columns_markdown());
+  // And the header names the same columns in the same order.
+  std::string names;
+  std::istringstream rows(macro_csv_columns_markdown());
+  std::string row;
+  std::getline(rows, row);
+  std::getline(rows, row);
+  while (std::getline(rows, row)) {
+    const auto l = row.find('`'), r = row.find('`', l + 1);
+    names += (names.empty() ? "" : ",") + row.substr(l + 1, r - l - 1);
+  }
+  CHECK(names + "\n" == macro_csv_header());
+}

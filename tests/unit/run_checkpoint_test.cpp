@@ -212,8 +212,8 @@ TEST_CASE("bad checkpoint files are refused with the file and the reason", "[che
   refused(good.substr(0, 10), "truncated", fp);
   refused(good + "x", "trailing bytes", fp);
   std::string version = good;
-  version[8] = 2;
-  refused(version, "format version 2", fp);
+  version[8] = static_cast<char>(kCheckpointVersion + 1);
+  refused(version, "format version " + std::to_string(kCheckpointVersion + 1), fp);
   refused("hello, world: not a checkpoint at all", "bad magic", fp);
   refused(good, "written for another scene ('elastic-biaxial'", fp ^ 1);
   CHECK_THROWS_WITH(read_checkpoint(dir + "/none.bin", fp, "x"), Catch::Contains("cannot open"));

@@ -427,6 +427,10 @@ DemMaterialStats DemMaterial::stats() const {
   return total_;
 }
 
+fem::Material::WorkCounters DemMaterial::work_counters() const {
+  return WorkCounters{total_.ve_calls, total_.dem_steps, total_.capped_calls, 0};
+}
+
 void DemMaterial::save(CheckpointWriter& w) const {
   fetch_all();  // a checkpoint holds every committed VE, wherever it lives
   w.section("DEMM");

@@ -1,11 +1,14 @@
 // Contact detection over the neighbour list and force accumulation: the hot
-// loop of the DEM. Specialised at compile time on what the scene models, so
-// switched-off rolling resistance and bonds cost nothing.
+// loop of the DEM, here in its one-pass reference form (the batched form,
+// forces_batched.cpp, gives the same bits faster). Specialised at compile
+// time on what the scene models, so switched-off rolling resistance and bonds
+// cost nothing.
 #include "dem/forces.hpp"
 
 #include <cmath>
 #include <sstream>
 
+#include "femxdem/dem/kernel.hpp"
 #include "femxdem/error.hpp"
 
 namespace femxdem::dem {
@@ -136,6 +139,13 @@ void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) 
 }  // namespace
 
 void compute_forces(const VeModel& model, VeState& state, bool with_increments) {
+  if (force_kernel() == ForceKernel::Batched && batched_law_covers(model.contact))
+    compute_forces_batched(model, state, with_increments);
+  else
+    compute_forces_scalar(model, state, with_increments);
+}
+
+void compute_forces_scalar(const VeModel& model, VeState& state, bool with_increments) {
   const bool rolling = model.contact.rolling, bonds = model.contact.bonds;
   if (rolling && bonds)
     accumulate_forces<true, true>(model, state, with_increments);

@@ -9,6 +9,15 @@ namespace femxdem::dem {
 // contact histories (with the increments since the last evaluation when
 // `with_increments`), breaks bonds whose criterion is reached, and fills the
 // disc resultants, state.stress and state.affine_stiffness.
+// Runs the kernel dem/kernel.hpp selects (the batched one where it covers the
+// law); both give bit-identical results.
 void compute_forces(const VeModel& model, VeState& state, bool with_increments);
+
+// The one-pass reference kernel (forces.cpp).
+void compute_forces_scalar(const VeModel& model, VeState& state, bool with_increments);
+
+// The three-pass batched kernel (forces_batched.cpp), for laws it covers.
+bool batched_law_covers(const ContactParams& contact);
+void compute_forces_batched(const VeModel& model, VeState& state, bool with_increments);
 
 }  // namespace femxdem::dem

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "dem/forces.hpp"
+#include "dem/integrate.hpp"
+#include "femxdem/dem/kernel.hpp"
 #include "femxdem/error.hpp"
 
 namespace femxdem::dem {
@@ -52,6 +54,58 @@ bool neighbor_list_expired(const VeModel& model, const VeState& st) {
 
 }  // namespace
 
+IntegrationPass integrate_scalar(const VeModel& model, VeState& st, const Mat2& h_new,
+                                 double spin) {
+  DiscArrays& d = st.discs;
+  const double dt = model.dt, damping = model.damping;
+  double* __restrict px = d.sx.data();
+  double* __restrict py = d.sy.data();
+  double* __restrict pvx = d.vx.data();
+  double* __restrict pvy = d.vy.data();
+  double* __restrict pw = d.omega.data();
+  double* __restrict pdth = d.dtheta.data();
+  double* __restrict pth = d.theta.data();
+  const double* __restrict pfx = d.fx.data();
+  const double* __restrict pfy = d.fy.data();
+  const double* __restrict ptq = d.torque.data();
+  const double* __restrict pim = d.inv_mass.data();
+  const double* __restrict pii = d.inv_inertia.data();
+  const Mat2 g = h_new.inverse();
+  const double g00 = g(0, 0), g01 = g(0, 1), g10 = g(1, 0), g11 = g(1, 1);
+  const double h00 = h_new(0, 0), h01 = h_new(0, 1), h10 = h_new(1, 0), h11 = h_new(1, 1);
+  const double* __restrict ref_sx = st.neighbor_ref.sx.data();
+  const double* __restrict ref_sy = st.neighbor_ref.sy.data();
+  double max_d2 = 0;
+  bool finite = true;
+  const std::size_t n = d.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    double vx = pvx[i], vy = pvy[i], w = pw[i];
+    const double fx = pfx[i] - damping * std::fabs(pfx[i]) * sign_of(vx);
+    const double fy = pfy[i] - damping * std::fabs(pfy[i]) * sign_of(vy);
+    const double t = ptq[i] - damping * std::fabs(ptq[i]) * sign_of(w);
+    vx += dt * fx * pim[i];
+    vy += dt * fy * pim[i];
+    w += dt * t * pii[i];
+    pvx[i] = vx;
+    pvy[i] = vy;
+    pw[i] = w;
+    // x_new = E·x + dt·v, hence s_new = s + dt·h_new⁻¹·v.
+    const double sx = px[i] + dt * (g00 * vx + g01 * vy);
+    const double sy = py[i] + dt * (g10 * vx + g11 * vy);
+    px[i] = sx;
+    py[i] = sy;
+    const double dsx = sx - ref_sx[i], dsy = sy - ref_sy[i];
+    const double ux = h00 * dsx + h01 * dsy, uy = h10 * dsx + h11 * dsy;
+    const double d2 = ux * ux + uy * uy;
+    max_d2 = d2 > max_d2 ? d2 : max_d2;
+    const double dth = dt * w + spin;
+    pdth[i] = dth;
+    pth[i] += dth;
+    finite &= std::isfinite(sx + sy + w);
+  }
+  return IntegrationPass{max_d2, finite};
+}
+
 void ve_evaluate_forces(const VeModel& model, VeState& state) {
   // Evaluated on a copy: the force pass also updates the increment bases
   // (branch vectors), limits and bonds, and observing a run must not change it.
@@ -81,54 +135,14 @@ void ve_step(const VeModel& model, VeState& st, VeWorkspace& ws, const CellMotio
   if (st.neighbor_ref.sx.size() != st.discs.size()) rebuild_neighbors(model, st, ws);
   compute_forces(model, st, true);
 
-  DiscArrays& d = st.discs;
-  const double dt = model.dt, damping = model.damping;
-  double* __restrict px = d.sx.data();
-  double* __restrict py = d.sy.data();
-  double* __restrict pvx = d.vx.data();
-  double* __restrict pvy = d.vy.data();
-  double* __restrict pw = d.omega.data();
-  double* __restrict pdth = d.dtheta.data();
-  double* __restrict pth = d.theta.data();
-  const double* __restrict pfx = d.fx.data();
-  const double* __restrict pfy = d.fy.data();
-  const double* __restrict ptq = d.torque.data();
-  const double* __restrict pim = d.inv_mass.data();
-  const double* __restrict pii = d.inv_inertia.data();
   const Mat2 h_new = motion.E * st.h;
-  const Mat2 g = h_new.inverse();
-  const double g00 = g(0, 0), g01 = g(0, 1), g10 = g(1, 0), g11 = g(1, 1);
-  const double h00 = h_new(0, 0), h01 = h_new(0, 1), h10 = h_new(1, 0), h11 = h_new(1, 1);
-  const double* __restrict ref_sx = st.neighbor_ref.sx.data();
-  const double* __restrict ref_sy = st.neighbor_ref.sy.data();
-  double max_d2 = 0;
-  bool finite = true;
+  const IntegrationPass pass = force_kernel() == ForceKernel::Batched
+                                   ? integrate_batched(model, st, h_new, motion.spin)
+                                   : integrate_scalar(model, st, h_new, motion.spin);
+  const DiscArrays& d = st.discs;
   const std::size_t n = d.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    double vx = pvx[i], vy = pvy[i], w = pw[i];
-    const double fx = pfx[i] - damping * std::fabs(pfx[i]) * sign_of(vx);
-    const double fy = pfy[i] - damping * std::fabs(pfy[i]) * sign_of(vy);
-    const double t = ptq[i] - damping * std::fabs(ptq[i]) * sign_of(w);
-    vx += dt * fx * pim[i];
-    vy += dt * fy * pim[i];
-    w += dt * t * pii[i];
-    pvx[i] = vx;
-    pvy[i] = vy;
-    pw[i] = w;
-    // x_new = E·x + dt·v, hence s_new = s + dt·h_new⁻¹·v.
-    const double sx = px[i] + dt * (g00 * vx + g01 * vy);
-    const double sy = py[i] + dt * (g10 * vx + g11 * vy);
-    px[i] = sx;
-    py[i] = sy;
-    const double dsx = sx - ref_sx[i], dsy = sy - ref_sy[i];
-    const double ux = h00 * dsx + h01 * dsy, uy = h10 * dsx + h11 * dsy;
-    const double d2 = ux * ux + uy * uy;
-    max_d2 = d2 > max_d2 ? d2 : max_d2;
-    const double dth = dt * w + motion.spin;
-    pdth[i] = dth;
-    pth[i] += dth;
-    finite &= std::isfinite(sx + sy + w);
-  }
+  const double max_d2 = pass.max_displacement2;
+  const bool finite = pass.finite;
   st.h = h_new;
   ++st.step;
   if (!finite) {

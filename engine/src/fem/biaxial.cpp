@@ -132,6 +132,18 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
     r.force_ratio = rep.force_ratio;
     r.disp_ratio = rep.disp_ratio;
     r.cuts = info.cuts;
+    // This row's work: the material's counters less what earlier rows took.
+    const Material::WorkCounters now = material.work_counters();
+    r.ve_calls = now.ve_calls;
+    r.dem_steps = now.dem_steps;
+    r.relax_capped = now.relax_capped;
+    r.ve_skipped = now.ve_skipped;
+    for (const MacroRecord& h : run.history) {
+      r.ve_calls -= h.ve_calls;
+      r.dem_steps -= h.dem_steps;
+      r.relax_capped -= h.relax_capped;
+      r.ve_skipped -= h.ve_skipped;
+    }
     std::vector<double> q_before(run.history.size());
     for (std::size_t k = 0; k < q_before.size(); ++k) q_before[k] = run.history[k].q_over_sigma3;
     const bool dropped = below_peak(q_before, r.q_over_sigma3, c.tangent.peak_drop);

@@ -15,15 +15,42 @@ double gauss_beta_deg(const GaussRecord& g) {
 }  // namespace
 
 std::string macro_csv_header() {
-  return "step,eps11,q_over_sigma3,eps_v,newton_iterations,operator,converged,load_step,wall_s,"
-         "force_ratio,disp_ratio,cuts,axial_force,width_top\n";
+  std::string h;
+#define FEMXDEM_MACRO_COLUMN(type, name, column, init, unit, doc) \
+  h += std::string(h.empty() ? "" : ",") + column;
+  FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_MACRO_COLUMN)
+#undef FEMXDEM_MACRO_COLUMN
+  return h + "\n";
 }
 
+std::string macro_csv_columns_markdown() {
+  std::string t = "| column | unit | meaning |\n|---|---|---|\n";
+#define FEMXDEM_MACRO_DOC(type, name, column, init, unit, doc) \
+  t += std::string("| `") + column + "` | " + unit + " | " + doc + " |\n";
+  FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_MACRO_DOC)
+#undef FEMXDEM_MACRO_DOC
+  return t;
+}
+
+namespace {
+template <class T>
+void put_csv(std::ostream& out, const T& v) {
+  out << v;
+}
+void put_csv(std::ostream& out, bool v) {
+  out << (v ? 1 : 0);
+}
+}  // namespace
+
 void write_macro_row(std::ostream& out, const MacroRecord& r) {
-  out << r.step << ',' << r.eps11 << ',' << r.q_over_sigma3 << ',' << r.eps_v << ','
-      << r.newton_iterations << ',' << r.op << ',' << (r.converged ? 1 : 0) << ',' << r.load_step
-      << ',' << r.wall_s << ',' << r.force_ratio << ',' << r.disp_ratio << ',' << r.cuts << ','
-      << r.axial_force << ',' << r.width_top << '\n';
+  bool first = true;
+#define FEMXDEM_MACRO_VALUE(type, name, column, init, unit, doc) \
+  if (!first) out << ',';                                        \
+  first = false;                                                 \
+  put_csv(out, r.name);
+  FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_MACRO_VALUE)
+#undef FEMXDEM_MACRO_VALUE
+  out << '\n';
 }
 
 std::string gauss_csv_header(const std::vector<std::string>& scalar_names) {

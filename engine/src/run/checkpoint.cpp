@@ -37,39 +37,49 @@ std::uint64_t scene_fingerprint(const nlohmann::json& scene) {
 
 namespace {
 
+// One overload per MacroRecord field type (fem/biaxial.hpp's field table).
+void put(CheckpointWriter& w, int v) {
+  w.i32(v);
+}
+void put(CheckpointWriter& w, std::int64_t v) {
+  w.i64(v);
+}
+void put(CheckpointWriter& w, double v) {
+  w.f64(v);
+}
+void put(CheckpointWriter& w, bool v) {
+  w.boolean(v);
+}
+void put(CheckpointWriter& w, const std::string& v) {
+  w.str(v);
+}
+void get(CheckpointReader& r, int& v) {
+  v = r.i32();
+}
+void get(CheckpointReader& r, std::int64_t& v) {
+  v = r.i64();
+}
+void get(CheckpointReader& r, double& v) {
+  v = r.f64();
+}
+void get(CheckpointReader& r, bool& v) {
+  v = r.boolean();
+}
+void get(CheckpointReader& r, std::string& v) {
+  v = r.str();
+}
+
 void save_record(CheckpointWriter& w, const fem::MacroRecord& m) {
-  w.i32(m.step);
-  w.f64(m.eps11);
-  w.f64(m.q_over_sigma3);
-  w.f64(m.eps_v);
-  w.i32(m.newton_iterations);
-  w.str(m.op);
-  w.boolean(m.converged);
-  w.f64(m.load_step);
-  w.f64(m.wall_s);
-  w.f64(m.force_ratio);
-  w.f64(m.disp_ratio);
-  w.i32(m.cuts);
-  w.f64(m.axial_force);
-  w.f64(m.width_top);
+#define FEMXDEM_SAVE_FIELD(type, name, column, init, unit, doc) put(w, m.name);
+  FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_SAVE_FIELD)
+#undef FEMXDEM_SAVE_FIELD
 }
 
 fem::MacroRecord load_record(CheckpointReader& r) {
   fem::MacroRecord m;
-  m.step = r.i32();
-  m.eps11 = r.f64();
-  m.q_over_sigma3 = r.f64();
-  m.eps_v = r.f64();
-  m.newton_iterations = r.i32();
-  m.op = r.str();
-  m.converged = r.boolean();
-  m.load_step = r.f64();
-  m.wall_s = r.f64();
-  m.force_ratio = r.f64();
-  m.disp_ratio = r.f64();
-  m.cuts = r.i32();
-  m.axial_force = r.f64();
-  m.width_top = r.f64();
+#define FEMXDEM_LOAD_FIELD(type, name, column, init, unit, doc) get(r, m.name);
+  FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_LOAD_FIELD)
+#undef FEMXDEM_LOAD_FIELD
   return m;
 }
 

@@ -16,6 +16,24 @@ namespace femxdem {
 
 namespace {
 
+// A MacroRecord field as a checkpoint may hold it: reals finite, work counts
+// non-negative; the rest is checked by name below.
+bool plausible(double v) {
+  return std::isfinite(v);
+}
+bool plausible(std::int64_t v) {
+  return v >= 0;
+}
+bool plausible(int) {
+  return true;
+}
+bool plausible(bool) {
+  return true;
+}
+bool plausible(const std::string&) {
+  return true;
+}
+
 template <class M>
 bool finite(const std::vector<M>& v) {
   for (const M& m : v)
@@ -152,10 +170,12 @@ void check_restored_run(const fem::BiaxialRun& run, const CheckpointReader& r) {
     bad("history rows do not match the step count");
   for (std::size_t k = 0; k < run.history.size(); ++k) {
     const fem::MacroRecord& m = run.history[k];
-    const bool numbers =
-        std::isfinite(m.eps11) && std::isfinite(m.q_over_sigma3) && std::isfinite(m.eps_v) &&
-        std::isfinite(m.load_step) && std::isfinite(m.wall_s) && std::isfinite(m.force_ratio) &&
-        std::isfinite(m.disp_ratio) && std::isfinite(m.axial_force) && std::isfinite(m.width_top);
+    // Every real field finite, every count non-negative (the field table).
+    bool numbers = true;
+#define FEMXDEM_CHECK_FIELD(type, name, column, init, unit, doc) \
+  numbers = numbers && plausible(m.name);
+    FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_CHECK_FIELD)
+#undef FEMXDEM_CHECK_FIELD
     const bool op =
         m.op == "none" || m.op == "cto" || m.op == "aeo" || m.op == "elastic" || m.op == "analytic";
     if (m.step != static_cast<int>(k) || !numbers || !op || m.newton_iterations < 0 || m.cuts < 0 ||

@@ -85,6 +85,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   std::int64_t ve_calls() const override { return total_.ve_calls; }
   int point_count() const { return static_cast<int>(committed_.size()); }
   DemMaterialStats stats() const;
+  WorkCounters work_counters() const override;
 
   // What a point's VE starts from and runs with, for a point inside the
   // imperfection element (`weak`) or not: allocate() and every VE call use

@@ -24,6 +24,7 @@
 //
 // Imperfection: weak_element = id (1-based) marks its 4 Gauss points weak
 // (PointInfo::weak); the material applies its own weakening.
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -42,49 +43,68 @@ TopPlaten parse_top_platen(const std::string& s);  // "smooth" | "rough", else I
 inline constexpr int kMaxLoadSteps = 1000000;
 
 struct BiaxialConfig {
-  double width = 1.0;                 // W [m], > 0
-  double height = 2.0;                // H [m], > 0 (paper: H = 2W)
-  int nx = 5, ny = 10;                // elements, [1, 1000] (paper: 5 × 10)
-  double sigma3 = 1.0;                // confining pressure [Pa], compression positive, > 0
-  double axial_strain_target = 0.1;   // final ε11 (fraction), in (0, 0.5]
-  double load_step = 1e-3;            // ε11 per nominal step, (0, target], ≤ kMaxLoadSteps steps
+  double width = 1.0;                // W [m], > 0
+  double height = 2.0;               // H [m], > 0 (paper: H = 2W)
+  int nx = 5, ny = 10;               // elements, [1, 1000] (paper: 5 × 10)
+  double sigma3 = 1.0;               // confining pressure [Pa], compression positive, > 0
+  double axial_strain_target = 0.1;  // final ε11 (fraction), in (0, 0.5]
+  double load_step = 1e-3;           // ε11 per nominal step, (0, target], ≤ kMaxLoadSteps steps
   TopPlaten top_platen = TopPlaten::Smooth;
-  int weak_element = 0;               // imperfection element id in [1, nx·ny], 0 = none
-  int output_every = 1;               // Gauss/VTK output every this many steps, ≥ 1
+  int weak_element = 0;  // imperfection element id in [1, nx·ny], 0 = none
+  int output_every = 1;  // Gauss/VTK output every this many steps, ≥ 1
   NewtonSettings newton;
   TangentSettings tangent;
 };
 
 void validate(const BiaxialConfig& c);
 
-// One row of macro.csv (one committed step or sub-step).
+// One row of macro.csv (one committed step or sub-step). Its fields in one
+// table, MuJoCo's mjxmacro.h way: X(type, name, CSV column, initial value,
+// unit, meaning), in column order. The struct, the CSV header and row (output_csv.cpp), the
+// checkpoint (run/checkpoint.cpp) and its checks all come from this list, so
+// a field added here reaches every one of them (and changes the checkpoint
+// layout: raise kCheckpointVersion with it).
+#define FEMXDEM_MACRO_RECORD_FIELDS(X)                                                             \
+  X(int, step, "step", 0, "-", "committed steps so far (0 = initial state)")                       \
+  X(double, eps11, "eps11", 0, "-", "axial strain, compression positive (fraction)")               \
+  X(double, q_over_sigma3, "q_over_sigma3", 0, "-",                                                \
+    "(sigma1 - sigma3)/sigma3 from the top reaction")                                              \
+  X(double, eps_v, "eps_v", 0, "-", "volumetric strain, contraction positive")                     \
+  X(int, newton_iterations, "newton_iterations", 0, "-",                                           \
+    "Newton iterations of the committed attempt")                                                  \
+  X(std::string, op, "operator", "none", "-",                                                      \
+    "operator (cto/aeo/elastic/analytic), none at step 0")                                         \
+  X(bool, converged, "converged", true, "-",                                                       \
+    "1 if the step met its tolerances (0: accepted unconverged)")                                  \
+  X(double, load_step, "load_step", 0, "-", "eps11 increment of this step")                        \
+  X(double, wall_s, "wall_s", 0, "s", "wall time of this step, failed attempts included")          \
+  X(double, force_ratio, "force_ratio", 0, "-", "final FNORM/RNORM")                               \
+  X(double, disp_ratio, "disp_ratio", 0, "-", "final UNORM/DNORM")                                 \
+  X(int, cuts, "cuts", 0, "-", "load-step halvings in effect")                                     \
+  X(double, axial_force, "axial_force", 0, "N/m", "F_top per unit thickness")                      \
+  X(double, width_top, "width_top", 0, "m", "current top width")                                   \
+  X(std::int64_t, ve_calls, "ve_calls", 0, "-", "VE calls of this step, failed attempts included") \
+  X(std::int64_t, dem_steps, "dem_steps", 0, "-", "DEM steps of those calls")                      \
+  X(std::int64_t, relax_capped, "relax_capped", 0, "-",                                            \
+    "calls whose VE was not at rest when relaxation ended")                                        \
+  X(std::int64_t, ve_skipped, "ve_skipped", 0, "-", "point evaluations answered without a DEM run")
+
 struct MacroRecord {
-  int step = 0;               // committed steps so far (0 = initial state)
-  double eps11 = 0;           // axial strain, compression positive (fraction)
-  double q_over_sigma3 = 0;   // (σ1 − σ3)/σ3 from the top reaction
-  double eps_v = 0;           // volumetric strain, contraction positive
-  int newton_iterations = 0;
-  std::string op = "none";    // operator name (cto/aeo/elastic/analytic), "none" at step 0
-  bool converged = true;
-  double load_step = 0;       // ε11 increment of this step
-  double wall_s = 0;          // wall time of this step incl. failed attempts [s]
-  double force_ratio = 0;     // final FNORM/RNORM
-  double disp_ratio = 0;      // final UNORM/DNORM
-  int cuts = 0;               // load-step halvings in effect
-  double axial_force = 0;     // F_top [N per unit thickness]
-  double width_top = 0;       // current top width [m]
+#define FEMXDEM_MACRO_FIELD(type, name, column, init, unit, doc) type name = init;
+  FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_MACRO_FIELD)
+#undef FEMXDEM_MACRO_FIELD
 };
 
 // One row of gauss.csv.
 struct GaussRecord {
   int step = 0, element = 0, gp = 0;  // element 1-based, gp 1 … 4
   double x = 0, y = 0;                // current position [m]
-  double e11 = 0, e22 = 0, e12 = 0;   // total strain ½(H + Hᵀ), H = ∂u/∂X0 (strain_measures.hpp)
-  double eps_invariant = 0;           // √(⅔ e:e), deviatoric, plane strain
-  double s11 = 0, s22 = 0, s12 = 0;   // Cauchy stress, tension positive [Pa]
-  double de11 = 0, de22 = 0, de12 = 0;// strain increment of the last step: ½(ΔF + ΔFᵀ)
-  double ds11 = 0, ds22 = 0, ds12 = 0;// Cauchy stress change over the last step [Pa]
-  std::vector<double> scalars;        // Material::scalar_names() values
+  double e11 = 0, e22 = 0, e12 = 0;  // total strain ½(H + Hᵀ), H = ∂u/∂X0 (strain_measures.hpp)
+  double eps_invariant = 0;          // √(⅔ e:e), deviatoric, plane strain
+  double s11 = 0, s22 = 0, s12 = 0;     // Cauchy stress, tension positive [Pa]
+  double de11 = 0, de22 = 0, de12 = 0;  // strain increment of the last step: ½(ΔF + ΔFᵀ)
+  double ds11 = 0, ds22 = 0, ds12 = 0;  // Cauchy stress change over the last step [Pa]
+  std::vector<double> scalars;          // Material::scalar_names() values
 };
 
 // What biaxial_run has put in its output files so far, kept with the run so
@@ -94,7 +114,7 @@ struct GaussRecord {
 struct BiaxialOutputLog {
   std::string gauss_rows;  // gauss.csv without its header, as written
   std::vector<std::pair<double, std::string>> mesh_series, gauss_series;  // (ε11, vtk/… file)
-  int last_output = -1;    // step of the last Gauss/VTK output, −1 = none yet
+  int last_output = -1;  // step of the last Gauss/VTK output, −1 = none yet
 };
 
 // Everything that changes during a run (the config is copied in).
@@ -108,9 +128,9 @@ struct BiaxialRun {
   double area0 = 0;                   // initial mesh area [m²]
   int nominal_steps_done = 0;
   int nominal_steps_total = 0;
-  int peak_step = 0;                  // step at which q first dropped, 0 = not yet
-  std::vector<MacroRecord> history;   // step 0 first
-  BiaxialOutputLog output;            // filled by biaxial_run when it writes files
+  int peak_step = 0;                 // step at which q first dropped, 0 = not yet
+  std::vector<MacroRecord> history;  // step 0 first
+  BiaxialOutputLog output;           // filled by biaxial_run when it writes files
   // Observer of every Newton attempt (not part of the state: never checkpointed).
   AttemptCallback on_attempt;
 };

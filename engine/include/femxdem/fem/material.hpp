@@ -33,6 +33,7 @@
 // SimulationError; the solver then counts the Newton attempt as failed and
 // cuts the load step. Anything else must be reported, never absorbed.
 #include <atomic>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -137,6 +138,16 @@ class Material {
 
   // Optional: an elastic operator from the committed state, one per point
   // (the "elastic" operator; for a DEM VE a contact-stiffness operator).
+  // Work done since the run began, for materials that count it (the DEM
+  // coupling); macro.csv reports it per step. Zero for closed-form laws.
+  struct WorkCounters {
+    std::int64_t ve_calls = 0;      // VE increments computed
+    std::int64_t dem_steps = 0;     // DEM steps in those increments
+    std::int64_t relax_capped = 0;  // increments whose VE was not at rest when relaxation ended
+    std::int64_t ve_skipped = 0;    // point evaluations answered without a DEM run
+  };
+  virtual WorkCounters work_counters() const { return {}; }
+
   virtual bool has_elastic_operator() const { return false; }
   virtual void elastic_operator(std::span<Tangent4> C) const;
 

@@ -19,6 +19,9 @@ namespace femxdem::fem {
 
 std::string macro_csv_header();
 void write_macro_row(std::ostream& out, const MacroRecord& r);
+// The macro.csv columns as the Markdown table docs/analysis.md shows
+// (column, unit, meaning), from the field table in biaxial.hpp.
+std::string macro_csv_columns_markdown();
 
 std::string gauss_csv_header(const std::vector<std::string>& scalar_names);
 void write_gauss_rows(std::ostream& out, const std::vector<GaussRecord>& rows);
