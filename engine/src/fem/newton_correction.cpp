@@ -1,0 +1,113 @@
+#include "fem/newton_correction.hpp"
+
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+
+#include "fem/newton_criteria.hpp"
+#include "femxdem/fem/assembly.hpp"
+#include "femxdem/fem/kinematics.hpp"
+
+namespace femxdem::fem::newton {
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// Splits the full tangent into the free–free and free–fixed blocks.
+void split_tangent(const std::vector<Triplet>& t, const DofMap& dofs, int nfixed, SpMat& Kff,
+                   SpMat& Kfd) {
+  std::vector<Triplet> ff, fd;
+  ff.reserve(t.size());
+  for (const Triplet& x : t) {
+    const int r = dofs.free_index[x.row()];
+    if (r < 0) continue;
+    const int cf = dofs.free_index[x.col()];
+    if (cf >= 0)
+      ff.emplace_back(r, cf, x.value());
+    else
+      fd.emplace_back(r, dofs.fixed_index[x.col()], x.value());
+  }
+  Kff.resize(dofs.free_count, dofs.free_count);
+  Kff.setFromTriplets(ff.begin(), ff.end());  // duplicates summed in triplet order
+  Kfd.resize(dofs.free_count, nfixed);
+  Kfd.setFromTriplets(fd.begin(), fd.end());
+}
+
+// Aitken's Δ² factor from the previous and current plain corrections.
+double aitken_factor(double omega_prev, const Eigen::VectorXd& d_prev, const Eigen::VectorXd& d,
+                     double max) {
+  const Eigen::VectorXd diff = d - d_prev;
+  const double den = diff.squaredNorm();
+  if (!(den > 0)) return omega_prev;
+  const double w = -omega_prev * d_prev.dot(diff) / den;
+  if (!std::isfinite(w)) return omega_prev;
+  return std::clamp(w, 1.0 / max, max);
+}
+
+}  // namespace
+
+std::optional<Eigen::VectorXd> predicted_increment(const NewtonSettings& ns, const Problem& pb,
+                                                   const FemState& state,
+                                                   const Eigen::VectorXd& du_fixed) {
+  if (ns.predictor != Predictor::PreviousStep || state.step <= 0 ||
+      state.du_last.size() != pb.mesh.dof_count())
+    return std::nullopt;
+  const int nfixed = static_cast<int>(pb.fixed_dofs.size());
+  double num = 0, den = 0;
+  for (int j = 0; j < nfixed; ++j) {
+    const double last = state.du_last(pb.fixed_dofs[j]);
+    num += last * du_fixed(j);
+    den += last * last;
+  }
+  if (!(den > 0)) return std::nullopt;
+  Eigen::VectorXd predicted = state.du_last * (num / den);
+  for (int j = 0; j < nfixed; ++j) predicted(pb.fixed_dofs[j]) = du_fixed(j);
+  if (!predicted.allFinite()) return std::nullopt;
+  return predicted;
+}
+
+bool LinearizedSystem::solve(const Problem& pb, const DofMap& dofs, const FemState& state,
+                             const StepSolution& sol, const std::vector<Tangent4>& C,
+                             const Eigen::VectorXd* du_fixed, Eigen::VectorXd& delta) {
+  const int ndof = pb.mesh.dof_count(), np = pb.mesh.gauss_count();
+  const int nfixed = static_cast<int>(pb.fixed_dofs.size());
+  for (int p = 0; p < np; ++p)
+    A_[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
+  split_tangent(tangent_triplets(pb, state.geometry, A_), dofs, nfixed, Kff_, Kfd_);
+
+  Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
+  for (int d = 0; d < ndof; ++d)
+    if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
+  if (du_fixed) {
+    delta_d = *du_fixed;
+    rhs -= Kfd_ * delta_d;
+  }
+  Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
+  lu.compute(Kff_);
+  if (lu.info() != Eigen::Success) {
+    error_ = lu.lastErrorMessage();
+    return false;
+  }
+  const Eigen::VectorXd delta_f = lu.solve(rhs);
+  for (int d = 0; d < ndof; ++d)
+    delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  return true;
+}
+
+Accelerator::Accelerator(const NewtonSettings& ns) : ns_(ns), anderson_(ns.anderson_depth) {}
+
+void Accelerator::apply(Operator op, const Eigen::VectorXd& du, Eigen::VectorXd& delta) {
+  if (!frozen_operator(op)) return;
+  if (ns_.aitken) {
+    // Free DOFs only move after the first iteration: delta is the plain correction.
+    if (d_prev_.size() == delta.size())
+      omega_ = aitken_factor(omega_, d_prev_, delta, ns_.aitken_max);
+    d_prev_ = delta;
+    delta *= omega_;
+  } else if (ns_.anderson_depth > 0) {
+    delta = anderson_.correction(du, delta);
+  }
+}
+
+}  // namespace femxdem::fem::newton

@@ -1,0 +1,67 @@
+#pragma once
+// Where an iteration's displacement correction δu comes from: the predictor
+// (the first iterate), the linearised system (every other iterate), and
+// the accelerator that may stretch a frozen operator's corrections.
+#include <Eigen/Sparse>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "femxdem/fem/anderson.hpp"
+#include "femxdem/fem/newton.hpp"
+
+namespace femxdem::fem::newton {
+
+// NewtonSettings::predictor previous_step: the last committed step's
+// displacement increment, scaled so that its fixed DOFs move by this step's
+// prescribed increment du_fixed (least squares over the fixed DOFs, which
+// are then set exactly). Empty with the tangent predictor, on the first
+// step, or if the last step did not move the fixed DOFs: the first iterate
+// is then the linearised system's, with the prescribed increment on the
+// fixed DOFs.
+std::optional<Eigen::VectorXd> predicted_increment(const NewtonSettings& ns, const Problem& pb,
+                                                   const FemState& state,
+                                                   const Eigen::VectorXd& du_fixed);
+
+// The linearised system at an iterate, K_ff δu_f = −R_f − K_fd δu_d, with
+// A = ∂P/∂F from the operator C at each point. δu_d is the prescribed
+// increment on the first iteration (which linearises at the committed
+// state) and 0 after: later iterations correct the free DOFs only.
+// SparseLU (COLAMD): the perturbation CTO and the follower pressure make
+// the tangent non-symmetric (newton.hpp).
+class LinearizedSystem {
+ public:
+  explicit LinearizedSystem(int points) : A_(points) {}
+  // Fills delta [dofs] and returns true, or returns false if K_ff is
+  // singular (error() says why). du_fixed: null after the first iteration.
+  bool solve(const Problem& pb, const DofMap& dofs, const FemState& state, const StepSolution& sol,
+             const std::vector<Tangent4>& C, const Eigen::VectorXd* du_fixed,
+             Eigen::VectorXd& delta);
+  const std::string& error() const { return error_; }
+
+ private:
+  std::vector<Tangent4> A_;  // [points] ∂P/∂F
+  Eigen::SparseMatrix<double> Kff_, Kfd_;
+  std::string error_;
+};
+
+// NewtonSettings::aitken and anderson_depth: the corrections of a frozen
+// operator (AEO, elastic), stiffer than a softening material, shrink by a
+// near-constant factor close to 1; both stretch them with no extra material
+// evaluation. A Newton iteration's corrections (CTO, analytic) are left
+// alone. Applied to the linearised corrections after the first iteration.
+class Accelerator {
+ public:
+  explicit Accelerator(const NewtonSettings& ns);
+  // delta: the plain correction K⁻¹R of operator op at the iterate du; on
+  // return, the correction to apply.
+  void apply(Operator op, const Eigen::VectorXd& du, Eigen::VectorXd& delta);
+
+ private:
+  const NewtonSettings& ns_;
+  Eigen::VectorXd d_prev_;  // previous plain correction (Aitken)
+  double omega_ = 1;        // Aitken's relaxation factor
+  AndersonMixer anderson_;
+};
+
+}  // namespace femxdem::fem::newton
