@@ -4,7 +4,6 @@
 
 #include "fem_test_helpers.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/fem/anderson.hpp"
 #include "femxdem/fem/biaxial.hpp"
 
 using namespace femxdem;
@@ -82,7 +81,6 @@ TEST_CASE("a too-large load step is recovered by cutting it", "[fem]") {
   c.newton.tol_disp = 1e-8;
   c.newton.max_iterations = 8;
   c.newton.max_cuts = 5;
-  c.newton.aitken = false;  // plain modified Newton: the whole step is too much for 8 iterations
   NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
   BiaxialRun run = biaxial_start(c, mat);
   biaxial_advance(run, mat);
@@ -110,7 +108,6 @@ TEST_CASE("a step that still fails after the last cut stops with a clear error",
   c.newton.tol_disp = 1e-8;
   c.newton.max_iterations = 8;
   c.newton.max_cuts = 1;
-  c.newton.aitken = false;
   NeoHookean mat(NeoHookeanParams{100.0, 0.3, 1.0});
   BiaxialRun run = biaxial_start(c, mat);
   CHECK_THROWS_AS(biaxial_advance(run, mat), SimulationError);
@@ -169,41 +166,12 @@ StepReport stiff_operator_report(const BiaxialConfig& c, double stiffer) {
 
 }  // namespace
 
-namespace {
-// A tight tolerance and room for the hundreds of iterations the plain
-// frozen-operator iteration needs: what the accelerations are measured on.
-BiaxialConfig accelerated_config() {
-  BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
-  c.newton.tol_force = 1e-9;
-  c.newton.tol_disp = 1e-9;
-  c.newton.max_iterations = 400;
-  c.newton.divergence_factor = 0;
-  return c;
-}
-}  // namespace
-
-TEST_CASE("Aitken relaxation speeds up a too-stiff frozen operator", "[fem]") {
-  // With an operator 4 times too stiff the plain corrections shrink by about
-  // 3/4 per iteration; the relaxation must reach the tolerance in clearly
-  // fewer iterations, at the same converged reaction.
-  BiaxialConfig c = accelerated_config();
-  c.newton.aitken = false;
-  const StepReport plain = stiff_operator_report(c, 4.0);
-  c.newton.aitken = true;
-  const StepReport relaxed = stiff_operator_report(c, 4.0);
-  REQUIRE(plain.converged);
-  REQUIRE(relaxed.converged);
-  CAPTURE(plain.iterations, relaxed.iterations);
-  CHECK(relaxed.iterations * 2 <= plain.iterations);
-}
-
 TEST_CASE("a diverging attempt stops early and hands back its best iterate", "[fem]") {
   // An operator 2.5 times too soft overshoots: each correction is 2.5 times
   // too long: the out-of-balance force oscillates and grows.
   BiaxialConfig c = neo_hookean_config(TangentStrategy::Elastic);
   c.load_step = c.axial_strain_target = 1e-5;
   c.newton.max_iterations = 50;
-  c.newton.aitken = false;
   c.newton.divergence_factor = 2;
   const StepReport rep = stiff_operator_report(c, 0.4);
   std::vector<double> ratios;
@@ -250,45 +218,4 @@ TEST_CASE("accept_within takes a stalled step at once instead of cutting it", "[
   CHECK(at_once[1].load_step == Approx(c.load_step));
   const auto too_far = run_with(1.0);  // within 1× means converged: still cut
   CHECK(too_far.size() == 5);
-}
-
-TEST_CASE("Anderson acceleration solves a linear fixed point in at most n + 1 corrections",
-          "[fem]") {
-  // x ← x + B(b − A·x) with B = (4A)⁻¹: the plain iteration contracts by
-  // only 3/4 per step. With depth ≥ n, Anderson mixing is equivalent to
-  // GMRES on the preconditioned system, exact after at most n + 1 steps.
-  const int n = 6;
-  Eigen::MatrixXd A(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) A(i, j) = (i == j ? 4.0 + i : 0.0) + 0.3 / (1 + i + j);
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
-  const Eigen::MatrixXd B = (4.0 * A).inverse();
-  const Eigen::VectorXd exact = A.fullPivLu().solve(b);
-  auto iterations = [&](int depth) {
-    AndersonMixer mixer(depth);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-    for (int k = 1; k <= 1000; ++k) {
-      const Eigen::VectorXd d = B * (b - A * x);
-      x += depth > 0 ? mixer.correction(x, d) : d;
-      if ((x - exact).norm() < 1e-10 * exact.norm()) return k;
-    }
-    return 1000;
-  };
-  CHECK(iterations(n) <= n + 2);
-  CHECK(iterations(0) > 50);  // the plain iteration is slow (the test can fail)
-}
-
-TEST_CASE("Anderson acceleration speeds up a too-stiff frozen operator", "[fem]") {
-  BiaxialConfig c = accelerated_config();
-  const StepReport plain = stiff_operator_report(c, 4.0);
-  c.newton.anderson_depth = 4;
-  const StepReport mixed = stiff_operator_report(c, 4.0);
-  REQUIRE(plain.converged);
-  REQUIRE(mixed.converged);
-  CAPTURE(plain.iterations, mixed.iterations);
-  CHECK(mixed.iterations * 3 <= plain.iterations);
-  // Choosing both accelerations is refused, naming both keys.
-  c.newton.aitken = true;
-  CHECK_THROWS_WITH(validate(c.newton),
-                    Catch::Contains("newton.anderson_depth") && Catch::Contains("newton.aitken"));
 }

@@ -146,8 +146,7 @@ Study make_study(Subset subset) {
   b.knob(M, "ve.discs", 30, "VE 30", {"bonds.clusters=2", "bonds.cluster_size=6"});
   if (full) b.knob(M, "ve.discs", 120, "VE 120", {"bonds.clusters=4", "bonds.cluster_size=12"});
   if (full) {
-    // Solver accelerations that need no extra VE call (docs/solver.md, CHANGELOG.md).
-    b.knob(M, "macro.newton.anderson_depth", 4, "anderson 4");
+    // The VE driver's relaxation (docs/speed-accuracy.md).
     b.knob(M, "driver.average_last_steps", 100, "avg 100");
     for (int k : {200, 800}) b.knob(M, "driver.fixed_relax_steps", k, "fix" + std::to_string(k));
     // The presets' solver knobs (load step, Newton, tangent, relaxation) on

@@ -59,24 +59,15 @@ void validate(const NewtonSettings& s) {
   if (!(s.accept_within >= 0 && s.accept_within <= 1e6))
     throw InputError("newton.accept_within must be in [0, 1e6], got " +
                      std::to_string(s.accept_within));
-  if (!(s.aitken_max >= 1 && s.aitken_max <= 1e3))
-    throw InputError("newton.aitken_max must be in [1, 1000], got " + std::to_string(s.aitken_max));
   if (!(s.accept_limit >= 0 && s.accept_limit <= 1e6))
     throw InputError("newton.accept_limit must be in [0, 1e6], got " +
                      std::to_string(s.accept_limit));
-  if (s.anderson_depth < 0 || s.anderson_depth > 50)
-    throw InputError("newton.anderson_depth must be in [0, 50], got " +
-                     std::to_string(s.anderson_depth));
   if (s.final_restarts < 0 || s.final_restarts > 10)
     throw InputError("newton.final_restarts must be in [0, 10], got " +
                      std::to_string(s.final_restarts));
   if (s.refresh_on_stall < 0 || s.refresh_on_stall > 100)
     throw InputError("newton.refresh_on_stall must be in [0, 100], got " +
                      std::to_string(s.refresh_on_stall));
-  if (s.anderson_depth > 0 && s.aitken)
-    throw InputError("newton.anderson_depth = " + std::to_string(s.anderson_depth) +
-                     " and newton.aitken = true: choose one acceleration (set aitken false or "
-                     "anderson_depth 0)");
 }
 
 StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,

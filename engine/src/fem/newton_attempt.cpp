@@ -22,7 +22,6 @@ Attempt::Attempt(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns
       du_fixed_(du_fixed),
       sol_(sol),
       continuing_(material.continues_trials()),
-      accelerator_(ns),
       system_(pb.mesh.gauss_count()) {
   if (du_fixed.size() != static_cast<Eigen::Index>(pb.fixed_dofs.size()))
     throw InputError("newton: du_fixed must have one entry per fixed DOF");
@@ -95,9 +94,8 @@ IterationNorms Attempt::open_iteration() {
 }
 
 // The correction δu of iteration k: none for a re-run, the predictor's
-// increment as the first iterate, else the linearised system's solution
-// (accelerated after the first iteration if the settings ask). False if the
-// system is singular.
+// increment as the first iterate, else the linearised system's solution.
+// False if the system is singular.
 bool Attempt::correct(int k, IterationNorms& it, Eigen::VectorXd& delta) {
   if (it.restart) {
     delta.setZero();
@@ -108,11 +106,8 @@ bool Attempt::correct(int k, IterationNorms& it, Eigen::VectorXd& delta) {
     delta = *predicted_;
     return true;
   }
-  if (!system_.solve(pb_, dofs_, state_, sol_, operator_at_iterate(), k == 1 ? &du_fixed_ : nullptr,
-                     delta))
-    return false;
-  if (k > 1) accelerator_.apply(it.op, sol_.du, delta);
-  return true;
+  return system_.solve(pb_, dofs_, state_, sol_, operator_at_iterate(),
+                       k == 1 ? &du_fixed_ : nullptr, delta);
 }
 
 // The operator at the current iterate: the refreshed CTO in use, or the

@@ -5,7 +5,7 @@
 // sequence of named steps over that state, as Ceres' trust-region minimizer
 // is written (../shared/design/style.md). The strategies it composes live
 // beside it, each in its own file:
-//   newton_correction  the predictor, the linearised system, the accelerator;
+//   newton_correction  the predictor and the linearised system;
 //   newton_refresh     the stall refresh of a frozen operator and its take-back;
 //   newton_criteria    the norms and the tests of an iterate, the best iterate.
 // The operator of each iteration is chosen here (operator_at_iterate): the
@@ -75,7 +75,6 @@ class Attempt {
   bool restart_next_ = false;        // the next iteration re-runs sol_.dF from the committed state
   std::optional<Eigen::VectorXd> predicted_;  // NewtonSettings::predictor: the first iterate
   StallRefresh refresh_;
-  Accelerator accelerator_;
   LinearizedSystem system_;
   std::vector<Tangent4> C_;  // [points] this iteration's operator
 };

@@ -1,10 +1,7 @@
 #include "fem/newton_correction.hpp"
 
 #include <Eigen/SparseLU>
-#include <algorithm>
-#include <cmath>
 
-#include "fem/newton_criteria.hpp"
 #include "femxdem/fem/assembly.hpp"
 #include "femxdem/fem/kinematics.hpp"
 
@@ -32,17 +29,6 @@ void split_tangent(const std::vector<Triplet>& t, const DofMap& dofs, int nfixed
   Kff.setFromTriplets(ff.begin(), ff.end());  // duplicates summed in triplet order
   Kfd.resize(dofs.free_count, nfixed);
   Kfd.setFromTriplets(fd.begin(), fd.end());
-}
-
-// Aitken's Δ² factor from the previous and current plain corrections.
-double aitken_factor(double omega_prev, const Eigen::VectorXd& d_prev, const Eigen::VectorXd& d,
-                     double max) {
-  const Eigen::VectorXd diff = d - d_prev;
-  const double den = diff.squaredNorm();
-  if (!(den > 0)) return omega_prev;
-  const double w = -omega_prev * d_prev.dot(diff) / den;
-  if (!std::isfinite(w)) return omega_prev;
-  return std::clamp(w, 1.0 / max, max);
 }
 
 }  // namespace
@@ -93,21 +79,6 @@ bool LinearizedSystem::solve(const Problem& pb, const DofMap& dofs, const FemSta
   for (int d = 0; d < ndof; ++d)
     delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
   return true;
-}
-
-Accelerator::Accelerator(const NewtonSettings& ns) : ns_(ns), anderson_(ns.anderson_depth) {}
-
-void Accelerator::apply(Operator op, const Eigen::VectorXd& du, Eigen::VectorXd& delta) {
-  if (!frozen_operator(op)) return;
-  if (ns_.aitken) {
-    // Free DOFs only move after the first iteration: delta is the plain correction.
-    if (d_prev_.size() == delta.size())
-      omega_ = aitken_factor(omega_, d_prev_, delta, ns_.aitken_max);
-    d_prev_ = delta;
-    delta *= omega_;
-  } else if (ns_.anderson_depth > 0) {
-    delta = anderson_.correction(du, delta);
-  }
 }
 
 }  // namespace femxdem::fem::newton

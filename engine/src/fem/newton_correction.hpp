@@ -1,13 +1,12 @@
 #pragma once
 // Where an iteration's displacement correction δu comes from: the predictor
-// (the first iterate), the linearised system (every other iterate), and
-// the accelerator that may stretch a frozen operator's corrections.
+// (the first iterate) or the linearised system (every other iterate). No
+// accelerator: Aitken's and Anderson's were measured and removed (docs/solver.md).
 #include <Eigen/Sparse>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "femxdem/fem/anderson.hpp"
 #include "femxdem/fem/newton.hpp"
 
 namespace femxdem::fem::newton {
@@ -43,25 +42,6 @@ class LinearizedSystem {
   std::vector<Tangent4> A_;  // [points] ∂P/∂F
   Eigen::SparseMatrix<double> Kff_, Kfd_;
   std::string error_;
-};
-
-// NewtonSettings::aitken and anderson_depth: the corrections of a frozen
-// operator (AEO, elastic), stiffer than a softening material, shrink by a
-// near-constant factor close to 1; both stretch them with no extra material
-// evaluation. A Newton iteration's corrections (CTO, analytic) are left
-// alone. Applied to the linearised corrections after the first iteration.
-class Accelerator {
- public:
-  explicit Accelerator(const NewtonSettings& ns);
-  // delta: the plain correction K⁻¹R of operator op at the iterate du; on
-  // return, the correction to apply.
-  void apply(Operator op, const Eigen::VectorXd& du, Eigen::VectorXd& delta);
-
- private:
-  const NewtonSettings& ns_;
-  Eigen::VectorXd d_prev_;  // previous plain correction (Aitken)
-  double omega_ = 1;        // Aitken's relaxation factor
-  AndersonMixer anderson_;
 };
 
 }  // namespace femxdem::fem::newton

@@ -38,11 +38,8 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.max_correction_ratio =
       n.number("max_correction_ratio", c.newton.max_correction_ratio, 0, 1e6);
   c.newton.divergence_factor = n.number("divergence_factor", c.newton.divergence_factor, 0, 1e12);
-  c.newton.aitken = n.boolean("aitken", c.newton.aitken);
   c.newton.accept_within = n.number("accept_within", c.newton.accept_within, 0, 1e6);
-  c.newton.aitken_max = n.number("aitken_max", c.newton.aitken_max, 1, 1000);
   c.newton.accept_limit = n.number("accept_limit", c.newton.accept_limit, 0, 1e6);
-  c.newton.anderson_depth = n.integer("anderson_depth", c.newton.anderson_depth, 0, 50);
   c.newton.final_restarts = n.integer("final_restarts", c.newton.final_restarts, 0, 10);
   c.newton.refresh_on_stall = n.integer("refresh_on_stall", c.newton.refresh_on_stall, 0, 100);
   c.newton.stall_test =

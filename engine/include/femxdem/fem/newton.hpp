@@ -25,6 +25,10 @@
 // follower-pressure stiffness make the tangent non-symmetric, so a Cholesky
 // (LDLᵀ) factorisation would solve the wrong system; LU is exact for all
 // operators and deterministic.
+//
+// The attempt is newton::Attempt (engine/src/fem/newton_attempt.hpp), with
+// its predictor, linear solve, stall refresh, take-back and tests in the
+// newton_*.hpp files beside it (docs/architecture.md, "The Newton step").
 #include <limits>
 #include <span>
 #include <string>
@@ -113,21 +117,6 @@ struct NewtonSettings {
   // iterations (each a full round of VE calls) on a diverging iterate; the
   // step cutter then takes over. 0 = never stop early.
   double divergence_factor = 10;
-  // Aitken's Δ² relaxation of the corrections of a frozen operator (AEO,
-  // elastic): such an operator is stiffer than the softening material, so
-  // its plain corrections shrink by a near-constant factor close to 1 every
-  // iteration; the relaxation factor ω_k = −ω_{k−1}·d_{k−1}ᵀ(d_k − d_{k−1})
-  // /‖d_k − d_{k−1}‖² (d = K⁻¹R, the plain correction) stretches them.
-  // It needs no extra material evaluation. Newton iterations (CTO,
-  // analytic) are never relaxed. Off by default: it halves the iterations of
-  // a smooth material with a too-stiff operator (tests), but on the DEM VEs
-  // of cgm2-teaching it gave 169 iterations for 148 without (to 1.6 %): the
-  // VE responses are not smooth enough for its secant estimate.
-  bool aitken = false;
-  double aitken_max = 8;  // ω is kept in [1/aitken_max, aitken_max]
-  // If > 0, Anderson acceleration (anderson.hpp) of the corrections of a
-  // frozen operator, with this many secant pairs; 0 = off. Excludes aitken.
-  int anderson_depth = 0;
   // With a material whose trials continue (Material::continues_trials): how
   // many times a converged attempt re-runs its final increment from the
   // committed state (begin_attempt, then one evaluation at the same ΔF) and,
