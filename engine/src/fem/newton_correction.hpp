@@ -14,7 +14,10 @@ namespace femxdem::fem::newton {
 // NewtonSettings::predictor previous_step: the last committed step's
 // displacement increment, scaled so that its fixed DOFs move by this step's
 // prescribed increment du_fixed (least squares over the fixed DOFs, which
-// are then set exactly). Empty with the tangent predictor, on the first
+// are then set exactly). After the peak a band goes on sliding as it did,
+// so the last step's pattern is a better first iterate than the hardening
+// operator's spread of the increment (a third fewer iterations,
+// docs/solver.md). Empty with the tangent predictor, on the first
 // step, or if the last step did not move the fixed DOFs: the first iterate
 // is then the linearised system's, with the prescribed increment on the
 // fixed DOFs.
