@@ -112,6 +112,7 @@ int render_command(const RenderOptions& o) {
     if (out.empty()) out = ".";
   }
   check_output_folder(out);
+  check_render_outputs(out);
 
   // The checkpoint (verified: magic, version, size, checksum) and its scene.
   const CheckpointFile ck = read_checkpoint(o.checkpoint, header_fingerprint(o.checkpoint), "");

@@ -161,6 +161,11 @@ int report_command(const ReportOptions& o) {
     f.panel_w = static_cast<int>(std::lround(f.panel_w * o.panel_scale));
     f.panel_h = static_cast<int>(std::lround(f.panel_h * o.panel_scale));
   }
+  // Every file the report writes, before the first is written: a FIFO or a
+  // symlink in the place of one is refused, not replaced (exit 2).
+  for (const char* file : {"band.csv", "observables.json", "report.md"})
+    refuse_non_regular_output((out / file).string(), "--out");
+  for (const Figure& f : figs) refuse_non_regular_output((out / f.file).string(), "--out");
   if (n.has_gauss) write_band_csv(r, out / "band.csv");
 
   std::ostringstream md;

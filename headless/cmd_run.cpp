@@ -30,6 +30,7 @@ std::string snapshot_name(double eps) {
 int run_ve_scene(const LoadedScene& loaded, const std::string& out_dir) {
   const VeScene scene = parse_ve_scene(loaded);
   check_output_folder(out_dir);
+  check_run_outputs(out_dir);
   const auto t0 = std::chrono::steady_clock::now();
   if (scene.packing_file.empty()) {
     std::fprintf(stderr, "femxdem: %s: preparing the VE (%d discs)\n", scene.name.c_str(),

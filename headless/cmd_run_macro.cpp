@@ -89,6 +89,31 @@ void write_branch_record(const fs::path& out, const std::string& checkpoint, int
   f.commit();
 }
 
+// --newton-log is written over the run (appended to on resume): it must not
+// be an input of the run or one of the files a run writes, which it would
+// replace or corrupt (the scene, the checkpoint, DIR/macro.csv, ...).
+void check_newton_log_path(const fs::path& log, const RunOptions& o, const fs::path& out) {
+  std::error_code ec;
+  const std::string head = "--newton-log " + log.string() + ": ";
+  const auto same_file = [&](const std::string& other) {
+    return !other.empty() && fs::exists(log, ec) && fs::exists(other, ec) &&
+           fs::equivalent(log, other, ec);
+  };
+  if (same_file(o.scene)) throw InputError(head + "is the scene file; name a new file for the log");
+  if (same_file(o.resume))
+    throw InputError(head + "is the checkpoint resumed from; name a new file for the log");
+  if (is_run_file(out, log))
+    throw InputError(head + "is one of the files the run writes in " + out.string() +
+                     " (docs/reliability.md); name a file outside them for the log");
+  if (!o.resume.empty()) {
+    fs::path ckpt_dir = fs::path(o.resume).parent_path();
+    if (ckpt_dir.empty()) ckpt_dir = ".";
+    if (is_run_file(ckpt_dir, log))
+      throw InputError(head + "is one of the files of the run resumed from (" + ckpt_dir.string() +
+                       "); name a file outside them for the log");
+  }
+}
+
 }  // namespace
 
 int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& o) {
@@ -100,7 +125,11 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   const fem::BiaxialConfig& c = scene.config;
   const fs::path out(out_dir);
   check_output_folder(out);
-  if (!o.newton_log.empty()) check_output_file(o.newton_log, "--newton-log");
+  check_run_outputs(out);
+  if (!o.newton_log.empty()) {
+    check_output_file(o.newton_log, "--newton-log");
+    check_newton_log_path(o.newton_log, o, out);
+  }
   if (!o.newton_log.empty() && !o.resume.empty()) NewtonLog::check_append(o.newton_log);
   FrameWriter frames(o.frames, out_dir, scene.name);  // the options and GL, before computing
   std::optional<CheckpointFile> checkpoint;

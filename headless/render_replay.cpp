@@ -68,6 +68,7 @@ int render_replay_command(const RenderOptions& o) {
         "VEs to replay, ELEMENT:GP (gauss.csv numbering)");
   const fs::path out = o.out.empty() ? dir : fs::path(o.out);
   check_output_folder(out);
+  check_render_outputs(out);
 
   const LoadedScene loaded = run_scene(dir, o);
   const MacroScene scene = parse_macro_scene(loaded);

@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 
 namespace femxdem::cli {
 
@@ -99,8 +100,64 @@ void check_output_file(const fs::path& file, const std::string& option) {
     throw InputError(head + "its folder " + parent.string() + " does not exist");
   if (!writable_folder(parent))
     throw InputError(head + "its folder " + parent.string() + " is not writable");
+  refuse_non_regular_output(file.string(), option);
   if (fs::exists(file, ec) && ::access(file.c_str(), W_OK) != 0)
     throw InputError(head + "exists and is not writable");
+}
+
+void check_run_outputs(const fs::path& dir, const std::string& option) {
+  refuse_non_regular_output((dir / kIncompleteMarker).string(), option);
+  for (const OwnedNames& o : kOwned) {
+    const fs::path sub = dir / o.folder;
+    if (*o.folder) {
+      const std::string kind = non_regular_kind(sub.string());
+      if (!kind.empty() && kind != "a folder")
+        throw InputError(option + " " + dir.string() + ": " + sub.string() + " is " + kind +
+                         ", not a folder; a run writes its " + o.folder +
+                         "/ files there: remove it or choose another --out");
+    }
+    // The same names run_files() takes, of any kind: run_files() lists the
+    // regular ones only, so a FIFO or symlink would be neither cleared nor refused.
+    const std::regex name(std::string("(") + o.pattern + R"()(\.tmp[0-9]+)?)");
+    std::error_code ec;
+    for (fs::directory_iterator it(sub, ec), end; !ec && it != end; it.increment(ec))
+      if (std::regex_match(it->path().filename().string(), name))
+        refuse_non_regular_output(it->path().string(), option);
+  }
+}
+
+bool is_run_file(const fs::path& dir, const fs::path& file) {
+  std::error_code ec;
+  fs::path parent = file.parent_path();
+  if (parent.empty()) parent = ".";
+  const auto same = [&](const fs::path& a, const fs::path& b) {
+    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+  };
+  const std::string n = file.filename().string();
+  if (same(parent, dir) && n == kIncompleteMarker) return true;
+  // failed/ and anything below it (a failed run's files, FAILED).
+  for (fs::path p = parent; !p.empty(); p = p.parent_path()) {
+    if (same(p, dir / kFailedFolder)) return true;
+    if (p == p.parent_path()) break;
+  }
+  for (const OwnedNames& o : kOwned) {
+    const std::regex name(std::string("(") + o.pattern + R"()(\.tmp[0-9]+)?)");
+    if (same(parent, dir / o.folder) && std::regex_match(n, name)) return true;
+  }
+  return false;
+}
+
+void check_render_outputs(const fs::path& out) {
+  const fs::path frames = out / "frames";
+  const std::string kind = non_regular_kind(frames.string());
+  if (!kind.empty() && kind != "a folder")
+    throw InputError("--out " + out.string() + ": " + frames.string() + " is " + kind +
+                     ", not a folder; render writes its frame there");
+  static const std::regex name(R"(render_step[0-9]+\.png)");
+  std::error_code ec;
+  for (fs::directory_iterator it(frames, ec), end; !ec && it != end; it.increment(ec))
+    if (std::regex_match(it->path().filename().string(), name))
+      refuse_non_regular_output(it->path().string(), "--out");
 }
 
 RunFolder::RunFolder(fs::path dir, Start start, const std::string& scene_name)

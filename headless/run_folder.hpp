@@ -22,8 +22,21 @@ namespace femxdem::cli {
 // existing file, and the folder or its nearest existing parent writable.
 // InputError naming `option` otherwise.
 void check_output_folder(const std::filesystem::path& dir, const std::string& option = "--out");
-// The same for an output file (its folder must exist; the path must not be a folder).
+// The same for an output file (its folder must exist; the path must be absent
+// or a regular file: not a folder, FIFO, device, socket or symlink).
 void check_output_file(const std::filesystem::path& file, const std::string& option);
+// For `femxdem run`: every file of `dir` that the run would write (its names
+// below, INCOMPLETE, their temporaries) and its subfolders vtk/, ve/, ... must
+// be absent or of their kind (a regular file, a real folder): a FIFO, a device
+// or a symlink in their place would be replaced by the atomic writers or
+// written through. InputError naming the first one otherwise.
+void check_run_outputs(const std::filesystem::path& dir, const std::string& option = "--out");
+// Whether `file` is (or would be) one of the files a run writes in `dir`:
+// a name of run_files() in its folder, INCOMPLETE, or anything in failed/.
+bool is_run_file(const std::filesystem::path& dir, const std::filesystem::path& file);
+// For `femxdem render`: OUT/frames/ absent or a folder, and no
+// render_stepNNNNNN.png there that is not a regular file.
+void check_render_outputs(const std::filesystem::path& out);
 
 // DIR/INCOMPLETE while a run writes DIR; DIR/failed/FAILED after it failed.
 inline constexpr const char* kIncompleteMarker = "INCOMPLETE";

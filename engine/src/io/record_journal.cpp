@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 
 namespace femxdem {
@@ -97,6 +98,7 @@ JournalContents read_journal(const std::string& path, const std::string& kind) {
 JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
                              std::uint64_t fingerprint)
     : path_(path) {
+  refuse_non_regular_output(path);  // "wb" would block on a FIFO, write through a symlink
   f_ = open_or_throw(path, "wb");
   write_or_throw(f_, header_bytes(kind, fingerprint), path_);
 }
@@ -104,6 +106,7 @@ JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
 JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
                              std::uint64_t fingerprint, std::size_t keep)
     : path_(path) {
+  refuse_non_regular_output(path);
   const JournalContents j = read_journal(path, kind);
   if (j.fingerprint != fingerprint)
     throw InputError(path + ": a journal of another scene (fingerprint differs)");

@@ -8,6 +8,7 @@
 
 #include "femxdem/dem/state_io.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 #include "femxdem/io/record_journal.hpp"
 
@@ -171,14 +172,18 @@ VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
 void write_ve_start(const std::string& dir, std::uint64_t fingerprint,
                     const dem::VeState& prepared) {
   const std::string path = file_in(dir, kVeStartFile);
+  refuse_non_regular_output(path);  // the rename below would replace it
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
+  std::error_code ec;
+  try {
     CheckpointWriter w;
     dem::save_ve_state(w, prepared);
     JournalWriter out(tmp, kVeStartKind, fingerprint);
     out.append(w.bytes());
+  } catch (...) {  // a disk full: no temporary left behind
+    fs::remove(tmp, ec);
+    throw;
   }
-  std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);

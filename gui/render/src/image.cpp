@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <exception>
+
+#include "femxdem/io/atomic_file.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
@@ -58,8 +61,21 @@ bool write_png(const Image& img, const std::string& path, std::string* error) {
     if (error) *error = "empty image";
     return false;
   }
-  if (!stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4)) {
-    if (error) *error = "cannot write " + path;
+  // Through AtomicFile: a frame appears whole or not at all, and a FIFO,
+  // device or symlink in its place is refused rather than replaced.
+  try {
+    AtomicFile file(path);
+    const auto put = [](void* out, void* data, int size) {
+      static_cast<std::ofstream*>(out)->write(static_cast<const char*>(data), size);
+    };
+    if (!stbi_write_png_to_func(put, &file.stream(), img.width, img.height, 4, img.rgba.data(),
+                                img.width * 4)) {
+      if (error) *error = "cannot encode " + path;
+      return false;
+    }
+    file.commit();
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
     return false;
   }
   return true;
