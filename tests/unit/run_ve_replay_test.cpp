@@ -289,6 +289,11 @@ TEST_CASE("replay: a run resumed from a checkpoint, its journal cut and continue
     const std::string path = resumed + "/ve_paths.bin";
     const auto size = fs::file_size(path);
     fs::resize_file(path, size - 100);  // killed while appending step 3
+    // A finished run's folder (no INCOMPLETE marker): not a torn tail but damage.
+    CHECK_THROWS_WITH(VeReplay(parse_macro_scene(l), scene_fingerprint(l.json), resumed),
+                      Catch::Contains("ve_paths.bin: damaged: record 3") &&
+                          Catch::Contains("the run is finished (no INCOMPLETE marker)"));
+    std::ofstream(resumed + "/INCOMPLETE") << "killed\n";  // as a killed run leaves it
     const VeReplay torn(parse_macro_scene(l), scene_fingerprint(l.json), resumed);
     CHECK(torn.log().torn_tail);
     CHECK(torn.last_step() == 2);

@@ -212,7 +212,9 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
   if (!fs::exists(path, ec))
     throw InputError(path + " is missing: the folder holds no run written by femxdem run " +
                      "(or one of an earlier femxdem, which did not write it)");
+  const bool may_be_torn = journal_may_be_torn(dir);  // before reading (record_journal.hpp)
   const JournalContents j = read_journal(path, kStepsKind);
+  refuse_damaged_journal(j, path, may_be_torn);
   if (fingerprint && j.fingerprint != fingerprint)
     throw InputError(path + ": a steps journal of another scene");
   if (j.records.size() < 2) throw InputError(path + ": holds no committed step yet");

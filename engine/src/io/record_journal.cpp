@@ -95,6 +95,22 @@ JournalContents read_journal(const std::string& path, const std::string& kind) {
   return out;
 }
 
+bool journal_may_be_torn(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  return fs::exists(fs::path(dir) / kRunIncompleteMarker, ec) ||
+         fs::exists(fs::path(dir) / kRunFailedMarker, ec);
+}
+
+void refuse_damaged_journal(const JournalContents& j, const std::string& path, bool may_be_torn) {
+  if (!j.torn_tail || may_be_torn) return;
+  throw InputError(path + ": damaged: record " + std::to_string(j.records.size()) + " (from byte " +
+                   std::to_string(j.valid_bytes) +
+                   ") is not a whole record, and the run is finished (no " + kRunIncompleteMarker +
+                   " marker), so this is damage, not the torn tail of a killed run; the file "
+                   "cannot be used (run the scene again, or resume from a checkpoint)");
+}
+
 JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
                              std::uint64_t fingerprint)
     : path_(path) {

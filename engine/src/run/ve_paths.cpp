@@ -158,7 +158,9 @@ void truncate_ve_paths(VePathsLog& log, int nominal_steps) {
 
 VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
   const std::string path = file_in(dir, kVePathsFile);
+  const bool may_be_torn = journal_may_be_torn(dir);  // before reading (record_journal.hpp)
   const JournalContents j = read_scene_journal(path, kVePathsKind, fingerprint);
+  refuse_damaged_journal(j, path, may_be_torn);
   if (j.records.empty())
     throw InputError(path + ": no header record (the run was killed as it started)");
   VePathsLog log;

@@ -42,6 +42,21 @@ struct JournalContents {
 // not a journal, of another format version or kind, or its header is damaged.
 JournalContents read_journal(const std::string& path, const std::string& kind);
 
+// A torn tail is what a process killed while appending leaves, or a reader
+// sees while the writer appends. `femxdem run` marks such folders: DIR/
+// INCOMPLETE while it writes (and after a kill), DIR/failed/FAILED after a
+// failure (headless/run_folder.hpp). A journal in a folder with neither
+// belongs to a finished run and was closed whole, so bytes after its last
+// whole record are damage (a flipped bit mid-file reads the same way).
+inline constexpr const char* kRunIncompleteMarker = "INCOMPLETE";
+inline constexpr const char* kRunFailedMarker = "FAILED";
+// Whether the run folder `dir` may hold a journal with a torn tail. Call it
+// before reading the journal: a run that ends meanwhile removes INCOMPLETE
+// only after its last record is whole.
+bool journal_may_be_torn(const std::string& dir);
+// InputError naming `path` if `j` has a torn tail and `may_be_torn` is false.
+void refuse_damaged_journal(const JournalContents& j, const std::string& path, bool may_be_torn);
+
 // Appends records to a journal. Each append() is written and flushed to the
 // operating system before it returns (a killed process loses nothing
 // appended; a machine crash at most a torn tail).
