@@ -28,8 +28,16 @@ void write_strings(CheckpointWriter& w, const std::vector<std::string>& v) {
   w.u64(v.size());
   for (const auto& s : v) w.str(s);
 }
+// The fewest bytes a record of each kind takes (its counts are checked
+// against the bytes left with them before anything is allocated).
+constexpr std::size_t kMinString = 8;                            // its length
+constexpr std::size_t kMinElement = 8 * 4;                       // 8 node indices
+constexpr std::size_t kMinField = kMinString + 2 + 8;            // name, location, map, values
+constexpr std::size_t kMinAttempt = 8 + kMinString + 8 + 8 + 8;  // without layout 2's reason
+constexpr std::size_t kHistoryRow = 3 * 8 + 1;
+
 std::vector<std::string> read_strings(CheckpointReader& r) {
-  std::vector<std::string> v(r.u64());
+  std::vector<std::string> v(r.count(kMinString));
   for (auto& s : v) s = r.str();
   return v;
 }
@@ -81,7 +89,7 @@ Header read_header(const std::string& bytes, const std::string& path, RunSnapsho
            std::to_string(kOldestLayout) + " to " + std::to_string(kLayout) +
            "): written by another femxdem version");
   s.scene = r.str();
-  s.elements.resize(r.u64());
+  s.elements.resize(r.count(kMinElement));
   for (auto& e : s.elements)
     for (std::int32_t& n : e) n = r.i32();
   s.field_keys = read_strings(r);
@@ -232,7 +240,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     rec->values = read_doubles(r);
     r.matrices(rec->nodes);
     r.matrices(rec->gauss_points);
-    rec->fields.resize(r.u64());
+    rec->fields.resize(r.count(kMinField));
     for (MacroField& f : rec->fields) {
       f.name = r.str();
       f.location = static_cast<FieldLocation>(r.u8());
@@ -248,7 +256,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     v.op = r.str();
     v.wall_s = r.f64();
     v.ve_calls = r.i64();
-    v.attempts.resize(r.u64());
+    v.attempts.resize(r.count(kMinAttempt));
     for (SolverAttempt& a : v.attempts) {
       a.fraction = r.f64();
       a.outcome = r.str();
@@ -257,7 +265,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
       a.op = read_strings(r);
       if (h.layout >= 2) a.reason = r.str();
     }
-    const std::uint64_t n = r.u64();
+    const std::uint64_t n = r.count(kHistoryRow);
     for (std::uint64_t i = 0; i < n; ++i) {
       fem::MacroRecord m;
       m.eps11 = r.f64();

@@ -151,10 +151,13 @@ class CheckpointReader {
   // Throws InputError("<where>: <what>").
   [[noreturn]] void fail(const std::string& what) const;
   const std::string& where() const { return where_; }
+  // Reads an element count and checks that count × element_size bytes
+  // remain, before anything is allocated for them: a forged count is a
+  // refusal naming the file, not gigabytes allocated. For records of
+  // varying size, element_size is the fewest bytes one can take.
+  std::uint64_t count(std::size_t element_size);
 
  private:
-  // Reads an element count and checks that count × element_size bytes remain.
-  std::uint64_t count(std::size_t element_size);
   const char* p_;
   const char* end_;
   std::string where_;
