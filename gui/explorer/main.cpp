@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "event_log.hpp"
+#include "femxdem/error.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
@@ -204,7 +205,9 @@ int main(int argc, char** argv) {
   render::imgui_gl3_init();
 
   int exit_code = 0;
-  {
+  // A frame the panels cannot build (data that no check refused) ends the
+  // program with its message and exit 2, never with an abort.
+  try {
     explorer::SimThread sim(std::move(source));
     explorer::ExplorerPanels panels(sim, log, opt.select);
     for (int k = 0; k < opt.shot_after_steps; ++k) sim.post({explorer::Request::Kind::StepOnce});
@@ -275,6 +278,10 @@ int main(int argc, char** argv) {
       if (last_frame) break;
     }
     log.write("quit");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "femxdem-explorer: error: %s\n", e.what());
+    log.write("error %s", e.what());
+    exit_code = dynamic_cast<const InputError*>(&e) ? 2 : 3;
   }
   render::imgui_gl3_shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -28,6 +28,14 @@ RunDirSource::RunDirSource(std::string dir) : dir_(std::move(dir)) {
   fingerprint_ = scene_fingerprint(loaded_.json);
   name_ = fs::path(dir_).filename().string();
   if (name_.empty()) name_ = fs::path(dir_).parent_path().filename().string();
+  // A finished (or killed) run's journal is read now, before any window: a
+  // damaged or forged one is a message and exit 2 (open_for_shell). A run
+  // still writing may have no committed step yet; reset() says so in the GUI.
+  try {
+    live_ = frame::read_step_journal(dir_, fingerprint_);  // reset() reads it again
+  } catch (const InputError&) {
+    if (!fs::exists(fs::path(dir_) / "INCOMPLETE", ec)) throw;
+  }
 }
 
 void RunDirSource::reset() {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A finished run's journals, damaged or forged (issue 36, defects 3 and 5;
+# A finished run's journals, damaged or forged (issue 36, defects 2, 3 and 5;
 # docs/reliability.md, "Journal damage"): `femxdem render DIR` refuses them
 # with exit 2 and a message naming the file, never exit 0 on a misread and
 # never exit 3 after allocating what a forged count asks for.
@@ -7,8 +7,8 @@
 #    INCOMPLETE, is damage (it used to be read as a torn tail: step 0 drawn
 #    as "the last recorded step"); with INCOMPLETE (a killed run) the same
 #    bytes are a torn tail and the steps before it are used;
-#  * steps.bin with a valid checksum but an element or field-key count far
-#    beyond the bytes left.
+#  * steps.bin with a valid checksum but a node index out of range, or an
+#    element or field-key count far beyond the bytes left.
 set -u
 . "$(dirname "$0")/lib/harness.sh"
 cd "$work"
@@ -41,6 +41,17 @@ timeout 120 "$bin" render d3 --frame-gauss 3:2 --out o3k >o3k.out 2>o3k.err &&
 cp -r run d3s
 forge d3s/steps.bin flip 1 20
 refused steps_damage "d3s/steps.bin: damaged: record 1 .*no INCOMPLETE marker" render d3s --frame-gauss 3:2 --out o3s
+
+# 2. steps.bin with a valid checksum and a node index out of range.
+cp -r run d2
+forge d2/steps.bin steps-node 99999
+refused forged_node "d2/steps.bin: step record 0: element 0 refers to node 99999, allowed 0\.\." \
+  render d2 --frame-gauss 3:2 --out o2
+
+cp -r run d2f
+forge d2f/steps.bin steps-short-field
+refused forged_short_field "d2f/steps.bin: step record 0: field '.*' has [0-9]+ values, expected [0-9]+ \(one per" \
+  render d2f --frame-gauss 3:2 --out o2f
 
 # 5. Forged counts: refused before anything is allocated for them.
 cp -r run d5

@@ -161,6 +161,46 @@ std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord
   return w.bytes();
 }
 
+// What a step record must be to be drawn: its arrays sized as the mesh of
+// the header says, its node indices in range, its enums known. A journal with
+// a valid checksum can still hold other values (forged, or written by a
+// broken build): they are refused here, with the file named, rather than
+// indexed out of range by whoever draws them (the explorer, render).
+void check_step_record(const RunSnapshot& s, const StepRecord& rec, const StepRecord* first,
+                       const CheckpointReader& r) {
+  const std::string at = "step record " + std::to_string(rec.step) + ": ";
+  const std::size_t nn = rec.nodes.size(), ngp = rec.gauss_points.size();
+  if (first && (nn != first->nodes.size() || ngp != first->gauss_points.size()))
+    r.fail(at + std::to_string(nn) + " nodes and " + std::to_string(ngp) +
+           " Gauss points, the first step has " + std::to_string(first->nodes.size()) + " and " +
+           std::to_string(first->gauss_points.size()));
+  if (s.elements.empty() || ngp == 0 || ngp % s.elements.size() != 0)
+    r.fail(at + std::to_string(ngp) + " Gauss points for " + std::to_string(s.elements.size()) +
+           " elements (a positive multiple expected)");
+  for (std::size_t e = 0; e < s.elements.size(); ++e)
+    for (std::int32_t id : s.elements[e])
+      if (id < 0 || static_cast<std::size_t>(id) >= nn)
+        r.fail(at + "element " + std::to_string(e) + " refers to node " + std::to_string(id) +
+               ", allowed 0.." + std::to_string(static_cast<std::int64_t>(nn) - 1));
+  if (rec.values.size() != ngp * kPointColumns)
+    r.fail(at + std::to_string(rec.values.size()) + " point values, expected " +
+           std::to_string(ngp * kPointColumns) + " (" + std::to_string(kPointColumns) +
+           " per Gauss point)");
+  for (const MacroField& f : rec.fields) {
+    if (f.location != FieldLocation::Node && f.location != FieldLocation::Gauss)
+      r.fail(at + "field '" + f.name + "' has location " +
+             std::to_string(static_cast<int>(f.location)) + ", allowed 0 (node) or 1 (Gauss)");
+    if (static_cast<int>(f.map) > static_cast<int>(ColorMap::Grey))
+      r.fail(at + "field '" + f.name + "' has colour map " +
+             std::to_string(static_cast<int>(f.map)) + ", allowed 0..2");
+    const std::size_t want = f.location == FieldLocation::Node ? nn : ngp;
+    if (!f.values.empty() && f.values.size() != want)
+      r.fail(at + "field '" + f.name + "' has " + std::to_string(f.values.size()) +
+             " values, expected " + std::to_string(want) +
+             (f.location == FieldLocation::Node ? " (one per node)" : " (one per Gauss point)"));
+  }
+}
+
 }  // namespace
 
 StepJournalWriter::StepJournalWriter(std::string dir, std::uint64_t fingerprint)
@@ -277,6 +317,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     if (rec->fields.size() != s.field_keys.size()) r.fail("a step with another field list");
     // Bytes left over: a record of another layout than the header's.
     if (!r.at_end()) r.fail("a step record longer than its layout's");
+    check_step_record(s, *rec, s.history.empty() ? nullptr : s.history.front().get(), r);
     s.history.push_back(std::move(rec));
   }
   show_step_record(s, *s.history.back());
