@@ -40,8 +40,14 @@ refused tiny_increment "test.strain_increment = 1e-300 gives .* increments .*all
   run cgm2-ve-small --set test.strain_increment=1e-300
 refused tiny_load_step "macro.load_step = 1e-300 gives .* load steps .*allowed range" \
   run femxdem-tiny --set macro.load_step=1e-300
-refused tiny_sigma3 "sigma3 = 4.94066e-324 Pa.*not a finite positive number" run cgm2-ve-small --set sigma3=5e-324
+refused tiny_sigma3 "sigma3 = 4.94066e-324 is out of range \[0.001, 1e\+12\]" run cgm2-ve-small --set sigma3=5e-324
 grep -q "time_step_factor =" "$work/tiny_sigma3.err" && fail "tiny_sigma3 blames time_step_factor"
+# Issue 36: a sigma3 whose forces underflow (q/sigma3 = 0 on every row, a
+# force ratio of 0) is refused by its range, for a VE and a macro scene.
+refused underflow_sigma3 "sigma3 = 1e-200 is out of range \[0.001, 1e\+12\]" \
+  run cgm2-ve-small --set sigma3=1e-200 --set test.axial_strain=0.002
+refused underflow_sigma3_macro "sigma3 = 1e-300 is out of range \[0.001, 1e\+12\]" run femxdem-tiny --set sigma3=1e-300
+refused underflow_sigma3_elastic "sigma3 = 1e-200 is out of range" run elastic-biaxial --set sigma3=1e-200
 
 # A packing with a NaN radius, and one with 1e999: named as such.
 "$bin" prepare cgm2-ve-small --set ve.discs=20 --out "$work/p.txt" >/dev/null 2>&1 || fail "prepare"

@@ -21,7 +21,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.height = r.number("height", c.height, 0, 1e6, true);
   c.nx = r.integer("nx", c.nx, 1, 1000);
   c.ny = r.integer("ny", c.ny, 1, 1000);
-  c.sigma3 = r.number("sigma3", c.sigma3, 0, 1e12, true);
+  c.sigma3 = r.number("sigma3", c.sigma3, kSigma3Min, kSigma3Max);
   c.axial_strain_target = r.number("axial_strain_target", c.axial_strain_target, 0, 0.5, true);
   c.load_step = r.number("load_step", c.load_step, 0, 0.5, true);
   c.top_platen =

@@ -45,7 +45,7 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
   } else {
     // Closed-form laws: their keys are read (and checked) by the FEM side;
     // the VE sections make no sense here and are refused by finish().
-    s.ve.dem.sigma3 = r.number("sigma3", s.ve.dem.sigma3, 0, 1e12, true);
+    s.ve.dem.sigma3 = r.number("sigma3", s.ve.dem.sigma3, fem::kSigma3Min, fem::kSigma3Max);
     (void)fem::closed_form_material_from_json(s.material_json, scene.where, "material");
   }
 

@@ -10,6 +10,7 @@
 #include "femxdem/dem/neighbors.hpp"
 #include "femxdem/dem/packing_io.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/scene/fem_config.hpp"
 #include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
 #include "femxdem/scene/reader.hpp"
@@ -118,7 +119,7 @@ void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {
   s.name = scene.name;
   s.where = scene.where;
   s.packing.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
-  s.dem.sigma3 = r.number("sigma3", s.dem.sigma3, 0, 1e12, true);
+  s.dem.sigma3 = r.number("sigma3", s.dem.sigma3, fem::kSigma3Min, fem::kSigma3Max);
   read_packing(r.object("ve"), s, scene);
   read_bonds(r.object("bonds"), s);
   read_contact(r.object("contact"), s);

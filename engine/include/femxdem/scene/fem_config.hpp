@@ -26,6 +26,15 @@
 
 namespace femxdem::fem {
 
+// The range of the top-level `sigma3` [Pa] of every scene kind. The floor is
+// not physics but arithmetic: forces, stresses and their products scale with
+// σ3, and below about 1e-150 Pa the squares in q and the Newton norms
+// underflow to 0 (q/σ3 = 0 on every row, force_ratio 0, a test that means
+// nothing); 1e-3 Pa keeps every product far from the underflow, 8 orders of
+// magnitude below the shipped scenes' 1e5 Pa (docs/scenes.md).
+inline constexpr double kSigma3Min = 1e-3;
+inline constexpr double kSigma3Max = 1e12;
+
 // Both throw InputError naming the key and its allowed range; `where`
 // prefixes messages (a file name), `path` is the key prefix (e.g. "fem").
 BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::string& where = "scene",
