@@ -48,6 +48,11 @@ refused underflow_sigma3 "sigma3 = 1e-200 is out of range \[0.001, 1e\+12\]" \
   run cgm2-ve-small --set sigma3=1e-200 --set test.axial_strain=0.002
 refused underflow_sigma3_macro "sigma3 = 1e-300 is out of range \[0.001, 1e\+12\]" run femxdem-tiny --set sigma3=1e-300
 refused underflow_sigma3_elastic "sigma3 = 1e-200 is out of range" run elastic-biaxial --set sigma3=1e-200
+# A NUL byte after the scene's object ended the parse silently.
+{ cat "$src/assets/scenes/cgm2-ve-small.json"; printf '\0 garbage }}}'; } >"$work/nul.json"
+refused nul_after_object "nul.json: a NUL byte at byte [0-9]+ \(line [0-9]+\)" run "$work/nul.json"
+printf '{"kind": "ve-biaxial", "seed"\0: 1}' >"$work/nul_inside.json"
+refused nul_inside_object "nul_inside.json: a NUL byte at byte 29 \(line 1\)" run "$work/nul_inside.json"
 
 # A packing with a NaN radius, and one with 1e999: named as such.
 "$bin" prepare cgm2-ve-small --set ve.discs=20 --out "$work/p.txt" >/dev/null 2>&1 || fail "prepare"

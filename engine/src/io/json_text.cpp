@@ -1,5 +1,6 @@
 #include "femxdem/io/json_text.hpp"
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
@@ -40,6 +41,19 @@ std::string quoted_token(const std::string& message) {
 }  // namespace
 
 json parse_json_text(const std::string& text, const std::string& where, bool* not_json) {
+  // nlohmann's lexer takes a NUL byte for the end of the input: anything
+  // after one (`{...}\0 garbage }}}`) would be accepted unread. No JSON text
+  // holds one (inside strings it must be written \u0000).
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    if (not_json) {
+      *not_json = true;
+      return json();
+    }
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    throw InputError(
+        where + ": a NUL byte at byte " + std::to_string(nul) + " (line " + std::to_string(line) +
+        "): a scene is JSON text (no NUL byte in it, nothing but white space after its object)");
+  }
   std::vector<Frame> stack;
   auto in = [&](const std::string& what) {
     std::string p = path_of(stack);
