@@ -89,6 +89,19 @@ void write_branch_record(const fs::path& out, const std::string& checkpoint, int
   f.commit();
 }
 
+// A resumed branch is still a branch: continuing in another folder, its
+// branch.json comes along (in the checkpoint's own folder it is kept).
+void copy_branch_record(const fs::path& ckpt_dir, const fs::path& out) {
+  const fs::path source = ckpt_dir / "branch.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(source, ec) || same_folder(out, ckpt_dir)) return;
+  AtomicFile f((out / "branch.json").string());
+  std::ifstream in(source, std::ios::binary);
+  f.stream() << in.rdbuf();
+  if (!in) throw OutputError("cannot read " + source.string());
+  f.commit();
+}
+
 // --newton-log is written over the run (appended to on resume): it must not
 // be an input of the run or one of the files a run writes, which it would
 // replace or corrupt (the scene, the checkpoint, DIR/macro.csv, ...).
@@ -207,7 +220,10 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       earlier_vtk(run.output, out, ckpt_dir, true);
       recorder.copy_earlier();
     }
-    if (o.branch) write_branch_record(out, o.resume, run.fem.step, branch);
+    if (o.branch)
+      write_branch_record(out, o.resume, run.fem.step, branch);
+    else if (checkpoint)
+      copy_branch_record(ckpt_dir, out);
     paths.start(run);
     {
       AtomicFile scene_copy((out / "scene.json").string());

@@ -66,6 +66,18 @@ else
   fail "the branch's checkpoint resumes"
 fi
 
+# A branch stopped and resumed into another folder is still a branch: its
+# branch.json comes along (issue 36, defect 8: it was lost).
+"$bin" run femxdem-tiny --resume a/checkpoint.bin --branch --out bs --checkpoint-every 1 \
+  --set macro.newton.max_cuts=5 --stop-after-steps 2 >/dev/null 2>&1
+[ -f bs/checkpoint.bin ] && [ -f bs/branch.json ] || fail "a stopped branch with its checkpoint"
+if "$bin" run femxdem-tiny --resume bs/checkpoint.bin --out bs2 --set macro.newton.max_cuts=5 \
+  >bs2.log 2>&1 && cmp -s bs/branch.json bs2/branch.json; then
+  ok "a resumed branch keeps its branch.json"
+else
+  fail "a resumed branch keeps its branch.json: $(ls bs2 2>&1 | tr '\n' ' ') $(tail -c 300 bs2.log)"
+fi
+
 refuse() {  # NAME REGEX ARGS...: exit 2, the message, no output folder
   local name=$1 pattern=$2
   shift 2
