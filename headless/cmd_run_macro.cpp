@@ -2,6 +2,7 @@
 // closed-form material or a DEM Volume Element at every Gauss point.
 // Checkpoint and restart (docs/checkpoint.md): --checkpoint-every N writes
 // OUT/checkpoint.bin every N load steps; --resume FILE continues from one.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -59,6 +60,16 @@ void earlier_vtk(const fem::BiaxialOutputLog& log, const fs::path& out, const fs
 bool same_folder(const fs::path& a, const fs::path& b) {
   std::error_code ec;
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+// Whether `dir` (existing or not) lies below the existing folder `parent`.
+bool inside_folder(const fs::path& dir, const fs::path& parent) {
+  std::error_code ec;
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  const fs::path p = fs::weakly_canonical(fs::absolute(parent, ec), ec);
+  if (ec) return false;
+  const auto [pe, de] = std::mismatch(p.begin(), p.end(), d.begin(), d.end());
+  return pe == p.end() && de != d.end();
 }
 
 // The resolved scene a run folder was written with (its scene.json).
@@ -156,6 +167,10 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       if (same_folder(out, ckpt_dir))
         throw InputError("--branch: --out " + out.string() +
                          " is the checkpoint's folder; a branch goes into a new folder");
+      if (inside_folder(out, ckpt_dir))
+        throw InputError("--branch: --out " + out.string() + " is inside the checkpoint's folder " +
+                         ckpt_dir.string() +
+                         "; a branch never writes into its parent's: give a folder outside it");
       const nlohmann::json parent = read_scene_copy(ckpt_dir / "scene.json");
       branch = branch_changes(parent, loaded.json);
       expected = scene_fingerprint(parent);  // the checkpoint must be that scene's

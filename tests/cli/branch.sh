@@ -100,6 +100,10 @@ refuse "--branch without --out is refused" 'needs --resume CHECKPOINT and --out'
 mkdir -p lonely && cp a/checkpoint.bin lonely/
 refuse "a checkpoint without its folder's scene.json is refused" 'lonely/scene.json' \
   --resume lonely/checkpoint.bin --branch --out refused
+refuse "--out inside the parent's folder is refused" "is inside the checkpoint's folder" \
+  --resume a/checkpoint.bin --branch --out a/vtk
+[ "$(hash_dir a)" = "$before" ] && [ ! -e a/vtk/branch.json ] && ok "a branch into a/vtk writes nothing in a" ||
+  fail "a branch into a/vtk wrote into the parent"
 rm -rf refuse.log
 "$bin" run femxdem-tiny --resume a/checkpoint.bin --branch --out a >refuse.log 2>&1
 rc=$?
