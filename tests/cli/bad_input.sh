@@ -28,7 +28,7 @@ expect_error malformed_json "malformed JSON" run "$work/malformed.json"
 expect_error unknown_key "contact\.frction .*not a known key" run "$small" --set contact.frction=0.3
 expect_error unknown_section "sparkle .*not a known key" run "$small" --set sparkle.x=1
 expect_error negative_diameter "ve\.mean_diameter = -0\.001 is out of range \(0, 1000\]" run "$small" --set ve.mean_diameter=-0.001
-expect_error zero_discs "ve\.discs = 0 is out of range \[2, 100000\]" run "$small" --set ve.discs=0
+expect_error zero_discs "ve\.discs = 0 is out of range \[16, 100000\]" run "$small" --set ve.discs=0
 expect_error negative_pstar "bonds\.weak_pstar = -1 is out of range \[0, 1e\+09\]" run "$small" --set bonds.weak_pstar=-1
 expect_error wrong_type "contact\.friction must be a number" run "$small" --set 'contact.friction="high"'
 expect_error nan_value "sigma3 must be a number" run "$small" --set sigma3=NaN

@@ -48,6 +48,11 @@ refused underflow_sigma3 "sigma3 = 1e-200 is out of range \[0.001, 1e\+12\]" \
   run cgm2-ve-small --set sigma3=1e-200 --set test.axial_strain=0.002
 refused underflow_sigma3_macro "sigma3 = 1e-300 is out of range \[0.001, 1e\+12\]" run femxdem-tiny --set sigma3=1e-300
 refused underflow_sigma3_elastic "sigma3 = 1e-200 is out of range" run elastic-biaxial --set sigma3=1e-200
+# ve.discs = 2 was inside its range and always ended with exit 3 ("periodic
+# cell too thin"): the range is now one that runs.
+refused few_discs "ve.discs = 2 is out of range \[16, 100000\]" run cgm2-ve-small --set ve.discs=2
+"$bin" run cgm2-ve-small --set ve.discs=16 --out "$work/sixteen" >/dev/null 2>"$work/sixteen.err" &&
+  ok "ve.discs = 16 runs" || fail "ve.discs = 16: $(tail -c 300 "$work/sixteen.err")"
 # A NUL byte after the scene's object ended the parse silently.
 { cat "$src/assets/scenes/cgm2-ve-small.json"; printf '\0 garbage }}}'; } >"$work/nul.json"
 refused nul_after_object "nul.json: a NUL byte at byte [0-9]+ \(line [0-9]+\)" run "$work/nul.json"

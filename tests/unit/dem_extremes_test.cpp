@@ -155,10 +155,14 @@ TEST_CASE("extremes: DEM knobs at both ends give a valid result or a clear error
        Outcome::completes,
        "",
        Check::finite_only},
-      {"10 discs",
-       {"ve.discs=10", "bonds.clusters=1", "bonds.cluster_size=3"},
+      {"16 discs (the fewest allowed)",
+       {"ve.discs=16", "bonds.clusters=1", "bonds.cluster_size=3"},
        Outcome::completes,
        ""},
+      {"15 discs",
+       {"ve.discs=15"},
+       Outcome::input_error,
+       "ve.discs = 15 is out of range [16, 100000]"},
       // 3000 discs in seconds: a 60 × 50 triangular lattice at σ3 (no
       // preparation), 90 meso-grains, three increments of 1e-4.
       {"3000 discs (lattice at sigma3)",

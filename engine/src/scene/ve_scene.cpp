@@ -21,7 +21,12 @@ namespace {
 
 void read_packing(SceneReader r, VeScene& s, const LoadedScene& scene) {
   dem::PackingSettings& p = s.packing;
-  p.discs = r.integer("discs", p.discs, 2, 100000);
+  // Fewer discs make a periodic cell narrower than twice the contact cut-off
+  // (about two of the largest diameters) and every run stops with exit 3
+  // ("periodic cell too thin"): 8 failed by 6 % strain in the shipped VE
+  // scenes, 10 passed by a margin of 10 %; 16 holds from radius ratio 1 to 10
+  // and to 20 % strain (docs/scenes.md).
+  p.discs = r.integer("discs", p.discs, 16, 100000);
   p.radius_ratio = r.number("radius_ratio", p.radius_ratio, 1.0, 10.0);
   p.mean_diameter = r.number("mean_diameter", p.mean_diameter, 0, 1e3, true);
   p.initial_packing_fraction =
