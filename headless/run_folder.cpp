@@ -222,19 +222,33 @@ void RunFolder::fail(const std::string& why) noexcept {
   const fs::path failed = dir_ / kFailedFolder;
   if (!keep_failed_) fs::remove_all(failed, ec);  // else its files are replaced one by one
   fs::create_directories(failed, ec);
+  // The temporaries of the atomic writers are partial writes, no output:
+  // removed, which also frees the space FAILED needs after a disk full.
+  static const std::regex tmp(R"(.*\.tmp[0-9]+)");
   for (const fs::path& f : run_files(dir_)) {
+    if (std::regex_match(f.filename().string(), tmp)) {
+      fs::remove(dir_ / f, ec);
+      continue;
+    }
     fs::create_directories(failed / f.parent_path(), ec);
     fs::rename(dir_ / f, failed / f, ec);
   }
   for (const OwnedNames& o : kOwned)
     if (*o.folder) remove_if_empty(dir_ / o.folder);
+  // The reason first, alone: on a full disk a short first line may still fit.
+  bool written = false;
   if (std::FILE* m = std::fopen((failed / kFailedMarker).c_str(), "w")) {
+    written = std::fprintf(m, "femxdem run %s failed: %s\n", scene_.c_str(), why.c_str()) > 0 &&
+              std::fflush(m) == 0;
     std::fprintf(m,
-                 "femxdem run %s failed: %s\n\nThe files in this folder are what the run had "
-                 "written into %s before it failed: partial outputs, not a result.\n",
-                 scene_.c_str(), why.c_str(), dir_.string().c_str());
-    std::fclose(m);
+                 "\nThe files in this folder are what the run had written into %s before it "
+                 "failed: partial outputs, not a result.\n",
+                 dir_.string().c_str());
+    written = std::fclose(m) == 0 && written;
   }
+  if (!written)
+    std::fprintf(stderr, "femxdem: warning: could not write %s: %s\n",
+                 (failed / kFailedMarker).c_str(), std::strerror(errno));
   fs::remove(dir_ / kIncompleteMarker, ec);
 }
 

@@ -50,4 +50,17 @@ else
   fail "macro run over a file-size limit: exit $code, folder: $top: $(tail -c 300 "$work/macro.err")"
 fi
 
+# A write that fails at the start of a macro run (ve_start.bin, ~10 KB, over
+# an 8 KB limit, as a disk full would): FAILED's first line says why, and no
+# temporary of the atomic writers is left in failed/ (issue 36, defect 10).
+(ulimit -f 8; "$bin" run femxdem-tiny --out "$work/vs" >"$work/vs.out" 2>"$work/vs.err")
+code=$?
+tmps=$(find "$work/vs" -name '*.tmp[0-9]*' 2>/dev/null)
+if [ $code -eq 3 ] && head -1 "$work/vs/failed/FAILED" 2>/dev/null | grep -Eq "failed: .*ve_start\.bin.*(File too large|file-size)" &&
+   [ -z "$tmps" ]; then
+  ok "a failed first write: exit 3, the reason in FAILED, no temporary left"
+else
+  fail "a failed first write: exit $code, FAILED: $(head -c 200 "$work/vs/failed/FAILED" 2>&1), temporaries: $tmps"
+fi
+
 summary
