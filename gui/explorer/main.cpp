@@ -11,11 +11,14 @@
 #include <imgui.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -23,6 +26,7 @@
 
 #include "event_log.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
@@ -68,6 +72,36 @@ void usage() {
       default_scene(FrontEnd::Explorer));
 }
 
+// Strict number parsing: the whole text a number within [lo, hi], else a
+// message naming the option and the range (atoi/sscanf took "abc" for 0 and
+// let 1073741825 overflow).
+bool parse_long(const char* v, long lo, long hi, long& out) {
+  char* end = nullptr;
+  errno = 0;
+  const long x = std::strtol(v, &end, 10);
+  if (end == v || *end != '\0' || errno == ERANGE || x < lo || x > hi) return false;
+  out = x;
+  return true;
+}
+bool bad_value(const char* option, const char* v, const char* allowed) {
+  std::fprintf(stderr, "femxdem-explorer: %s '%s': %s\n", option, v, allowed);
+  return false;
+}
+// An output file's path: not a folder, FIFO, device or symlink, and its folder there.
+bool check_output(const char* option, const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string kind = non_regular_kind(path);
+  if (!kind.empty())
+    return bad_value(option, path.c_str(),
+                     ("exists and is " + kind + ", not a regular file: give a file name").c_str());
+  fs::path parent = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    return bad_value(option, path.c_str(),
+                     ("its folder " + parent.string() + " does not exist").c_str());
+  return true;
+}
+
 bool parse(int argc, char** argv, Options& o) {
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -90,27 +124,45 @@ bool parse(int argc, char** argv, Options& o) {
       o.open = v;
     } else if (a == "--event-log") {
       o.event_log = v;
+      if (!check_output("--event-log", v)) return false;
     } else if (a == "--size") {
-      if (std::sscanf(v, "%dx%d", &o.width, &o.height) != 2 || o.width < 320 || o.height < 240)
-        return false;
+      // The largest window X and GL take everywhere: 8192 (an X error beyond).
+      const std::string s = v;
+      const auto x = s.find('x');
+      long w = 0, h = 0;
+      if (x == std::string::npos || !parse_long(s.substr(0, x).c_str(), 320, 8192, w) ||
+          !parse_long(s.substr(x + 1).c_str(), 240, 8192, h))
+        return bad_value("--size", v,
+                         "wants WIDTHxHEIGHT, width in [320, 8192], height in [240, 8192]");
+      o.width = static_cast<int>(w);
+      o.height = static_cast<int>(h);
     } else if (a == "--quit-after") {
-      o.quit_after = std::atof(v);
+      char* end = nullptr;
+      o.quit_after = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !std::isfinite(o.quit_after) || o.quit_after < 0)
+        return bad_value("--quit-after", v, "wants seconds, a number >= 0 (0 = never)");
     } else if (a == "--screenshot") {
       o.screenshot = v;
+      if (!check_output("--screenshot", v)) return false;
     } else if (a == "--select") {
-      int e = 0, g = 0;
-      if (std::sscanf(v, "%d:%d", &e, &g) != 2 || e < 1 || g < 1 || g > 4) {
-        std::fprintf(stderr,
-                     "femxdem-explorer: --select wants ELEMENT:GP (1-based, gp 1..4), got '%s'\n",
-                     v);
-        return false;
-      }
-      o.select = 4 * (e - 1) + (g - 1);
+      // ELEMENT:GP, element 1 .. 2^29 (4 (e - 1) + gp - 1 must fit an int).
+      const std::string s = v;
+      const auto colon = s.find(':');
+      long e = 0, g = 0;
+      if (colon == std::string::npos || !parse_long(s.substr(0, colon).c_str(), 1, 1L << 29, e) ||
+          !parse_long(s.substr(colon + 1).c_str(), 1, 4, g))
+        return bad_value(
+            "--select", v,
+            "wants ELEMENT:GP, 1-based, element 1..536870912 (and the mesh's), gp 1..4");
+      o.select = static_cast<std::int32_t>(4 * (e - 1) + (g - 1));
     } else if (a == "--screenshot-after-steps") {
-      o.shot_after_steps = std::atoi(v);
-      if (o.shot_after_steps < 0) return false;
+      long n = 0;
+      if (!parse_long(v, 0, 1000000, n))
+        return bad_value("--screenshot-after-steps", v, "wants a step count in [0, 1000000]");
+      o.shot_after_steps = static_cast<int>(n);
     } else if (a == "--macro-screenshot") {
       o.macro_shot = v;
+      if (!check_output("--macro-screenshot", v)) return false;
     } else {
       std::fprintf(stderr, "femxdem-explorer: unknown option '%s'\n", a.c_str());
       return false;

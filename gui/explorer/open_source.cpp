@@ -27,7 +27,14 @@ std::unique_ptr<SimulationSource> open_for_shell(const std::string& scene,
   if (open_dir.empty()) return open_for_shell(scene, select, select_option);
   try {
     auto dir = std::make_unique<RunDirSource>(open_dir);
-    if (select >= 0) dir->select(select);  // checked against the mesh at start()
+    // The mesh is known once steps.bin is read (a run still writing may not
+    // have it yet: then the point is checked against the mesh at start()).
+    if (select >= 0 && dir->gauss_count() > 0 && select >= dir->gauss_count()) {
+      std::fprintf(stderr, "femxdem-explorer: %s: the run has %d elements (1..%d)\n", select_option,
+                   dir->gauss_count() / 4, dir->gauss_count() / 4);
+      return nullptr;
+    }
+    if (select >= 0) dir->select(select);
     return dir;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "femxdem-explorer: %s\n", e.what());
