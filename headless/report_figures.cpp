@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -180,7 +181,9 @@ struct FigureInput {
         eps(strains),
         gauss(n.has_gauss),
         mesh(gauss && !r.connectivity.empty() && !r.mesh_files.empty()),
-        no_gauss("no gauss.csv in " + r.dir),
+        no_gauss(std::filesystem::exists(std::filesystem::path(r.dir) / "gauss.csv")
+                     ? "gauss.csv in " + r.dir + " holds no rows (its header only)"
+                     : "no gauss.csv in " + r.dir),
         no_mesh("no vtk/mesh_*.vtu files in " + r.dir),
         x(percent(r.step_eps11)),
         band(gauss ? band_or(n.band, n.in_element) : std::vector<int>{}) {}

@@ -34,6 +34,13 @@ double to_number(const std::string& s) {
   return (end && end != s.c_str() && *end == '\0') ? v : kNaN;
 }
 
+// Whether strtod takes the whole cell: "nan" and "inf" do, "cto" does not.
+bool is_number_text(const std::string& s) {
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end && end != s.c_str() && *end == '\0';
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot be opened");
@@ -74,7 +81,7 @@ std::vector<double> CsvTable::values(const std::string& name) const {
   return v;
 }
 
-CsvTable read_csv(const std::string& path) {
+CsvTable read_csv(const std::string& path, bool finite_only) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot be opened");
   CsvTable t;
@@ -90,7 +97,14 @@ CsvTable read_csv(const std::string& path) {
       throw InputError(path + ":" + std::to_string(number) + ": " + std::to_string(f.size()) +
                        " fields, the header has " + std::to_string(t.header.size()));
     std::vector<double> row;
-    for (const auto& s : f) row.push_back(to_number(s));
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      row.push_back(to_number(f[c]));
+      // A text cell reads as NaN (the operator column); a NaN or inf written as a number is
+      // refused.
+      if (finite_only && is_number_text(f[c]) && !std::isfinite(row.back()))
+        throw InputError(path + ":" + std::to_string(number) + ": " + t.header[c] + " = '" + f[c] +
+                         "' is not a finite number (a run writes none: the file is damaged)");
+    }
     t.rows.push_back(std::move(row));
   }
   return t;
@@ -168,7 +182,7 @@ RunData load_run(const std::string& dir_in) {
   r.dir = dir.string();
   if (!fs::exists(dir / "macro.csv"))
     throw InputError(r.dir + ": no macro.csv (not the output folder of a macro run)");
-  const CsvTable macro = read_csv((dir / "macro.csv").string());
+  const CsvTable macro = read_csv((dir / "macro.csv").string(), true);
   r.eps11 = macro.values("eps11");
   r.q_over_sigma3 = macro.values("q_over_sigma3");
   r.eps_v = macro.values("eps_v");
@@ -180,7 +194,7 @@ RunData load_run(const std::string& dir_in) {
 
   std::vector<std::size_t> rows_of_step;  // [S] gauss.csv rows of each output step
   if (fs::exists(dir / "gauss.csv")) {
-    const CsvTable g = read_csv((dir / "gauss.csv").string());
+    const CsvTable g = read_csv((dir / "gauss.csv").string(), true);
     const int cs = g.column("step"), ce = g.column("element"), cg = g.column("gp");
     if (cs < 0 || ce < 0 || cg < 0)
       throw InputError(r.dir + "/gauss.csv: no step/element/gp columns");

@@ -20,8 +20,11 @@ struct CsvTable {
   int column(const std::string& name) const;                  // −1 if absent
   std::vector<double> values(const std::string& name) const;  // NaN if absent
 };
-// InputError if the file cannot be opened or a row has the wrong field count.
-CsvTable read_csv(const std::string& path);
+// InputError if the file cannot be opened or a row has the wrong field count;
+// with `finite_only`, also if a cell is a number that is not finite (nan,
+// inf: a run writes none in macro.csv and gauss.csv, so one there is damage,
+// which would otherwise change the report's numbers silently).
+CsvTable read_csv(const std::string& path, bool finite_only = false);
 
 struct SnapshotEntry {
   double target_eps11 = 0;  // the requested strain (fraction)
