@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 
 #include "commands.hpp"
@@ -203,7 +204,8 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("--step", o->step,
                   "Run folder only: the committed step (macro.csv's step column; default the "
                   "last recorded)")
-      ->check(CLI::NonNegativeNumber);
+      // An int's range (NonNegativeNumber's is a double's: a 309-digit bound in the message).
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder, or DIR)");
   cmd->add_option("--scene", o->scene,
                   "The run's scene file or embedded name (default: the checkpoint's scene, "

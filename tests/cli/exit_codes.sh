@@ -21,6 +21,8 @@ expect() {
 
 expect 2 threads_zero "--threads: Value 0 not in range 1 to 1024" run femxdem-tiny --threads 0 --out "$work/o1"
 expect 2 checkpoint_every_zero "--checkpoint-every.*not in range" run femxdem-tiny --checkpoint-every 0 --out "$work/o2"
+# An int's range, not a double's 309-digit bound (issue 36, defect 12).
+expect 2 step_negative "^--step: Value -1 not in range 0 to 2147483647$" render "$work" --step -1
 expect 2 frames_not_a_number "--frames" run femxdem-tiny --frames abc --out "$work/o3"
 expect 2 unknown_option "--no-such-option" run femxdem-tiny --no-such-option
 expect 2 unknown_subcommand "sparkle" sparkle
