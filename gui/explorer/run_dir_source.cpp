@@ -1,6 +1,8 @@
 #include "run_dir_source.hpp"
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "femxdem/error.hpp"
 #include "femxdem/frame/step_journal.hpp"
@@ -58,9 +60,23 @@ void RunDirSource::reset() {
 
 bool RunDirSource::step() {
   const std::size_t before = live_.history.size();
+  std::error_code ec;
+  // Looked at before the journal is read: a run removes it after its last step.
+  const bool writing = fs::exists(fs::path(dir_) / "INCOMPLETE", ec);
   frame::RunSnapshot now = frame::read_step_journal(dir_, fingerprint_);
+  waiting_ = false;
   if (now.history.size() <= before) {
-    message_ = "nothing new in " + dir_ + (live_.finished ? " (the run is finished)" : "");
+    if (writing && !now.finished) {
+      // Play follows the run: the next step is asked for after this pause
+      // (a poll, not a spin), and the message says what it waits for.
+      waiting_ = true;
+      message_ = "waiting for " + dir_ + ": load step " + std::to_string(before - 1) + " of " +
+                 std::to_string(live_.steps_total) +
+                 " so far (the run is writing; if it was killed, nothing more comes)";
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    } else {
+      message_ = "nothing new in " + dir_ + (now.finished ? " (the run is finished)" : "");
+    }
     return false;
   }
   live_ = std::move(now);

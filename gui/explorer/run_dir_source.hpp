@@ -28,7 +28,10 @@ class RunDirSource final : public SimulationSource {
   std::string name() const override { return name_; }
   void start() override { reset(); }
   void reset() override;
+  // Nothing new in a folder a run is still writing (INCOMPLETE, not all
+  // its load steps yet): false, after a short wait, with waiting() true.
   bool step() override;
+  bool waiting() const override { return waiting_; }
   void select(std::int32_t gp) override;
   // The panels ask for a VE a step lacks: the point is replayed at every
   // step (or the snapshot says why it cannot be).
@@ -54,6 +57,7 @@ class RunDirSource final : public SimulationSource {
   std::string message_;
   frame::ReplayProgress replay_state_;  // why the last requested replay could not run
   std::atomic<bool> stop_{false};
+  bool waiting_ = false;
 };
 
 }  // namespace femxdem::explorer

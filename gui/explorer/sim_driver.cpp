@@ -137,10 +137,11 @@ void SimDriver::step() {
   if (pending_steps_ > 0) --pending_steps_;
   bool stepped = false;
   if (!guarded([&] { stepped = src_->step(); })) return;
-  if (stepped)
-    changed_ = true;
-  else
-    stop();  // the run is over
+  changed_ = true;  // a new step, or a message saying why there is none
+  // The run is over, unless the source waits for a run still being written:
+  // then Play goes on asking (it used to stop at the first re-read that
+  // found nothing new, still labelled live, and its message never showed).
+  if (!stepped && !src_->waiting()) stop();
 }
 
 void SimDriver::snapshot(SimSnapshot& out) {

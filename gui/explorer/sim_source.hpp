@@ -28,6 +28,9 @@ class SimulationSource {
   virtual void set_preset(const std::string& name) { (void)name; }
   // One increment; returns false once the run is over (nothing done).
   virtual bool step() = 0;
+  // After step() returned false: whether more may come later (a run folder
+  // another process is still writing), so that Play goes on asking.
+  virtual bool waiting() const { return false; }
   // The Gauss point the snapshots report as selected (−1: none).
   virtual void select(std::int32_t gp) = 0;
   virtual void snapshot(SimSnapshot& out) const = 0;

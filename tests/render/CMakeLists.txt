@@ -53,6 +53,8 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_branch 90 $<TARGET_FILE:femxdem-explorer>)
     # --open DIR on a forged or damaged steps.bin: exit 2 and a message, no abort.
     femxdem_gui_test(gui_forged_journal 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # --open DIR --play on a run still being written follows it to its end.
+    femxdem_gui_test(gui_follow 180 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Bad option values: exit 2 with a reason, before any window.
     femxdem_gui_test(gui_options 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
