@@ -18,6 +18,7 @@ void OpenDialog::draw(SimControl& sim, EventLog& log) {
     choices_ = open_choices(folder_);
     ImGui::OpenPopup("Open a run folder or a scene");
     focus_ = true;
+    shown_logged_ = false;
   }
   ImGui::SetNextWindowSize(ImVec2(520, 380), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal("Open a run folder or a scene")) return;
@@ -29,6 +30,10 @@ void OpenDialog::draw(SimControl& sim, EventLog& log) {
   focus_ = false;
   const bool enter =
       ImGui::InputText("##path", path_, sizeof path_, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::IsItemActive() && !shown_logged_) {  // the tests type once the field has the keys
+    log.write("open dialog shown");
+    shown_logged_ = true;
+  }
   ImGui::BeginChild("choices", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
   for (const OpenChoice& c : choices_)
     if (ImGui::Selectable(c.label.c_str(), c.path == path_))

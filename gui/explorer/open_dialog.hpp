@@ -24,6 +24,7 @@ class OpenDialog {
   char path_[1024] = {};
   std::vector<OpenChoice> choices_;  // listed when the dialog opens
   bool logged_ = false, focus_ = false;
+  bool shown_logged_ = false;  // "open dialog shown" written since it was opened
 };
 
 }  // namespace femxdem::explorer

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include "analysis_controls.hpp"
 #include "femxdem/frame/pick.hpp"
@@ -83,9 +84,35 @@ void ExplorerPanels::on_new_source(const SimSnapshot& snap) {
   if (selected_ >= 0) sim_.post({K::Select, selected_});
 }
 
+void ExplorerPanels::log_input() {
+  // Named as xdotool names them. 'B' is GLFW's and ImGui's index of the key B.
+  static const std::pair<int, const char*> keys[] = {
+      {ImGui::GetKeyIndex(ImGuiKey_Home), "Home"},
+      {ImGui::GetKeyIndex(ImGuiKey_End), "End"},
+      {ImGui::GetKeyIndex(ImGuiKey_LeftArrow), "Left"},
+      {ImGui::GetKeyIndex(ImGuiKey_RightArrow), "Right"},
+      {ImGui::GetKeyIndex(ImGuiKey_Space), "space"},
+      {ImGui::GetKeyIndex(ImGuiKey_Enter), "Return"},
+      {'B', "b"}};
+  for (const auto& [key, name] : keys) {
+    if (ImGui::IsKeyPressed(key, false)) log_.write("key %s pressed", name);
+    if (ImGui::IsKeyReleased(key)) log_.write("key %s released", name);
+  }
+  // Where ImGui has the mouse, once a frame saw it move: a test clicks only
+  // then (a click at a position no frame has seen lands where it was before).
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (ImGui::IsMousePosValid(&m)) {
+    const int x = static_cast<int>(m.x), y = static_cast<int>(m.y);
+    if (x != mouse_logged_[0] || y != mouse_logged_[1]) log_.write("mouse at %d %d", x, y);
+    mouse_logged_[0] = x;
+    mouse_logged_[1] = y;
+  }
+}
+
 void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps, int frame) {
   if (snap.source != source_seen_) on_new_source(snap);
   log_snapshot(snap);
+  log_input();
   if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
   const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;

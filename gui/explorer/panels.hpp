@@ -67,12 +67,18 @@ class ExplorerPanels {
   void ve_view(const SimSnapshot& snap, float x, float w, float h);
   void plots_view(const SimSnapshot& snap, float x, float y, float w, float h);
   void log_snapshot(const SimSnapshot& snap);
+  // The keys the GUI tests press as ImGui saw them ("key Right pressed",
+  // "key Right released"), and the mouse position once a frame saw it move
+  // ("mouse at X Y"): a test waits on these lines, not on fixed sleeps that
+  // a loaded machine's slow frames outlast.
+  void log_input();
   // Another run was opened: selections and timeline start again on it.
   void on_new_source(const SimSnapshot& snap);
 
   SimControl& sim_;
   EventLog& log_;
   PanelOptions opt_;
+  int mouse_logged_[2] = {-1, -1};  // log_input()'s last "mouse at"
   render::Renderer renderer_;
   render::Target macro_t_, ve_t_, ve2_t_;  // ve2_t_: the compared point's VE
   std::array<render::Target, 8> plot_t_;

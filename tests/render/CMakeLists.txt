@@ -33,6 +33,9 @@ if(TARGET femxdem-explorer)
   if(FEMXDEM_XVFB_RUN AND FEMXDEM_XDOTOOL)
     # render.NAME runs NAME.sh with ARGS then its scratch folder, under Xvfb
     # with Mesa's llvmpipe (the scripts re-execute themselves in xvfb-run).
+    # The scripts wait on the explorer's event log, never a fixed time, with
+    # budgets that stretch on a loaded machine (lib/gui_harness.sh): the
+    # timeout is an upper bound for a test that hangs, not its expected time.
     function(femxdem_gui_test name timeout)
       add_test(NAME render.${name}
         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${ARGN} ${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -40,25 +43,25 @@ if(TARGET femxdem-explorer)
         ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT ${timeout} LABELS gl)
     endfunction()
     # A real click selects a point and shows its VE.
-    femxdem_gui_test(gui_click 60 $<TARGET_FILE:femxdem-explorer>)
+    femxdem_gui_test(gui_click 300 $<TARGET_FILE:femxdem-explorer>)
     # The timeline: back to step 0 and forward with real key presses; side by side.
-    femxdem_gui_test(gui_timeline 90 $<TARGET_FILE:femxdem-explorer>)
+    femxdem_gui_test(gui_timeline 300 $<TARGET_FILE:femxdem-explorer>)
     # --open DIR: a run folder explored without recomputing, its VEs replayed.
-    femxdem_gui_test(gui_open 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    femxdem_gui_test(gui_open 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # A point never watched, clicked at a past step: its VE replayed and shown.
-    femxdem_gui_test(gui_replay 90 $<TARGET_FILE:femxdem-explorer>)
+    femxdem_gui_test(gui_replay 300 $<TARGET_FILE:femxdem-explorer>)
     # Closing the window during a load step: gone within 1 s.
-    femxdem_gui_test(gui_close 90 $<TARGET_FILE:femxdem-explorer>)
+    femxdem_gui_test(gui_close 300 $<TARGET_FILE:femxdem-explorer>)
     # Continue from a past step (key B), the first run left as an overlay.
-    femxdem_gui_test(gui_branch 90 $<TARGET_FILE:femxdem-explorer>)
+    femxdem_gui_test(gui_branch 300 $<TARGET_FILE:femxdem-explorer>)
     # --open DIR on a forged or damaged steps.bin: exit 2 and a message, no abort.
-    femxdem_gui_test(gui_forged_journal 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    femxdem_gui_test(gui_forged_journal 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # --open DIR --play on a run still being written follows it to its end.
-    femxdem_gui_test(gui_follow 180 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    femxdem_gui_test(gui_follow 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Bad option values: exit 2 with a reason, before any window.
-    femxdem_gui_test(gui_options 120 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    femxdem_gui_test(gui_options 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
-    femxdem_gui_test(gui_pixels 60 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
+    femxdem_gui_test(gui_pixels 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")

@@ -13,7 +13,7 @@ shift
 . "$(dirname "$0")/lib/gui_harness.sh"
 gui_work "$1" "$2"
 
-"$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 60 &
+"$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 280 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 
@@ -24,10 +24,9 @@ at1=0
 for _ in 1 2 3 4 5 6; do  # as gui_replay.sh: Home, then one short →
   key Home
   wait_for "$log" '^timeline step 0 eps11 0.0000$' 30
-  xdotool keydown Right
-  sleep 0.2
-  xdotool keyup Right
-  sleep 0.7
+  shown=$(grep -c '^timeline step' "$log" || true)
+  key Right
+  wait_count "$log" '^timeline step' $((shown + 1)) 50 || true
   if [ "$(last_step)" = "timeline step 1 eps11 0.0500" ]; then at1=1; break; fi
 done
 [ $at1 = 1 ] || { echo "the timeline did not stop at step 1"; cat "$log"; exit 1; }

@@ -16,7 +16,7 @@ shot="$work/after_click.png"
 rm -f "$log" "$shot"
 point=9  # element 3, gp 2 (4·(3−1) + (2−1))
 
-"$exe" --scene femxdem-tiny --size 900x600 --event-log "$log" --quit-after 18 --screenshot "$shot" &
+"$exe" --scene femxdem-tiny --size 900x600 --event-log "$log" --quit-after 280 --screenshot "$shot" &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 
@@ -25,8 +25,7 @@ wait_for "$log" "^gp $point at " 50
 read -r x y < <(awk -v p=$point '$1 == "gp" && $2 == p {print $4, $5; exit}' "$log")
 wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
 echo "clicking point $point at window pixel ($x, $y) of window $wid"
-xdotool mousemove --window "$wid" "$x" "$y"
-sleep 0.3
+point_at "$x" "$y"
 xdotool click 1
 wait_for "$log" "^select element 3 gp 2 point $point\$" 50
 wait_for "$log" "^ve panel point $point element 3 gp 2 discs 60 contacts [0-9]*\$" 50

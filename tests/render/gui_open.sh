@@ -25,17 +25,16 @@ explore() {
   shift
   local dialog=0
   [ "$1" = --dialog ] && { dialog=1; shift; }
-  "$exe" --size 900x600 --select 3:2 --event-log "$log" --quit-after 60 "$@" &
+  "$exe" --size 900x600 --select 3:2 --event-log "$log" --quit-after 280 "$@" &
   pid=$!
   if [ $dialog = 1 ]; then
     wait_for "$log" '^open button at ' 250
     wait_for "$log" '^ve panel step 0 point 9 ' 250  # the live scene is up
     read -r x y < <(awk '$1 == "open" && $2 == "button" {print $4, $5; exit}' "$log")
     wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
-    xdotool mousemove --window "$wid" "$x" "$y"
-    sleep 0.3
+    point_at "$x" "$y"
     xdotool click 1
-    sleep 0.8
+    wait_for "$log" '^open dialog shown$' 300  # its text field has the keyboard
     xdotool type --delay 20 "$work/run"
     key Return
     wait_for "$log" "^open $work/run\$" 50

@@ -9,6 +9,7 @@ if [ "${1:-}" != "--inner" ]; then
   exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 fi
 shift
+. "$(dirname "$0")/lib/gui_harness.sh"
 exe=$1
 cli=$2
 compare=$3
@@ -20,14 +21,10 @@ gui="$work/gui_macro.png"
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
 
 "$exe" --scene femxdem-tiny --size 900x600 --select 3:1 --screenshot-after-steps 2 \
-  --macro-screenshot "$gui" --event-log "$log" --quit-after 18 &
+  --macro-screenshot "$gui" --event-log "$log" --quit-after 280 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
-for _ in $(seq 150); do
-  grep -q '^macro-screenshot ' "$log" 2>/dev/null && break
-  kill -0 $pid 2>/dev/null || { echo "explorer exited early"; cat "$log"; exit 1; }
-  sleep 0.1
-done
+wait_for "$log" '^macro-screenshot ' 150 || exit 1
 kill -TERM $pid 2>/dev/null || true
 wait $pid || true
 trap - EXIT

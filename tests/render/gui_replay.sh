@@ -13,7 +13,7 @@ shift
 gui_work "$1" "$2"
 point=20  # element 6, gp 1 (4·(6−1) + (1−1))
 
-"$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 40 &
+"$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 280 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 
@@ -30,10 +30,9 @@ at1=0
 for _ in 1 2 3 4 5 6; do
   key Home
   wait_for "$log" '^timeline step 0 eps11 0.0000$' 30
-  xdotool keydown Right
-  sleep 0.2
-  xdotool keyup Right
-  sleep 0.7
+  shown=$(grep -c '^timeline step' "$log" || true)
+  key Right
+  wait_count "$log" '^timeline step' $((shown + 1)) 50 || true
   if [ "$(last_step)" = "timeline step 1 eps11 0.0500" ]; then at1=1; break; fi
 done
 [ $at1 = 1 ] || { echo "the timeline did not stop at step 1"; cat "$log"; exit 1; }
@@ -42,8 +41,7 @@ wait_for "$log" '^ve panel step 1 point 9 ' 30
 # they have moved by far less than a pixel.
 read -r x y < <(awk -v p=$point '$1 == "gp" && $2 == p {print $4, $5; exit}' "$log")
 echo "clicking point $point at window pixel ($x, $y) of window $wid"
-xdotool mousemove --window "$wid" "$x" "$y"
-sleep 0.3
+point_at "$x" "$y"
 xdotool click 1
 wait_for "$log" "^select element 6 gp 1 point $point\$" 50
 wait_for "$log" "^replay point $point step 1\$" 30

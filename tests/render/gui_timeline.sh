@@ -13,7 +13,7 @@ shift
 . "$(dirname "$0")/lib/gui_harness.sh"
 gui_work "$1" "$2"
 
-"$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 40 &
+"$exe" --scene femxdem-tiny --size 900x600 --select 3:2 --play --event-log "$log" --quit-after 280 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 count() { grep -c "$1" "$log" || true; }
@@ -30,8 +30,7 @@ wait_for "$log" '^ve panel step 1 point 9 ' 30
 key End
 wait_for "$log" '^timeline step 3 eps11 0.1500 live$' 30
 # Back at the live step: the VE panel shows the step-3 VE again (a second line).
-for _ in $(seq 30); do [ "$(count '^ve panel step 3 point 9 ')" -ge 2 ] && break; sleep 0.1; done
-[ "$(count '^ve panel step 3 point 9 ')" -ge 2 ] || { echo "live VE not shown again"; cat "$log"; exit 1; }
+wait_count "$log" '^ve panel step 3 point 9 ' 2 30 || { echo "live VE not shown again"; exit 1; }
 # The DEM steps of the VEs shown differ (three different VEs, not one redrawn).
 steps=$(awk '$1 == "ve" && $3 == "step" {print $9}' "$log" | sort -u | wc -l)
 [ "$steps" -ge 3 ] || { echo "expected 3 distinct VEs, got $steps"; cat "$log"; exit 1; }
@@ -41,26 +40,20 @@ read -r x0 x1 ys < <(grep '^timeline slider at ' "$log" | tail -1 | awk '{print 
 wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
 before=$(count '^ve panel step 0 point 9 ')
 at0=$(count '^timeline step 0 eps11 0.0000$')
-xdotool mousemove --window "$wid" $((x1 - 4)) "$ys"
-sleep 0.3
+point_at $((x1 - 4)) "$ys"
 xdotool mousedown 1
-for k in 1 2 3 4 5 6 7 8 9 10; do
-  xdotool mousemove --window "$wid" $((x1 - 4 - (x1 - x0) * k / 10)) "$ys"
-  sleep 0.1
+for k in 1 2 3 4 5 6 7 8 9 10; do  # each position seen by a frame, the button held
+  point_at $((x1 - 4 - (x1 - x0) * k / 10)) "$ys"
 done
-sleep 0.3
 xdotool mouseup 1
-for _ in $(seq 30); do [ "$(count '^timeline step 0 eps11 0.0000$')" -gt "$at0" ] && break; sleep 0.1; done
-[ "$(count '^timeline step 0 eps11 0.0000$')" -gt "$at0" ] || { echo "the drag did not reach step 0"; cat "$log"; exit 1; }
-for _ in $(seq 30); do [ "$(count '^ve panel step 0 point 9 ')" -gt "$before" ] && break; sleep 0.1; done
-[ "$(count '^ve panel step 0 point 9 ')" -gt "$before" ] || { echo "the drag did not show the step-0 VE"; cat "$log"; exit 1; }
+wait_count "$log" '^timeline step 0 eps11 0.0000$' $((at0 + 1)) 30 || { echo "the drag did not reach step 0"; exit 1; }
+wait_count "$log" '^ve panel step 0 point 9 ' $((before + 1)) 30 || { echo "the drag did not show the step-0 VE"; exit 1; }
 at3=$(count '^timeline step 3 eps11 0.1500 live$')
 key End
-for _ in $(seq 30); do [ "$(count '^timeline step 3 eps11 0.1500 live$')" -gt "$at3" ] && break; sleep 0.1; done
+wait_count "$log" '^timeline step 3 eps11 0.1500 live$' $((at3 + 1)) 30
 # Side by side: a right click on point 20 compares it with the selected one.
 read -r x y < <(awk '$1 == "gp" && $2 == 20 {print $4, $5; exit}' "$log")
-xdotool mousemove --window "$wid" "$x" "$y"
-sleep 0.3
+point_at "$x" "$y"
 xdotool click 3
 wait_for "$log" '^compare point 20$' 30
 wait_for "$log" '^ve compare step 3 point 20 dem step [0-9]* contacts [0-9]*$' 50

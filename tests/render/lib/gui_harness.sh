@@ -3,9 +3,15 @@
 # script sets nothing; after it, it has:
 #   wait_for LOG PATTERN TENTHS   until LOG has a line matching PATTERN (the
 #                                 explorer, $pid, must stay alive meanwhile)
-#   key NAME                      a key press held 0.5 s (ImGui 1.86 polls
-#                                 key state once a frame, and a frame under
-#                                 Xvfb's software GL can outlast a tap)
+#   key NAME                      a key press (Home, End, Left, Right, space,
+#                                 Return, b): held until the explorer's event log
+#                                 ($log) says ImGui saw it pressed, released
+#                                 until it says released. ImGui 1.86 polls key
+#                                 state once a frame, and a frame on a loaded
+#                                 machine can outlast any fixed hold.
+#   point_at X Y                  the mouse moved to window pixel (X, Y),
+#                                 until the event log says ImGui has it there
+#                                 (a click before that lands where it was)
 #   focus_explorer                gives the explorer's window the keyboard
 #   gui_work EXE WORKDIR          sets $exe, $work (made) and $log
 #                                 ($work/events.log, emptied)
@@ -13,9 +19,14 @@
 #                                 PATTERN (for a line the log had already)
 # The caller re-executes itself under Xvfb first:
 #   [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
+# A budget (TENTHS) is an upper bound: a wait ends as soon as its line comes.
+# It is multiplied by FEMXDEM_GUI_PATIENCE (default 4), so that on a machine
+# loaded by other work, where every frame and step is slower, a test waits
+# longer instead of failing; nothing waits a fixed time.
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
+patience() { echo $(($1 * ${FEMXDEM_GUI_PATIENCE:-4})); }
 wait_for() {
-  for _ in $(seq "$3"); do
+  for _ in $(seq "$(patience "$3")"); do
     grep -q "$2" "$1" 2>/dev/null && return 0
     kill -0 "$pid" 2>/dev/null || { echo "explorer exited early"; cat "$1" 2>/dev/null; return 1; }
     sleep 0.1
@@ -23,10 +34,17 @@ wait_for() {
   echo "timed out waiting for '$2'"; cat "$1" 2>/dev/null; return 1
 }
 key() {
+  local pressed released
+  pressed=$(grep -c "^key $1 pressed\$" "$log" 2>/dev/null || true)
+  released=$(grep -c "^key $1 released\$" "$log" 2>/dev/null || true)
   xdotool keydown "$1"
-  sleep 0.5
+  wait_count "$log" "^key $1 pressed\$" $((pressed + 1)) 300 || { xdotool keyup "$1"; return 1; }
   xdotool keyup "$1"
-  sleep 0.3
+  wait_count "$log" "^key $1 released\$" $((released + 1)) 300
+}
+point_at() {
+  xdotool mousemove --window "$(xdotool search --sync --name '^femxdem-explorer$' | head -1)" "$1" "$2"
+  wait_for "$log" "^mouse at $1 $2\$" 300
 }
 focus_explorer() {
   xdotool windowfocus --sync "$(xdotool search --sync --name '^femxdem-explorer$' | head -1)" 2>/dev/null || true
@@ -39,7 +57,7 @@ gui_work() {
   rm -f "$log"
 }
 wait_count() {
-  for _ in $(seq "$4"); do
+  for _ in $(seq "$(patience "$4")"); do
     [ "$(grep -c "$2" "$1" 2>/dev/null || true)" -ge "$3" ] && return 0
     kill -0 "$pid" 2>/dev/null || { echo "explorer exited early"; cat "$1"; return 1; }
     sleep 0.1
