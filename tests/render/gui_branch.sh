@@ -21,7 +21,7 @@ wait_for "$log" '^snapshot step 3 ' 250
 focus_explorer
 last_step() { grep '^timeline step' "$log" | tail -1; }
 at1=0
-for _ in 1 2 3 4 5 6; do  # as gui_replay.sh: Home, then one short →
+for _ in 1 2 3 4 5 6; do  # as gui_replay.sh: Home, then one →
   key Home
   wait_for "$log" '^timeline step 0 eps11 0.0000$' 30
   shown=$(grep -c '^timeline step' "$log" || true)

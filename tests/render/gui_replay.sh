@@ -23,8 +23,8 @@ wait_for "$log" "^gp $point at " 50
 wid=$(xdotool search --sync --name '^femxdem-explorer$' | head -1)
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 last_step() { grep '^timeline step' "$log" | tail -1; }
-# Step 1, by Home then one short → (held past ImGui's key-repeat delay,
-# 0.275 s, → repeats; a loaded machine may also miss a short tap): tried
+# Step 1, by Home then one → (held only until ImGui has seen it, but a frame
+# slower than ImGui's key-repeat delay, 0.275 s, can still repeat it): tried
 # again until the timeline sits at step 1.
 at1=0
 for _ in 1 2 3 4 5 6; do
