@@ -1,4 +1,5 @@
-# The CLI fuzzer (fuzz.hpp): mutated scenes, packings and checkpoints through
+# The CLI fuzzer (fuzz.hpp): mutated scenes, packings, checkpoints, run-folder
+# journals and CSV files, and output paths that are FIFOs or symlinks, through
 # the real femxdem binary. `ctest -R fuzz` runs a fixed-seed sample that
 # fits in about a minute on two cores (fewer cases under the sanitizers,
 # which make each run 3 to 5 times slower); bench/fuzz.sh runs more.

@@ -50,21 +50,29 @@ Verdict judge(const Case& c, int code, bool timed_out, const std::string& err) {
   if (err.find("internal error") != std::string::npos)
     return broken("an exception femxdem does not know (\"internal error\")");
   if (code != 0 && code != 2 && code != 3) return broken("exit code " + std::to_string(code));
+  if (c.must_exit >= 0 && code != c.must_exit)
+    return broken("exit " + std::to_string(code) + ", this case must exit " +
+                  std::to_string(c.must_exit));
+  std::error_code sec;
+  if (!c.must_stay.empty() && fs::symlink_status(c.must_stay, sec).type() != c.must_stay_type)
+    return broken(c.must_stay.string() +
+                  " was replaced (an output path that is not a regular file)");
   static const std::regex message(R"((^|\n)femxdem: (error|simulation failed|run failed): .+)");
   if (code != 0 && !std::regex_search(err, message)) return broken("no message on failure");
   std::error_code ec;
-  if (code == 2 && fs::exists(c.out, ec))
+  if (code == 2 && !c.out_preexists && fs::exists(c.out, ec))
     return broken("exit 2 (bad input) created the output folder");
   // A run that failed before it wrote anything has no folder; one that
   // failed later leaves failed/ alone.
-  if (code == 3 && fs::exists(c.out, ec)) {
+  if (code == 3 && !c.out_preexists && fs::exists(c.out, ec)) {
     std::vector<std::string> top;
     for (const auto& e : fs::directory_iterator(c.out, ec)) top.push_back(e.path().filename());
     if (top != std::vector<std::string>{"failed"} || !fs::exists(c.out / "failed" / "FAILED", ec))
       return broken("exit 3 left the output folder with more than failed/FAILED");
   }
   if (code == 0) {
-    if (!fs::is_regular_file(c.out / c.expects, ec)) return broken("exit 0 without " + c.expects);
+    if (!c.expects.empty() && !fs::is_regular_file(c.out / c.expects, ec))
+      return broken("exit 0 without " + c.expects);
     if (fs::exists(c.out / "INCOMPLETE", ec) || fs::exists(c.out / "failed", ec))
       return broken("exit 0 left INCOMPLETE or failed/");
   }

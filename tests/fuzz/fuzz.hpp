@@ -1,6 +1,8 @@
 #pragma once
 // The CLI fuzzer (tests/fuzz, `ctest -R fuzz`, bench/fuzz.sh): deterministic
-// mutations of the shipped scenes, of a packing file and of checkpoints,
+// mutations of the shipped scenes, of a packing file, of checkpoints, of a
+// finished run folder's journals and CSV files, and output paths that are
+// FIFOs or symlinks,
 // each run through the real femxdem binary and judged by the contract of
 // docs/reliability.md — exit 0, 2 or 3; a message on failure; nothing left
 // in the output folder after exit 2, only failed/ after exit 3; a complete
@@ -24,6 +26,13 @@ struct Case {
   std::vector<std::string> args;  // femxdem's arguments, --out OUT included
   std::filesystem::path out;      // the output folder the contract is checked on
   std::string expects;            // the file an exit-0 run must leave: ve.csv or macro.csv
+                                  // ("": none is checked)
+  bool out_preexists = false;     // the case made `out` itself (an output-path case)
+  int must_exit = -1;             // if >= 0: the one exit code allowed (damage is exit 2)
+  // If not empty: a path that must still be of `must_stay_type` afterwards
+  // (a FIFO or symlink given as an output, which must not be replaced).
+  std::filesystem::path must_stay;
+  std::filesystem::file_type must_stay_type = std::filesystem::file_type::none;
 };
 
 // Picks uniformly in [0, n).
@@ -48,6 +57,16 @@ std::string mutate_packing(const std::string& text, Rng& rng, std::string& what)
 // fields, or with payload bytes, doubles or counts changed and the checksum
 // recomputed (so that the checks of what it holds are reached).
 std::string mutate_checkpoint(const std::string& bytes, Rng& rng, std::string& what);
+
+// --- run_folder_mutations.cpp
+// A record journal's bytes (steps.bin, ve_paths.bin) with one record
+// damaged (bits flipped without the checksum, the file cut inside it: `damage`
+// is set, and a finished run's folder must refuse it) or forged with its
+// checksum recomputed (bits, a u64 count, an i32 index, a double).
+std::string mutate_journal(const std::string& bytes, Rng& rng, std::string& what, bool& damage);
+// A CSV output's text with one cell replaced by a non-finite number (`non_finite`
+// set: report must refuse it) or by text or nothing.
+std::string mutate_csv(const std::string& text, Rng& rng, std::string& what, bool& non_finite);
 
 // --- case_runner.cpp
 struct Verdict {

@@ -1,6 +1,7 @@
 // femxdem_fuzz --bin FEMXDEM [--cases N] [--seed S] [--jobs J]: the CLI
 // fuzzer (fuzz.hpp). The cases depend on the seed alone, not on timing or
 // on the jobs, so a failure is reproduced by its seed and case number.
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
@@ -38,6 +39,70 @@ int run(const std::string& bin, const std::string& args) {
 
 std::string kind_of(const nlohmann::json& s) {
   return s.value("kind", std::string("ve-biaxial"));
+}
+
+// A case on a copy of the finished run folder `base`, or on an output path:
+//  10, 11: a journal mutated, `femxdem render` of the folder (damage: exit 2);
+//  12:     a CSV cell mutated, `femxdem report` (a non-finite number: exit 2);
+//  13:     an output path that is a FIFO or a symlink: exit 2, and it stays one.
+void run_folder_case(Case& c, std::size_t family, Rng& rng, const fs::path& work,
+                     const fs::path& base) {
+  const fs::path dir = work / "cases" / (std::to_string(c.id) + "-run");
+  if (family <= 12) fs::copy(base, dir, fs::copy_options::recursive);
+  if (family <= 11) {
+    const char* file = pick(rng, 2) ? "steps.bin" : "ve_paths.bin";
+    bool damage = false;
+    write_file(dir / file, mutate_journal(read_file(dir / file), rng, c.mutation, damage));
+    c.mutation = std::string(file) + ": " + c.mutation;
+    c.family = "journal";
+    c.args = {"render", dir.string(), "--frame-gauss", "1:1", "--out", c.out.string()};
+    c.expects = "";
+    if (damage) c.must_exit = 2;
+    return;
+  }
+  if (family == 12) {
+    const char* file = pick(rng, 2) ? "macro.csv" : "gauss.csv";
+    bool non_finite = false;
+    write_file(dir / file, mutate_csv(read_file(dir / file), rng, c.mutation, non_finite));
+    c.mutation = std::string(file) + ": " + c.mutation;
+    c.family = "csv";
+    c.args = {"report", dir.string(), "--out", c.out.string()};
+    c.expects = "report.md";
+    if (non_finite) c.must_exit = 2;
+    return;
+  }
+  // The output path: the file of `prepare --out`, `--newton-log`, or one a run writes.
+  static const char* run_files[] = {"macro.csv",    "gauss.csv",    "checkpoint.bin", "steps.bin",
+                                    "ve_paths.bin", "ve_start.bin", "scene.json",     "INCOMPLETE"};
+  fs::create_directories(c.out);
+  c.out_preexists = true;
+  c.must_exit = 2;
+  c.family = "output path";
+  const std::size_t where = pick(rng, 3);
+  const fs::path path = where == 0   ? c.out / "packing.txt"
+                        : where == 1 ? c.out / "newton.csv"
+                                     : c.out / run_files[pick(rng, std::size(run_files))];
+  const fs::path tiny = work / "scenes" / "femxdem-tiny.json";
+  if (where == 0)
+    c.args = {"prepare", (work / "scenes" / "cgm2-ve-small.json").string(), "--out", path.string()};
+  else if (where == 1)
+    c.args = {"run",          tiny.string(), "--out", (c.out / "run").string(),
+              "--newton-log", path.string()};
+  else
+    c.args = {"run", tiny.string(), "--out", c.out.string()};
+  c.must_stay = path;
+  if (pick(rng, 2)) {
+    if (::mkfifo(path.c_str(), 0644) != 0)
+      throw std::runtime_error("cannot mkfifo " + path.string());
+    c.must_stay_type = fs::file_type::fifo;
+    c.mutation = path.filename().string() + " is a FIFO";
+  } else {
+    const fs::path target = work / "cases" / (std::to_string(c.id) + ".target");
+    write_file(target, "keep\n");
+    fs::create_symlink(target, path);
+    c.must_stay_type = fs::file_type::symlink;
+    c.mutation = path.filename().string() + " is a symlink";
+  }
 }
 
 }  // namespace
@@ -99,6 +164,14 @@ int main(int argc, char** argv) {
     checkpoints.emplace_back(name, read_file(dir / "checkpoint.bin"));
   }
 
+  // A finished run folder, whose journals and CSV files the run-folder cases mutate.
+  const fs::path base_run = work / "base" / "run-tiny";
+  if (run(bin, "run '" + (work / "scenes" / "femxdem-tiny.json").string() + "' --out '" +
+                   base_run.string() + "'") != 0) {
+    std::printf("fuzz: cannot write the base run folder\n");
+    return 1;
+  }
+
   // The cases, from the seed alone.
   Rng rng(seed);
   std::vector<Case> all;
@@ -106,7 +179,7 @@ int main(int argc, char** argv) {
     Case c;
     c.id = i;
     c.out = work / "out" / std::to_string(i);
-    const std::size_t family = pick(rng, 10);
+    const std::size_t family = pick(rng, 14);
     if (family < 6) {
       const auto& [name, scene] = scenes[pick(rng, scenes.size())];
       const fs::path file = work / "cases" / (std::to_string(i) + ".json");
@@ -122,6 +195,8 @@ int main(int argc, char** argv) {
                 "--set", "ve.packing_file=" + file.string(),
                 "--out", c.out.string()};
       c.expects = "ve.csv";
+    } else if (family >= 10) {
+      run_folder_case(c, family, rng, work, base_run);
     } else {
       const auto& [name, bytes] = checkpoints[pick(rng, checkpoints.size())];
       // Beside the base checkpoint: a resume copies the earlier files from there.
