@@ -65,6 +65,16 @@ awk 'NR==4 { $3 = "nan" } { print }' "$work/p.txt" >"$work/nan.txt"
 awk 'NR==4 { $3 = "1e999" } { print }' "$work/p.txt" >"$work/inf.txt"
 refused nan_radius "nan.txt:4: disc radius r 'nan' is not a finite number" run cgm2-ve-small --set ve.packing_file="$work/nan.txt"
 refused inf_radius "inf.txt:4: disc radius r '1e999' is not a finite number" run cgm2-ve-small --set ve.packing_file="$work/inf.txt"
+# Radii that do not fit the cell are named as such, not blamed on sigma3 and
+# dem.density; a binary file's bytes are shown escaped (issue 36, defect 12).
+awk 'NR==4 { $3 = "1e300" } { print }' "$work/p.txt" >"$work/big_r.txt"
+awk 'NR==4 { $3 = "1e-200" } { print }' "$work/p.txt" >"$work/small_r.txt"
+refused huge_radius "big_r.txt:4: disc radius r = 1e\+300 m is out of range \[.*\] m" run cgm2-ve-small --set ve.packing_file="$work/big_r.txt"
+refused tiny_radius "small_r.txt:4: disc radius r = 1e-200 m is out of range" run cgm2-ve-small --set ve.packing_file="$work/small_r.txt"
+grep -q "sigma3\|dem.density" "$work/huge_radius.err" "$work/tiny_radius.err" && fail "a radius is blamed on sigma3 or dem.density"
+printf '\x7fELF\x02\x01\x01\xff\xfe garbage\n' >"$work/binary.txt"
+refused binary_packing "binary.txt:1: expected 'cell', found '\\\\x7fELF\\\\x02" run cgm2-ve-small --set ve.packing_file="$work/binary.txt"
+LC_ALL=C grep -q $'[\x80-\xff\x01-\x08]' "$work/binary_packing.err" && fail "binary_packing: raw bytes in the message"
 
 # A checkpoint whose payload-size field is 2^64 - 16.
 "$bin" run elastic-biaxial --out "$work/el" --checkpoint-every 1 --stop-after-steps 1 >/dev/null 2>&1

@@ -1,8 +1,10 @@
 #include "femxdem/dem/packing_io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -82,11 +84,30 @@ class LineReader {
   int number_ = 0;
 };
 
+// A token of the file as a message shows it: bytes that are not printable
+// ASCII as \xNN, at most 40 of them, so that a binary file given as a
+// packing does not write its bytes to the terminal.
+std::string shown(const std::string& t) {
+  std::string out;
+  for (std::size_t k = 0; k < t.size() && k < 40; ++k) {
+    const auto c = static_cast<unsigned char>(t[k]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  if (t.size() > 40) out += "...";
+  return out;
+}
+
 // Fields beyond the expected ones (or the fraction of a count read as an
 // integer) are errors, not silently dropped.
 void expect_end(LineReader& rd, std::istringstream& line) {
   std::string extra;
-  if (line >> extra) rd.fail("unexpected '" + extra + "' after the expected fields");
+  if (line >> extra) rd.fail("unexpected '" + shown(extra) + "' after the expected fields");
 }
 
 // One field of a line, named for messages. Numbers are read as text first,
@@ -103,9 +124,10 @@ double real_field(LineReader& rd, std::istringstream& line, const char* name, co
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (end == t.c_str() || *end != '\0')
-    rd.fail(std::string(name) + " '" + t + "' is not a number (the line needs " + shape + ")");
+    rd.fail(std::string(name) + " '" + shown(t) + "' is not a number (the line needs " + shape +
+            ")");
   if (!std::isfinite(v))  // "inf", "nan", or 1e999 (strtod gives inf)
-    rd.fail(std::string(name) + " '" + t + "' is not a finite number");
+    rd.fail(std::string(name) + " '" + shown(t) + "' is not a finite number");
   return v;
 }
 
@@ -115,16 +137,18 @@ long integer_field(LineReader& rd, std::istringstream& line, const char* name, c
   errno = 0;
   const long v = std::strtol(t.c_str(), &end, 10);
   if (end == t.c_str() || *end != '\0')
-    rd.fail(std::string(name) + " '" + t + "' is not an integer (the line needs " + shape + ")");
+    rd.fail(std::string(name) + " '" + shown(t) + "' is not an integer (the line needs " + shape +
+            ")");
   if (errno == ERANGE || v < INT32_MIN || v > INT32_MAX)
-    rd.fail(std::string(name) + " '" + t + "' is out of range");
+    rd.fail(std::string(name) + " '" + shown(t) + "' is out of range");
   return v;
 }
 
 void expect_keyword(LineReader& rd, std::istringstream& line, const char* keyword) {
   std::string word;
   line >> word;
-  if (word != keyword) rd.fail(std::string("expected '") + keyword + "', found '" + word + "'");
+  if (word != keyword)
+    rd.fail(std::string("expected '") + keyword + "', found '" + shown(word) + "'");
 }
 
 }  // namespace
@@ -156,6 +180,12 @@ VeState read_packing(LineReader& rd) {
   }
   st.discs.resize(static_cast<std::size_t>(n));
   const Mat2 g = st.h.inverse();
+  // A radius is checked against the cell, so that a wrong one is named here
+  // and not later as a time scale of sigma3 and dem.density: a disc wider
+  // than the cell overlaps its own periodic image, and one a million times
+  // smaller than the cell has a mass whose square underflows (r = 1e-200).
+  const double width = st.h.determinant() / std::max(st.h.col(0).norm(), st.h.col(1).norm());
+  const double r_lo = 1e-6 * width, r_hi = 0.5 * width;
   for (long i = 0; i < n; ++i) {
     auto line = rd.next("a disc line 'x y r cluster'");
     const char* shape = "a disc line 'x y r cluster'";
@@ -165,6 +195,13 @@ VeState read_packing(LineReader& rd) {
     const long cluster = integer_field(rd, line, "cluster id", shape);
     expect_end(rd, line);
     if (!(r > 0)) rd.fail("disc radius must be in (0, inf)");
+    if (r < r_lo || r > r_hi) {
+      std::ostringstream msg;
+      msg << "disc radius r = " << r << " m is out of range [" << r_lo << ", " << r_hi
+          << "] m: from a millionth of the cell's smaller width (" << width
+          << " m) to half of it (a disc must fit in its periodic cell)";
+      rd.fail(msg.str());
+    }
     if (cluster < -1 || cluster >= n)
       rd.fail("cluster id must be -1 (single disc) or in [0, N = " + std::to_string(n) + ")");
     const Vec2 s = g * Vec2(x, y);
