@@ -103,10 +103,19 @@ std::string unfinished(const std::string& arg) {
            ": it is running, or was killed or stopped; continue it with --resume " +
            (dir / "checkpoint.bin").string() + ")";
   const fs::path failed = dir / kFailedFolder / kFailedMarker;
-  if (!fs::exists(dir / "macro.csv", ec) && fs::exists(failed, ec))
-    throw InputError("report: " + dir.string() + ": the run failed (" + first_line(failed) +
-                     "); its partial outputs are in " + (dir / kFailedFolder).string() +
-                     " (report them with --allow-incomplete)");
+  // The advice names the folder that holds them: --allow-incomplete on DIR
+  // itself was advised here and then refused by this very check.
+  if (!fs::exists(dir / "macro.csv", ec) && fs::exists(failed, ec)) {
+    const fs::path partial = dir / kFailedFolder;
+    throw InputError(
+        "report: " + dir.string() + ": the run failed (" + first_line(failed) + "); " +
+        (fs::exists(partial / "macro.csv", ec)
+             ? "its partial outputs are in " + partial.string() + " (femxdem report " +
+                   partial.string() + " --allow-incomplete reports them)"
+             : "it failed before writing macro.csv, so there is nothing to report (its partial "
+               "files are in " +
+                   partial.string() + ")"));
+  }
   return "";
 }
 

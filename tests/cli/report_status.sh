@@ -33,8 +33,15 @@ expect 2 mixed "killed: the run has not finished" report "$work/done" "$work/kil
 # A failed run: its files are in failed/, the folder has no macro.csv.
 "$bin" run femxdem-tiny --out "$work/fail" --set macro.newton.max_iterations=1 --set macro.newton.max_cuts=0 \
   --set macro.newton.tol_force=1e-9 >/dev/null 2>&1
-expect 2 failed "fail: the run failed \(.*Newton-Raphson failed.*\); its partial outputs are in .*fail/failed" \
+expect 2 failed "fail: the run failed \(.*Newton-Raphson failed.*\); its partial outputs are in .*fail/failed \(femxdem report .*fail/failed --allow-incomplete reports them\)" \
   report "$work/fail"
+# The advice is to report fail/failed: --allow-incomplete on fail itself was
+# advised, then refused by the same check (issue 36, defect 12).
+expect 2 failed_allowed_on_parent "femxdem report .*fail/failed --allow-incomplete" report "$work/fail" --allow-incomplete
+# A run that failed before its first macro.csv: nothing to report, and said so.
+(ulimit -f 40; "$bin" run femxdem-tiny --out "$work/early" >/dev/null 2>&1)
+expect 2 failed_early "early: the run failed .*before writing macro.csv, so there is nothing to report" \
+  report "$work/early" --allow-incomplete
 expect 2 failed_folder "the run failed, these are its partial outputs" report "$work/fail/failed"
 expect 0 failed_allowed "WARNING: .*the run failed" report "$work/fail/failed" --allow-incomplete --eps 0.05
 # A finished run reports without a warning.
