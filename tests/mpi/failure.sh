@@ -37,6 +37,13 @@ if [ $code -ne 0 ] && [ $code -ne 124 ] && [ $took -lt 60 ] && grep -q "rank 1 .
 else
   fail "a killed worker: exit $code after ${took} s: $(tail -5 "$work/k.log")"
 fi
+# What docs/reliability.md says a user sees: mpirun's 128 + signal (SIGKILL:
+# 137), and the folder of a killed run (INCOMPLETE, no failed/).
+if [ $code -eq 137 ] && [ -e "$work/k/INCOMPLETE" ] && [ ! -e "$work/k/failed" ]; then
+  ok "a killed worker: exit 137, the folder left as a killed run's"
+else
+  fail "a killed worker: exit $code, folder: $(ls -A "$work/k" 2>&1 | tr '\n' ' ')"
+fi
 
 # Bad input on rank 0 (before any VE is spread): exit 2, and the idle workers end too.
 start=$(date +%s)
