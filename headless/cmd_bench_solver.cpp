@@ -27,6 +27,8 @@
 #include "femxdem/analysis/band.hpp"
 #include "femxdem/analysis/run_data.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
+#include "run_folder.hpp"
 
 namespace femxdem::cli {
 namespace {
@@ -63,9 +65,19 @@ std::string elements_list(const std::vector<int>& e) {
   return s;
 }
 
+// OUT/solver.md, whole or not at all (AtomicFile: a FIFO or symlink there is refused).
+void write_solver_md(const std::string& out, const std::string& text) {
+  AtomicFile f((std::filesystem::path(out) / "solver.md").string());
+  f.stream() << text;
+  f.commit();
+}
+
 }  // namespace
 
 int bench_solver_command(const BenchSolverOptions& o) {
+  check_output_folder(o.out);
+  // Before the two runs, not after them.
+  refuse_non_regular_output((std::filesystem::path(o.out) / "solver.md").string(), "--out");
   std::filesystem::create_directories(o.out);
   Side sides[2] = {{"A", o.a_sets, {}, {}, 0, 0}, {"B", o.b_sets, {}, {}, 0, 0}};
   // Both strategies run even when one stops: a strategy that cannot
@@ -107,7 +119,7 @@ int bench_solver_command(const BenchSolverOptions& o) {
   if (failed_rc != 0) {
     std::ostringstream md;
     md << "# bench solver: " << o.scene << "\n\n" << failures.str() << "\nno comparison\n";
-    std::ofstream(std::filesystem::path(o.out) / "solver.md") << md.str();
+    write_solver_md(o.out, md.str());
     std::fprintf(stderr, "bench solver: no comparison\n");
     return failed_rc;
   }
@@ -162,9 +174,7 @@ int bench_solver_command(const BenchSolverOptions& o) {
   }
   const std::string text = md.str();
   std::fputs(text.c_str(), stdout);
-  std::ofstream f(std::filesystem::path(o.out) / "solver.md");
-  f << text;
-  if (!f) throw InputError("bench solver: cannot write " + o.out + "/solver.md");
+  write_solver_md(o.out, text);
   std::printf("band_common %.4f\nangle_difference_deg %.3f\nmax_q_difference %.4f\nflagged %d %d\n",
               common, dangle, dq, a.flagged, b.flagged);
   return 0;

@@ -91,4 +91,9 @@ timeout 300 "$bin" run femxdem-tiny --out n4 --newton-log n4-newton.csv >/dev/nu
 mkdir rep && mkfifo rep/report.md
 refused report_fifo "rep/report.md: exists and is a FIFO" report n4 --out rep
 [ -p rep/report.md ] && ok "rep/report.md is still a FIFO" || fail "rep/report.md was replaced"
+# bench solver: its solver.md, checked before its two runs.
+mkdir bs && mkfifo bs/solver.md
+refused bench_solver_fifo "bs/solver.md: exists and is a FIFO" bench solver --scene femxdem-tiny --out bs
+[ -p bs/solver.md ] && [ ! -e bs/a ] && ok "bs/solver.md is still a FIFO, no run made" ||
+  fail "bench solver: bs/solver.md replaced or a run made"
 summary
