@@ -188,8 +188,8 @@ TEST_CASE("malformed packing files throw InputError naming the line and the prob
        ":4:", "disc radius r '1e999' is not a finite number"},
       {"infinite cell", H + "cell inf 0 0 0.004\n" + D + B, ":2:", "h00 'inf' is not a finite"},
       // A binary file's bytes are shown escaped, not written to the terminal.
-      {"binary bytes", H + "\x89PNG\x1a\x01 0 0 0\n" + D + B, ":2:",
-       "expected 'cell', found '\\x89PNG\\x1a\\x01'"},
+      {"binary bytes", H + "\x89PNG\x1a\x01 0 0 0\n" + D + B,
+       ":2:", "expected 'cell', found '\\x89PNG\\x1a\\x01'"},
       // Radii beyond the cell were blamed on sigma3 and dem.density (issue 36).
       {"a radius wider than the cell",
        H + C + "discs 3\n0.001 0.001 1e300 -1\n0.002 0.001 0.0005 0\n0.003 0.003 0.0005 0\n" + B,
