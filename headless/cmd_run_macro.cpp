@@ -2,6 +2,7 @@
 // closed-form material or a DEM Volume Element at every Gauss point.
 // Checkpoint and restart (docs/checkpoint.md): --checkpoint-every N writes
 // OUT/checkpoint.bin every N load steps; --resume FILE continues from one.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -61,6 +62,16 @@ bool same_folder(const fs::path& a, const fs::path& b) {
   return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
 }
 
+// Whether `dir` (existing or not) lies below the existing folder `parent`.
+bool inside_folder(const fs::path& dir, const fs::path& parent) {
+  std::error_code ec;
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  const fs::path p = fs::weakly_canonical(fs::absolute(parent, ec), ec);
+  if (ec) return false;
+  const auto [pe, de] = std::mismatch(p.begin(), p.end(), d.begin(), d.end());
+  return pe == p.end() && de != d.end();
+}
+
 // The resolved scene a run folder was written with (its scene.json).
 nlohmann::json read_scene_copy(const fs::path& path) {
   std::ifstream in(path);
@@ -89,6 +100,44 @@ void write_branch_record(const fs::path& out, const std::string& checkpoint, int
   f.commit();
 }
 
+// A resumed branch is still a branch: continuing in another folder, its
+// branch.json comes along (in the checkpoint's own folder it is kept).
+void copy_branch_record(const fs::path& ckpt_dir, const fs::path& out) {
+  const fs::path source = ckpt_dir / "branch.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(source, ec) || same_folder(out, ckpt_dir)) return;
+  AtomicFile f((out / "branch.json").string());
+  std::ifstream in(source, std::ios::binary);
+  f.stream() << in.rdbuf();
+  if (!in) throw OutputError("cannot read " + source.string());
+  f.commit();
+}
+
+// --newton-log is written over the run (appended to on resume): it must not
+// be an input of the run or one of the files a run writes, which it would
+// replace or corrupt (the scene, the checkpoint, DIR/macro.csv, ...).
+void check_newton_log_path(const fs::path& log, const RunOptions& o, const fs::path& out) {
+  std::error_code ec;
+  const std::string head = "--newton-log " + log.string() + ": ";
+  const auto same_file = [&](const std::string& other) {
+    return !other.empty() && fs::exists(log, ec) && fs::exists(other, ec) &&
+           fs::equivalent(log, other, ec);
+  };
+  if (same_file(o.scene)) throw InputError(head + "is the scene file; name a new file for the log");
+  if (same_file(o.resume))
+    throw InputError(head + "is the checkpoint resumed from; name a new file for the log");
+  if (is_run_file(out, log))
+    throw InputError(head + "is one of the files the run writes in " + out.string() +
+                     " (docs/reliability.md); name a file outside them for the log");
+  if (!o.resume.empty()) {
+    fs::path ckpt_dir = fs::path(o.resume).parent_path();
+    if (ckpt_dir.empty()) ckpt_dir = ".";
+    if (is_run_file(ckpt_dir, log))
+      throw InputError(head + "is one of the files of the run resumed from (" + ckpt_dir.string() +
+                       "); name a file outside them for the log");
+  }
+}
+
 }  // namespace
 
 int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const RunOptions& o) {
@@ -100,7 +149,11 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   const fem::BiaxialConfig& c = scene.config;
   const fs::path out(out_dir);
   check_output_folder(out);
-  if (!o.newton_log.empty()) check_output_file(o.newton_log, "--newton-log");
+  check_run_outputs(out);
+  if (!o.newton_log.empty()) {
+    check_output_file(o.newton_log, "--newton-log");
+    check_newton_log_path(o.newton_log, o, out);
+  }
   if (!o.newton_log.empty() && !o.resume.empty()) NewtonLog::check_append(o.newton_log);
   FrameWriter frames(o.frames, out_dir, scene.name);  // the options and GL, before computing
   std::optional<CheckpointFile> checkpoint;
@@ -114,6 +167,10 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       if (same_folder(out, ckpt_dir))
         throw InputError("--branch: --out " + out.string() +
                          " is the checkpoint's folder; a branch goes into a new folder");
+      if (inside_folder(out, ckpt_dir))
+        throw InputError("--branch: --out " + out.string() + " is inside the checkpoint's folder " +
+                         ckpt_dir.string() +
+                         "; a branch never writes into its parent's: give a folder outside it");
       const nlohmann::json parent = read_scene_copy(ckpt_dir / "scene.json");
       branch = branch_changes(parent, loaded.json);
       expected = scene_fingerprint(parent);  // the checkpoint must be that scene's
@@ -178,7 +235,10 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       earlier_vtk(run.output, out, ckpt_dir, true);
       recorder.copy_earlier();
     }
-    if (o.branch) write_branch_record(out, o.resume, run.fem.step, branch);
+    if (o.branch)
+      write_branch_record(out, o.resume, run.fem.step, branch);
+    else if (checkpoint)
+      copy_branch_record(ckpt_dir, out);
     paths.start(run);
     {
       AtomicFile scene_copy((out / "scene.json").string());

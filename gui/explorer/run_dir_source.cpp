@@ -1,6 +1,8 @@
 #include "run_dir_source.hpp"
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "femxdem/error.hpp"
 #include "femxdem/frame/step_journal.hpp"
@@ -28,6 +30,14 @@ RunDirSource::RunDirSource(std::string dir) : dir_(std::move(dir)) {
   fingerprint_ = scene_fingerprint(loaded_.json);
   name_ = fs::path(dir_).filename().string();
   if (name_.empty()) name_ = fs::path(dir_).parent_path().filename().string();
+  // A finished (or killed) run's journal is read now, before any window: a
+  // damaged or forged one is a message and exit 2 (open_for_shell). A run
+  // still writing may have no committed step yet; reset() says so in the GUI.
+  try {
+    live_ = frame::read_step_journal(dir_, fingerprint_);  // reset() reads it again
+  } catch (const InputError&) {
+    if (!fs::exists(fs::path(dir_) / "INCOMPLETE", ec)) throw;
+  }
 }
 
 void RunDirSource::reset() {
@@ -50,9 +60,23 @@ void RunDirSource::reset() {
 
 bool RunDirSource::step() {
   const std::size_t before = live_.history.size();
+  std::error_code ec;
+  // Looked at before the journal is read: a run removes it after its last step.
+  const bool writing = fs::exists(fs::path(dir_) / "INCOMPLETE", ec);
   frame::RunSnapshot now = frame::read_step_journal(dir_, fingerprint_);
+  waiting_ = false;
   if (now.history.size() <= before) {
-    message_ = "nothing new in " + dir_ + (live_.finished ? " (the run is finished)" : "");
+    if (writing && !now.finished) {
+      // Play follows the run: the next step is asked for after this pause
+      // (a poll, not a spin), and the message says what it waits for.
+      waiting_ = true;
+      message_ = "waiting for " + dir_ + ": load step " + std::to_string(before - 1) + " of " +
+                 std::to_string(live_.steps_total) +
+                 " so far (the run is writing; if it was killed, nothing more comes)";
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    } else {
+      message_ = "nothing new in " + dir_ + (now.finished ? " (the run is finished)" : "");
+    }
     return false;
   }
   live_ = std::move(now);

@@ -21,6 +21,8 @@ expect() {
 
 expect 2 threads_zero "--threads: Value 0 not in range 1 to 1024" run femxdem-tiny --threads 0 --out "$work/o1"
 expect 2 checkpoint_every_zero "--checkpoint-every.*not in range" run femxdem-tiny --checkpoint-every 0 --out "$work/o2"
+# An int's range, not a double's 309-digit bound (issue 36, defect 12).
+expect 2 step_negative "^--step: Value -1 not in range 0 to 2147483647$" render "$work" --step -1
 expect 2 frames_not_a_number "--frames" run femxdem-tiny --frames abc --out "$work/o3"
 expect 2 unknown_option "--no-such-option" run femxdem-tiny --no-such-option
 expect 2 unknown_subcommand "sparkle" sparkle
@@ -48,6 +50,19 @@ if [ $code -eq 3 ] && grep -Eq "run failed: .*(gauss\.csv|steps\.bin)" "$work/ma
   ok "macro run over a file-size limit: exit 3, only failed/ left"
 else
   fail "macro run over a file-size limit: exit $code, folder: $top: $(tail -c 300 "$work/macro.err")"
+fi
+
+# A write that fails at the start of a macro run (ve_start.bin, ~10 KB, over
+# an 8 KB limit, as a disk full would): FAILED's first line says why, and no
+# temporary of the atomic writers is left in failed/ (issue 36, defect 10).
+(ulimit -f 8; "$bin" run femxdem-tiny --out "$work/vs" >"$work/vs.out" 2>"$work/vs.err")
+code=$?
+tmps=$(find "$work/vs" -name '*.tmp[0-9]*' 2>/dev/null)
+if [ $code -eq 3 ] && head -1 "$work/vs/failed/FAILED" 2>/dev/null | grep -Eq "failed: .*ve_start\.bin.*(File too large|file-size)" &&
+   [ -z "$tmps" ]; then
+  ok "a failed first write: exit 3, the reason in FAILED, no temporary left"
+else
+  fail "a failed first write: exit $code, FAILED: $(head -c 200 "$work/vs/failed/FAILED" 2>&1), temporaries: $tmps"
 fi
 
 summary

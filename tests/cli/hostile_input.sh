@@ -40,8 +40,24 @@ refused tiny_increment "test.strain_increment = 1e-300 gives .* increments .*all
   run cgm2-ve-small --set test.strain_increment=1e-300
 refused tiny_load_step "macro.load_step = 1e-300 gives .* load steps .*allowed range" \
   run femxdem-tiny --set macro.load_step=1e-300
-refused tiny_sigma3 "sigma3 = 4.94066e-324 Pa.*not a finite positive number" run cgm2-ve-small --set sigma3=5e-324
+refused tiny_sigma3 "sigma3 = 4.94066e-324 is out of range \[0.001, 1e\+12\]" run cgm2-ve-small --set sigma3=5e-324
 grep -q "time_step_factor =" "$work/tiny_sigma3.err" && fail "tiny_sigma3 blames time_step_factor"
+# Issue 36: a sigma3 whose forces underflow (q/sigma3 = 0 on every row, a
+# force ratio of 0) is refused by its range, for a VE and a macro scene.
+refused underflow_sigma3 "sigma3 = 1e-200 is out of range \[0.001, 1e\+12\]" \
+  run cgm2-ve-small --set sigma3=1e-200 --set test.axial_strain=0.002
+refused underflow_sigma3_macro "sigma3 = 1e-300 is out of range \[0.001, 1e\+12\]" run femxdem-tiny --set sigma3=1e-300
+refused underflow_sigma3_elastic "sigma3 = 1e-200 is out of range" run elastic-biaxial --set sigma3=1e-200
+# ve.discs = 2 was inside its range and always ended with exit 3 ("periodic
+# cell too thin"): the range is now one that runs.
+refused few_discs "ve.discs = 2 is out of range \[16, 100000\]" run cgm2-ve-small --set ve.discs=2
+"$bin" run cgm2-ve-small --set ve.discs=16 --out "$work/sixteen" >/dev/null 2>"$work/sixteen.err" &&
+  ok "ve.discs = 16 runs" || fail "ve.discs = 16: $(tail -c 300 "$work/sixteen.err")"
+# A NUL byte after the scene's object ended the parse silently.
+{ cat "$src/assets/scenes/cgm2-ve-small.json"; printf '\0 garbage }}}'; } >"$work/nul.json"
+refused nul_after_object "nul.json: a NUL byte at byte [0-9]+ \(line [0-9]+\)" run "$work/nul.json"
+printf '{"kind": "ve-biaxial", "seed"\0: 1}' >"$work/nul_inside.json"
+refused nul_inside_object "nul_inside.json: a NUL byte at byte 29 \(line 1\)" run "$work/nul_inside.json"
 
 # A packing with a NaN radius, and one with 1e999: named as such.
 "$bin" prepare cgm2-ve-small --set ve.discs=20 --out "$work/p.txt" >/dev/null 2>&1 || fail "prepare"
@@ -49,6 +65,16 @@ awk 'NR==4 { $3 = "nan" } { print }' "$work/p.txt" >"$work/nan.txt"
 awk 'NR==4 { $3 = "1e999" } { print }' "$work/p.txt" >"$work/inf.txt"
 refused nan_radius "nan.txt:4: disc radius r 'nan' is not a finite number" run cgm2-ve-small --set ve.packing_file="$work/nan.txt"
 refused inf_radius "inf.txt:4: disc radius r '1e999' is not a finite number" run cgm2-ve-small --set ve.packing_file="$work/inf.txt"
+# Radii that do not fit the cell are named as such, not blamed on sigma3 and
+# dem.density; a binary file's bytes are shown escaped (issue 36, defect 12).
+awk 'NR==4 { $3 = "1e300" } { print }' "$work/p.txt" >"$work/big_r.txt"
+awk 'NR==4 { $3 = "1e-200" } { print }' "$work/p.txt" >"$work/small_r.txt"
+refused huge_radius "big_r.txt:4: disc radius r = 1e\+300 m is out of range \[.*\] m" run cgm2-ve-small --set ve.packing_file="$work/big_r.txt"
+refused tiny_radius "small_r.txt:4: disc radius r = 1e-200 m is out of range" run cgm2-ve-small --set ve.packing_file="$work/small_r.txt"
+grep -q "sigma3\|dem.density" "$work/huge_radius.err" "$work/tiny_radius.err" && fail "a radius is blamed on sigma3 or dem.density"
+printf '\x7fELF\x02\x01\x01\xff\xfe garbage\n' >"$work/binary.txt"
+refused binary_packing "binary.txt:1: expected 'cell', found '\\\\x7fELF\\\\x02" run cgm2-ve-small --set ve.packing_file="$work/binary.txt"
+LC_ALL=C grep -q $'[\x80-\xff\x01-\x08]' "$work/binary_packing.err" && fail "binary_packing: raw bytes in the message"
 
 # A checkpoint whose payload-size field is 2^64 - 16.
 "$bin" run elastic-biaxial --out "$work/el" --checkpoint-every 1 --stop-after-steps 1 >/dev/null 2>&1

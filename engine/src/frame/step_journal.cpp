@@ -28,8 +28,16 @@ void write_strings(CheckpointWriter& w, const std::vector<std::string>& v) {
   w.u64(v.size());
   for (const auto& s : v) w.str(s);
 }
+// The fewest bytes a record of each kind takes (its counts are checked
+// against the bytes left with them before anything is allocated).
+constexpr std::size_t kMinString = 8;                            // its length
+constexpr std::size_t kMinElement = 8 * 4;                       // 8 node indices
+constexpr std::size_t kMinField = kMinString + 2 + 8;            // name, location, map, values
+constexpr std::size_t kMinAttempt = 8 + kMinString + 8 + 8 + 8;  // without layout 2's reason
+constexpr std::size_t kHistoryRow = 3 * 8 + 1;
+
 std::vector<std::string> read_strings(CheckpointReader& r) {
-  std::vector<std::string> v(r.u64());
+  std::vector<std::string> v(r.count(kMinString));
   for (auto& s : v) s = r.str();
   return v;
 }
@@ -81,7 +89,7 @@ Header read_header(const std::string& bytes, const std::string& path, RunSnapsho
            std::to_string(kOldestLayout) + " to " + std::to_string(kLayout) +
            "): written by another femxdem version");
   s.scene = r.str();
-  s.elements.resize(r.u64());
+  s.elements.resize(r.count(kMinElement));
   for (auto& e : s.elements)
     for (std::int32_t& n : e) n = r.i32();
   s.field_keys = read_strings(r);
@@ -153,6 +161,46 @@ std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord
   return w.bytes();
 }
 
+// What a step record must be to be drawn: its arrays sized as the mesh of
+// the header says, its node indices in range, its enums known. A journal with
+// a valid checksum can still hold other values (forged, or written by a
+// broken build): they are refused here, with the file named, rather than
+// indexed out of range by whoever draws them (the explorer, render).
+void check_step_record(const RunSnapshot& s, const StepRecord& rec, const StepRecord* first,
+                       const CheckpointReader& r) {
+  const std::string at = "step record " + std::to_string(rec.step) + ": ";
+  const std::size_t nn = rec.nodes.size(), ngp = rec.gauss_points.size();
+  if (first && (nn != first->nodes.size() || ngp != first->gauss_points.size()))
+    r.fail(at + std::to_string(nn) + " nodes and " + std::to_string(ngp) +
+           " Gauss points, the first step has " + std::to_string(first->nodes.size()) + " and " +
+           std::to_string(first->gauss_points.size()));
+  if (s.elements.empty() || ngp == 0 || ngp % s.elements.size() != 0)
+    r.fail(at + std::to_string(ngp) + " Gauss points for " + std::to_string(s.elements.size()) +
+           " elements (a positive multiple expected)");
+  for (std::size_t e = 0; e < s.elements.size(); ++e)
+    for (std::int32_t id : s.elements[e])
+      if (id < 0 || static_cast<std::size_t>(id) >= nn)
+        r.fail(at + "element " + std::to_string(e) + " refers to node " + std::to_string(id) +
+               ", allowed 0.." + std::to_string(static_cast<std::int64_t>(nn) - 1));
+  if (rec.values.size() != ngp * kPointColumns)
+    r.fail(at + std::to_string(rec.values.size()) + " point values, expected " +
+           std::to_string(ngp * kPointColumns) + " (" + std::to_string(kPointColumns) +
+           " per Gauss point)");
+  for (const MacroField& f : rec.fields) {
+    if (f.location != FieldLocation::Node && f.location != FieldLocation::Gauss)
+      r.fail(at + "field '" + f.name + "' has location " +
+             std::to_string(static_cast<int>(f.location)) + ", allowed 0 (node) or 1 (Gauss)");
+    if (static_cast<int>(f.map) > static_cast<int>(ColorMap::Grey))
+      r.fail(at + "field '" + f.name + "' has colour map " +
+             std::to_string(static_cast<int>(f.map)) + ", allowed 0..2");
+    const std::size_t want = f.location == FieldLocation::Node ? nn : ngp;
+    if (!f.values.empty() && f.values.size() != want)
+      r.fail(at + "field '" + f.name + "' has " + std::to_string(f.values.size()) +
+             " values, expected " + std::to_string(want) +
+             (f.location == FieldLocation::Node ? " (one per node)" : " (one per Gauss point)"));
+  }
+}
+
 }  // namespace
 
 StepJournalWriter::StepJournalWriter(std::string dir, std::uint64_t fingerprint)
@@ -212,7 +260,9 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
   if (!fs::exists(path, ec))
     throw InputError(path + " is missing: the folder holds no run written by femxdem run " +
                      "(or one of an earlier femxdem, which did not write it)");
+  const bool may_be_torn = journal_may_be_torn(dir);  // before reading (record_journal.hpp)
   const JournalContents j = read_journal(path, kStepsKind);
+  refuse_damaged_journal(j, path, may_be_torn);
   if (fingerprint && j.fingerprint != fingerprint)
     throw InputError(path + ": a steps journal of another scene");
   if (j.records.size() < 2) throw InputError(path + ": holds no committed step yet");
@@ -230,7 +280,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     rec->values = read_doubles(r);
     r.matrices(rec->nodes);
     r.matrices(rec->gauss_points);
-    rec->fields.resize(r.u64());
+    rec->fields.resize(r.count(kMinField));
     for (MacroField& f : rec->fields) {
       f.name = r.str();
       f.location = static_cast<FieldLocation>(r.u8());
@@ -246,7 +296,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     v.op = r.str();
     v.wall_s = r.f64();
     v.ve_calls = r.i64();
-    v.attempts.resize(r.u64());
+    v.attempts.resize(r.count(kMinAttempt));
     for (SolverAttempt& a : v.attempts) {
       a.fraction = r.f64();
       a.outcome = r.str();
@@ -255,7 +305,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
       a.op = read_strings(r);
       if (h.layout >= 2) a.reason = r.str();
     }
-    const std::uint64_t n = r.u64();
+    const std::uint64_t n = r.count(kHistoryRow);
     for (std::uint64_t i = 0; i < n; ++i) {
       fem::MacroRecord m;
       m.eps11 = r.f64();
@@ -267,6 +317,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     if (rec->fields.size() != s.field_keys.size()) r.fail("a step with another field list");
     // Bytes left over: a record of another layout than the header's.
     if (!r.at_end()) r.fail("a step record longer than its layout's");
+    check_step_record(s, *rec, s.history.empty() ? nullptr : s.history.front().get(), r);
     s.history.push_back(std::move(rec));
   }
   show_step_record(s, *s.history.back());

@@ -9,6 +9,7 @@
 #include <iterator>
 
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 
 namespace femxdem {
@@ -94,9 +95,26 @@ JournalContents read_journal(const std::string& path, const std::string& kind) {
   return out;
 }
 
+bool journal_may_be_torn(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  return fs::exists(fs::path(dir) / kRunIncompleteMarker, ec) ||
+         fs::exists(fs::path(dir) / kRunFailedMarker, ec);
+}
+
+void refuse_damaged_journal(const JournalContents& j, const std::string& path, bool may_be_torn) {
+  if (!j.torn_tail || may_be_torn) return;
+  throw InputError(path + ": damaged: record " + std::to_string(j.records.size()) + " (from byte " +
+                   std::to_string(j.valid_bytes) +
+                   ") is not a whole record, and the run is finished (no " + kRunIncompleteMarker +
+                   " marker), so this is damage, not the torn tail of a killed run; the file "
+                   "cannot be used (run the scene again, or resume from a checkpoint)");
+}
+
 JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
                              std::uint64_t fingerprint)
     : path_(path) {
+  refuse_non_regular_output(path);  // "wb" would block on a FIFO, write through a symlink
   f_ = open_or_throw(path, "wb");
   write_or_throw(f_, header_bytes(kind, fingerprint), path_);
 }
@@ -104,6 +122,7 @@ JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
 JournalWriter::JournalWriter(const std::string& path, const std::string& kind,
                              std::uint64_t fingerprint, std::size_t keep)
     : path_(path) {
+  refuse_non_regular_output(path);
   const JournalContents j = read_journal(path, kind);
   if (j.fingerprint != fingerprint)
     throw InputError(path + ": a journal of another scene (fingerprint differs)");

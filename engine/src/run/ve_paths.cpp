@@ -8,6 +8,7 @@
 
 #include "femxdem/dem/state_io.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 #include "femxdem/io/record_journal.hpp"
 
@@ -157,7 +158,9 @@ void truncate_ve_paths(VePathsLog& log, int nominal_steps) {
 
 VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
   const std::string path = file_in(dir, kVePathsFile);
+  const bool may_be_torn = journal_may_be_torn(dir);  // before reading (record_journal.hpp)
   const JournalContents j = read_scene_journal(path, kVePathsKind, fingerprint);
+  refuse_damaged_journal(j, path, may_be_torn);
   if (j.records.empty())
     throw InputError(path + ": no header record (the run was killed as it started)");
   VePathsLog log;
@@ -171,14 +174,18 @@ VePathsLog read_ve_paths(const std::string& dir, std::uint64_t fingerprint) {
 void write_ve_start(const std::string& dir, std::uint64_t fingerprint,
                     const dem::VeState& prepared) {
   const std::string path = file_in(dir, kVeStartFile);
+  refuse_non_regular_output(path);  // the rename below would replace it
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
+  std::error_code ec;
+  try {
     CheckpointWriter w;
     dem::save_ve_state(w, prepared);
     JournalWriter out(tmp, kVeStartKind, fingerprint);
     out.append(w.bytes());
+  } catch (...) {  // a disk full: no temporary left behind
+    fs::remove(tmp, ec);
+    throw;
   }
-  std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
