@@ -32,6 +32,7 @@ struct BenchRelaxOptions {
   double load_step = 2e-3;
   std::vector<double> strains{0.002, 0.006, 0.015, 0.03};
   double reference_unbalanced = 1e-4;
+  double path_strain = 0;  // > 0: also whole single-VE biaxial paths to this strain
 };
 
 // One relaxation rule: a fixed count, or rest at an unbalanced-force ratio
@@ -93,6 +94,85 @@ struct Tally {
     return m;
   }
 };
+
+// The whole path: the single-VE biaxial test to o.path_strain in increments
+// of load_step (one VE call per macro step, as a Gauss point gets), once per
+// rule, against the reference rule and its tighter twin (the floor: two
+// converged answers of a chaotic VE part by that much).
+void path_study(const BenchRelaxOptions& o, const std::vector<Rule>& rules, const Rule& twin) {
+  std::vector<Rule> all{{"reference", 0, o.reference_unbalanced}, twin};
+  for (const Rule& r : rules) all.push_back(r);
+  struct PathTally {
+    double steps = 0, pre = 0, post = 0, peak = 0, end = 0;
+    double pre_max = 0, post_max = 0;
+  };
+  std::vector<PathTally> t(all.size());
+  for (int p = 1; p <= o.packings; ++p) {
+    LoadedScene loaded = load_scene_with_overrides("cgm2-ve", {}, o.preset);
+    loaded.json["seed"] = p;
+    VeScene scene = parse_ve_scene(loaded);
+    const dem::VeState prepared = make_ve_state(scene);
+    const dem::VeModel model = dem::make_ve_model(scene.dem, prepared.discs);
+    std::fprintf(stderr, "bench relax: paths of packing %d of %d\n", p, o.packings);
+    std::vector<std::vector<double>> q(all.size());
+    std::vector<double> steps(all.size(), 0);
+    for (std::size_t r = 0; r < all.size(); ++r) {
+      dem::BiaxialSettings test;
+      test.axial_strain = o.path_strain;
+      test.strain_increment = o.load_step;
+      test.output_every = 1;
+      dem::BiaxialCallbacks cb;
+      cb.row = [&](const dem::BiaxialRow& row) {
+        q[r].push_back(row.q_over_sigma3);
+        steps[r] += static_cast<double>(row.dem_steps);
+      };
+      dem::VeState st = prepared;
+      dem::run_ve_biaxial(model, st, with_rule(scene.driver, all[r]), test, cb);
+    }
+    // The reference's peak splits the path into before and after it.
+    const std::vector<double>& ref = q[0];
+    const auto peak_at =
+        static_cast<std::size_t>(std::max_element(ref.begin(), ref.end()) - ref.begin());
+    for (std::size_t r = 0; r < all.size(); ++r) {
+      const std::size_t n = std::min(ref.size(), q[r].size());
+      double pre = 0, post = 0, pre_max = 0, post_max = 0;
+      std::size_t npre = 0, npost = 0;
+      for (std::size_t k = 1; k < n; ++k) {
+        const double d = std::fabs(q[r][k] - ref[k]);
+        if (k <= peak_at) {
+          pre += d;
+          pre_max = std::max(pre_max, d);
+          ++npre;
+        } else {
+          post += d;
+          post_max = std::max(post_max, d);
+          ++npost;
+        }
+      }
+      PathTally& x = t[r];
+      x.steps += steps[r] / o.packings;
+      x.pre += (npre ? pre / npre : 0) / o.packings;
+      x.post += (npost ? post / npost : 0) / o.packings;
+      x.pre_max = std::max(x.pre_max, pre_max);
+      x.post_max = std::max(x.post_max, post_max);
+      x.peak += *std::max_element(q[r].begin(), q[r].end()) / o.packings;
+      x.end += q[r].back() / o.packings;
+    }
+  }
+  std::printf("\n## Whole paths: single-VE biaxial to %.1f %% in increments of %g, %d packings\n",
+              100 * o.path_strain, o.load_step, o.packings);
+  std::printf(
+      "|q - q_ref|/sigma3 per increment, mean over the path before / after the reference's "
+      "peak (max over packings and increments); peak and final q/sigma3 are means\n");
+  std::printf(
+      "| rule | DEM steps per path | before peak | after peak | peak q/sigma3 | q/sigma3 at "
+      "end |\n|---|---|---|---|---|---|\n");
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    const PathTally& x = t[r];
+    std::printf("| %s | %.0f | %.3f (%.3f) | %.3f (%.3f) | %.3f | %.3f |\n", all[r].name.c_str(),
+                x.steps, x.pre, x.pre_max, x.post, x.post_max, x.peak, x.end);
+  }
+}
 
 int bench_relax_command(BenchRelaxOptions o) {
   std::vector<Rule> rules;
@@ -188,6 +268,13 @@ int bench_relax_command(BenchRelaxOptions o) {
                   t.mean(&Sample::unbalanced), t.mean(&Sample::kinetic));
     }
   }
+  if (o.path_strain > 0) {
+    std::vector<Rule> path_rules;
+    for (const Rule& r : rules)
+      if (r.fixed == 0 || r.fixed == 400 || r.fixed == 1000 || r.fixed == 2000)
+        path_rules.push_back(r);
+    path_study(o, path_rules, tighter);
+  }
   return 0;
 }
 
@@ -208,6 +295,9 @@ Command add_bench_relax_command(CLI::App& bench) {
   cmd->add_option("--reference-unbalanced", o->reference_unbalanced,
                   "Unbalanced-force ratio of the reference rest (1e-4)")
       ->check(CLI::Range(1e-7, 1e-2));
+  cmd->add_option("--path-strain", o->path_strain,
+                  "Also run whole single-VE paths to this axial strain with each rule (0: not)")
+      ->check(CLI::Range(0.0, 0.2));
   return {cmd, [o] { return bench_relax_command(*o); }};
 }
 

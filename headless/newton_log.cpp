@@ -16,7 +16,8 @@ namespace femxdem::cli {
 namespace {
 // reason: fem::failure_kind_name of an attempt that did not converge, on its last row.
 constexpr const char* kHeader =
-    "step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome,reason";
+    "step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome,reason,"
+    "ve_calls,dem_steps,wall_s";
 
 // A file with something in it (a header at least), which an append continues.
 bool has_rows(const std::string& path) {
@@ -86,7 +87,8 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
     for (std::size_t k = 0; k < rep.history.size(); ++k) {
       const fem::IterationNorms& it = rep.history[k];
       const bool last = k + 1 == rep.history.size();
-      std::fprintf(f, "%d,%d,%.6g,%zu,%s,%.6g,%.6g,%.6g,%s,%s\n", step, attempt_, fraction, k + 1,
+      std::fprintf(f, "%d,%d,%.6g,%zu,%s,%.6g,%.6g,%.6g,%s,%s,%lld,%lld,%.6g\n", step, attempt_,
+                   fraction, k + 1,
                    it.restart     ? "restart"
                    : it.refreshed ? "cto_refresh"
                                   : fem::operator_name(it.op),
@@ -94,12 +96,13 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
                    it.returned ? "taken_back"
                    : last      ? outcome
                                : "",
-                   last && !it.returned ? reason : "");
+                   last && !it.returned ? reason : "", static_cast<long long>(it.ve_calls),
+                   static_cast<long long>(it.dem_steps), it.wall_s);
     }
     // An attempt whose last iterate was taken back (or that has none) ends
     // on a row of its own: no norms, the outcome.
     if (rep.history.empty() || rep.history.back().returned)
-      std::fprintf(f, "%d,%d,%.6g,%zu,,,,,%s,%s\n", step, attempt_, fraction, rep.history.size(),
+      std::fprintf(f, "%d,%d,%.6g,%zu,,,,,%s,%s,,,\n", step, attempt_, fraction, rep.history.size(),
                    outcome, reason);
     std::fflush(f);
   };

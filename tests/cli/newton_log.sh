@@ -6,7 +6,7 @@
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
 check() {  # $1 = out dir, $2 = log
-  head -1 "$2" | grep -qx 'step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome,reason' ||
+  head -1 "$2" | grep -qx 'step,attempt,fraction,iteration,operator,force_ratio,disp_ratio,disp_error,outcome,reason,ve_calls,dem_steps,wall_s' ||
     die "header of $2"
   # Last row of each committed attempt: step, iterations, force ratio.
   awk -F, 'NR>1 && ($9 == "converged" || $9 == "flagged") { print $1, $4, $6 }' "$2" >"$work/committed"
@@ -34,9 +34,9 @@ awk -F, 'NR>1 && $9 == "converged" && $10 != "" { bad = 1 } END { exit bad }' "$
   --set macro.newton.max_cuts=1 --set macro.newton.accept_unconverged=true --set macro.newton.accept_limit=0 \
   >"$work/b.log" 2>&1 || { cat "$work/b.log"; die "forced-cut run"; }
 check "$work/b" "$work/b.csv"
-cuts=$(grep -c ',cut,max_iterations$' "$work/b.csv")
+cuts=$(grep -c ',cut,max_iterations,' "$work/b.csv")
 [ "$cuts" -eq 3 ] || die "expected 3 cut attempts (one per nominal step) that ran out of iterations, got $cuts"
-flagged=$(grep -c ',flagged,max_iterations$' "$work/b.csv")
+flagged=$(grep -c ',flagged,max_iterations,' "$work/b.csv")
 # Each nominal step cut once: two flagged half steps each.
 [ "$flagged" -eq 6 ] || die "expected 6 flagged attempts that ran out of iterations, got $flagged"
 ok "the forced-cut run logs its 3 cut attempts, and why each ended (max_iterations)"
@@ -46,7 +46,7 @@ ok "the forced-cut run logs its 3 cut attempts, and why each ended (max_iteratio
 "$bin" run femxdem-tiny --out "$work/c" --checkpoint-every 1 --stop-after-steps 1 --newton-log "$work/c.csv" \
   >"$work/c.log" 2>&1 || true
 [ -f "$work/c/checkpoint.bin" ] || { cat "$work/c.log"; die "first part of the resumed run: no checkpoint"; }
-sed -i '1s/,reason$//' "$work/c.csv"
+sed -i '1s/,reason,ve_calls,dem_steps,wall_s$//' "$work/c.csv"
 before=$(cat "$work/c.csv" "$work/c/macro.csv" | md5sum)
 if "$bin" run femxdem-tiny --out "$work/c" --resume "$work/c/checkpoint.bin" --newton-log "$work/c.csv" \
   >"$work/c2.log" 2>&1; then
@@ -55,7 +55,7 @@ fi
 grep -q -- "--newton-log .*c.csv: its columns are those of another femxdem version" "$work/c2.log" ||
   { cat "$work/c2.log"; die "the message should name the log"; }
 [ "$before" = "$(cat "$work/c.csv" "$work/c/macro.csv" | md5sum)" ] || die "the refused resume changed the log or macro.csv"
-sed -i '1s/$/,reason/' "$work/c.csv"
+sed -i '1s/$/,reason,ve_calls,dem_steps,wall_s/' "$work/c.csv"
 "$bin" run femxdem-tiny --out "$work/c" --resume "$work/c/checkpoint.bin" --newton-log "$work/c.csv" \
   >"$work/c3.log" 2>&1 || { cat "$work/c3.log"; die "resume"; }
 check "$work/c" "$work/c.csv"
@@ -70,6 +70,9 @@ grep -q '^3,' "$work/d.csv" || die "the killed run should have logged step 3 pas
 "$bin" run femxdem-tiny --out "$work/d" --resume "$work/d/checkpoint.bin" --newton-log "$work/d.csv" \
   >"$work/d2.log" 2>&1 || { cat "$work/d2.log"; die "resume after the kill"; }
 check "$work/d" "$work/d.csv"
-cmp -s "$work/a.csv" "$work/d.csv" || { diff "$work/a.csv" "$work/d.csv" | head; die "the resumed log differs from the uninterrupted run's"; }
+# (but the measured wall_s, the last column)
+nowall() { cut -d, -f1-12 "$1"; }
+cmp -s <(nowall "$work/a.csv") <(nowall "$work/d.csv") ||
+  { diff <(nowall "$work/a.csv") <(nowall "$work/d.csv") | head; die "the resumed log differs from the uninterrupted run's"; }
 ok "a run killed past its checkpoint: the resumed log is the uninterrupted run's, row for row"
 summary

@@ -17,7 +17,7 @@ cut=(--set macro.newton.max_cuts=2 --set macro.newton.accept_unconverged=true
   --newton-log "$work/serial.newton.csv" >"$work/serial.log" 2>&1 ||
   { cat "$work/serial.log"; die "one-process run"; }
 # The premise: the first attempt ended in a VE's failure (no iteration), and was cut.
-grep -q "^1,1,1,0,,,,,cut,material_error$" "$work/serial.newton.csv" ||
+grep -q "^1,1,1,0,,,,,cut,material_error,,,$" "$work/serial.newton.csv" ||
   die "the one-process run's first attempt did not fail in a VE: $(sed -n 2p "$work/serial.newton.csv")"
 
 if ranks 3 run femxdem-tiny "${fast[@]}" "${cut[@]}" --threads 1 --out "$work/np3" \

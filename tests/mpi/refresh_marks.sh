@@ -20,7 +20,9 @@ if FEMXDEM_TEST_REBALANCE=rotate ranks 3 run femxdem-tiny --out "$work/np3" --th
   --newton-log "$work/np3.csv" >"$work/np3.log" 2>&1; then
   spread_over "$work/np3.log" 3 3 && same_run "$work/serial" "$work/np3" &&
     ok "np3, VEs moving: bit-identical to the one-process run" || fail "np3 differs from the one-process run"
-  cmp -s "$work/serial.csv" "$work/np3.csv" && ok "np3: the same Newton log" || fail "np3: another Newton log"
+  # The same log but its measured wall_s (the last column).
+  cmp -s <(cut -d, -f1-12 "$work/serial.csv") <(cut -d, -f1-12 "$work/np3.csv") &&
+    ok "np3: the same Newton log" || fail "np3: another Newton log"
 else
   fail "np3: exit $?: $(grep -m3 femxdem "$work/np3.log")"
 fi

@@ -52,6 +52,8 @@ StepReport Attempt::run() {
 
 // One iteration: choose the operator, correct, move, evaluate, judge.
 Attempt::Outcome Attempt::iterate(int k) {
+  iteration_start_ = std::chrono::steady_clock::now();
+  counters_at_start_ = material_.work_counters();
   IterationNorms it = open_iteration();
   Eigen::VectorXd delta(pb_.mesh.dof_count());
   if (!correct(k, it, delta)) {
@@ -170,10 +172,20 @@ void Attempt::evaluate(IterationNorms& it, const Eigen::VectorXd& delta) {
     corrections_.push_back(it.unorm);
     it.disp_error = estimated_disp_error(corrections_, it.disp_ratio, ns_.tol_disp);
   }
+  stamp_cost(it);
   rep_.history.push_back(it);
   rep_.force_ratio = it.force_ratio;
   rep_.disp_ratio = it.disp_ratio;
   rep_.disp_error = it.disp_error;
+}
+
+// The iteration's row gets what it cost since iterate() began.
+void Attempt::stamp_cost(IterationNorms& it) const {
+  const Material::WorkCounters now = material_.work_counters();
+  it.ve_calls = now.ve_calls - counters_at_start_.ve_calls;
+  it.dem_steps = now.dem_steps - counters_at_start_.dem_steps;
+  it.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - iteration_start_).count();
 }
 
 // A correction that inverts an element: a refreshed CTO's diverged (nothing
@@ -182,6 +194,7 @@ void Attempt::evaluate(IterationNorms& it, const Eigen::VectorXd& delta) {
 Attempt::Outcome Attempt::inverted(int k, int point, IterationNorms& it) {
   if (refresh_.active()) {
     it.force_ratio = it.disp_ratio = it.disp_error = std::numeric_limits<double>::infinity();
+    stamp_cost(it);
     rep_.history.push_back(it);
     return take_back();
   }

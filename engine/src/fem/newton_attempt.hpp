@@ -11,6 +11,7 @@
 // The operator of each iteration is chosen here (operator_at_iterate): the
 // refreshed CTO if one is in use, else the tangent strategy's
 // (compute_operator: CTO, AEO, elastic, analytic).
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,8 +69,12 @@ class Attempt {
   StepReport rep_;          // the report so far (history: one row per iteration)
   bool continuing_;         // Material::continues_trials: the material holds only its last iterate
   bool evaluated_ = false;  // sol_.sigma is a trial at sol_.dF (not the committed stress)
-  double first_norm_ = 0;   // size of the first iteration's displacement (max_correction_ratio)
-  BestIterate best_;        // divergence test, hand-back of an unconverged attempt
+  // Where the current iteration began: its cost is what changed since.
+  std::chrono::steady_clock::time_point iteration_start_;
+  Material::WorkCounters counters_at_start_;
+  void stamp_cost(IterationNorms& it) const;
+  double first_norm_ = 0;  // size of the first iteration's displacement (max_correction_ratio)
+  BestIterate best_;       // divergence test, hand-back of an unconverged attempt
   std::vector<double> corrections_;  // UNORM of each iteration (DispTest::EstimatedError)
   int restarts_ = 0;                 // NewtonSettings::final_restarts done so far
   bool restart_next_ = false;        // the next iteration re-runs sol_.dF from the committed state

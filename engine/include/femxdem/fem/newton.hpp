@@ -29,6 +29,7 @@
 // The attempt is newton::Attempt (engine/src/fem/newton_attempt.hpp), with
 // its predictor, linear solve, stall refresh, take-back and tests in the
 // newton_*.hpp files beside it (docs/architecture.md, "The Newton step").
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
@@ -158,6 +159,10 @@ struct IterationNorms {
   // This iterate diverged under a refreshed CTO and was taken back: the next
   // correction starts from the iterate the CTO was computed at (refresh_on_stall).
   bool returned = false;
+  // What the iteration cost: its material calls (a refreshed CTO's included)
+  // and its wall time, measured (so the one field that differs between runs).
+  std::int64_t ve_calls = 0, dem_steps = 0;
+  double wall_s = 0;
 };
 
 // Why an attempt did not converge; StepReport::failure says it in words. The
