@@ -116,15 +116,16 @@ bool Attempt::correct(int k, IterationNorms& it, Eigen::VectorXd& delta) {
 // tangent strategy's. With continuing trials the CTO's unperturbed
 // evaluation runs beside the perturbed ones (a zero correction from the
 // iterate), so that the further relaxation every continued trial gets is
-// not read as stiffness.
+// not read as stiffness, unless TangentSettings::reuse_base.
 const std::vector<Tangent4>& Attempt::operator_at_iterate() {
   if (refresh_.active())
     C_ = refresh_.cto();
   else
-    compute_operator(
-        ts_, tangent_, material_, sol_.dF,
-        evaluated_ && !continuing_ ? std::span<const Mat2>(sol_.sigma) : std::span<const Mat2>(),
-        C_);
+    compute_operator(ts_, tangent_, material_, sol_.dF,
+                     evaluated_ && (!continuing_ || ts_.reuse_base)
+                         ? std::span<const Mat2>(sol_.sigma)
+                         : std::span<const Mat2>(),
+                     C_);
   return C_;
 }
 

@@ -64,6 +64,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.tangent.aeo_on_cto_failure = t.boolean("aeo_on_cto_failure", c.tangent.aeo_on_cto_failure);
   c.tangent.elastic_on_aeo_failure =
       t.boolean("elastic_on_aeo_failure", c.tangent.elastic_on_aeo_failure);
+  c.tangent.reuse_base = t.boolean("reuse_base", c.tangent.reuse_base);
   t.finish();
   r.finish();
   // The step count is an int: a tiny load_step inside (0, 0.5] would

@@ -58,6 +58,14 @@ struct TangentSettings {
   // peak, can be too soft and overshoot); a refresh_on_stall CTO still comes
   // where that stalls. Runs that converge without it are unchanged.
   bool elastic_on_aeo_failure = true;
+  // A material whose trials continue from the last iterate (DEM,
+  // trial_start "last_iterate"): the CTO at an evaluated iterate takes the
+  // iterate's own stress as its unperturbed base instead of running the
+  // iterate again with a zero correction (4 VE calls per point, not 5). The
+  // base then lacks the further relaxation each perturbed call gets, which
+  // the CTO reads as stiffness; docs/performance.md measures what that costs
+  // and saves. Off: the base runs beside the perturbations.
+  bool reuse_base = false;
 };
 
 void validate(const TangentSettings& s);

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# cgm2-teaching over packings 1..N (default 3) with the shipped fixed
+# 400-step relaxation, a fixed 1000-step one, and relaxation to rest
+# (unbalanced <= 1e-2, |dsigma|/sigma3 <= 1e-3 per check): the macro table of
+# docs/performance.md, "Relaxation: a count or rest". Resumable: a finished
+# run is kept. Usage: bash bench/teach-relax.sh OUT [N]
+set -u
+out=${1:?usage: bench/teach-relax.sh OUT [N]}
+n=${2:-3}
+bin=${FEMXDEM_BIN:-$(cd "$(dirname "$0")/.." && pwd)/build/headless/femxdem}
+mkdir -p "$out"
+cd "$out" || exit 2
+for seed in $(seq 1 "$n"); do
+  for rule in fixed400 fixed1000 rest1e-2; do
+    case $rule in
+      fixed400) sets=() ;;
+      fixed1000) sets=(--set driver.fixed_relax_steps=1000) ;;
+      rest1e-2) sets=(--set driver.fixed_relax_steps=0 --set driver.max_unbalanced=0.01
+                      --set driver.max_stress_change=0.001) ;;
+    esac
+    run=s$seed-$rule
+    [ -f "$run/macro.csv" ] && [ ! -f "$run/INCOMPLETE" ] && continue
+    rm -rf "$run"
+    nice -n 5 "$bin" run cgm2-teaching --set seed="$seed" "${sets[@]}" --out "$run" \
+      --newton-log "$run-newton.csv" >"$run.log" 2>&1
+    echo "$run exit $?"
+  done
+done
