@@ -74,6 +74,21 @@ double kinetic_ratio(const dem::VeModel& model, const dem::VeState& st) {
   return elastic > 0 ? kinetic / elastic : 0.0;
 }
 
+// The preset's CGM2 VE prepared from packing (seed) p.
+struct PackingVe {
+  VeScene scene;
+  dem::VeState prepared;
+  dem::VeModel model;
+};
+PackingVe packing_ve(const std::string& preset, int p) {
+  LoadedScene loaded = load_scene_with_overrides("cgm2-ve", {}, preset);
+  loaded.json["seed"] = p;
+  PackingVe ve{parse_ve_scene(loaded), {}, {}};
+  ve.prepared = make_ve_state(ve.scene);
+  ve.model = dem::make_ve_model(ve.scene.dem, ve.prepared.discs);
+  return ve;
+}
+
 struct Sample {
   double error = 0;  // max |σ − σ_ref| / σ3
   double steps = 0;  // DEM steps of the call (ramp + relaxation)
@@ -108,11 +123,10 @@ void path_study(const BenchRelaxOptions& o, const std::vector<Rule>& rules, cons
   };
   std::vector<PathTally> t(all.size());
   for (int p = 1; p <= o.packings; ++p) {
-    LoadedScene loaded = load_scene_with_overrides("cgm2-ve", {}, o.preset);
-    loaded.json["seed"] = p;
-    VeScene scene = parse_ve_scene(loaded);
-    const dem::VeState prepared = make_ve_state(scene);
-    const dem::VeModel model = dem::make_ve_model(scene.dem, prepared.discs);
+    const PackingVe ve = packing_ve(o.preset, p);
+    const VeScene& scene = ve.scene;
+    const dem::VeState& prepared = ve.prepared;
+    const dem::VeModel& model = ve.model;
     std::fprintf(stderr, "bench relax: paths of packing %d of %d\n", p, o.packings);
     std::vector<std::vector<double>> q(all.size());
     std::vector<double> steps(all.size(), 0);
@@ -191,11 +205,10 @@ int bench_relax_command(BenchRelaxOptions o) {
   std::vector<Tally> reference(o.strains.size());
   std::string shape;
   for (int p = 1; p <= o.packings; ++p) {
-    LoadedScene loaded = load_scene_with_overrides("cgm2-ve", {}, o.preset);
-    loaded.json["seed"] = p;
-    VeScene scene = parse_ve_scene(loaded);
-    const dem::VeState prepared = make_ve_state(scene);
-    const dem::VeModel model = dem::make_ve_model(scene.dem, prepared.discs);
+    const PackingVe ve = packing_ve(o.preset, p);
+    const VeScene& scene = ve.scene;
+    const dem::VeState& prepared = ve.prepared;
+    const dem::VeModel& model = ve.model;
     if (shape.empty()) {
       char text[200];
       std::snprintf(text, sizeof text, "%d discs, I = %g, the preset's relaxation %d fixed steps",
