@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <cstdio>
 #include <utility>
 
 #include "analysis_controls.hpp"
@@ -176,8 +178,17 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (!snap.message.empty()) ImGui::TextWrapped("%s", snap.message.c_str());
   ImGui::Separator();
   ImGui::TextUnformatted("Field");
-  for (std::size_t k = 0; k < snap.fields.size(); ++k)
+  for (std::size_t k = 0; k < snap.fields.size(); ++k) {
     ImGui::RadioButton(snap.fields[k].name.c_str(), &field_, static_cast<int>(k));
+    // Where each field's button is (when it moves), for the GUI tests.
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const std::array<int, 2> at{static_cast<int>(a.x + 0.5f * (b.y - a.y)),
+                                static_cast<int>(0.5f * (a.y + b.y))};
+    if (k >= field_logged_.size()) field_logged_.resize(k + 1, {-1, -1});
+    if (at != field_logged_[k])
+      log_.write("field %zu at %d %d %s", k, at[0], at[1], snap.fields[k].name.c_str());
+    field_logged_[k] = at;
+  }
   ImGui::Separator();
   analysis_controls(analysis_, snap);
   ImGui::Separator();
@@ -245,10 +256,26 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
     const frame::PickResult pr =
         frame::pick_gauss_point(snap.nodes, snap.elements, snap.gauss_points, Vec2(wx, wy));
     if (pr.hit && ImGui::IsItemHovered() && !snap.fields.empty()) {
+      // A node field reads the node nearest the cursor, a Gauss field the point.
       const auto& f = snap.fields[static_cast<std::size_t>(field_)];
-      ImGui::SetTooltip("%s (point %d)\n%s = %.4g",
+      const frame::FieldReadout r = frame::field_readout(f, snap.nodes, snap.elements, pr);
+      const bool node = r.location == frame::FieldLocation::Node;
+      char value[48];
+      if (r.ok)
+        std::snprintf(value, sizeof value, "%.4g", r.value);
+      else
+        std::snprintf(value, sizeof value, "n/a");
+      char at[40] = "";
+      if (node && r.ok) std::snprintf(at, sizeof at, " at node %d", r.index);
+      ImGui::SetTooltip("%s (point %d)\n%s%s = %s",
                         frame::gauss_point_label(pr.gauss_point).c_str(), pr.gauss_point,
-                        f.name.c_str(), f.values[static_cast<std::size_t>(pr.gauss_point)]);
+                        f.name.c_str(), at, value);
+      const std::array<std::int32_t, 3> shown{pr.gauss_point, field_, r.index};
+      if (shown != hover_logged_) {
+        log_.write("hover point %d field %d %s %d value %s", pr.gauss_point, field_,
+                   node ? "node" : "gauss", r.index, value);
+        hover_logged_ = shown;
+      }
     }
     if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Right)) {
       // The point compared with the selected one (its VE beside it, its

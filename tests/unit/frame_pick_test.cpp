@@ -1,5 +1,6 @@
 // Picking a Gauss point in world coordinates.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "femxdem/frame/pick.hpp"
 #include "frame_test_helpers.hpp"
@@ -72,4 +73,62 @@ TEST_CASE("q8 shape functions interpolate nodes and sum to one", "[frame]") {
   q8_shape(0.3, -0.7, n);
   for (double v : n) s += v;
   CHECK(s == Approx(1.0));
+}
+
+TEST_CASE("a node field's read-out is the nearest node's value, never a Gauss index", "[frame]") {
+  // 3×3 unit elements: a 7×7 node grid (the 9 cell centres unused), 36 Gauss
+  // points; a Gauss index read from the node array would be in range but
+  // wrong, and a mesh with fewer nodes than points (cgm2: 181, 200) would
+  // read past it.
+  const auto m = frame_test::structured_mesh(3, 3, 3.0, 3.0);
+  MacroField f;
+  f.location = FieldLocation::Node;
+  f.values.resize(m.nodes.size());
+  for (std::size_t n = 0; n < m.nodes.size(); ++n)
+    f.values[n] = 1000 * m.nodes[n].x() + m.nodes[n].y();  // tells every node apart
+  for (const Vec2 p : {Vec2(0.1, 0.1), Vec2(2.9, 2.9), Vec2(1.45, 0.05), Vec2(2.6, 1.9)}) {
+    CAPTURE(p.x(), p.y());
+    const PickResult pr = pick_gauss_point(m.nodes, m.elements, m.gauss, p);
+    REQUIRE(pr.hit);
+    const FieldReadout r = field_readout(f, m.nodes, m.elements, pr);
+    REQUIRE(r.ok);
+    CHECK(r.location == FieldLocation::Node);
+    // The nearest node of all (the picked element holds it).
+    std::size_t best = 0;
+    double d_best = 1e300;
+    for (const auto& e : m.elements)
+      for (const std::int32_t n : e) {
+        const double d = (m.nodes[static_cast<std::size_t>(n)] - p).squaredNorm();
+        if (d < d_best) {
+          d_best = d;
+          best = static_cast<std::size_t>(n);
+        }
+      }
+    CHECK(r.index == static_cast<std::int32_t>(best));
+    CHECK(r.value == f.values[best]);
+  }
+  // Fewer values than Gauss points (the defect's case): the last element's
+  // last point still reads a node, in range.
+  MacroField few = f;
+  const PickResult last = pick_gauss_point(m.nodes, m.elements, m.gauss, Vec2(2.95, 2.95));
+  REQUIRE(last.gauss_point == 35);
+  few.values.resize(20);  // node ids >= 20 are missing: no read-out, not garbage
+  const FieldReadout r = field_readout(few, m.nodes, m.elements, last);
+  if (r.ok)
+    CHECK(r.index < 20);
+  else
+    CHECK(std::isnan(r.value));
+}
+
+TEST_CASE("a Gauss field's read-out is the picked point's value", "[frame]") {
+  const auto m = frame_test::structured_mesh(2, 2, 2.0, 2.0);
+  MacroField f;
+  f.location = FieldLocation::Gauss;
+  for (std::size_t g = 0; g < m.gauss.size(); ++g) f.values.push_back(static_cast<double>(g) + 0.5);
+  const PickResult pr = pick_gauss_point(m.nodes, m.elements, m.gauss, Vec2(1.8, 1.8));
+  const FieldReadout r = field_readout(f, m.nodes, m.elements, pr);
+  REQUIRE(r.ok);
+  CHECK(r.index == pr.gauss_point);
+  CHECK(r.value == f.values[static_cast<std::size_t>(pr.gauss_point)]);
+  CHECK_FALSE(field_readout(f, m.nodes, m.elements, PickResult{}).ok);
 }

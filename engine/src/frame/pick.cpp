@@ -77,4 +77,32 @@ PickResult pick_gauss_point(const std::vector<Vec2>& nodes,
   return r;
 }
 
+FieldReadout field_readout(const MacroField& field, const std::vector<Vec2>& nodes,
+                           const std::vector<Q8Connectivity>& elements, const PickResult& pick) {
+  FieldReadout r;
+  r.location = field.location;
+  if (!pick.hit) return r;
+  if (field.location == FieldLocation::Gauss) {
+    r.index = pick.gauss_point;
+  } else {
+    if (pick.element < 0 || static_cast<std::size_t>(pick.element) >= elements.size()) return r;
+    double best = std::numeric_limits<double>::infinity();
+    for (const std::int32_t id : elements[static_cast<std::size_t>(pick.element)]) {
+      if (id < 0 || static_cast<std::size_t>(id) >= nodes.size()) continue;
+      const double d = (nodes[static_cast<std::size_t>(id)] - pick.world).squaredNorm();
+      if (d < best) {
+        best = d;
+        r.index = id;
+      }
+    }
+  }
+  if (r.index < 0 || static_cast<std::size_t>(r.index) >= field.values.size()) {
+    r.index = -1;
+    return r;
+  }
+  r.ok = true;
+  r.value = field.values[static_cast<std::size_t>(r.index)];
+  return r;
+}
+
 }  // namespace femxdem::frame

@@ -1,8 +1,10 @@
 #pragma once
 // Picking a Gauss point: a CPU query in world coordinates (Polyscope style),
 // deterministic and testable without GL.
+#include <limits>
 #include <vector>
 
+#include "femxdem/frame/macro.hpp"
 #include "femxdem/frame/q8.hpp"
 #include "femxdem/linalg.hpp"
 
@@ -24,5 +26,19 @@ struct PickResult {
 PickResult pick_gauss_point(const std::vector<Vec2>& nodes,
                             const std::vector<Q8Connectivity>& elements,
                             const std::vector<Vec2>& gauss_points, const Vec2& p);
+
+// A field's value where the cursor is (the hover read-out): a Gauss field's
+// at the picked Gauss point; a node field's at the node of the picked
+// element nearest the queried point (never by Gauss-point index: node and
+// Gauss arrays differ in length). ok is false on a miss, or when the index
+// lies outside the field's values.
+struct FieldReadout {
+  bool ok = false;
+  double value = std::numeric_limits<double>::quiet_NaN();
+  FieldLocation location = FieldLocation::Gauss;
+  std::int32_t index = -1;  // the Gauss point or the node read
+};
+FieldReadout field_readout(const MacroField& field, const std::vector<Vec2>& nodes,
+                           const std::vector<Q8Connectivity>& elements, const PickResult& pick);
 
 }  // namespace femxdem::frame
