@@ -6,7 +6,9 @@
 // β and void-ratio fields come with the snapshot (run_view.hpp field keys
 // beta_deg, void_ratio); fragments are coloured by stable identity in the
 // VE view (run_ve_frame).
+#include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "femxdem/analysis/band.hpp"
@@ -33,6 +35,10 @@ class AnalysisOverlay {
   // point, so a point first clicked late still compares with its initial
   // fabric), or nothing.
   std::optional<frame::PlotFrame> polar(const frame::RunSnapshot& s, std::int32_t gp) const;
+  // What analysis_controls logged last (the band text, the checkbox's place).
+  std::string band_logged;
+  std::array<int, 2> band_box_logged{-1, -1};
+
   // Changes when an option changes (part of the views' redraw keys).
   int key() const { return (show_band ? 1 : 0) + (show_polar ? 2 : 0); }
 };

@@ -190,7 +190,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     field_logged_[k] = at;
   }
   ImGui::Separator();
-  analysis_controls(analysis_, snap);
+  analysis_controls(analysis_, shown, log_);  // the band of the step shown
   ImGui::Separator();
   if (opt_.screenshot_button && ImGui::Button("Screenshot")) shot_ = true;
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());

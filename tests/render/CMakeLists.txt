@@ -65,6 +65,8 @@ if(TARGET femxdem-explorer)
                      $<TARGET_FILE:femxdem_image_compare>)
     # Issue 35: a node field's hover read-out reads a node, not a Gauss index (docs/runs/cgm2).
     femxdem_gui_test(gui_readout 600 $<TARGET_FILE:femxdem-explorer> ${PROJECT_SOURCE_DIR})
+    # Issue 35: the band text is the shown step's, angle and width visible (docs/runs/cgm2).
+    femxdem_gui_test(gui_band 600 $<TARGET_FILE:femxdem-explorer> ${PROJECT_SOURCE_DIR})
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
