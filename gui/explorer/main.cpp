@@ -203,6 +203,21 @@ bool save_window_png(int w, int h, const std::string& path) {
   return render::write_png(img, path);
 }
 
+// The Screenshot button's files for load step `step` in the working folder:
+// explorer-stepNNNNN(.png, -macro.png), or with -2, -3, ... when a file of
+// that name is there already (a screenshot never replaces one).
+std::string unused_shot_name(long long step) {
+  char base[64];
+  std::snprintf(base, sizeof base, "explorer-step%05lld", step);
+  std::error_code ec;
+  const auto taken = [&ec](const std::string& n) {
+    return std::filesystem::exists(n + ".png", ec) || std::filesystem::exists(n + "-macro.png", ec);
+  };
+  std::string name = base;
+  for (int k = 2; taken(name); ++k) name = std::string(base) + "-" + std::to_string(k);
+  return name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -317,14 +332,14 @@ int main(int argc, char** argv) {
           opt.screenshot.clear();
         }
       if (panels.take_screenshot_request()) {
-        char name[64];
-        std::snprintf(name, sizeof name, "explorer-step%05lld", static_cast<long long>(snap.step));
+        // Named by the step the views show (the timeline's), never over a file.
+        const std::string name = unused_shot_name(panels.shown_step());
         const bool ok =
             save_window_png(fb_w, fb_h, std::string(name) + ".png") &&
             render::write_png(panels.renderer().read(macro_t), std::string(name) + "-macro.png");
         panels.set_status(ok ? std::string("saved ") + name + ".png and " + name + "-macro.png"
                              : "screenshot failed");
-        log.write("screenshot %s %s", name, ok ? "ok" : "failed");
+        log.write("screenshot %s %s", name.c_str(), ok ? "ok" : "failed");
       }
       glfwSwapBuffers(win);
       if (last_frame) break;

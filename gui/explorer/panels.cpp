@@ -120,6 +120,7 @@ void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps,
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
   controls(snap, ctrl_w, H, fps);  // the live run, and the timeline's choice
   const SimSnapshot& view = timeline_.shown(snap);
+  shown_step_ = static_cast<long long>(view.step);
   macro_view(view, ctrl_w, macro_w, H, frame);
   ve_view(view, right_x, right_w, ve_h);
   plots_view(view, right_x, ve_h, right_w, H - ve_h);
@@ -192,7 +193,16 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::Separator();
   analysis_controls(analysis_, shown, log_);  // the band of the step shown
   ImGui::Separator();
-  if (opt_.screenshot_button && ImGui::Button("Screenshot")) shot_ = true;
+  if (opt_.screenshot_button) {
+    if (ImGui::Button("Screenshot")) shot_ = true;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
+                                static_cast<int>(0.5f * (a.y + b.y))};
+    if (at != shot_logged_) log_.write("screenshot button at %d %d", at[0], at[1]);
+    shot_logged_ = at;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the window and the macro view at the step shown, in the working folder");
+  }
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
   if (selected_ >= 0)

@@ -52,6 +52,8 @@ class ExplorerPanels {
   // The snapshot version the macro target shows (0: none yet).
   std::uint64_t macro_version() const { return macro_k_.version; }
   std::int32_t selected() const { return selected_; }
+  // The step the views showed in the last draw() (the timeline's choice).
+  long long shown_step() const { return shown_step_; }
   int field() const { return field_; }
 
  private:
@@ -78,7 +80,9 @@ class ExplorerPanels {
   SimControl& sim_;
   EventLog& log_;
   PanelOptions opt_;
+  long long shown_step_ = 0;
   std::vector<std::array<int, 2>> field_logged_;          // where each field's button was logged
+  std::array<int, 2> shot_logged_{-1, -1};                // where the Screenshot button was logged
   int mouse_logged_[2] = {-1, -1};                        // log_input()'s last "mouse at"
   std::array<std::int32_t, 3> hover_logged_{-1, -1, -1};  // the tooltip's point, field, index
   render::Renderer renderer_;

@@ -67,6 +67,8 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_readout 600 $<TARGET_FILE:femxdem-explorer> ${PROJECT_SOURCE_DIR})
     # Issue 35: the band text is the shown step's, angle and width visible (docs/runs/cgm2).
     femxdem_gui_test(gui_band 600 $<TARGET_FILE:femxdem-explorer> ${PROJECT_SOURCE_DIR})
+    # Issue 35: Screenshot names files by the step shown and never replaces one.
+    femxdem_gui_test(gui_screenshot 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
