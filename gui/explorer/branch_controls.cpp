@@ -62,7 +62,23 @@ std::vector<std::string> BranchControls::changes(const fem::NewtonSettings& base
 }
 
 void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_step, EventLog& log) {
-  if (live.history.empty() || !live.live) return;  // nothing computed yet, or a folder's run
+  if (live.history.empty()) return;  // nothing computed yet
+  const bool b_key = !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('B', false);
+  if (!live.live) {
+    // A folder's run is read, not computed: no controls (the Controls panel
+    // says why); the key B says it again, in the log and on the panel.
+    if (b_key) {
+      log.write("branch refused at step %d: an opened run folder cannot continue", shown_step);
+      refused_step_ = shown_step;
+    }
+    if (refused_step_ >= 0)
+      ImGui::TextWrapped(
+          "B: cannot continue from step %d: this run folder is read, not computed "
+          "here; run its scene live (--scene) to continue from a step.",
+          refused_step_);
+    return;
+  }
+  refused_step_ = -1;
   // Follow the live run's settings until the user edits a field.
   if (!seen_ || (!same(live.newton, base_) && changes(base_).empty())) take(live.newton);
   bool go = false;
@@ -96,7 +112,7 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
   }
   // ImGui 1.86 indexes keys by the back end's codes: GLFW's (desktop and
   // browser alike) are ASCII for letters.
-  if (!ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('B', false)) go = true;
+  if (b_key) go = true;
   if (!go) return;
   Request r{Request::Kind::Branch};
   r.step = shown_step;

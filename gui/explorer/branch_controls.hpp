@@ -28,6 +28,7 @@ class BranchControls {
  private:
   void take(const fem::NewtonSettings& s);
   bool seen_ = false;
+  int refused_step_ = -1;  // B pressed at this step of an opened run folder (-1: not)
   std::array<int, 2> header_at_{}, field_at_{};  // where they were logged last
   fem::NewtonSettings base_;                     // the live run's settings the fields started from
   float tol_force_ = 0, tol_disp_ = 0;

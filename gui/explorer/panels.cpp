@@ -31,6 +31,10 @@ ImVec2 view_size(ImVec2 avail) {
                 static_cast<float>(std::max(16, static_cast<int>(avail.y))));
 }
 
+// Why an opened run folder has no preset, Run to or Continue controls.
+constexpr const char* kOpenedNote =
+    "(a run folder opened: presets, Run to e11 and Continue from this step (B) need a live run)";
+
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
 
@@ -142,11 +146,24 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (ImGui::Button("Step")) sim_.post({K::StepOnce});
   ImGui::SameLine();
   if (ImGui::Button("Reset")) sim_.post({K::Reset});
-  preset_selector(sim_);  // used from the next Reset
-  ImGui::SetNextItemWidth(90);
-  ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
-  ImGui::SameLine();
-  if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
+  // Presets and Run to compute: a run folder opened (--open, Open...) is
+  // read, not computed, so they are not shown then, and a line says why.
+  const int mode = snap.gauss_points.empty() ? -1 : (snap.live ? 1 : 0);
+  if (mode == 1) {
+    preset_selector(sim_);  // used from the next Reset
+    ImGui::SetNextItemWidth(90);
+    ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
+    ImGui::SameLine();
+    if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
+  } else if (mode == 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", kOpenedNote);
+    ImGui::PopStyleColor();
+  }
+  if (mode != mode_logged_ && mode >= 0)
+    log_.write(mode == 1 ? "controls live: preset, run to e11, continue from this step"
+                         : "controls opened run: preset, run to e11, continue hidden");
+  mode_logged_ = mode;
   ImGui::Separator();
   // Load steps (the timeline's entries); fem.step counts a cut step's sub-steps too.
   const long long load_steps = static_cast<long long>(snap.history.size()) - 1;

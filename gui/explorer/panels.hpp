@@ -81,9 +81,10 @@ class ExplorerPanels {
   EventLog& log_;
   PanelOptions opt_;
   long long shown_step_ = 0;
-  std::vector<std::array<int, 2>> field_logged_;          // where each field's button was logged
-  std::array<int, 2> shot_logged_{-1, -1};                // where the Screenshot button was logged
-  int mouse_logged_[2] = {-1, -1};                        // log_input()'s last "mouse at"
+  std::vector<std::array<int, 2>> field_logged_;  // where each field's button was logged
+  int mode_logged_ = -1;                    // 1 live, 0 an opened run folder: the controls shown
+  std::array<int, 2> shot_logged_{-1, -1};  // where the Screenshot button was logged
+  int mouse_logged_[2] = {-1, -1};          // log_input()'s last "mouse at"
   std::array<std::int32_t, 3> hover_logged_{-1, -1, -1};  // the tooltip's point, field, index
   render::Renderer renderer_;
   render::Target macro_t_, ve_t_, ve2_t_;  // ve2_t_: the compared point's VE
