@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <cstdio>
 #include <utility>
 
 #include "analysis_controls.hpp"
@@ -28,6 +30,10 @@ ImVec2 view_size(ImVec2 avail) {
   return ImVec2(static_cast<float>(std::max(16, static_cast<int>(avail.x))),
                 static_cast<float>(std::max(16, static_cast<int>(avail.y))));
 }
+
+// Why an opened run folder has no preset, Run to or Continue controls.
+constexpr const char* kOpenedNote =
+    "(a run folder opened: presets, Run to e11 and Continue from this step (B) need a live run)";
 
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
@@ -118,6 +124,7 @@ void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps,
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
   controls(snap, ctrl_w, H, fps);  // the live run, and the timeline's choice
   const SimSnapshot& view = timeline_.shown(snap);
+  shown_step_ = static_cast<long long>(view.step);
   macro_view(view, ctrl_w, macro_w, H, frame);
   ve_view(view, right_x, right_w, ve_h);
   plots_view(view, right_x, ve_h, right_w, H - ve_h);
@@ -139,11 +146,24 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (ImGui::Button("Step")) sim_.post({K::StepOnce});
   ImGui::SameLine();
   if (ImGui::Button("Reset")) sim_.post({K::Reset});
-  preset_selector(sim_);  // used from the next Reset
-  ImGui::SetNextItemWidth(90);
-  ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
-  ImGui::SameLine();
-  if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
+  // Presets and Run to compute: a run folder opened (--open, Open...) is
+  // read, not computed, so they are not shown then, and a line says why.
+  const int mode = snap.gauss_points.empty() ? -1 : (snap.live ? 1 : 0);
+  if (mode == 1) {
+    preset_selector(sim_);  // used from the next Reset
+    ImGui::SetNextItemWidth(90);
+    ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
+    ImGui::SameLine();
+    if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
+  } else if (mode == 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", kOpenedNote);
+    ImGui::PopStyleColor();
+  }
+  if (mode != mode_logged_ && mode >= 0)
+    log_.write(mode == 1 ? "controls live: preset, run to e11, continue from this step"
+                         : "controls opened run: preset, run to e11, continue hidden");
+  mode_logged_ = mode;
   ImGui::Separator();
   // Load steps (the timeline's entries); fem.step counts a cut step's sub-steps too.
   const long long load_steps = static_cast<long long>(snap.history.size()) - 1;
@@ -176,12 +196,30 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   if (!snap.message.empty()) ImGui::TextWrapped("%s", snap.message.c_str());
   ImGui::Separator();
   ImGui::TextUnformatted("Field");
-  for (std::size_t k = 0; k < snap.fields.size(); ++k)
+  for (std::size_t k = 0; k < snap.fields.size(); ++k) {
     ImGui::RadioButton(snap.fields[k].name.c_str(), &field_, static_cast<int>(k));
+    // Where each field's button is (when it moves), for the GUI tests.
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const std::array<int, 2> at{static_cast<int>(a.x + 0.5f * (b.y - a.y)),
+                                static_cast<int>(0.5f * (a.y + b.y))};
+    if (k >= field_logged_.size()) field_logged_.resize(k + 1, {-1, -1});
+    if (at != field_logged_[k])
+      log_.write("field %zu at %d %d %s", k, at[0], at[1], snap.fields[k].name.c_str());
+    field_logged_[k] = at;
+  }
   ImGui::Separator();
-  analysis_controls(analysis_, snap);
+  analysis_controls(analysis_, shown, log_);  // the band of the step shown
   ImGui::Separator();
-  if (opt_.screenshot_button && ImGui::Button("Screenshot")) shot_ = true;
+  if (opt_.screenshot_button) {
+    if (ImGui::Button("Screenshot")) shot_ = true;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
+                                static_cast<int>(0.5f * (a.y + b.y))};
+    if (at != shot_logged_) log_.write("screenshot button at %d %d", at[0], at[1]);
+    shot_logged_ = at;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the window and the macro view at the step shown, in the working folder");
+  }
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
   if (selected_ >= 0)
@@ -245,10 +283,26 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
     const frame::PickResult pr =
         frame::pick_gauss_point(snap.nodes, snap.elements, snap.gauss_points, Vec2(wx, wy));
     if (pr.hit && ImGui::IsItemHovered() && !snap.fields.empty()) {
+      // A node field reads the node nearest the cursor, a Gauss field the point.
       const auto& f = snap.fields[static_cast<std::size_t>(field_)];
-      ImGui::SetTooltip("%s (point %d)\n%s = %.4g",
+      const frame::FieldReadout r = frame::field_readout(f, snap.nodes, snap.elements, pr);
+      const bool node = r.location == frame::FieldLocation::Node;
+      char value[48];
+      if (r.ok)
+        std::snprintf(value, sizeof value, "%.4g", r.value);
+      else
+        std::snprintf(value, sizeof value, "n/a");
+      char at[40] = "";
+      if (node && r.ok) std::snprintf(at, sizeof at, " at node %d", r.index);
+      ImGui::SetTooltip("%s (point %d)\n%s%s = %s",
                         frame::gauss_point_label(pr.gauss_point).c_str(), pr.gauss_point,
-                        f.name.c_str(), f.values[static_cast<std::size_t>(pr.gauss_point)]);
+                        f.name.c_str(), at, value);
+      const std::array<std::int32_t, 3> shown{pr.gauss_point, field_, r.index};
+      if (shown != hover_logged_) {
+        log_.write("hover point %d field %d %s %d value %s", pr.gauss_point, field_,
+                   node ? "node" : "gauss", r.index, value);
+        hover_logged_ = shown;
+      }
     }
     if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Right)) {
       // The point compared with the selected one (its VE beside it, its

@@ -63,6 +63,14 @@ if(TARGET femxdem-explorer)
     # The GUI's macro view and `femxdem run --frames` of the same state agree.
     femxdem_gui_test(gui_pixels 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare>)
+    # Issue 35: a node field's hover read-out reads a node, not a Gauss index (docs/runs/cgm2).
+    femxdem_gui_test(gui_readout 600 $<TARGET_FILE:femxdem-explorer> ${PROJECT_SOURCE_DIR})
+    # Issue 35: the band text is the shown step's, angle and width visible (docs/runs/cgm2).
+    femxdem_gui_test(gui_band 600 $<TARGET_FILE:femxdem-explorer> ${PROJECT_SOURCE_DIR})
+    # Issue 35: Screenshot names files by the step shown and never replaces one.
+    femxdem_gui_test(gui_screenshot 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35: --open hides the controls that cannot act; B says why.
+    femxdem_gui_test(gui_opened_controls 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
