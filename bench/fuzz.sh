@@ -9,4 +9,6 @@ cd "$(dirname "$0")/.."
 build=${FEMXDEM_BUILD:-build}
 args=("$@")
 [[ " $* " == *" --cases "* ]] || args+=(--cases 5000)
-exec "$build/tests/fuzz/femxdem_fuzz" --bin "$build/headless/femxdem" "${args[@]}"
+explorer=()
+[ -x "$build/gui/explorer/femxdem-explorer" ] && explorer=(--explorer "$build/gui/explorer/femxdem-explorer")
+exec "$build/tests/fuzz/femxdem_fuzz" --bin "$build/headless/femxdem" "${explorer[@]}" "${args[@]}"

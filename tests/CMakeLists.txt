@@ -9,8 +9,11 @@ target_link_libraries(femxdem_unit_tests PRIVATE femxdem_engine femxdem_engine_i
 target_compile_definitions(femxdem_unit_tests PRIVATE FEMXDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # A test name with ";" is split by ctest into names that match nothing: such
 # a test would pass without running. "No test cases matched" fails it.
+# Labels (ctest -L NAME): unit, cli, mpi, gl (a GL context: frames, the
+# explorer), arch (the module rules), fuzz. `ctest -L unit` is the quick
+# edit-test loop (under a minute on 2 cores).
 catch_discover_tests(femxdem_unit_tests PROPERTIES TIMEOUT 600
-                     FAIL_REGULAR_EXPRESSION "No test cases matched")
+                     FAIL_REGULAR_EXPRESSION "No test cases matched" LABELS unit)
 
 # Command-line tests drive the real binary: exit codes, messages, files left behind.
 file(GLOB FEMXDEM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -21,7 +24,7 @@ foreach(script ${FEMXDEM_CLI_TESTS})
     continue()
   endif()
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:femxdem> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600 LABELS cli)
 endforeach()
 
 # The engine threads with #pragma omp only (engine/CMakeLists.txt): an omp_*
@@ -39,6 +42,8 @@ add_test(NAME engine.no_omp_calls
 add_test(NAME engine.no_omp_calls_detected
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/omp_rule
           -P ${PROJECT_SOURCE_DIR}/engine/check_no_omp_calls.cmake)
+set_tests_properties(architecture.module_graph engine.no_omp_calls engine.no_omp_calls_detected
+                     PROPERTIES LABELS arch)
 set_tests_properties(engine.no_omp_calls_detected PROPERTIES
   PASS_REGULAR_EXPRESSION "calls_omp\\.cpp:5: #include <omp\\.h>.*calls_omp\\.cpp:8: omp_set_num_threads")
 
@@ -69,6 +74,7 @@ if(FEMXDEM_WITH_MPI)
         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mpi/lsan.supp"
         "OMPI_MCA_mca_base_component_disable_dlclose=1")
     endif()
-    set_tests_properties(mpi.${name} PROPERTIES TIMEOUT ${mpi_timeout} ENVIRONMENT "${mpi_env}")
+    set_tests_properties(mpi.${name} PROPERTIES TIMEOUT ${mpi_timeout} ENVIRONMENT "${mpi_env}"
+                         LABELS mpi)
   endforeach()
 endif()

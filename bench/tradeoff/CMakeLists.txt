@@ -20,5 +20,5 @@ if(FEMXDEM_BUILD_TESTS)
   # Debian's Catch2 2 splits a test name at ";" into ctest tests that match no
   # test case and pass having run nothing: such a test fails here instead.
   catch_discover_tests(femxdem_tradeoff_tests TEST_PREFIX "tradeoff."
-    PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No test cases matched")
+    PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No test cases matched" LABELS unit)
 endif()

@@ -58,7 +58,9 @@ Verdict judge(const Case& c, int code, bool timed_out, const std::string& err) {
     return broken(c.must_stay.string() +
                   " was replaced (an output path that is not a regular file)");
   static const std::regex message(R"((^|\n)femxdem: (error|simulation failed|run failed): .+)");
-  if (code != 0 && !std::regex_search(err, message)) return broken("no message on failure");
+  if (code != 0 && !std::regex_search(err, c.message.empty() ? message : std::regex(c.message)))
+    return broken(c.message.empty() ? "no message on failure"
+                                    : "no message matching /" + c.message + "/ on failure");
   std::error_code ec;
   if (code == 2 && !c.out_preexists && fs::exists(c.out, ec))
     return broken("exit 2 (bad input) created the output folder");
@@ -86,13 +88,14 @@ pid_t spawn(const std::string& bin, const Case& c, const fs::path& log_dir) {
   const std::string err = (log_dir / (std::to_string(c.id) + ".err")).string();
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_s{bin};
+  const std::string& program = c.program.empty() ? bin : c.program;
+  std::vector<std::string> argv_s{program};
   argv_s.insert(argv_s.end(), c.args.begin(), c.args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
-  if (posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  if (posix_spawn(&pid, program.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
@@ -124,8 +127,9 @@ RunSummary run_cases(const std::string& bin, const std::vector<Case>& cases, int
     std::error_code ec;
     if (!v.ok) {
       ++sum.failures;
-      std::printf("FAIL case %zu [%s] %s: %s\n  femxdem", c.id, c.family.c_str(),
-                  shorter(c.mutation).c_str(), v.why.c_str());
+      std::printf("FAIL case %zu [%s] %s: %s\n  %s", c.id, c.family.c_str(),
+                  shorter(c.mutation).c_str(), v.why.c_str(),
+                  c.program.empty() ? "femxdem" : c.program.c_str());
       for (const auto& a : c.args) std::printf(" %s", a.c_str());
       std::printf("\n  exit %d, stderr: %s\n", code, shorter(err, 600).c_str());
       const fs::path keep = work / "failures" / std::to_string(c.id);

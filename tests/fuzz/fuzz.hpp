@@ -33,7 +33,19 @@ struct Case {
   // (a FIFO or symlink given as an output, which must not be replaced).
   std::filesystem::path must_stay;
   std::filesystem::file_type must_stay_type = std::filesystem::file_type::none;
+  // Another program than femxdem (the explorer's option cases), and the
+  // message its failure must print (a regex; empty: femxdem's "femxdem: error: ...").
+  std::string program;
+  std::string message;
 };
+
+// --- explorer_options.cpp
+// A case of femxdem-explorer on the run folder `run` with one option given an
+// invalid value (overflowing, out of range, malformed, a folder as an output
+// file, an element the mesh does not have): it must exit 2 before any window,
+// naming the option.
+void explorer_option_case(Case& c, Rng& rng, const std::string& explorer,
+                          const std::filesystem::path& run, const std::filesystem::path& work);
 
 // Picks uniformly in [0, n).
 inline std::size_t pick(Rng& rng, std::size_t n) {

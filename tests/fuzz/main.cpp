@@ -109,13 +109,15 @@ void run_folder_case(Case& c, std::size_t family, Rng& rng, const fs::path& work
 
 int main(int argc, char** argv) {
   CLI::App app{"femxdem_fuzz: mutated scenes, packings and checkpoints through femxdem"};
-  std::string bin, work_arg;
+  std::string bin, work_arg, explorer;
   std::size_t cases = 200;
   std::uint64_t seed = 16;
   int jobs = 2;
   double timeout = 60;
   bool keep = false;
   app.add_option("--bin", bin, "The femxdem binary")->required();
+  app.add_option("--explorer", explorer,
+                 "The femxdem-explorer binary: its option cases join the others");
   app.add_option("--cases", cases, "Cases to run (default 200)");
   app.add_option("--seed", seed, "Seed of the mutations (default 16)");
   app.add_option("--jobs", jobs, "Cases run at once (default 2)")->check(CLI::Range(1, 64));
@@ -124,6 +126,11 @@ int main(int argc, char** argv) {
   app.add_flag("--keep", keep, "Keep the work folder");
   CLI11_PARSE(app, argc, argv);
   bin = fs::absolute(bin).string();
+  if (!explorer.empty()) explorer = fs::absolute(explorer).string();
+  // No case may open a window: an explorer option wrongly taken must end in
+  // "no display", which its cases do not accept.
+  unsetenv("DISPLAY");
+  unsetenv("WAYLAND_DISPLAY");
   setenv("OMP_NUM_THREADS", "1", 1);  // jobs processes of one thread each
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -179,8 +186,10 @@ int main(int argc, char** argv) {
     Case c;
     c.id = i;
     c.out = work / "out" / std::to_string(i);
-    const std::size_t family = pick(rng, 14);
-    if (family < 6) {
+    const std::size_t family = pick(rng, explorer.empty() ? 14 : 15);
+    if (family == 14) {
+      explorer_option_case(c, rng, explorer, base_run, work);
+    } else if (family < 6) {
       const auto& [name, scene] = scenes[pick(rng, scenes.size())];
       const fs::path file = work / "cases" / (std::to_string(i) + ".json");
       write_file(file, mutate_scene(scene, rng, c.mutation));

@@ -24,7 +24,7 @@ if(TARGET femxdem_explorer_core)
   # The explorer's simulation side (MacroSource, SimThread), no window, no GL.
   add_executable(femxdem_explorer_tests explorer_source.cpp)
   target_link_libraries(femxdem_explorer_tests PRIVATE femxdem_explorer_core femxdem_catch_main)
-  catch_discover_tests(femxdem_explorer_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60)
+  catch_discover_tests(femxdem_explorer_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60 LABELS gl)
 endif()
 
 if(TARGET femxdem-explorer)

@@ -86,7 +86,7 @@ TEST_CASE("a node field's read-out is the nearest node's value, never a Gauss in
   f.values.resize(m.nodes.size());
   for (std::size_t n = 0; n < m.nodes.size(); ++n)
     f.values[n] = 1000 * m.nodes[n].x() + m.nodes[n].y();  // tells every node apart
-  for (const Vec2 p : {Vec2(0.1, 0.1), Vec2(2.9, 2.9), Vec2(1.45, 0.05), Vec2(2.6, 1.9)}) {
+  for (const Vec2& p : {Vec2(0.1, 0.1), Vec2(2.9, 2.9), Vec2(1.45, 0.05), Vec2(2.6, 1.9)}) {
     CAPTURE(p.x(), p.y());
     const PickResult pr = pick_gauss_point(m.nodes, m.elements, m.gauss, p);
     REQUIRE(pr.hit);
