@@ -30,14 +30,18 @@ for _ in 1 2 3 4 5 6; do  # as gui_replay.sh: Home, then one →
   if [ "$(last_step)" = "timeline step 1 eps11 0.0500" ]; then at1=1; break; fi
 done
 [ $at1 = 1 ] || { echo "the timeline did not stop at step 1"; cat "$log"; exit 1; }
+# The first run may have drawn step 1 or not (a fast step is computed before
+# a frame shows it): the branch's own step-1 snapshot is one more than before.
+before1=$(grep -c '^snapshot step 1 ' "$log" || true)
 key b
 wait_for "$log" '^branch from step 1 (settings unchanged)$' 30
 wait_for "$log" '^overlays 1$' 50
-wait_count "$log" '^snapshot step 1 ' 2 50          # the run is back at step 1 ...
+wait_count "$log" '^snapshot step 1 ' $((before1 + 1)) 50  # the run is back at step 1 ...
 wait_for "$log" '^timeline step 1 eps11 0.0500 live$' 30  # ... and the timeline follows it
 [ "$(grep -c '^branch from step' "$log")" -eq 1 ] || { echo "more than one branch"; cat "$log"; exit 1; }
+before3=$(grep -c '^snapshot step 3 ' "$log" || true)
 key space
-wait_count "$log" '^snapshot step 3 ' 2 250         # played to the end again
+wait_count "$log" '^snapshot step 3 ' $((before3 + 1)) 250  # played to the end again
 kill -TERM $pid
 wait $pid || true
 trap - EXIT
