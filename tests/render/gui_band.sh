@@ -11,13 +11,7 @@ set -euo pipefail
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
 gui_work "$1" "$3"
-run="$2/docs/runs/cgm2"
-[ -s "$run/steps.bin" ] || { echo "no $run/steps.bin"; exit 1; }
-
-"$exe" --open "$run" --size 1280x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^ready scene=.* gauss=200$' 600
+open_committed_cgm2 "$2"
 wait_for "$log" '^snapshot step 120 ' 300
 wait_for "$log" '^band checkbox at ' 100
 read -r x y < <(grep '^band checkbox at ' "$log" | tail -1 | awk '{print $4, $5}')

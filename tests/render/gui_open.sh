@@ -15,8 +15,7 @@ femxdem=$2
 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-"$femxdem" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
-[ -s "$work/run/steps.bin" ] || { echo "no steps.bin"; exit 1; }
+tiny_run_folder "$femxdem"
 
 # explore LOG [--dialog] ARGS...: Home then End; the VE panel lines of
 # steps 0 and 3. --dialog: the run folder is opened with Open... first.

@@ -14,8 +14,7 @@ shift
 femxdem=$2
 rm -rf "$3"
 gui_work "$1" "$3"
-"$femxdem" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
-[ -s "$work/run/steps.bin" ] || { echo "no steps.bin"; exit 1; }
+tiny_run_folder "$femxdem"
 mkdir -p "$work/shots"
 cd "$work/shots"
 echo keep >explorer-step00001.png

@@ -64,3 +64,20 @@ wait_count() {
   done
   echo "timed out waiting for $3 x '$2'"; cat "$1"; return 1
 }
+# A finished femxdem-tiny run folder at $work/run, made with femxdem $1, for
+# the tests that open one.
+tiny_run_folder() {
+  "$1" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
+  [ -s "$work/run/steps.bin" ] || { echo "no steps.bin in the femxdem-tiny run"; exit 1; }
+}
+# The committed paper-fidelity cgm2 run (source tree $1) opened in the
+# explorer at 1280x1000, with the event log; returns once its 200 points
+# are ready. Sets $pid and a trap that ends the explorer.
+open_committed_cgm2() {
+  local run="$1/docs/runs/cgm2"
+  [ -s "$run/steps.bin" ] || { echo "no $run/steps.bin"; exit 1; }
+  "$exe" --open "$run" --size 1280x1000 --event-log "$log" --quit-after 280 &
+  pid=$!
+  trap 'kill $pid 2>/dev/null || true' EXIT
+  wait_for "$log" '^ready scene=.* gauss=200$' 600
+}
