@@ -21,7 +21,10 @@ option(FEMXDEM_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 # Determinism: no fused multiply-add contraction, so results do not depend on
 # how the compiler schedules arithmetic (same rule as Box2D v3).
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+add_compile_options(-ffp-contract=off)
+# Warnings are set per target (femxdem_warnings(<target>), FEMXDEM_WERROR):
+# ours only, not the third-party code some targets compile.
+include(cmake/femxdem_warnings.cmake)
 if(FEMXDEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -1,7 +1,86 @@
 # The engine: DEM volume element, FEM, coupling, analysis and frame data.
 # No GL, no GUI: everything here is testable headless.
-file(GLOB_RECURSE FEMXDEM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(femxdem_engine STATIC ${FEMXDEM_ENGINE_SOURCES})
+# Sources listed by module, so that what the library is made of is read here
+# and a stray file in src/ is not compiled in (a new file is added here, in
+# its module's block).
+add_library(femxdem_engine STATIC
+  src/analysis/band.cpp
+  src/analysis/element_series.cpp
+  src/analysis/ensemble.cpp
+  src/analysis/fragments.cpp
+  src/analysis/observables.cpp
+  src/analysis/run_data.cpp
+  src/analysis/series.cpp
+  src/coupling/dem_material.cpp
+  src/coupling/ve_path.cpp
+  src/dem/biaxial.cpp
+  src/dem/driver.cpp
+  src/dem/forces.cpp
+  src/dem/forces_batched.cpp
+  src/dem/integrate_batched.cpp
+  src/dem/kernel.cpp
+  src/dem/measures.cpp
+  src/dem/model.cpp
+  src/dem/neighbors.cpp
+  src/dem/packing_io.cpp
+  src/dem/prepare.cpp
+  src/dem/state.cpp
+  src/dem/state_io.cpp
+  src/dem/step.cpp
+  src/fem/assembly.cpp
+  src/fem/biaxial.cpp
+  src/fem/biaxial_run.cpp
+  src/fem/kinematics.cpp
+  src/fem/linear_elastic.cpp
+  src/fem/material.cpp
+  src/fem/mesh.cpp
+  src/fem/neo_hookean.cpp
+  src/fem/newton.cpp
+  src/fem/newton_attempt.cpp
+  src/fem/newton_correction.cpp
+  src/fem/newton_criteria.cpp
+  src/fem/newton_refresh.cpp
+  src/fem/non_coaxiality.cpp
+  src/fem/output_csv.cpp
+  src/fem/output_vtk.cpp
+  src/fem/problem.cpp
+  src/fem/q8.cpp
+  src/fem/step_control.cpp
+  src/fem/tangent.cpp
+  src/frame/analysis_views.cpp
+  src/frame/frame_set.cpp
+  src/frame/macro.cpp
+  src/frame/pick.cpp
+  src/frame/plot.cpp
+  src/frame/plot_log.cpp
+  src/frame/q8.cpp
+  src/frame/run_view.cpp
+  src/frame/step_journal.cpp
+  src/frame/types.cpp
+  src/frame/ve.cpp
+  src/io/atomic_file.cpp
+  src/io/checkpoint_format.cpp
+  src/io/json_text.cpp
+  src/io/record_journal.cpp
+  src/run/branch.cpp
+  src/run/checkpoint.cpp
+  src/run/checkpoint_checks.cpp
+  src/run/macro_memory.cpp
+  src/run/macro_output.cpp
+  src/run/macro_run.cpp
+  src/run/memory_budget.cpp
+  src/run/ve_paths.cpp
+  src/run/ve_paths_output.cpp
+  src/run/ve_replay.cpp
+  src/scene/fem_config.cpp
+  src/scene/kind.cpp
+  src/scene/macro_output_settings.cpp
+  src/scene/macro_scene.cpp
+  src/scene/presets.cpp
+  src/scene/reader.cpp
+  src/scene/registry.cpp
+  src/scene/ve_scene.cpp)
+femxdem_warnings(femxdem_engine)
 target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The batched DEM kernels must compute the reference kernels' bits
 # (femxdem/dem/kernel.hpp): no fused multiply-add in their AVX clones, and no

@@ -1,15 +1,43 @@
 # femxdem: the batch runner (run, render, report, prepare, bench, scenes, presets).
-file(GLOB FEMXDEM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(femxdem ${FEMXDEM_CLI_SOURCES})
-# femxdem_tradeoff: `bench tradeoff` (bench/tradeoff/).
-target_link_libraries(femxdem PRIVATE femxdem_engine femxdem_tradeoff CLI11::CLI11)
+# One cmd_*.cpp per subcommand (commands.hpp), listed so a new one is added
+# here as well as registered in main.cpp.
+add_executable(femxdem
+  main.cpp
+  cmd_bench.cpp
+  cmd_bench_floor.cpp
+  cmd_bench_macro.cpp
+  cmd_bench_relax.cpp
+  cmd_bench_solver.cpp
+  cmd_prepare.cpp
+  cmd_presets.cpp
+  cmd_render.cpp
+  cmd_report.cpp
+  cmd_run.cpp
+  cmd_run_macro.cpp
+  cmd_scenes.cpp
+  frames.cpp
+  frames_options.cpp
+  newton_log.cpp
+  progress.cpp
+  render_replay.cpp
+  report_ensemble.cpp
+  report_figures.cpp
+  run_folder.cpp
+  scene_input.cpp)
+target_link_libraries(femxdem PRIVATE femxdem_engine CLI11::CLI11)
+femxdem_warnings(femxdem)
 # MPI ranks (parallel/ranks.hpp): with MPI found, `mpirun -np N femxdem run`
 # spreads the Gauss points' VEs over the ranks (femxdem_mpi, the only target
 # that links MPI); without it, one process (ranks_serial.cpp). The engine
 # knows only the interface (coupling/ve_distribution.hpp).
 if(FEMXDEM_WITH_MPI)
-  file(GLOB FEMXDEM_MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi/*.cpp)
-  add_library(femxdem_mpi STATIC ${FEMXDEM_MPI_SOURCES})
+  add_library(femxdem_mpi STATIC
+    parallel/mpi/distribution.cpp
+    parallel/mpi/partition.cpp
+    parallel/mpi/ranks_mpi.cpp
+    parallel/mpi/wire.cpp
+    parallel/mpi/worker.cpp)
+femxdem_warnings(femxdem_mpi)
   target_link_libraries(femxdem_mpi PUBLIC femxdem_engine MPI::MPI_CXX)
   target_link_libraries(femxdem PRIVATE femxdem_mpi)
   target_compile_definitions(femxdem PRIVATE FEMXDEM_HAVE_MPI=1)

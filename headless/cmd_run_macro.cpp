@@ -227,9 +227,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     std::fprintf(stderr, "femxdem: %s from %s at step %d (%d of %d load steps done)\n",
                  o.branch ? "branching" : "resuming", o.resume.c_str(), run.fem.step,
                  run.nominal_steps_done, run.nominal_steps_total);
-  for (const BranchChange& c : branch)
-    std::fprintf(stderr, "femxdem: branch: %s = %s (was %s)\n", c.key.c_str(),
-                 c.branch.dump().c_str(), c.parent.dump().c_str());
+  for (const BranchChange& change : branch)
+    std::fprintf(stderr, "femxdem: branch: %s = %s (was %s)\n", change.key.c_str(),
+                 change.branch.dump().c_str(), change.parent.dump().c_str());
   return folder.run([&] {
     if (checkpoint) {
       earlier_vtk(run.output, out, ckpt_dir, true);

@@ -33,12 +33,11 @@ Command add_prepare_command(CLI::App& app);  // cmd_prepare.cpp
 Command add_presets_command(CLI::App& app);  // cmd_presets.cpp
 Command add_scenes_command(CLI::App& app);   // cmd_scenes.cpp
 // `femxdem bench NAME`: added under the bench node.
-Command add_bench_dem_command(CLI::App& bench);       // cmd_bench.cpp
-Command add_bench_macro_command(CLI::App& bench);     // cmd_bench_macro.cpp
-Command add_bench_floor_command(CLI::App& bench);     // cmd_bench_floor.cpp
-Command add_bench_solver_command(CLI::App& bench);    // cmd_bench_solver.cpp
-Command add_bench_tradeoff_command(CLI::App& bench);  // cmd_bench_tradeoff.cpp
-Command add_bench_relax_command(CLI::App& bench);     // cmd_bench_relax.cpp
+Command add_bench_dem_command(CLI::App& bench);     // cmd_bench.cpp
+Command add_bench_macro_command(CLI::App& bench);   // cmd_bench_macro.cpp
+Command add_bench_floor_command(CLI::App& bench);   // cmd_bench_floor.cpp
+Command add_bench_solver_command(CLI::App& bench);  // cmd_bench_solver.cpp
+Command add_bench_relax_command(CLI::App& bench);   // cmd_bench_relax.cpp
 
 struct RunOptions {
   std::string scene;              // path or embedded name; empty = default scene
@@ -143,16 +142,5 @@ struct BenchSolverOptions {
   std::vector<std::string> b_sets{"macro.tangent.operator=cto"};  // strategy B: overrides
 };
 int bench_solver_command(const BenchSolverOptions& options);
-
-// `femxdem bench tradeoff` (cmd_bench_tradeoff.cpp): the speed-accuracy study
-// (femxdem/tradeoff.hpp), written as DIR/tradeoff.csv, .md and .png.
-struct BenchTradeoffOptions {
-  std::string out = "out/tradeoff";
-  bool full = false;    // the whole study (about an hour) instead of the quick subset
-  bool smoke = false;   // testing (hidden): two cheap points in seconds
-  int jobs = 0;         // study points run at once (0 = OpenMP's thread count)
-  bool resume = false;  // reuse the points DIR/points/ holds from an earlier invocation
-};
-int bench_tradeoff_command(const BenchTradeoffOptions& options);
 
 }  // namespace femxdem::cli

@@ -44,9 +44,9 @@ int main(int argc, char** argv) {
                                      cli::add_prepare_command(app)};
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
-  for (auto add : {cli::add_bench_dem_command, cli::add_bench_macro_command,
-                   cli::add_bench_floor_command, cli::add_bench_solver_command,
-                   cli::add_bench_tradeoff_command, cli::add_bench_relax_command})
+  for (auto add :
+       {cli::add_bench_dem_command, cli::add_bench_macro_command, cli::add_bench_floor_command,
+        cli::add_bench_solver_command, cli::add_bench_relax_command})
     commands.push_back(add(*bench));
   commands.push_back(cli::add_presets_command(app));
   commands.push_back(cli::add_scenes_command(app));

@@ -6,6 +6,7 @@
 // run had them at that step: the frame `femxdem run --frames` drew there,
 // pixel for pixel (tests/cli/render_replay.sh). A folder without steps.bin
 // (a run of an earlier femxdem) gives the VE view only.
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

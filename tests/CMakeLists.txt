@@ -1,10 +1,15 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 add_library(femxdem_catch_main STATIC catch_main.cpp)
+femxdem_warnings(femxdem_catch_main)
 target_link_libraries(femxdem_catch_main PUBLIC Catch2::Catch2)
 
+# Test sources are globbed, unlike the libraries' (engine/CMakeLists.txt):
+# every file in unit/ (cli/*.sh, mpi/*.sh, render/*_test.cpp, fuzz/) is a
+# test, and a test left out of a list would silently not run.
 file(GLOB FEMXDEM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(femxdem_unit_tests ${FEMXDEM_UNIT_TESTS})
+femxdem_warnings(femxdem_unit_tests)
 target_link_libraries(femxdem_unit_tests PRIVATE femxdem_engine femxdem_engine_internal femxdem_catch_main)
 target_compile_definitions(femxdem_unit_tests PRIVATE FEMXDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # A test name with ";" is split by ctest into names that match nothing: such

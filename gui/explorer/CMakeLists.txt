@@ -8,6 +8,7 @@
 # requests' meaning), SimStepper (stepped by the GUI loop) and, where there
 # are threads, SimThread. A library so tests drive it without a window.
 add_library(femxdem_explorer_core STATIC macro_source.cpp kept_states.cpp open_source.cpp run_dir_source.cpp sim_driver.cpp sim_stepper.cpp analysis_overlay.cpp)
+femxdem_warnings(femxdem_explorer_core)
 target_include_directories(femxdem_explorer_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(femxdem_explorer_core PUBLIC femxdem_engine)
 if(NOT EMSCRIPTEN)
@@ -20,10 +21,12 @@ endif()
 
 # The four windows, over any SimControl.
 add_library(femxdem_explorer_panels STATIC panels.cpp branch_controls.cpp open_dialog.cpp preset_selector.cpp analysis_controls.cpp timeline.cpp)
+femxdem_warnings(femxdem_explorer_panels)
 target_link_libraries(femxdem_explorer_panels PUBLIC femxdem_explorer_core femxdem_render)
 
 if(NOT EMSCRIPTEN)
   find_package(glfw3 3.3 REQUIRED)
   add_executable(femxdem-explorer main.cpp)
+femxdem_warnings(femxdem-explorer)
   target_link_libraries(femxdem-explorer PRIVATE femxdem_explorer_panels glfw)
 endif()

@@ -51,6 +51,7 @@ add_library(femxdem_render STATIC
   src/imgui_gl3.cpp
   src/renderer.cpp
   src/views.cpp)
+femxdem_warnings(femxdem_render)
 target_include_directories(femxdem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${FEMXDEM_IMGUI_GL3_SOURCE_DIR} ${FEMXDEM_IMGUI_BACKENDS_DIR})
 target_include_directories(femxdem_render SYSTEM PRIVATE ${FEMXDEM_STB_DIR})

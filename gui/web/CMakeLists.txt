@@ -69,6 +69,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/gui/explorer ${PROJECT_BINARY_DIR}/gui/ex
 
 # femxdem-explorer.html/.js/.wasm at the top of the build folder.
 add_executable(femxdem-explorer main_web.cpp)
+femxdem_warnings(femxdem-explorer)
 target_link_libraries(femxdem-explorer PRIVATE femxdem_explorer_panels)
 set_target_properties(femxdem-explorer PROPERTIES SUFFIX ".html"
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

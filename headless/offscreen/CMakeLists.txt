@@ -19,6 +19,7 @@ add_library(femxdem_offscreen STATIC
   src/offscreen.cpp
   src/osmesa_context.cpp
   src/egl_context.cpp)
+femxdem_warnings(femxdem_offscreen)
 target_include_directories(femxdem_offscreen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${FEMXDEM_OSMESA_INCLUDE_DIR} ${FEMXDEM_EGL_INCLUDE_DIR})
 target_link_libraries(femxdem_offscreen PUBLIC femxdem_render

@@ -5,6 +5,7 @@
 # which make each run 3 to 5 times slower); bench/fuzz.sh runs more.
 file(GLOB FEMXDEM_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(femxdem_fuzz ${FEMXDEM_FUZZ_SOURCES})
+femxdem_warnings(femxdem_fuzz)
 target_link_libraries(femxdem_fuzz PRIVATE femxdem_engine CLI11::CLI11)
 if(FEMXDEM_SANITIZE)
   set(FEMXDEM_FUZZ_CASES 120)

@@ -8,6 +8,7 @@ endif()
 
 file(GLOB FEMXDEM_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(femxdem_render_tests ${FEMXDEM_RENDER_TESTS})
+femxdem_warnings(femxdem_render_tests)
 target_link_libraries(femxdem_render_tests PRIVATE femxdem_offscreen femxdem_demo_data femxdem_catch_main)
 target_compile_definitions(femxdem_render_tests PRIVATE
   FEMXDEM_REF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data/ref"
@@ -18,11 +19,13 @@ catch_discover_tests(femxdem_render_tests TEST_PREFIX "render."
 
 # The comparison of the pixel tests as a tool, for the shell tests.
 add_executable(femxdem_image_compare image_compare.cpp)
+femxdem_warnings(femxdem_image_compare)
 target_link_libraries(femxdem_image_compare PRIVATE femxdem_render)
 
 if(TARGET femxdem_explorer_core)
   # The explorer's simulation side (MacroSource, SimThread), no window, no GL.
   add_executable(femxdem_explorer_tests explorer_source.cpp)
+femxdem_warnings(femxdem_explorer_tests)
   target_link_libraries(femxdem_explorer_tests PRIVATE femxdem_explorer_core femxdem_catch_main)
   catch_discover_tests(femxdem_explorer_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60 LABELS gl)
 endif()

@@ -1,6 +1,7 @@
 // The periodic cell: contacts through edges and corners with the right image,
 // nearest images in strongly sheared cells (against a brute-force search),
 // the Love–Weber stress, and objectivity under a rigid rotation of the cell.
+#include <Eigen/Dense>
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>

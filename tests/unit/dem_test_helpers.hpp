@@ -2,6 +2,7 @@
 // Hand-built Volume Element states for the DEM unit tests (tests/unit/dem_*.cpp).
 // Everything is built from the public engine API: VeState + DiscArrays::resize,
 // assign_disc_masses, make_ve_model, rebuild_neighbors, compute_forces.
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstring>
 #include <numbers>

@@ -5,6 +5,7 @@
 // re-run answers are noisy the restart never gets under the noise floor while
 // the continued iterates converge; after a closed-form peak the previous-step
 // predictor needs fewer iterations than the tangent one, to the same answer.
+#include <Eigen/Dense>
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cstdint>

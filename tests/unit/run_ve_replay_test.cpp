@@ -8,6 +8,7 @@
 // record is dropped, and a journal of another scene is refused.
 #include <unistd.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>

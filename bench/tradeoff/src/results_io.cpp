@@ -1,4 +1,4 @@
-// A study point's result on disk, so that `bench tradeoff --resume` can
+// A study point's result on disk, so that `femxdem-tradeoff --resume` can
 // continue a study that was stopped (an hour-long run must survive a kill,
 // like a macro run's checkpoint): the metrics with the fingerprint of what
 // produced them.

@@ -1,4 +1,4 @@
-// The study points of `femxdem bench tradeoff`: the references and each knob
+// The study points of `femxdem-tradeoff`: the references and each knob
 // varied around them (docs/speed-accuracy.md lists them with the results).
 #include <cstdio>
 

@@ -1,5 +1,6 @@
 #include "femxdem/coupling/dem_material.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cstring>
 #include <exception>

@@ -1,5 +1,6 @@
 #include "femxdem/dem/biaxial.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <string>

@@ -1,5 +1,6 @@
 #include "femxdem/dem/driver.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <sstream>

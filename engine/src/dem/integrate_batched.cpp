@@ -4,6 +4,7 @@
 // crosses discs; the largest displacement is a maximum, whose value does not
 // depend on the order it is taken in; so the result is the reference's, bit
 // for bit.
+#include <Eigen/Dense>
 #include <cfloat>
 #include <cmath>
 

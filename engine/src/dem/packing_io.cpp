@@ -1,5 +1,6 @@
 #include "femxdem/dem/packing_io.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>

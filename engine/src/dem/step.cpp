@@ -2,6 +2,7 @@
 // top of the affine motion of the periodic cell, with Cundall's local damping.
 #include "femxdem/dem/step.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <sstream>

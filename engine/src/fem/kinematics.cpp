@@ -1,5 +1,7 @@
 #include "femxdem/fem/kinematics.hpp"
 
+#include <Eigen/Dense>
+
 namespace femxdem::fem {
 
 PointGeometrySet point_geometry(const Mesh& mesh, const std::vector<Vec2>& x) {

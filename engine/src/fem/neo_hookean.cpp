@@ -1,5 +1,6 @@
 #include "femxdem/fem/neo_hookean.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
 #include <string>

@@ -1,5 +1,6 @@
 #include "fem/newton_attempt.hpp"
 
+#include <Eigen/Dense>
 #include <limits>
 #include <sstream>
 

@@ -1,5 +1,6 @@
 #include "fem/newton_correction.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/SparseLU>
 
 #include "femxdem/fem/assembly.hpp"

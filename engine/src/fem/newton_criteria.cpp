@@ -1,5 +1,6 @@
 #include "fem/newton_criteria.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>

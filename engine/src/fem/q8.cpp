@@ -1,5 +1,6 @@
 #include "femxdem/fem/q8.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
 
@@ -15,8 +16,9 @@ const double kG2 = 1.0 / std::sqrt(3.0);
 const double kG3 = std::sqrt(0.6);
 }  // namespace
 
-const std::array<GaussPoint, 4> kGauss2x2 = {GaussPoint{-kG2, -kG2, 1.0}, GaussPoint{kG2, -kG2, 1.0},
-                                             GaussPoint{-kG2, kG2, 1.0}, GaussPoint{kG2, kG2, 1.0}};
+const std::array<GaussPoint, 4> kGauss2x2 = {GaussPoint{-kG2, -kG2, 1.0},
+                                             GaussPoint{kG2, -kG2, 1.0}, GaussPoint{-kG2, kG2, 1.0},
+                                             GaussPoint{kG2, kG2, 1.0}};
 
 namespace {
 std::array<GaussPoint, 9> make_gauss3x3() {
@@ -31,9 +33,9 @@ std::array<GaussPoint, 9> make_gauss3x3() {
 
 const std::array<GaussPoint, 9> kGauss3x3 = make_gauss3x3();
 
-const std::array<std::array<double, 2>, 3> kGaussLine3 = {
-    std::array<double, 2>{-kG3, 5.0 / 9.0}, std::array<double, 2>{0.0, 8.0 / 9.0},
-    std::array<double, 2>{kG3, 5.0 / 9.0}};
+const std::array<std::array<double, 2>, 3> kGaussLine3 = {std::array<double, 2>{-kG3, 5.0 / 9.0},
+                                                          std::array<double, 2>{0.0, 8.0 / 9.0},
+                                                          std::array<double, 2>{kG3, 5.0 / 9.0}};
 
 ShapeValues q8_shape(double xi, double eta) {
   ShapeValues N;
@@ -89,6 +91,8 @@ std::array<double, 3> edge3_shape(double s) {
   return {0.5 * s * (s - 1), 1 - s * s, 0.5 * s * (s + 1)};
 }
 
-std::array<double, 3> edge3_shape_grads(double s) { return {s - 0.5, -2 * s, s + 0.5}; }
+std::array<double, 3> edge3_shape_grads(double s) {
+  return {s - 0.5, -2 * s, s + 0.5};
+}
 
 }  // namespace femxdem::fem

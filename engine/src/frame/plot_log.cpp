@@ -1,4 +1,4 @@
-// Log axes for the plots (the Pareto plot of `femxdem bench tradeoff`): the
+// Log axes for the plots (the Pareto plot of `femxdem-tradeoff`): the
 // renderer draws linear axes only, so the data are mapped to log10 here and
 // the decade ticks carry the data values as labels.
 #include <algorithm>

@@ -1,5 +1,6 @@
 #include "femxdem/frame/q8.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "femxdem/fem/q8.hpp"

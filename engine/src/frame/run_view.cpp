@@ -547,9 +547,9 @@ std::string run_solver_summary(const RunSnapshot& s) {
   const bool plain = v.attempts.size() == 1 && v.attempts.front().outcome == "converged";
   if (plain) return out;
   out += ":";
-  for (std::size_t k = 0; k < v.attempts.size(); ++k) {
-    const SolverAttempt& a = v.attempts[k];
-    out += k == 0 ? " " : " -> ";
+  for (std::size_t i = 0; i < v.attempts.size(); ++i) {
+    const SolverAttempt& a = v.attempts[i];
+    out += i == 0 ? " " : " -> ";
     if (a.fraction < 1 && a.fraction > 0)
       out += "1/" + std::to_string(std::lround(1 / a.fraction)) + " ";
     out += a.outcome;

@@ -1,5 +1,6 @@
 #include "femxdem/frame/ve.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <map>

@@ -1,5 +1,6 @@
 #include "run/checkpoint_checks.hpp"
 
+#include <Eigen/Dense>
 #include <cctype>
 #include <cmath>
 #include <cstdio>

@@ -69,10 +69,10 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   r.finish();
   // The step count is an int: a tiny load_step inside (0, 0.5] would
   // overflow it and run no step. Refused here with the key and its range.
-  if (const double n = std::ceil(c.axial_strain_target / c.load_step - 1e-9);
-      !(n <= kMaxLoadSteps)) {
+  if (const double steps = std::ceil(c.axial_strain_target / c.load_step - 1e-9);
+      !(steps <= kMaxLoadSteps)) {
     std::ostringstream msg;
-    msg << "= " << c.load_step << " gives " << n
+    msg << "= " << c.load_step << " gives " << steps
         << " load steps to axial_strain_target = " << c.axial_strain_target << ", more than "
         << kMaxLoadSteps << "; allowed range [" << c.axial_strain_target / kMaxLoadSteps << ", "
         << c.axial_strain_target << "]";

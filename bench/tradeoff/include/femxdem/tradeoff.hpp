@@ -1,5 +1,5 @@
 #pragma once
-// The speed-accuracy study of issue 6 (`femxdem bench tradeoff`,
+// The speed-accuracy study of issue 6 (`femxdem-tradeoff`,
 // docs/speed-accuracy.md): each knob varied around a reference, each study
 // point run and measured (wall time, peak q/σ3, ε11 at the peak, plateau
 // q/σ3, εv at the end, band angle, Newton iterations, flagged steps), errors
@@ -82,7 +82,7 @@ std::vector<Metrics> run_study(
                              const Metrics&)>& progress = {},
     const std::vector<std::optional<Metrics>>& done = {});
 
-// A point's result on disk (results_io.cpp), for `bench tradeoff --resume`.
+// A point's result on disk (results_io.cpp), for `femxdem-tradeoff --resume`.
 // The fingerprint is the point's scene and the reference's (what the
 // simulation reads): a result is reused only for the very same point.
 // Reading throws InputError (naming `where` and the field) for a file that

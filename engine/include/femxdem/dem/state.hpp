@@ -20,6 +20,7 @@
 // raise kCheckpointVersion and update kExpectedFingerprint with it
 // (docs/checkpoint.md, "The VE field lists").
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -154,7 +155,9 @@ struct VeState {
   std::int64_t step = 0;      // DEM steps taken since the packing was made
   std::int64_t rebuilds = 0;  // neighbour-list rebuilds (a performance counter)
 
-  double area() const { return std::abs(h.determinant()); }
+  // det h written out (Eigen's 2×2 determinant, the same products in the
+  // same order) so this header needs only <Eigen/Core>.
+  double area() const { return std::abs(h(0, 0) * h(1, 1) - h(1, 0) * h(0, 1)); }
 };
 
 // X(type, name), in checkpoint order; the four groups have lists of their own.

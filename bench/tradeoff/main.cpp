@@ -1,9 +1,13 @@
-// `femxdem bench tradeoff [--full] [--out DIR] [--resume]`: the
+// femxdem-tradeoff [--full] [--out DIR] [--resume]: the
 // speed-accuracy study (femxdem/tradeoff.hpp) written as DIR/tradeoff.csv,
 // DIR/tradeoff.md and the Pareto plot DIR/tradeoff.png, drawn headless by the
 // explorer's renderer. Each finished point is kept in DIR/points/ at once
 // (atomically), so that `--resume` continues a stopped study: a point whose
 // file holds the same fingerprint (its scene) is not run again.
+// A program of its own, not a `femxdem` subcommand: a study of the model's
+// knobs, not part of the model (it sets OpenMP thread counts per study point,
+// which the engine and the runner must not).
+// Exit codes as femxdem's (docs/reliability.md): 0, 2 bad input, 3 failed.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -14,8 +18,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
 
-#include "commands.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/run/checkpoint.hpp"
@@ -24,7 +31,7 @@
 #include "femxdem/offscreen/offscreen.hpp"
 #endif
 
-namespace femxdem::cli {
+namespace femxdem::tradeoff_cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -61,9 +68,15 @@ std::vector<std::optional<tradeoff::Metrics>> earlier_results(const fs::path& ou
   return done;
 }
 
-}  // namespace
+struct Options {
+  std::string out = "out/tradeoff";
+  bool full = false;    // the whole study (about an hour) instead of the quick subset
+  bool smoke = false;   // testing (hidden): two cheap points in seconds
+  int jobs = 0;         // study points run at once (0 = OpenMP's thread count)
+  bool resume = false;  // reuse the points DIR/points/ holds from an earlier invocation
+};
 
-int bench_tradeoff_command(const BenchTradeoffOptions& o) {
+int run(const Options& o) {
   using tradeoff::Subset;
   const Subset subset = o.smoke ? Subset::smoke : o.full ? Subset::full : Subset::quick;
   const tradeoff::Study study = tradeoff::make_study(subset);
@@ -83,7 +96,7 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
   if (ec) throw InputError(o.out + "/points: cannot create: " + ec.message());
   std::size_t reused = 0;
   for (const auto& d : done) reused += d.has_value() ? 1 : 0;
-  std::fprintf(stderr, "bench tradeoff: %zu points (%s), %d at a time", study.points.size(),
+  std::fprintf(stderr, "femxdem-tradeoff: %zu points (%s), %d at a time", study.points.size(),
                subset == Subset::full    ? "full"
                : subset == Subset::quick ? "quick"
                                          : "smoke",
@@ -99,7 +112,7 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
         AtomicFile f(point_file(out, study, study.points[index]).string());
         f.stream() << tradeoff::point_result_json(study, study.points[index], m).dump(1) << '\n';
         f.commit();
-        std::fprintf(stderr, "bench tradeoff: [%zu/%zu] %s %s = %s: %.1f s%s\n", n, total,
+        std::fprintf(stderr, "femxdem-tradeoff: [%zu/%zu] %s %s = %s: %.1f s%s\n", n, total,
                      p.level == tradeoff::Level::ve ? "ve" : "macro", p.knob.c_str(),
                      p.value.c_str(), m.wall_s, m.failed ? " (failed)" : "");
       },
@@ -108,7 +121,7 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
 
   tradeoff::Reference ve_ref, macro_ref;
   const auto rows = tradeoff::evaluate(study, results, ve_ref, macro_ref);
-  std::string command = "femxdem bench tradeoff";
+  std::string command = "femxdem-tradeoff";
   if (o.full) command += " --full";
   if (o.smoke) command += " --smoke";
   {
@@ -129,31 +142,56 @@ int bench_tradeoff_command(const BenchTradeoffOptions& o) {
     const render::Image img = offscreen::render_view(tradeoff::pareto_plot(rows), 1100, 750);
     if (!render::write_png(img, png, &err)) throw std::runtime_error(err);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "femxdem: warning: no Pareto plot (%s): %s\n", png.c_str(), e.what());
+    std::fprintf(stderr, "femxdem-tradeoff: warning: no Pareto plot (%s): %s\n", png.c_str(),
+                 e.what());
   }
 #else
-  std::fprintf(stderr, "femxdem: warning: built without the renderer: no %s\n", png.c_str());
+  std::fprintf(stderr, "femxdem-tradeoff: warning: built without the renderer: no %s\n",
+               png.c_str());
 #endif
-  std::printf("bench tradeoff: %zu points in %.0f s\n", rows.size(), total);
+  std::printf("femxdem-tradeoff: %zu points in %.0f s\n", rows.size(), total);
   std::printf("output: %s, %s, %s\n", (out / "tradeoff.csv").string().c_str(),
               (out / "tradeoff.md").string().c_str(), png.c_str());
   return 0;
 }
 
-// Speed against accuracy (issue 6).
-Command add_bench_tradeoff_command(CLI::App& bench) {
-  auto o = std::make_shared<BenchTradeoffOptions>();
-  CLI::App* cmd = bench.add_subcommand(
-      "tradeoff",
-      "Speed against accuracy of every knob: DIR/tradeoff.csv, .md and a Pareto plot .png");
-  cmd->add_option("--out", o->out, "Output folder (default out/tradeoff)");
-  cmd->add_flag("--full", o->full, "The whole study (about an hour on 2 cores)");
-  cmd->add_option("--jobs", o->jobs, "Study points run at once (default: threads)")
-      ->check(CLI::Range(1, 1024));
-  cmd->add_flag("--resume", o->resume,
-                "Keep the points DIR/points/ holds from a stopped run of the same study");
-  cmd->add_flag("--smoke", o->smoke, "")->group("");  // testing: 2 cheap points
-  return {cmd, [o] { return bench_tradeoff_command(*o); }};
-}
+}  // namespace
+}  // namespace femxdem::tradeoff_cli
 
-}  // namespace femxdem::cli
+int main(int argc, char** argv) {
+  using namespace femxdem;
+  tradeoff_cli::Options o;
+  CLI::App app{
+      "femxdem-tradeoff: speed against accuracy of every knob (docs/speed-accuracy.md): "
+      "DIR/tradeoff.csv, .md and a Pareto plot .png"};
+  app.add_option("--out", o.out, "Output folder (default out/tradeoff)");
+  app.add_flag("--full", o.full, "The whole study (about an hour on 2 cores)");
+  app.add_option("--jobs", o.jobs, "Study points run at once (default: threads)")
+      ->check(CLI::Range(1, 1024));
+  app.add_flag("--resume", o.resume,
+               "Keep the points DIR/points/ holds from a stopped run of the same study");
+  app.add_flag("--smoke", o.smoke, "")->group("");  // testing: 2 cheap points
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    return tradeoff_cli::run(o);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "femxdem-tradeoff: error: %s\n", e.what());
+    return 2;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "femxdem-tradeoff: simulation failed: %s\n", e.what());
+    return 3;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "femxdem-tradeoff: run failed: %s\n", e.what());
+    return 3;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "femxdem-tradeoff: run failed: out of memory\n");
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "femxdem-tradeoff: internal error: %s\n", e.what());
+    return 3;
+  }
+}
