@@ -153,6 +153,10 @@ void MacroSource::branch(int step, const std::vector<std::string>& set) {
     payload = macro_->checkpoint_payload();
   }
   reopen(payload, step, next, std::move(parsed));
+  // The kept recorder watches the points selected before it was kept; the
+  // ones selected since would have no VE until the next step (a paused
+  // branch showed "shown after the current step" for ever): watched now.
+  for (std::int32_t gp : watched_) recorder_.watch(gp, macro_->run(), macro_->material());
   kept_.drop_after(step);  // the future of the run left behind
   std::erase_if(replayed_, [&](const frame::ReplayedVe& r) { return r.step > step; });
   replay_ = frame::ReplayProgress();

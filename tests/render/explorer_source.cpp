@@ -402,6 +402,28 @@ TEST_CASE("explorer: continuing from a past step with the same settings repeats 
   }
 }
 
+TEST_CASE("explorer: a point selected after the step branched from has its VE there at once",
+          "[explorer][slow]") {
+  // Issue 35, defect 2: the state kept at step 1 predates the selection of
+  // point 20 (at step 3); after the branch, paused at step 1, the snapshot
+  // must carry point 20's VE of step 1 (the one a run watching it from step
+  // 0 had), not wait for a next step that a paused run never computes.
+  auto src = MacroSource::from_name("femxdem-tiny");
+  src->select(9);
+  src->start();
+  while (src->step()) {
+  }
+  src->select(20);
+  src->branch(1, {});
+  SimSnapshot b;
+  src->snapshot(b);
+  REQUIRE(b.step == 1);
+  CHECK(b.selected_gp == 20);
+  REQUIRE(b.has_ve(9));
+  REQUIRE(b.has_ve(20));
+  CHECK(ve_bytes(b.ve_of(20)) == ve_bytes(watched_20_at_1()));
+}
+
 TEST_CASE("explorer: a branch changes the Newton settings from its step on, nothing else",
           "[explorer][slow]") {
   auto src = MacroSource::from_name("femxdem-tiny");
