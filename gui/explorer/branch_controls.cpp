@@ -94,7 +94,7 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
   const bool open = ImGui::CollapsingHeader("Continue from this step");
   where("branch header", header_at_);
   if (open) {
-    ImGui::PushItemWidth(110);
+    ImGui::PushItemWidth(110 * ImGui::GetFontSize() / 13);  // 110 px in ImGui's 13-px font
     ImGui::InputFloat("tol force", &tol_force_, 0, 0, "%.4g");
     where("branch tol force", field_at_);
     ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");

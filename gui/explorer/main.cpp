@@ -31,10 +31,12 @@
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
 #include "panels.hpp"
 #include "sim_thread.hpp"
+#include "ui_font.hpp"
 
 namespace {
 
@@ -51,6 +53,7 @@ struct Options {
   std::int32_t select = -1;   // Gauss point selected at start (--select E:G)
   int shot_after_steps = -1;  // --screenshot-after-steps N: do N steps, then save
   std::string macro_shot;     // the macro view PNG saved then (--macro-screenshot)
+  float ui_scale = 1;         // --ui-scale: text and widgets (ui_font.hpp)
 };
 
 std::atomic<bool> g_quit{false};
@@ -61,12 +64,13 @@ extern "C" void on_signal(int) {
 void usage() {
   std::printf(
       "usage: femxdem-explorer [--scene FILE|NAME | --open RUN_DIR] [--size WxH] [--select E:G]\n"
-      "                        [--play]\n"
+      "                        [--play] [--ui-scale S]\n"
       "                        [--event-log FILE] [--quit-after SECONDS] [--screenshot FILE]\n"
       "                        [--screenshot-after-steps N --macro-screenshot FILE]\n"
       "                        [--print-default-scene]\n"
       "Live explorer of a FEM×DEM biaxial run (default scene: %s), or (--open) of a run\n"
       "folder written by femxdem run, without recomputing it.\n"
+      "--ui-scale S (0.5 to 4, default 1) scales text and widgets, e.g. 2 on a projector.\n"
       "Without a display use the headless mode:\n"
       "  femxdem run SCENE --frames 0.3,1.15,6.0 --out DIR\n",
       default_scene(FrontEnd::Explorer));
@@ -160,6 +164,13 @@ bool parse(int argc, char** argv, Options& o) {
       if (!parse_long(v, 0, 1000000, n))
         return bad_value("--screenshot-after-steps", v, "wants a step count in [0, 1000000]");
       o.shot_after_steps = static_cast<int>(n);
+    } else if (a == "--ui-scale") {
+      char* end = nullptr;
+      const double s = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !std::isfinite(s) || s < explorer::kUiScaleMin ||
+          s > explorer::kUiScaleMax)
+        return bad_value("--ui-scale", v, "wants a number in [0.5, 4] (1: the default size)");
+      o.ui_scale = static_cast<float>(s);
     } else if (a == "--macro-screenshot") {
       o.macro_shot = v;
       if (!check_output("--macro-screenshot", v)) return false;
@@ -183,6 +194,12 @@ void no_display(const char* why) {
 const char* g_glfw_error = "unknown";
 void on_glfw_error(int, const char* msg) {
   g_glfw_error = msg;
+}
+
+// Key events to the timeline's counter (key_presses.hpp); ImGui's GLFW back
+// end, installed after it, calls it before its own handler.
+void on_key(GLFWwindow*, int key, int, int action, int) {
+  explorer::key_presses().on_key(key, action);
 }
 
 void* glfw_proc(const char* name) {
@@ -267,7 +284,12 @@ int main(int argc, char** argv) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // fixed, reproducible layout
-  ImGui::StyleColorsLight();
+  // The fonts and the style (colours, sizes) for the scale asked for.
+  const std::string font_note = explorer::set_ui_scale(opt.ui_scale);
+  if (!font_note.empty()) std::fprintf(stderr, "femxdem-explorer: %s\n", font_note.c_str());
+  log.write("ui scale %.2f font %s", static_cast<double>(explorer::ui_scale()),
+            font_note.empty() ? explorer::kUiFontFile : "imgui-default");
+  glfwSetKeyCallback(win, on_key);
   ImGui_ImplGlfw_InitForOpenGL(win, true);
   render::imgui_gl3_init();
 
@@ -342,6 +364,12 @@ int main(int argc, char** argv) {
         log.write("screenshot %s %s", name.c_str(), ok ? "ok" : "failed");
       }
       glfwSwapBuffers(win);
+      if (const auto scale = panels.take_ui_scale_request()) {  // between frames: new fonts
+        const std::string note = explorer::set_ui_scale(*scale);
+        render::imgui_gl3_fonts_changed();
+        if (!note.empty()) panels.set_status(note);
+        log.write("ui scale %.2f", static_cast<double>(explorer::ui_scale()));
+      }
       if (last_frame) break;
     }
     log.write("quit");

@@ -12,6 +12,7 @@
 #include "femxdem/frame/pick.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "preset_selector.hpp"
+#include "ui_font.hpp"
 
 namespace femxdem::explorer {
 
@@ -24,6 +25,12 @@ void show_target(const render::Target& t) {
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(t.texture())),
                ImVec2(static_cast<float>(t.width()), static_cast<float>(t.height())), ImVec2(0, 1),
                ImVec2(1, 0));
+}
+
+// The widgets' lengths in em: ImGui's default font is 13 px, so 250 px at scale 1
+// with it, wider with a larger or proportional font (ui_font.hpp).
+float em() {
+  return ImGui::GetFontSize() / 13.0f;
 }
 
 ImVec2 view_size(ImVec2 avail) {
@@ -44,6 +51,39 @@ ExplorerPanels::ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t sele
                                PanelOptions opt)
     : sim_(sim), log_(log), opt_(std::move(opt)), open_(opt_.runs_folder), selected_(selected) {
   if (selected_ >= 0) sim_.post({K::Select, selected_});
+}
+
+template <class Frame>
+void ExplorerPanels::render_view(const Frame& f, render::Target& t) {
+  // The views' text in their own font (ui_font.hpp): at scale 1 the headless frames' pixels.
+  ImFont* font = view_font();
+  if (font) ImGui::PushFont(font);
+  renderer_.render(f, t);
+  if (font) ImGui::PopFont();
+}
+
+void ExplorerPanels::ui_scale_controls() {
+  // Steps of a quarter; applied by the shell between two frames (the fonts are rebuilt).
+  const float now = ui_scale();
+  ImGui::Text("UI scale %.2f", static_cast<double>(now));
+  ImGui::SameLine();
+  if (ImGui::Button(" - ") && now > kUiScaleMin)
+    ui_scale_request_ = std::max(kUiScaleMin, now - 0.25f);
+  ImGui::SameLine();
+  if (ImGui::Button(" + ") && now < kUiScaleMax)
+    ui_scale_request_ = std::min(kUiScaleMax, now + 0.25f);
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
+                              static_cast<int>(0.5f * (a.y + b.y))};
+  if (at != scale_logged_)
+    log_.write("ui scale button + at %d %d scale %.2f", at[0], at[1], static_cast<double>(now));
+  scale_logged_ = at;
+}
+
+std::optional<float> ExplorerPanels::take_ui_scale_request() {
+  const std::optional<float> r = ui_scale_request_;
+  ui_scale_request_.reset();
+  return r;
 }
 
 bool ExplorerPanels::take_screenshot_request() {
@@ -80,6 +120,7 @@ void ExplorerPanels::on_new_source(const SimSnapshot& snap) {
   log_.write("opened %s", snap.scene.c_str());
   compare_ = -1;
   replay_posted_ = {};
+  ve_state_logged_ = {};
   overlays_logged_ = 0;
   ready_logged_ = layout_logged_ = false;  // the new mesh's points are logged again
   step_logged_ = -1;
@@ -120,7 +161,7 @@ void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps,
   log_snapshot(snap);
   log_input();
   if (field_ >= static_cast<int>(snap.fields.size())) field_ = 0;
-  const float ctrl_w = 250, macro_w = std::max(240.0f, 0.28f * W);
+  const float ctrl_w = std::min(250 * em(), 0.4f * W), macro_w = std::max(240.0f, 0.28f * W);
   const float right_x = ctrl_w + macro_w, right_w = W - right_x, ve_h = 0.55f * H;
   controls(snap, ctrl_w, H, fps);  // the live run, and the timeline's choice
   const SimSnapshot& view = timeline_.shown(snap);
@@ -151,7 +192,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   const int mode = snap.gauss_points.empty() ? -1 : (snap.live ? 1 : 0);
   if (mode == 1) {
     preset_selector(sim_);  // used from the next Reset
-    ImGui::SetNextItemWidth(90);
+    ImGui::SetNextItemWidth(90 * em());
     ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
     ImGui::SameLine();
     if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
@@ -220,6 +261,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("the window and the macro view at the step shown, in the working folder");
   }
+  ui_scale_controls();
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
   if (selected_ >= 0)
@@ -260,7 +302,7 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown};
   if (!(key == macro_k_)) {
     macro_t_.ensure(vw, vh, 4);
-    renderer_.render(mf_, macro_t_);
+    render_view(mf_, macro_t_);
     macro_k_ = key;
   }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -324,98 +366,140 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   ImGui::End();
 }
 
-// The selected point's committed VE from the snapshot. Only watched points
-// (those selected so far) have one: a point clicked while a step runs is
-// watched when the step ends, and shown then. At a past step the VE of a
-// point not watched then is replayed on request (SimulationSource::replay).
+// The selected point's committed VE from the snapshot, and beside it the
+// compared point's (right click). Only watched points (those selected so
+// far) have one: a point clicked while a step runs is watched when the step
+// ends, and shown then. At a past step the VE of a point not watched then is
+// replayed on request (SimulationSource::replay), for either point: the
+// compared one was often right-clicked later than the step gone back to.
 void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, 0));
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Volume element", nullptr, kFixed);
-  if (snap.has_ve(selected_)) {
-    const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
-    if (!(fkey == ve_fk_)) {
-      vf_ = frame::run_ve_frame(snap, selected_);
-      ve_fk_ = fkey;
-    }
-    // Side by side with the compared point (right click), when it has a VE here.
-    const bool two = compare_ >= 0 && compare_ != selected_ && snap.has_ve(compare_);
-    ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
-    if (two) sz.x = std::max(16.0f, 0.5f * (sz.x - ImGui::GetStyle().ItemSpacing.x));
-    const ViewKey key{snap.version,           selected_, 0, static_cast<int>(sz.x),
-                      static_cast<int>(sz.y), snap.shown};
-    if (!(key == ve_k_)) {
-      ve_t_.ensure(key.w, key.h, 4);
-      renderer_.render(*vf_, ve_t_);
-      ve_k_ = key;
-    }
-    show_target(ve_t_);
-    if (two) {
-      const ViewKey key2{snap.version, compare_, 0, key.w, key.h, snap.shown};
-      if (!(key2 == ve2_k_)) {
-        const frame::VeFrame f2 = frame::run_ve_frame(snap, compare_);
-        ve2_t_.ensure(key.w, key.h, 4);
-        renderer_.render(f2, ve2_t_);
-        ve2_k_ = key2;
-        log_.write("ve compare step %lld point %d dem step %lld contacts %d",
-                   static_cast<long long>(snap.step), compare_,
-                   static_cast<long long>(snap.ve_of(compare_).step), f2.counts.active);
-      }
-      ImGui::SameLine();
-      show_target(ve2_t_);
-    }
-    if (ve_logged_ != selected_) {
-      log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_,
-                 selected_ / 4 + 1, selected_ % 4 + 1, snap.ve_of(selected_).discs.size(),
-                 vf_->counts.active);
-      ve_logged_ = selected_;
-    }
-    // The timeline moved, or another point (a replayed one) is shown: another VE.
-    const std::array<std::int64_t, 3> shown_ve{selected_, snap.step, snap.ve_of(selected_).step};
-    if (ve_step_logged_ != shown_ve) {
-      log_.write("ve panel step %lld point %d dem step %lld contacts %d",
-                 static_cast<long long>(snap.step), selected_,
-                 static_cast<long long>(snap.ve_of(selected_).step), vf_->counts.active);
-      ve_step_logged_ = shown_ve;
-    }
-  } else if (snap.gauss_points.empty()) {
+  compare_drawn_ = compare_;
+  if (snap.gauss_points.empty()) {
     ImGui::TextUnformatted("");
   } else if (!snap.has_ves()) {
     ImGui::TextWrapped("The material of %s has no Volume Element.", snap.scene.c_str());
   } else if (selected_ < 0 || static_cast<std::size_t>(selected_) >= snap.gauss_count()) {
     ImGui::TextUnformatted("Click a Gauss point in the macro view to see its VE.");
-  } else if (snap.shown >= 0) {
+  } else {
+    const bool two = compare_ >= 0 && compare_ != selected_ &&
+                     static_cast<std::size_t>(compare_) < snap.gauss_count();
+    ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
+    // Side by side: two halves, whether or not both VEs are there yet.
+    if (two) sz.x = std::max(16.0f, 0.5f * (sz.x - ImGui::GetStyle().ItemSpacing.x));
+    ve_slot(snap, 0, sz);
+    if (two) {
+      ImGui::SameLine();
+      // A compared point whose VE cannot be had at this step is not drawn
+      // on the plots either (the panel says why).
+      if (!ve_slot(snap, 1, sz)) compare_drawn_ = -1;
+    }
+  }
+  ImGui::End();
+}
+
+bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
+  const std::int32_t gp = slot == 0 ? selected_ : compare_;
+  const int e = gp / 4 + 1, g = gp % 4 + 1;
+  const auto k = static_cast<long long>(snap.step);
+  const char* who = slot == 0 ? "selected" : "compared";
+  if (snap.has_ve(gp)) {
+    const ViewKey key{snap.version,           gp,        0, static_cast<int>(sz.x),
+                      static_cast<int>(sz.y), snap.shown};
+    if (slot == 0) {
+      const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
+      if (!(fkey == ve_fk_)) {
+        vf_ = frame::run_ve_frame(snap, selected_);
+        ve_fk_ = fkey;
+      }
+      if (!(key == ve_k_)) {
+        ve_t_.ensure(key.w, key.h, 4);
+        render_view(*vf_, ve_t_);
+        ve_k_ = key;
+      }
+      show_target(ve_t_);
+      if (ve_logged_ != selected_) {
+        log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_, e, g,
+                   snap.ve_of(selected_).discs.size(), vf_->counts.active);
+        ve_logged_ = selected_;
+      }
+      // The timeline moved, or another point (a replayed one) is shown: another VE.
+      const std::array<std::int64_t, 3> shown_ve{selected_, snap.step, snap.ve_of(selected_).step};
+      if (ve_step_logged_ != shown_ve) {
+        log_.write("ve panel step %lld point %d dem step %lld contacts %d", k, selected_,
+                   static_cast<long long>(snap.ve_of(selected_).step), vf_->counts.active);
+        ve_step_logged_ = shown_ve;
+      }
+    } else {
+      if (!(key == ve2_k_)) {
+        const frame::VeFrame f2 = frame::run_ve_frame(snap, compare_);
+        ve2_t_.ensure(key.w, key.h, 4);
+        render_view(f2, ve2_t_);
+        ve2_k_ = key;
+        log_.write("ve compare step %lld point %d dem step %lld contacts %d", k, compare_,
+                   static_cast<long long>(snap.ve_of(compare_).step), f2.counts.active);
+      }
+      show_target(ve2_t_);
+    }
+    log_ve_state(slot, gp, snap.step, snap.shown < 0 ? "shown live" : "shown");
+    return true;
+  }
+  // No VE here: a text of the slot's size says why (side by side keeps its halves).
+  ImGui::BeginChild(slot == 0 ? "##ve_selected" : "##ve_compared", sz);
+  bool drawable = true;
+  if (snap.shown >= 0) {
     // A past step that did not keep this point's VE (it was selected later,
     // or the timeline's memory budget dropped it): the simulation side
     // replays the point to that step, once per point and step; the
     // snapshot that carries the VE shows it above.
     // The run's step-0 record tells a run from the next one (a Reset).
-    const ReplayKey want{selected_, snap.step,
+    const ReplayKey want{gp, snap.step,
                          snap.history.empty() ? nullptr : snap.history.front().get()};
-    if (!(replay_posted_ == want)) {
-      Request r{K::Replay, selected_};
+    if (!(replay_posted_[static_cast<std::size_t>(slot)] == want)) {
+      Request r{K::Replay, gp};
       r.step = snap.shown_index();  // the load step (history entry), not fem.step
       sim_.post(r);
-      replay_posted_ = want;
-      log_.write("replay point %d step %lld", selected_, static_cast<long long>(snap.step));
+      replay_posted_[static_cast<std::size_t>(slot)] = want;
+      log_.write("replay point %d step %lld", gp, k);
     }
-    const int e = selected_ / 4 + 1, g = selected_ % 4 + 1;
-    const auto k = static_cast<long long>(snap.step);
     const frame::ReplayProgress& rp = snap.replay;
-    if (rp.gp == selected_ && rp.step == snap.step && !rp.error.empty())
-      ImGui::TextWrapped("VE of element %d gp %d at step %lld: cannot replay it: %s", e, g, k,
-                         rp.error.c_str());
-    else if (rp.gp == selected_ && rp.step == snap.step)
-      ImGui::TextWrapped("replaying element %d gp %d to step %lld: %d/%d sub-steps", e, g, k,
-                         rp.done, rp.total);
-    else  // not started yet: the simulation applies it once the step it computes ends
-      ImGui::TextWrapped("replaying element %d gp %d to step %lld: waiting for the simulation", e,
-                         g, k);
+    if (rp.gp == gp && rp.step == snap.step && !rp.error.empty()) {
+      ImGui::TextWrapped("VE of element %d gp %d (%s) at step %lld: cannot replay it: %s", e, g,
+                         who, k, rp.error.c_str());
+      if (slot == 1) ImGui::TextWrapped("(not drawn on the plots at this step)");
+      log_ve_state(slot, gp, snap.step, "cannot replay: " + rp.error);
+      drawable = false;
+    } else if (rp.gp == gp && rp.step == snap.step) {
+      ImGui::TextWrapped("replaying element %d gp %d (%s) to step %lld: %d/%d sub-steps", e, g, who,
+                         k, rp.done, rp.total);
+      log_ve_state(slot, gp, snap.step, "replaying");
+    } else {  // not started yet: the simulation applies it once the step (or replay) it computes
+              // ends
+      ImGui::TextWrapped("replaying element %d gp %d (%s) to step %lld: waiting for the simulation",
+                         e, g, who, k);
+      log_ve_state(slot, gp, snap.step, "replay waiting");
+    }
   } else {  // clicked mid-step: the simulation thread copies its VE when the step ends
-    ImGui::TextWrapped("VE of element %d gp %d: shown after the current step.", selected_ / 4 + 1,
-                       selected_ % 4 + 1);
+    ImGui::TextWrapped("VE of element %d gp %d (%s): shown after the current step.", e, g, who);
+    log_ve_state(slot, gp, snap.step, "after the current step");
   }
-  ImGui::End();
+  ImGui::EndChild();
+  return drawable;
+}
+
+void ExplorerPanels::log_ve_state(int slot, std::int32_t gp, std::int64_t step,
+                                  const std::string& state) {
+  std::string& last = ve_state_logged_[static_cast<std::size_t>(slot)];
+  char head[96];
+  std::snprintf(head, sizeof head,
+                "ve %s point %d step %lld: ", slot == 0 ? "selected" : "compared", gp,
+                static_cast<long long>(step));
+  const std::string line = head + state;
+  if (line == last) return;
+  log_.write("%s", line.c_str());
+  last = line;
 }
 
 // The global response, the selected point's history and polar histogram
@@ -425,15 +509,22 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Plots", nullptr, kFixed);
   if (!snap.gauss_points.empty()) {
-    const ViewKey fkey{snap.version, selected_, analysis_.key(), compare_, 0, snap.shown};
+    const ViewKey fkey{snap.version, selected_, analysis_.key(), compare_drawn_, 0, snap.shown};
     if (!(fkey == plot_fk_)) {
       plots_.clear();
       plots_.push_back(frame::run_global_plot(snap));
       plots_.push_back(frame::run_solver_plot(snap));
-      for (auto& p : frame::run_point_plots(snap, selected_, compare_))
+      for (auto& p : frame::run_point_plots(snap, selected_, compare_drawn_))
         plots_.push_back(std::move(p));
-      if (auto polar = analysis_.polar(snap, selected_)) plots_.push_back(std::move(*polar));
+      const auto polar = analysis_.polar(snap, selected_);
+      if (polar) plots_.push_back(*polar);
       plot_fk_ = fkey;
+      // What the plots draw, for the GUI tests (a polar plot that vanished).
+      char what[96];
+      std::snprintf(what, sizeof what, "plots %zu point %d compared %d polar %s", plots_.size(),
+                    selected_, compare_drawn_, polar ? "yes" : "no");
+      if (what != plots_logged_) log_.write("%s", what);
+      plots_logged_ = what;
       plot_k_ = {};
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -452,7 +543,7 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
     for (std::size_t k = 0; k < plots_.size() && k < plot_t_.size(); ++k) {
       if (redraw) {
         plot_t_[k].ensure(key.w, key.h, 4);
-        renderer_.render(plots_[k], plot_t_[k]);
+        render_view(plots_[k], plot_t_[k]);
       }
       if (k % static_cast<std::size_t>(cols) != 0) ImGui::SameLine();
       show_target(plot_t_[k]);

@@ -6,6 +6,8 @@
 // (gui/web/main_web.cpp, Emscripten): only the shell around it differs.
 // Needs a current GL context with render::load_gl() done and an ImGui
 // context with the renderer's back end (render::imgui_gl3_init()).
+#include <imgui.h>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -43,6 +45,9 @@ class ExplorerPanels {
   // changed. `fps` is shown; `frame` counts the shell's frames.
   void draw(const SimSnapshot& snap, float width, float height, double fps, int frame);
 
+  // A UI scale the buttons asked for since the last call: the shell applies
+  // it between two frames (set_ui_scale, ui_font.hpp) and then logs it.
+  std::optional<float> take_ui_scale_request();
   // The Screenshot button was pressed since the last call.
   bool take_screenshot_request();
   void set_status(std::string s) { status_ = std::move(s); }
@@ -67,8 +72,19 @@ class ExplorerPanels {
   void controls(const SimSnapshot& snap, float w, float h, double fps);
   void macro_view(const SimSnapshot& snap, float x, float w, float h, int frame);
   void ve_view(const SimSnapshot& snap, float x, float w, float h);
+  // One VE of the panel (slot 0 the selected point, 1 the compared one) in
+  // a `sz` box: the VE, or why it is not there (a replay asked for). False
+  // when it cannot be had at this step (its replay failed).
+  bool ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz);
+  // "ve selected|compared point P step K: STATE" when a slot's state changes
+  // (shown live, shown, replaying, replay waiting, after the current step,
+  // cannot replay: why), for the GUI tests.
+  void log_ve_state(int slot, std::int32_t gp, std::int64_t step, const std::string& state);
   void plots_view(const SimSnapshot& snap, float x, float y, float w, float h);
   void log_snapshot(const SimSnapshot& snap);
+  template <class Frame>
+  void render_view(const Frame& f, render::Target& t);
+  void ui_scale_controls();
   // The keys the GUI tests press as ImGui saw them ("key Right pressed",
   // "key Right released"), and the mouse position once a frame saw it move
   // ("mouse at X Y"): a test waits on these lines, not on fixed sleeps that
@@ -114,7 +130,12 @@ class ExplorerPanels {
     const void* run = nullptr;
     bool operator==(const ReplayKey&) const = default;
   };
-  ReplayKey replay_posted_;  // the last one, asked once, not every frame
+  std::array<ReplayKey, 2> replay_posted_;  // each slot's last one, asked once, not every frame
+  std::array<std::string, 2> ve_state_logged_;
+  std::int32_t compare_drawn_ = -1;  // compare_, or −1 when its VE cannot be had at the step shown
+  std::string plots_logged_;
+  std::optional<float> ui_scale_request_;
+  std::array<int, 2> scale_logged_{-1, -1};  // where the UI scale + button was logged
   std::int64_t step_logged_ = -1;
   int frames_since_step_ = 0;  // frames drawn since the shown step changed
   std::string status_;

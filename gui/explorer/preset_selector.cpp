@@ -17,7 +17,7 @@ void preset_selector(SimControl& sim) {
     for (const auto& p : preset_names()) n.push_back(p);
     return n;
   }();
-  ImGui::SetNextItemWidth(140);
+  ImGui::SetNextItemWidth(140 * ImGui::GetFontSize() / 13);  // 140 px in ImGui's 13-px font
   if (ImGui::BeginCombo("preset", names[static_cast<std::size_t>(chosen)].c_str())) {
     for (int k = 0; k < static_cast<int>(names.size()); ++k) {
       if (ImGui::Selectable(names[static_cast<std::size_t>(k)].c_str(), k == chosen) &&

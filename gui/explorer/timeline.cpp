@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 
+#include "key_presses.hpp"
+
 namespace femxdem::explorer {
 
 void Timeline::go_to(int k, int last) {
@@ -17,6 +19,12 @@ void Timeline::go_to(int k, int last) {
 }
 
 void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
+  // The keys pressed since the last frame, taken even when there is nothing
+  // to show yet, so that no press acts frames later.
+  KeyPresses& keys = key_presses();
+  const auto presses = [&keys](ImGuiKey key) { return keys.take(ImGui::GetKeyIndex(key)); };
+  const int left = presses(ImGuiKey_LeftArrow), right = presses(ImGuiKey_RightArrow);
+  const int home = presses(ImGuiKey_Home), end = presses(ImGuiKey_End);
   const int last = static_cast<int>(live.history.size()) - 1;
   if (last < 0) return;
   int k = follow_ ? last : std::min(index_, last);
@@ -46,13 +54,13 @@ void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
   if (button("<")) go_to(k - 1, last);
   if (button(">")) go_to(k + 1, last);
   if (ImGui::Button(">| live")) go_to(last, last);
-  // Keys: not while the user types a number (the Run-to field).
+  // Keys, one step per press (key_presses.hpp: ImGui's own repeat, on frame
+  // time, made one press two steps when frames were slow); not while the
+  // user types a number (the Run-to field).
   if (!ImGui::GetIO().WantTextInput) {
-    const auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };
-    if (pressed(ImGuiKey_LeftArrow)) go_to(k - 1, last);
-    if (pressed(ImGuiKey_RightArrow)) go_to(k + 1, last);
-    if (pressed(ImGuiKey_Home)) go_to(0, last);
-    if (pressed(ImGuiKey_End)) go_to(last, last);
+    if (left + right > 0) go_to(k - left + right, last);
+    if (home > 0) go_to(0, last);
+    if (end > 0) go_to(last, last);
   }
   if (!follow_)
     ImGui::TextWrapped("showing a past step; the run is at step %lld (End: follow it)",

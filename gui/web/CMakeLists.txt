@@ -97,3 +97,13 @@ if(FEMXDEM_WEB_RUNS_DIR)
   set_property(TARGET femxdem-explorer APPEND PROPERTY LINK_DEPENDS ${bundled})
 endif()
 set_property(TARGET femxdem-explorer APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shell.html)
+# The widgets' font (gui/explorer/ui_font.hpp), at its Debian path in the
+# page's file system: a page cannot read the machine's /usr/share. Without
+# fonts-dejavu-core at build time the page uses ImGui's default font and says so.
+set(FEMXDEM_UI_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
+if(EXISTS ${FEMXDEM_UI_FONT})
+  target_link_options(femxdem-explorer PRIVATE "SHELL:--embed-file ${FEMXDEM_UI_FONT}@${FEMXDEM_UI_FONT}")
+  set_property(TARGET femxdem-explorer APPEND PROPERTY LINK_DEPENDS ${FEMXDEM_UI_FONT})
+else()
+  message(STATUS "${FEMXDEM_UI_FONT} not found (fonts-dejavu-core): the page uses ImGui's default font")
+endif()

@@ -15,7 +15,8 @@
 //   with the page (/runs/femxdem-tiny: ?open=/runs/femxdem-tiny, or Open...)
 //   is explored as femxdem-explorer --open explores one.
 // - Options come from the page's URL (shell.html turns ?scene=NAME&select=E:G
-//   &play&steps=N into --scene NAME --select E:G --play --steps N); the
+//   &play&steps=N&ui-scale=S into --scene NAME --select E:G --play --steps N
+//   --ui-scale S); the
 //   event log goes to standard output, i.e. the browser console.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -33,10 +34,12 @@
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
 #include "panels.hpp"
 #include "sim_stepper.hpp"
+#include "ui_font.hpp"
 #ifdef FEMXDEM_WEB_THREADS
 #include "sim_thread.hpp"
 #endif
@@ -58,6 +61,7 @@ struct Options {
   std::int32_t select = -1;
   bool play = false;
   int steps = 0;
+  float ui_scale = 1;  // ?ui-scale=S (ui_font.hpp)
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -91,9 +95,19 @@ bool parse(int argc, char** argv, Options& o) {
         std::fprintf(stderr, "femxdem-explorer: steps wants 0..1000, got '%s'\n", v);
         return false;
       }
+    } else if (a == "--ui-scale") {
+      char* end = nullptr;
+      const double s = std::strtod(v, &end);
+      if (end == v || *end != '\0' || !(s >= explorer::kUiScaleMin && s <= explorer::kUiScaleMax)) {
+        std::fprintf(stderr, "femxdem-explorer: ui-scale wants a number in [0.5, 4], got '%s'\n",
+                     v);
+        return false;
+      }
+      o.ui_scale = static_cast<float>(s);
     } else {
       std::fprintf(stderr,
-                   "femxdem-explorer: unknown option '%s' (scene, open, select, play, steps)\n",
+                   "femxdem-explorer: unknown option '%s' (scene, open, select, play, steps, "
+                   "ui-scale)\n",
                    a.c_str());
       return false;
     }
@@ -119,6 +133,12 @@ EM_BOOL on_resize(int, const EmscriptenUiEvent* e, void*) {
   return EM_FALSE;
 }
 
+// Key events to the timeline's counter (key_presses.hpp); ImGui's GLFW back
+// end, installed after it, calls it before its own handler.
+void on_key(GLFWwindow*, int key, int, int action, int) {
+  explorer::key_presses().on_key(key, action);
+}
+
 void on_frame(void*) {
   App& a = *g_app;
   glfwPollEvents();
@@ -141,6 +161,12 @@ void on_frame(void*) {
   glClearColor(0.94f, 0.94f, 0.94f, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   render::imgui_gl3_render(ImGui::GetDrawData());
+  if (const auto scale = a.panels->take_ui_scale_request()) {  // between frames: new fonts
+    const std::string note = explorer::set_ui_scale(*scale);
+    render::imgui_gl3_fonts_changed();
+    if (!note.empty()) a.panels->set_status(note);
+    a.log.write("ui scale %.2f", static_cast<double>(explorer::ui_scale()));
+  }
 }
 
 }  // namespace
@@ -174,7 +200,12 @@ int main(int argc, char** argv) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // fixed, reproducible layout
-  ImGui::StyleColorsLight();
+  // The font file is embedded at its Debian path (gui/web/CMakeLists.txt), if the build had it.
+  const std::string font_note = explorer::set_ui_scale(opt.ui_scale);  // style too
+  if (!font_note.empty()) std::fprintf(stderr, "femxdem-explorer: %s\n", font_note.c_str());
+  a.log.write("ui scale %.2f font %s", static_cast<double>(explorer::ui_scale()),
+              font_note.empty() ? explorer::kUiFontFile : "imgui-default");
+  glfwSetKeyCallback(a.win, on_key);
   ImGui_ImplGlfw_InitForOpenGL(a.win, true);
   render::imgui_gl3_init();
   explorer::PanelOptions po;

@@ -50,6 +50,13 @@ void explorer_option_case(Case& c, Rng& rng, const std::string& explorer,
       {"--screenshot", "/nonexistent-femxdem-dir/shot.png", "--screenshot"},
       {"--macro-screenshot", "", "--macro-screenshot"},
       {"--event-log", "", "--event-log"},
+      {"--ui-scale", "abc", "--ui-scale"},
+      {"--ui-scale", "0.49", "--ui-scale"},
+      {"--ui-scale", "4.01", "--ui-scale"},
+      {"--ui-scale", "nan", "--ui-scale"},
+      {"--ui-scale", "inf", "--ui-scale"},
+      {"--ui-scale", "-1", "--ui-scale"},
+      {"--ui-scale", "2x", "--ui-scale"},
       {"--bogus", "1", "unknown option"},
   };
   const auto& [option, value, names] = bad[pick(rng, bad.size())];

@@ -71,6 +71,15 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_screenshot 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35: --open hides the controls that cannot act; B says why.
     femxdem_gui_test(gui_opened_controls 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35, defect 2: after B (continue from this step) the VE and polar plot are shown.
+    femxdem_gui_test(gui_branch_ve 300 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, defect 3: side by side at a past step, the compared point replayed.
+    femxdem_gui_test(gui_compare_back 300 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, defect 6: one key press under a busy engine moves one step.
+    femxdem_gui_test(gui_key_once 600 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, legibility: --ui-scale 2 and the UI-scale button scale the text.
+    femxdem_gui_test(gui_ui_scale 300 $<TARGET_FILE:femxdem-explorer>
+                     $<TARGET_FILE:femxdem_image_compare>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()

@@ -44,5 +44,9 @@ refused screenshot_folder "--screenshot '.*folder': exists and is a folder" \
 refused screenshot_no_folder "--screenshot '.*': its folder .*missing does not exist" \
   --open "$work/run" --screenshot "$work/missing/shot.png" "${q[@]}"
 refused steps_text "--screenshot-after-steps 'x': wants a step count" --open "$work/run" --screenshot-after-steps x "${q[@]}"
+refused ui_scale_text "--ui-scale 'big': wants a number in \[0.5, 4\]" --open "$work/run" --ui-scale big "${q[@]}"
+refused ui_scale_high "--ui-scale '5': wants a number in \[0.5, 4\]" --open "$work/run" --ui-scale 5 "${q[@]}"
+refused ui_scale_low "--ui-scale '0.25': wants a number in \[0.5, 4\]" --open "$work/run" --ui-scale 0.25 "${q[@]}"
+refused ui_scale_nan "--ui-scale 'nan': wants a number in \[0.5, 4\]" --open "$work/run" --ui-scale nan "${q[@]}"
 echo "$failed failed"
 [ $failed -eq 0 ]

@@ -27,4 +27,11 @@ bool imgui_gl3_init() { return ImGui_ImplOpenGL3_Init(kGlslVersion); }
 void imgui_gl3_shutdown() { ImGui_ImplOpenGL3_Shutdown(); }
 void imgui_gl3_new_frame() { ImGui_ImplOpenGL3_NewFrame(); }
 void imgui_gl3_render(ImDrawData* draw_data) { ImGui_ImplOpenGL3_RenderDrawData(draw_data); }
+void imgui_gl3_fonts_changed() {
+  // Before the first frame the back end has no texture yet: NewFrame makes it.
+  const ImGui_ImplOpenGL3_Data* bd = ImGui_ImplOpenGL3_GetBackendData();
+  if (!bd || !bd->ShaderHandle) return;
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  ImGui_ImplOpenGL3_CreateFontsTexture();
+}
 }  // namespace femxdem::render
