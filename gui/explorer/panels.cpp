@@ -11,6 +11,7 @@
 #include "analysis_controls.hpp"
 #include "femxdem/frame/pick.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "plot_fit.hpp"
 #include "preset_selector.hpp"
 #include "ui_font.hpp"
 
@@ -540,13 +541,27 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
                       static_cast<int>(cell.y),
                       snap.shown};
     const bool redraw = !(key == plot_k_);
+    int fitting = 0;  // plots whose title and y label are drawn uncut
     for (std::size_t k = 0; k < plots_.size() && k < plot_t_.size(); ++k) {
       if (redraw) {
+        // Labels shortened to the cell, measured in the views' font (plot_fit.hpp).
+        frame::PlotFrame shown = plots_[k];
+        ImFont* font = view_font();
+        if (font) ImGui::PushFont(font);
+        fitting += fit_plot_labels(shown, key.w, key.h) ? 1 : 0;
+        if (font) ImGui::PopFont();
         plot_t_[k].ensure(key.w, key.h, 4);
-        render_view(plots_[k], plot_t_[k]);
+        render_view(shown, plot_t_[k]);
       }
       if (k % static_cast<std::size_t>(cols) != 0) ImGui::SameLine();
       show_target(plot_t_[k]);
+    }
+    if (redraw) {  // for the GUI tests: no title cut at this size
+      char fit[80];
+      std::snprintf(fit, sizeof fit, "plot labels fit %d/%zu at %dx%d", fitting,
+                    std::min(plots_.size(), plot_t_.size()), key.w, key.h);
+      if (fit != plot_fit_logged_) log_.write("%s", fit);
+      plot_fit_logged_ = fit;
     }
     plot_k_ = key;
   }

@@ -133,7 +133,7 @@ class ExplorerPanels {
   std::array<ReplayKey, 2> replay_posted_;  // each slot's last one, asked once, not every frame
   std::array<std::string, 2> ve_state_logged_;
   std::int32_t compare_drawn_ = -1;  // compare_, or −1 when its VE cannot be had at the step shown
-  std::string plots_logged_;
+  std::string plots_logged_, plot_fit_logged_;
   std::optional<float> ui_scale_request_;
   std::array<int, 2> scale_logged_{-1, -1};  // where the UI scale + button was logged
   std::int64_t step_logged_ = -1;

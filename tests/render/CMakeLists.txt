@@ -84,6 +84,8 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_compare_back 300 $<TARGET_FILE:femxdem-explorer>)
     # Issue 35, defect 6: one key press under a busy engine moves one step.
     femxdem_gui_test(gui_key_once 600 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, legibility: no plot title or axis label cut at 1280x800 and 1920x1080.
+    femxdem_gui_test(gui_plot_labels 300 $<TARGET_FILE:femxdem-explorer>)
     # Issue 35, legibility: --ui-scale 2 and the UI-scale button scale the text.
     femxdem_gui_test(gui_ui_scale 300 $<TARGET_FILE:femxdem-explorer>
                      $<TARGET_FILE:femxdem_image_compare>)
