@@ -30,6 +30,13 @@ femxdem_warnings(femxdem_explorer_tests)
   catch_discover_tests(femxdem_explorer_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60 LABELS gl)
 endif()
 
+if(TARGET femxdem_explorer_panels)
+  # The explorer's text size (ui_font.hpp): fonts and style, no window, no GL.
+  add_executable(femxdem_explorer_ui_tests ui_font_test.cpp)
+  target_link_libraries(femxdem_explorer_ui_tests PRIVATE femxdem_explorer_panels femxdem_catch_main)
+  catch_discover_tests(femxdem_explorer_ui_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60 LABELS gl)
+endif()
+
 if(TARGET femxdem-explorer)
   find_program(FEMXDEM_XVFB_RUN xvfb-run)
   find_program(FEMXDEM_XDOTOOL xdotool)
@@ -74,6 +81,17 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_screenshot 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35: --open hides the controls that cannot act; B says why.
     femxdem_gui_test(gui_opened_controls 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35, defect 2: after B (continue from this step) the VE and polar plot are shown.
+    femxdem_gui_test(gui_branch_ve 300 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, defect 3: side by side at a past step, the compared point replayed.
+    femxdem_gui_test(gui_compare_back 300 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, defect 6: one key press under a busy engine moves one step.
+    femxdem_gui_test(gui_key_once 600 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, legibility: no plot title or axis label cut at 1280x800 and 1920x1080.
+    femxdem_gui_test(gui_plot_labels 300 $<TARGET_FILE:femxdem-explorer>)
+    # Issue 35, legibility: --ui-scale 2 and the UI-scale button scale the text.
+    femxdem_gui_test(gui_ui_scale 300 $<TARGET_FILE:femxdem-explorer>
+                     $<TARGET_FILE:femxdem_image_compare>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
