@@ -79,7 +79,8 @@ add_library(femxdem_engine STATIC
   src/scene/presets.cpp
   src/scene/reader.cpp
   src/scene/registry.cpp
-  src/scene/ve_scene.cpp)
+  src/scene/ve_scene.cpp
+  src/settings_table.cpp)
 femxdem_warnings(femxdem_engine)
 target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The batched DEM kernels must compute the reference kernels' bits

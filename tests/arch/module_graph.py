@@ -11,7 +11,7 @@ import sys
 
 # Layer of each engine module: a module may include only lower layers.
 LAYERS = {
-    "base": 0,   # femxdem/error.hpp, linalg.hpp, rng.hpp
+    "base": 0,   # femxdem/error.hpp, linalg.hpp, rng.hpp, settings_table.hpp (+ src/settings_table.cpp)
     "io": 1,
     "dem": 2,
     "fem": 2,

@@ -6,22 +6,9 @@
 #include <sstream>
 
 #include "femxdem/error.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem::dem {
-namespace {
-
-void require_range(const char* key, double value, double lo, double hi, bool lo_open = false) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) {
-    std::ostringstream msg;
-    msg << key << " = " << value << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi
-        << "]";
-    throw InputError(msg.str());
-  }
-}
-
-}  // namespace
-
 double mean_diameter(const DiscArrays& discs) {
   if (discs.size() == 0) return 0;
   double sum = 0;
@@ -39,18 +26,16 @@ void assign_disc_masses(DiscArrays& discs, double density) {
 }
 
 VeModel make_ve_model(const DemSettings& s, const DiscArrays& discs) {
-  require_range("sigma3", s.sigma3, 0, 1e12, true);
-  require_range("contact.stiffness_level", s.stiffness_level, 1, 1e9);
-  require_range("contact.kt_over_kn", s.kt_over_kn, 0, 100);
-  require_range("contact.friction", s.friction, 0, 100);
-  require_range("contact.rolling_length_factor", s.rolling_length_factor, 0, 1);
-  require_range("contact.lambda", s.lambda, 1, 10);
-  require_range("contact.alpha", s.alpha, 0, 1e6, true);
-  require_range("dem.density", s.density, 0, 1e9, true);
-  require_range("dem.local_damping", s.local_damping, 0, 0.99);
-  require_range("dem.time_step_factor", s.time_step_factor, 0, 10, true);
-  require_range("dem.skin_factor", s.skin_factor, 0.01, 2);
-  require_range("dem.max_overlap_ratio", s.max_overlap_ratio, 0.01, 1);
+  require_setting_range("sigma3", s.sigma3, 0, 1e12, true);
+  // The ranges of the settings tables (model.hpp), for settings made in code.
+#define FEMXDEM_CONTACT_ROW(type, name, def, lo, hi, lo_open, unit, doc) \
+  require_setting_range("contact." #name, s.name, lo, hi, lo_open);
+#define FEMXDEM_DEM_ROW(type, name, def, lo, hi, lo_open, unit, doc) \
+  require_setting_range("dem." #name, s.name, lo, hi, lo_open);
+  FEMXDEM_CONTACT_SETTINGS(FEMXDEM_CONTACT_ROW)
+  FEMXDEM_DEM_SETTINGS(FEMXDEM_DEM_ROW)
+#undef FEMXDEM_CONTACT_ROW
+#undef FEMXDEM_DEM_ROW
   if (discs.size() == 0)
     throw InputError("ve.discs: the packing has no disc; allowed range [2, 100000]");
   for (std::size_t i = 0; i < discs.size(); ++i) {

@@ -15,6 +15,7 @@
 #include "femxdem/scene/presets.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem {
 namespace {
@@ -58,43 +59,25 @@ void read_bonds(SceneReader r, VeScene& s) {
   r.finish();
 }
 
+// Each settings table's rows, read in table order (femxdem/settings_table.hpp).
+#define FEMXDEM_READ_SETTING(type, name, def, lo, hi, lo_open, unit, doc) \
+  r.field(#name, d.name, lo, hi, lo_open);
+
 void read_contact(SceneReader r, VeScene& s) {
   dem::DemSettings& d = s.dem;
-  d.stiffness_level = r.number("stiffness_level", d.stiffness_level, 1, 1e9);
-  d.kt_over_kn = r.number("kt_over_kn", d.kt_over_kn, 0, 100);
-  d.friction = r.number("friction", d.friction, 0, 100);
-  d.rolling = r.boolean("rolling", d.rolling);
-  d.rolling_length_factor = r.number("rolling_length_factor", d.rolling_length_factor, 0, 1);
-  d.bonds = r.boolean("bonds", d.bonds);
-  d.lambda = r.number("lambda", d.lambda, 1, 10);
-  d.alpha = r.number("alpha", d.alpha, 0, 1e6, true);
+  FEMXDEM_CONTACT_SETTINGS(FEMXDEM_READ_SETTING)
   r.finish();
 }
 
 void read_dem(SceneReader r, VeScene& s) {
   dem::DemSettings& d = s.dem;
-  d.density = r.number("density", d.density, 0, 1e9, true);
-  d.local_damping = r.number("local_damping", d.local_damping, 0, 0.99);
-  d.time_step_factor = r.number("time_step_factor", d.time_step_factor, 0, 10, true);
-  d.skin_factor = r.number("skin_factor", d.skin_factor, 0.01, 2);
-  d.max_overlap_ratio = r.number("max_overlap_ratio", d.max_overlap_ratio, 0.01, 1);
+  FEMXDEM_DEM_SETTINGS(FEMXDEM_READ_SETTING)
   r.finish();
 }
 
 void read_driver(SceneReader r, VeScene& s) {
   dem::DriverSettings& d = s.driver;
-  d.inertial_number = r.number("inertial_number", d.inertial_number, 0, 1, true);
-  d.min_ramp_steps = r.integer("min_ramp_steps", d.min_ramp_steps, 1, 100000000);
-  d.max_relax_steps = r.integer("max_relax_steps", d.max_relax_steps, 1, 100000000);
-  d.fixed_relax_steps = r.integer("fixed_relax_steps", d.fixed_relax_steps, 0, 100000000);
-  d.average_last_steps = r.integer("average_last_steps", d.average_last_steps, 0, 100000000);
-  d.check_every = r.integer("check_every", d.check_every, 1, 100000);
-  d.max_unbalanced = r.number("max_unbalanced", d.max_unbalanced, 0, 1, true);
-  d.max_stress_change = r.number("max_stress_change", d.max_stress_change, 0, 1, true);
-  d.servo_tolerance = r.number("servo_tolerance", d.servo_tolerance, 0, 1, true);
-  d.servo_gain = r.number("servo_gain", d.servo_gain, 0, 10, true);
-  d.max_servo_strain_rate =
-      r.number("max_servo_strain_rate", d.max_servo_strain_rate, 0, 0.01, true);
+  FEMXDEM_DRIVER_SETTINGS(FEMXDEM_READ_SETTING)
   r.finish();
   if (d.average_last_steps > 0 && d.fixed_relax_steps == 0)
     r.fail("average_last_steps",
@@ -104,6 +87,8 @@ void read_driver(SceneReader r, VeScene& s) {
                                      ": must be in [0, driver.fixed_relax_steps = " +
                                      std::to_string(d.fixed_relax_steps) + "]");
 }
+
+#undef FEMXDEM_READ_SETTING
 
 void read_test(SceneReader r, VeScene& s) {
   dem::BiaxialSettings& t = s.test;
@@ -119,6 +104,16 @@ void read_test(SceneReader r, VeScene& s) {
 }
 
 }  // namespace
+
+std::vector<SettingInfo> ve_settings_table() {
+  std::vector<SettingInfo> rows;
+  for (const std::vector<SettingInfo>& table :
+       {FEMXDEM_SETTING_INFOS("contact", FEMXDEM_CONTACT_SETTINGS),
+        FEMXDEM_SETTING_INFOS("dem", FEMXDEM_DEM_SETTINGS),
+        FEMXDEM_SETTING_INFOS("driver", FEMXDEM_DRIVER_SETTINGS)})
+    rows.insert(rows.end(), table.begin(), table.end());
+  return rows;
+}
 
 void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {
   s.name = scene.name;

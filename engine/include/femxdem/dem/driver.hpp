@@ -10,28 +10,51 @@
 
 namespace femxdem::dem {
 
+// The scene keys driver.*, one table (femxdem/settings_table.hpp):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+// fixed_relax_steps: if > 0, every relaxation runs exactly this many steps
+// (rounded up to check_every) instead of stopping at equilibrium. The VE
+// response is then a smooth function of ΔF (the adaptive stop jumps by
+// check_every steps under tiny changes of ΔF, which is noise in a
+// perturbation tangent); not reaching equilibrium within them is still
+// reported (capped). average_last_steps: with fixed_relax_steps, the stress an
+// increment reports is the mean over its last this many relaxation steps: a
+// small VE still rings after a fixed relaxation, and the instantaneous
+// stress then jumps under tiny changes of ΔF, which keeps Newton's residual
+// from falling below a few per cent.
+#define FEMXDEM_DRIVER_SETTINGS(X)                                                                       \
+  X(double, inertial_number, 1e-3, 0, 1, true, "",                                                       \
+    "I = ε̇·ā·√(ρ/σ3) of the ramp; sets the ramp length, which must stay below 10^7 DEM steps " \
+    "per increment (with `dem.time_step_factor` and the increment; the message gives the "               \
+    "smallest value that works)")                                                                        \
+  X(int, min_ramp_steps, 10, 1, 1e8, false, "", "at least this many DEM steps per ramp")                 \
+  X(int, max_relax_steps, 20000, 1, 1e8, false, "",                                                      \
+    "cap on the relaxation after the ramp; reaching it is flagged (`relax_capped`) and counted "         \
+    "in a warning")                                                                                      \
+  X(int, fixed_relax_steps, 0, 0, 1e8, false, "",                                                        \
+    "if > 0, every VE relaxation runs exactly this many DEM steps instead of stopping at "               \
+    "equilibrium: the VE response is then a smooth function of ΔF, which a perturbation "               \
+    "tangent needs (not being at rest after them is still counted as capped)")                           \
+  X(int, average_last_steps, 0, 0, 1e8, false, "",                                                       \
+    "if > 0 (needs `fixed_relax_steps` > 0, and at most it), the stress a VE increment reports "         \
+    "(and commits) is the mean over the last this many relaxation steps instead of the last "            \
+    "step's: it filters the ringing of a small VE (the trajectory is unchanged)")                        \
+  X(int, check_every, 50, 1, 100000, false, "", "DEM steps between equilibrium checks")                  \
+  X(double, max_unbalanced, 1e-2, 0, 1, true, "",                                                        \
+    "unbalanced-force ratio (mean resultant / mean contact force) at equilibrium")                       \
+  X(double, max_stress_change, 1e-3, 0, 1, true, "",                                                     \
+    "stress change between checks / σ3 at equilibrium")                                                  \
+  X(double, servo_tolerance, 5e-3, 0, 1, true, "",                                                       \
+    "|σ − target|/σ3 of servo-held components at equilibrium")                                           \
+  X(double, servo_gain, 0.5, 0, 10, true, "",                                                            \
+    "fraction of the stress error the servo corrects per check interval (stiffness-scaled)")             \
+  X(double, max_servo_strain_rate, 1e-4, 0, 0.01, true, "",                                              \
+    "largest strain per DEM step the servo may apply")
+
 struct DriverSettings {
-  double inertial_number = 1e-3;  // I = ε̇·ā·√(ρ/σ3) during the ramp (sets its length)
-  int min_ramp_steps = 10;        // at least this many steps per increment
-  int max_relax_steps = 20000;    // cap on the relaxation (hitting it is reported)
-  // If > 0, every relaxation runs exactly this many steps (rounded up to
-  // check_every) instead of stopping at equilibrium. The VE response is then
-  // a smooth function of ΔF — the adaptive stop jumps by check_every steps
-  // under tiny changes of ΔF, which is noise in a perturbation tangent.
-  // Not reaching equilibrium within them is still reported (capped).
-  int fixed_relax_steps = 0;
-  // If > 0 (with fixed_relax_steps), the stress an increment reports is the
-  // mean over its last this many relaxation steps, not the last step's. A
-  // small VE still rings after a fixed relaxation; the instantaneous stress
-  // then jumps under tiny changes of ΔF, and that roughness, not the solver,
-  // is what keeps Newton's residual from falling below a few per cent.
-  int average_last_steps = 0;
-  int check_every = 50;                 // equilibrium is checked every this many steps
-  double max_unbalanced = 1e-2;         // unbalanced-force ratio below which the VE is at rest
-  double max_stress_change = 1e-3;      // |Δσ| between checks, relative to σ3
-  double servo_tolerance = 5e-3;        // |σ − target| of servoed components, relative to σ3
-  double servo_gain = 0.5;              // fraction of the stress error corrected per check interval
-  double max_servo_strain_rate = 1e-4;  // |strain| per step allowed to the servo
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_DRIVER_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
 };
 
 // Diagonal stress components held by the servo (tension positive, so a

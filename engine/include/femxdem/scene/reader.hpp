@@ -22,6 +22,17 @@ class SceneReader {
                 bool lo_open = false);
   int integer(const std::string& key, int fallback, int lo, int hi);
   bool boolean(const std::string& key, bool fallback);
+  // A settings-table row (femxdem/settings_table.hpp): reads `key` into
+  // `value` (whose current value is the default) by its type, in its range.
+  void field(const std::string& key, double& value, double lo, double hi, bool lo_open) {
+    value = number(key, value, lo, hi, lo_open);
+  }
+  void field(const std::string& key, int& value, double lo, double hi, bool) {
+    value = integer(key, value, static_cast<int>(lo), static_cast<int>(hi));
+  }
+  void field(const std::string& key, bool& value, double, double, bool) {
+    value = boolean(key, value);
+  }
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
   std::string text(const std::string& key, const std::string& fallback);

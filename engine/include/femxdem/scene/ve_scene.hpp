@@ -2,10 +2,12 @@
 // A single-VE scene: how the VE is made (prepared or loaded) and the biaxial
 // test run on it. Keys, defaults and ranges: docs/scenes.md.
 #include <string>
+#include <vector>
 
 #include "femxdem/dem/biaxial.hpp"
 #include "femxdem/dem/prepare.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem {
 
@@ -41,6 +43,11 @@ class SceneReader;
 void read_ve_sections(SceneReader& reader, const LoadedScene& scene, VeScene& out);
 // Checks that need several keys or the file system (after read_ve_sections).
 void check_ve_sections(const SceneReader& reader, const VeScene& s);
+
+// The rows of the settings tables a VE is read with (contact.*, dem.*,
+// driver.*; femxdem/settings_table.hpp), in reading order: docs/scenes.md's
+// rows for these keys are setting_markdown_row of each.
+std::vector<SettingInfo> ve_settings_table();
 
 // Prepares the VE, or loads it from the packing file and sets its masses.
 dem::VeState make_ve_state(const VeScene& scene, dem::PreparationReport* report = nullptr);
