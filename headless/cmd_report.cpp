@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "femxdem/analysis/localisation.hpp"
 #include "femxdem/analysis/run_data.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
@@ -71,6 +72,43 @@ void write_band_csv(const analysis::RunData& r, const fs::path& path) {
                << b.segments << ',' << b.segment.size() << '\n';
   }
   f.commit();
+}
+
+// The localisation indicator's prediction against the measured band
+// (macro.output.bifurcation; analysis/localisation.hpp): Markdown table
+// rows, none when gauss.csv lacks the indicator.
+std::string localisation_rows(const analysis::RunData& r, const RunNumbers& n) {
+  const analysis::LocalisationOnset o = analysis::localisation_onset(r);
+  if (!o.available) return {};
+  std::ostringstream md;
+  auto point = [](int p) {
+    return "element " + std::to_string(p / 4 + 1) + " gp " + std::to_string(p % 4 + 1);
+  };
+  if (o.step_index >= 0) {
+    const auto s = static_cast<std::size_t>(o.step_index);
+    md << "| predicted band onset: first step with acoustic_det <= 0 at a point | step "
+       << r.steps[s] << ", e11 = " << num(100 * r.step_eps11[s]) << " %, " << o.points.size()
+       << " point" << (o.points.size() == 1 ? "" : "s") << " |\n";
+    md << "| predicted band angle at the onset [deg] (lowest acoustic_det there: "
+       << point(o.angle_point) << "; its mirror 180 - a; axial mean over the points) | "
+       << num(o.angle_deg) << " (" << num(180 - o.angle_deg) << "); mean " << num(o.mean_angle_deg)
+       << " |\n";
+  } else {
+    md << "| predicted band onset: first step with acoustic_det <= 0 at a point | not reached "
+          "(lowest acoustic_det "
+       << num(o.min_det) << " at step "
+       << (o.min_step_index >= 0
+               ? std::to_string(r.steps[static_cast<std::size_t>(o.min_step_index)])
+               : std::string("-"))
+       << (o.min_point >= 0 ? ", " + point(o.min_point) : std::string()) << ") |\n";
+    md << "| predicted band angle at the lowest acoustic_det [deg] (its mirror 180 - a) | "
+       << num(o.angle_deg) << " (" << num(180 - o.angle_deg) << ") |\n";
+  }
+  md << "| predicted vs measured band angle [deg] (the nearer of a and 180 - a) | "
+     << num(std::min(analysis::inclination_gap_deg(o.angle_deg, n.band.angle_deg),
+                     analysis::inclination_gap_deg(180 - o.angle_deg, n.band.angle_deg)))
+     << " (measured " << num(n.band.angle_deg) << ") |\n";
+  return md.str();
 }
 
 std::string element_list(const std::vector<int>& els) {
@@ -215,6 +253,7 @@ int report_command(const ReportOptions& o) {
     md << "| representative elements (most / least strained at the end) | EL" << n.in_element + 1
        << " / EL" << n.out_element + 1 << " |\n";
   }
+  if (n.has_gauss) md << localisation_rows(r, n);
   if (n.has_dem) {
     md << "| void ratio in the band, initial → final (jump) | " << num(n.void_in0) << " → "
        << num(n.void_in1) << " (" << num(n.void_in1 - n.void_in0) << ") |\n";

@@ -101,7 +101,10 @@ CsvTable read_csv(const std::string& path, bool finite_only) {
       row.push_back(to_number(f[c]));
       // A text cell reads as NaN (the operator column); a NaN or inf written as a number is
       // refused.
-      if (finite_only && is_number_text(f[c]) && !std::isfinite(row.back()))
+      // The localisation indicator is NaN at a step whose probes failed
+      // (fem/bifurcation.hpp): written so, not damage.
+      if (finite_only && is_number_text(f[c]) && !std::isfinite(row.back()) &&
+          t.header[c] != "acoustic_det" && t.header[c] != "critical_angle_deg")
         throw InputError(path + ":" + std::to_string(number) + ": " + t.header[c] + " = '" + f[c] +
                          "' is not a finite number (a run writes none: the file is damaged)");
     }

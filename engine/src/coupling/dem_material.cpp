@@ -219,7 +219,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
 }
 
 void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                               std::vector<TrialResult>& results, bool advance) {
+                               std::vector<TrialResult>& results, bool advance, bool count) {
   stats_.assign(requests.size(), DemMaterialStats{});
   std::vector<std::exception_ptr> errors(requests.size());
   // The remote requests go out first, so that they are computed while the
@@ -254,6 +254,7 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+  if (!count) return;
   for (std::size_t k = 0; k < stats_.size(); ++k) {
     const DemMaterialStats& st = stats_[k];
     total_.ve_calls += st.ve_calls;
@@ -290,6 +291,13 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
   std::vector<TrialResult> results;
   run_requests(requests, sigma, results, false);
   keep(requests, results, false);
+}
+
+void DemMaterial::probe(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
+  // Between steps (after commit(), which forgets the iterates): every call
+  // starts from its committed VE.
+  std::vector<TrialResult> results;
+  run_requests(requests, sigma, results, false, false);
 }
 
 void DemMaterial::begin_attempt() {

@@ -6,6 +6,7 @@
 
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/bifurcation.hpp"
 #include "femxdem/fem/output_csv.hpp"
 #include "femxdem/fem/output_vtk.hpp"
 #include "femxdem/io/atomic_file.hpp"
@@ -36,7 +37,8 @@ std::string numbered(const char* stem, int step) {
 
 // One output step: the mesh with element averages, and the Gauss points.
 void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g,
-                    const std::vector<std::string>& names, const std::filesystem::path& dir) {
+                    const std::vector<std::string>& names, bool bifurcation,
+                    const std::filesystem::path& dir) {
   const Mesh& m = run.problem.mesh;
   const int ne = m.element_count(), np = m.gauss_count();
   VtkField disp{"displacement", 3, std::vector<double>(3 * m.node_count(), 0.0)};
@@ -61,6 +63,10 @@ void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g,
     add(col.name, [&](const GaussRecord& r) { return r.*col.field; });
   for (std::size_t s = 0; s < names.size(); ++s)
     add(names[s], [&](const GaussRecord& r) { return r.scalars[s]; });
+  if (bifurcation) {
+    add("acoustic_det", [](const GaussRecord& r) { return r.acoustic_det; });
+    add("critical_angle_deg", [](const GaussRecord& r) { return r.critical_angle_deg; });
+  }
   VtkField gp_id{"element", 1, {}}, gp_local{"gp", 1, {}};
   for (const GaussRecord& r : g) {
     gp_id.values.push_back(r.element);
@@ -110,7 +116,7 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
     macro.stream().precision(12);
     macro.stream() << macro_csv_header();
     for (const MacroRecord& r : run.history) write_macro_row(macro.stream(), r);
-    gauss.stream() << gauss_csv_header(names) << log.gauss_rows;
+    gauss.stream() << gauss_csv_header(names, run.bifurcation) << log.gauss_rows;
     macro.commit();
     gauss.commit();
   };
@@ -120,18 +126,25 @@ void biaxial_run(BiaxialRun& run, Material& material, const std::string& output_
     const int last_output = log.last_output;
     if (step != last_output && (step - std::max(last_output, 0) >= run.config.output_every ||
                                 step == 0 || biaxial_finished(run))) {
-      const std::vector<GaussRecord> g = biaxial_gauss_records(run, material);
+      std::vector<GaussRecord> g = biaxial_gauss_records(run, material);
+      if (run.bifurcation) {
+        update_bifurcation(run, material);  // the probes leave the committed state as it is
+        for (std::size_t p = 0; p < g.size(); ++p) {
+          g[p].acoustic_det = log.acoustic_det[p];
+          g[p].critical_angle_deg = log.critical_angle_deg[p];
+        }
+      }
       std::ostringstream rows;
       rows.precision(12);
       if (options.gauss_csv_points.empty()) {
-        write_gauss_rows(rows, g);
+        write_gauss_rows(rows, g, run.bifurcation);
       } else {
         std::vector<GaussRecord> chosen;
         for (int p : options.gauss_csv_points) chosen.push_back(g.at(static_cast<std::size_t>(p)));
-        write_gauss_rows(rows, chosen);
+        write_gauss_rows(rows, chosen, run.bifurcation);
       }
       log.gauss_rows += rows.str();
-      write_vtk_step(run, g, names, dir);
+      write_vtk_step(run, g, names, run.bifurcation, dir);
       const double eps11 = run.history.back().eps11;
       log.mesh_series.emplace_back(eps11, "vtk/" + numbered("mesh", step));
       log.gauss_series.emplace_back(eps11, "vtk/" + numbered("gauss", step));

@@ -53,21 +53,23 @@ void write_macro_row(std::ostream& out, const MacroRecord& r) {
   out << '\n';
 }
 
-std::string gauss_csv_header(const std::vector<std::string>& scalar_names) {
+std::string gauss_csv_header(const std::vector<std::string>& scalar_names, bool bifurcation) {
   std::string h =
       "step,element,gp,x,y,e11,e22,e12,eps_invariant,s11,s22,s12,de11,de22,de12,ds11,ds22,ds12,"
       "beta_deg";
   for (const auto& n : scalar_names) h += "," + n;
+  if (bifurcation) h += ",acoustic_det,critical_angle_deg";
   return h + "\n";
 }
 
-void write_gauss_rows(std::ostream& out, const std::vector<GaussRecord>& rows) {
+void write_gauss_rows(std::ostream& out, const std::vector<GaussRecord>& rows, bool bifurcation) {
   for (const GaussRecord& g : rows) {
     out << g.step << ',' << g.element << ',' << g.gp << ',' << g.x << ',' << g.y << ',' << g.e11
         << ',' << g.e22 << ',' << g.e12 << ',' << g.eps_invariant << ',' << g.s11 << ',' << g.s22
         << ',' << g.s12 << ',' << g.de11 << ',' << g.de22 << ',' << g.de12 << ',' << g.ds11 << ','
         << g.ds22 << ',' << g.ds12 << ',' << gauss_beta_deg(g);
     for (double s : g.scalars) out << ',' << s;
+    if (bifurcation) out << ',' << g.acoustic_det << ',' << g.critical_angle_deg;
     out << '\n';
   }
 }

@@ -68,6 +68,12 @@ void CheckpointReader::section(const char (&tag)[5]) {
          std::string(got, 4) + "')");
 }
 
+bool CheckpointReader::optional_section(const char (&tag)[5]) {
+  if (remaining() < 4 || std::memcmp(p_, tag, 4) != 0) return false;
+  p_ += 4;
+  return true;
+}
+
 void CheckpointReader::vector(Eigen::VectorXd& v) {
   const std::uint64_t n = count(sizeof(double));
   v.resize(static_cast<Eigen::Index>(n));

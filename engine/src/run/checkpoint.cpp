@@ -149,6 +149,12 @@ std::string checkpoint_payload(const std::string& scene_name, const fem::Biaxial
   save_series(w, run.output.mesh_series);
   save_series(w, run.output.gauss_series);
   w.i32(run.output.last_output);
+  // macro.output.bifurcation: what acoustic_det is normalised by. Only when
+  // there is one, so a run without the indicator writes the same bytes.
+  if (!run.output.acoustic_reference.empty()) {
+    w.section("ACOU");
+    w.pod_vector(run.output.acoustic_reference);
+  }
 
   w.section("MATL");
   material.save(w);
@@ -293,6 +299,12 @@ void restore_checkpoint(const CheckpointFile& file, fem::BiaxialRun& run, fem::M
   load_series(r, log.mesh_series);
   load_series(r, log.gauss_series);
   log.last_output = r.i32();
+  if (r.optional_section("ACOU")) {
+    r.pod_vector(log.acoustic_reference);
+    if (log.acoustic_reference.size() != static_cast<std::size_t>(run.problem.mesh.gauss_count()))
+      r.fail("does not match the scene's mesh (acoustic_det references for " +
+             std::to_string(log.acoustic_reference.size()) + " points)");
+  }
 
   r.section("MATL");
   material.load(r);

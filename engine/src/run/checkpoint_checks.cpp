@@ -202,7 +202,9 @@ void check_restored_run(const fem::BiaxialRun& run, const CheckpointReader& r) {
   }
   for (char ch : log.gauss_rows)
     if (!(std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == ',' || ch == '-' ||
-          ch == '+' || ch == 'e' || ch == '\n'))
+          ch == '+' || ch == 'e' || ch == '\n' ||
+          // nan, inf: an acoustic_det of a step whose probes failed
+          ch == 'n' || ch == 'a' || ch == 'i' || ch == 'f'))
       bad("gauss.csv rows");
 }
 

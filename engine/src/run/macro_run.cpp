@@ -2,6 +2,7 @@
 
 #include "femxdem/coupling/dem_material.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/fem/bifurcation.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/memory_budget.hpp"
 
@@ -33,13 +34,20 @@ MacroRun::MacroRun(const LoadedScene& loaded, MacroScene parsed, const MacroRunS
   material_ = material_of(scene_, start, dem_);
   material_->set_stop_flag(stop_.get());
   run_ = fem::biaxial_start(scene_.config, *material_);
+  run_.bifurcation = scene_.output.bifurcation;
   if (start.checkpoint) restore_checkpoint(*start.checkpoint, run_, *material_);
+  // The step the run starts at, before anything records it (steps.bin, the
+  // explorer): biaxial_run finds it done.
+  if (run_.bifurcation) fem::update_bifurcation(run_, *material_);
 }
 
 void MacroRun::advance() {
   // A closed-form material never looks at the flag: check between steps too.
   if (stop_requested()) throw RunStopped();
   fem::biaxial_advance(run_, *material_);
+  // The explorer's live run: the indicator of every step (biaxial_run, which
+  // does not come here, computes it at its Gauss output steps).
+  if (run_.bifurcation) fem::update_bifurcation(run_, *material_);
 }
 
 std::string MacroRun::checkpoint_payload() const {

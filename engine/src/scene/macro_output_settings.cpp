@@ -38,6 +38,7 @@ MacroOutputSettings read_macro_output(SceneReader& r, int elements) {
   MacroOutputSettings s;
   s.fabric = r.boolean("fabric", s.fabric);
   s.ve_paths = r.boolean("ve_paths", s.ve_paths);
+  s.bifurcation = r.boolean("bifurcation", s.bifurcation);
   SceneReader v = r.object("ve_snapshots");
   s.eps11 = v.number_list("eps11", {}, 0, 0.5);
   std::sort(s.eps11.begin(), s.eps11.end());

@@ -23,7 +23,8 @@ struct CsvTable {
 // InputError if the file cannot be opened or a row has the wrong field count;
 // with `finite_only`, also if a cell is a number that is not finite (nan,
 // inf: a run writes none in macro.csv and gauss.csv, so one there is damage,
-// which would otherwise change the report's numbers silently).
+// which would otherwise change the report's numbers silently); the columns
+// acoustic_det and critical_angle_deg may be NaN (fem/bifurcation.hpp).
 CsvTable read_csv(const std::string& path, bool finite_only = false);
 
 struct SnapshotEntry {

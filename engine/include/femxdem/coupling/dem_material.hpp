@@ -50,6 +50,10 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   std::string name() const override { return "dem_ve"; }
   void allocate(const std::vector<fem::PointInfo>& points) override;
   void trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) override;
+  // trial() from the committed VEs, neither counted in stats() and the step
+  // costs nor kept (a worker of a distribution keeps them as its last
+  // trials, which the next attempt's first evaluation replaces).
+  void probe(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) override;
   void commit(std::span<const Mat2> dF) override;
   bool continues_trials() const override { return continue_; }
   // Between attempts only (bench floor measures both ways on one state).
@@ -178,9 +182,10 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // Runs every request from its start state (the iterate or the committed
   // VE) into results (end state and path; none for a remote point); sigma
   // and the stats as trial() documents. results[k].dF is requests[k].dF.
-  // Throws the first failure in request order.
+  // Throws the first failure in request order. `count`: add the calls to
+  // stats() and the step costs (not for probe()).
   void run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                    std::vector<TrialResult>& results, bool advance);
+                    std::vector<TrialResult>& results, bool advance, bool count = true);
   // The local requests of a batch (OpenMP over them); the others are
   // skipped. Never throws a request's failure: errors[k] holds it.
   void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,

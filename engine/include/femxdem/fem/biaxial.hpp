@@ -26,6 +26,7 @@
 // (PointInfo::weak); the material applies its own weakening.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,6 +106,9 @@ struct GaussRecord {
   double de11 = 0, de22 = 0, de12 = 0;  // strain increment of the last step: ½(ΔF + ΔFᵀ)
   double ds11 = 0, ds22 = 0, ds12 = 0;  // Cauchy stress change over the last step [Pa]
   std::vector<double> scalars;          // Material::scalar_names() values
+  // macro.output.bifurcation (fem/bifurcation.hpp); NaN when not computed.
+  double acoustic_det = std::numeric_limits<double>::quiet_NaN();
+  double critical_angle_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What biaxial_run has put in its output files so far, kept with the run so
@@ -115,6 +119,13 @@ struct BiaxialOutputLog {
   std::string gauss_rows;  // gauss.csv without its header, as written
   std::vector<std::pair<double, std::string>> mesh_series, gauss_series;  // (ε11, vtk/… file)
   int last_output = -1;  // step of the last Gauss/VTK output, −1 = none yet
+  // BiaxialRun::bifurcation (fem/bifurcation.hpp): each point's min det A(n)
+  // at the first step it was computed for (what acoustic_det is normalised
+  // by; checkpointed), empty when off; and the indicator of acoustic_step
+  // (−1 = none yet), [points] each (not checkpointed: recomputed).
+  std::vector<double> acoustic_reference;
+  int acoustic_step = -1;
+  std::vector<double> acoustic_det, critical_angle_deg;
 };
 
 // Everything that changes during a run (the config is copied in).
@@ -131,6 +142,11 @@ struct BiaxialRun {
   int peak_step = 0;                 // step at which q first dropped, 0 = not yet
   std::vector<MacroRecord> history;  // step 0 first
   BiaxialOutputLog output;           // filled by biaxial_run when it writes files
+  // macro.output.bifurcation (set by the caller after biaxial_start): the
+  // localisation indicator of the committed state (fem/bifurcation.hpp) at
+  // every Gauss output step, as two more gauss.csv columns (after the
+  // material's) and VTK point fields.
+  bool bifurcation = false;
   // Observer of every Newton attempt (not part of the state: never checkpointed).
   AttemptCallback on_attempt;
 };

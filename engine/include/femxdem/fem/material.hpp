@@ -91,6 +91,16 @@ class Material {
   // state of point requests[r].point. sigma.size() == requests.size().
   virtual void trial(std::span<const TrialRequest> requests, std::span<Mat2> sigma) = 0;
 
+  // Trials that leave no trace, between steps (after a commit, before the
+  // next attempt): sigma[r] as trial() gives it from the committed states,
+  // but the calls are not counted in work_counters() (macro.csv's work
+  // columns stay those of the solver) and their end states are not kept for
+  // a commit. For probing the committed state (fem/bifurcation.hpp). The
+  // default is trial(), for materials that keep and count nothing.
+  virtual void probe(std::span<const TrialRequest> requests, std::span<Mat2> sigma) {
+    trial(requests, sigma);
+  }
+
   // Makes the state after dF[p] the committed state of every point p
   // (dF.size() == number of points).
   virtual void commit(std::span<const Mat2> dF) = 0;

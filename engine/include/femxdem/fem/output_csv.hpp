@@ -6,8 +6,9 @@
 //   axial_force, width_top
 //   (meanings in biaxial.hpp MacroRecord; converged is 1/0).
 // gauss.csv: step, element, gp, x, y, e11, e22, e12, eps_invariant,
-//   s11, s22, s12, de11, de22, de12, ds11, ds22, ds12, then one column per
-//   material scalar (Material::scalar_names()).
+//   s11, s22, s12, de11, de22, de12, ds11, ds22, ds12, beta_deg, then one
+//   column per material scalar (Material::scalar_names()), then, with
+//   `bifurcation`, acoustic_det and critical_angle_deg (fem/bifurcation.hpp).
 //   Index 1 = x (horizontal), 2 = y (vertical); see biaxial.hpp.
 #include <ostream>
 #include <string>
@@ -23,7 +24,9 @@ void write_macro_row(std::ostream& out, const MacroRecord& r);
 // (column, unit, meaning), from the field table in biaxial.hpp.
 std::string macro_csv_columns_markdown();
 
-std::string gauss_csv_header(const std::vector<std::string>& scalar_names);
-void write_gauss_rows(std::ostream& out, const std::vector<GaussRecord>& rows);
+std::string gauss_csv_header(const std::vector<std::string>& scalar_names,
+                             bool bifurcation = false);
+void write_gauss_rows(std::ostream& out, const std::vector<GaussRecord>& rows,
+                      bool bifurcation = false);
 
 }  // namespace femxdem::fem

@@ -127,6 +127,10 @@ class CheckpointReader {
   bool boolean();
   std::string str();
   void section(const char (&tag)[5]);
+  // An optional section: if the next tag is `tag`, reads it and returns
+  // true; otherwise reads nothing (a writer that adds a section only when
+  // it has something for it keeps the files without it unchanged).
+  bool optional_section(const char (&tag)[5]);
   template <class T>
   void pod_vector(std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);

@@ -18,11 +18,15 @@ struct MacroOutputSettings {
   // "gauss_points": the points gauss.csv has rows for, global indices, sorted;
   // empty = every point ("all", the default).
   std::vector<int> gauss_csv;
+  // "bifurcation": the localisation indicator (acoustic_det,
+  // critical_angle_deg) in gauss.csv at every Gauss output step
+  // (fem/bifurcation.hpp); 5 extra material calls per point and output step.
+  bool bifurcation = false;
   bool snapshots() const { return points != Points::None && !eps11.empty(); }
 };
 
 // Reads "macro.output" (fabric, ve_paths, ve_snapshots {gauss, eps11, band_k},
-// gauss_points); element ids are checked against `elements`. InputError
+// gauss_points, bifurcation); element ids are checked against `elements`. InputError
 // naming the key and range.
 MacroOutputSettings read_macro_output(SceneReader& output, int elements);
 
