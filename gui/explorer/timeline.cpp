@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 
 namespace femxdem::explorer {
 
@@ -30,6 +31,21 @@ void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
                 k == last ? "  (live)" : "");
   if (ImGui::SliderInt("##timeline", &k, 0, last, label, ImGuiSliderFlags_AlwaysClamp))
     go_to(k, last);
+  // The band onset of the localisation indicator (acoustic_det <= 0 at a
+  // point): a red tick on the slider at that step, and a button to go there.
+  const int onset = frame::band_onset_index(live);
+  if (onset >= 0 && last > 0) {
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const float x = a.x + (b.x - a.x) * static_cast<float>(onset) / static_cast<float>(last);
+    ImGui::GetWindowDrawList()->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), IM_COL32(220, 40, 40, 255),
+                                        3.0f);
+  }
+  if (onset != onset_logged_) {
+    if (onset >= 0)
+      log.write("timeline band onset at step %d",
+                live.history[static_cast<std::size_t>(onset)]->step);
+    onset_logged_ = onset;
+  }
   {  // where it is (when it moves), for the end-to-end tests' drags
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     const std::array<int, 3> at{static_cast<int>(a.x), static_cast<int>(b.x),
@@ -46,6 +62,16 @@ void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
   if (button("<")) go_to(k - 1, last);
   if (button(">")) go_to(k + 1, last);
   if (ImGui::Button(">| live")) go_to(last, last);
+  if (onset >= 0) {
+    char onset_label[64];
+    std::snprintf(onset_label, sizeof onset_label, "band onset: step %d",
+                  live.history[static_cast<std::size_t>(onset)]->step);
+    if (ImGui::Button(onset_label)) go_to(onset, last);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "first step where acoustic_det <= 0 at a Gauss point (red tick):\n"
+          "the homogenised tangent loses ellipticity there");
+  }
   // Keys: not while the user types a number (the Run-to field).
   if (!ImGui::GetIO().WantTextInput) {
     const auto pressed = [](ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); };

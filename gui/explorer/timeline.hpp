@@ -34,6 +34,7 @@ class Timeline {
   frame::RunSnapshot cached_;
   int logged_ = -2;
   std::array<int, 3> slider_logged_{};  // x0, x1, y last logged
+  int onset_logged_ = -1;               // band onset index last logged
 };
 
 }  // namespace femxdem::explorer

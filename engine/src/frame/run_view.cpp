@@ -140,6 +140,19 @@ void step_fields(const StepRecord& now, const StepRecord* before,
   }
   fields.push_back(std::move(oob));
   keys.push_back("out_of_balance");
+  // macro.output.bifurcation (fem/bifurcation.hpp): the localisation
+  // indicator, NaN at a step it was not computed for (output_every > 1).
+  if (run.bifurcation) {
+    const fem::BiaxialOutputLog& log = run.output;
+    const bool here = log.acoustic_step == run.fem.step && log.acoustic_det.size() == np;
+    add("acoustic_det", "acoustic det / initial (<= 0: band predicted)", ColorMap::CoolWarm,
+        [&](std::int32_t p) {
+          return here ? log.acoustic_det[static_cast<std::size_t>(p)] : kNaN;
+        });
+    add("critical_angle_deg", "predicted band angle [deg]", ColorMap::Viridis, [&](std::int32_t p) {
+      return here ? log.critical_angle_deg[static_cast<std::size_t>(p)] : kNaN;
+    });
+  }
 }
 
 // Bytes of a VE's arrays (what a kept copy costs).
@@ -451,6 +464,18 @@ ContactRose contact_rose(const dem::VeState& ve) {
 int run_field_index(const RunSnapshot& s, const std::string& key) {
   for (std::size_t k = 0; k < s.field_keys.size(); ++k)
     if (s.field_keys[k] == key) return static_cast<int>(k);
+  return -1;
+}
+
+int band_onset_index(const RunSnapshot& s) {
+  const int f = run_field_index(s, "acoustic_det");
+  if (f < 0) return -1;
+  for (std::size_t k = 0; k < s.history.size(); ++k) {
+    const std::vector<MacroField>& fields = s.history[k]->fields;
+    if (static_cast<std::size_t>(f) >= fields.size()) continue;
+    for (double v : fields[static_cast<std::size_t>(f)].values)
+      if (v <= 0) return static_cast<int>(k);  // NaN (not computed) compares false
+  }
   return -1;
 }
 

@@ -284,6 +284,11 @@ ContactRose contact_rose(const dem::VeState& ve);
 // Index of the field with this key in s.field_keys, −1 if none.
 int run_field_index(const RunSnapshot& s, const std::string& key);
 
+// The "band onset" of the localisation indicator (macro.output.bifurcation):
+// the first history index at which the field acoustic_det is ≤ 0 at any
+// point; −1 if it never is or the run has no such field.
+int band_onset_index(const RunSnapshot& s);
+
 // Label of a Gauss point as in gauss.csv: "element 3, gp 1".
 std::string gauss_point_label(std::int32_t gp);
 
