@@ -67,6 +67,13 @@ void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
     std::snprintf(onset_label, sizeof onset_label, "band onset: step %d",
                   live.history[static_cast<std::size_t>(onset)]->step);
     if (ImGui::Button(onset_label)) go_to(onset, last);
+    {  // where it is (when it moves), for the GUI tests' clicks
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
+                                  static_cast<int>(0.5f * (a.y + b.y))};
+      if (at != onset_button_logged_) log.write("band onset button at %d %d", at[0], at[1]);
+      onset_button_logged_ = at;
+    }
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
           "first step where acoustic_det <= 0 at a Gauss point (red tick):\n"

@@ -35,6 +35,7 @@ class Timeline {
   int logged_ = -2;
   std::array<int, 3> slider_logged_{};  // x0, x1, y last logged
   int onset_logged_ = -1;               // band onset index last logged
+  std::array<int, 2> onset_button_logged_{-1, -1};  // its button's centre last logged
 };
 
 }  // namespace femxdem::explorer

@@ -71,6 +71,8 @@ if(TARGET femxdem-explorer)
     femxdem_gui_test(gui_screenshot 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35: --open hides the controls that cannot act; B says why.
     femxdem_gui_test(gui_opened_controls 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35: the localisation indicator's fields and band onset on the timeline.
+    femxdem_gui_test(gui_onset 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
