@@ -8,6 +8,7 @@ add_library(femxdem_engine STATIC
   src/analysis/element_series.cpp
   src/analysis/ensemble.cpp
   src/analysis/fragments.cpp
+  src/analysis/localisation.cpp
   src/analysis/observables.cpp
   src/analysis/run_data.cpp
   src/analysis/series.cpp
@@ -27,9 +28,11 @@ add_library(femxdem_engine STATIC
   src/dem/state.cpp
   src/dem/state_io.cpp
   src/dem/step.cpp
+  src/fem/acoustic.cpp
   src/fem/assembly.cpp
   src/fem/biaxial.cpp
   src/fem/biaxial_run.cpp
+  src/fem/bifurcation.cpp
   src/fem/kinematics.cpp
   src/fem/linear_elastic.cpp
   src/fem/material.cpp

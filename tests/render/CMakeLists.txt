@@ -92,6 +92,8 @@ if(TARGET femxdem-explorer)
     # Issue 35, legibility: --ui-scale 2 and the UI-scale button scale the text.
     femxdem_gui_test(gui_ui_scale 300 $<TARGET_FILE:femxdem-explorer>
                      $<TARGET_FILE:femxdem_image_compare>)
+    # Issue 35: the localisation indicator's fields and band onset on the timeline.
+    femxdem_gui_test(gui_onset 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()
