@@ -11,6 +11,8 @@
 
 #include "femxdem/dem/model.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "femxdem/scene/ve_scene.hpp"
 #include "femxdem/settings_table.hpp"
@@ -124,4 +126,28 @@ TEST_CASE("settings numbers are written as the docs write them", "[scene][settin
   CHECK(format_setting_number(2147483647) == "2147483647");
   SettingInfo s{"contact.alpha", SettingType::Number, 1, 0, 1e6, true, "", "ft0/|fn0|"};
   CHECK(setting_markdown_row(s) == "| `contact.alpha` | 1 | (0, 1e6] | ft0/\\|fn0\\| |");
+}
+
+TEST_CASE("every key the scene readers ask for is documented in docs/scenes.md",
+          "[scene][settings_table]") {
+  // Parsing every embedded scene asks for every key those scenes' kinds and
+  // materials read (defaults included); each must have a row or a mention
+  // `key` in docs/scenes.md.
+  const std::string doc = read_text(fs::path(FEMXDEM_TEST_DATA) / ".." / ".." / "docs" / "scenes.md");
+  REQUIRE(!doc.empty());
+  std::set<std::string> keys;
+  SceneReader::record_keys(&keys);
+  for (const auto& name : embedded_scene_names()) {
+    const LoadedScene s = load_scene(name);
+    if (s.json.value("kind", std::string("ve-biaxial")) == "ve-biaxial")
+      parse_ve_scene(s);
+    else
+      parse_macro_scene(s);
+  }
+  SceneReader::record_keys(nullptr);
+  REQUIRE(keys.size() > 50);
+  for (const std::string& key : keys) {
+    INFO("a scene key the readers know but docs/scenes.md does not name as `" << key << "`");
+    CHECK(doc.find("`" + key + "`") != std::string::npos);
+  }
 }

@@ -9,6 +9,15 @@ namespace femxdem {
 
 using nlohmann::json;
 
+namespace {
+// SceneReader::record_keys: the keys this thread's readers ask for.
+thread_local std::set<std::string>* key_recorder = nullptr;
+}  // namespace
+
+void SceneReader::record_keys(std::set<std::string>* into) {
+  key_recorder = into;
+}
+
 SceneReader::SceneReader(const json& node, std::string where, std::string path)
     : node_(node.is_null() ? json::object() : node),
       where_(std::move(where)),
@@ -25,6 +34,7 @@ void SceneReader::fail(const std::string& key, const std::string& what) const {
 
 const json* SceneReader::get(const std::string& key) {
   read_.insert(key);
+  if (key_recorder) key_recorder->insert(full(key));
   auto it = node_.find(key);
   if (it == node_.end()) return nullptr;
   if (it->is_null()) fail(key, "is null: give a value, or leave the key out for its default");
@@ -122,6 +132,7 @@ std::vector<double> SceneReader::number_list(const std::string& key,
 
 SceneReader SceneReader::object(const std::string& key) {
   const json* v = get(key);
+  if (key_recorder) key_recorder->erase(full(key));  // a section, not a key
   if (v && !v->is_object()) fail(key, "must be a JSON object");
   return SceneReader(v ? *v : json::object(), where_, full(key));
 }

@@ -46,6 +46,11 @@ class SceneReader {
   // Throws on keys that were never read.
   void finish() const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // While set (on the calling thread; nullptr stops it), every key any
+  // reader asks for is added to `into` by its full path ("contact.friction";
+  // sections are not): how a test holds docs/scenes.md to the keys the
+  // readers know.
+  static void record_keys(std::set<std::string>* into);
 
  private:
   const nlohmann::json* get(const std::string& key);
