@@ -75,10 +75,51 @@ void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
   summaries_.assign(points.size(), VeSummary{});
   step_cost_.assign(points.size(), 0);
   last_step_cost_.assign(points.size(), 0);
+  pending_.assign(points.size(), Mat2::Zero());
+  pending_sigma_.assign(points.size(), Mat2::Zero());
+  has_pending_.assign(points.size(), 0);
+  skipped_commits_.assign(points.size(), 0);
+  elastic_.assign(skip_.enabled ? points.size() : 0, VeElasticResponse{});
+  if (skip_.enabled) {
+    const auto n = static_cast<std::int64_t>(points.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::int64_t p = 0; p < n; ++p) rebuild_elastic(static_cast<std::size_t>(p));
+  }
   if (dist_) set_distribution(dist_);
 }
 
+void DemMaterial::rebuild_elastic(std::size_t point) {
+  elastic_[point] = relaxed_elastic_response(model_of(point), committed_[point]);
+}
+
+Mat2 DemMaterial::from_committed(std::size_t point, const Mat2& dF) const {
+  // The same bits as before the skip existed when nothing is pending.
+  if (!has_pending_[point]) return dF;
+  return (Mat2::Identity() + dF) * (Mat2::Identity() + pending_[point]) - Mat2::Identity();
+}
+
+bool DemMaterial::try_skip(const fem::TrialRequest& req, TrialResult& result) const {
+  const auto p = static_cast<std::size_t>(req.point);
+  if (!skip_.enabled || skipped_commits_[p] >= skip_.check_every) return false;
+  const Mat2 total = from_committed(p, req.dF);
+  const VeElasticResponse& e = elastic_[p];
+  if (elastic_increment(model_of(p), committed_[p], e, total, skip_.safety) !=
+      InelasticReason::None)
+    return false;
+  const Eigen::Vector4d ds = e.C * flatten(total);
+  Mat2 sigma = symmetric(committed_[p].stress);
+  sigma(0, 0) += ds(0);
+  sigma(0, 1) += ds(1);
+  sigma(1, 0) += ds(2);
+  sigma(1, 1) += ds(3);
+  result = TrialResult{req.dF, dem::VeState{}, VePath{}, true, total, sigma};
+  return true;
+}
+
 void DemMaterial::set_distribution(VeDistribution* dist) {
+  if (dist && skip_.enabled)
+    throw InputError(
+        "material.elastic_skip.enabled: the elastic skip runs in one process only (no ranks)");
   // The VEs that live where the old distribution put them come back first;
   // if they cannot, the material lets go of it all the same (those VEs then
   // read as lost, never as a stale copy).
@@ -103,6 +144,9 @@ void DemMaterial::refresh_local() {
 void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
   if (local.size() != committed_.size())
     throw std::invalid_argument("DemMaterial::set_local_points: one flag per point");
+  if (skip_.enabled)
+    throw InputError(
+        "material.elastic_skip.enabled: the elastic skip runs in one process only (no ranks)");
   local_ = std::move(local);
   for (std::size_t p = 0; p < local_.size(); ++p)
     if (!local_[p]) committed_[p] = dem::VeState{};  // a worker holds only its own points
@@ -110,8 +154,13 @@ void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
 }
 
 void DemMaterial::set_committed(int point, dem::VeState state) {
-  committed_[static_cast<std::size_t>(point)] = std::move(state);
-  away_[static_cast<std::size_t>(point)] = 0;
+  const auto p = static_cast<std::size_t>(point);
+  committed_[p] = std::move(state);
+  away_[p] = 0;
+  has_pending_[p] = 0;
+  pending_[p] = Mat2::Zero();
+  skipped_commits_[p] = 0;
+  if (skip_.enabled) rebuild_elastic(p);
   forget_trials();
 }
 
@@ -193,10 +242,18 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       if (stop_requested()) throw RunStopped();
       if (away_[p]) throw std::logic_error(lost_message(req.point));
       if (dist_) dist_->before_local_call(req.point);
+      // An iterate that ran the DEM goes on with the DEM; otherwise the
+      // elastic response may answer the whole increment from the committed VE.
+      const bool dem_iterate = from_iterate && !iterate_[p].skipped;
+      if (!dem_iterate && try_skip(req, results[k])) {
+        sigma[k] = results[k].sigma;
+        stats[k].skipped = 1;
+        continue;
+      }
       dem::VeState st;
       VePath path;
-      Mat2 dF = req.dF;
-      if (from_iterate) {
+      Mat2 dF = from_committed(p, req.dF);
+      if (dem_iterate) {
         // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
         st = iterate_[p].state;
         path = iterate_[p].path;
@@ -259,6 +316,7 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
     total_.ve_calls += st.ve_calls;
     total_.dem_steps += st.dem_steps;
     total_.capped_calls += st.capped_calls;
+    total_.skipped += st.skipped;
     step_cost_[static_cast<std::size_t>(requests[k].point)] += st.dem_steps;
   }
 }
@@ -336,26 +394,39 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
     if (!local_[k]) continue;
-    bool found = false;
-    if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) {
-      committed_[k] = std::move(iterate_[k].state);
-      paths[k] = std::move(iterate_[k].path);
-      found = true;
-    }
+    TrialResult* match = nullptr;
+    if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) match = &iterate_[k];
     for (auto& t : last_trials_[k]) {
-      if (!found && same_bits(t.dF, dF[k])) {
-        committed_[k] = std::move(t.state);
-        paths[k] = std::move(t.path);
-        found = true;
+      if (!match && same_bits(t.dF, dF[k])) {
+        match = &t;
         break;
       }
     }
-    if (!found) {
+    if (match && match->skipped) {
+      // Answered elastically: the committed VE stays the last one the DEM
+      // computed, and nothing is recorded for it (its path is empty); the
+      // whole increment waits for the point's next DEM call, whose path
+      // entry then holds it, so a replay reaches the same VEs.
+      pending_[k] = match->total;
+      pending_sigma_[k] = match->sigma;
+      has_pending_[k] = 1;
+      ++skipped_commits_[k];
+      continue;
+    }
+    if (match) {
+      committed_[k] = std::move(match->state);
+      paths[k] = std::move(match->path);
+    } else {
       // No trial ran this ΔF (a solver that commits without a final trial):
       // compute it now. The solver only commits admissible ΔF it has seen work.
-      apply_ve_increment(model_of(k), committed_[k], dF[k], driver_);
-      paths[k] = VePath{dF[k]};
+      const Mat2 total = from_committed(k, dF[k]);
+      apply_ve_increment(model_of(k), committed_[k], total, driver_);
+      paths[k] = VePath{total};
     }
+    has_pending_[k] = 0;
+    pending_[k] = Mat2::Zero();
+    skipped_commits_[k] = 0;
+    if (skip_.enabled) rebuild_elastic(k);
   }
   for (auto& v : last_trials_) v.clear();
   iterate_.clear();
@@ -384,7 +455,8 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
 
 void DemMaterial::committed_stress(std::span<Mat2> sigma) const {
   for (std::size_t p = 0; p < committed_.size(); ++p)
-    sigma[p] = symmetric(away_[p] ? summaries_[p].stress : committed_[p].stress);
+    sigma[p] = has_pending_[p] ? pending_sigma_[p]
+                               : symmetric(away_[p] ? summaries_[p].stress : committed_[p].stress);
 }
 
 fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& st) {
@@ -428,7 +500,7 @@ DemMaterialStats DemMaterial::stats() const {
 }
 
 fem::Material::WorkCounters DemMaterial::work_counters() const {
-  return WorkCounters{total_.ve_calls, total_.dem_steps, total_.capped_calls, 0};
+  return WorkCounters{total_.ve_calls, total_.dem_steps, total_.capped_calls, total_.skipped};
 }
 
 void DemMaterial::save(CheckpointWriter& w) const {
@@ -439,6 +511,13 @@ void DemMaterial::save(CheckpointWriter& w) const {
   w.i64(total_.capped_calls);
   w.u64(committed_.size());
   for (const dem::VeState& st : committed_) dem::save_ve_state(w, st);
+  if (!skip_.enabled) return;  // the section exists only with the skip (same bytes without)
+  w.section("SKIP");
+  w.i64(total_.skipped);
+  w.pod_vector(has_pending_);
+  w.matrices(pending_);
+  w.matrices(pending_sigma_);
+  w.pod_vector(skipped_commits_);
 }
 
 void DemMaterial::load(CheckpointReader& r) {
@@ -460,6 +539,28 @@ void DemMaterial::load(CheckpointReader& r) {
   }
   committed_ = std::move(states);
   std::fill(away_.begin(), away_.end(), 0);
+  if (skip_.enabled) {
+    r.section("SKIP");
+    total.skipped = r.i64();
+    std::vector<std::uint8_t> has;
+    std::vector<Mat2> pending, pending_sigma;
+    std::vector<std::int32_t> count;
+    r.pod_vector(has);
+    r.matrices(pending);
+    r.matrices(pending_sigma);
+    r.pod_vector(count);
+    if (has.size() != committed_.size() || pending.size() != committed_.size() ||
+        pending_sigma.size() != committed_.size() || count.size() != committed_.size())
+      r.fail("holds an elastic-skip record of another number of Gauss points");
+    has_pending_ = std::move(has);
+    pending_ = std::move(pending);
+    pending_sigma_ = std::move(pending_sigma);
+    skipped_commits_ = std::move(count);
+    // The responses are functions of the committed VEs: rebuilt, same bits.
+    const auto n = static_cast<std::int64_t>(committed_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::int64_t p = 0; p < n; ++p) rebuild_elastic(static_cast<std::size_t>(p));
+  }
   forget_trials();
   if (dist_) dist_->push(committed_);
   committed_paths_.clear();  // the loaded VEs' paths are recorded with the run that made them

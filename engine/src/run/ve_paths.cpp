@@ -80,7 +80,9 @@ void decode_step(const std::string& bytes, std::size_t points, int expected_nomi
     s.begin.push_back(0);
     for (std::size_t p = 0; p < points; ++p) {
       const std::uint32_t m = r.u32();
-      if (m == 0 || m > r.remaining() / (4 * sizeof(double)))
+      // 0: the commit was answered by the elastic operator (material.elastic_skip):
+      // the committed VE did not change, the point's next DEM call applies it.
+      if (m > r.remaining() / (4 * sizeof(double)))
         r.fail("corrupt record: " + std::to_string(m) + " increments for point " +
                std::to_string(p) + " of step " + std::to_string(step));
       for (std::uint32_t i = 0; i < m; ++i) {

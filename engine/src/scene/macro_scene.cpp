@@ -40,6 +40,13 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
         static_cast<std::uint64_t>(material.integer("weak_packing_seed", 0, 0, 2147483647));
     s.continue_trials = material.choice("trial_start", "committed",
                                         {"committed", "last_iterate"}) == "last_iterate";
+    {
+      SceneReader skip = material.object("elastic_skip");
+      s.elastic_skip = skip.boolean("enabled", false);
+      s.elastic_skip_check_every = skip.integer("check_every", 10, 1, 1000000);
+      s.elastic_skip_safety = skip.number("safety", 2.0, 1.0, 100.0);
+      skip.finish();
+    }
     material.finish();
     read_ve_sections(r, scene, s.ve);
   } else {
@@ -116,6 +123,8 @@ std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeS
   }
   auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
                                                 scene.weak_pstar_factor, scene.continue_trials);
+  material->set_elastic_skip(ElasticSkipSettings{scene.elastic_skip, scene.elastic_skip_check_every,
+                                                 scene.elastic_skip_safety});
   if (weak_model) material->set_weak_model(*weak_model);
   if (weak_packing) material->set_weak_packing(std::move(*weak_packing));
   return material;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "femxdem/coupling/ve_distribution.hpp"
+#include "femxdem/coupling/ve_elastic.hpp"
 #include "femxdem/coupling/ve_path.hpp"
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
@@ -27,6 +28,22 @@ struct DemMaterialStats {
   std::int64_t ve_calls = 0;      // VE increments computed (trials)
   std::int64_t dem_steps = 0;     // DEM steps in those calls
   std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
+  std::int64_t skipped = 0;       // trials answered by the elastic operator (elastic skip)
+};
+
+// material.elastic_skip (docs/performance.md, "Elastic skip"): a trial whose
+// increment the VE's relaxed elastic response (coupling/ve_elastic.hpp)
+// predicts to stay elastic at every contact and bond gets its stress from
+// that response instead of a DEM run.
+struct ElasticSkipSettings {
+  bool enabled = false;
+  // A point answered elastically for this many commits in a row gets a
+  // DEM call at its next trial, whatever the prediction says.
+  int check_every = 10;
+  // The predicted contact force increments are multiplied by this before
+  // they are compared with the law's thresholds (the prediction is linear,
+  // the VE's relaxation is not exact).
+  double safety = 2.0;
 };
 
 class DemMaterial final : public fem::Material, public dem::VeSource {
@@ -46,6 +63,15 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // as many discs as the scene's; its model comes with set_weak_model.
   // Before allocate().
   void set_weak_packing(dem::VeState prepared);
+  // The elastic skip; before allocate(). Not with a distribution (a point's
+  // pending increment lives with the material): set_distribution and
+  // set_local_points refuse it.
+  void set_elastic_skip(const ElasticSkipSettings& s) { skip_ = s; }
+  const ElasticSkipSettings& elastic_skip() const { return skip_; }
+  // The increment point p's committed VE has not been given yet (the
+  // composition of the ΔF of the commits answered elastically since its
+  // last DEM call; zero if none): its next DEM call applies it first.
+  Mat2 pending_increment(int point) const { return pending_[static_cast<std::size_t>(point)]; }
 
   std::string name() const override { return "dem_ve"; }
   void allocate(const std::vector<fem::PointInfo>& points) override;
@@ -150,7 +176,26 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
     Mat2 dF = Mat2::Zero();
     dem::VeState state;
     VePath path;  // the increments that took the committed VE to `state`
+    // Answered by the elastic response (no state): `total` is the whole
+    // increment from the committed VE (pending one included), `sigma` the
+    // stress it was given.
+    bool skipped = false;
+    Mat2 total = Mat2::Zero();
+    Mat2 sigma = Mat2::Zero();
   };
+  ElasticSkipSettings skip_;
+  // [points], with the skip on: the relaxed response of each committed VE,
+  // the increment not yet applied to it and the stress of the committed
+  // point meanwhile, and how many commits in a row were answered elastically.
+  std::vector<VeElasticResponse> elastic_;
+  std::vector<Mat2> pending_, pending_sigma_;
+  std::vector<std::uint8_t> has_pending_;
+  std::vector<std::int32_t> skipped_commits_;
+  void rebuild_elastic(std::size_t point);
+  // The elastic answer to `req` at point p, if the skip may give one.
+  bool try_skip(const fem::TrialRequest& req, TrialResult& result) const;
+  // The whole increment from the committed VE for a request's ΔF.
+  Mat2 from_committed(std::size_t point, const Mat2& dF) const;
   dem::VeModel model_;
   std::optional<dem::VeModel> weak_model_;
   std::vector<std::uint8_t> weak_;  // [points] in the imperfection element

@@ -27,7 +27,12 @@ struct MacroScene {
   // of Shahin et al. (2016), with or without the two factors above.
   std::uint64_t weak_packing_seed = 0;
   bool continue_trials = false;  // dem_ve: material.trial_start "last_iterate" (docs/solver.md)
-  VeScene ve;                    // dem_ve: how every Gauss point's VE is made
+  // dem_ve: material.elastic_skip (DemMaterial's ElasticSkipSettings,
+  // docs/performance.md "Elastic skip"): enabled, check_every, safety.
+  bool elastic_skip = false;
+  int elastic_skip_check_every = 10;
+  double elastic_skip_safety = 2.0;
+  VeScene ve;  // dem_ve: how every Gauss point's VE is made
   MacroOutputSettings
       output;  // "macro.output": fabric.csv, VE snapshots (macro_output_settings.hpp)
   std::string where;
