@@ -177,6 +177,47 @@ TEST_CASE("an increment that would slide, break or open goes to the DEM",
   CHECK(broken + sliding > 0);
 }
 
+TEST_CASE("the error control's tolerance spares slips, never a bond failure",
+          "[coupling][elastic_skip]") {
+  // The tiny VE without its cement (frictional contacts only, relaxed to
+  // rest again), where slips come before any bond could fail.
+  Ve ve = rested_tiny_ve();
+  ve.model.contact.bonds = false;
+  REQUIRE_FALSE(apply_ve_increment(ve.model, ve.state, Mat2::Zero(), ve.driver).capped);
+  const VeElasticResponse resp = relaxed_elastic_response(ve.model, ve.state);
+  // Along a shear path: a tolerance only ever spares more (what tolerance 0
+  // spares, 1e-2 spares too), and somewhere it spares an increment that
+  // tolerance 0 sends to the DEM for a slip, a roll, an opening or a closing.
+  bool spared_more = false;
+  for (double g = 1e-6; g < 3e-2; g *= 1.5) {
+    const Mat2 dF = mat(-0.3 * g, g, 0, 0.3 * g);
+    const InelasticReason strict = elastic_increment(ve.model, ve.state, resp, dF, 2.0, 0.0);
+    const InelasticReason loose = elastic_increment(ve.model, ve.state, resp, dF, 2.0, 1e-2);
+    INFO("γ " << g << ": " << int(strict) << " / " << int(loose));
+    if (strict == InelasticReason::None) CHECK(loose == InelasticReason::None);
+    CHECK(strict != InelasticReason::BondFails);
+    if (strict != InelasticReason::None && strict != InelasticReason::BondFails &&
+        loose == InelasticReason::None)
+      spared_more = true;
+  }
+  CHECK(spared_more);
+  // With the cement: wherever tolerance 0 sees a bond fail first, no
+  // tolerance spares the increment (a bond failure is never allowed).
+  const Ve cemented = rested_tiny_ve();
+  const VeElasticResponse cr = relaxed_elastic_response(cemented.model, cemented.state);
+  int bond_first = 0;
+  for (double g = 1e-5; g < 3e-2; g *= 1.5) {
+    const Mat2 dF = mat(0, g, 0, 0);
+    if (elastic_increment(cemented.model, cemented.state, cr, dF, 2.0, 0.0) !=
+        InelasticReason::BondFails)
+      continue;
+    ++bond_first;
+    CHECK(elastic_increment(cemented.model, cemented.state, cr, dF, 2.0, 1.0) !=
+          InelasticReason::None);
+  }
+  CHECK(bond_first > 0);
+}
+
 TEST_CASE("elastic skip: a spared point, its pending increment, and the DEM fallback",
           "[coupling][elastic_skip]") {
   const MacroScene scene = parse_macro_scene(tiny_skip(2));
@@ -244,6 +285,9 @@ TEST_CASE("elastic skip: scene keys are checked", "[coupling][elastic_skip][scen
       Catch::Contains("material.elastic_skip.check_every"));
   CHECK_THROWS_WITH(parse_macro_scene(tiny({{"material", {{"elastic_skip", {{"safety", 0.5}}}}}})),
                     Catch::Contains("material.elastic_skip.safety"));
+  CHECK_THROWS_WITH(
+      parse_macro_scene(tiny({{"material", {{"elastic_skip", {{"tolerance", -1e-3}}}}}})),
+      Catch::Contains("material.elastic_skip.tolerance"));
   CHECK_THROWS_WITH(parse_macro_scene(tiny({{"material", {{"elastic_skip", {{"enable", true}}}}}})),
                     Catch::Contains("enable"));
   CHECK_FALSE(parse_macro_scene(tiny()).elastic_skip);

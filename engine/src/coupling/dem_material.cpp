@@ -103,7 +103,7 @@ bool DemMaterial::try_skip(const fem::TrialRequest& req, TrialResult& result) co
   if (!skip_.enabled || skipped_commits_[p] >= skip_.check_every) return false;
   const Mat2 total = from_committed(p, req.dF);
   const VeElasticResponse& e = elastic_[p];
-  if (elastic_increment(model_of(p), committed_[p], e, total, skip_.safety) !=
+  if (elastic_increment(model_of(p), committed_[p], e, total, skip_.safety, skip_.tolerance) !=
       InelasticReason::None)
     return false;
   const Eigen::Vector4d ds = e.C * flatten(total);

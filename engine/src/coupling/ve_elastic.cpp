@@ -169,10 +169,22 @@ double excess(double f, double limit) {
 }  // namespace
 
 InelasticReason elastic_increment(const dem::VeModel& model, const dem::VeState& st,
-                                  const VeElasticResponse& resp, const Mat2& dF, double safety) {
+                                  const VeElasticResponse& resp, const Mat2& dF, double safety,
+                                  double tolerance) {
   const dem::ContactParams& p = model.contact;
   const dem::ContactArrays& c = st.contacts;
   const Eigen::Vector4d f = safety * flatten(dF);
+  // The stress the predicted sliding, rolling, opening and closing events
+  // would leave wrong, allowed up to tolerance·σ3 (the first such event
+  // names the reason when the sum exceeds it).
+  const double allowed = tolerance * model.sigma3 * st.area();
+  double carried = 0;
+  InelasticReason first_slip = InelasticReason::None;
+  const auto slip = [&](double e, double lever, InelasticReason why) {
+    carried += e * lever;
+    if (first_slip == InelasticReason::None) first_slip = why;
+    return carried > allowed;
+  };
   for (std::size_t k = 0; k < c.size(); ++k) {
     const double ds = resp.separation[k].dot(f);
     const std::int32_t bond = p.bonds ? c.bond[k] : -1;
@@ -180,7 +192,10 @@ InelasticReason elastic_increment(const dem::VeModel& model, const dem::VeState&
       const double gap =
           std::hypot(c.bx[k], c.by[k]) - (st.discs.r[static_cast<std::size_t>(c.i[k])] +
                                           st.discs.r[static_cast<std::size_t>(c.j[k])]);
-      if (-ds >= gap) return InelasticReason::Closes;
+      // Closing: the force the new contact would carry is missed.
+      if (-ds >= gap &&
+          slip(p.kn * (-ds - gap), std::hypot(c.bx[k], c.by[k]), InelasticReason::Closes))
+        return first_slip;
       continue;
     }
     const double fn = c.fn[k] - p.kn * ds;
@@ -193,12 +208,19 @@ InelasticReason elastic_increment(const dem::VeModel& model, const dem::VeState&
       if (!std::isfinite(z) || (z >= 0 && z > z0)) return InelasticReason::BondFails;
       continue;
     }
-    if (fn <= 0) return InelasticReason::Opens;
+    if (fn <= 0) {
+      // Opening: the (tensile) force it would go on carrying is wrong.
+      if (slip(-fn + std::fabs(ft), std::hypot(c.bx[k], c.by[k]), InelasticReason::Opens) ||
+          slip(std::fabs(m), 2.0, InelasticReason::Opens))
+        return first_slip;
+      continue;
+    }
     const double e = excess(ft, p.mu * fn), e0 = excess(c.ft[k], p.mu * c.fn[k]);
-    if (e >= 0 && e > e0) return InelasticReason::Sliding;
+    if (e >= 0 && e > e0 && slip(e, std::hypot(c.bx[k], c.by[k]), InelasticReason::Sliding))
+      return first_slip;
     if (p.rolling) {
       const double er = excess(m, p.mu_r * fn), er0 = excess(c.m[k], p.mu_r * c.fn[k]);
-      if (er >= 0 && er > er0) return InelasticReason::Rolling;
+      if (er >= 0 && er > er0 && slip(er, 2.0, InelasticReason::Rolling)) return first_slip;
     }
   }
   // The neighbour list must stay valid over the predicted motion, as the

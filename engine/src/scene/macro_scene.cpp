@@ -45,6 +45,7 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
       s.elastic_skip = skip.boolean("enabled", false);
       s.elastic_skip_check_every = skip.integer("check_every", 10, 1, 1000000);
       s.elastic_skip_safety = skip.number("safety", 2.0, 1.0, 100.0);
+      s.elastic_skip_tolerance = skip.number("tolerance", 0.0, 0.0, 1.0);
       skip.finish();
     }
     material.finish();
@@ -124,7 +125,8 @@ std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeS
   auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
                                                 scene.weak_pstar_factor, scene.continue_trials);
   material->set_elastic_skip(ElasticSkipSettings{scene.elastic_skip, scene.elastic_skip_check_every,
-                                                 scene.elastic_skip_safety});
+                                                 scene.elastic_skip_safety,
+                                                 scene.elastic_skip_tolerance});
   if (weak_model) material->set_weak_model(*weak_model);
   if (weak_packing) material->set_weak_packing(std::move(*weak_packing));
   return material;

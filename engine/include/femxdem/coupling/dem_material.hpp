@@ -44,6 +44,9 @@ struct ElasticSkipSettings {
   // they are compared with the law's thresholds (the prediction is linear,
   // the VE's relaxation is not exact).
   double safety = 2.0;
+  // The stress error (relative to σ3) that contacts predicted to slide,
+  // roll, open or close may cause in an answer (elastic_increment); 0: none.
+  double tolerance = 0.0;
 };
 
 class DemMaterial final : public fem::Material, public dem::VeSource {

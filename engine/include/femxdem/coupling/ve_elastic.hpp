@@ -70,7 +70,13 @@ enum class InelasticReason : std::uint8_t {
 // inside every contact's and bond's elastic range, with the predicted
 // increments multiplied by `safety` (≥ 1) before they are compared with the
 // thresholds. A contact already at a limit may unload but not load further.
+// `tolerance` (≥ 0, relative to σ3): contacts predicted past their sliding
+// or rolling limit, unbonded contacts predicted to open and listed gaps
+// predicted to close are allowed while the stress the prediction gets wrong
+// by them, (1/A)·Σ (force error·|ℓ| + 2·moment error), stays within
+// tolerance·σ3 (0: none may). A bond failure is never allowed.
 InelasticReason elastic_increment(const dem::VeModel& model, const dem::VeState& state,
-                                  const VeElasticResponse& response, const Mat2& dF, double safety);
+                                  const VeElasticResponse& response, const Mat2& dF, double safety,
+                                  double tolerance = 0.0);
 
 }  // namespace femxdem

@@ -32,6 +32,7 @@ struct MacroScene {
   bool elastic_skip = false;
   int elastic_skip_check_every = 10;
   double elastic_skip_safety = 2.0;
+  double elastic_skip_tolerance = 0.0;
   VeScene ve;  // dem_ve: how every Gauss point's VE is made
   MacroOutputSettings
       output;  // "macro.output": fabric.csv, VE snapshots (macro_output_settings.hpp)
