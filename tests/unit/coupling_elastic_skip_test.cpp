@@ -133,8 +133,8 @@ TEST_CASE("the relaxed operator is much softer in shear than the affine one",
   // The discs' relaxation softens the network below the affine (Voigt)
   // bound: the Voigt operator is an upper bound of the relaxed one in every
   // symmetric mode (the relaxation minimises the same spring energy over more
-  // freedom), and well below it in the deviatoric ones (measured 0.67–0.69
-  // on this isotropic 60-disc packing; 0.9 in bulk). Modes as ΔF = e:
+  // freedom), and well below it in the deviatoric ones (measured 0.68–0.70
+  // on this isotropic 60-disc packing; 0.91 in bulk). Modes as ΔF = e:
   // pure shear (12 = 21), deviatoric (11 = −22), bulk (11 = 22).
   const auto response = [](const fem::Tangent4& T, const Eigen::Vector4d& e) {
     // Symmetric part of Δσ projected on e (σ is symmetric, e too).
