@@ -56,6 +56,7 @@ add_library(femxdem_engine STATIC
   src/frame/macro.cpp
   src/frame/pick.cpp
   src/frame/plot.cpp
+  src/frame/plot_legend.cpp
   src/frame/plot_log.cpp
   src/frame/q8.cpp
   src/frame/run_view.cpp

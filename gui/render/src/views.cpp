@@ -3,7 +3,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "femxdem/frame/plot_legend.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/renderer.hpp"
 
@@ -35,6 +39,9 @@ float px(float v) {
 }
 
 constexpr Rgba kGrid{225, 225, 225, 255};
+// Semi-opaque: curves under a legend that had nowhere empty to go show through.
+constexpr Rgba kLegendBackground{255, 255, 255, 205};
+constexpr Rgba kLegendFrame{170, 170, 170, 255};
 
 void draw_colorbar(Renderer& r, const frame::ColorBar& cb, const frame::Rect& bar) {
   // Gradient: the same colour table and quantisation as the mesh, lo at the bottom.
@@ -190,56 +197,37 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
   triangles(v);
   glDisable(GL_SCISSOR_TEST);
   discs(marks);
-  // Legend (text only) in the corner of the axes where it hides the fewest
-  // data points (top left first), then title and axis labels, fitted.
+  // Legend in the corner of the axes that hides the fewest curve samples, in
+  // columns when it is taller than the axes, on a semi-opaque background so
+  // a curve under it stays visible (plot_legend.hpp); then title and axis
+  // labels, fitted.
   v.clear();
   if (s.text) {
-    float lw = 0, lh = 4;
-    for (const auto& se : f.series)
-      if (!se.label.empty()) lw = std::max(lw, 34 + text_width(se.label)), lh += th + 2;
-    const float corners[4][2] = {
-        {ax0, ay0}, {ax1 - lw - 4, ay0}, {ax0, ay1 - lh - 2}, {ax1 - lw - 4, ay1 - lh - 2}};
-    int best = 0;
-    std::size_t best_hidden = SIZE_MAX;
-    for (int c = 0; c < 4; ++c) {
-      const float x0 = corners[c][0], y0 = corners[c][1];
-      std::size_t hidden = 0;
-      const auto inside = [&](V2 q) {
-        return q.x >= x0 && q.x <= x0 + lw + 4 && q.y >= y0 && q.y <= y0 + lh + 2;
-      };
-      // Along the drawn lines (every 3 px), not only at the data points: a
-      // curve of three points crosses a corner between them.
-      for (const auto& se : f.series) {
-        const std::size_t n = std::min(se.x.size(), se.y.size());
-        for (std::size_t k = 0; k < n; ++k) {
-          if (!std::isfinite(se.x[k]) || !std::isfinite(se.y[k])) continue;
-          const V2 q = l.xf.to_pixel(se.x[k], se.y[k]);
-          hidden += inside(q);
-          if (!se.line || k + 1 >= n || !std::isfinite(se.x[k + 1]) || !std::isfinite(se.y[k + 1]))
-            continue;
-          const V2 r = l.xf.to_pixel(se.x[k + 1], se.y[k + 1]);
-          const int steps = std::min(400, static_cast<int>(std::hypot(r.x - q.x, r.y - q.y) / 3));
-          for (int i = 1; i < steps; ++i) {
-            const float u = static_cast<float>(i) / static_cast<float>(steps);
-            hidden += inside({q.x + u * (r.x - q.x), q.y + u * (r.y - q.y)});
-          }
-        }
-      }
-      if (hidden < best_hidden) best = c, best_hidden = hidden;
+    std::vector<float> widths(f.series.size(), 0.0f);
+    for (std::size_t i = 0; i < f.series.size(); ++i) widths[i] = text_width(f.series[i].label);
+    const auto lg = frame::legend_layout(f, l, widths, th + 2);
+    if (!lg.entries.empty()) {
+      const frame::Rect& b = lg.box;
+      add_rect(v, b.x0, b.y0, b.x1, b.y1, kLegendBackground);
+      add_polyline(
+          v,
+          {{px(b.x0), px(b.y0)}, {px(b.x1), px(b.y0)}, {px(b.x1), px(b.y1)}, {px(b.x0), px(b.y1)}},
+          true, 1, kLegendFrame);
     }
-    const float lx = corners[best][0];
-    float ly = corners[best][1] + 4;
-    for (const auto& se : f.series) {
-      if (se.label.empty()) continue;
+    std::vector<std::pair<V2, std::string>> labels;
+    for (const auto& e : lg.entries) {
+      const auto& se = f.series[e.series];
+      const float y = e.y + 0.5f * th;
       if (se.dash_px > 0)
-        add_polyline(v, {{lx + 8, ly + 0.5f * th}, {lx + 26, ly + 0.5f * th}}, false, se.width_px,
-                     se.color, 0.5f * se.dash_px);
+        add_polyline(v, {{e.x + 4, y}, {e.x + 22, y}}, false, se.width_px, se.color,
+                     0.5f * se.dash_px);
       else
-        add_segment(v, {lx + 8, ly + 0.5f * th}, {lx + 26, ly + 0.5f * th}, se.width_px, se.color,
-                    false);
-      text(lx + 30, ly, se.label);
-      ly += th + 2;
+        add_segment(v, {e.x + 4, y}, {e.x + 22, y}, se.width_px, se.color, false);
+      labels.push_back({{e.x + 26, e.y}, fitted(se.label, e.width - 30)});
     }
+    triangles(v);  // background and swatches under the labels
+    v.clear();
+    for (const auto& [at, label] : labels) text(at.x, at.y, label);
   }
   triangles(v);
   const float W = static_cast<float>(t.width());
