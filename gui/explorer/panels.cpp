@@ -249,6 +249,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
       log_.write("field %zu at %d %d %s", k, at[0], at[1], snap.fields[k].name.c_str());
     field_logged_[k] = at;
   }
+  color_range_.draw(field_, mf_.colorbar, log_);
   ImGui::Separator();
   analysis_controls(analysis_, shown, log_);  // the band of the step shown
   ImGui::Separator();
@@ -292,15 +293,23 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   }
   const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
   const int vw = static_cast<int>(sz.x), vh = static_cast<int>(sz.y);
-  const ViewKey fkey{snap.version, field_, selected_, analysis_.key(), 0, snap.shown};
+  const ViewKey fkey{
+      snap.version, field_, selected_, analysis_.key(), 0, snap.shown, color_range_.generation()};
   if (!(fkey == macro_fk_)) {
     frame::MacroInput in = frame::run_macro_input(snap, field_, selected_);
     analysis_.decorate(snap, in);
+    color_range_.apply(in.field);
     mf_ = frame::build_macro_frame(in);
+    // The colour bar's labels, for the GUI tests (a locked bar keeps them).
+    std::string ticks;
+    for (const auto& t : mf_.colorbar.ticks) ticks += " " + t.label;
+    if (ticks != colorbar_logged_)
+      log_.write("colour bar step %lld ticks%s", static_cast<long long>(snap.step), ticks.c_str());
+    colorbar_logged_ = ticks;
     macro_fk_ = fkey;
     macro_k_ = {};  // new frame data: draw again
   }
-  const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown};
+  const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown, color_range_.generation()};
   if (!(key == macro_k_)) {
     macro_t_.ensure(vw, vh, 4);
     render_view(mf_, macro_t_);

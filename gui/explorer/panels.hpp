@@ -16,6 +16,7 @@
 
 #include "analysis_overlay.hpp"
 #include "branch_controls.hpp"
+#include "color_range.hpp"
 #include "event_log.hpp"
 #include "femxdem/frame/macro.hpp"
 #include "femxdem/frame/plot.hpp"
@@ -67,6 +68,7 @@ class ExplorerPanels {
     std::uint64_t version = 0;
     int a = 0, b = 0, w = 0, h = 0;
     int shown = -1;  // the timeline's step (−1: live)
+    int range = 0;   // the colour-bar controls' generation (macro view)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);
@@ -113,6 +115,8 @@ class ExplorerPanels {
   OpenDialog open_;                // File → Open (open_dialog.hpp)
   std::uint64_t source_seen_ = 0;  // the snapshots' source last drawn
   std::size_t overlays_logged_ = 0;
+  ColorRangeControls color_range_;  // colour-bar lock, range, log (color_range.hpp)
+  std::string colorbar_logged_;
   AnalysisOverlay analysis_;  // band outline, polar histogram (analysis_overlay.hpp)
   frame::MacroFrame mf_;
   std::optional<frame::VeFrame> vf_;

@@ -52,6 +52,8 @@ if(TARGET femxdem-explorer)
       set_tests_properties(render.${name} PROPERTIES
         ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" TIMEOUT ${timeout} LABELS gl)
     endfunction()
+    # "lock range" keeps the colour bar's labels over steps.
+    femxdem_gui_test(gui_color_lock 400 $<TARGET_FILE:femxdem-explorer>)
     # A real click selects a point and shows its VE.
     femxdem_gui_test(gui_click 300 $<TARGET_FILE:femxdem-explorer>)
     # The timeline: back to step 0 and forward with real key presses; side by side.

@@ -132,3 +132,43 @@ TEST_CASE("macro layout maps the mesh inside the mesh area, y up", "[frame]") {
   CHECK(x == Approx(2));
   CHECK(y == Approx(2));
 }
+
+TEST_CASE("a fixed colour range keeps the colour bar of a changing field", "[frame]") {
+  // What the explorer's "lock range" relies on: two steps with different
+  // data ranges give the same colour bar once the range is fixed.
+  MacroInput a = one_element_input(), b = one_element_input();
+  for (const auto& p : a.nodes) a.field.values.push_back(p.x());
+  for (const auto& p : b.nodes) b.field.values.push_back(5.0 * p.x() + 3.0);
+  const auto free_a = build_macro_frame(a).colorbar, free_b = build_macro_frame(b).colorbar;
+  REQUIRE(free_a.hi != free_b.hi);  // unlocked, the bar follows the data
+  for (auto* in : {&a, &b}) in->field.fixed_range = true, in->field.lo = 0.5, in->field.hi = 1.5;
+  const auto ca = build_macro_frame(a).colorbar, cb = build_macro_frame(b).colorbar;
+  CHECK(ca.lo == 0.5);
+  CHECK(ca.hi == 1.5);
+  REQUIRE(ca.ticks.size() == cb.ticks.size());
+  for (std::size_t k = 0; k < ca.ticks.size(); ++k) CHECK(ca.ticks[k].label == cb.ticks[k].label);
+  CHECK(cb.value_lo() == 0.5);
+  CHECK(cb.value_hi() == 1.5);
+}
+
+TEST_CASE("a log colour scale maps decades evenly and labels them with values", "[frame]") {
+  MacroInput in = one_element_input();
+  in.field.name = "out-of-balance";
+  in.field.values.assign(in.nodes.size(), 10.0);  // the geometric mid of 1 … 100
+  in.field.fixed_range = true;
+  in.field.lo = 1;
+  in.field.hi = 100;
+  in.field.log_scale = true;
+  const MacroFrame f = build_macro_frame(in);
+  CHECK(f.colorbar.log);
+  CHECK(f.colorbar.lo == Approx(0.0));
+  CHECK(f.colorbar.hi == Approx(2.0));
+  for (float v : f.field.value) CHECK(v == Approx(0.5f * (f.colorbar.lo + f.colorbar.hi)));
+  std::vector<std::string> labels;
+  for (const auto& t : f.colorbar.ticks) labels.push_back(t.label);
+  CHECK(labels == std::vector<std::string>{"1", "10", "100"});
+  CHECK(f.colorbar.value_hi() == Approx(100.0));
+  // A range reaching zero has no logarithm: a clear error, not NaN colours.
+  in.field.lo = 0;
+  CHECK_THROWS_AS(build_macro_frame(in), InputError);
+}

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "femxdem/error.hpp"
 
@@ -73,7 +75,42 @@ void element_values(const MacroInput& in, std::size_t e, const Q8Nodes& x, doubl
   }
 }
 
+// Ticks of a log colour bar over [lo, hi] (lo > 0), in log10 units and
+// labelled with field values: the decades inside, else 1-2-5 steps, else the
+// two ends (a range inside one decade).
+std::vector<Tick> log_color_ticks(double lo, double hi) {
+  const double a = std::log10(lo), b = std::log10(hi);
+  std::vector<Tick> ticks;
+  const auto label = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return std::string(buf);
+  };
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (ticks.size() >= 2) break;
+    if (m > 1.0) ticks.clear();
+    for (int k = static_cast<int>(std::floor(a)); k <= static_cast<int>(std::ceil(b)); ++k)
+      for (const double mult : {1.0, 2.0, 5.0}) {
+        if (mult > m) continue;
+        const double v = mult * std::pow(10.0, k);
+        const double u = std::log10(v);
+        if (u >= a - 1e-12 && u <= b + 1e-12) ticks.push_back({u, label(v)});
+      }
+    std::sort(ticks.begin(), ticks.end(),
+              [](const Tick& x, const Tick& y) { return x.value < y.value; });
+  }
+  if (ticks.size() < 2) ticks = {{a, label(lo)}, {b, label(hi)}};
+  return ticks;
+}
+
 }  // namespace
+
+double ColorBar::value_lo() const {
+  return log ? std::pow(10.0, lo) : lo;
+}
+double ColorBar::value_hi() const {
+  return log ? std::pow(10.0, hi) : hi;
+}
 
 MacroFrame build_macro_frame(const MacroInput& in) {
   check_input(in);
@@ -105,6 +142,12 @@ MacroFrame build_macro_frame(const MacroInput& in) {
     hi += d;
   }
   out.colorbar = {f.name, f.map, lo, hi, nice_ticks(lo, hi, 6)};
+  if (f.log_scale) {
+    if (!(lo > 0))
+      throw InputError("macro field colour scale: log needs a range with min > 0 (got min " +
+                       std::to_string(lo) + ")");
+    out.colorbar = {f.name, f.map, std::log10(lo), std::log10(hi), log_color_ticks(lo, hi), true};
+  }
 
   out.field.pos.reserve(in.elements.size() * 24);
   out.field.value.reserve(in.elements.size() * 24);
@@ -121,7 +164,8 @@ MacroFrame build_macro_frame(const MacroInput& in) {
     for (int t = 0; t < 8; ++t)
       for (int j = 0; j < 3; ++j) {
         out.field.pos.push_back(v[kQ8Fan[t][j]]);
-        out.field.value.push_back(static_cast<float>(tri[t][j]));
+        out.field.value.push_back(
+            static_cast<float>(f.log_scale ? std::log10(std::max(tri[t][j], lo)) : tri[t][j]));
       }
     LineStrip edge;
     edge.color = colors::mesh_edge;

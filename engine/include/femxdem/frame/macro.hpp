@@ -14,25 +14,29 @@ namespace femxdem::frame {
 enum class FieldLocation : std::uint8_t { Node, Gauss };
 
 struct MacroField {
-  std::string name;                 // colour-bar label, e.g. "second strain invariant"
+  std::string name;  // colour-bar label, e.g. "second strain invariant"
   FieldLocation location = FieldLocation::Node;
-  std::vector<double> values;       // [nodes] or [gauss points]
+  std::vector<double> values;  // [nodes] or [gauss points]
   ColorMap map = ColorMap::Viridis;
-  bool fixed_range = false;         // use lo/hi instead of the data range
+  bool fixed_range = false;  // use lo/hi instead of the data range
   double lo = 0, hi = 1;
+  // Colours by log10 of the value (a field spanning decades, the
+  // out-of-balance force); needs a range with lo > 0 (InputError otherwise),
+  // values ≤ lo get the bottom colour.
+  bool log_scale = false;
 };
 
 struct MacroInput {
-  std::vector<Vec2> nodes;                  // [nn] current (deformed) positions [m]
-  std::vector<Q8Connectivity> elements;     // [ne] 8 node ids (see q8.hpp)
+  std::vector<Vec2> nodes;               // [nn] current (deformed) positions [m]
+  std::vector<Q8Connectivity> elements;  // [ne] 8 node ids (see q8.hpp)
   // [ne·ngp] Gauss-point positions, element e owning [e·ngp, (e+1)·ngp).
   // Any order inside an element: fields at Gauss points are drawn on the
   // quadrant of the element nearest to each point.
   std::vector<Vec2> gauss_points;
   MacroField field;
-  std::vector<Arrow> arrows;                // loading arrows (world)
-  std::vector<LineStrip> overlay;           // drawn over the mesh (band outline, stress crosses)
-  std::int32_t selected_gp = -1;            // global Gauss-point index, −1 none
+  std::vector<Arrow> arrows;       // loading arrows (world)
+  std::vector<LineStrip> overlay;  // drawn over the mesh (band outline, stress crosses)
+  std::int32_t selected_gp = -1;   // global Gauss-point index, −1 none
   std::string title;
 };
 
@@ -46,16 +50,20 @@ struct ScalarTriangles {
 struct ColorBar {
   std::string label;
   ColorMap map = ColorMap::Viridis;
-  double lo = 0, hi = 1;
-  std::vector<Tick> ticks;
+  double lo = 0, hi = 1;    // in colour-map units: log10 of the value when `log`
+  std::vector<Tick> ticks;  // at lo … hi, labelled with field values
+  bool log = false;
+  // The range in field units (what a "lock range" keeps).
+  double value_lo() const;
+  double value_hi() const;
 };
 
 struct MacroFrame {
-  Bounds bounds;                  // world box to show (mesh and arrows)
-  ScalarTriangles field;          // 8 triangles per element
+  Bounds bounds;          // world box to show (mesh and arrows)
+  ScalarTriangles field;  // 8 triangles per element
   ColorBar colorbar;
-  std::vector<LineStrip> edges;   // one closed strip per element through mid-side nodes
-  std::vector<Marker> gauss;      // one per Gauss point; the selected one last, highlighted
+  std::vector<LineStrip> edges;  // one closed strip per element through mid-side nodes
+  std::vector<Marker> gauss;     // one per Gauss point; the selected one last, highlighted
   std::vector<Arrow> arrows;
   std::vector<LineStrip> overlay;  // world polylines over the edges (MacroInput::overlay)
   std::string title;
@@ -70,9 +78,9 @@ std::vector<Arrow> biaxial_arrows(const std::vector<Vec2>& nodes, int per_side =
 
 // Where the macro view puts things in a width × height image.
 struct MacroLayout {
-  Rect title;      // top strip for the title
-  Rect mesh;       // area the mesh is fitted into
-  Rect colorbar;   // the colour gradient itself (labels to its right)
+  Rect title;     // top strip for the title
+  Rect mesh;      // area the mesh is fitted into
+  Rect colorbar;  // the colour gradient itself (labels to its right)
   ViewTransform xf;
 };
 MacroLayout macro_layout(const MacroFrame& f, int width, int height);
