@@ -63,6 +63,7 @@ add_library(femxdem_engine STATIC
   src/frame/step_journal.cpp
   src/frame/types.cpp
   src/frame/ve.cpp
+  src/frame/ve_legend.cpp
   src/io/atomic_file.cpp
   src/io/checkpoint_format.cpp
   src/io/json_text.cpp

@@ -4,6 +4,7 @@
 
 #include "femxdem/error.hpp"
 #include "femxdem/frame/ve.hpp"
+#include "femxdem/frame/ve_legend.hpp"
 #include "frame_test_helpers.hpp"
 
 using namespace femxdem;
@@ -158,4 +159,33 @@ TEST_CASE("VE frame rejects inconsistent arrays", "[frame]") {
   VeFrameOptions opt;
   opt.fragment = {1, 2};
   CHECK_THROWS_WITH(build_ve_frame(small_state(), opt), Catch::Contains("fragment"));
+}
+
+TEST_CASE("the VE legend explains every colour the VE view draws", "[frame]") {
+  const VeFrame f = build_ve_frame(small_state());
+  const auto legend = ve_legend(f);
+  const auto has = [&](VeLegendSwatch sw, Rgba c) {
+    for (const auto& e : legend)
+      if (e.swatch == sw && (sw == VeLegendSwatch::Palette || e.color == c)) return true;
+    return false;
+  };
+  for (const auto& c : f.contacts) CHECK(has(VeLegendSwatch::Line, c.color));
+  for (const auto& m : f.broken) CHECK(has(VeLegendSwatch::Cross, m.color));
+  for (const auto& d : f.discs) {
+    const bool palette = !(d.fill == colors::single_disc) && !(d.fill == colors::released_grain);
+    CHECK(has(palette ? VeLegendSwatch::Palette : VeLegendSwatch::Disc, d.fill));
+  }
+  // The contact counts of the small state: one strong, one weak, two without
+  // a bond (the broken pair and the pair across the edge), one broken bond.
+  std::vector<std::string> labels;
+  for (const auto& e : legend) labels.push_back(e.label);
+  CHECK(labels[0] == "strong bond 1");
+  CHECK(labels[1] == "weak bond 1");
+  CHECK(labels[2] == "no bond 2");
+  CHECK(labels[3] == "broken bond 1");
+  // No entry for a colour not drawn: a state without fragments lists no palette.
+  dem::VeState plain;
+  plain.h << 10, 0, 0, 10;
+  add_disc(plain, 0.5, 0.5, 1.0, -1);
+  for (const auto& e : ve_legend(build_ve_frame(plain))) CHECK(e.swatch != VeLegendSwatch::Palette);
 }

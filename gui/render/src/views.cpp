@@ -1,5 +1,6 @@
 // The three views, drawn from frame data with the primitives of renderer.cpp.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "femxdem/frame/plot_legend.hpp"
+#include "femxdem/frame/ve_legend.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/renderer.hpp"
 
@@ -66,6 +68,47 @@ void draw_colorbar(Renderer& r, const frame::ColorBar& cb, const frame::Rect& ba
   }
   r.triangles(v);
   r.text(x1 + 60, y0 - th - 3, cb.label, colors::ink, Renderer::Align::Right);
+}
+
+void draw_ve_legend(Renderer& r, const std::vector<frame::VeLegendEntry>& legend, float W,
+                    float H) {
+  const float th = Renderer::text_height(), row = th + 4, sw = 16;
+  // Rows first (entries left to right, wrapped at the width), then drawn.
+  std::vector<std::array<float, 2>> at(legend.size());
+  float x = 6, y = 0;
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const float w = sw + 4 + Renderer::text_width(legend[k].label) + 12;
+    if (x > 6 && x + w > W - 4) x = 6, y += row;
+    at[k] = {x, y};
+    x += w;
+  }
+  const float top = H - 3 - (y + row);
+  std::vector<ColorVertex> v;
+  Renderer::add_rect(v, 0, top - 2, W, H, kLegendBackground);
+  std::vector<DiscInstance> d;
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const auto& e = legend[k];
+    const float x0 = at[k][0], cy = top + at[k][1] + 0.5f * th;
+    switch (e.swatch) {
+      case frame::VeLegendSwatch::Line:
+        Renderer::add_segment(v, {x0, cy}, {x0 + sw, cy}, 3, e.color, false);
+        break;
+      case frame::VeLegendSwatch::Cross:
+        Renderer::add_marker(v, {x0 + 0.5f * sw, cy}, 7, frame::MarkerShape::Cross, e.color);
+        break;
+      case frame::VeLegendSwatch::Disc:
+        d.push_back({x0 + 0.5f * sw, cy, 0.35f * th, e.color, colors::disc_outline, 1.0f});
+        break;
+      case frame::VeLegendSwatch::Palette:  // three fragment colours side by side
+        for (int i = 0; i < 3; ++i)
+          d.push_back({x0 + 3 + 5.0f * static_cast<float>(i), cy, 0.3f * th,
+                       frame::fragment_color(i), colors::disc_outline, 1.0f});
+        break;
+    }
+    r.text(x0 + sw + 4, top + at[k][1], e.label);
+  }
+  r.triangles(v);
+  r.discs(d);
 }
 
 }  // namespace
@@ -131,10 +174,11 @@ void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
   triangles(v);
   text(0.5f * t.width(), 3, fitted(f.title, static_cast<float>(t.width()) - 4), colors::ink,
        Align::Center);
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "strong %d  weak %d  cohesionless %d  broken %d", f.counts.strong,
-                f.counts.weak, f.counts.cohesionless, f.counts.broken);
-  text(6, t.height() - text_height() - 3, buf);
+  // The colour legend with counts (ve_legend.hpp), in rows from the bottom
+  // left, on a semi-opaque band over the VE's lower edge.
+  if (s.text)
+    draw_ve_legend(*this, frame::ve_legend(f), static_cast<float>(t.width()),
+                   static_cast<float>(t.height()));
   end();
 }
 
