@@ -294,11 +294,13 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   const ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
   const int vw = static_cast<int>(sz.x), vh = static_cast<int>(sz.y);
   const ViewKey fkey{
-      snap.version, field_, selected_, analysis_.key(), 0, snap.shown, color_range_.generation()};
+      snap.version, field_, selected_, analysis_.key(), 0, snap.shown, color_range_.generation(),
+      compare_};
   if (!(fkey == macro_fk_)) {
     frame::MacroInput in = frame::run_macro_input(snap, field_, selected_);
     analysis_.decorate(snap, in);
     color_range_.apply(in.field);
+    in.compared_gp = compare_;
     mf_ = frame::build_macro_frame(in);
     // The colour bar's labels, for the GUI tests (a locked bar keeps them).
     std::string ticks;
@@ -309,7 +311,8 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
     macro_fk_ = fkey;
     macro_k_ = {};  // new frame data: draw again
   }
-  const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown, color_range_.generation()};
+  const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown, color_range_.generation(),
+                    compare_};
   if (!(key == macro_k_)) {
     macro_t_.ensure(vw, vh, 4);
     render_view(mf_, macro_t_);

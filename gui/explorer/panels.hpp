@@ -67,8 +67,9 @@ class ExplorerPanels {
   struct ViewKey {
     std::uint64_t version = 0;
     int a = 0, b = 0, w = 0, h = 0;
-    int shown = -1;  // the timeline's step (−1: live)
-    int range = 0;   // the colour-bar controls' generation (macro view)
+    int shown = -1;    // the timeline's step (−1: live)
+    int range = 0;     // the colour-bar controls' generation (macro view)
+    int compare = -1;  // the compared point marked on the mesh (macro view)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);

@@ -172,3 +172,33 @@ TEST_CASE("a log colour scale maps decades evenly and labels them with values", 
   in.field.lo = 0;
   CHECK_THROWS_AS(build_macro_frame(in), InputError);
 }
+
+TEST_CASE("the compared point is marked apart from the selected one", "[frame]") {
+  MacroInput in = one_element_input();
+  in.selected_gp = 0;
+  in.compared_gp = 2;
+  const MacroFrame f = build_macro_frame(in);
+  REQUIRE(f.gauss.size() == in.gauss_points.size());  // each point once
+  int compared = 0, selected = 0;
+  for (const auto& g : f.gauss) {
+    const bool at2 = g.pos.x == static_cast<float>(in.gauss_points[2].x()) &&
+                     g.pos.y == static_cast<float>(in.gauss_points[2].y());
+    if (g.color == colors::gauss_compared) {
+      ++compared;
+      CHECK(at2);
+    }
+    if (g.color == colors::gauss_selected) {
+      ++selected;
+      CHECK(g.shape == MarkerShape::Diamond);
+    }
+  }
+  CHECK(compared == 1);
+  CHECK(selected == 1);
+  CHECK(!(colors::gauss_compared == colors::gauss_selected));
+  CHECK(f.gauss.back().color == colors::gauss_selected);  // drawn last, on top
+  // Compared = selected: one marker, the selected one.
+  in.compared_gp = 0;
+  int marked = 0;
+  for (const auto& g : build_macro_frame(in).gauss) marked += g.color == colors::gauss_compared;
+  CHECK(marked == 0);
+}

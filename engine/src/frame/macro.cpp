@@ -177,8 +177,15 @@ MacroFrame build_macro_frame(const MacroInput& in) {
 
   for (std::size_t g = 0; g < in.gauss_points.size(); ++g) {
     if (static_cast<std::int32_t>(g) == in.selected_gp) continue;
+    if (static_cast<std::int32_t>(g) == in.compared_gp) continue;
     out.gauss.push_back({to_v2(in.gauss_points[g]), 5, colors::gauss_point, MarkerShape::Square});
   }
+  // The compared point: another colour and shape than the selected one, so
+  // the two VEs side by side can be told apart on the mesh.
+  if (in.compared_gp >= 0 && in.compared_gp != in.selected_gp &&
+      static_cast<std::size_t>(in.compared_gp) < in.gauss_points.size())
+    out.gauss.push_back({to_v2(in.gauss_points[static_cast<std::size_t>(in.compared_gp)]), 11,
+                         colors::gauss_compared, MarkerShape::Square});
   if (in.selected_gp >= 0 && static_cast<std::size_t>(in.selected_gp) < in.gauss_points.size())
     out.gauss.push_back({to_v2(in.gauss_points[static_cast<std::size_t>(in.selected_gp)]), 13,
                          colors::gauss_selected, MarkerShape::Diamond});

@@ -139,7 +139,7 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
   if (s.gauss_points)
     for (const auto& g : f.gauss) {
       const V2 p = l.xf.to_pixel(g.pos);
-      if (g.color == colors::gauss_selected)  // dark rim around the highlight
+      if (g.color == colors::gauss_selected || g.color == colors::gauss_compared)  // dark rim
         add_marker(v, p, g.size_px + 4, g.shape, colors::ink);
       add_marker(v, p, g.size_px, g.shape, g.color);
     }

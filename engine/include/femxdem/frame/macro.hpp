@@ -37,6 +37,7 @@ struct MacroInput {
   std::vector<Arrow> arrows;       // loading arrows (world)
   std::vector<LineStrip> overlay;  // drawn over the mesh (band outline, stress crosses)
   std::int32_t selected_gp = -1;   // global Gauss-point index, −1 none
+  std::int32_t compared_gp = -1;   // the point whose VE is shown beside (cyan square), −1 none
   std::string title;
 };
 
@@ -63,7 +64,8 @@ struct MacroFrame {
   ScalarTriangles field;  // 8 triangles per element
   ColorBar colorbar;
   std::vector<LineStrip> edges;  // one closed strip per element through mid-side nodes
-  std::vector<Marker> gauss;     // one per Gauss point; the selected one last, highlighted
+  std::vector<Marker>
+      gauss;  // one per Gauss point; the compared one, then the selected one last, highlighted
   std::vector<Arrow> arrows;
   std::vector<LineStrip> overlay;  // world polylines over the edges (MacroInput::overlay)
   std::string title;

@@ -29,6 +29,7 @@ inline constexpr Rgba ink{20, 20, 20, 255};  // text, axes, outlines
 inline constexpr Rgba mesh_edge{0, 0, 0, 255};
 inline constexpr Rgba gauss_point{20, 20, 20, 255};
 inline constexpr Rgba gauss_selected{255, 0, 255, 255};    // magenta
+inline constexpr Rgba gauss_compared{0, 190, 230, 255};    // cyan: the point shown beside it
 inline constexpr Rgba arrow{200, 90, 0, 255};              // loading arrows, orange
 inline constexpr Rgba strong_bond{220, 30, 30, 255};       // red
 inline constexpr Rgba weak_bond{30, 80, 230, 255};         // blue
