@@ -402,6 +402,22 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
     ImVec2 sz = view_size(ImGui::GetContentRegionAvail());
     // Side by side: two halves, whether or not both VEs are there yet.
     if (two) sz.x = std::max(16.0f, 0.5f * (sz.x - ImGui::GetStyle().ItemSpacing.x));
+    // Both VEs there: one scale, the smaller of their fits, so that sizes
+    // (a dilated cell, a sheared one) compare by eye.
+    ve_scale_ = 0;
+    if (two && snap.has_ve(selected_) && snap.has_ve(compare_)) {
+      const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
+      if (!(fkey == ve_fk_)) vf_ = frame::run_ve_frame(snap, selected_), ve_fk_ = fkey;
+      const ViewKey ckey{snap.version, compare_, 0, 0, 0, snap.shown};
+      if (!(ckey == ve2_fk_)) vf2_ = frame::run_ve_frame(snap, compare_), ve2_fk_ = ckey;
+      vf_->pixels_per_unit = vf2_->pixels_per_unit = 0;
+      const int sw = static_cast<int>(sz.x), sh = static_cast<int>(sz.y);
+      ve_scale_ =
+          std::min(frame::ve_layout(*vf_, sw, sh).xf.sx, frame::ve_layout(*vf2_, sw, sh).xf.sx);
+      if (ve_scale_ != ve_scale_logged_)
+        log_.write("ve side by side scale %.6g px per m", ve_scale_);
+      ve_scale_logged_ = ve_scale_;
+    }
     ve_slot(snap, 0, sz);
     if (two) {
       ImGui::SameLine();
@@ -419,14 +435,15 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
   const auto k = static_cast<long long>(snap.step);
   const char* who = slot == 0 ? "selected" : "compared";
   if (snap.has_ve(gp)) {
-    const ViewKey key{snap.version,           gp,        0, static_cast<int>(sz.x),
-                      static_cast<int>(sz.y), snap.shown};
+    ViewKey key{snap.version, gp, 0, static_cast<int>(sz.x), static_cast<int>(sz.y), snap.shown};
+    key.scale = ve_scale_;
     if (slot == 0) {
       const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
       if (!(fkey == ve_fk_)) {
         vf_ = frame::run_ve_frame(snap, selected_);
         ve_fk_ = fkey;
       }
+      vf_->pixels_per_unit = ve_scale_;
       if (!(key == ve_k_)) {
         ve_t_.ensure(key.w, key.h, 4);
         render_view(*vf_, ve_t_);
@@ -447,7 +464,10 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
       }
     } else {
       if (!(key == ve2_k_)) {
-        const frame::VeFrame f2 = frame::run_ve_frame(snap, compare_);
+        const ViewKey ckey{snap.version, compare_, 0, 0, 0, snap.shown};
+        if (!(ckey == ve2_fk_) || !vf2_) vf2_ = frame::run_ve_frame(snap, compare_), ve2_fk_ = ckey;
+        vf2_->pixels_per_unit = ve_scale_;
+        const frame::VeFrame& f2 = *vf2_;
         ve2_t_.ensure(key.w, key.h, 4);
         render_view(f2, ve2_t_);
         ve2_k_ = key;

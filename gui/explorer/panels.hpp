@@ -70,6 +70,7 @@ class ExplorerPanels {
     int shown = -1;    // the timeline's step (−1: live)
     int range = 0;     // the colour-bar controls' generation (macro view)
     int compare = -1;  // the compared point marked on the mesh (macro view)
+    double scale = 0;  // VEs side by side: their common px per m (0: each fitted)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);
@@ -120,7 +121,10 @@ class ExplorerPanels {
   std::string colorbar_logged_;
   AnalysisOverlay analysis_;  // band outline, polar histogram (analysis_overlay.hpp)
   frame::MacroFrame mf_;
-  std::optional<frame::VeFrame> vf_;
+  std::optional<frame::VeFrame> vf_, vf2_;  // vf2_: the compared point's
+  ViewKey ve2_fk_;
+  double ve_scale_logged_ = -1;
+  double ve_scale_ = 0;  // both VEs' px per m when side by side, else 0
   std::vector<frame::PlotFrame> plots_;
   std::int32_t selected_ = -1;
   std::int32_t compare_ = -1;  // shown beside the selected point (right click), −1 none

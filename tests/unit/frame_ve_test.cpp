@@ -161,6 +161,20 @@ TEST_CASE("VE frame rejects inconsistent arrays", "[frame]") {
   CHECK_THROWS_WITH(build_ve_frame(small_state(), opt), Catch::Contains("fragment"));
 }
 
+TEST_CASE("a VE given a scale is drawn at it, centred where the fitted one is", "[frame]") {
+  VeFrame f = build_ve_frame(small_state());
+  const VeLayout fit = ve_layout(f, 300, 200);
+  f.pixels_per_unit = 0.5 * fit.xf.sx;
+  const VeLayout half = ve_layout(f, 300, 200);
+  CHECK(half.xf.sx == Approx(0.5 * fit.xf.sx));
+  CHECK(half.xf.sy == Approx(-0.5 * fit.xf.sx));
+  // The bounds' centre lands on the same pixel at both scales.
+  const double cx = 0.5 * (f.bounds.xmin + f.bounds.xmax),
+               cy = 0.5 * (f.bounds.ymin + f.bounds.ymax);
+  CHECK(half.xf.to_pixel(cx, cy).x == Approx(fit.xf.to_pixel(cx, cy).x));
+  CHECK(half.xf.to_pixel(cx, cy).y == Approx(fit.xf.to_pixel(cx, cy).y));
+}
+
 TEST_CASE("the VE legend explains every colour the VE view draws", "[frame]") {
   const VeFrame f = build_ve_frame(small_state());
   const auto legend = ve_legend(f);

@@ -191,6 +191,14 @@ VeLayout ve_layout(const VeFrame& f, int width, int height) {
   l.title = {0, 0, w, title_h};
   l.area = {margin, title_h + margin, w - margin, h - margin};
   l.xf = fit_bounds(f.bounds, l.area);
+  if (f.pixels_per_unit > 0) {  // the same centre, the given scale
+    const double s = f.pixels_per_unit, s0 = l.xf.sx;
+    const double cx = 0.5 * (l.area.x0 + l.area.x1), cy = 0.5 * (l.area.y0 + l.area.y1);
+    l.xf.tx = cx + (l.xf.tx - cx) * s / s0;
+    l.xf.ty = cy + (l.xf.ty - cy) * s / s0;
+    l.xf.sx = s;
+    l.xf.sy = -s;
+  }
   return l;
 }
 

@@ -42,6 +42,9 @@ struct VeFrame {
   LineStrip cell;                 // closed parallelogram
   VeCounts counts;
   double fn_max = 0;  // largest |fn| among active contacts [N]
+  // > 0: drawn at this scale [px per m], centred, instead of fitted to the
+  // view; two VEs side by side share one so their sizes compare.
+  double pixels_per_unit = 0;
   std::string title;
 };
 
