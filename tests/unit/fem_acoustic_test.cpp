@@ -4,7 +4,6 @@
 // elastic law, whose normalised indicator must stay 1.
 #include <unistd.h>
 
-#include <Eigen/LU>  // Matrix2d::inverse and determinant (linalg.hpp leaves them out)
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
