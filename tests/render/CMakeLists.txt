@@ -7,8 +7,6 @@ if(NOT TARGET femxdem_offscreen)
 endif()
 
 file(GLOB FEMXDEM_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-# ui_font_test.cpp needs the explorer panels: its own executable below.
-list(FILTER FEMXDEM_RENDER_TESTS EXCLUDE REGEX "ui_font_test\\.cpp$")
 add_executable(femxdem_render_tests ${FEMXDEM_RENDER_TESTS})
 femxdem_warnings(femxdem_render_tests)
 target_link_libraries(femxdem_render_tests PRIVATE femxdem_offscreen femxdem_demo_data femxdem_catch_main)
