@@ -84,6 +84,7 @@ add_library(femxdem_engine STATIC
   src/scene/reader.cpp
   src/scene/registry.cpp
   src/scene/ve_scene.cpp
+  src/exit_code.cpp
   src/settings_table.cpp)
 femxdem_warnings(femxdem_engine)
 target_include_directories(femxdem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <new>
 #include <vector>
 
 #include "commands.hpp"
 #include "femxdem/dem/kernel.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/exit_code.hpp"
 #include "parallel/ranks.hpp"
 
 int main(int argc, char** argv) {
@@ -61,27 +61,12 @@ int main(int argc, char** argv) {
     // own codes, 104 to 114, would say nothing to a script).
     return app.exit(e) == 0 ? 0 : 2;
   }
-  try {
-    for (const cli::Command& c : commands)
-      if (*c.app) return c.run();
-    return run.run();  // `femxdem run`, and `femxdem` alone: the default scene
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "femxdem: error: %s\n", e.what());
-    return 2;
-  } catch (const SimulationError& e) {
-    std::fprintf(stderr, "femxdem: simulation failed: %s\n", e.what());
-    return 3;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "femxdem: run failed: %s\n", e.what());
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr,
-                 "femxdem: run failed: out of memory (a smaller mesh, fewer discs per VE or a "
-                 "higher memory limit would help)\n");
-    return 3;
-  } catch (const std::exception& e) {
-    // Not an error femxdem knows: a bug, reported as such, but no abort.
-    std::fprintf(stderr, "femxdem: internal error: %s\n", e.what());
-    return 3;
-  }
+  return run_with_exit_codes(
+      "femxdem",
+      [&] {
+        for (const cli::Command& c : commands)
+          if (*c.app) return c.run();
+        return run.run();  // `femxdem run`, and `femxdem` alone: the default scene
+      },
+      "a smaller mesh, fewer discs per VE or a higher memory limit would help");
 }

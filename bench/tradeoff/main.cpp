@@ -18,12 +18,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <new>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "femxdem/error.hpp"
+#include "femxdem/exit_code.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/tradeoff.hpp"
@@ -176,22 +176,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  try {
-    return tradeoff_cli::run(o);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "femxdem-tradeoff: error: %s\n", e.what());
-    return 2;
-  } catch (const SimulationError& e) {
-    std::fprintf(stderr, "femxdem-tradeoff: simulation failed: %s\n", e.what());
-    return 3;
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "femxdem-tradeoff: run failed: %s\n", e.what());
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "femxdem-tradeoff: run failed: out of memory\n");
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "femxdem-tradeoff: internal error: %s\n", e.what());
-    return 3;
-  }
+  return run_with_exit_codes("femxdem-tradeoff", [&] { return tradeoff_cli::run(o); });
 }

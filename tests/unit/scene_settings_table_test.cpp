@@ -133,7 +133,8 @@ TEST_CASE("every key the scene readers ask for is documented in docs/scenes.md",
   // Parsing every embedded scene asks for every key those scenes' kinds and
   // materials read (defaults included); each must have a row or a mention
   // `key` in docs/scenes.md.
-  const std::string doc = read_text(fs::path(FEMXDEM_TEST_DATA) / ".." / ".." / "docs" / "scenes.md");
+  const std::string doc =
+      read_text(fs::path(FEMXDEM_TEST_DATA) / ".." / ".." / "docs" / "scenes.md");
   REQUIRE(!doc.empty());
   std::set<std::string> keys;
   SceneReader::record_keys(&keys);
