@@ -16,6 +16,7 @@
 #include "femxdem/io/atomic_file.hpp"
 #include "report.hpp"
 #include "report_ensemble.hpp"
+#include "report_solver.hpp"
 #include "run_folder.hpp"
 #ifdef FEMXDEM_HAVE_OFFSCREEN
 #include "femxdem/offscreen/offscreen.hpp"
@@ -237,6 +238,7 @@ int report_command(const ReportOptions& o) {
          << num(m.max_dilatancy_deg) << " | " << m.flagged_rows << " / " << m.rows << " |\n";
     }
   }
+  md << solver_markdown(r);
   if (ensembles) md << ensemble_markdown(reported);
   write_observables_json(out / "observables.json", runs, reported);
   md << "\nEvery run's observables of the paper's §3–4 (docs/fidelity.md): "

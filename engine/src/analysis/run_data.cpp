@@ -187,6 +187,8 @@ RunData load_run(const std::string& dir_in) {
   r.q_over_sigma3 = macro.values("q_over_sigma3");
   r.eps_v = macro.values("eps_v");
   r.converged = macro.values("converged");
+  r.restart_force_ratio = macro.values("restart_force_ratio");
+  r.aeo_frozen = macro.values("aeo_frozen");
   const std::vector<double> macro_step = macro.values("step");
   std::map<int, double> eps_of_step;
   for (std::size_t k = 0; k < macro_step.size(); ++k)

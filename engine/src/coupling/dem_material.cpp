@@ -171,10 +171,10 @@ void DemMaterial::set_continue_trials(bool on) {
 void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                                 std::span<DemMaterialStats> stats,
                                 std::span<std::exception_ptr> errors,
-                                std::vector<TrialResult>& results) {
+                                std::vector<TrialResult>& results, bool from_committed) {
   const auto n = static_cast<std::int64_t>(requests.size());
   results.assign(requests.size(), TrialResult{});
-  const bool from_iterate = continue_ && !iterate_.empty();
+  const bool from_iterate = continue_ && !iterate_.empty() && !from_committed;
   // Each request computes its own VE from its point's start state and
   // writes only its own slots: the result does not depend on the threads.
   // Exceptions may not leave an OpenMP region: each slot keeps its own.
@@ -327,6 +327,31 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
   std::vector<TrialResult> results;
   run_requests(requests, sigma, results, true);  // throws before anything changes
   keep(requests, results, true);
+}
+
+fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const Mat2> dF,
+                                                                 std::span<Mat2> sigma) {
+  if (dist_) {
+    for (std::size_t p = 0; p < local_.size(); ++p)
+      if (!local_[p])
+        throw InputError(
+            "macro.newton.restart_check: not available when the VEs are spread over MPI ranks "
+            "(set it false or run on one rank)");
+  }
+  const std::vector<fem::TrialRequest> requests = fem::point_requests(dF);
+  std::vector<DemMaterialStats> stats(requests.size());
+  std::vector<std::exception_ptr> errors(requests.size());
+  std::vector<TrialResult> results;  // dropped: nothing of this re-run is kept
+  compute_local(requests, sigma, stats, errors, results, true);
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  WorkCounters cost;
+  for (const DemMaterialStats& st : stats) {
+    cost.ve_calls += st.ve_calls;
+    cost.dem_steps += st.dem_steps;
+    cost.relax_capped += st.capped_calls;
+  }
+  return cost;
 }
 
 std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {

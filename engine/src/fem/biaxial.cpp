@@ -148,7 +148,17 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
     for (std::size_t k = 0; k < q_before.size(); ++k) q_before[k] = run.history[k].q_over_sigma3;
     const bool dropped = below_peak(q_before, r.q_over_sigma3, c.tangent.peak_drop);
     if (dropped && run.peak_step == 0) run.peak_step = run.fem.step;
-    end_step(c.tangent, run.tangent, run.peak_step != 0, rep.converged);
+    if (c.tangent.freeze == FreezeRule::Confirmed) {
+      end_step_confirmed(c.tangent, run.tangent, r.q_over_sigma3, rep.converged);
+    } else {
+      end_step(c.tangent, run.tangent, run.peak_step != 0, rep.converged);
+      run.tangent.q_max = std::max(run.tangent.q_max, r.q_over_sigma3);
+    }
+    r.aeo_frozen = run.tangent.frozen;
+    // newton.restart_check: its cost is its own, not the step's.
+    r.restart_force_ratio = rep.restart_force_ratio;
+    r.restart_ve_calls = rep.restart_cost.ve_calls;
+    r.restart_dem_steps = rep.restart_cost.dem_steps;
     run.history.push_back(r);
   };
   advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem,

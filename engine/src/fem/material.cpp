@@ -38,6 +38,20 @@ void Material::return_to_mark() {
                           " continues its trials but cannot return to a marked iterate");
 }
 
+Material::WorkCounters Material::evaluate_from_committed(std::span<const Mat2> dF,
+                                                         std::span<Mat2> sigma) {
+  if (continues_trials())
+    throw SimulationError("material " + name() +
+                          " continues its trials but cannot evaluate from the committed state "
+                          "(newton.restart_check)");
+  const WorkCounters before = work_counters();
+  trial(point_requests(dF), sigma);
+  const WorkCounters after = work_counters();
+  return WorkCounters{after.ve_calls - before.ve_calls, after.dem_steps - before.dem_steps,
+                      after.relax_capped - before.relax_capped,
+                      after.ve_skipped - before.ve_skipped};
+}
+
 void Material::save(CheckpointWriter&) const {
   throw InputError("material " + name() + " cannot be checkpointed");
 }

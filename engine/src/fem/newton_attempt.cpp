@@ -210,12 +210,37 @@ Attempt::Outcome Attempt::inverted(int k, int point, IterationNorms& it) {
 Attempt::Outcome Attempt::on_converged(const IterationNorms& it) {
   if (!continuing_ || it.restart || restarts_ >= ns_.final_restarts) {
     rep_.converged = true;
+    if (ns_.restart_check) check_restart();
     return Outcome::Converged;
   }
   ++restarts_;
   restart_next_ = true;
   best_.ratio = std::numeric_limits<double>::infinity();  // the re-run starts a new descent
   return Outcome::Next;
+}
+
+// NewtonSettings::restart_check: the converged ΔF once more, in one ramp
+// from the committed state, beside the attempt (its iterate, which the caller
+// commits, is left as it is). A material whose trials do not continue
+// evaluated exactly that already. A VE that cannot take the ramp leaves the
+// ratio unmeasured (NaN) rather than failing a converged step: the
+// diagnostic must not change what is committed.
+void Attempt::check_restart() {
+  if (!continuing_) {
+    rep_.restart_force_ratio = rep_.force_ratio;
+    return;
+  }
+  std::vector<Mat2> sigma(sol_.dF.size());
+  try {
+    rep_.restart_cost = material_.evaluate_from_committed(sol_.dF, sigma);
+  } catch (const SimulationError&) {
+    return;
+  }
+  const Eigen::VectorXd fext = external_force(pb_, state_.x, sol_.du);
+  const Eigen::VectorXd residual = internal_force(pb_, state_.geometry, sol_.dF, sigma) - fext;
+  IterationNorms norms;
+  measure(dofs_, residual, fext, Eigen::VectorXd::Zero(residual.size()), sol_.du, norms);
+  rep_.restart_force_ratio = norms.force_ratio;
 }
 
 void Attempt::record_best(int k, const IterationNorms& it) {

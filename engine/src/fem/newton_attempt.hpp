@@ -47,6 +47,7 @@ class Attempt {
   void evaluate(IterationNorms& it, const Eigen::VectorXd& delta);
   Outcome inverted(int k, int point, IterationNorms& it);
   Outcome on_converged(const IterationNorms& it);
+  void check_restart();
   void record_best(int k, const IterationNorms& it);
   Outcome take_back();
   Outcome fail(FailureKind kind, std::string why);

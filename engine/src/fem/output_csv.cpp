@@ -1,5 +1,7 @@
 #include "femxdem/fem/output_csv.hpp"
 
+#include <cmath>
+
 #include "femxdem/fem/non_coaxiality.hpp"
 
 namespace femxdem::fem {
@@ -39,6 +41,11 @@ void put_csv(std::ostream& out, const T& v) {
 }
 void put_csv(std::ostream& out, bool v) {
   out << (v ? 1 : 0);
+}
+// Not measured (restart_force_ratio without newton.restart_check): an empty
+// cell, which a reader of finite numbers takes as absent, not as damage.
+void put_csv(std::ostream& out, double v) {
+  if (!std::isnan(v)) out << v;
 }
 }  // namespace
 

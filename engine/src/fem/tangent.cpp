@@ -51,6 +51,12 @@ void validate(const TangentSettings& s) {
     throw InputError("tangent.epsilon must be in (0, 0.01], got " + std::to_string(s.epsilon));
   if (!(s.peak_drop >= 0 && s.peak_drop < 1))
     throw InputError("tangent.peak_drop must be in [0, 1), got " + std::to_string(s.peak_drop));
+  if (!(s.confirm_drop >= 0 && s.confirm_drop <= 0.5))
+    throw InputError("tangent.confirm_drop must be in [0, 0.5], got " +
+                     std::to_string(s.confirm_drop));
+  if (s.confirm_steps < 1 || s.confirm_steps > 1000)
+    throw InputError("tangent.confirm_steps must be in [1, 1000], got " +
+                     std::to_string(s.confirm_steps));
 }
 
 void check_material_supports(const TangentSettings& s, const Material& m) {
@@ -66,7 +72,12 @@ TangentState make_tangent_state(int points) {
   TangentState t;
   t.hardening_sum.assign(points, Tangent4::Zero());
   t.attempt_sum.assign(points, Tangent4::Zero());
+  t.pending_sum.assign(points, Tangent4::Zero());
   return t;
+}
+
+const char* freeze_rule_name(FreezeRule r) {
+  return r == FreezeRule::Confirmed ? "confirmed" : "first_drop";
 }
 
 Operator current_operator(const TangentSettings& s, const TangentState& t) {
@@ -163,6 +174,13 @@ void freeze_mean(TangentState& t, const std::vector<Tangent4>& sum, long count) 
   t.aeo.resize(sum.size());
   for (std::size_t p = 0; p < sum.size(); ++p) t.aeo[p] = sum[p] / static_cast<double>(count);
   t.frozen = true;
+  t.frozen_level = t.q_max;
+}
+
+void add_into(std::vector<Tangent4>& sum, long& count, const std::vector<Tangent4>& add,
+              long add_count) {
+  for (std::size_t p = 0; p < sum.size(); ++p) sum[p] += add[p];
+  count += add_count;
 }
 }  // namespace
 
@@ -180,6 +198,45 @@ void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool 
     freeze_mean(t, t.hardening_sum, t.hardening_count);
   else if (t.attempt_count > 0)
     freeze_mean(t, t.attempt_sum, t.attempt_count);
+}
+
+void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, bool converged) {
+  if (s.strategy != TangentStrategy::CtoThenAeo) return;
+  const double floor = s.confirm_drop * std::fabs(t.q_max);
+  if (t.frozen) {
+    // Frozen: a climb past the level it froze at was no peak. The CTO serves
+    // again; this step's q is the new running maximum (its own operator was
+    // the AEO: no CTO to add).
+    if (q > t.frozen_level + s.confirm_drop * std::fabs(t.frozen_level)) {
+      t.frozen = false;
+      t.aeo.clear();
+      t.q_max = q;
+      t.steps_below = 0;
+      for (auto& c : t.pending_sum) c.setZero();
+      t.pending_count = 0;
+    }
+    return;
+  }
+  if (q >= t.q_max) {
+    // A new running maximum: the dip before it was hardening after all.
+    add_into(t.hardening_sum, t.hardening_count, t.pending_sum, t.pending_count);
+    for (auto& c : t.pending_sum) c.setZero();
+    t.pending_count = 0;
+    if (converged) add_into(t.hardening_sum, t.hardening_count, t.attempt_sum, t.attempt_count);
+    t.q_max = q;
+    t.steps_below = 0;
+    return;
+  }
+  if (converged) add_into(t.pending_sum, t.pending_count, t.attempt_sum, t.attempt_count);
+  t.steps_below = q < t.q_max - floor ? t.steps_below + 1 : 0;
+  if (t.steps_below < s.confirm_steps) return;
+  // Confirmed: the mean of the CTOs up to the maximum (if none converged
+  // there, those of the steps since stand in).
+  if (t.hardening_count > 0)
+    freeze_mean(t, t.hardening_sum, t.hardening_count);
+  else if (t.pending_count > 0)
+    freeze_mean(t, t.pending_sum, t.pending_count);
+  t.steps_below = 0;
 }
 
 bool freeze_aeo_after_cto_failure(const TangentSettings& s, TangentState& t) {

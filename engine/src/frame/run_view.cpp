@@ -192,6 +192,8 @@ void RunRecorder::record(const fem::BiaxialRun& run, const fem::Material& materi
       sv.converged = sv.converged && h.converged;
       sv.cuts = h.cuts;
       sv.op = h.op;
+      if (!std::isnan(h.restart_force_ratio) && !(h.restart_force_ratio <= sv.restart_force_ratio))
+        sv.restart_force_ratio = h.restart_force_ratio;
     }
   }
   rec->solver.attempts = std::move(attempts_);
@@ -540,6 +542,11 @@ std::string run_solver_summary(const RunSnapshot& s) {
                 v.wall_s);
   std::string out = buf;
   if (v.ve_calls >= 0) out += ", " + std::to_string(v.ve_calls) + " VE calls";
+  if (!std::isnan(v.restart_force_ratio)) {
+    // newton.restart_check: the committed increment re-run from the committed VEs.
+    std::snprintf(buf, sizeof buf, ", path error (re-run FNORM/RNORM) %.3g", v.restart_force_ratio);
+    out += buf;
+  }
   if (v.attempts.empty()) return out;
   out += ", " + std::to_string(v.attempts.size()) + " attempt(s)";
   // What each attempt did and why it ended, when one did not simply converge:

@@ -13,8 +13,9 @@ namespace fs = std::filesystem;
 // Layout 2 (since 114122b) adds each attempt's reason; layout 1 journals (the
 // committed docs/runs/cgm2 one among them) still open, their reasons empty,
 // and a run resumed from one goes on writing layout 1, so that its records
-// all read alike.
-constexpr std::uint32_t kLayout = 2;
+// all read alike. Layout 3 adds each step's restart_force_ratio
+// (newton.restart_check); older records read it as NaN.
+constexpr std::uint32_t kLayout = 3;
 constexpr std::uint32_t kOldestLayout = 1;
 
 std::string path_in(const std::string& dir) {
@@ -140,6 +141,7 @@ std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord
   w.str(v.op);
   w.f64(v.wall_s);
   w.i64(v.ve_calls);
+  if (layout >= 3) w.f64(v.restart_force_ratio);
   w.u64(v.attempts.size());
   for (const SolverAttempt& a : v.attempts) {
     w.f64(a.fraction);
@@ -296,6 +298,7 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     v.op = r.str();
     v.wall_s = r.f64();
     v.ve_calls = r.i64();
+    if (h.layout >= 3) v.restart_force_ratio = r.f64();
     v.attempts.resize(r.count(kMinAttempt));
     for (SolverAttempt& a : v.attempts) {
       a.fraction = r.f64();

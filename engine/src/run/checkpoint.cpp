@@ -139,6 +139,11 @@ std::string checkpoint_payload(const std::string& scene_name, const fem::Biaxial
   w.i64(t.hardening_count);
   w.matrices(t.attempt_sum);
   w.i64(t.attempt_count);
+  w.f64(t.q_max);
+  w.i64(t.steps_below);
+  w.matrices(t.pending_sum);
+  w.i64(t.pending_count);
+  w.f64(t.frozen_level);
 
   w.section("HIST");
   w.u64(run.history.size());
@@ -276,8 +281,14 @@ void restore_checkpoint(const CheckpointFile& file, fem::BiaxialRun& run, fem::M
   t.hardening_count = r.i64();
   r.matrices(t.attempt_sum);
   t.attempt_count = r.i64();
+  t.q_max = r.f64();
+  t.steps_below = static_cast<int>(r.i64());
+  r.matrices(t.pending_sum);
+  t.pending_count = r.i64();
+  t.frozen_level = r.f64();
   if (t.hardening_sum.size() != run.tangent.hardening_sum.size() ||
       t.attempt_sum.size() != run.tangent.attempt_sum.size() ||
+      t.pending_sum.size() != run.tangent.pending_sum.size() ||
       (t.frozen && t.aeo.size() != points))
     r.fail("does not match the scene's mesh (tangent state sizes differ)");
 

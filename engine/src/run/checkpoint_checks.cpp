@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -162,7 +163,8 @@ void check_restored_run(const fem::BiaxialRun& run, const CheckpointReader& r) {
     if (!(v > 0) || !std::isfinite(v)) bad("a Gauss-point volume is not positive");
   const fem::TangentState& t = run.tangent;
   if (!finite(t.aeo) || !finite(t.hardening_sum) || !finite(t.attempt_sum) ||
-      t.hardening_count < 0 || t.attempt_count < 0)
+      !finite(t.pending_sum) || t.hardening_count < 0 || t.attempt_count < 0 ||
+      t.pending_count < 0 || t.steps_below < 0 || std::isnan(t.q_max))
     bad("tangent state");
 
   // History: one row per committed sub-step, step 0 first.
@@ -172,8 +174,12 @@ void check_restored_run(const fem::BiaxialRun& run, const CheckpointReader& r) {
     const fem::MacroRecord& m = run.history[k];
     // Every real field finite, every count non-negative (the field table).
     bool numbers = true;
-#define FEMXDEM_CHECK_FIELD(type, name, column, init, unit, doc) \
-  numbers = numbers && plausible(m.name);
+    // restart_force_ratio: NaN where it was not measured (newton.restart_check
+    // off, an unconverged row, a re-run a VE could not take).
+#define FEMXDEM_CHECK_FIELD(type, name, column, init, unit, doc)                                \
+  numbers = numbers && (std::string_view(column) == "restart_force_ratio"                       \
+                            ? (std::isnan(m.restart_force_ratio) || m.restart_force_ratio >= 0) \
+                            : plausible(m.name));
     FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_CHECK_FIELD)
 #undef FEMXDEM_CHECK_FIELD
     const bool op =

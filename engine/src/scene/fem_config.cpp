@@ -41,6 +41,7 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.newton.accept_within = n.number("accept_within", c.newton.accept_within, 0, 1e6);
   c.newton.accept_limit = n.number("accept_limit", c.newton.accept_limit, 0, 1e6);
   c.newton.final_restarts = n.integer("final_restarts", c.newton.final_restarts, 0, 10);
+  c.newton.restart_check = n.boolean("restart_check", c.newton.restart_check);
   c.newton.refresh_on_stall = n.integer("refresh_on_stall", c.newton.refresh_on_stall, 0, 100);
   c.newton.stall_test =
       n.choice("stall_test", stall_test_name(c.newton.stall_test), {"last", "best"}) == "best"
@@ -65,6 +66,12 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   c.tangent.elastic_on_aeo_failure =
       t.boolean("elastic_on_aeo_failure", c.tangent.elastic_on_aeo_failure);
   c.tangent.reuse_base = t.boolean("reuse_base", c.tangent.reuse_base);
+  c.tangent.freeze = t.choice("freeze", freeze_rule_name(c.tangent.freeze),
+                              {"first_drop", "confirmed"}) == "confirmed"
+                         ? FreezeRule::Confirmed
+                         : FreezeRule::FirstDrop;
+  c.tangent.confirm_drop = t.number("confirm_drop", c.tangent.confirm_drop, 0, 0.5);
+  c.tangent.confirm_steps = t.integer("confirm_steps", c.tangent.confirm_steps, 1, 1000);
   t.finish();
   r.finish();
   // The step count is an int: a tiny load_step inside (0, 0.5] would

@@ -40,6 +40,9 @@ struct RunData {
   // macro.csv, one entry per row (fractions).
   std::vector<double> eps11, q_over_sigma3, eps_v;
   std::vector<double> converged;  // 1 converged, 0 accepted unconverged (flagged), NaN if absent
+  // newton.restart_check's path error per row, NaN where not measured; the
+  // AEO frozen after the row (1/0), NaN if the column is absent.
+  std::vector<double> restart_force_ratio, aeo_frozen;
   // Gauss output steps (gauss.csv), S of them, each with every Gauss point.
   int elements = 0;
   std::vector<int> steps;                                         // [S]

@@ -61,6 +61,13 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void mark_iterate() override;
   void return_to_mark() override;
   void committed_stress(std::span<Mat2> sigma) const override;
+  // Each point's committed VE copied and deformed by dF[p] in one ramp; the
+  // iterates, the mark and the trials are left as they are, and nothing is
+  // counted in work_counters() nor in the points' step costs (the
+  // distribution's balance). Only for VEs that live here: with points in
+  // other processes it throws InputError (newton.restart_check over MPI
+  // ranks is not implemented).
+  WorkCounters evaluate_from_committed(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
 
   // Contact-stiffness operator of the committed VE: the affine (Voigt)
   // stiffness (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying
@@ -183,9 +190,11 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
                     std::vector<TrialResult>& results, bool advance);
   // The local requests of a batch (OpenMP over them); the others are
   // skipped. Never throws a request's failure: errors[k] holds it.
+  // from_committed: every request starts from the committed VE, even when
+  // the attempt has an iterate (evaluate_from_committed).
   void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                      std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                     std::vector<TrialResult>& results);
+                     std::vector<TrialResult>& results, bool from_committed = false);
   // Keeps a batch's end states: the iterate (advance of a continuing
   // material) or the trials the next commit looks in.
   void keep(std::span<const fem::TrialRequest> requests, std::vector<TrialResult>& results,

@@ -26,6 +26,7 @@
 // (PointInfo::weak); the material applies its own weakening.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -87,7 +88,18 @@ void validate(const BiaxialConfig& c);
   X(std::int64_t, dem_steps, "dem_steps", 0, "-", "DEM steps of those calls")                      \
   X(std::int64_t, relax_capped, "relax_capped", 0, "-",                                            \
     "calls whose VE was not at rest when relaxation ended")                                        \
-  X(std::int64_t, ve_skipped, "ve_skipped", 0, "-", "point evaluations answered without a DEM run")
+  X(std::int64_t, ve_skipped, "ve_skipped", 0, "-",                                                \
+    "point evaluations answered without a DEM run")                                                \
+  X(double, restart_force_ratio, "restart_force_ratio", std::numeric_limits<double>::quiet_NaN(),  \
+    "-",                                                                                           \
+    "FNORM/RNORM of the converged increment re-run in one ramp from the committed state "          \
+    "(newton.restart_check; empty when off)")                                                      \
+  X(std::int64_t, restart_ve_calls, "restart_ve_calls", 0, "-",                                    \
+    "VE calls of that re-run (not in ve_calls)")                                                   \
+  X(std::int64_t, restart_dem_steps, "restart_dem_steps", 0, "-",                                  \
+    "DEM steps of that re-run (not in dem_steps)")                                                 \
+  X(bool, aeo_frozen, "aeo_frozen", false, "-",                                                    \
+    "1 if the AEO is frozen after this step (cto_aeo; tangent.freeze)")
 
 struct MacroRecord {
 #define FEMXDEM_MACRO_FIELD(type, name, column, init, unit, doc) type name = init;

@@ -148,6 +148,21 @@ class Material {
   };
   virtual WorkCounters work_counters() const { return {}; }
 
+  // The stress every point reaches when dF[p] is applied in one ramp from
+  // its committed state (the paper's incremental problem), leaving the
+  // attempt exactly as it was: its iterate, its mark and the trials a
+  // commit looks in. For a material whose trials continue this is not the
+  // stress of the attempt's iterate at the same ΔF (that one remembers the
+  // path of the iterates): newton.restart_check measures the difference.
+  // Returns what the evaluation cost; an implementation does not count it in
+  // work_counters() (a diagnostic must not change what a step reports). The
+  // default runs trial() for a material whose trials do not continue (every
+  // trial starts from the committed state; its cost is then counted in both,
+  // and the solver never asks: such a material's re-run is its converged
+  // evaluation) and refuses (SimulationError) for one that continues without
+  // implementing this.
+  virtual WorkCounters evaluate_from_committed(std::span<const Mat2> dF, std::span<Mat2> sigma);
+
   virtual bool has_elastic_operator() const { return false; }
   virtual void elastic_operator(std::span<Tangent4> C) const;
 

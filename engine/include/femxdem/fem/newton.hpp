@@ -128,6 +128,15 @@ struct NewtonSettings {
   // VE makes the committed state a function of the committed ΔF and the
   // short tail of corrections after the last re-run. In [0, 10]; 0 = off.
   int final_restarts = 0;
+  // A diagnostic of the path error: after an attempt converges (and before
+  // the caller commits), the converged ΔF of every point is evaluated once
+  // more, in one ramp from its committed state
+  // (Material::evaluate_from_committed), and FNORM/RNORM of that residual is
+  // reported as StepReport::restart_force_ratio. It changes nothing that is
+  // committed. With a material whose trials do not continue the re-run is
+  // the converged evaluation itself: its ratio is the converged one, at no
+  // cost. Off: NaN.
+  bool restart_check = false;
   // If > 0: with a frozen operator (AEO, elastic), an attempt whose
   // FNORM/RNORM has fallen by less than 10 % over this many iterations
   // computes one perturbation CTO at its current iterate and corrects with it
@@ -190,6 +199,12 @@ struct StepReport {
   std::string failure;  // why it did not converge (empty if it did)
   FailureKind failure_kind = FailureKind::None;
   bool usable = false;  // the last iterate is finite and evaluated
+  // NewtonSettings::restart_check: FNORM/RNORM of the converged ΔF re-run in
+  // one ramp from the committed state (NaN when off or not converged), and
+  // what that evaluation cost (not in the history's costs nor the
+  // material's work_counters()).
+  double restart_force_ratio = std::numeric_limits<double>::quiet_NaN();
+  Material::WorkCounters restart_cost;
 };
 
 // The last iterate of a converged attempt; of an unconverged one, the iterate

@@ -24,6 +24,7 @@
 //   cto, elastic, analytic   that operator throughout.
 //   aeo       the AEO from the start: the CTO of the first Newton iteration of
 //             the first step, frozen for the whole run.
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,6 +34,25 @@
 namespace femxdem::fem {
 
 enum class Operator { Cto, Aeo, Elastic, Analytic };
+
+// When cto_aeo freezes the AEO (scene key tangent.freeze):
+//   first_drop  at the first converged step below the largest q/σ3 so far
+//               (by more than peak_drop of it): the paper's switch at the
+//               peak, read as the first drop;
+//   confirmed   only once q/σ3 has stayed below its running maximum by more
+//               than confirm_drop of it for confirm_steps steps in a row
+//               (the CTO serves until then); the AEO is the mean of the CTOs
+//               up to the step of that maximum (those of the dip after it
+//               are not averaged in, unless q climbs past it again). Frozen,
+//               a step whose q/σ3 rises above the level it froze at (the
+//               running maximum then) by more than confirm_drop of it
+//               unfreezes the operator: the CTO serves again, and the AEO
+//               freezes anew once the new peak is confirmed.
+// A DEM run's q dips and recovers before its true peak (a bond breaking in
+// one VE): first_drop freezes at the dip and the true peak is then climbed
+// on the frozen operator (docs/solver.md).
+enum class FreezeRule { FirstDrop, Confirmed };
+const char* freeze_rule_name(FreezeRule r);  // "first_drop", "confirmed"
 enum class TangentStrategy { CtoThenAeo, Cto, Aeo, Elastic, Analytic };
 
 const char* operator_name(Operator op);        // "cto", "aeo", "elastic", "analytic"
@@ -66,6 +86,9 @@ struct TangentSettings {
   // the CTO reads as stiffness; docs/performance.md measures what that costs
   // and saves. Off: the base runs beside the perturbations.
   bool reuse_base = false;
+  FreezeRule freeze = FreezeRule::FirstDrop;
+  double confirm_drop = 0.01;  // confirmed: relative drop below the running maximum, [0, 0.5]
+  int confirm_steps = 2;       // confirmed: steps in a row below it, [1, 1000]
 };
 
 void validate(const TangentSettings& s);
@@ -87,6 +110,16 @@ struct TangentState {
   long hardening_count = 0;             // number of CTOs in hardening_sum
   std::vector<Tangent4> attempt_sum;    // [points] Σ CTO of the current step attempt
   long attempt_count = 0;
+  // FreezeRule::Confirmed: the running maximum of q/σ3 over the committed
+  // steps (−∞ before the first), the steps in a row below it by more than
+  // confirm_drop, the CTOs of the steps since it (averaged in only if q
+  // climbs past it), and the level the AEO froze at (the running maximum
+  // then; also set by the first_drop rule and aeo_on_cto_failure).
+  double q_max = -std::numeric_limits<double>::infinity();
+  int steps_below = 0;
+  std::vector<Tangent4> pending_sum;
+  long pending_count = 0;
+  double frozen_level = std::numeric_limits<double>::quiet_NaN();
 };
 
 TangentState make_tangent_state(int points);
@@ -113,6 +146,12 @@ void begin_attempt(TangentState& t);
 // CTOs of a converged sub-step count towards the AEO: those of an accepted
 // unconverged one (accept_unconverged) are not a tangent of the material.
 void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool converged);
+
+// FreezeRule::Confirmed, in place of end_step: a sub-step was committed with
+// q/σ3 = q. Updates the running maximum and the CTO sums, freezes the AEO
+// once the peak is confirmed, and unfreezes it if q climbs past the level it
+// froze at (see FreezeRule).
+void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, bool converged);
 
 // aeo_on_cto_failure: freezes the AEO now if the strategy is cto_aeo, it is
 // not frozen yet and there are hardening CTOs to average. Returns whether it

@@ -9,6 +9,7 @@
 // mesh.hpp); files and labels use element e + 1 and gp g + 1 (gauss.csv).
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ struct StepSolver {
   std::string op;              // operator of the last sub-step
   double wall_s = 0;           // wall time of the step, failed attempts included [s]
   std::int64_t ve_calls = -1;  // VE increments computed in the step (−1: no VEs)
+  // The largest restart_force_ratio of its sub-steps (newton.restart_check:
+  // the path error of the committed increment); NaN when not measured.
+  double restart_force_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One committed step as the views show it: every Gauss point's scalars and

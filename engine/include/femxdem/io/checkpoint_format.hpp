@@ -43,7 +43,8 @@ static_assert(std::endian::native == std::endian::little,
 namespace femxdem {
 
 inline constexpr char kCheckpointMagic[8] = {'F', 'X', 'D', 'M', 'C', 'K', 'P', 'T'};
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: macro.csv work counters
+inline constexpr std::uint32_t kCheckpointVersion =
+    3;  // 2: macro.csv work counters; 3: the path check and the AEO freeze rule
 
 // FNV-1a, 64 bit, over n bytes, continuing from `h` (the offset basis by default).
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ull);
