@@ -331,18 +331,37 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
 
 fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const Mat2> dF,
                                                                  std::span<Mat2> sigma) {
-  if (dist_) {
-    for (std::size_t p = 0; p < local_.size(); ++p)
-      if (!local_[p])
-        throw InputError(
-            "macro.newton.restart_check: not available when the VEs are spread over MPI ranks "
-            "(set it false or run on one rank)");
-  }
   const std::vector<fem::TrialRequest> requests = fem::point_requests(dF);
   std::vector<DemMaterialStats> stats(requests.size());
   std::vector<std::exception_ptr> errors(requests.size());
+  // As run_requests, the remote requests first, but nothing is kept or
+  // counted (the re-run is a diagnostic beside the attempt).
+  std::vector<fem::TrialRequest> remote;
+  std::vector<std::size_t> slots;
+  if (dist_) {
+    for (std::size_t k = 0; k < requests.size(); ++k) {
+      if (local_[static_cast<std::size_t>(requests[k].point)]) continue;
+      remote.push_back(requests[k]);
+      slots.push_back(k);
+    }
+  }
+  if (!remote.empty()) dist_->start_from_committed(remote);
   std::vector<TrialResult> results;  // dropped: nothing of this re-run is kept
   compute_local(requests, sigma, stats, errors, results, true);
+  if (dist_) {
+    for (std::size_t k = 0; k < requests.size(); ++k)
+      if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
+  }
+  if (!remote.empty()) {
+    std::vector<RemoteAnswer> answers(remote.size());
+    dist_->finish(answers);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      const std::size_t k = slots[i];
+      sigma[k] = answers[i].sigma;
+      stats[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
+      errors[k] = answers[i].error;
+    }
+  }
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   WorkCounters cost;
@@ -352,6 +371,13 @@ fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const
     cost.relax_capped += st.capped_calls;
   }
   return cost;
+}
+
+void DemMaterial::run_local_from_committed(std::span<const fem::TrialRequest> requests,
+                                           std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
+                                           std::span<std::exception_ptr> errors) {
+  std::vector<TrialResult> results;  // dropped
+  compute_local(requests, sigma, stats, errors, results, true);
 }
 
 std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {

@@ -85,6 +85,14 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   bool local(int point) const override { return owner_[static_cast<std::size_t>(point)] == 0; }
 
   void start(std::span<const fem::TrialRequest> requests, bool advance) override {
+    send_batch(requests, advance ? mpi::BatchMode::Advance : mpi::BatchMode::Trial);
+  }
+
+  void start_from_committed(std::span<const fem::TrialRequest> requests) override {
+    send_batch(requests, mpi::BatchMode::FromCommitted);
+  }
+
+  void send_batch(std::span<const fem::TrialRequest> requests, mpi::BatchMode mode) {
     const mpi::Traffic before = mpi::traffic();
     const auto t0 = Clock::now();
     slots_.assign(static_cast<std::size_t>(owners_), {});
@@ -98,7 +106,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
       const auto& mine = slots_[static_cast<std::size_t>(r)];
       if (mine.empty()) continue;
       CheckpointWriter w = header(Command::Batch, r);
-      w.boolean(advance);
+      w.u8(static_cast<std::uint8_t>(mode));
       w.u64(mine.size());
       for (const std::size_t i : mine) {
         w.i32(requests[i].point);

@@ -31,6 +31,11 @@ enum class Command : std::uint8_t {
   Fetch = 9,     // points of the worker → answer: their committed VEs
 };
 
+// What a Batch asks of the worker's points: trial() or advance() as the
+// material runs them, or a re-run from the committed VEs that keeps nothing
+// (newton.restart_check).
+enum class BatchMode : std::uint8_t { Trial = 0, Advance = 1, FromCommitted = 2 };
+
 // What every command carries first: the changes to the worker's Newton
 // iterates since its last command (DemMaterial::begin_attempt, mark_iterate,
 // return_to_mark), in the order rank 0 made them, to be applied before the

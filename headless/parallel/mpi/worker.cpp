@@ -154,7 +154,10 @@ class Worker {
 
   void batch(CheckpointReader& r) {
     if (kill_rank_ == rank_) std::raise(SIGKILL);
-    const bool advance = r.boolean();
+    const auto mode = static_cast<mpi::BatchMode>(r.u8());
+    if (mode != mpi::BatchMode::Trial && mode != mpi::BatchMode::Advance &&
+        mode != mpi::BatchMode::FromCommitted)
+      throw std::runtime_error("MPI batch of an unknown mode");
     const std::uint64_t n = r.u64();
     std::vector<fem::TrialRequest> requests(n);
     for (auto& q : requests) {
@@ -165,7 +168,10 @@ class Worker {
     std::vector<DemMaterialStats> stats(n);
     std::vector<std::exception_ptr> errors(n);
     const auto t0 = std::chrono::steady_clock::now();
-    dem_->run_local(requests, advance, sigma, stats, errors);
+    if (mode == mpi::BatchMode::FromCommitted)
+      dem_->run_local_from_committed(requests, sigma, stats, errors);
+    else
+      dem_->run_local(requests, mode == mpi::BatchMode::Advance, sigma, stats, errors);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     CheckpointWriter w;

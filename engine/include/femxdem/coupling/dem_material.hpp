@@ -64,9 +64,8 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // Each point's committed VE copied and deformed by dF[p] in one ramp; the
   // iterates, the mark and the trials are left as they are, and nothing is
   // counted in work_counters() nor in the points' step costs (the
-  // distribution's balance). Only for VEs that live here: with points in
-  // other processes it throws InputError (newton.restart_check over MPI
-  // ranks is not implemented).
+  // distribution's balance). Points in other processes are re-run where
+  // they live (VeDistribution::start_from_committed).
   WorkCounters evaluate_from_committed(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
 
   // Contact-stiffness operator of the committed VE: the affine (Voigt)
@@ -138,6 +137,11 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // throwing it; the results are kept only if none failed.
   void run_local(std::span<const fem::TrialRequest> requests, bool advance, std::span<Mat2> sigma,
                  std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors);
+  // evaluate_from_committed() of the local `requests` (a worker's share),
+  // failures handed back in errors[k]; nothing is kept.
+  void run_local_from_committed(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                                std::span<DemMaterialStats> stats,
+                                std::span<std::exception_ptr> errors);
   // commit() of the local points only; returns their paths ([points], empty
   // for the others).
   std::vector<VePath> commit_local(std::span<const Mat2> dF);

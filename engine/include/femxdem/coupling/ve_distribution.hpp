@@ -18,6 +18,7 @@
 
 #include "femxdem/coupling/ve_path.hpp"
 #include "femxdem/dem/state.hpp"
+#include "femxdem/error.hpp"
 #include "femxdem/fem/material.hpp"
 #include "femxdem/linalg.hpp"
 
@@ -52,6 +53,15 @@ class VeDistribution {
   // trial() (advance = false) or advance() of the material would run them,
   // and returns at once: the local requests are computed meanwhile.
   virtual void start(std::span<const fem::TrialRequest> requests, bool advance) = 0;
+  // As start(), but every request runs from its point's committed VE and
+  // nothing of it is kept where it ran (fem::Material::evaluate_from_committed,
+  // newton.restart_check); finish() collects it the same way. By default
+  // refused (InputError naming the key).
+  virtual void start_from_committed(std::span<const fem::TrialRequest> /*requests*/) {
+    throw InputError(
+        "macro.newton.restart_check: this distribution of the VEs cannot re-run them from their "
+        "committed states (set it false or run on one rank)");
+  }
   // Waits for the answers of the last start(), answers[i] for its requests[i].
   virtual void finish(std::span<RemoteAnswer> answers) = 0;
   // A new Newton attempt: the remote iterates are forgotten.
