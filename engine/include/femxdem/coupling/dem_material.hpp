@@ -94,6 +94,12 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void mark_iterate() override;
   void return_to_mark() override;
   void committed_stress(std::span<Mat2> sigma) const override;
+  // Each point's committed VE copied and deformed by dF[p] in one ramp; the
+  // iterates, the mark and the trials are left as they are, and nothing is
+  // counted in work_counters() nor in the points' step costs (the
+  // distribution's balance). Points in other processes are re-run where
+  // they live (VeDistribution::start_from_committed).
+  WorkCounters evaluate_from_committed(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
 
   // Contact-stiffness operator of the committed VE: the affine (Voigt)
   // stiffness (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying
@@ -164,6 +170,11 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // throwing it; the results are kept only if none failed.
   void run_local(std::span<const fem::TrialRequest> requests, bool advance, std::span<Mat2> sigma,
                  std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors);
+  // evaluate_from_committed() of the local `requests` (a worker's share),
+  // failures handed back in errors[k]; nothing is kept.
+  void run_local_from_committed(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                                std::span<DemMaterialStats> stats,
+                                std::span<std::exception_ptr> errors);
   // commit() of the local points only; returns their paths ([points], empty
   // for the others).
   std::vector<VePath> commit_local(std::span<const Mat2> dF);
@@ -236,9 +247,11 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
                     std::vector<TrialResult>& results, bool advance, bool count = true);
   // The local requests of a batch (OpenMP over them); the others are
   // skipped. Never throws a request's failure: errors[k] holds it.
+  // from_committed: every request starts from the committed VE, even when
+  // the attempt has an iterate (evaluate_from_committed).
   void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                      std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                     std::vector<TrialResult>& results);
+                     std::vector<TrialResult>& results, bool from_committed = false);
   // Keeps a batch's end states: the iterate (advance of a continuing
   // material) or the trials the next commit looks in.
   void keep(std::span<const fem::TrialRequest> requests, std::vector<TrialResult>& results,
