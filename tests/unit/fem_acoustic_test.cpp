@@ -4,6 +4,7 @@
 // elastic law, whose normalised indicator must stay 1.
 #include <unistd.h>
 
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>

@@ -93,7 +93,7 @@ void DemMaterial::rebuild_elastic(std::size_t point) {
   elastic_[point] = relaxed_elastic_response(model_of(point), committed_[point]);
 }
 
-Mat2 DemMaterial::from_committed(std::size_t point, const Mat2& dF) const {
+Mat2 DemMaterial::whole_increment(std::size_t point, const Mat2& dF) const {
   // The same bits as before the skip existed when nothing is pending.
   if (!has_pending_[point]) return dF;
   return (Mat2::Identity() + dF) * (Mat2::Identity() + pending_[point]) - Mat2::Identity();
@@ -102,7 +102,7 @@ Mat2 DemMaterial::from_committed(std::size_t point, const Mat2& dF) const {
 bool DemMaterial::try_skip(const fem::TrialRequest& req, TrialResult& result) const {
   const auto p = static_cast<std::size_t>(req.point);
   if (!skip_.enabled || skipped_commits_[p] >= skip_.check_every) return false;
-  const Mat2 total = from_committed(p, req.dF);
+  const Mat2 total = whole_increment(p, req.dF);
   const VeElasticResponse& e = elastic_[p];
   if (elastic_increment(model_of(p), committed_[p], e, total, skip_.safety, skip_.tolerance) !=
       InelasticReason::None)
@@ -253,7 +253,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       }
       dem::VeState st;
       VePath path;
-      Mat2 dF = from_committed(p, req.dF);
+      Mat2 dF = whole_increment(p, req.dF);
       if (dem_iterate) {
         // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
         st = iterate_[p].state;
@@ -479,7 +479,7 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
     } else {
       // No trial ran this ΔF (a solver that commits without a final trial):
       // compute it now. The solver only commits admissible ΔF it has seen work.
-      const Mat2 total = from_committed(k, dF[k]);
+      const Mat2 total = whole_increment(k, dF[k]);
       apply_ve_increment(model_of(k), committed_[k], total, driver_);
       paths[k] = VePath{total};
     }
@@ -617,9 +617,9 @@ void DemMaterial::load(CheckpointReader& r) {
     pending_sigma_ = std::move(pending_sigma);
     skipped_commits_ = std::move(count);
     // The responses are functions of the committed VEs: rebuilt, same bits.
-    const auto n = static_cast<std::int64_t>(committed_.size());
+    const auto points = static_cast<std::int64_t>(committed_.size());
 #pragma omp parallel for schedule(dynamic, 1)
-    for (std::int64_t p = 0; p < n; ++p) rebuild_elastic(static_cast<std::size_t>(p));
+    for (std::int64_t p = 0; p < points; ++p) rebuild_elastic(static_cast<std::size_t>(p));
   }
   forget_trials();
   if (dist_) dist_->push(committed_);

@@ -1,5 +1,6 @@
 #include "femxdem/coupling/ve_elastic.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>

@@ -213,7 +213,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // The elastic answer to `req` at point p, if the skip may give one.
   bool try_skip(const fem::TrialRequest& req, TrialResult& result) const;
   // The whole increment from the committed VE for a request's ΔF.
-  Mat2 from_committed(std::size_t point, const Mat2& dF) const;
+  Mat2 whole_increment(std::size_t point, const Mat2& dF) const;
   dem::VeModel model_;
   std::optional<dem::VeModel> weak_model_;
   std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
