@@ -22,6 +22,7 @@ add_executable(femxdem
   render_replay.cpp
   report_ensemble.cpp
   report_figures.cpp
+  report_solver.cpp
   run_folder.cpp
   scene_input.cpp)
 target_link_libraries(femxdem PRIVATE femxdem_engine CLI11::CLI11)

@@ -93,7 +93,7 @@ void DemMaterial::rebuild_elastic(std::size_t point) {
   elastic_[point] = relaxed_elastic_response(model_of(point), committed_[point]);
 }
 
-Mat2 DemMaterial::from_committed(std::size_t point, const Mat2& dF) const {
+Mat2 DemMaterial::whole_increment(std::size_t point, const Mat2& dF) const {
   // The same bits as before the skip existed when nothing is pending.
   if (!has_pending_[point]) return dF;
   return (Mat2::Identity() + dF) * (Mat2::Identity() + pending_[point]) - Mat2::Identity();
@@ -102,7 +102,7 @@ Mat2 DemMaterial::from_committed(std::size_t point, const Mat2& dF) const {
 bool DemMaterial::try_skip(const fem::TrialRequest& req, TrialResult& result) const {
   const auto p = static_cast<std::size_t>(req.point);
   if (!skip_.enabled || skipped_commits_[p] >= skip_.check_every) return false;
-  const Mat2 total = from_committed(p, req.dF);
+  const Mat2 total = whole_increment(p, req.dF);
   const VeElasticResponse& e = elastic_[p];
   if (elastic_increment(model_of(p), committed_[p], e, total, skip_.safety, skip_.tolerance) !=
       InelasticReason::None)
@@ -221,10 +221,10 @@ void DemMaterial::set_continue_trials(bool on) {
 void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                                 std::span<DemMaterialStats> stats,
                                 std::span<std::exception_ptr> errors,
-                                std::vector<TrialResult>& results) {
+                                std::vector<TrialResult>& results, bool from_committed) {
   const auto n = static_cast<std::int64_t>(requests.size());
   results.assign(requests.size(), TrialResult{});
-  const bool from_iterate = continue_ && !iterate_.empty();
+  const bool from_iterate = continue_ && !iterate_.empty() && !from_committed;
   // Each request computes its own VE from its point's start state and
   // writes only its own slots: the result does not depend on the threads.
   // Exceptions may not leave an OpenMP region: each slot keeps its own.
@@ -253,7 +253,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       }
       dem::VeState st;
       VePath path;
-      Mat2 dF = from_committed(p, req.dF);
+      Mat2 dF = whole_increment(p, req.dF);
       if (dem_iterate) {
         // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
         st = iterate_[p].state;
@@ -396,6 +396,57 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
   keep(requests, results, true);
 }
 
+fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const Mat2> dF,
+                                                                 std::span<Mat2> sigma) {
+  const std::vector<fem::TrialRequest> requests = fem::point_requests(dF);
+  std::vector<DemMaterialStats> stats(requests.size());
+  std::vector<std::exception_ptr> errors(requests.size());
+  // As run_requests, the remote requests first, but nothing is kept or
+  // counted (the re-run is a diagnostic beside the attempt).
+  std::vector<fem::TrialRequest> remote;
+  std::vector<std::size_t> slots;
+  if (dist_) {
+    for (std::size_t k = 0; k < requests.size(); ++k) {
+      if (local_[static_cast<std::size_t>(requests[k].point)]) continue;
+      remote.push_back(requests[k]);
+      slots.push_back(k);
+    }
+  }
+  if (!remote.empty()) dist_->start_from_committed(remote);
+  std::vector<TrialResult> results;  // dropped: nothing of this re-run is kept
+  compute_local(requests, sigma, stats, errors, results, true);
+  if (dist_) {
+    for (std::size_t k = 0; k < requests.size(); ++k)
+      if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
+  }
+  if (!remote.empty()) {
+    std::vector<RemoteAnswer> answers(remote.size());
+    dist_->finish(answers);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      const std::size_t k = slots[i];
+      sigma[k] = answers[i].sigma;
+      stats[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
+      errors[k] = answers[i].error;
+    }
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  WorkCounters cost;
+  for (const DemMaterialStats& st : stats) {
+    cost.ve_calls += st.ve_calls;
+    cost.dem_steps += st.dem_steps;
+    cost.relax_capped += st.capped_calls;
+  }
+  return cost;
+}
+
+void DemMaterial::run_local_from_committed(std::span<const fem::TrialRequest> requests,
+                                           std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
+                                           std::span<std::exception_ptr> errors) {
+  std::vector<TrialResult> results;  // dropped
+  compute_local(requests, sigma, stats, errors, results, true);
+}
+
 std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
   const auto n = static_cast<std::int64_t>(committed_.size());
   std::vector<VePath> paths(committed_.size());
@@ -428,7 +479,7 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
     } else {
       // No trial ran this ΔF (a solver that commits without a final trial):
       // compute it now. The solver only commits admissible ΔF it has seen work.
-      const Mat2 total = from_committed(k, dF[k]);
+      const Mat2 total = whole_increment(k, dF[k]);
       apply_ve_increment(model_of(k), committed_[k], total, driver_);
       paths[k] = VePath{total};
     }
@@ -566,9 +617,9 @@ void DemMaterial::load(CheckpointReader& r) {
     pending_sigma_ = std::move(pending_sigma);
     skipped_commits_ = std::move(count);
     // The responses are functions of the committed VEs: rebuilt, same bits.
-    const auto n = static_cast<std::int64_t>(committed_.size());
+    const auto points = static_cast<std::int64_t>(committed_.size());
 #pragma omp parallel for schedule(dynamic, 1)
-    for (std::int64_t p = 0; p < n; ++p) rebuild_elastic(static_cast<std::size_t>(p));
+    for (std::int64_t p = 0; p < points; ++p) rebuild_elastic(static_cast<std::size_t>(p));
   }
   forget_trials();
   if (dist_) dist_->push(committed_);
