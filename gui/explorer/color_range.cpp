@@ -19,6 +19,7 @@ void ColorRangeControls::draw(int field, const frame::ColorBar& shown, EventLog&
     field_ = field, lock_ = false, log_ = false;
   }
   ImGui::TextUnformatted("Colour bar");
+  ImGui::SameLine();  // one row for both: the Controls panel is full at 800 px
   if (ImGui::Checkbox("lock range", &lock_)) {
     // Keep what is shown now, in field units (a log bar's lo/hi are log10).
     lo_ = shown.value_lo(), hi_ = shown.value_hi();

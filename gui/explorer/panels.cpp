@@ -177,6 +177,9 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Controls", nullptr, kFixed);
   ImGui::Text("scene: %s", snap.scene.c_str());
+  // Near the top, so that it stays in view however long the panel grows (a
+  // setting of the whole window, not of the run).
+  ui_scale_controls();
   open_.draw(sim_, log_);
   ImGui::SameLine();
   // Space plays and pauses too (not while a number is typed).
@@ -263,7 +266,6 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("the window and the macro view at the step shown, in the working folder");
   }
-  ui_scale_controls();
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
   if (selected_ >= 0)
