@@ -276,10 +276,9 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
   }
 }
 
-void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                               std::vector<TrialResult>& results, bool advance, bool count) {
-  stats_.assign(requests.size(), DemMaterialStats{});
-  std::vector<std::exception_ptr> errors(requests.size());
+void DemMaterial::run_batch(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                            std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
+                            std::vector<TrialResult>& results, bool advance, bool from_committed) {
   // The remote requests go out first, so that they are computed while the
   // local ones are; the answers come back into the same slots.
   std::vector<fem::TrialRequest> remote;
@@ -291,8 +290,13 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
       slots.push_back(k);
     }
   }
-  if (!remote.empty()) dist_->start(remote, advance);
-  compute_local(requests, sigma, stats_, errors, results);
+  if (!remote.empty()) {
+    if (from_committed)
+      dist_->start_from_committed(remote);
+    else
+      dist_->start(remote, advance);
+  }
+  compute_local(requests, sigma, stats, errors, results, from_committed);
   if (dist_) {
     for (std::size_t k = 0; k < requests.size(); ++k)
       if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
@@ -303,10 +307,17 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
     for (std::size_t i = 0; i < slots.size(); ++i) {
       const std::size_t k = slots[i];
       sigma[k] = answers[i].sigma;
-      stats_[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
+      stats[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
       errors[k] = answers[i].error;
     }
   }
+}
+
+void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                               std::vector<TrialResult>& results, bool advance, bool count) {
+  stats_.assign(requests.size(), DemMaterialStats{});
+  std::vector<std::exception_ptr> errors(requests.size());
+  run_batch(requests, sigma, stats_, errors, results, advance, false);
   // The first failure in request order, whichever process computed it, so
   // the failure a run reports does not depend on the partition.
   for (const auto& e : errors) {
@@ -401,34 +412,10 @@ fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const
   const std::vector<fem::TrialRequest> requests = fem::point_requests(dF);
   std::vector<DemMaterialStats> stats(requests.size());
   std::vector<std::exception_ptr> errors(requests.size());
-  // As run_requests, the remote requests first, but nothing is kept or
-  // counted (the re-run is a diagnostic beside the attempt).
-  std::vector<fem::TrialRequest> remote;
-  std::vector<std::size_t> slots;
-  if (dist_) {
-    for (std::size_t k = 0; k < requests.size(); ++k) {
-      if (local_[static_cast<std::size_t>(requests[k].point)]) continue;
-      remote.push_back(requests[k]);
-      slots.push_back(k);
-    }
-  }
-  if (!remote.empty()) dist_->start_from_committed(remote);
-  std::vector<TrialResult> results;  // dropped: nothing of this re-run is kept
-  compute_local(requests, sigma, stats, errors, results, true);
-  if (dist_) {
-    for (std::size_t k = 0; k < requests.size(); ++k)
-      if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
-  }
-  if (!remote.empty()) {
-    std::vector<RemoteAnswer> answers(remote.size());
-    dist_->finish(answers);
-    for (std::size_t i = 0; i < slots.size(); ++i) {
-      const std::size_t k = slots[i];
-      sigma[k] = answers[i].sigma;
-      stats[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
-      errors[k] = answers[i].error;
-    }
-  }
+  // As run_requests, but nothing of this re-run is kept or counted (a
+  // diagnostic beside the attempt).
+  std::vector<TrialResult> results;
+  run_batch(requests, sigma, stats, errors, results, false, true);
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
   WorkCounters cost;

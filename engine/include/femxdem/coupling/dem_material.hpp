@@ -238,6 +238,13 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   std::vector<TrialResult> iterate_;
   std::vector<TrialResult> marked_;  // mark_iterate's copy of iterate_
   bool has_mark_ = false;            // mark_iterate was called in this attempt
+  // A batch here and where the distribution puts its points: the remote
+  // requests go out first and are computed while the local ones are; the
+  // answers come back into their slots. stats and errors per request (never
+  // throws a request's failure). run_requests and evaluate_from_committed.
+  void run_batch(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
+                 std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
+                 std::vector<TrialResult>& results, bool advance, bool from_committed);
   // Runs every request from its start state (the iterate or the committed
   // VE) into results (end state and path; none for a remote point); sigma
   // and the stats as trial() documents. results[k].dF is requests[k].dF.
