@@ -96,8 +96,11 @@ void NewtonLog::attach(fem::BiaxialRun& run) {
                    it.returned ? "taken_back"
                    : last      ? outcome
                                : "",
-                   last && !it.returned ? reason : "", static_cast<long long>(it.ve_calls),
-                   static_cast<long long>(it.dem_steps), it.wall_s);
+                   it.returned && it.material_failed ? "material_error"
+                   : last && !it.returned            ? reason
+                                                     : "",
+                   static_cast<long long>(it.ve_calls), static_cast<long long>(it.dem_steps),
+                   it.wall_s);
     }
     // An attempt whose last iterate was taken back (or that has none) ends
     // on a row of its own: no norms, the outcome.

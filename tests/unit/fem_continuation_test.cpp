@@ -198,6 +198,60 @@ TEST_CASE("continuing DEM trials apply only the correction and commit the last i
   CHECK(dem_test::state_differences(m.committed(p), it3).empty());
 }
 
+TEST_CASE(
+    "tangent_relax_steps: a perturbation tangent's trials relax a fixed length, iterates to rest",
+    "[fem][dem]") {
+  LoadedScene loaded = load_scene("femxdem-tiny");
+  loaded.json["material"]["trial_start"] = "last_iterate";
+  loaded.json["driver"]["fixed_relax_steps"] = 0;
+  loaded.json["driver"]["tangent_relax_steps"] = 330;  // rounded up to check_every (50): 350
+  const MacroScene scene = parse_macro_scene(loaded);
+  std::unique_ptr<Material> owned = make_macro_material(scene);
+  auto& m = dynamic_cast<DemMaterial&>(*owned);
+  BiaxialRun run = biaxial_start(scene.config, m);
+  const int np = static_cast<int>(run.fem.sigma.size());
+  const dem::DriverSettings& rest = scene.ve.driver;
+  dem::DriverSettings fixed = rest;
+  fixed.fixed_relax_steps = 330;
+  const int p = 3;
+  const dem::VeState committed = m.committed(p);
+  dem::VeWorkspace ws;
+
+  // The iterate (kept, then committed) relaxes to rest.
+  std::vector<Mat2> dF1(np, increment(2e-3, 1e-4)), sigma(np);
+  m.begin_attempt();
+  m.advance(dF1, sigma);
+  dem::VeState it1 = committed;
+  const dem::IncrementReport r1 = dem::apply_increment(m.model(), it1, ws, dF1[p], rest);
+  CHECK(same_bits(sigma[p], symmetric(it1.stress)));
+  CHECK_FALSE(r1.capped);
+
+  // A trial from it (a perturbation tangent's call) relaxes exactly 350 steps.
+  const Mat2 dF2 = dF1[p] + Mat2{{1e-4, 0.0}, {0.0, 0.0}};
+  Mat2 s2;
+  const TrialRequest req{p, dF2};
+  m.trial({&req, 1}, {&s2, 1});
+  dem::VeState it2 = it1;
+  const dem::IncrementReport r2 = dem::apply_increment(
+      m.model(), it2, ws,
+      (Mat2::Identity() + dF2) * (Mat2::Identity() + dF1[p]).inverse() - Mat2::Identity(), fixed);
+  CHECK(r2.relax_steps == 350);
+  CHECK(same_bits(s2, symmetric(it2.stress)));
+
+  // The commit takes the rested iterate, not a trial.
+  m.commit(dF1);
+  CHECK(dem_test::state_differences(m.committed(p), it1).empty());
+
+  // With a fixed relaxation for every call the key has nothing to do: refused.
+  loaded.json["driver"]["fixed_relax_steps"] = 400;
+  try {
+    (void)parse_macro_scene(loaded);
+    FAIL("tangent_relax_steps with fixed_relax_steps > 0 was accepted");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("tangent_relax_steps") != std::string::npos);
+  }
+}
+
 TEST_CASE("re-run answers stall at their noise floor, continued iterates converge", "[fem]") {
   // Linear elasticity: with its own (exact) operator Newton needs two
   // iterations. The event offsets (1e-4·E) put a floor under a re-run
@@ -402,6 +456,9 @@ struct RefreshToyRun {
   BiaxialRun run;
   std::string failure;  // the SimulationError that stopped it, if any
   int refreshes = 0, drops = 0;
+  // Iterates whose evaluation failed under a refreshed CTO, and of those the
+  // ones taken back (all of them, with the take-back).
+  int material_failures = 0, material_failures_taken_back = 0;
 };
 
 // The softening toy whose trials continue and remember their violent
@@ -415,6 +472,10 @@ class ScarredToy final : public Material {
  public:
   ScarredToy(double k, double big, double scar, bool honour_return)
       : toy_(100.0, 0.3, 1.0, 2e-3, k), big_(big), scar_(scar), honour_(honour_return) {}
+  // Instead of a scar, a violent correction makes the iterate's evaluation
+  // fail, as a DEM VE ends in a runaway overlap under a strain far past the
+  // band's (SimulationError; the iterate is left as it was).
+  void fail_on_violent(bool on) { fail_ = on; }
   std::string name() const override { return "scarred_toy"; }
   void allocate(const std::vector<PointInfo>& points) override {
     toy_.allocate(points);
@@ -434,6 +495,10 @@ class ScarredToy final : public Material {
       sigma[r] = evaluate(static_cast<std::size_t>(req[r].point), req[r].dF).second;
   }
   void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override {
+    if (fail_)
+      for (std::size_t p = 0; p < dF.size(); ++p)
+        if ((dF[p] - (iterate_.empty() ? Mat2::Zero() : iterate_[p].dF)).norm() > big_)
+          throw SimulationError("scarred_toy: runaway at point " + std::to_string(p));
     std::vector<Iterate> next(dF.size());
     for (std::size_t p = 0; p < dF.size(); ++p) {
       const auto [scars, s] = evaluate(p, dF[p]);
@@ -478,7 +543,7 @@ class ScarredToy final : public Material {
   }
   mutable fem_test::SofteningToy toy_;
   double big_, scar_;
-  bool honour_;
+  bool honour_, fail_ = false;
   std::vector<double> committed_;
   std::vector<Iterate> iterate_, marked_;
 };
@@ -504,6 +569,11 @@ RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations,
   out.run.on_attempt = [&out](const StepReport& rep, double, AttemptOutcome) {
     for (std::size_t i = 0; i < rep.history.size(); ++i) {
       out.refreshes += rep.history[i].refreshed ? 1 : 0;
+      if (rep.history[i].material_failed) {
+        ++out.material_failures;
+        if (rep.history[i].returned && std::isinf(rep.history[i].force_ratio))
+          ++out.material_failures_taken_back;
+      }
       if (i > 0 && rep.history[i - 1].op == Operator::Cto && rep.history[i].op == Operator::Aeo)
         ++out.drops;
     }
@@ -585,6 +655,30 @@ TEST_CASE("refresh_on_stall: a dropped CTO's iterates are taken back whole, VEs 
   // does not.
   CAPTURE(kept_gap);
   CHECK((!kept.failure.empty() || kept_gap > 1e-3));
+}
+
+TEST_CASE("refresh_on_stall: a refreshed CTO's iterate that a VE cannot take is taken back",
+          "[fem]") {
+  // The softening slope again, with a material whose evaluation fails under
+  // a violent correction (the DEM's runaway overlap: cgm2-teaching packing 3
+  // relaxed to rest, after 5.4 %): the diverging CTO's corrections are violent,
+  // the frozen operator's are not. Without the take-back the failure ends the
+  // attempt (and, with no cuts left, the run); with it the attempt returns to
+  // the mark and the run ends as the frozen one.
+  const double big = 2e-3;
+  ScarredToy frozen_mat(10.0, big, 0.0, true), brittle(10.0, big, 0.0, true);
+  brittle.fail_on_violent(true);
+  frozen_mat.fail_on_violent(true);
+  const RefreshToyRun frozen = run_refresh_toy(10.0, 0, 200, StallTest::Last, &frozen_mat);
+  const RefreshToyRun back = run_refresh_toy(10.0, 3, 200, StallTest::Last, &brittle);
+  CAPTURE(frozen.failure, back.failure);
+  REQUIRE(frozen.failure.empty());
+  REQUIRE(back.failure.empty());
+  CHECK(back.drops > 0);
+  check_same_converged_run(back, frozen);
+  // The failed iterates are in the attempts' histories, marked and taken back.
+  CHECK(back.material_failures > 0);
+  CHECK(back.material_failures == back.material_failures_taken_back);
 }
 
 TEST_CASE("stall_test: a burst after progress is a stall for \"last\", not for \"best\"", "[fem]") {

@@ -44,8 +44,20 @@ DemMaterial::DemMaterial(dem::VeModel model, dem::VeState prepared, dem::DriverS
     : model_(std::move(model)),
       prepared_(std::move(prepared)),
       driver_(driver),
+      tangent_driver_(driver),
       weak_factor_(weak_pstar_factor),
-      continue_(continue_trials) {}
+      continue_(continue_trials) {
+  if (driver.fixed_relax_steps == 0 && driver.tangent_relax_steps > 0)
+    tangent_driver_.fixed_relax_steps = driver.tangent_relax_steps;
+}
+
+const dem::DriverSettings& DemMaterial::driver_for(bool advance, bool from_committed) const {
+  // With continuing iterates the residual goes through advance() and the
+  // commit takes the iterate; a trial is then only ever a perturbation
+  // tangent's call (or the localisation indicator's, also one), dropped
+  // once differenced. Without continuing, trials are the residual calls too.
+  return continue_ && !advance && !from_committed ? tangent_driver_ : driver_;
+}
 
 void DemMaterial::set_weak_packing(dem::VeState prepared) {
   if (prepared.discs.size() != prepared_.discs.size())
@@ -221,8 +233,10 @@ void DemMaterial::set_continue_trials(bool on) {
 void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                                 std::span<DemMaterialStats> stats,
                                 std::span<std::exception_ptr> errors,
-                                std::vector<TrialResult>& results, bool from_committed) {
+                                std::vector<TrialResult>& results, bool advance,
+                                bool from_committed) {
   const auto n = static_cast<std::int64_t>(requests.size());
+  const dem::DriverSettings& driver = driver_for(advance, from_committed);
   results.assign(requests.size(), TrialResult{});
   const bool from_iterate = continue_ && !iterate_.empty() && !from_committed;
   // Each request computes its own VE from its point's start state and
@@ -263,7 +277,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       } else {
         st = committed_[p];
       }
-      const dem::IncrementReport rep = apply_ve_increment(model_of(p), st, dF, driver_);
+      const dem::IncrementReport rep = apply_ve_increment(model_of(p), st, dF, driver);
       path.push_back(dF);  // the increment exactly as applied
       sigma[k] = symmetric(st.stress);
       stats[k].ve_calls = 1;
@@ -296,7 +310,7 @@ void DemMaterial::run_batch(std::span<const fem::TrialRequest> requests, std::sp
     else
       dist_->start(remote, advance);
   }
-  compute_local(requests, sigma, stats, errors, results, from_committed);
+  compute_local(requests, sigma, stats, errors, results, advance, from_committed);
   if (dist_) {
     for (std::size_t k = 0; k < requests.size(); ++k)
       if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
@@ -351,7 +365,7 @@ void DemMaterial::run_local(std::span<const fem::TrialRequest> requests, bool ad
                             std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
                             std::span<std::exception_ptr> errors) {
   std::vector<TrialResult> results;
-  compute_local(requests, sigma, stats, errors, results);
+  compute_local(requests, sigma, stats, errors, results, advance, false);
   for (const auto& e : errors)
     if (e) return;  // as trial() and advance(): a failed batch keeps nothing
   keep(requests, results, advance);
@@ -431,7 +445,7 @@ void DemMaterial::run_local_from_committed(std::span<const fem::TrialRequest> re
                                            std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
                                            std::span<std::exception_ptr> errors) {
   std::vector<TrialResult> results;  // dropped
-  compute_local(requests, sigma, stats, errors, results, true);
+  compute_local(requests, sigma, stats, errors, results, false, true);
 }
 
 std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {

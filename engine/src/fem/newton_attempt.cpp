@@ -65,7 +65,16 @@ Attempt::Outcome Attempt::iterate(int k) {
   limit_correction(k, it, delta);
   move(k, it, delta);
   if (const int p = first_inverted(sol_.dF); p >= 0) return inverted(k, p, it);
-  evaluate(it, delta);
+  try {
+    evaluate(it, delta);
+  } catch (const SimulationError&) {
+    // A refreshed CTO's correction that a VE cannot take (a runaway overlap
+    // under a strain far past the band's) diverged like one that inverts an
+    // element: back to the mark, on with the frozen operator. Anything else
+    // ends the attempt (run()).
+    if (!refresh_.active()) throw;
+    return material_failed_under_refresh(it);
+  }
   if (!finite_norms(it))
     return refresh_.active() ? take_back()
                              : fail(FailureKind::NonFiniteNorms,
@@ -203,6 +212,17 @@ Attempt::Outcome Attempt::inverted(int k, int point, IterationNorms& it) {
   return fail(FailureKind::InvertedElement,
               "det F <= 0 at Gauss point " + std::to_string(point % 4 + 1) + " of element " +
                   std::to_string(point / 4 + 1) + " (iteration " + std::to_string(k) + ")");
+}
+
+// The VE call of a refreshed CTO's iterate failed (nothing was evaluated:
+// the material keeps its iterate when a batch throws); its row shows
+// infinite norms and the reason, and the attempt goes back to the mark.
+Attempt::Outcome Attempt::material_failed_under_refresh(IterationNorms& it) {
+  it.force_ratio = it.disp_ratio = it.disp_error = std::numeric_limits<double>::infinity();
+  it.material_failed = true;
+  stamp_cost(it);
+  rep_.history.push_back(it);
+  return take_back();
 }
 
 // Converged. With final_restarts, a converged continued iterate is re-run

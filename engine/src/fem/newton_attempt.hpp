@@ -45,6 +45,7 @@ class Attempt {
   void limit_correction(int k, const IterationNorms& it, Eigen::VectorXd& delta);
   void move(int k, const IterationNorms& it, const Eigen::VectorXd& delta);
   void evaluate(IterationNorms& it, const Eigen::VectorXd& delta);
+  Outcome material_failed_under_refresh(IterationNorms& it);
   Outcome inverted(int k, int point, IterationNorms& it);
   Outcome on_converged(const IterationNorms& it);
   void check_restart();

@@ -82,6 +82,10 @@ void read_driver(SceneReader r, VeScene& s) {
   if (d.average_last_steps > 0 && d.fixed_relax_steps == 0)
     r.fail("average_last_steps",
            "needs driver.fixed_relax_steps > 0 (it averages the end of a fixed relaxation)");
+  if (d.tangent_relax_steps > 0 && d.fixed_relax_steps > 0)
+    r.fail("tangent_relax_steps",
+           "needs driver.fixed_relax_steps = 0 (with a fixed relaxation every call already has "
+           "one length)");
   if (d.average_last_steps > d.fixed_relax_steps)
     r.fail("average_last_steps", "= " + std::to_string(d.average_last_steps) +
                                      ": must be in [0, driver.fixed_relax_steps = " +

@@ -221,6 +221,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   dem::VeState prepared_;
   std::optional<dem::VeState> weak_prepared_;  // set_weak_packing
   dem::DriverSettings driver_;
+  dem::DriverSettings tangent_driver_;  // driver_ with tangent_relax_steps as its fixed length
   double weak_factor_;
   // Mutable: reading a point whose committed VE lives in another process
   // (away_[p], after a commit) fetches it into committed_[p] (a cache fill:
@@ -254,11 +255,17 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
                     std::vector<TrialResult>& results, bool advance, bool count = true);
   // The local requests of a batch (OpenMP over them); the others are
   // skipped. Never throws a request's failure: errors[k] holds it.
-  // from_committed: every request starts from the committed VE, even when
-  // the attempt has an iterate (evaluate_from_committed).
+  // advance: the batch is an iterate (kept), not trials (differenced by a
+  // perturbation tangent, or looked in by the next commit). from_committed:
+  // every request starts from the committed VE, even when the attempt has an
+  // iterate (evaluate_from_committed).
   void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                      std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                     std::vector<TrialResult>& results, bool from_committed = false);
+                     std::vector<TrialResult>& results, bool advance, bool from_committed);
+  // The relaxation a batch gets: driver.tangent_relax_steps (a fixed length)
+  // for the trials of a continuing material, which only a perturbation
+  // tangent asks for; the scene's rule for everything that can be kept.
+  const dem::DriverSettings& driver_for(bool advance, bool from_committed) const;
   // Keeps a batch's end states: the iterate (advance of a continuing
   // material) or the trials the next commit looks in.
   void keep(std::span<const fem::TrialRequest> requests, std::vector<TrialResult>& results,

@@ -35,6 +35,11 @@ namespace femxdem::dem {
     "if > 0, every VE relaxation runs exactly this many DEM steps instead of stopping at "               \
     "equilibrium: the VE response is then a smooth function of ΔF, which a perturbation "               \
     "tangent needs (not being at rest after them is still counted as capped)")                           \
+  X(int, tangent_relax_steps, 0, 0, 1e8, false, "",                                                      \
+    "if > 0 (needs `fixed_relax_steps` = 0 and `material.trial_start` `last_iterate`), the "             \
+    "trials of a perturbation tangent (its base and perturbed calls, which are differenced and "         \
+    "then dropped) relax exactly this many DEM steps, while every call that is kept relaxes to "         \
+    "rest: the CTO differences responses smooth in ΔF, the committed VEs are at rest")                   \
   X(int, average_last_steps, 0, 0, 1e8, false, "",                                                       \
     "if > 0 (needs `fixed_relax_steps` > 0, and at most it), the stress a VE increment reports "         \
     "(and commits) is the mean over the last this many relaxation steps instead of the last "            \

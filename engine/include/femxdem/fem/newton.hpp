@@ -168,6 +168,9 @@ struct IterationNorms {
   // This iterate diverged under a refreshed CTO and was taken back: the next
   // correction starts from the iterate the CTO was computed at (refresh_on_stall).
   bool returned = false;
+  // This iterate's VE call failed (SimulationError) under a refreshed CTO:
+  // it was taken back instead of ending the attempt (refresh_on_stall).
+  bool material_failed = false;
   // What the iteration cost: its material calls (a refreshed CTO's included)
   // and its wall time, measured (so the one field that differs between runs).
   std::int64_t ve_calls = 0, dem_steps = 0;
