@@ -13,28 +13,38 @@ scene itself). Verdicts are taken on the ensemble preset (the one with the
 most packings per case; --preset to choose); the paper-fidelity runs are
 shown beside it.
 
-Verdicts. A claim "A > B": d = mean_A - mean_B against the standard error
-of the difference s = sqrt(std_A^2/n_A + std_B^2/n_B): reproduced when
-d > 2 s, not reproduced when d < -2 s, within scatter otherwise. A claim
-"x near a target" (or below a bound): reproduced when the mean meets it,
-within scatter when mean +/- 2 std/sqrt(n) does, not reproduced otherwise.
-A case with fewer than 2 runs has no std: its claims read "one packing".
+Verdicts (bench/verdicts.py; defined in docs/fidelity.md "How a verdict is
+taken"): an observation is reproduced when the ensemble mean meets it and at
+least 80 % of the packings do; not reproduced when the mean misses it by more
+than twice its standard error (sample std / sqrt(n)) or more than half of the
+packings miss it; within scatter otherwise. An ordering "A > B" pairs the
+packings of the same seed (the cases of one seed share their discs) and
+judges the differences A_k - B_k > 0; a claim on several cases is its worst
+case. One packing: reproduced when it meets the observation, not reproduced
+when it misses ("one packing: " in front). Each row is used for the
+identification of the parameters or held out (docs/calibration.md).
 End-of-test observables (plateau, band, bonds left, ...) are taken only from
 runs that reached 5.5 % of the 6 % test: a run that stopped after the peak
 (a step that cannot converge) has none.
 Nothing here is typed from a run: rerun the script on new outputs.
 """
 import argparse
+import collections
 import datetime
 import json
 import math
 import re
 import sys
 
+import verdicts as vd
 from docs_section import write_section
 
 CASES = {"uniform-weak": "CGM1", "meso-grains": "CGM2", "uniform-strong": "CGM3"}
-REPRODUCED, SCATTER, NOT, NA = "reproduced", "within scatter", "not reproduced", "n/a"
+REPRODUCED, SCATTER, NOT, NA = vd.REPRODUCED, vd.SCATTER, vd.NOT, vd.NA
+# What a row is for: fitting the parameters the paper does not give
+# (docs/calibration.md "Identification and validation"), or judging them.
+IDENTIFICATION, HELD_OUT = "identification", "held out"
+Row = collections.namedtuple("Row", "sec fig quote what measured paper verdict note used_for")
 BEGIN, END = "<!-- fidelity table: begin (bench/fidelity.py) -->", "<!-- fidelity table: end -->"
 
 
@@ -144,99 +154,125 @@ class Table:
             f"{c} {fmt(self.stat(c, key, 'paper')['mean'])}" for c in cases if self.group(c, "paper")
         ) or "not run"
 
-    # Verdict helpers -----------------------------------------------------
+    # Verdict helpers (the rule: bench/verdicts.py) ---------------------
+    def by_seed(self, case, get):
+        """{packing seed: get(run)} over the case's runs. The three cases of one
+        seed share their packing (same seed, same discs), so packing k of
+        one case is paired with packing k of another."""
+        out = {}
+        for r in self.group(case):
+            if r["seed"] in out:
+                sys.exit(f"fidelity: {case} at {self.preset} has two runs of seed {fmt(r['seed'])} "
+                         f"({r['label']}): packings cannot be paired")
+            out[r["seed"]] = get(r)
+        return out
+
+    def paired(self, key, a, b):
+        """a - b, packing by packing, over the seeds both have a value for."""
+        va = self.by_seed(a, lambda r: value(r, key))
+        vb = self.by_seed(b, lambda r: value(r, key))
+        return [va[s] - vb[s] for s in sorted(set(va) & set(vb))
+                if va[s] is not None and vb[s] is not None]
+
     def greater(self, key, a, bs):
-        """a > every b."""
-        sa = self.stat(a, key)
-        worst, one = REPRODUCED, False
-        for b in bs:
-            sb = self.stat(b, key)
-            if sa["n"] == 0 or sb["n"] == 0:
-                return NA
-            d = sa["mean"] - sb["mean"]
-            if sa["n"] < 2 or sb["n"] < 2:  # no scatter to weigh d against
-                v = REPRODUCED if d > 0 else NOT
-                one = True
-            else:
-                se = math.sqrt(sa["std"] ** 2 / sa["n"] + sb["std"] ** 2 / sb["n"])
-                v = REPRODUCED if d > 2 * se else (NOT if d < -2 * se else SCATTER)
-            worst = max(worst, v, key=[REPRODUCED, SCATTER, NOT].index)
-        return ("one packing: " + worst) if one else worst
+        """a > every b, paired by packing: each packing's a - b > 0."""
+        if self.stat(a, key)["n"] == 0 or any(self.stat(b, key)["n"] == 0 for b in bs):
+            return vd.Verdict(NA)
+        return vd.worst([(f"{a} > {b}", vd.bound(self.paired(key, a, b), lo=0, strict_lo=True))
+                         for b in bs])
+
+    def less(self, key, a, bs):
+        """a < every b, paired by packing."""
+        if self.stat(a, key)["n"] == 0 or any(self.stat(b, key)["n"] == 0 for b in bs):
+            return vd.Verdict(NA)
+        return vd.worst([(f"{a} < {b}", vd.bound(self.paired(key, b, a), lo=0, strict_lo=True))
+                         for b in bs])
 
     def within(self, key, cases, lo, hi):
-        """every case's mean in [lo, hi]."""
-        order = [REPRODUCED, SCATTER, NOT]
-        worst = REPRODUCED
-        for c in cases:
-            s = self.stat(c, key)
-            if s["n"] == 0:
-                return NA
-            m = s["mean"]
-            if lo <= m <= hi:
-                v = REPRODUCED
-            elif s["n"] < 2:
-                v = NOT
-            else:
-                e = 2 * s["std"] / math.sqrt(s["n"])
-                v = SCATTER if (m + e >= lo and m - e <= hi) else NOT
-            worst = max(worst, v, key=order.index)
-        return worst
+        """every case in [lo, hi]: each case judged on its own packings."""
+        parts = [(c, vd.bound(self.stat(c, key)["values"], lo, hi)) for c in cases]
+        if any(v.verdict == NA for _, v in parts):
+            return vd.Verdict(NA)
+        return vd.worst(parts)
 
     def similar(self, key, cases, rel):
-        """the cases' means within rel of their mean, or within scatter."""
+        """the cases within rel of each other: the spread (max - min) / mean of the
+        case means, and the same spread packing by packing."""
         ss = [self.stat(c, key) for c in cases]
         if any(s["n"] == 0 for s in ss):
-            return NA, float("nan")
-        means = [s["mean"] for s in ss]
-        mid = sum(means) / len(means)
-        spread = (max(means) - min(means)) / abs(mid) if mid else float("inf")
-        if spread <= rel:
-            return REPRODUCED, spread
-        if all(s["n"] > 1 for s in ss):
-            se = max(math.sqrt(a["std"] ** 2 / a["n"] + b["std"] ** 2 / b["n"])
-                     for a in ss for b in ss if a is not b)
-            if max(means) - min(means) <= 2 * se:
-                return SCATTER, spread
-        return NOT, spread
+            return vd.Verdict(NA), float("nan")
+        spread_of_means = _spread([s["mean"] for s in ss])
+        per = [self.by_seed(c, lambda r: value(r, key)) for c in cases]
+        seeds = sorted(set.intersection(*(set(p) for p in per)))
+        spreads = [_spread([p[s] for p in per]) for s in seeds
+                   if all(p[s] is not None for p in per)]
+        return vd.at_most(spread_of_means, spreads, rel), spread_of_means
 
     def curve_gap(self, a, b, from_eps, key="q_over_sigma3"):
-        """largest relative gap of the mean curves of a and b for eps11 >= from_eps (fraction),
-        and the largest std of either there."""
+        """largest relative gap of the mean curves of a and b for eps11 >= from_eps
+        (fraction), the same gap packing by packing (a's and b's runs of one seed),
+        and the largest std of either mean curve there."""
+        grid = [from_eps + 0.0005 * k for k in range(200)]
+
+        def on_grid(run):
+            return [interp(run["curve"]["eps11"], run["curve"][key], g) for g in grid]
+
         def mean_curve(case):
-            grid = [from_eps + 0.0005 * k for k in range(200)]
-            out = []
-            for g in grid:
-                vals = [interp(r["curve"]["eps11"], r["curve"][key], g) for r in self.group(case)]
-                vals = [v for v in vals if v is not None]
-                out.append(stats(vals) if vals else None)
-            return grid, out
-        ga, ca = mean_curve(a)
-        _, cb = mean_curve(b)
-        gap, scatter = 0.0, 0.0
-        for sa, sb in zip(ca, cb):
+            curves = [on_grid(r) for r in self.group(case)]
+            return [stats([c[k] for c in curves]) if any(c[k] is not None for c in curves) else None
+                    for k in range(len(grid))]
+
+        def largest_gap(ca, cb):
+            gap = None
+            for ya, yb in zip(ca, cb):
+                if ya is None or yb is None:
+                    continue
+                g = abs(ya - yb) / abs(0.5 * (ya + yb))
+                gap = g if gap is None else max(gap, g)
+            return gap
+
+        ma, mb = mean_curve(a), mean_curve(b)
+        gap = largest_gap([s["mean"] if s else None for s in ma], [s["mean"] if s else None for s in mb])
+        scatter = 0.0
+        for sa, sb in zip(ma, mb):
             if sa is None or sb is None:
                 continue
             mid = 0.5 * (sa["mean"] + sb["mean"])
-            gap = max(gap, abs(sa["mean"] - sb["mean"]) / abs(mid))
             for s in (sa, sb):
                 if s["n"] > 1:
                     scatter = max(scatter, s["std"] / abs(mid))
-        return gap, scatter
+        ra, rb = self.by_seed(a, on_grid), self.by_seed(b, on_grid)
+        per = [largest_gap(ra[s], rb[s]) for s in sorted(set(ra) & set(rb))]
+        return gap, [g for g in per if g is not None], scatter
+
+
+def _spread(means):
+    """(max - min) / mean of the values: how far apart the cases are."""
+    mid = sum(means) / len(means)
+    return (max(means) - min(means)) / abs(mid) if mid else float("inf")
+
+
+def _note(verdict, note=""):
+    return "; ".join(x for x in (verdict.detail(), note) if x)
 
 
 def claims(t):
-    """(section, figure, quote, what is measured, measured, paper-fidelity value, verdict, note)"""
+    """The table's rows (Row: section, figure, quote, what is measured, measured,
+    paper-fidelity value, verdict, note, used_for)."""
     all3 = ["CGM1", "CGM2", "CGM3"]
     rows = []
 
-    def row(sec, fig, quote, what, key, cases, verdict, note="", unit=""):
-        rows.append((sec, fig, quote, what, t.cell(cases, key, unit), t.paper_cell(cases, key, unit),
-                     verdict, note))
+    def row(sec, fig, quote, what, key, cases, verdict, note="", unit="", used_for=HELD_OUT):
+        rows.append(Row(sec, fig, quote, what, t.cell(cases, key, unit), t.paper_cell(cases, key, unit),
+                        verdict.text(), _note(verdict, note), used_for))
+
+    def other(sec, fig, quote, what, measured, verdict, used_for=HELD_OUT):
+        rows.append(Row(sec, fig, quote, what, measured, "", verdict.text(), _note(verdict), used_for))
 
     v, spread = t.similar("q_0.3", all3, 0.10)
     row("3.2.1 (i)", "Fig. 5", "up to 0.3% of axial strain ... all curves are similar to each other",
         "q/σ3 at ε11 = 0.3 %; verdict: the three means within 10 % of each other",
-        "q_0.3", all3, v, f"spread of the means {fmt(100 * spread)} %")
+        "q_0.3", all3, v, f"spread of the means {fmt(100 * spread)} %", used_for=IDENTIFICATION)
     row("3.2.1 (i)", "Fig. 5", "quasi-linear phase: at the early loading stage up to 0.3%",
         "q(0.3 %) / (2 q(0.15 %)): 1 for a straight line; verdict: 0.9-1.1",
         "linearity_0.3", all3, t.within("linearity_0.3", all3, 0.9, 1.1))
@@ -246,17 +282,19 @@ def claims(t):
     row("3.2.1", "Fig. 5", "much \"sharper\" [peak] ... more \"fragile\" behaviour with meso-grains",
         "strain interval where the smoothed q/σ3 stays ≥ 95 % of its peak; verdict: CGM2 the "
         "narrowest", "peak_width", all3,
-        _inverse(t, "peak_width", "CGM2", ["CGM1", "CGM3"]), unit="%")
+        t.less("peak_width", "CGM2", ["CGM1", "CGM3"]), unit="%")
     row("3.2.1", "Fig. 5", "The peak stress of the CGM2 and CGM3 tests are obtained at almost the "
         "same axial strain ε11 = 1.15%", "ε11 at the smoothed peak; verdict: 0.95-1.35 %",
-        "eps_peak", ["CGM2", "CGM3"], t.within("eps_peak", ["CGM2", "CGM3"], 0.95, 1.35), unit="%")
-    gap, scatter = t.curve_gap("CGM2", "CGM3", 0.035)
-    vv = NA if not t.group("CGM2") or not t.group("CGM3") else (
-        REPRODUCED if gap <= 0.10 else (SCATTER if gap <= 2 * scatter else NOT))
-    rows.append(("3.2.1", "Fig. 5", "from ε11 > 3.5%, their behaviours [CGM2, CGM3] are very similar",
-                 "largest gap of the mean q/σ3 curves of CGM2 and CGM3 for ε11 ≥ 3.5 %, relative; "
-                 "verdict: ≤ 10 %", f"gap {fmt(100 * gap)} % (largest std of a mean curve there "
-                 f"{fmt(100 * scatter)} %)", "", vv, ""))
+        "eps_peak", ["CGM2", "CGM3"], t.within("eps_peak", ["CGM2", "CGM3"], 0.95, 1.35), unit="%",
+        used_for=IDENTIFICATION)
+    gap, gaps, scatter = t.curve_gap("CGM2", "CGM3", 0.035)
+    vv = vd.Verdict(NA) if not t.group("CGM2") or not t.group("CGM3") else vd.at_most(gap, gaps, 0.10)
+    other("3.2.1", "Fig. 5", "from ε11 > 3.5%, their behaviours [CGM2, CGM3] are very similar",
+          "largest gap of the mean q/σ3 curves of CGM2 and CGM3 for ε11 ≥ 3.5 %, relative (per "
+          "packing: the gap of its two curves); verdict: ≤ 10 %",
+          f"gap {fmt(100 * gap if gap is not None else None)} % (per packing "
+          f"{', '.join(fmt(100 * g) for g in gaps) or 'n/a'} %; largest std of a mean curve there "
+          f"{fmt(100 * scatter)} %)", vv)
     v, spread = t.similar("plateau", all3, 0.10)
     row("3.2.1 (iii)", "Fig. 5", "the stress-strain curve reaches the same plateau",
         "mean q/σ3 over the last 20 % of the loading; verdict: the three within 10 %",
@@ -281,15 +319,15 @@ def claims(t):
         "and CGM3 shear band formation is already very visible",
         "localisation (max / median strain invariant) at 3 %; verdict: CGM2 and CGM3 > CGM1",
         "localisation_3", all3,
-        _both(t.greater("localisation_3", "CGM2", ["CGM1"]),
-              t.greater("localisation_3", "CGM3", ["CGM1"])))
+        vd.worst([("CGM2 > CGM1", t.greater("localisation_3", "CGM2", ["CGM1"])),
+                  ("CGM3 > CGM1", t.greater("localisation_3", "CGM3", ["CGM1"]))]))
     row("3.2.2", "Fig. 6", "at ε11 = 6.0%, a larger localised zone is found for the case of weak "
         "cohesion (CGM1)", "band width in element sizes at the end; verdict: CGM1 > CGM2, CGM3",
         "band_width_cells", all3, t.greater("band_width_cells", "CGM1", ["CGM2", "CGM3"]))
     row("3.2.2", "Fig. 6", "the intensity of the deformation concentrated in the band is lower than "
         "two other cases", "mean strain invariant in the band / outside at the end; verdict: "
         "CGM1 < CGM2, CGM3", "band_contrast_end", all3,
-        _inverse(t, "band_contrast_end", "CGM1", ["CGM2", "CGM3"]))
+        t.less("band_contrast_end", "CGM1", ["CGM2", "CGM3"]))
     row("3.2.3", "Fig. 7", "[at 0.3 %] the VE of the CGM1 test (with p* = 0.5) has more broken-bond "
         "links than in the other cases", "bonds broken over the specimen at 0.3 %, % of the "
         "initial; verdict: CGM1 > CGM2, CGM3", "broken_0.3_pct", all3,
@@ -317,20 +355,20 @@ def claims(t):
     pre = [(r["observables"].get("void_band_peak"), r["observables"].get("void_band_0"))
            for r in t.group("CGM2")]
     rel = stats([abs(a - b) / b for a, b in pre if a is not None and b])
-    rows.append(("4.2", "Fig. 12", "the void ratio does not change significantly before ε11 = 1.15%",
-                 "relative change of the band's void ratio from the start to the peak (CGM2); "
-                 "verdict: < 2 %", f"CGM2 {fmt_stat({**rel, 'mean': 100 * rel['mean'], 'std': 100 * rel['std']}, '%')}",
-                 "", _bound(rel, 0.02), ""))
+    other("4.2", "Fig. 12", "the void ratio does not change significantly before ε11 = 1.15%",
+          "relative change of the band's void ratio from the start to the peak (CGM2); "
+          "verdict: < 2 %", f"CGM2 {fmt_stat({**rel, 'mean': 100 * rel['mean'], 'std': 100 * rel['std']}, '%')}",
+          vd.bound(rel["values"], hi=0.02, strict_hi=True))
     ratio = stats([
         (value(r, "void_band_end") - value(r, "void_band_peak")) /
         max(1e-12, value(r, "void_out_end") - value(r, "void_out_peak"))
         for r in t.group("CGM2")
         if all(value(r, k) is not None for k in
                ("void_band_end", "void_band_peak", "void_out_end", "void_out_peak"))])
-    rows.append(("4.2", "Fig. 12", "the curve corresponding to the element outside the shear band "
-                 "remaining essentially flat while the one inside the shear band shows a fast increase",
-                 "void-ratio rise after the peak, band over outside (CGM2); verdict: ≥ 3",
-                 f"CGM2 {fmt_stat(ratio)}", "", _bound(ratio, 3, above=True), ""))
+    other("4.2", "Fig. 12", "the curve corresponding to the element outside the shear band "
+          "remaining essentially flat while the one inside the shear band shows a fast increase",
+          "void-ratio rise after the peak, band over outside (CGM2); verdict: ≥ 3",
+          f"CGM2 {fmt_stat(ratio)}", vd.bound(ratio["values"], lo=3))
     row("4.2", "Fig. 12", "[inside the band a fast increase] shortly stopping to reach a plateau "
         "around ε11 = 4.0%", "share of the band's void-ratio rise after the peak done by 4 %; "
         "verdict: ≥ 0.7", "void_band_rise_by_4", ["CGM2"],
@@ -358,13 +396,13 @@ def claims(t):
     row("4.3", "Fig. 14", "most of the contacts with low cohesion (p* = 0.5) in EL12 are broken as "
         "soon as ε11 = 1.15%", "intact weak bonds outside the band at the peak, % of initial; "
         "verdict: < 50 %", "weak_out_peak_pct", ["CGM2"],
-        t.within("weak_out_peak_pct", ["CGM2"], 0, 50), unit="%")
+        t.within("weak_out_peak_pct", ["CGM2"], 0, 50), unit="%", used_for=IDENTIFICATION)
     row("4.3", "Fig. 16-17", "Micro-damage process consists of the development inter-granular "
         "cracking first, followed by intra-granular cracking",
         "ε11 when 10 % of the weak bonds are broken (this column) against 10 % of the strong ones "
         "(note); verdict: weak first", "eps_inter_10", ["CGM2"],
         _pair(t, "CGM2", "eps_intra_10", "eps_inter_10"),
-        f"strong: {t.cell(['CGM2'], 'eps_intra_10', '%')}", unit="%")
+        f"strong: {t.cell(['CGM2'], 'eps_intra_10', '%')}", unit="%", used_for=IDENTIFICATION)
     row("4.3", "Fig. 17", "far from the band, the meso-grains (particle clusters) remain essentially "
         "intact or little damaged throughout the test", "intact strong bonds outside the band at "
         "the end, % of initial (CGM2); verdict: ≥ 50 %", "strong_out_end_pct", ["CGM2"],
@@ -377,47 +415,29 @@ def claims(t):
     return rows
 
 
-def _both(a, b):
-    order = [REPRODUCED, SCATTER, NOT, NA]
-    if a.startswith("one packing") or b.startswith("one packing"):
-        return a if a != REPRODUCED else b
-    return max(a, b, key=order.index)
-
-
-def _inverse(t, key, a, bs):
-    """a < every b."""
-    neg = Table([{**r, "observables": {**r["observables"],
-                                       key: (-r["observables"][key]
-                                             if r["observables"].get(key) is not None else None)}}
-                 for r in t.runs], t.preset)
-    return neg.greater(key, a, bs)
-
-
 def _pair(t, case, big, small):
-    """per run big - small > 0, over the runs of one case."""
-    d = stats([value(r, big) - value(r, small) for r in t.group(case)
-               if value(r, big) is not None and value(r, small) is not None])
-    return _bound(d, 0, above=True, strict=True)
+    """per run big - small > 0, over the runs of one case (both measured in the
+    same run, so each packing is its own pair)."""
+    d = [value(r, big) - value(r, small) for r in t.group(case)
+         if value(r, big) is not None and value(r, small) is not None]
+    return vd.bound(d, lo=0, strict_lo=True)
 
 
 def _ratio(t, case, num, den, at_least):
-    d = stats([value(r, num) / value(r, den) for r in t.group(case)
-               if value(r, num) is not None and value(r, den)])
-    return _bound(d, at_least, above=True)
+    d = [value(r, num) / value(r, den) for r in t.group(case)
+         if value(r, num) is not None and value(r, den)]
+    return vd.bound(d, lo=at_least)
 
 
-def _bound(s, bound, above=False, strict=False):
-    if s["n"] == 0:
-        return NA
-    m = s["mean"]
-    ok = (m > bound if strict else m >= bound) if above else m < bound
-    if ok:
-        return REPRODUCED
-    if s["n"] < 2:
-        return NOT
-    e = 2 * s["std"] / math.sqrt(s["n"])
-    near = (m + e >= bound) if above else (m - e < bound)
-    return SCATTER if near else NOT
+def counts(rows):
+    """{verdict: rows with it}, one packing or not."""
+    return {v: sum(1 for r in rows if r.verdict.replace("one packing: ", "") == v)
+            for v in (REPRODUCED, SCATTER, NOT)}
+
+
+def summary(rows):
+    c = counts(rows)
+    return f"{c[REPRODUCED]} reproduced, {c[SCATTER]} within scatter, {c[NOT]} not reproduced"
 
 
 def main():
@@ -456,18 +476,25 @@ def main():
             flagged = sum(r["observables"].get("flagged_steps") or 0 for r in g)
             ends = ", ".join(fmt(r["observables"].get("eps11_end")) for r in g)
             w(f"| {c} | {f} | {seeds} | {int(flagged)} | {ends} |")
-    counts = {v: sum(1 for r in rows if r[6].replace("one packing: ", "") == v)
-              for v in (REPRODUCED, SCATTER, NOT)}
+    paper_n = sorted({len(t.group(c, "paper")) for c in CASES.values()} - {0})
+    paper_text = ("the paper-fidelity column is the mean of "
+                  + " / ".join(map(str, paper_n)) + " packing(s) per case, not judged") if paper_n else \
+        "no paper-fidelity runs"
+    held = [r for r in rows if r.used_for == HELD_OUT]
     w(f"\n## The table\n\nVerdicts on the `{preset}` ensemble (mean ± sample std over packings, "
-      "the number of runs in brackets); the paper-fidelity column is one packing per case. "
-      f"Of {len(rows)} observations: {counts[REPRODUCED]} reproduced, {counts[SCATTER]} within "
-      f"scatter, {counts[NOT]} not reproduced. How each verdict is taken: the docstring of "
-      "bench/fidelity.py; what each observable measures: engine/include/femxdem/analysis/"
-      "observables.hpp and the `definitions` of observables.json.\n")
-    w("| # | § | fig. | the paper says | measured as | measured | paper fidelity | verdict | note |")
-    w("|---|---|---|---|---|---|---|---|---|")
-    for k, (sec, fig, quote, what, measured, paper, verdict, note) in enumerate(rows, 1):
-        cells = [str(k), sec, fig, f"“{quote}”", what, measured, paper or "-", f"**{verdict}**", note]
+      f"the number of runs in brackets); {paper_text}. "
+      f"Of {len(rows)} observations: {summary(rows)}. "
+      f"Used for identification: {len(rows) - len(held)} observations ({summary([r for r in rows if r.used_for == IDENTIFICATION])}). "
+      f"**Held out: {len(held)} observations: {summary(held)}.** "
+      "How each verdict is taken: the section \"How a verdict is taken\" of docs/fidelity.md "
+      "(bench/verdicts.py); the note says in how many packings (or pairs of packings of the same "
+      "seed) each observation is met; what each observable measures: engine/include/femxdem/"
+      "analysis/observables.hpp and the `definitions` of observables.json.\n")
+    w("| # | § | fig. | the paper says | measured as | measured | paper fidelity | verdict | used for | note |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for k, r in enumerate(rows, 1):
+        cells = [str(k), r.sec, r.fig, f"“{r.quote}”", r.what, r.measured, r.paper or "-",
+                 f"**{r.verdict}**", r.used_for, r.note]
         w("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     # Only the generated part between the markers is replaced; the
     # hand-written sections around it (parameters, triggers) stay.

@@ -8,7 +8,7 @@ The inputs are what `femxdem report` writes over ensembles; a run's set is
 its fidelity as bench/fidelity.py reads it (its preset and the tag
 bench/seed-runs.sh --tag gave its folder: "standard", "standard-cal", ...).
 Every set with runs of all three cases is judged on its own, with
-bench/fidelity.py's claims and verdict rules, and the table shows each
+bench/fidelity.py's claims and verdict rule (bench/verdicts.py), and the table shows each
 claim's measured value and verdict per set, then the verdict counts and the
 claims whose verdict differs between the sets. Nothing is typed in: rerun
 it on new outputs.
@@ -44,23 +44,22 @@ def main():
     print("| # | the paper says (fig.) | " + " | ".join(f"{f}: measured | verdict" for f in sets) + " |")
     print("|---|---|" + "---|---|" * len(sets))
     for k in range(n):
-        sec, fig, quote, what, _, _, _, _ = rows[sets[0]][k]
+        fig, quote = rows[sets[0]][k].fig, rows[sets[0]][k].quote
         words = quote.split()
         claim = " ".join(words[:12]) + (" …" if len(words) > 12 else "")
         cells = []
         for f in sets:
-            measured, verdict = rows[f][k][4], rows[f][k][6]
+            measured, verdict = rows[f][k].measured, rows[f][k].verdict
             cells += [measured, short(verdict)]
         print(f"| {k + 1} | “{claim}” ({fig}) | " + " | ".join(cells) + " |")
     print()
     for f in sets:
-        counts = {v: sum(1 for r in rows[f] if r[6].replace("one packing: ", "") == v)
-                  for v in (fid.REPRODUCED, fid.SCATTER, fid.NOT)}
         packings = sorted({int(r["seed"]) for r in runs if r["fidelity"] == f})
-        print(f"{f} (packings {', '.join(map(str, packings))}): {counts[fid.REPRODUCED]} reproduced, "
-              f"{counts[fid.SCATTER]} within scatter, {counts[fid.NOT]} not reproduced")
+        held = [r for r in rows[f] if r.used_for == fid.HELD_OUT]
+        print(f"{f} (packings {', '.join(map(str, packings))}): {fid.summary(rows[f])}; "
+              f"held out: {len(held)} observations: {fid.summary(held)}")
     if len(sets) > 1:
-        diff = [str(k + 1) for k in range(n) if len({rows[f][k][6] for f in sets}) > 1]
+        diff = [str(k + 1) for k in range(n) if len({rows[f][k].verdict for f in sets}) > 1]
         print("claims whose verdict differs: " + (", ".join(diff) if diff else "none"))
 
 
