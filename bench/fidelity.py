@@ -477,9 +477,13 @@ def main():
             ends = ", ".join(fmt(r["observables"].get("eps11_end")) for r in g)
             w(f"| {c} | {f} | {seeds} | {int(flagged)} | {ends} |")
     paper_n = sorted({len(t.group(c, "paper")) for c in CASES.values()} - {0})
-    paper_text = ("the paper-fidelity column is the mean of "
-                  + " / ".join(map(str, paper_n)) + " packing(s) per case, not judged") if paper_n else \
-        "no paper-fidelity runs"
+    if not paper_n:
+        paper_text = "no paper-fidelity runs"
+    elif paper_n == [1]:
+        paper_text = "the paper-fidelity column is one packing per case, not judged"
+    else:
+        paper_text = ("the paper-fidelity column is the mean of " + " / ".join(map(str, paper_n))
+                      + " packings per case, not judged")
     held = [r for r in rows if r.used_for == HELD_OUT]
     w(f"\n## The table\n\nVerdicts on the `{preset}` ensemble (mean ± sample std over packings, "
       f"the number of runs in brackets); {paper_text}. "
