@@ -216,3 +216,79 @@ TEST_CASE("assign_bonds: a disc without contacts never becomes a meso-grain", "[
   CHECK(f.fragments == f.meso_grains);
   CHECK(f.meso_grains == 1);
 }
+
+TEST_CASE("meso-grain geometry: the share of discs in meso-grains sets the strong bonds",
+          "[dem][prepare]") {
+  // The geometry keys (bonds.clusters, bonds.cluster_size, docs/scenes.md)
+  // put clusters x cluster_size discs in meso-grains: a share p of the
+  // packing. Bonds inside a grain are strong, all others weak, so p = 0 gives
+  // no strong bond, one grain over the whole packing (and no weak link)
+  // makes every bond strong, and in between the strong bonds grow with p.
+  // Each grain is one connected piece through its strong bonds (grown
+  // through contacts, weak links never split it), so a grain of m discs
+  // holds at least m - 1 strong bonds; at most, every bond between two of
+  // its discs is strong.
+  const std::uint64_t seed = GENERATE(1, 2);
+  CAPTURE(seed);
+  dem::BondSettings none;
+  none.layout = dem::BondLayout::none;
+  const dem::VeState packed =
+      dem::prepare_ve(small_packing(seed), none, dem::DemSettings{}, dem::DriverSettings{});
+  const int n = static_cast<int>(packed.discs.size());
+  const int size = 15;
+  double last_share = -1;
+  for (const double p : {0.0, 0.25, 0.5, 0.75}) {
+    const int clusters = static_cast<int>(std::lround(p * n / size));
+    CAPTURE(p, clusters);
+    dem::VeState st = packed;
+    Rng rng(seed);
+    dem::assign_bonds(st, grains(clusters, size, 0), rng);
+    REQUIRE(st.bonds.size() > 0);
+    std::map<int, int> members;
+    for (int c : st.discs.cluster)
+      if (c >= 0) ++members[c];
+    int in_grains = 0, spanning = 0;
+    for (auto [c, m] : members) {
+      in_grains += m;
+      spanning += m - 1;
+    }
+    int strong = 0, same_grain = 0;
+    for (std::size_t k = 0; k < st.bonds.size(); ++k) {
+      const int ci = st.discs.cluster[static_cast<std::size_t>(st.bonds.i[k])];
+      same_grain += ci >= 0 && ci == st.discs.cluster[static_cast<std::size_t>(st.bonds.j[k])];
+      strong += st.bonds.strong[k];
+    }
+    const double share = static_cast<double>(strong) / static_cast<double>(st.bonds.size());
+    CAPTURE(in_grains, strong, st.bonds.size());
+    // The share of discs in grains is p: at most clusters x size, and at
+    // 120 discs the grains grow to their size (none is hemmed in by others
+    // before it is full): within one disc per grain.
+    CHECK(in_grains <= clusters * size);
+    CHECK(in_grains >= clusters * (size - 1));
+    CHECK(strong >= spanning);
+    CHECK(strong == same_grain);  // no weak link asked: every inside bond strong
+    if (p == 0.0) CHECK(strong == 0);
+    if (p > 0.0) CHECK(share > last_share);  // more discs in grains, more strong bonds
+    // A strong bond has its two ends on discs of a grain.
+    std::vector<int> ends(packed.discs.size(), 0);
+    for (std::size_t k = 0; k < st.bonds.size(); ++k) {
+      ++ends[static_cast<std::size_t>(st.bonds.i[k])];
+      ++ends[static_cast<std::size_t>(st.bonds.j[k])];
+    }
+    int grain_ends = 0;
+    for (std::size_t i = 0; i < ends.size(); ++i)
+      grain_ends += st.discs.cluster[i] >= 0 ? ends[i] : 0;
+    CHECK(2 * strong <= grain_ends);
+    last_share = share;
+  }
+  // One grain as large as the packing: every bond strong (the force network
+  // of a packing at sigma3 is one connected piece; rattlers have no bonds).
+  dem::VeState st = packed;
+  Rng rng(seed);
+  dem::assign_bonds(st, grains(1, n, 0), rng);
+  REQUIRE(st.bonds.size() > 0);
+  for (std::size_t k = 0; k < st.bonds.size(); ++k) {
+    INFO("bond " << st.bonds.i[k] << "-" << st.bonds.j[k]);
+    CHECK(st.bonds.strong[k] == 1);
+  }
+}
