@@ -3,8 +3,8 @@
 # answer is known: set "standard" has CGM2's peak clearly above the others'
 # (claim 3 reproduced), set "standard-alt" (folders tagged alt) clearly below
 # (not reproduced); each set is judged on its own runs, the counts are per
-# set, claim 3 is among those whose verdict differs; a set without runs of
-# every case is refused.
+# set (all rows and the held-out ones), claim 3 is among those whose verdict
+# differs; a set without runs of every case is refused.
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
 python3 - "$work/obs.json" <<'PY'
@@ -28,6 +28,9 @@ echo "$row3" | grep -q "CGM2 3 ± 0.05 (3).* | yes | .*CGM2 2 ± 0.05 (3).* | \*
   ok "claim 3: reproduced in one set, not in the other, each on its own runs" || { echo "$row3"; fail "claim 3"; }
 grep -q "^standard (packings 1, 2, 3): " "$work/cmp.md" && grep -q "^standard-alt (packings 1, 2, 3): " "$work/cmp.md" &&
   ok "counts per set" || { cat "$work/cmp.md"; fail "counts per set"; }
+# Of the 32 rows, 4 are used for identification (docs/calibration.md): 28 held out.
+grep -Eq "^standard \(packings 1, 2, 3\): [0-9]+ reproduced, [0-9]+ within scatter, [0-9]+ not reproduced; held out: 28 observations: [0-9]+ reproduced, [0-9]+ within scatter, [0-9]+ not reproduced$" "$work/cmp.md" &&
+  ok "held-out counts per set" || { grep "^standard " "$work/cmp.md"; fail "held-out counts per set"; }
 grep -Eq "^claims whose verdict differs: (.*, )?3(,|$)" "$work/cmp.md" && ok "claim 3 listed as differing" ||
   { grep differs "$work/cmp.md"; fail "differing claims"; }
 python3 "$src/bench/fidelity_compare.py" "$work/obs.json" --sets standard-alt,standard >"$work/swap.md" ||
