@@ -485,16 +485,18 @@ def main():
         paper_text = ("the paper-fidelity column is the mean of " + " / ".join(map(str, paper_n))
                       + " packings per case, not judged")
     held = [r for r in rows if r.used_for == HELD_OUT]
+    ident = [r for r in rows if r.used_for == IDENTIFICATION]
     w(f"\n## The table\n\nVerdicts on the `{preset}` ensemble (mean ± sample std over packings, "
       f"the number of runs in brackets); {paper_text}. "
       f"Of {len(rows)} observations: {summary(rows)}. "
-      f"Used for identification: {len(rows) - len(held)} observations ({summary([r for r in rows if r.used_for == IDENTIFICATION])}). "
+      f"Used for identification: {len(ident)} observations ({summary(ident)}). "
       f"**Held out: {len(held)} observations: {summary(held)}.** "
       "How each verdict is taken: the section \"How a verdict is taken\" of docs/fidelity.md "
       "(bench/verdicts.py); the note says in how many packings (or pairs of packings of the same "
       "seed) each observation is met; what each observable measures: engine/include/femxdem/"
       "analysis/observables.hpp and the `definitions` of observables.json.\n")
-    w("| # | § | fig. | the paper says | measured as | measured | paper fidelity | verdict | used for | note |")
+    w("| # | § | fig. | the paper says | measured as | measured | paper fidelity | verdict | used for "
+      "| note |")
     w("|---|---|---|---|---|---|---|---|---|---|")
     for k, r in enumerate(rows, 1):
         cells = [str(k), r.sec, r.fig, f"“{r.quote}”", r.what, r.measured, r.paper or "-",
