@@ -4,6 +4,7 @@
 
 #include "femxdem/error.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
+#include "femxdem/io/checkpoint_values.hpp"
 #include "femxdem/io/record_journal.hpp"
 
 namespace femxdem::frame {
@@ -35,7 +36,15 @@ constexpr std::size_t kMinString = 8;                            // its length
 constexpr std::size_t kMinElement = 8 * 4;                       // 8 node indices
 constexpr std::size_t kMinField = kMinString + 2 + 8;            // name, location, map, values
 constexpr std::size_t kMinAttempt = 8 + kMinString + 8 + 8 + 8;  // without layout 2's reason
-constexpr std::size_t kHistoryRow = 3 * 8 + 1;
+
+// The MacroRecord fields (fem/biaxial.hpp's table) a step record keeps of
+// each history row, in record order: what the explorer's response curves
+// draw. Their types come from the table; a field added here changes the
+// record layout (raise kLayout with it, and read the older layout).
+#define FEMXDEM_JOURNAL_HISTORY_FIELDS(X) X(eps11) X(q_over_sigma3) X(eps_v) X(converged)
+#define FEMXDEM_JOURNAL_FIELD_BYTES(name) +value_bytes<decltype(fem::MacroRecord::name)>()
+constexpr std::size_t kHistoryRow = 0 FEMXDEM_JOURNAL_HISTORY_FIELDS(FEMXDEM_JOURNAL_FIELD_BYTES);
+#undef FEMXDEM_JOURNAL_FIELD_BYTES
 
 std::vector<std::string> read_strings(CheckpointReader& r) {
   std::vector<std::string> v(r.count(kMinString));
@@ -155,10 +164,9 @@ std::string step_record(const RunSnapshot& s, const std::vector<fem::MacroRecord
   const std::size_t end = std::min(r.history_rows, history.size());
   w.u64(end - std::min(rows, end));
   for (std::size_t k = rows; k < end; ++k) {
-    w.f64(history[k].eps11);
-    w.f64(history[k].q_over_sigma3);
-    w.f64(history[k].eps_v);
-    w.boolean(history[k].converged);
+#define FEMXDEM_PUT_HISTORY_FIELD(name) put_value(w, history[k].name);
+    FEMXDEM_JOURNAL_HISTORY_FIELDS(FEMXDEM_PUT_HISTORY_FIELD)
+#undef FEMXDEM_PUT_HISTORY_FIELD
   }
   return w.bytes();
 }
@@ -311,10 +319,9 @@ RunSnapshot read_step_journal(const std::string& dir, std::uint64_t fingerprint)
     const std::uint64_t n = r.count(kHistoryRow);
     for (std::uint64_t i = 0; i < n; ++i) {
       fem::MacroRecord m;
-      m.eps11 = r.f64();
-      m.q_over_sigma3 = r.f64();
-      m.eps_v = r.f64();
-      m.converged = r.boolean();
+#define FEMXDEM_GET_HISTORY_FIELD(name) get_value(r, m.name);
+      FEMXDEM_JOURNAL_HISTORY_FIELDS(FEMXDEM_GET_HISTORY_FIELD)
+#undef FEMXDEM_GET_HISTORY_FIELD
       rows.push_back(m);
     }
     if (rec->fields.size() != s.field_keys.size()) r.fail("a step with another field list");

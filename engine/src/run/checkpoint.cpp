@@ -11,6 +11,7 @@
 #include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/io/atomic_file.hpp"
+#include "femxdem/io/checkpoint_values.hpp"
 #include "run/checkpoint_checks.hpp"
 
 namespace femxdem {
@@ -37,47 +38,15 @@ std::uint64_t scene_fingerprint(const nlohmann::json& scene) {
 
 namespace {
 
-// One overload per MacroRecord field type (fem/biaxial.hpp's field table).
-void put(CheckpointWriter& w, int v) {
-  w.i32(v);
-}
-void put(CheckpointWriter& w, std::int64_t v) {
-  w.i64(v);
-}
-void put(CheckpointWriter& w, double v) {
-  w.f64(v);
-}
-void put(CheckpointWriter& w, bool v) {
-  w.boolean(v);
-}
-void put(CheckpointWriter& w, const std::string& v) {
-  w.str(v);
-}
-void get(CheckpointReader& r, int& v) {
-  v = r.i32();
-}
-void get(CheckpointReader& r, std::int64_t& v) {
-  v = r.i64();
-}
-void get(CheckpointReader& r, double& v) {
-  v = r.f64();
-}
-void get(CheckpointReader& r, bool& v) {
-  v = r.boolean();
-}
-void get(CheckpointReader& r, std::string& v) {
-  v = r.str();
-}
-
 void save_record(CheckpointWriter& w, const fem::MacroRecord& m) {
-#define FEMXDEM_SAVE_FIELD(type, name, column, init, unit, doc) put(w, m.name);
+#define FEMXDEM_SAVE_FIELD(type, name, column, init, unit, doc) put_value(w, m.name);
   FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_SAVE_FIELD)
 #undef FEMXDEM_SAVE_FIELD
 }
 
 fem::MacroRecord load_record(CheckpointReader& r) {
   fem::MacroRecord m;
-#define FEMXDEM_LOAD_FIELD(type, name, column, init, unit, doc) get(r, m.name);
+#define FEMXDEM_LOAD_FIELD(type, name, column, init, unit, doc) get_value(r, m.name);
   FEMXDEM_MACRO_RECORD_FIELDS(FEMXDEM_LOAD_FIELD)
 #undef FEMXDEM_LOAD_FIELD
   return m;
