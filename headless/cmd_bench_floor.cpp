@@ -118,11 +118,11 @@ int macro_floor(const LoadedScene& loaded, const BenchFloorOptions& o) {
       "%d steps; eta = %g; correction = %g du; %d samples; the run itself: trial_start %s\n",
       scene.name.c_str(), scene.config.nx, scene.config.ny, np, material.committed(0).discs.size(),
       scene.ve.driver.fixed_relax_steps, o.eta, o.correction, o.samples,
-      scene.continue_trials ? "last_iterate" : "committed");
+      scene.continue_trials() ? "last_iterate" : "committed");
   std::printf("%8s %8s %14s %14s %14s %14s\n", "eps11_%", "q/s3", "restart_rms", "restart_max",
               "continue_rms", "continue_max");
   std::mt19937_64 gen(12345);
-  const bool run_continues = scene.continue_trials;
+  const bool run_continues = scene.continue_trials();
   for (double eps_pct : o.eps) {
     while (!fem::biaxial_finished(run) && run.history.back().eps11 < eps_pct / 100 - 1e-12)
       fem::biaxial_advance(run, material);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "femxdem/scene/ve_scene.hpp"
 
@@ -19,6 +20,8 @@ Command add_scenes_command(CLI::App& app) {
   return {cmd, [settings] {
             if (*settings) {
               for (const SettingInfo& s : ve_settings_table())
+                std::printf("%s\n", setting_markdown_row(s).c_str());
+              for (const SettingInfo& s : macro_settings_table())
                 std::printf("%s\n", setting_markdown_row(s).c_str());
               return 0;
             }

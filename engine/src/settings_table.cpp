@@ -9,6 +9,13 @@
 
 namespace femxdem {
 
+std::vector<SettingInfo> join_settings(std::initializer_list<std::vector<SettingInfo>> tables) {
+  std::vector<SettingInfo> rows;
+  for (const std::vector<SettingInfo>& table : tables)
+    rows.insert(rows.end(), table.begin(), table.end());
+  return rows;
+}
+
 std::string format_setting_number(double v) {
   if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e6) {
     char buf[32];
@@ -34,15 +41,27 @@ std::string format_setting_number(double v) {
   return mantissa + "e" + sign + exponent;
 }
 
+namespace {
+std::string quoted(const std::string& name) {
+  return "`\"" + name + "\"`";
+}
+}  // namespace
+
 std::string setting_range_text(const SettingInfo& s) {
   if (s.type == SettingType::Boolean) return "bool";
+  if (s.type == SettingType::Choice) {
+    std::string list;
+    for (const std::string& c : s.choices) list += (list.empty() ? "" : ", ") + quoted(c);
+    return list;
+  }
   return (s.lo_open ? "(" : "[") + format_setting_number(s.lo) + ", " +
          format_setting_number(s.hi) + "]";
 }
 
 std::string setting_markdown_row(const SettingInfo& s) {
-  std::string fallback = s.type == SettingType::Boolean ? (s.fallback != 0 ? "true" : "false")
-                                                        : format_setting_number(s.fallback);
+  std::string fallback = s.type == SettingType::Boolean  ? (s.fallback != 0 ? "true" : "false")
+                         : s.type == SettingType::Choice ? quoted(s.fallback_choice)
+                                                         : format_setting_number(s.fallback);
   if (!s.unit.empty()) fallback += " " + s.unit;
   std::string doc;
   for (const char ch : s.doc) doc += ch == '|' ? std::string("\\|") : std::string(1, ch);

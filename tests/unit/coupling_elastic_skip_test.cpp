@@ -290,7 +290,7 @@ TEST_CASE("elastic skip: scene keys are checked", "[coupling][elastic_skip][scen
       Catch::Contains("material.elastic_skip.tolerance"));
   CHECK_THROWS_WITH(parse_macro_scene(tiny({{"material", {{"elastic_skip", {{"enable", true}}}}}})),
                     Catch::Contains("enable"));
-  CHECK_FALSE(parse_macro_scene(tiny()).elastic_skip);
+  CHECK_FALSE(parse_macro_scene(tiny()).elastic_skip.enabled);
 }
 
 namespace {

@@ -4,8 +4,8 @@
 // E' = E/(1 − ν²), with lateral strain ν/(1 − ν)·ε.
 #include <catch2/catch.hpp>
 
-#include "femxdem/fem/biaxial.hpp"
 #include "fem_test_helpers.hpp"
+#include "femxdem/fem/biaxial.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -19,7 +19,7 @@ BiaxialRun run_elastic(TopPlaten platen, TangentStrategy strategy, double target
   BiaxialConfig c = tight_config(5, 10, target, step);
   c.sigma3 = kSigma3;
   c.top_platen = platen;
-  c.tangent.strategy = strategy;
+  c.tangent.operator_ = strategy;
   LinearElastic mat(LinearElasticParams{kE, kNu, kSigma3, 1.0});
   BiaxialRun run = biaxial_start(c, mat);
   while (!biaxial_finished(run)) biaxial_advance(run, mat);
@@ -30,8 +30,9 @@ BiaxialRun run_elastic(TopPlaten platen, TangentStrategy strategy, double target
 
 TEST_CASE("uniform elastic biaxial matches the closed-form plane-strain solution", "[fem]") {
   const double target = 1e-4, step = 2.5e-5;
-  const auto strategy = GENERATE(TangentStrategy::Analytic, TangentStrategy::CtoThenAeo, TangentStrategy::Elastic);
-  CAPTURE(strategy_name(strategy));
+  const auto strategy =
+      GENERATE(TangentStrategy::Analytic, TangentStrategy::CtoThenAeo, TangentStrategy::Elastic);
+  CAPTURE(setting_choice_name(strategy));
   const BiaxialRun run = run_elastic(TopPlaten::Smooth, strategy, target, step);
   REQUIRE(run.history.size() == 5);  // step 0 and 4 steps
   const MacroRecord& last = run.history.back();
@@ -66,7 +67,8 @@ TEST_CASE("uniform elastic biaxial matches the closed-form plane-strain solution
   }
 }
 
-TEST_CASE("a rough top platen stiffens the elastic sample (more constraint, more reaction)", "[fem]") {
+TEST_CASE("a rough top platen stiffens the elastic sample (more constraint, more reaction)",
+          "[fem]") {
   // Displacement control: the reaction work equals twice the minimum strain
   // energy over admissible fields; tying ux on the top shrinks that set.
   const BiaxialRun smooth = run_elastic(TopPlaten::Smooth, TangentStrategy::Analytic, 1e-4, 1e-4);

@@ -144,7 +144,7 @@ TEST_CASE("continuing DEM trials apply only the correction and commit the last i
   LoadedScene loaded = load_scene("femxdem-tiny");
   loaded.json["material"]["trial_start"] = "last_iterate";
   const MacroScene scene = parse_macro_scene(loaded);
-  REQUIRE(scene.continue_trials);
+  REQUIRE(scene.continue_trials());
   std::unique_ptr<Material> owned = make_macro_material(scene);
   auto& m = dynamic_cast<DemMaterial&>(*owned);
   REQUIRE(m.continues_trials());
@@ -204,7 +204,7 @@ TEST_CASE("re-run answers stall at their noise floor, continued iterates converg
   // evaluation far above the tolerance.
   BiaxialConfig c = fem_test::tight_config(2, 4, 2e-3, 2e-3);
   c.top_platen = TopPlaten::Rough;
-  c.tangent.strategy = TangentStrategy::Elastic;
+  c.tangent.operator_ = TangentStrategy::Elastic;
   c.newton.tol_force = 1e-8;
   c.newton.tol_disp = 1e-8;
   c.newton.max_iterations = 12;
@@ -235,7 +235,7 @@ TEST_CASE("continued iterates: an unconverged attempt hands back its last iterat
   // The material holds only the last iterate; the best one cannot be
   // recomputed. One iteration allowed: the handed-back norms are the last.
   BiaxialConfig c = fem_test::tight_config(2, 4, 2e-3, 2e-3);
-  c.tangent.strategy = TangentStrategy::Elastic;
+  c.tangent.operator_ = TangentStrategy::Elastic;
   c.newton.max_iterations = 3;
   c.newton.divergence_factor = 0;
   EventfulElastic mat(100.0, 0.3, 1.0, 1e-2, 1e-9, true);  // every correction draws a full event
@@ -262,7 +262,7 @@ TEST_CASE("after a closed-form peak the previous-step predictor converges in few
     fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
     BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
     c.top_platen = top;
-    c.tangent.strategy = TangentStrategy::Aeo;
+    c.tangent.operator_ = TangentStrategy::Aeo;
     c.tangent.epsilon = 1e-7;
     // Not tighter: a point whose strain sits on the toy's kink at e_p can
     // flip sides from one iteration to the next (a few 1e-6 in FNORM/RNORM).
@@ -314,7 +314,7 @@ TEST_CASE("a frozen operator's small corrections are not a small error: the esti
   fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
   BiaxialConfig c = fem_test::tight_config(2, 4, 4e-3, 5e-4);
   c.top_platen = TopPlaten::Rough;
-  c.tangent.strategy = TangentStrategy::Aeo;
+  c.tangent.operator_ = TangentStrategy::Aeo;
   c.tangent.epsilon = 1e-7;
   c.newton.tol_force = 1e-7;  // the toy's kink at e_p stalls tighter ones
   c.newton.tol_disp = 1e-7;
@@ -355,7 +355,7 @@ TEST_CASE("final_restarts: a converged continued attempt is re-run from the comm
   // state a material that never continues commits for the same ΔF.
   BiaxialConfig c = fem_test::tight_config(2, 4, 2e-3, 2e-3);
   c.top_platen = TopPlaten::Rough;
-  c.tangent.strategy = TangentStrategy::Elastic;
+  c.tangent.operator_ = TangentStrategy::Elastic;
   c.newton.tol_force = 1e-3;
   c.newton.tol_disp = 1e-3;
   c.newton.final_restarts = 1;
@@ -491,7 +491,7 @@ RefreshToyRun run_refresh_toy(double k, int refresh, int max_iterations,
   Material& mat = material ? *material : toy;
   BiaxialConfig c = fem_test::tight_config(2, 4, 5e-3, 5e-4);
   c.top_platen = TopPlaten::Rough;
-  c.tangent.strategy = TangentStrategy::Aeo;
+  c.tangent.operator_ = TangentStrategy::Aeo;
   c.tangent.epsilon = 1e-7;
   c.newton.tol_force = 1e-5;  // the toy's kink stalls tighter ones (above)
   c.newton.tol_disp = 1e-5;

@@ -6,12 +6,11 @@
 // geometric non-linearity of the updated-Lagrangian step (relative O(A))
 // stays far below the discretisation errors.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
+#include "fem_test_helpers.hpp"
 #include "femxdem/fem/assembly.hpp"
 #include "femxdem/fem/newton.hpp"
-#include "fem_test_helpers.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -24,22 +23,26 @@ const double kLambda = kE * kNu / ((1 + kNu) * (1 - 2 * kNu)), kMu = kE / (2 * (
 
 Vec2 exact_u(const Vec2& p) {
   const double x = p.x(), y = p.y();
-  return kA * Vec2(std::sin(kPi * x) * std::sin(kPi * y), std::sin(2 * kPi * x) * std::sin(kPi * y));
+  return kA *
+         Vec2(std::sin(kPi * x) * std::sin(kPi * y), std::sin(2 * kPi * x) * std::sin(kPi * y));
 }
 
 Mat2 exact_grad(const Vec2& p) {  // H_ij = ∂u_i/∂x_j
   const double x = p.x(), y = p.y();
   Mat2 H;
   H << kPi * std::cos(kPi * x) * std::sin(kPi * y), kPi * std::sin(kPi * x) * std::cos(kPi * y),
-      2 * kPi * std::cos(2 * kPi * x) * std::sin(kPi * y), kPi * std::sin(2 * kPi * x) * std::cos(kPi * y);
+      2 * kPi * std::cos(2 * kPi * x) * std::sin(kPi * y),
+      kPi * std::sin(2 * kPi * x) * std::cos(kPi * y);
   return kA * H;
 }
 
 // b = −[(λ + μ) ∇(div u) + μ Δu].
 Vec2 body_force(const Vec2& p) {
   const double x = p.x(), y = p.y(), pi2 = kPi * kPi;
-  const double ddx_div = kA * (-pi2 * std::sin(kPi * x) * std::sin(kPi * y) + 2 * pi2 * std::cos(2 * kPi * x) * std::cos(kPi * y));
-  const double ddy_div = kA * (pi2 * std::cos(kPi * x) * std::cos(kPi * y) - pi2 * std::sin(2 * kPi * x) * std::sin(kPi * y));
+  const double ddx_div = kA * (-pi2 * std::sin(kPi * x) * std::sin(kPi * y) +
+                               2 * pi2 * std::cos(2 * kPi * x) * std::cos(kPi * y));
+  const double ddy_div = kA * (pi2 * std::cos(kPi * x) * std::cos(kPi * y) -
+                               pi2 * std::sin(2 * kPi * x) * std::sin(kPi * y));
   const Vec2 u = exact_u(p);
   const Vec2 lap(-2 * pi2 * u.x(), -5 * pi2 * u.y());
   return -((kLambda + kMu) * Vec2(ddx_div, ddy_div) + kMu * lap);
@@ -67,7 +70,7 @@ Errors solve(int n) {
   ns.tol_force = 1e-10;
   ns.tol_disp = 1e-10;
   TangentSettings ts;
-  ts.strategy = TangentStrategy::Elastic;
+  ts.operator_ = TangentStrategy::Elastic;
   TangentState t = make_tangent_state(pb.mesh.gauss_count());
   StepSolution sol;
   const StepReport rep = newton_solve_step(pb, dofs, ns, ts, t, mat, st,
@@ -99,7 +102,8 @@ Errors solve(int n) {
 TEST_CASE("Q8 mesh convergence: L2 error ~ h^3, energy error ~ h^2", "[fem]") {
   const Errors e8 = solve(8), e16 = solve(16), e32 = solve(32);
   const double r_l2_a = std::log2(e8.l2 / e16.l2), r_l2_b = std::log2(e16.l2 / e32.l2);
-  const double r_en_a = std::log2(e8.energy / e16.energy), r_en_b = std::log2(e16.energy / e32.energy);
+  const double r_en_a = std::log2(e8.energy / e16.energy),
+               r_en_b = std::log2(e16.energy / e32.energy);
   CAPTURE(e8.l2, e16.l2, e32.l2, e8.energy, e16.energy, e32.energy, r_l2_a, r_l2_b, r_en_a, r_en_b);
   // Rates on the two mesh pairs, each within ±0.15 of the theory.
   CHECK(r_l2_a == Approx(3.0).margin(0.15));

@@ -1,14 +1,13 @@
 // Bit-identical results for any number of OpenMP threads: material batches
 // write to their own slots, element kernels to per-element buffers, and all
 // sums run serially in a fixed order.
-#include <catch2/catch.hpp>
-
 #include <omp.h>
 
+#include <catch2/catch.hpp>
 #include <cstring>
 
-#include "femxdem/fem/biaxial.hpp"
 #include "fem_test_helpers.hpp"
+#include "femxdem/fem/biaxial.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -30,7 +29,7 @@ Snapshot run_with_threads(int threads) {
   c.sigma3 = 2.0;
   c.top_platen = TopPlaten::Rough;
   c.weak_element = 60;
-  c.tangent.strategy = TangentStrategy::CtoThenAeo;
+  c.tangent.operator_ = TangentStrategy::CtoThenAeo;
   c.newton.tol_force = 1e-9;
   c.newton.tol_disp = 1e-9;
   NeoHookean mat(NeoHookeanParams{100.0, 0.3, 0.7});
@@ -42,7 +41,9 @@ Snapshot run_with_threads(int threads) {
   return s;
 }
 
-bool same_bits(const double* a, const double* b, std::size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+bool same_bits(const double* a, const double* b, std::size_t n) {
+  return std::memcmp(a, b, n * sizeof(double)) == 0;
+}
 
 }  // namespace
 

@@ -54,7 +54,7 @@ struct Outcome {
 
 Outcome run_toy(DipThenStiffToy& mat, bool fallback) {
   BiaxialConfig c = fem_test::tight_config(2, 4, 4e-3, 5e-4);
-  c.tangent.strategy = TangentStrategy::CtoThenAeo;
+  c.tangent.operator_ = TangentStrategy::CtoThenAeo;
   c.tangent.epsilon = 1e-7;
   c.tangent.elastic_on_aeo_failure = fallback;
   c.newton.tol_force = 1e-5;

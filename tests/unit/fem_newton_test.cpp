@@ -18,7 +18,7 @@ BiaxialConfig neo_hookean_config(TangentStrategy strategy) {
   BiaxialConfig c = tight_config(3, 6, 0.04, 0.04);
   c.sigma3 = 5.0;
   c.top_platen = TopPlaten::Rough;
-  c.tangent.strategy = strategy;
+  c.tangent.operator_ = strategy;
   c.tangent.epsilon = 1e-8;
   c.newton.tol_force = 1e-12;
   c.newton.tol_disp = 1e-12;

@@ -5,8 +5,8 @@
 // uniform F).
 #include <catch2/catch.hpp>
 
-#include "femxdem/fem/newton.hpp"
 #include "fem_test_helpers.hpp"
+#include "femxdem/fem/newton.hpp"
 
 using namespace femxdem;
 using namespace femxdem::fem;
@@ -16,7 +16,8 @@ namespace {
 // 3 × 3 elements on the unit square with the 4 interior corner nodes moved.
 Mesh distorted_patch() {
   Mesh m = make_structured_mesh(1.0, 1.0, 3, 3);
-  const Vec2 shift[4] = {Vec2(0.07, -0.05), Vec2(-0.06, 0.04), Vec2(0.05, 0.08), Vec2(-0.04, -0.07)};
+  const Vec2 shift[4] = {Vec2(0.07, -0.05), Vec2(-0.06, 0.04), Vec2(0.05, 0.08),
+                         Vec2(-0.04, -0.07)};
   int k = 0;
   for (int r : {2, 4})
     for (int i : {2, 4}) m.x0[mesh_node_index(m, r, i)] += shift[k++];
@@ -30,7 +31,8 @@ void run_patch(Material& material, const Mat2& G, const TangentSettings& ts) {
   Problem pb;
   pb.mesh = distorted_patch();
   std::vector<int> boundary;
-  for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right}) boundary.insert(boundary.end(), set->begin(), set->end());
+  for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right})
+    boundary.insert(boundary.end(), set->begin(), set->end());
   std::sort(boundary.begin(), boundary.end());
   boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
   for (int n : boundary) {
@@ -69,12 +71,13 @@ void run_patch(Material& material, const Mat2& G, const TangentSettings& ts) {
 
 }  // namespace
 
-TEST_CASE("patch test: a distorted Q8 patch reproduces a uniform strain (linear elastic)", "[fem]") {
+TEST_CASE("patch test: a distorted Q8 patch reproduces a uniform strain (linear elastic)",
+          "[fem]") {
   LinearElastic mat(LinearElasticParams{100.0, 0.3, 0.0, 1.0});
   Mat2 G;
   G << 1e-3, 4e-4, -2e-4, -6e-4;
   TangentSettings ts;
-  ts.strategy = TangentStrategy::Analytic;
+  ts.operator_ = TangentStrategy::Analytic;
   run_patch(mat, G, ts);
 }
 
@@ -83,7 +86,7 @@ TEST_CASE("patch test: uniform finite strain with neo-Hookean and the perturbati
   Mat2 G;
   G << 0.08, 0.05, -0.03, -0.10;
   TangentSettings ts;
-  ts.strategy = TangentStrategy::Cto;
+  ts.operator_ = TangentStrategy::Cto;
   ts.epsilon = 1e-7;
   run_patch(mat, G, ts);
 }

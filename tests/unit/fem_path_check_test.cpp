@@ -93,7 +93,7 @@ class EventElastic final : public Material {
 
 BiaxialConfig path_config(int nx, int ny, double target, double step, bool check) {
   BiaxialConfig c = fem_test::tight_config(nx, ny, target, step);
-  c.tangent.strategy = TangentStrategy::Elastic;
+  c.tangent.operator_ = TangentStrategy::Elastic;
   c.newton.restart_check = check;
   return c;
 }
@@ -233,7 +233,7 @@ struct FreezeRun {
 // runs stop a step or two after the freeze they test.
 FreezeRun run_freeze(FreezeRule rule, int confirm_steps, double target) {
   BiaxialConfig c = fem_test::tight_config(1, 2, target, 1e-3);
-  c.tangent.strategy = TangentStrategy::CtoThenAeo;
+  c.tangent.operator_ = TangentStrategy::CtoThenAeo;
   c.tangent.freeze = rule;
   c.tangent.confirm_drop = 0.01;
   c.tangent.confirm_steps = confirm_steps;

@@ -134,7 +134,7 @@ TEST_CASE(
   const double E = 100.0, nu = 0.3, ep = 3e-3, k = 10.0;
   fem_test::SofteningToy mat(E, nu, 1.0, ep, k);
   BiaxialConfig c = fem_test::tight_config(1, 2, 6e-3, 1e-3);
-  c.tangent.strategy = TangentStrategy::CtoThenAeo;
+  c.tangent.operator_ = TangentStrategy::CtoThenAeo;
   c.tangent.epsilon = 1e-7;
   BiaxialRun run = biaxial_start(c, mat);
   while (!biaxial_finished(run)) biaxial_advance(run, mat);
@@ -177,7 +177,7 @@ TEST_CASE("tangent strategy aeo freezes the first CTO, and end_step bookkeeping"
   LinearElastic mat(LinearElasticParams{100.0, 0.3, 0.0, 1.0});
   mat.allocate(two_points());
   TangentSettings s;
-  s.strategy = TangentStrategy::Aeo;
+  s.operator_ = TangentStrategy::Aeo;
   TangentState t = make_tangent_state(2);
   const std::vector<Mat2> dF(2, Mat2::Zero());
   std::vector<Tangent4> C;

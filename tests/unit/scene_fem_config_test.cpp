@@ -22,7 +22,7 @@ TEST_CASE("biaxial config from JSON: values and defaults", "[fem]") {
   CHECK(c.newton.max_cuts == 2);
   CHECK(c.newton.accept_unconverged);
   CHECK(c.newton.tol_force == BiaxialConfig{}.newton.tol_force);
-  CHECK(c.tangent.strategy == TangentStrategy::Aeo);
+  CHECK(c.tangent.operator_ == TangentStrategy::Aeo);
   CHECK(c.tangent.epsilon == 1e-5);
 }
 
@@ -60,9 +60,9 @@ TEST_CASE("closed-form materials from JSON, and operator support checks", "[fem]
   // A material without an analytic tangent cannot run with "analytic".
   fem_test::SofteningToy toy(100.0, 0.3, 1.0, 1e-3, 1.0);
   BiaxialConfig c = fem_test::tight_config(1, 2, 0.01, 0.01);
-  c.tangent.strategy = TangentStrategy::Analytic;
+  c.tangent.operator_ = TangentStrategy::Analytic;
   CHECK_THROWS_WITH(biaxial_start(c, toy),
                     Catch::Contains("analytic") && Catch::Contains("softening_toy"));
-  c.tangent.strategy = TangentStrategy::Elastic;
+  c.tangent.operator_ = TangentStrategy::Elastic;
   CHECK_THROWS_AS(biaxial_start(c, toy), InputError);
 }

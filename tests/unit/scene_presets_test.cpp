@@ -62,7 +62,7 @@ TEST_CASE("cgm2-teaching is cgm2 with the teaching preset", "[presets]") {
   CHECK(m.config.load_step == p["macro"]["load_step"].get<double>());
   CHECK(m.ve.driver.fixed_relax_steps == p["driver"]["fixed_relax_steps"].get<int>());
   CHECK(m.config.newton.max_iterations == p["macro"]["newton"]["max_iterations"].get<int>());
-  CHECK(m.continue_trials);
+  CHECK(m.continue_trials());
   CHECK(m.config.newton.predictor == fem::Predictor::PreviousStep);
   CHECK(m.ve.bonds.layout == dem::BondLayout::meso_grains);  // cgm2's physics stays
   CHECK(m.weak_pstar_factor == 0.5);
@@ -116,7 +116,7 @@ TEST_CASE("no shipped scene or preset accepts unconverged steps", "[presets]") {
         continue;  // refused by name (above)
       const MacroScene m = parse_macro_scene(s);
       CHECK_FALSE(m.config.newton.accept_unconverged);
-      if (m.uses_dem()) CHECK(m.continue_trials);
+      if (m.uses_dem()) CHECK(m.continue_trials());
     }
   }
 }

@@ -8,9 +8,11 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "femxdem/dem/model.hpp"
 #include "femxdem/error.hpp"
+#include "femxdem/fem/biaxial.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/reader.hpp"
 #include "femxdem/scene/registry.hpp"
@@ -47,6 +49,20 @@ std::string message_of(const std::string& scene_text) {
 
 }  // namespace
 
+// Every table's rows, VE and macro, as `femxdem scenes --settings` prints them.
+std::vector<SettingInfo> all_settings() {
+  std::vector<SettingInfo> rows = ve_settings_table();
+  const std::vector<SettingInfo> macro = macro_settings_table();
+  rows.insert(rows.end(), macro.begin(), macro.end());
+  return rows;
+}
+
+// A key's section: everything before its last '.' ("macro.newton").
+std::string section_of(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? "" : key.substr(0, dot);
+}
+
 TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]") {
   const std::string doc =
       read_text(fs::path(FEMXDEM_TEST_DATA) / ".." / ".." / "docs" / "scenes.md");
@@ -55,23 +71,37 @@ TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]
   std::istringstream lines(doc);
   for (std::string line; std::getline(lines, line);)
     if (const std::string k = row_key(line); !k.empty()) doc_rows.emplace(k, line);
-  std::set<std::string> sections;
-  for (const SettingInfo& s : ve_settings_table()) {
-    sections.insert(s.key.substr(0, s.key.find('.') + 1));
+  const std::vector<SettingInfo> rows = all_settings();
+  std::set<std::string> sections, table_keys;
+  for (const SettingInfo& s : rows) {
+    sections.insert(section_of(s.key));
+    table_keys.insert(s.key);
     INFO("docs/scenes.md should have the row (femxdem scenes --settings prints them all):\n"
          << setting_markdown_row(s));
     REQUIRE(doc_rows.count(s.key) == 1);
     CHECK(doc_rows.at(s.key) == setting_markdown_row(s));
   }
-  // And no documented key of those sections that the tables do not have.
-  std::set<std::string> table_keys;
-  for (const SettingInfo& s : ve_settings_table()) table_keys.insert(s.key);
+  // Every section's tables are there: contact, dem, driver and the macro ones.
+  for (const char* section :
+       {"contact", "dem", "driver", "material", "material.elastic_skip", "macro", "macro.newton",
+        "macro.tangent", "macro.output", "macro.output.ve_snapshots"})
+    CHECK(sections.count(section) == 1);
+  // And no documented key of those sections that the tables do not have,
+  // but for the keys whose values no table row can hold, read by hand: a
+  // choice that decides which other keys exist (material.type), the
+  // closed-form laws' parameters, and lists of points and strains.
+  const std::set<std::string> by_hand = {"material.type",
+                                         "material.E",
+                                         "material.initial_pressure",
+                                         "material.weak_factor",
+                                         "macro.output.ve_snapshots.gauss",
+                                         "macro.output.ve_snapshots.eps11",
+                                         "macro.output.gauss_points"};
   for (const auto& [key, line] : doc_rows)
-    for (const std::string& section : sections)
-      if (key.rfind(section, 0) == 0) {
-        INFO("documented but in no settings table: " << line);
-        CHECK(table_keys.count(key) == 1);
-      }
+    if (sections.count(section_of(key)) && !by_hand.count(key)) {
+      INFO("documented but in no settings table: " << line);
+      CHECK(table_keys.count(key) == 1);
+    }
 }
 
 TEST_CASE("the settings tables give the defaults and the ranges", "[scene][settings_table]") {
@@ -114,6 +144,86 @@ TEST_CASE("the settings tables give the defaults and the ranges", "[scene][setti
   discs.r = {1e-3, 1e-3};
   CHECK_THROWS_WITH(dem::make_ve_model(bad, discs),
                     Catch::Contains("contact.friction") && Catch::Contains("[0, 100]"));
+}
+
+namespace {
+std::string macro_message_of(const std::string& assignment) {
+  LoadedScene s = load_scene("femxdem-tiny");
+  apply_override(s.json, assignment);
+  try {
+    parse_macro_scene(s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("the macro settings tables give the ranges and the choices", "[scene][settings_table]") {
+  const auto rows = macro_settings_table();
+  std::map<std::string, SettingInfo> by_key;
+  for (const SettingInfo& s : rows) by_key.emplace(s.key, s);
+  REQUIRE(by_key.size() == rows.size());  // no key twice
+  // The defaults are the structs' (a scene that leaves a key out gets them).
+  const fem::BiaxialConfig config;
+  CHECK(by_key.at("macro.load_step").fallback == config.load_step);
+  CHECK(by_key.at("macro.newton.divergence_factor").fallback == config.newton.divergence_factor);
+  CHECK(by_key.at("macro.tangent.confirm_steps").fallback == config.tangent.confirm_steps);
+  CHECK(by_key.at("macro.tangent.operator").fallback_choice == "cto_aeo");
+  CHECK(by_key.at("material.trial_start").fallback_choice == "committed");
+  CHECK(by_key.at("macro.top_platen").choices == std::vector<std::string>{"smooth", "rough"});
+  for (const SettingInfo& s : rows) {
+    INFO(s.key);
+    if (s.type == SettingType::Boolean) {
+      // A bool row takes true and false, and refuses anything else.
+      CHECK(macro_message_of(s.key + "=" + (s.fallback != 0 ? "false" : "true")).empty());
+      CHECK(macro_message_of(s.key + "=1").find(s.key) != std::string::npos);
+    } else if (s.type == SettingType::Choice) {
+      // Every listed name is taken; another is refused, naming the key and
+      // every allowed name.
+      for (const std::string& c : s.choices) CHECK(macro_message_of(s.key + "=" + c).empty());
+      const std::string msg = macro_message_of(s.key + "=no_such_value");
+      CHECK(msg.find(s.key) != std::string::npos);
+      for (const std::string& c : s.choices) CHECK(msg.find("\"" + c + "\"") != std::string::npos);
+    } else {
+      // Just above the range: refused, naming the key and the table's range.
+      const double above = s.type == SettingType::Integer ? s.hi + 1 : s.hi * (1 + 1e-9) + 1e-12;
+      std::ostringstream value;
+      value.precision(17);
+      if (s.type == SettingType::Integer)
+        value << static_cast<long long>(above);
+      else
+        value << above;
+      const std::string msg = macro_message_of(s.key + "=" + value.str());
+      CHECK(msg.find(s.key) != std::string::npos);
+      CHECK(msg.find("out of range") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("fem::validate checks the tables' ranges for settings made in code",
+          "[scene][settings_table]") {
+  fem::BiaxialConfig c;
+  CHECK_NOTHROW(fem::validate(c));
+  c.newton.tol_force = 2;
+  CHECK_THROWS_WITH(fem::validate(c),
+                    Catch::Contains("macro.newton.tol_force") && Catch::Contains("(0, 1]"));
+  c = {};
+  c.tangent.confirm_steps = 0;
+  CHECK_THROWS_WITH(fem::validate(c),
+                    Catch::Contains("macro.tangent.confirm_steps") && Catch::Contains("[1, 1000]"));
+  c = {};
+  c.nx = 0;
+  CHECK_THROWS_WITH(fem::validate(c), Catch::Contains("macro.nx") && Catch::Contains("[1, 1000]"));
+  // The rules between keys: load_step at most the target, weak_element in the mesh.
+  c = {};
+  c.load_step = 2 * c.axial_strain_target;
+  CHECK_THROWS_WITH(fem::validate(c), Catch::Contains("macro.load_step"));
+  c = {};
+  c.weak_element = c.nx * c.ny + 1;
+  CHECK_THROWS_WITH(fem::validate(c), Catch::Contains("macro.weak_element"));
+  c.weak_element = c.nx * c.ny;
+  CHECK_NOTHROW(fem::validate(c));
 }
 
 TEST_CASE("settings numbers are written as the docs write them", "[scene][settings_table]") {

@@ -28,14 +28,8 @@ void assign_disc_masses(DiscArrays& discs, double density) {
 VeModel make_ve_model(const DemSettings& s, const DiscArrays& discs) {
   require_setting_range("sigma3", s.sigma3, 0, 1e12, true);
   // The ranges of the settings tables (model.hpp), for settings made in code.
-#define FEMXDEM_CONTACT_ROW(type, name, def, lo, hi, lo_open, unit, doc) \
-  require_setting_range("contact." #name, s.name, lo, hi, lo_open);
-#define FEMXDEM_DEM_ROW(type, name, def, lo, hi, lo_open, unit, doc) \
-  require_setting_range("dem." #name, s.name, lo, hi, lo_open);
-  FEMXDEM_CONTACT_SETTINGS(FEMXDEM_CONTACT_ROW)
-  FEMXDEM_DEM_SETTINGS(FEMXDEM_DEM_ROW)
-#undef FEMXDEM_CONTACT_ROW
-#undef FEMXDEM_DEM_ROW
+  FEMXDEM_CHECK_SETTINGS("contact", s, FEMXDEM_CONTACT_SETTINGS);
+  FEMXDEM_CHECK_SETTINGS("dem", s, FEMXDEM_DEM_SETTINGS);
   if (discs.size() == 0)
     throw InputError("ve.discs: the packing has no disc; allowed range [2, 100000]");
   for (std::size_t i = 0; i < discs.size(); ++i) {

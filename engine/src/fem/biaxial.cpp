@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "femxdem/error.hpp"
@@ -10,48 +11,37 @@
 
 namespace femxdem::fem {
 
-const char* top_platen_name(TopPlaten t) {
-  return t == TopPlaten::Rough ? "rough" : "smooth";
-}
-
-TopPlaten parse_top_platen(const std::string& s) {
-  if (s == "smooth") return TopPlaten::Smooth;
-  if (s == "rough") return TopPlaten::Rough;
-  throw InputError("top_platen must be \"smooth\" or \"rough\", got \"" + s + "\"");
-}
-
 void validate(const BiaxialConfig& c) {
-  if (!(c.width > 0) || !std::isfinite(c.width))
-    throw InputError("width must be finite and > 0 [m]");
-  if (!(c.height > 0) || !std::isfinite(c.height))
-    throw InputError("height must be finite and > 0 [m]");
-  if (c.nx < 1 || c.nx > 1000)
-    throw InputError("nx must be in [1, 1000], got " + std::to_string(c.nx));
-  if (c.ny < 1 || c.ny > 1000)
-    throw InputError("ny must be in [1, 1000], got " + std::to_string(c.ny));
-  if (!(c.sigma3 > 0) || !std::isfinite(c.sigma3))
-    throw InputError("sigma3 must be finite and > 0 [Pa], got " + std::to_string(c.sigma3));
-  if (!(c.axial_strain_target > 0 && c.axial_strain_target <= 0.5))
-    throw InputError("axial_strain_target must be in (0, 0.5], got " +
-                     std::to_string(c.axial_strain_target));
-  if (!(c.load_step > 0 && c.load_step <= c.axial_strain_target))
-    throw InputError("load_step must be in (0, axial_strain_target], got " +
-                     std::to_string(c.load_step));
-  if (!(std::ceil(c.axial_strain_target / c.load_step - 1e-9) <= kMaxLoadSteps))
-    throw InputError("load_step must be at least axial_strain_target / " +
-                     std::to_string(kMaxLoadSteps) + " (at most " + std::to_string(kMaxLoadSteps) +
-                     " load steps), got " + std::to_string(c.load_step));
-  if (c.weak_element < 0 || c.weak_element > c.nx * c.ny)
-    throw InputError("weak_element must be 0 (none) or an element id in [1, nx*ny = " +
-                     std::to_string(c.nx * c.ny) + "], got " + std::to_string(c.weak_element));
-  if (c.output_every < 1)
-    throw InputError("output_every must be >= 1, got " + std::to_string(c.output_every));
+  FEMXDEM_CHECK_SETTINGS("macro", c, FEMXDEM_BIAXIAL_SETTINGS);
+  require_setting_range("sigma3", c.sigma3, 0, 1e12, true);
+  if (c.load_step > c.axial_strain_target) {
+    std::ostringstream msg;
+    msg << "macro.load_step = " << c.load_step
+        << " exceeds macro.axial_strain_target = " << c.axial_strain_target
+        << "; allowed range (0, " << c.axial_strain_target << "]";
+    throw InputError(msg.str());
+  }
+  // The step count is an int: a tiny load_step inside (0, 0.5] would
+  // overflow it and run no step.
+  if (const double steps = std::ceil(c.axial_strain_target / c.load_step - 1e-9);
+      !(steps <= kMaxLoadSteps)) {
+    std::ostringstream msg;
+    msg << "macro.load_step = " << c.load_step << " gives " << steps
+        << " load steps to axial_strain_target = " << c.axial_strain_target << ", more than "
+        << kMaxLoadSteps << "; allowed range [" << c.axial_strain_target / kMaxLoadSteps << ", "
+        << c.axial_strain_target << "]";
+    throw InputError(msg.str());
+  }
+  if (c.weak_element > c.nx * c.ny)
+    throw InputError("macro.weak_element = " + std::to_string(c.weak_element) +
+                     " is out of range: 0 (none) or an element id in [1, nx*ny = " +
+                     std::to_string(c.nx * c.ny) + "]");
   validate(c.newton);
   validate(c.tangent);
 }
 
 Problem make_biaxial_problem(const BiaxialConfig& c) {
-  validate(c);
+  validate(c);  // a config made in code meets the scene's ranges too
   Problem pb;
   pb.mesh = make_structured_mesh(c.width, c.height, c.nx, c.ny);
   const Mesh& m = pb.mesh;

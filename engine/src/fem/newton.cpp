@@ -11,18 +11,6 @@
 
 namespace femxdem::fem {
 
-const char* predictor_name(Predictor p) {
-  return p == Predictor::PreviousStep ? "previous_step" : "tangent";
-}
-
-const char* disp_test_name(DispTest t) {
-  return t == DispTest::EstimatedError ? "estimated_error" : "correction";
-}
-
-const char* stall_test_name(StallTest t) {
-  return t == StallTest::Best ? "best" : "last";
-}
-
 const char* failure_kind_name(FailureKind k) {
   switch (k) {
     case FailureKind::None:
@@ -44,30 +32,7 @@ const char* failure_kind_name(FailureKind k) {
 }
 
 void validate(const NewtonSettings& s) {
-  if (!(s.tol_force > 0 && s.tol_force < 1))
-    throw InputError("newton.tol_force must be in (0, 1), got " + std::to_string(s.tol_force));
-  if (!(s.tol_disp > 0 && s.tol_disp < 1))
-    throw InputError("newton.tol_disp must be in (0, 1), got " + std::to_string(s.tol_disp));
-  if (s.max_iterations < 1 || s.max_iterations > 1000)
-    throw InputError("newton.max_iterations must be in [1, 1000], got " +
-                     std::to_string(s.max_iterations));
-  if (s.max_cuts < 0 || s.max_cuts > 30)
-    throw InputError("newton.max_cuts must be in [0, 30], got " + std::to_string(s.max_cuts));
-  if (!(s.divergence_factor >= 0))
-    throw InputError("newton.divergence_factor must be >= 0, got " +
-                     std::to_string(s.divergence_factor));
-  if (!(s.accept_within >= 0 && s.accept_within <= 1e6))
-    throw InputError("newton.accept_within must be in [0, 1e6], got " +
-                     std::to_string(s.accept_within));
-  if (!(s.accept_limit >= 0 && s.accept_limit <= 1e6))
-    throw InputError("newton.accept_limit must be in [0, 1e6], got " +
-                     std::to_string(s.accept_limit));
-  if (s.final_restarts < 0 || s.final_restarts > 10)
-    throw InputError("newton.final_restarts must be in [0, 10], got " +
-                     std::to_string(s.final_restarts));
-  if (s.refresh_on_stall < 0 || s.refresh_on_stall > 100)
-    throw InputError("newton.refresh_on_stall must be in [0, 100], got " +
-                     std::to_string(s.refresh_on_stall));
+  FEMXDEM_CHECK_SETTINGS("macro.newton", s, FEMXDEM_NEWTON_SETTINGS);
 }
 
 StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,

@@ -43,7 +43,7 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
   // next one tries the AEO again: a failed AEO costs two attempts per load
   // step, not per sub-step).
   TangentSettings elastic_ts = ts;
-  elastic_ts.strategy = TangentStrategy::Elastic;
+  elastic_ts.operator_ = TangentStrategy::Elastic;
   bool elastic_retry = false;
   while (done < total) {
     while (size > total - done) size /= 2;  // the largest power of 2 that fits
@@ -70,7 +70,7 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
       continue;
     }
     if (!rep.converged && !elastic_retry && ts.elastic_on_aeo_failure &&
-        ts.strategy == TangentStrategy::CtoThenAeo && tangent.frozen &&
+        ts.operator_ == TangentStrategy::CtoThenAeo && tangent.frozen &&
         material.has_elastic_operator() && !ns.accept_unconverged) {
       if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToElastic);
       elastic_retry = true;

@@ -22,48 +22,15 @@ const char* operator_name(Operator op) {
   return "?";
 }
 
-const char* strategy_name(TangentStrategy s) {
-  switch (s) {
-    case TangentStrategy::CtoThenAeo:
-      return "cto_aeo";
-    case TangentStrategy::Cto:
-      return "cto";
-    case TangentStrategy::Aeo:
-      return "aeo";
-    case TangentStrategy::Elastic:
-      return "elastic";
-    case TangentStrategy::Analytic:
-      return "analytic";
-  }
-  return "?";
-}
-
-TangentStrategy parse_strategy(const std::string& s) {
-  for (TangentStrategy t : {TangentStrategy::CtoThenAeo, TangentStrategy::Cto, TangentStrategy::Aeo,
-                            TangentStrategy::Elastic, TangentStrategy::Analytic})
-    if (s == strategy_name(t)) return t;
-  throw InputError("tangent.operator must be one of cto_aeo, cto, aeo, elastic, analytic; got '" +
-                   s + "'");
-}
-
 void validate(const TangentSettings& s) {
-  if (!(s.epsilon > 0 && s.epsilon <= 0.01))
-    throw InputError("tangent.epsilon must be in (0, 0.01], got " + std::to_string(s.epsilon));
-  if (!(s.peak_drop >= 0 && s.peak_drop < 1))
-    throw InputError("tangent.peak_drop must be in [0, 1), got " + std::to_string(s.peak_drop));
-  if (!(s.confirm_drop >= 0 && s.confirm_drop <= 0.5))
-    throw InputError("tangent.confirm_drop must be in [0, 0.5], got " +
-                     std::to_string(s.confirm_drop));
-  if (s.confirm_steps < 1 || s.confirm_steps > 1000)
-    throw InputError("tangent.confirm_steps must be in [1, 1000], got " +
-                     std::to_string(s.confirm_steps));
+  FEMXDEM_CHECK_SETTINGS("macro.tangent", s, FEMXDEM_TANGENT_SETTINGS);
 }
 
 void check_material_supports(const TangentSettings& s, const Material& m) {
-  if (s.strategy == TangentStrategy::Analytic && !m.has_analytic_tangent())
+  if (s.operator_ == TangentStrategy::Analytic && !m.has_analytic_tangent())
     throw InputError("tangent.operator 'analytic' needs a material with an analytic tangent; '" +
                      m.name() + "' has none (use cto_aeo, cto, aeo or elastic)");
-  if (s.strategy == TangentStrategy::Elastic && !m.has_elastic_operator())
+  if (s.operator_ == TangentStrategy::Elastic && !m.has_elastic_operator())
     throw InputError("tangent.operator 'elastic' needs a material with an elastic operator; '" +
                      m.name() + "' has none (use cto_aeo, cto, aeo or analytic)");
 }
@@ -76,12 +43,8 @@ TangentState make_tangent_state(int points) {
   return t;
 }
 
-const char* freeze_rule_name(FreezeRule r) {
-  return r == FreezeRule::Confirmed ? "confirmed" : "first_drop";
-}
-
 Operator current_operator(const TangentSettings& s, const TangentState& t) {
-  switch (s.strategy) {
+  switch (s.operator_) {
     case TangentStrategy::CtoThenAeo:
       return t.frozen ? Operator::Aeo : Operator::Cto;
     case TangentStrategy::Cto:
@@ -185,7 +148,7 @@ void add_into(std::vector<Tangent4>& sum, long& count, const std::vector<Tangent
 }  // namespace
 
 void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool converged) {
-  if (s.strategy != TangentStrategy::CtoThenAeo || t.frozen) return;
+  if (s.operator_ != TangentStrategy::CtoThenAeo || t.frozen) return;
   if (!peak_passed) {
     if (!converged) return;
     for (std::size_t p = 0; p < t.attempt_sum.size(); ++p) t.hardening_sum[p] += t.attempt_sum[p];
@@ -201,7 +164,7 @@ void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool 
 }
 
 void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, bool converged) {
-  if (s.strategy != TangentStrategy::CtoThenAeo) return;
+  if (s.operator_ != TangentStrategy::CtoThenAeo) return;
   const double floor = s.confirm_drop * std::fabs(t.q_max);
   if (t.frozen) {
     // Frozen: a climb past the level it froze at was no peak. The CTO serves
@@ -240,7 +203,7 @@ void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, boo
 }
 
 bool freeze_aeo_after_cto_failure(const TangentSettings& s, TangentState& t) {
-  if (s.strategy != TangentStrategy::CtoThenAeo || !s.aeo_on_cto_failure || t.frozen ||
+  if (s.operator_ != TangentStrategy::CtoThenAeo || !s.aeo_on_cto_failure || t.frozen ||
       t.hardening_count == 0)
     return false;
   freeze_mean(t, t.hardening_sum, t.hardening_count);

@@ -36,14 +36,12 @@ std::vector<int> gauss_point_list(const SceneReader& r, const std::string& key,
 
 MacroOutputSettings read_macro_output(SceneReader& r, int elements) {
   MacroOutputSettings s;
-  s.fabric = r.boolean("fabric", s.fabric);
-  s.ve_paths = r.boolean("ve_paths", s.ve_paths);
-  s.bifurcation = r.boolean("bifurcation", s.bifurcation);
+  FEMXDEM_READ_SETTINGS(r, s, FEMXDEM_MACRO_OUTPUT_SETTINGS);
   SceneReader v = r.object("ve_snapshots");
+  FEMXDEM_READ_SETTINGS(v, s, FEMXDEM_VE_SNAPSHOT_SETTINGS);
   s.eps11 = v.number_list("eps11", {}, 0, 0.5);
   std::sort(s.eps11.begin(), s.eps11.end());
   s.eps11.erase(std::unique(s.eps11.begin(), s.eps11.end()), s.eps11.end());
-  s.band_k = v.number("band_k", s.band_k, 0, 10);
   const nlohmann::json g = v.raw("gauss");
   const std::string shapes =
       "must be \"band\", \"all\", \"none\" or a list of \"ELEMENT:GP\" strings (element 1 … " +

@@ -32,22 +32,10 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
   s.material_type = material.choice("type", "dem_ve", {"dem_ve", "linear_elastic", "neo_hookean"});
   s.material_json = scene.json.value("material", nlohmann::json::object());
   if (s.uses_dem()) {
-    s.weak_pstar_factor = material.number("weak_pstar_factor", 1.0, 0, 1);
-    s.weak_friction_factor = material.number("weak_friction_factor", 1.0, 0, 1);
-    if (!(s.weak_friction_factor > 0))
-      material.fail("weak_friction_factor", "must be in (0, 1], got 0");
-    s.weak_packing_seed =
-        static_cast<std::uint64_t>(material.integer("weak_packing_seed", 0, 0, 2147483647));
-    s.continue_trials = material.choice("trial_start", "committed",
-                                        {"committed", "last_iterate"}) == "last_iterate";
-    {
-      SceneReader skip = material.object("elastic_skip");
-      s.elastic_skip = skip.boolean("enabled", false);
-      s.elastic_skip_check_every = skip.integer("check_every", 10, 1, 1000000);
-      s.elastic_skip_safety = skip.number("safety", 2.0, 1.0, 100.0);
-      s.elastic_skip_tolerance = skip.number("tolerance", 0.0, 0.0, 1.0);
-      skip.finish();
-    }
+    FEMXDEM_READ_SETTINGS(material, s, FEMXDEM_DEM_MATERIAL_SETTINGS);
+    SceneReader skip = material.object("elastic_skip");
+    FEMXDEM_READ_SETTINGS(skip, s.elastic_skip, FEMXDEM_ELASTIC_SKIP_SETTINGS);
+    skip.finish();
     material.finish();
     read_ve_sections(r, scene, s.ve);
   } else {
@@ -88,6 +76,15 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
   return s;
 }
 
+std::vector<SettingInfo> macro_settings_table() {
+  return join_settings(
+      {FEMXDEM_SETTING_INFOS("material", FEMXDEM_DEM_MATERIAL_SETTINGS),
+       FEMXDEM_SETTING_INFOS("material.elastic_skip", FEMXDEM_ELASTIC_SKIP_SETTINGS),
+       fem::biaxial_settings_table(),
+       FEMXDEM_SETTING_INFOS("macro.output", FEMXDEM_MACRO_OUTPUT_SETTINGS),
+       FEMXDEM_SETTING_INFOS("macro.output.ve_snapshots", FEMXDEM_VE_SNAPSHOT_SETTINGS)});
+}
+
 std::unique_ptr<fem::Material> make_macro_material(const MacroScene& scene,
                                                    dem::PreparationReport* report) {
   if (!scene.uses_dem()) {
@@ -123,10 +120,8 @@ std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeS
     weak_model = dem::make_ve_model(weak, weak_packing ? weak_packing->discs : prepared.discs);
   }
   auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
-                                                scene.weak_pstar_factor, scene.continue_trials);
-  material->set_elastic_skip(ElasticSkipSettings{scene.elastic_skip, scene.elastic_skip_check_every,
-                                                 scene.elastic_skip_safety,
-                                                 scene.elastic_skip_tolerance});
+                                                scene.weak_pstar_factor, scene.continue_trials());
+  material->set_elastic_skip(scene.elastic_skip);
   if (weak_model) material->set_weak_model(*weak_model);
   if (weak_packing) material->set_weak_packing(std::move(*weak_packing));
   return material;

@@ -59,25 +59,19 @@ void read_bonds(SceneReader r, VeScene& s) {
   r.finish();
 }
 
-// Each settings table's rows, read in table order (femxdem/settings_table.hpp).
-#define FEMXDEM_READ_SETTING(type, name, def, lo, hi, lo_open, unit, doc) \
-  r.field(#name, d.name, lo, hi, lo_open);
-
 void read_contact(SceneReader r, VeScene& s) {
-  dem::DemSettings& d = s.dem;
-  FEMXDEM_CONTACT_SETTINGS(FEMXDEM_READ_SETTING)
+  FEMXDEM_READ_SETTINGS(r, s.dem, FEMXDEM_CONTACT_SETTINGS);
   r.finish();
 }
 
 void read_dem(SceneReader r, VeScene& s) {
-  dem::DemSettings& d = s.dem;
-  FEMXDEM_DEM_SETTINGS(FEMXDEM_READ_SETTING)
+  FEMXDEM_READ_SETTINGS(r, s.dem, FEMXDEM_DEM_SETTINGS);
   r.finish();
 }
 
 void read_driver(SceneReader r, VeScene& s) {
   dem::DriverSettings& d = s.driver;
-  FEMXDEM_DRIVER_SETTINGS(FEMXDEM_READ_SETTING)
+  FEMXDEM_READ_SETTINGS(r, d, FEMXDEM_DRIVER_SETTINGS);
   r.finish();
   if (d.average_last_steps > 0 && d.fixed_relax_steps == 0)
     r.fail("average_last_steps",
@@ -87,8 +81,6 @@ void read_driver(SceneReader r, VeScene& s) {
                                      ": must be in [0, driver.fixed_relax_steps = " +
                                      std::to_string(d.fixed_relax_steps) + "]");
 }
-
-#undef FEMXDEM_READ_SETTING
 
 void read_test(SceneReader r, VeScene& s) {
   dem::BiaxialSettings& t = s.test;
@@ -106,13 +98,9 @@ void read_test(SceneReader r, VeScene& s) {
 }  // namespace
 
 std::vector<SettingInfo> ve_settings_table() {
-  std::vector<SettingInfo> rows;
-  for (const std::vector<SettingInfo>& table :
-       {FEMXDEM_SETTING_INFOS("contact", FEMXDEM_CONTACT_SETTINGS),
-        FEMXDEM_SETTING_INFOS("dem", FEMXDEM_DEM_SETTINGS),
-        FEMXDEM_SETTING_INFOS("driver", FEMXDEM_DRIVER_SETTINGS)})
-    rows.insert(rows.end(), table.begin(), table.end());
-  return rows;
+  return join_settings({FEMXDEM_SETTING_INFOS("contact", FEMXDEM_CONTACT_SETTINGS),
+                        FEMXDEM_SETTING_INFOS("dem", FEMXDEM_DEM_SETTINGS),
+                        FEMXDEM_SETTING_INFOS("driver", FEMXDEM_DRIVER_SETTINGS)});
 }
 
 void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {

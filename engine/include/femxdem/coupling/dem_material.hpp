@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "femxdem/coupling/elastic_skip_settings.hpp"
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_elastic.hpp"
 #include "femxdem/coupling/ve_path.hpp"
@@ -29,24 +30,6 @@ struct DemMaterialStats {
   std::int64_t dem_steps = 0;     // DEM steps in those calls
   std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
   std::int64_t skipped = 0;       // trials answered by the elastic operator (elastic skip)
-};
-
-// material.elastic_skip (docs/performance.md, "Elastic skip"): a trial whose
-// increment the VE's relaxed elastic response (coupling/ve_elastic.hpp)
-// predicts to stay elastic at every contact and bond gets its stress from
-// that response instead of a DEM run.
-struct ElasticSkipSettings {
-  bool enabled = false;
-  // A point answered elastically for this many commits in a row gets a
-  // DEM call at its next trial, whatever the prediction says.
-  int check_every = 10;
-  // The predicted contact force increments are multiplied by this before
-  // they are compared with the law's thresholds (the prediction is linear,
-  // the VE's relaxation is not exact).
-  double safety = 2.0;
-  // The stress error (relative to σ3) that contacts predicted to slide,
-  // roll, open or close may cause in an answer (elastic_increment); 0: none.
-  double tolerance = 0.0;
 };
 
 class DemMaterial final : public fem::Material, public dem::VeSource {

@@ -36,27 +36,53 @@
 namespace femxdem::fem {
 
 enum class TopPlaten { Smooth, Rough };
-const char* top_platen_name(TopPlaten t);
-TopPlaten parse_top_platen(const std::string& s);  // "smooth" | "rough", else InputError
+FEMXDEM_SETTING_CHOICES(TopPlaten, {TopPlaten::Smooth, "smooth"}, {TopPlaten::Rough, "rough"})
 
 // At most this many nominal load steps (axial_strain_target / load_step):
 // counted in an int, and each keeps a macro.csv row in memory.
 inline constexpr int kMaxLoadSteps = 1000000;
 
+// The scene keys macro.* of the problem, one table (femxdem/settings_table.hpp):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+// The ranges are each key's own; validate() adds the rules between keys
+// (load_step ≤ axial_strain_target and at most kMaxLoadSteps steps,
+// weak_element ≤ nx·ny).
+#define FEMXDEM_BIAXIAL_SETTINGS(X)                                                            \
+  X(double, width, 1.0, 0, 1e6, true, "m", "W (paper H = 2W)")                                 \
+  X(double, height, 2.0, 0, 1e6, true, "m", "H (paper H = 2W)")                                \
+  X(int, nx, 5, 1, 1000, false, "",                                                            \
+    "elements across (paper 5; element ids 1.. row by row from the bottom left); a mesh "      \
+    "whose estimated memory exceeds what the process may use is refused before it is "         \
+    "allocated ([reliability](reliability.md))")                                               \
+  X(int, ny, 10, 1, 1000, false, "", "elements up (paper 10), as `macro.nx`")                  \
+  X(double, axial_strain_target, 0.1, 0, 0.5, true, "",                                        \
+    "final ε11 (fraction, compression positive)")                                              \
+  X(double, load_step, 1e-3, 0, 0.5, true, "",                                                 \
+    "ε11 per nominal step (cut by halving when Newton fails); at most "                       \
+    "`macro.axial_strain_target` and at least it / 10^6 (at most a million steps)")            \
+  X(TopPlaten, top_platen, TopPlaten::Smooth, 0, 0, false, "",                                 \
+    "rough: ux = 0 on the top nodes; the base is always smooth (uy = 0, ux = 0 at the middle " \
+    "base node)")                                                                              \
+  X(int, weak_element, 0, 0, 1000000, false, "",                                               \
+    "imperfection element id (0 = none), at most nx·ny")                                       \
+  X(int, output_every, 1, 1, 1000000, false, "",                                               \
+    "steps between gauss.csv / VTK outputs (macro.csv has every step)")
+
 struct BiaxialConfig {
-  double width = 1.0;                // W [m], > 0
-  double height = 2.0;               // H [m], > 0 (paper: H = 2W)
-  int nx = 5, ny = 10;               // elements, [1, 1000] (paper: 5 × 10)
-  double sigma3 = 1.0;               // confining pressure [Pa], compression positive, > 0
-  double axial_strain_target = 0.1;  // final ε11 (fraction), in (0, 0.5]
-  double load_step = 1e-3;           // ε11 per nominal step, (0, target], ≤ kMaxLoadSteps steps
-  TopPlaten top_platen = TopPlaten::Smooth;
-  int weak_element = 0;  // imperfection element id in [1, nx·ny], 0 = none
-  int output_every = 1;  // Gauss/VTK output every this many steps, ≥ 1
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_BIAXIAL_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
+  // Confining pressure [Pa], compression positive: a scene's top-level
+  // sigma3 (fem_config.hpp's range), not a macro key.
+  double sigma3 = 1.0;
   NewtonSettings newton;
   TangentSettings tangent;
 };
 
+// Every key's range (the tables of this file, newton.hpp and tangent.hpp) and
+// the rules between keys, as InputError naming the key and what is allowed.
+// The scene reader runs it once the keys are read (the error then comes
+// before any VE is prepared), make_biaxial_problem for configs made in code.
 void validate(const BiaxialConfig& c);
 
 // One row of macro.csv (one committed step or sub-step). Its fields in one

@@ -37,6 +37,7 @@
 
 #include "femxdem/fem/problem.hpp"
 #include "femxdem/fem/tangent.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem::fem {
 
@@ -52,7 +53,8 @@ namespace femxdem::fem {
 // that continue (Material::continues_trials) the VEs in the band are loaded
 // from the start in the direction they will end up in.
 enum class Predictor { Tangent, PreviousStep };
-const char* predictor_name(Predictor p);
+FEMXDEM_SETTING_CHOICES(Predictor, {Predictor::Tangent, "tangent"},
+                        {Predictor::PreviousStep, "previous_step"})
 
 // What the displacement test (newton.disp_test) compares with tol_disp.
 //   correction       UNORM/DNORM, the last correction's size (the paper's);
@@ -68,7 +70,8 @@ const char* predictor_name(Predictor p);
 // band under-deformed by up to 10 × tol_disp. For a Newton iteration (ρ
 // small) both tests agree.
 enum class DispTest { Correction, EstimatedError };
-const char* disp_test_name(DispTest t);
+FEMXDEM_SETTING_CHOICES(DispTest, {DispTest::Correction, "correction"},
+                        {DispTest::EstimatedError, "estimated_error"})
 
 // When a frozen operator counts as stalled (newton.refresh_on_stall, a
 // window of W iterations whose first FNORM/RNORM is r0):
@@ -81,81 +84,136 @@ const char* disp_test_name(DispTest t);
 // not need, "best" waits until the window no longer holds the progress
 // (docs/solver.md "Stalls or bursts").
 enum class StallTest { Last, Best };
-const char* stall_test_name(StallTest t);
+FEMXDEM_SETTING_CHOICES(StallTest, {StallTest::Last, "last"}, {StallTest::Best, "best"})
 
 // Whether the FNORM/RNORM values of a window (oldest first; a window of one
 // always stalls, as refresh_on_stall = 1 asks) show a stall under the test.
 bool stalled_window(std::span<const double> force_ratios, StallTest test);
 
-// Defaults are our choice (the paper gives no values); all are scene keys.
+// The scene keys macro.newton.*, one table (femxdem/settings_table.hpp):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+// Defaults are our choice (the paper gives no values). Why some rows are as
+// they are:
+//   accept_within: cutting does not lower a noise floor (VE responses that
+//     jump when contacts slide or break): FNORM is measured against the total
+//     reaction, which a smaller step hardly changes.
+//   accept_limit: a CTO gone wrong near the peak once had a sub-step at
+//     FNORM/RNORM = 19 accepted.
+//   max_correction_ratio: with a noisy operator (DEM perturbation tangents of
+//     small VEs) one wild iterate would otherwise ask the VEs for a strain
+//     they cannot take.
+//   divergence_factor: an attempt growing past max(1, factor × its best
+//     ratio) would spend its remaining iterations (each a full round of VE
+//     calls) on a diverging iterate; the step cutter takes over instead.
+//   final_restarts: with a material whose trials continue
+//     (Material::continues_trials), a converged attempt re-runs its final
+//     increment from the committed state (begin_attempt, then one evaluation
+//     at the same ΔF) and iterates on from it if that is not converged. A
+//     continued iterate's VE remembers the path of the iterates (a bond
+//     broken by an overshooting iterate stays broken), so two operators that
+//     reach the same ΔF commit different VEs; the re-run makes the committed
+//     state a function of the committed ΔF and the short tail of corrections
+//     after it.
+//   restart_check: after an attempt converges (before the caller commits),
+//     the converged ΔF of every point is evaluated once more in one ramp
+//     from its committed state (Material::evaluate_from_committed) and
+//     FNORM/RNORM of that residual is StepReport::restart_force_ratio; with
+//     trials that do not continue that is the converged evaluation itself
+//     (its ratio, no cost). Off: NaN.
+//   refresh_on_stall: after a DEM peak the frozen AEO is far stiffer than a
+//     band sliding at its residual strength, and its corrections contract
+//     the residual by only 1–3 % per iteration (docs/solver.md). Not a cure
+//     for a true softening slope: there a CTO diverges where the stiff
+//     frozen operator still contracts, so a refreshed CTO whose corrections
+//     raise FNORM/RNORM fifty-fold, trip the divergence test, invert an
+//     element or give non-finite norms is dropped, the attempt goes back to
+//     the iterate it was computed at, VEs included (Material::return_to_mark),
+//     and goes on with the frozen operator alone (unit tests on the softening
+//     toy).
+#define FEMXDEM_NEWTON_SETTINGS(X)                                                               \
+  X(double, tol_force, 1e-3, 0, 1, true, "", "FNORM/RNORM tolerance")                            \
+  X(double, tol_disp, 1e-3, 0, 1, true, "", "UNORM/DNORM tolerance")                             \
+  X(int, max_iterations, 20, 1, 1000, false, "", "per attempt")                                  \
+  X(Predictor, predictor, Predictor::Tangent, 0, 0, false, "",                                   \
+    "the first iterate of a step: the prescribed increment through the operator, or the last "   \
+    "committed step's displacement increment scaled to this step's prescribed one (after the "   \
+    "peak the band goes on sliding as it did; [solver.md](solver.md))")                          \
+  X(int, max_cuts, 4, 0, 30, false, "", "load-step halvings before giving up")                   \
+  X(bool, accept_unconverged, false, 0, 0, false, "",                                            \
+    "for exploration only (off in every shipped scene and preset): after the last cut, "         \
+    "accept the attempt's best iterate (smallest FNORM/RNORM; the last one with "                \
+    "`trial_start` `last_iterate`) and flag the step (`converged = 0` in macro.csv, an "         \
+    "orange marker on the explorer's response curve, counted in report.md) instead of "          \
+    "stopping")                                                                                  \
+  X(double, max_correction_ratio, 0, 0, 1e6, false, "",                                          \
+    "if > 0, corrections after the first iteration are scaled down to at most this multiple "    \
+    "of the first one (0 = pure Newton)")                                                        \
+  X(double, accept_within, 0, 0, 1e6, false, "",                                                 \
+    "with `accept_unconverged`: an attempt that used all its iterations without diverging "      \
+    "and whose best norms are within this factor of the tolerances is accepted and flagged "     \
+    "at once, not cut (cutting does not lower a VE noise floor; 0 = always cut first)")          \
+  X(double, accept_limit, 10, 0, 1e6, false, "",                                                 \
+    "`accept_unconverged` never commits an iterate whose FNORM/RNORM exceeds accept_limit × "   \
+    "tol_force: the run stops with an error naming this key instead (0 = no limit)")             \
+  X(double, divergence_factor, 10, 0, 1e12, false, "",                                           \
+    "an attempt stops as soon as FNORM/RNORM exceeds max(1, factor × its best so far), and "    \
+    "the cutter takes over (0 = never stop early)")                                              \
+  X(DispTest, disp_test, DispTest::Correction, 0, 0, false, "",                                  \
+    "what the displacement test compares with `tol_disp`: UNORM/DNORM (the paper's), or the "    \
+    "distance to the solution that the corrections' contraction predicts, ρ/(1 − "            \
+    "ρ)·UNORM/DNORM (ρ from the last two ratios of successive corrections; from the third "   \
+    "iteration on). A frozen operator after the peak contracts at ρ ≈ 0.9, so its last "      \
+    "correction is a tenth of the distance still to go "                                         \
+    "([solver.md](solver.md#the-displacement-test))")                                            \
+  X(int, final_restarts, 0, 0, 10, false, "",                                                    \
+    "with `material.trial_start: \"last_iterate\"`: how many times a converged attempt "         \
+    "re-runs its final ΔF from the committed VE (one evaluation, logged as `restart` in "       \
+    "`--newton-log`) and, if that is not converged, iterates on from it; measures and "          \
+    "removes the iterate path's memory ([solver.md](solver.md#path-memory))")                    \
+  X(bool, restart_check, false, 0, 0, false, "",                                                 \
+    "a diagnostic of the path error: after each step converges, the converged ΔF of every "     \
+    "point is re-run in one ramp from its committed VE and FNORM/RNORM of that residual is "     \
+    "written as `restart_force_ratio` in macro.csv (its cost in `restart_ve_calls`, "            \
+    "`restart_dem_steps`, not in `ve_calls`, `dem_steps`); it changes nothing committed "        \
+    "(every other column and gauss.csv stay byte-identical). With `trial_start: "                \
+    "\"committed\"` the re-run is the converged evaluation (the same ratio, no cost). Over "     \
+    "MPI ranks too. On in `cgm1`, `cgm2`, `cgm3`, `cgm2-fine` and the `paper` preset, off in "   \
+    "`teaching` and `standard` ([solver.md](solver.md#the-path-error-measured))")                \
+  X(int, refresh_on_stall, 0, 0, 100, false, "",                                                 \
+    "if > 0: with a frozen operator (AEO, elastic), an attempt whose FNORM/RNORM has fallen "    \
+    "by less than 10 % over this many iterations computes one perturbation CTO at its "          \
+    "current iterate (logged as `cto_refresh` in `--newton-log`; the iterations after it, "      \
+    "and macro.csv's `operator` of a sub-step that ends with it, read `cto`) and corrects "      \
+    "with it from then on, refreshed at the next stall (modified Newton: 5 VE trials per "       \
+    "point per stall). After a DEM peak the frozen AEO contracts by only 1–3 % per iteration " \
+    "where the band slides at its residual strength "                                            \
+    "([solver.md](solver.md#stalls-after-the-peak-a-cto-where-the-aeo-stalls)); on a true "      \
+    "softening slope (negative tangent) a CTO diverges, which the stiff AEO does not: a "        \
+    "refreshed CTO whose corrections raise FNORM/RNORM fifty-fold or trip the divergence "       \
+    "test (`divergence_factor`) is dropped and its iterates taken back, VEs included "           \
+    "(`taken_back` in the log), and the attempt goes on from the iterate it was computed at "    \
+    "with the frozen operator alone. Shipped: 5 in every preset and the paper-fidelity "         \
+    "scenes (cgm1, cgm2, cgm3, cgm2-fine); `teaching` too, without which cgm2-teaching "         \
+    "stopped on 5 of 45 packings "                                                               \
+    "([solver.md](solver.md#the-teaching-preset-over-45-packings-refresh_on_stall-and-a-third-"  \
+    "cut-as-in-standard-and-paper))")                                                            \
+  X(StallTest, stall_test, StallTest::Last, 0, 0, false, "",                                     \
+    "what `refresh_on_stall` counts as a stall over its window of W iterations whose first "     \
+    "FNORM/RNORM is r0: `last`, the last value above 0.9·r0; `best`, every value above "        \
+    "0.9·r0 (no iterate made 10 % of progress). After a DEM peak a bond breaking in a band "    \
+    "VE often lifts one iterate back to r0 after steady progress (a burst): `last` refreshes "   \
+    "there, `best` waits "                                                                       \
+    "([solver.md](solver.md#stalls-or-bursts-which-iterates-the-refresh-fires-on)). Opt-in; "    \
+    "the presets use `last`")
+
 struct NewtonSettings {
-  Predictor predictor = Predictor::Tangent;
-  DispTest disp_test = DispTest::Correction;
-  double tol_force = 1e-3;          // FNORM/RNORM tolerance, in (0, 1)
-  double tol_disp = 1e-3;           // UNORM/DNORM tolerance, in (0, 1)
-  int max_iterations = 20;          // per attempt, in [1, 1000]
-  int max_cuts = 4;                 // halvings of a load step, in [0, 30]
-  bool accept_unconverged = false;  // after the last cut: accept and flag (never silently)
-  // With accept_unconverged: an attempt that used all its iterations without
-  // diverging, whose best FNORM/RNORM and UNORM/DNORM are within this factor
-  // of the tolerances, is accepted and flagged at once instead of being cut.
-  // Cutting does not lower a noise floor (VE responses that jump when
-  // contacts slide or break): FNORM is measured against the total reaction,
-  // which a smaller step hardly changes. 0 = off (always cut first).
-  double accept_within = 0;
-  // accept_unconverged never commits an iterate whose FNORM/RNORM exceeds
-  // accept_limit × tol_force (the run stops with an error instead): a CTO gone
-  // wrong near the peak once had a sub-step at FNORM/RNORM = 19 accepted.
-  // 0 = no limit.
-  double accept_limit = 10;
-  // If > 0, a correction after the first iteration is scaled down to at most
-  // this multiple of the first iteration's displacement: with a noisy
-  // operator (DEM perturbation tangents of small VEs) one wild iterate would
-  // otherwise ask the VEs for a strain they cannot take. 0 = off (pure Newton).
-  double max_correction_ratio = 0;
-  // Attempts whose FNORM/RNORM grows past max(1, divergence_factor × the best
-  // ratio of the attempt) stop at once instead of spending the remaining
-  // iterations (each a full round of VE calls) on a diverging iterate; the
-  // step cutter then takes over. 0 = never stop early.
-  double divergence_factor = 10;
-  // With a material whose trials continue (Material::continues_trials): how
-  // many times a converged attempt re-runs its final increment from the
-  // committed state (begin_attempt, then one evaluation at the same ΔF) and,
-  // if that evaluation is not itself converged, iterates on from it. A
-  // continued iterate's VE remembers the path of the iterates (a bond broken
-  // by an overshooting iterate stays broken), so two operators that reach the
-  // same ΔF commit different VEs; re-running the final ΔF from the committed
-  // VE makes the committed state a function of the committed ΔF and the
-  // short tail of corrections after the last re-run. In [0, 10]; 0 = off.
-  int final_restarts = 0;
-  // A diagnostic of the path error: after an attempt converges (and before
-  // the caller commits), the converged ΔF of every point is evaluated once
-  // more, in one ramp from its committed state
-  // (Material::evaluate_from_committed), and FNORM/RNORM of that residual is
-  // reported as StepReport::restart_force_ratio. It changes nothing that is
-  // committed. With a material whose trials do not continue the re-run is
-  // the converged evaluation itself: its ratio is the converged one, at no
-  // cost. Off: NaN.
-  bool restart_check = false;
-  // If > 0: with a frozen operator (AEO, elastic), an attempt whose
-  // FNORM/RNORM has fallen by less than 10 % over this many iterations
-  // computes one perturbation CTO at its current iterate and corrects with it
-  // from then on (modified Newton: 5 VE trials per point per stall, where the
-  // CTO at every iteration costs them at every iteration); a later stall
-  // refreshes it again. After a DEM peak the frozen AEO is far stiffer than a
-  // band sliding at its residual strength, and its corrections contract the
-  // residual by only 1–3 % per iteration there (docs/solver.md). Not a cure
-  // for a true softening slope: with a negative tangent a CTO diverges where
-  // the stiff frozen operator still contracts, so a refreshed CTO whose
-  // corrections raise FNORM/RNORM fifty-fold, trip the divergence test,
-  // invert an element or give non-finite norms is dropped, the attempt goes
-  // back to the iterate it was computed at, VEs included
-  // (Material::return_to_mark), and goes on with the frozen operator alone
-  // (unit tests on the softening toy). 0 = off. In [0, 100].
-  int refresh_on_stall = 0;
-  StallTest stall_test = StallTest::Last;  // what refresh_on_stall counts as a stall
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_NEWTON_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
 };
 
+// The table's ranges (InputError naming the key macro.newton.* and its
+// range): for settings made in code; the scene reader checks them itself.
 void validate(const NewtonSettings& s);
 
 struct IterationNorms {

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "femxdem/fem/material.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem::fem {
 
@@ -52,45 +53,88 @@ enum class Operator { Cto, Aeo, Elastic, Analytic };
 // one VE): first_drop freezes at the dip and the true peak is then climbed
 // on the frozen operator (docs/solver.md).
 enum class FreezeRule { FirstDrop, Confirmed };
-const char* freeze_rule_name(FreezeRule r);  // "first_drop", "confirmed"
+FEMXDEM_SETTING_CHOICES(FreezeRule, {FreezeRule::FirstDrop, "first_drop"},
+                        {FreezeRule::Confirmed, "confirmed"})
 enum class TangentStrategy { CtoThenAeo, Cto, Aeo, Elastic, Analytic };
+FEMXDEM_SETTING_CHOICES(TangentStrategy, {TangentStrategy::CtoThenAeo, "cto_aeo"},
+                        {TangentStrategy::Cto, "cto"}, {TangentStrategy::Aeo, "aeo"},
+                        {TangentStrategy::Elastic, "elastic"},
+                        {TangentStrategy::Analytic, "analytic"})
 
-const char* operator_name(Operator op);        // "cto", "aeo", "elastic", "analytic"
-const char* strategy_name(TangentStrategy s);  // "cto_aeo", "cto", "aeo", "elastic", "analytic"
-TangentStrategy parse_strategy(const std::string& s);  // InputError on anything else
+const char* operator_name(Operator op);  // "cto", "aeo", "elastic", "analytic"
+
+// The scene keys macro.tangent.*, one table (femxdem/settings_table.hpp):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+// (operator_ is the key "operator", the strategy above). Why some rows are as
+// they are:
+//   aeo_on_cto_failure: near the peak a VE's perturbation tangent can lose
+//     all meaning (a point at the onset of softening, a bond about to
+//     break): the paper's switch at the first drop of q comes one step too
+//     late for it.
+//   elastic_on_aeo_failure: for a DEM VE the elastic operator is its
+//     contact-stiffness operator, stiffer than any tangent of the VE, where
+//     the AEO, averaged over many soft CTOs near the peak, can be too soft
+//     and overshoot; a refresh_on_stall CTO still comes where that stalls.
+//   reuse_base: the base then lacks the further relaxation each perturbed
+//     call gets, which the CTO reads as stiffness; docs/performance.md
+//     measures what that costs and saves.
+#define FEMXDEM_TANGENT_SETTINGS(X)                                                                          \
+  X(TangentStrategy, operator_, TangentStrategy::CtoThenAeo, 0, 0, false, "",                                \
+    "cto_aeo is the paper's: perturbation CTO while hardening, the per-point average of the "                \
+    "hardening CTOs (AEO) frozen from the first drop of q on; elastic = the material's "                     \
+    "elastic operator (for a VE: the contact-stiffness operator (1/A)Σ(kn·n⊗n + kt·t⊗t)·ℓ⊗ℓ, " \
+    "as YADE's FEMxDEM)")                                                                                    \
+  X(double, epsilon, 1e-6, 0, 0.01, true, "", "ε of the perturbation (eq. 3)")                               \
+  X(double, peak_drop, 0, 0, 0.999, false, "",                                                               \
+    "`cto_aeo`: the peak (where the AEO freezes) is the first converged step whose q/σ3 is "                \
+    "below the largest value so far by more than this fraction of it; 0 = any drop below the "               \
+    "previous step. A dip smaller than it does not freeze the AEO, a slow decline adds up. 0 "               \
+    "everywhere in `assets/`; 0.01 converges a calibrated run that 0 stops "                                 \
+    "([solver.md](solver.md#the-aeo-frozen-at-a-dip))")                                                      \
+  X(FreezeRule, freeze, FreezeRule::FirstDrop, 0, 0, false, "",                                              \
+    "`cto_aeo`: when the AEO freezes. `first_drop` (the paper's switch read as the first "                   \
+    "drop, `peak_drop`); `confirmed`: only once q/σ3 has stayed below its running maximum by "              \
+    "more than `confirm_drop` of it for `confirm_steps` steps in a row (the CTO serves until "               \
+    "then; the AEO is the mean of the CTOs up to the maximum's step), and a frozen operator "                \
+    "whose q/σ3 climbs above the level it froze at by more than `confirm_drop` is unfrozen "                \
+    "(the CTO again, frozen anew at the confirmed new peak); `aeo_frozen` in macro.csv "                     \
+    "records it ([solver.md](solver.md#the-frozen-operator-at-the-true-peak))")                              \
+  X(double, confirm_drop, 0.01, 0, 0.5, false, "",                                                           \
+    "`freeze: \"confirmed\"`: the relative drop below the running maximum of q/σ3 that "                    \
+    "counts, and the relative rise above the frozen level that unfreezes")                                   \
+  X(int, confirm_steps, 2, 1, 1000, false, "",                                                               \
+    "`freeze: \"confirmed\"`: how many committed steps in a row below the maximum confirm "                  \
+    "the peak")                                                                                              \
+  X(bool, aeo_on_cto_failure, true, 0, 0, false, "",                                                         \
+    "cto_aeo: an attempt that does not converge with the CTO freezes the AEO at once (mean "                 \
+    "of the CTOs of the converged hardening sub-steps so far) and is retried at the same "                   \
+    "size with it; near the peak a VE's perturbation tangent can be meaningless before q has "               \
+    "dropped. Only converged sub-steps' CTOs enter the AEO")                                                 \
+  X(bool, elastic_on_aeo_failure, true, 0, 0, false, "",                                                     \
+    "cto_aeo, the AEO frozen: a sub-step that does not converge with the AEO even at the "                   \
+    "smallest cut (where the run would stop) is tried once more, same size, with the "                       \
+    "material's elastic operator (a DEM VE's contact-stiffness operator, stiffer than any of "               \
+    "its tangents), which then serves the rest of that load step; the Newton log names the "                 \
+    "attempt `to_elastic`. Runs that converge without it are unchanged. Where the AEO froze "                \
+    "at a dip before the true peak, it is too soft for the re-hardening VEs and diverges at "                \
+    "every cut "                                                                                             \
+    "([solver.md](solver.md#the-aeo-frozen-at-a-dip-the-elastic-operator-as-the-last-resort))")              \
+  X(bool, reuse_base, false, 0, 0, false, "",                                                                \
+    "with `material.trial_start: \"last_iterate\"`: the CTO at an evaluated iterate takes "                  \
+    "the iterate's own stress as its unperturbed base instead of running the iterate again "                 \
+    "with a zero correction (4 VE calls per point per CTO, not 5; the refreshed CTO of "                     \
+    "`refresh_on_stall` keeps its base call). The base then lacks the further relaxation "                   \
+    "each perturbed call gets, which the CTO reads as stiffness: measured in "                               \
+    "[performance.md](performance.md#cheaper-tangents-the-cto-without-its-base-call); off in "               \
+    "every shipped scene and preset")
 
 struct TangentSettings {
-  TangentStrategy strategy = TangentStrategy::CtoThenAeo;
-  double epsilon = 1e-6;  // perturbation ε of eq. (3) on ΔF components, in (0, 0.01]
-  double peak_drop =
-      0.0;  // relative drop of q/σ3 below its largest value that marks the peak, in [0, 1)
-  // cto_aeo: an attempt that does not converge with the CTO freezes the AEO
-  // at once (the mean of the hardening CTOs so far) and is retried, same
-  // size, with it. Near the peak a VE's perturbation tangent can lose all
-  // meaning (a point at the onset of softening, a bond about to break): the
-  // paper's switch at the first drop of q comes one step too late for it.
-  bool aeo_on_cto_failure = true;
-  // cto_aeo, the frozen AEO: a sub-step that does not converge with it at the
-  // smallest cut (where the run would stop) is tried once more, same size,
-  // with the material's elastic operator, which then serves the rest of the
-  // load step (for a DEM VE its contact-stiffness operator, stiffer than any
-  // tangent of the VE, where the AEO, averaged over many soft CTOs near the
-  // peak, can be too soft and overshoot); a refresh_on_stall CTO still comes
-  // where that stalls. Runs that converge without it are unchanged.
-  bool elastic_on_aeo_failure = true;
-  // A material whose trials continue from the last iterate (DEM,
-  // trial_start "last_iterate"): the CTO at an evaluated iterate takes the
-  // iterate's own stress as its unperturbed base instead of running the
-  // iterate again with a zero correction (4 VE calls per point, not 5). The
-  // base then lacks the further relaxation each perturbed call gets, which
-  // the CTO reads as stiffness; docs/performance.md measures what that costs
-  // and saves. Off: the base runs beside the perturbations.
-  bool reuse_base = false;
-  FreezeRule freeze = FreezeRule::FirstDrop;
-  double confirm_drop = 0.01;  // confirmed: relative drop below the running maximum, [0, 0.5]
-  int confirm_steps = 2;       // confirmed: steps in a row below it, [1, 1000]
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_TANGENT_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
 };
 
+// The table's ranges (InputError naming the key macro.tangent.* and its range).
 void validate(const TangentSettings& s);
 
 // Whether q (q/σ3 of the step just converged) marks the peak after the

@@ -19,6 +19,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/linear_elastic.hpp"
@@ -39,6 +40,10 @@ inline constexpr double kSigma3Max = 1e12;
 // prefixes messages (a file name), `path` is the key prefix (e.g. "fem").
 BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::string& where = "scene",
                                        const std::string& path = "");
+// The rows of the tables biaxial_config_from_json reads (macro.*,
+// macro.newton.*, macro.tangent.*), keys as a macro scene spells them.
+std::vector<SettingInfo> biaxial_settings_table();
+
 std::unique_ptr<Material> closed_form_material_from_json(const nlohmann::json& j,
                                                          const std::string& where = "scene",
                                                          const std::string& path = "material");

@@ -7,22 +7,49 @@ namespace femxdem {
 
 class SceneReader;
 
+// The keys of macro.output and macro.output.ve_snapshots that are plain
+// values, one table each (femxdem/settings_table.hpp):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+// The lists of points and strains (ve_snapshots.gauss, ve_snapshots.eps11,
+// gauss_points) have shapes no row has: read_macro_output reads them.
+#define FEMXDEM_MACRO_OUTPUT_SETTINGS(X)                                                       \
+  X(bool, fabric, true, 0, 0, false, "",                                                       \
+    "DEM material: write `fabric.csv`, every Gauss point's contact-normal histogram (36 bins " \
+    "of 10°) at every gauss.csv output step")                                                  \
+  X(bool, ve_paths, true, 0, 0, false, "",                                                     \
+    "DEM material: write `ve_paths.bin` and `ve_start.bin`, from which `femxdem render DIR "   \
+    "--step N --frame-gauss E:G` rebuilds the VE of any point at any committed step by "       \
+    "replay ([replay.md](replay.md)); per step 32 bytes per VE increment of every point "      \
+    "(femxdem-tiny 3 kB, cgm2-teaching 30 kB, cgm2 14 kB at 2 Newton iterations)")             \
+  X(bool, bifurcation, false, 0, 0, false, "",                                                 \
+    "the localisation indicator: at every Gauss output step (step 0 included), the acoustic "  \
+    "tensor of each point's perturbation tangent at its committed state, as two more "         \
+    "`gauss.csv` columns (`acoustic_det`, `critical_angle_deg`, after the material's) and "    \
+    "VTK point fields; `femxdem report` then compares the predicted band with the measured "   \
+    "one ([analysis.md](analysis.md#localisation-indicator)). Costs 5 material calls per "     \
+    "point and output step (not counted in macro.csv's `ve_calls`); changes nothing else the " \
+    "run writes. Works with MPI ranks (the probes are spread as the solver's calls are)")
+
+#define FEMXDEM_VE_SNAPSHOT_SETTINGS(X)                                                      \
+  X(double, band_k, 1.0, 0, 10, false, "",                                                   \
+    "band criterion for `\"band\"` and `in_band`: element strain invariant > mean + k·std " \
+    "(docs/analysis.md)")
+
 struct MacroOutputSettings {
-  bool fabric = true;    // write fabric.csv (DEM material only)
-  bool ve_paths = true;  // write ve_paths.bin and ve_start.bin (DEM only; docs/replay.md)
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_MACRO_OUTPUT_SETTINGS(FEMXDEM_SETTING_MEMBER)
+  FEMXDEM_VE_SNAPSHOT_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
   enum class Points { None, List, Band, All };
   Points points = Points::None;  // which Gauss points get VE snapshots
   std::vector<int> gauss;        // Points::List: global indices 4·(E−1) + (G−1)
   std::vector<double> eps11;     // snapshot strains (fractions), sorted, unique
-  double band_k = 1.0;           // band criterion: invariant > mean + k·std
   // "gauss_points": the points gauss.csv has rows for, global indices, sorted;
   // empty = every point ("all", the default).
   std::vector<int> gauss_csv;
-  // "bifurcation": the localisation indicator (acoustic_det,
-  // critical_angle_deg) in gauss.csv at every Gauss output step
-  // (fem/bifurcation.hpp); 5 extra material calls per point and output step.
-  bool bifurcation = false;
-  bool snapshots() const { return points != Points::None && !eps11.empty(); }
+  bool snapshots() const {
+    return points != Points::None && !eps11.empty();
+  }
 };
 
 // Reads "macro.output" (fabric, ve_paths, ve_snapshots {gauss, eps11, band_k},

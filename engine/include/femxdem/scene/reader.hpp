@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "femxdem/io/json_text.hpp"  // parse_json_text
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem {
 
@@ -32,6 +33,11 @@ class SceneReader {
   }
   void field(const std::string& key, bool& value, double, double, bool) {
     value = boolean(key, value);
+  }
+  template <class E>
+  requires std::is_enum_v<E>
+  void field(const std::string& key, E& value, double, double, bool) {
+    parse_setting_choice(choice(key, setting_choice_name(value), setting_choice_names<E>()), value);
   }
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
@@ -60,6 +66,16 @@ class SceneReader {
   std::string where_, path_;
   std::set<std::string> read_;
 };
+
+// Reads every row of a settings table (femxdem/settings_table.hpp) from
+// `reader` into the struct `settings`, in table order, each by
+// SceneReader::field (the member's value is the default):
+//   FEMXDEM_READ_SETTINGS(newton_reader, config.newton, FEMXDEM_NEWTON_SETTINGS);
+#define FEMXDEM_READ_SETTING_ROW(type, name, def, lo, hi, lo_open, unit, doc) \
+  reader.field(::femxdem::setting_key(#name), object.name, lo, hi, lo_open);
+#define FEMXDEM_READ_SETTINGS(scene_reader, settings, TABLE)                            \
+  [](::femxdem::SceneReader& reader, auto& object) { TABLE(FEMXDEM_READ_SETTING_ROW) }( \
+      scene_reader, settings)
 
 // Applies "a.b.c=value" overrides (value parsed as JSON, else taken as a
 // string). A null value, a duplicated key or a too deep value is refused.
