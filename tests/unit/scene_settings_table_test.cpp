@@ -234,8 +234,15 @@ TEST_CASE("settings numbers are written as the docs write them", "[scene][settin
   CHECK(format_setting_number(1e-4) == "0.0001");
   CHECK(format_setting_number(2e-5) == "2e-5");
   CHECK(format_setting_number(2147483647) == "2147483647");
-  SettingInfo s{"contact.alpha", SettingType::Number, 1, 0, 1e6, true, "", "ft0/|fn0|"};
+  const SettingInfo s =
+      make_setting_info<double>("contact.alpha", 1, 0, 1e6, true, "", "ft0/|fn0|");
   CHECK(setting_markdown_row(s) == "| `contact.alpha` | 1 | (0, 1e6] | ft0/\\|fn0\\| |");
+  // An enum row: its default and its allowed names as JSON strings.
+  const SettingInfo c = make_setting_info<fem::Predictor>(
+      "macro.newton.predictor", fem::Predictor::PreviousStep, 0, 0, false, "", "first iterate");
+  CHECK(setting_markdown_row(c) ==
+        "| `macro.newton.predictor` | `\"previous_step\"` | `\"tangent\"`, `\"previous_step\"` | "
+        "first iterate |");
 }
 
 TEST_CASE("every key the scene readers ask for is documented in docs/scenes.md",
