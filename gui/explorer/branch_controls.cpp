@@ -10,8 +10,25 @@ namespace femxdem::explorer {
 
 namespace {
 
-constexpr const char* kPredictors[] = {"tangent", "previous_step"};
-constexpr const char* kDispTests[] = {"correction", "estimated_error"};
+// A combo's entries: the names of the settings table's choice list
+// (fem/newton.hpp), in its order, so that the scene value is the entry.
+template <class E>
+const std::vector<const char*>& choice_labels() {
+  static const std::vector<const char*> labels = [] {
+    std::vector<const char*> l;
+    for (const SettingChoice<E>& c : setting_choices(E{})) l.push_back(c.name);
+    return l;
+  }();
+  return labels;
+}
+
+template <class E>
+int choice_index(E v) {
+  const auto choices = setting_choices(v);
+  for (std::size_t i = 0; i < choices.size(); ++i)
+    if (choices[i].value == v) return static_cast<int>(i);
+  return 0;
+}
 
 bool same(const fem::NewtonSettings& a, const fem::NewtonSettings& b) {
   return a.tol_force == b.tol_force && a.tol_disp == b.tol_disp &&
@@ -38,8 +55,8 @@ void BranchControls::take(const fem::NewtonSettings& s) {
   tol_disp_ = static_cast<float>(s.tol_disp);
   max_iterations_ = s.max_iterations;
   max_cuts_ = s.max_cuts;
-  predictor_ = s.predictor == fem::Predictor::PreviousStep ? 1 : 0;
-  disp_test_ = s.disp_test == fem::DispTest::EstimatedError ? 1 : 0;
+  predictor_ = choice_index(s.predictor);
+  disp_test_ = choice_index(s.disp_test);
   seen_ = true;
 }
 
@@ -54,10 +71,12 @@ std::vector<std::string> BranchControls::changes(const fem::NewtonSettings& base
     out.push_back("macro.newton.max_iterations=" + std::to_string(max_iterations_));
   if (max_cuts_ != base.max_cuts)
     out.push_back("macro.newton.max_cuts=" + std::to_string(max_cuts_));
-  if (predictor_ != (base.predictor == fem::Predictor::PreviousStep ? 1 : 0))
-    out.push_back(std::string("macro.newton.predictor=") + kPredictors[predictor_]);
-  if (disp_test_ != (base.disp_test == fem::DispTest::EstimatedError ? 1 : 0))
-    out.push_back(std::string("macro.newton.disp_test=") + kDispTests[disp_test_]);
+  if (predictor_ != choice_index(base.predictor))
+    out.push_back(std::string("macro.newton.predictor=") +
+                  choice_labels<fem::Predictor>()[static_cast<std::size_t>(predictor_)]);
+  if (disp_test_ != choice_index(base.disp_test))
+    out.push_back(std::string("macro.newton.disp_test=") +
+                  choice_labels<fem::DispTest>()[static_cast<std::size_t>(disp_test_)]);
   return out;
 }
 
@@ -100,8 +119,10 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
     ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");
     ImGui::InputInt("iterations", &max_iterations_);
     ImGui::InputInt("cuts", &max_cuts_);
-    ImGui::Combo("predictor", &predictor_, kPredictors, 2);
-    ImGui::Combo("disp test", &disp_test_, kDispTests, 2);
+    ImGui::Combo("predictor", &predictor_, choice_labels<fem::Predictor>().data(),
+                 static_cast<int>(choice_labels<fem::Predictor>().size()));
+    ImGui::Combo("disp test", &disp_test_, choice_labels<fem::DispTest>().data(),
+                 static_cast<int>(choice_labels<fem::DispTest>().size()));
     ImGui::PopItemWidth();
     char label[64];
     std::snprintf(label, sizeof label, "Continue from load step %d", shown_step);
