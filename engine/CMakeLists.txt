@@ -75,6 +75,8 @@ add_library(femxdem_engine STATIC
   src/run/macro_output.cpp
   src/run/macro_run.cpp
   src/run/memory_budget.cpp
+  src/run/ve_keyframes.cpp
+  src/run/ve_keyframes_replay.cpp
   src/run/ve_paths.cpp
   src/run/ve_paths_output.cpp
   src/run/ve_replay.cpp

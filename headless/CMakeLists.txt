@@ -20,6 +20,7 @@ add_executable(femxdem
   newton_log.cpp
   progress.cpp
   render_replay.cpp
+  cmd_keyframes.cpp
   report_ensemble.cpp
   report_figures.cpp
   report_solver.cpp

@@ -26,12 +26,13 @@ struct Command {
 };
 
 // Top-level subcommands (each in its cmd_*.cpp).
-Command add_run_command(CLI::App& app);      // cmd_run.cpp
-Command add_render_command(CLI::App& app);   // cmd_render.cpp
-Command add_report_command(CLI::App& app);   // cmd_report.cpp
-Command add_prepare_command(CLI::App& app);  // cmd_prepare.cpp
-Command add_presets_command(CLI::App& app);  // cmd_presets.cpp
-Command add_scenes_command(CLI::App& app);   // cmd_scenes.cpp
+Command add_run_command(CLI::App& app);        // cmd_run.cpp
+Command add_render_command(CLI::App& app);     // cmd_render.cpp
+Command add_keyframes_command(CLI::App& app);  // cmd_keyframes.cpp
+Command add_report_command(CLI::App& app);     // cmd_report.cpp
+Command add_prepare_command(CLI::App& app);    // cmd_prepare.cpp
+Command add_presets_command(CLI::App& app);    // cmd_presets.cpp
+Command add_scenes_command(CLI::App& app);     // cmd_scenes.cpp
 // `femxdem bench NAME`: added under the bench node.
 Command add_bench_dem_command(CLI::App& bench);     // cmd_bench.cpp
 Command add_bench_macro_command(CLI::App& bench);   // cmd_bench_macro.cpp

@@ -1,5 +1,6 @@
-// femxdem: the batch runner. Subcommands: run, render, report, prepare, bench, scenes, presets;
-// each registers itself from its cmd_*.cpp (commands.hpp).
+// femxdem: the batch runner. Subcommands: run, render, keyframes, report,
+// prepare, bench, scenes, presets; each registers itself from its cmd_*.cpp
+// (commands.hpp).
 // Exit codes (docs/reliability.md): 0 success, 2 bad input (a scene key, a
 // file, a command-line option), 3 a run that failed (numerical failure, an
 // output that could not be written, out of memory). Nothing aborts.
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
 
   // In the order `femxdem --help` lists them.
   const cli::Command run = cli::add_run_command(app);
-  std::vector<cli::Command> commands{cli::add_render_command(app), cli::add_report_command(app),
-                                     cli::add_prepare_command(app)};
+  std::vector<cli::Command> commands{cli::add_render_command(app), cli::add_keyframes_command(app),
+                                     cli::add_report_command(app), cli::add_prepare_command(app)};
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
   for (auto add :

@@ -140,20 +140,25 @@ int render_replay_command(const RenderOptions& o) {
     const std::int32_t p = points[k];
     if ((*ves)[static_cast<std::size_t>(p)]) continue;  // listed twice
     Progress progress("replay " + frame::gauss_point_label(p));
+    if (!journal) s.ve_start_step[static_cast<std::size_t>(p)] = replay.start_state(p).step;
+    VeReplay::From from;
     const dem::VeState ve = replay.replay(
-        p, step,
-        [&](int at, const dem::VeState& v) {
-          if (at == 0 && !journal) s.ve_start_step[static_cast<std::size_t>(p)] = v.step;
-        },
+        p, step, VeReplay::AtStep{},
         [&](int done, int total) {
           progress.update(static_cast<double>(done) / total,
                           std::to_string(done) + " / " + std::to_string(total) + " steps");
-        });
+        },
+        nullptr, &from);
     progress.finish();
+    if (!from.note.empty()) std::fprintf(stderr, "femxdem: %s\n", from.note.c_str());
+    if (from.keyframe)
+      std::fprintf(stderr, "femxdem: %s replayed from its keyframe at step %d\n",
+                   frame::gauss_point_label(p).c_str(), from.step);
     (*ves)[static_cast<std::size_t>(p)] = std::make_shared<const dem::VeState>(ve);
   }
   s.ve = ves;
-  const frame::FrameSet set = frame::run_frame_set(s, field, points, layout.views);
+  const frame::FrameSet set = frame_set_for_scale(
+      [&] { return frame::run_frame_set(s, field, points, layout.views); }, frames);
 
   fs::create_directories(out / "frames", ec);
   if (ec) throw OutputError("--out " + out.string() + ": cannot create frames/: " + ec.message());

@@ -13,7 +13,9 @@
 //
 // Cost: only the committed chain of the point, not the CTO's perturbed
 // trials nor the other points: about (Newton iterations + restarts) VE calls
-// per committed step.
+// per committed step — from the point's nearest keyframe at or before the
+// step asked for (DIR/ve_keyframes/, run/ve_keyframes.hpp) when the folder
+// has one, else from step 0. Both give the same bits.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -33,8 +35,16 @@ class VeReplay {
  public:
   // Progress of a replay: sub-steps done, of `total`. Called after each.
   using Progress = std::function<void(int done, int total)>;
-  // Called with the VE at step 0 and after each replayed sub-step.
+  // Called with the VE at step 0 (or at the keyframe the replay starts
+  // from) and after each replayed sub-step.
   using AtStep = std::function<void(int step, const dem::VeState& ve)>;
+  // Where a replay started: committed step 0, or a keyframe's step; `note`
+  // says why a keyframe file that is there was not used.
+  struct From {
+    int step = 0;
+    bool keyframe = false;
+    std::string note;
+  };
 
   // The run in `dir` of `scene` (parsed; `fingerprint` that of its resolved
   // JSON, run/checkpoint.hpp: scene_fingerprint). InputError naming the file
@@ -64,19 +74,41 @@ class VeReplay {
   // two VE calls, once `stop` is raised.
   dem::VeState replay(int point, int step, const Progress& progress = {},
                       const std::atomic<bool>* stop = nullptr) const;
-  // The same, calling at_step at step 0 and at every recorded step up to `step`.
+  // The same, calling at_step at the start (step 0 or the keyframe's) and
+  // at every recorded step up to `step`; `from` (if given) says where it
+  // started. `keyframes` false: from step 0 even where the folder has a
+  // keyframe (what `femxdem keyframes` replays; the tests' reference).
   dem::VeState replay(int point, int step, const AtStep& at_step, const Progress& progress = {},
-                      const std::atomic<bool>* stop = nullptr) const;
+                      const std::atomic<bool>* stop = nullptr, From* from = nullptr,
+                      bool keyframes = true) const;
+  // A VE of the point this replay gave before: its committed VE at
+  // committed step `step` (the explorer keeps those it has shown).
+  struct Known {
+    int step = 0;
+    const dem::VeState* ve = nullptr;
+  };
+  // The same, starting from `known` where it is later than the keyframe
+  // (and not after `step`): the same bits, fewer sub-steps.
+  dem::VeState replay_from(int point, int step, const Known& known, const AtStep& at_step,
+                           const Progress& progress, const std::atomic<bool>* stop,
+                           From* from = nullptr) const;
+  // The VE `point` starts the run from (step 0).
+  dem::VeState start_state(int point) const;
+  std::uint64_t fingerprint() const { return fingerprint_; }
 
  private:
   VePathsLog log_;
   std::unique_ptr<DemMaterial> material_;  // the scene's models, driver, prepared VE; no points
   bool prepared_again_ = false;
+  std::string dir_;  // the run folder ("" in memory: no keyframes)
+  std::uint64_t fingerprint_ = 0;
   std::string where_;  // DIR/ve_paths.bin, or "VE paths (in memory)", for errors
   // What both constructors check: a DEM scene with the log's points; then
   // the prepared VE the log was recorded from (`start` names where it came
   // from, for the error), and the material.
   void check_scene(const MacroScene& scene) const;
+  dem::VeState run(int point, int step, const Known& known, bool keyframes, const AtStep& at_step,
+                   const Progress& progress, const std::atomic<bool>* stop, From* from) const;
   void make_material(const MacroScene& scene, dem::VeState prepared, const std::string& start);
 };
 
