@@ -150,7 +150,9 @@ int render_command(const RenderOptions& o) {
   frame::RunSnapshot s;
   s.scene = ck.scene_name;
   std::vector<std::int32_t> gps;
-  frame::FrameSet set = recorded_frame_set(recorder, run, material, o.frames, layout.views, s, gps);
+  frame::FrameSet set = frame_set_for_scale(
+      [&] { return recorded_frame_set(recorder, run, material, o.frames, layout.views, s, gps); },
+      o.frames);
   // The run's steps.bin beside the checkpoint, if it reaches the checkpoint's
   // step: the histories and curves as the run had them there (the frame
   // `femxdem run --frames` drew, pixel for pixel), the VEs the checkpoint's.
@@ -165,7 +167,12 @@ int render_command(const RenderOptions& o) {
         frame::RunSnapshot j = frame::snapshot_live_at(live, run.nominal_steps_done);
         j.ve = s.ve;  // the checkpoint's committed VEs of the points drawn
         j.scene = s.scene;
-        set = frame::run_frame_set(j, frame::run_field_index(s, o.frames.field), gps, layout.views);
+        set = frame_set_for_scale(
+            [&] {
+              return frame::run_frame_set(j, frame::run_field_index(s, o.frames.field), gps,
+                                          layout.views);
+            },
+            o.frames);
         std::fprintf(stderr, "femxdem: histories from %s\n", steps.c_str());
       }
     } catch (const InputError& e) {  // another run's, or damaged: the checkpoint alone

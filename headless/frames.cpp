@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "femxdem/error.hpp"
@@ -64,6 +65,36 @@ FrameLayout check_frame_options(const FramesOptions& o) {
   }
   if (!l.views.macro && !l.views.ve && !l.views.plots)
     throw InputError("--frame-views: no view chosen");
+  if (!o.field_range.empty()) {
+    // MIN:MAX, two finite numbers, MIN < MAX (strtod, so 1e-3 and -0.5 read as written).
+    const std::string& r = o.field_range;
+    const std::size_t colon = r.find(':');
+    char* end = nullptr;
+    const auto number = [&](const std::string& t, double& x) {
+      if (t.empty()) return false;
+      x = std::strtod(t.c_str(), &end);
+      return end == t.c_str() + t.size() && std::isfinite(x);
+    };
+    double lo = 0, hi = 0;
+    if (colon == std::string::npos || !number(r.substr(0, colon), lo) ||
+        !number(r.substr(colon + 1), hi) || !(lo < hi))
+      throw InputError("--field-range: expected MIN:MAX, two finite numbers with MIN < MAX, got '" +
+                       r + "'");
+    l.views.field_scale.fixed = true;
+    l.views.field_scale.lo = lo;
+    l.views.field_scale.hi = hi;
+  }
+  if (o.field_log) {
+    if (l.views.field_scale.fixed && !(l.views.field_scale.lo > 0))
+      throw InputError(
+          "--field-log: the colours are log10 of the value, so --field-range needs "
+          "MIN > 0, got '" +
+          o.field_range + "'");
+    l.views.field_scale.log = true;
+  }
+  if ((!o.field_range.empty() || o.field_log) && !l.views.macro)
+    throw InputError(std::string(o.field_log ? "--field-log" : "--field-range") +
+                     ": the frame has no macro view (--frame-views " + o.views + ")");
   static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22",
                                         "s11",           "s12",        "beta_deg"};
   if (std::find(std::begin(kFields), std::end(kFields), o.field) == std::end(kFields))

@@ -6,6 +6,7 @@
 // offscreen context (femxdem/offscreen/offscreen.hpp).
 #include <string>
 
+#include "femxdem/error.hpp"
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "frames_options.hpp"
@@ -17,9 +18,21 @@ namespace femxdem::cli {
 // else of the most strained one, the plots).
 struct FrameLayout {
   int width = 0, height = 0;
-  frame::RunViews views{false, false, false};
+  frame::RunViews views{false, false, false, {}};
 };
 FrameLayout check_frame_options(const FramesOptions& o);  // InputError naming the option
+// build() (a frame set), with the error of a log scale over a range that
+// reaches 0 or below (the data's, without --field-range) named as --field-log.
+template <class Build>
+frame::FrameSet frame_set_for_scale(Build&& build, const FramesOptions& o) {
+  try {
+    return build();
+  } catch (const InputError& e) {
+    if (!o.field_log) throw;
+    throw InputError(std::string("--field-log: ") + e.what() +
+                     "; give --field-range MIN:MAX with MIN > 0");
+  }
+}
 // The --frame-gauss points (global indices), checked against the mesh's
 // Gauss points (InputError): the points the recorder watches, so it copies
 // no other VE.

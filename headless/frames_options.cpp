@@ -17,6 +17,11 @@ void add_frame_options(CLI::App& command, FramesOptions& o, FrameCount count) {
   command.add_option(
       "--frame-field", o.field,
       "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
+  command.add_option("--field-range", o.field_range,
+                     "Colour range of the macro field, MIN:MAX (default: the data's range at "
+                     "each frame; the explorer's colour-bar lock)");
+  command.add_flag("--field-log", o.field_log,
+                   "Colour the macro field by log10 of its value (needs a range with MIN > 0)");
   command.add_option("--frame-views", o.views,
                      std::string("Views in ") + (one ? "the frame" : "a frame") +
                          ": any of macro,ve,plots (default all)");

@@ -17,6 +17,8 @@ struct FramesOptions {
                                    // empty: the point of largest strain invariant at each frame
   std::string field = "eps_invariant";  // eps_invariant, void_ratio, broken_fraction, s22, s11, s12
   std::string views = "macro,ve,plots";  // any of macro, ve, plots
+  std::string field_range;  // "MIN:MAX": the macro field's colour range (empty: the data's)
+  bool field_log = false;   // log10 colours (MIN > 0)
   bool requested() const { return !eps.empty(); }
 };
 

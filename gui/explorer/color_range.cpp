@@ -68,8 +68,7 @@ void ColorRangeControls::draw(int field, const frame::ColorBar& shown, EventLog&
 }
 
 void ColorRangeControls::apply(frame::MacroField& f) const {
-  if (lock_) f.fixed_range = true, f.lo = lo_, f.hi = hi_;
-  f.log_scale = log_;
+  frame::FieldScale{lock_, lo_, hi_, log_}.apply(f);
 }
 
 }  // namespace femxdem::explorer

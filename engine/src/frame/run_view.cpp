@@ -658,7 +658,11 @@ FrameSet run_frame_set(const RunSnapshot& s, int field, const std::vector<std::i
                        const RunViews& views) {
   FrameSet f;
   const std::int32_t first = gps.empty() ? -1 : gps.front();
-  if (views.macro) f.macro = build_macro_frame(run_macro_input(s, field, first));
+  if (views.macro) {
+    MacroInput in = run_macro_input(s, field, first);
+    views.field_scale.apply(in.field);
+    f.macro = build_macro_frame(in);
+  }
   if (views.ve)
     for (std::int32_t gp : gps)
       if (s.has_ve(gp)) f.ve.push_back(run_ve_frame(s, gp));

@@ -26,6 +26,21 @@ struct MacroField {
   bool log_scale = false;
 };
 
+// A colour scale chosen by the user instead of the data's: a fixed range
+// and/or log10 colours. The one place both the explorer's colour-bar
+// controls (gui/explorer/color_range.hpp) and the headless frames'
+// --field-range / --field-log set a MacroField's scale, so the two draw the
+// same.
+struct FieldScale {
+  bool fixed = false;  // lo/hi instead of the data range
+  double lo = 0, hi = 1;
+  bool log = false;
+  void apply(MacroField& f) const {
+    if (fixed) f.fixed_range = true, f.lo = lo, f.hi = hi;
+    f.log_scale = log;
+  }
+};
+
 struct MacroInput {
   std::vector<Vec2> nodes;               // [nn] current (deformed) positions [m]
   std::vector<Q8Connectivity> elements;  // [ne] 8 node ids (see q8.hpp)

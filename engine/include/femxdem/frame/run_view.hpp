@@ -163,6 +163,9 @@ struct RunSnapshot {
   // where ve_history has none), and the replay in progress.
   std::vector<ReplayedVe> replayed;
   ReplayProgress replay;
+  // Replays run side by side (a run folder's selected and compared points),
+  // each point's progress or error; `replay` is then unused.
+  std::vector<ReplayProgress> replays;
   // The history entry shown (snapshot_at_step); −1: the last, the run's live state.
   int shown = -1;
   // Cost of the last step.
@@ -324,6 +327,7 @@ std::vector<PlotFrame> run_point_plots(const RunSnapshot& s, std::int32_t gp, st
 // history plots of the first of `gps`, the plots stacked two per column.
 struct RunViews {
   bool macro = true, ve = true, plots = true;
+  FieldScale field_scale{};  // the macro field's colour scale (default: the data's range)
 };
 FrameSet run_frame_set(const RunSnapshot& s, int field, const std::vector<std::int32_t>& gps,
                        const RunViews& views = {});
