@@ -244,6 +244,7 @@ void MacroSource::replay(std::int32_t gp, int step, const std::function<void()>&
                                             : paths_error_);
     }
     const VeReplay replayer(macro_->scene(), paths_, macro_->dem()->prepared());
+    cancel_.store(stop_->load());  // a Cancel before this replay began was for another
     using clock = std::chrono::steady_clock;
     auto shown = clock::now();
     if (progress) progress();  // "0/n": the replay has started
@@ -258,11 +259,15 @@ void MacroSource::replay(std::int32_t gp, int step, const std::function<void()>&
             shown = clock::now();
           }
         },
-        stop_.get());
+        &cancel_);
     replayed_.push_back({step, gp, std::make_shared<const dem::VeState>(std::move(ve))});
     if (replayed_.size() > kReplayedKept) replayed_.erase(replayed_.begin());
     replay_ = frame::ReplayProgress();
   } catch (const RunStopped&) {
+    if (!stop_->load()) {  // cancelled: the panel says so and offers to replay again
+      replay_.error = "cancelled";
+      return;
+    }
     replay_ = frame::ReplayProgress();
     message_ = "stopped";  // closing
   } catch (const std::exception& e) {

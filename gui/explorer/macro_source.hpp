@@ -65,7 +65,11 @@ class MacroSource final : public SimulationSource {
 
   // Thread-safe: the step in progress gives up at its next VE call (the
   // window closes within a VE call, not a load step).
-  void request_stop() override { stop_->store(true); }
+  void request_stop() override {
+    stop_->store(true);
+    cancel_.store(true);
+  }
+  void cancel_replay() override { cancel_.store(true); }
 
   const fem::BiaxialRun* run() const { return macro_ ? &macro_->run() : nullptr; }
   const fem::Material* material() const { return macro_ ? &macro_->material() : nullptr; }
@@ -89,6 +93,7 @@ class MacroSource final : public SimulationSource {
   std::optional<std::pair<LoadedScene, MacroScene>> pending_;
   MacroScene scene_;
   std::shared_ptr<std::atomic<bool>> stop_ = std::make_shared<std::atomic<bool>>(false);
+  std::atomic<bool> cancel_{false};  // the replay in progress gives up (Cancel, or closing)
   std::unique_ptr<MacroRun> macro_;
   frame::RunRecorder recorder_;
   std::int32_t selected_ = -1;

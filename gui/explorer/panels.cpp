@@ -420,12 +420,19 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
         log_.write("ve side by side scale %.6g px per m", ve_scale_);
       ve_scale_logged_ = ve_scale_;
     }
+    replay_asked_.clear();
     ve_slot(snap, 0, sz);
     if (two) {
       ImGui::SameLine();
       // A compared point whose VE cannot be had at this step is not drawn
       // on the plots either (the panel says why).
       if (!ve_slot(snap, 1, sz)) compare_drawn_ = -1;
+    }
+    if (!replay_asked_.empty()) {  // both slots' in one request: replayed side by side
+      Request r{K::Replay, replay_asked_[0]};
+      r.step = replay_asked_step_;
+      if (replay_asked_.size() > 1) r.gp2 = replay_asked_[1];
+      sim_.post(r);
     }
   }
   ImGui::End();
@@ -484,7 +491,8 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
   // No VE here: a text of the slot's size says why (side by side keeps its halves).
   ImGui::BeginChild(slot == 0 ? "##ve_selected" : "##ve_compared", sz);
   bool drawable = true;
-  if (snap.shown >= 0) {
+  // A run read from its folder keeps no VE: every step shown is replayed.
+  if (snap.shown >= 0 || !snap.live) {
     // A past step that did not keep this point's VE (it was selected later,
     // or the timeline's memory budget dropped it): the simulation side
     // replays the point to that step, once per point and step; the
@@ -493,23 +501,41 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
     const ReplayKey want{gp, snap.step,
                          snap.history.empty() ? nullptr : snap.history.front().get()};
     if (!(replay_posted_[static_cast<std::size_t>(slot)] == want)) {
-      Request r{K::Replay, gp};
-      r.step = snap.shown_index();  // the load step (history entry), not fem.step
-      sim_.post(r);
+      replay_asked_.push_back(gp);
+      replay_asked_step_ = snap.shown_index();  // the load step (history entry), not fem.step
       replay_posted_[static_cast<std::size_t>(slot)] = want;
       log_.write("replay point %d step %lld", gp, k);
     }
-    const frame::ReplayProgress& rp = snap.replay;
+    // This point's replay: among those run side by side, or the one replay.
+    frame::ReplayProgress rp = snap.replay;
+    for (const frame::ReplayProgress& r : snap.replays)
+      if (r.gp == gp && r.step == snap.step) rp = r;
+    const std::string id = slot == 0 ? "##selected" : "##compared";
     if (rp.gp == gp && rp.step == snap.step && !rp.error.empty()) {
       ImGui::TextWrapped("VE of element %d gp %d (%s) at step %lld: cannot replay it: %s", e, g,
                          who, k, rp.error.c_str());
       if (slot == 1) ImGui::TextWrapped("(not drawn on the plots at this step)");
       log_ve_state(slot, gp, snap.step, "cannot replay: " + rp.error);
+      if (rp.error == "cancelled") {
+        if (ImGui::Button(("Replay again" + id).c_str())) {
+          replay_posted_[static_cast<std::size_t>(slot)] = {};  // asked again next frame
+          log_.write("replay again point %d step %lld", gp, k);
+        }
+        log_button_at("replay again", slot);
+      }
       drawable = false;
     } else if (rp.gp == gp && rp.step == snap.step) {
       ImGui::TextWrapped("replaying element %d gp %d (%s) to step %lld: %d/%d sub-steps", e, g, who,
                          k, rp.done, rp.total);
-      log_ve_state(slot, gp, snap.step, "replaying");
+      const float f = rp.total > 0 ? static_cast<float>(rp.done) / static_cast<float>(rp.total) : 0;
+      ImGui::ProgressBar(f, ImVec2(std::min(sz.x, 240.0f), 0));
+      if (ImGui::Button(("Cancel" + id).c_str())) {
+        sim_.cancel_replay();
+        log_.write("replay cancel point %d step %lld", gp, k);
+      }
+      log_button_at("replay cancel", slot);
+      log_ve_state(slot, gp, snap.step,
+                   "replaying " + std::to_string(rp.done) + "/" + std::to_string(rp.total));
     } else {  // not started yet: the simulation applies it once the step (or replay) it computes
               // ends
       ImGui::TextWrapped("replaying element %d gp %d (%s) to step %lld: waiting for the simulation",
@@ -522,6 +548,16 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
   }
   ImGui::EndChild();
   return drawable;
+}
+
+void ExplorerPanels::log_button_at(const char* name, int slot) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
+                              static_cast<int>(0.5f * (a.y + b.y))};
+  const std::string key = std::string(name) + (slot == 0 ? " selected" : " compared");
+  auto& last = button_logged_[key];
+  if (at != last) log_.write("%s button at %d %d", key.c_str(), at[0], at[1]);
+  last = at;
 }
 
 void ExplorerPanels::log_ve_state(int slot, std::int32_t gp, std::int64_t step,

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -140,6 +141,14 @@ class ExplorerPanels {
     bool operator==(const ReplayKey&) const = default;
   };
   std::array<ReplayKey, 2> replay_posted_;  // each slot's last one, asked once, not every frame
+  // The points whose replay the slots asked for this frame (posted as one
+  // request, so that a run folder replays them side by side), and the step.
+  std::vector<std::int32_t> replay_asked_;
+  int replay_asked_step_ = -1;
+  // Logs "NAME button at X Y" (the last item's centre, window pixels) when
+  // it moves, per slot, for the GUI tests' clicks.
+  void log_button_at(const char* name, int slot);
+  std::map<std::string, std::array<int, 2>> button_logged_;
   std::array<std::string, 2> ve_state_logged_;
   std::int32_t compare_drawn_ = -1;  // compare_, or −1 when its VE cannot be had at the step shown
   std::string plots_logged_, plot_fit_logged_;

@@ -1,5 +1,6 @@
 #include "run_dir_source.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -55,7 +56,8 @@ void RunDirSource::reset() {
     message_ = "no ve_paths.bin in " + dir_ + ": VEs cannot be shown";
   }
   ves_.clear();
-  if (selected_ >= 0) replay(selected_);
+  const std::lock_guard<std::mutex> lock(replay_mutex_);
+  replays_.clear();
 }
 
 bool RunDirSource::step() {
@@ -89,42 +91,97 @@ bool RunDirSource::step() {
       replay_.reset();
     }
   }
-  const auto points = ves_;
-  ves_.clear();
-  for (const auto& [gp, unused] : points) replay(gp);
+  // The VEs replayed so far stay right: the journal only grew.
   return true;
 }
 
-void RunDirSource::replay(std::int32_t gp) {
-  if (!replay_ || gp < 0 || gp >= gauss_count() || ves_.count(gp)) return;
-  auto& at = ves_[gp];
-  try {
-    replay_->replay(
-        gp, replay_->last_step(),
-        [&](int step, const dem::VeState& ve) { at[step] = std::make_shared<dem::VeState>(ve); },
-        {}, &stop_);
-  } catch (const RunStopped&) {
-    ves_.erase(gp);
-  } catch (const InputError& e) {
-    message_ = e.what();
-  }
-}
-
 void RunDirSource::replay(std::int32_t gp, int step, const std::function<void()>& progress) {
-  (void)progress;  // a whole point at once, as select() does
-  replay_state_ = {};
-  if (!replay_) {
-    replay_state_ = {gp, step, 0, 0,
-                     message_.empty() ? "the folder has no VE paths (ve_paths.bin)" : message_};
-    return;
-  }
-  replay(gp);
-  if (!ves_.count(gp)) replay_state_ = {gp, step, 0, 0, message_.empty() ? "stopped" : message_};
+  replay_points({gp}, step, progress);
 }
 
-void RunDirSource::select(std::int32_t gp) {
-  selected_ = gp;
-  replay(gp);
+void RunDirSource::replay_points(const std::vector<std::int32_t>& gps, int step,
+                                 const std::function<void()>& progress) {
+  if (step < 0 || step >= static_cast<int>(live_.history.size())) return;
+  const int committed = static_cast<int>(live_.history[static_cast<std::size_t>(step)]->step);
+  std::vector<std::int32_t> todo;
+  for (std::int32_t gp : gps) {
+    if (gp < 0 || gp >= gauss_count()) continue;
+    const auto it = ves_.find(gp);
+    if (it != ves_.end() && it->second.count(committed)) continue;  // in the snapshots already
+    if (std::find(todo.begin(), todo.end(), gp) == todo.end()) todo.push_back(gp);
+  }
+  if (todo.empty()) return;
+  {
+    const std::lock_guard<std::mutex> lock(replay_mutex_);
+    std::erase_if(replays_, [&](const frame::ReplayProgress& r) {
+      return std::find(todo.begin(), todo.end(), r.gp) != todo.end();
+    });
+    for (std::int32_t gp : todo) {
+      frame::ReplayProgress r{gp, committed, 0, 0, ""};
+      if (!replay_)
+        r.error = message_.empty() ? "the folder has no VE paths (ve_paths.bin)" : message_;
+      replays_.push_back(r);
+    }
+  }
+  if (!replay_) return;
+  cancel_.store(stop_.load());
+  // The history's committed steps: the VEs worth keeping on the way.
+  std::vector<int> kept;
+  for (const auto& h : live_.history) kept.push_back(static_cast<int>(h->step));
+  using Ves = std::map<int, std::shared_ptr<const dem::VeState>>;
+  std::vector<Ves> got(todo.size());
+  std::atomic<int> running{static_cast<int>(todo.size())};
+  const auto work = [&](std::size_t i) {
+    const std::int32_t gp = todo[i];
+    const auto set = [&](const std::function<void(frame::ReplayProgress&)>& f) {
+      const std::lock_guard<std::mutex> lock(replay_mutex_);
+      for (auto& r : replays_)
+        if (r.gp == gp) f(r);
+    };
+    try {
+      // From the latest VE of the point already replayed at or before the step, if any.
+      VeReplay::Known known;
+      const auto it = ves_.find(gp);
+      if (it != ves_.end()) {
+        const auto at = it->second.upper_bound(committed);
+        if (at != it->second.begin()) known = {std::prev(at)->first, std::prev(at)->second.get()};
+      }
+      VeReplay::From from;
+      replay_->replay_from(
+          gp, committed, known,
+          [&](int s, const dem::VeState& ve) {
+            if (std::binary_search(kept.begin(), kept.end(), s))
+              got[i][s] = std::make_shared<const dem::VeState>(ve);
+          },
+          [&](int done, int total) {
+            set([&](frame::ReplayProgress& r) { r.done = done, r.total = total; });
+          },
+          &cancel_, &from);
+      const std::lock_guard<std::mutex> lock(replay_mutex_);
+      std::erase_if(replays_, [&](const frame::ReplayProgress& r) { return r.gp == gp; });
+    } catch (const RunStopped&) {
+      set([&](frame::ReplayProgress& r) { r.error = stop_.load() ? "stopped" : "cancelled"; });
+    } catch (const std::exception& e) {
+      set([&](frame::ReplayProgress& r) { r.error = e.what(); });
+    }
+    --running;
+  };
+  // One thread per point (two at most: the selected and the compared one);
+  // this thread publishes their progress a few times a second.
+#ifdef __EMSCRIPTEN__
+  // The browser build has no threads: one after the other, in this call.
+  for (std::size_t i = 0; i < todo.size(); ++i) work(i);
+#else
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < todo.size(); ++i) threads.emplace_back(work, i);
+  while (running.load() > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (progress && running.load() > 0) progress();
+  }
+  for (auto& t : threads) t.join();
+#endif
+  for (std::size_t i = 0; i < todo.size(); ++i)
+    for (auto& [s, ve] : got[i]) ves_[todo[i]][s] = std::move(ve);
 }
 
 void RunDirSource::snapshot(SimSnapshot& out) const {
@@ -132,7 +189,10 @@ void RunDirSource::snapshot(SimSnapshot& out) const {
   if (out.scene.empty()) out.scene = name_;
   out.message = message_;
   out.selected_gp = selected_;
-  out.replay = replay_state_;
+  {
+    const std::lock_guard<std::mutex> lock(replay_mutex_);
+    out.replays = replays_;
+  }
   // Each history entry's VEs: those replayed at its committed step.
   if (live_.has_ves()) {
     out.ve_history.assign(live_.history.size(), nullptr);

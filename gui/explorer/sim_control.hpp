@@ -14,6 +14,10 @@ class SimControl {
   // Copies the latest snapshot into `out` if it is newer than out.version.
   virtual bool latest(SimSnapshot& out) = 0;
   virtual bool playing() const = 0;
+  // The replays in progress give up now, not after the queued requests
+  // (the VE panel's Cancel). Default: nothing (the browser replays between
+  // two frames, too quickly to cancel).
+  virtual void cancel_replay() {}
 };
 
 }  // namespace femxdem::explorer

@@ -44,6 +44,11 @@ void SimDriver::request_stop() {
   src_->request_stop();
 }
 
+void SimDriver::cancel_replay() {
+  std::lock_guard<std::mutex> lock(src_mutex_);
+  src_->cancel_replay();
+}
+
 void SimDriver::open(const std::string& path) {
   std::unique_ptr<SimulationSource> next;
   try {
@@ -118,7 +123,12 @@ void SimDriver::apply(const std::deque<Request>& requests) {
         changed_ = true;
         break;
       case Request::Kind::Replay:
-        guarded([&] { src_->replay(r.gp, r.step, progress_); });
+        guarded([&] {
+          if (r.gp2 >= 0 && r.gp2 != r.gp)
+            src_->replay_points({r.gp, r.gp2}, r.step, progress_);
+          else
+            src_->replay(r.gp, r.step, progress_);
+        });
         changed_ = true;
         break;
     }

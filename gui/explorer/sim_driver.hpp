@@ -21,10 +21,11 @@ namespace femxdem::explorer {
 struct Request {
   enum class Kind { Play, Pause, StepOnce, Reset, Select, RunTo, Preset, Replay, Branch, Open };
   Kind kind;
-  std::int32_t gp = -1;  // Select, Replay
-  double eps11 = 0;      // RunTo
-  std::string preset{};  // Preset: used from the next Reset ("" = the scene's own)
-  int step = -1;         // Replay: gp's VE at this committed nominal step; Branch: from it
+  std::int32_t gp = -1;   // Select, Replay
+  double eps11 = 0;       // RunTo
+  std::string preset{};   // Preset: used from the next Reset ("" = the scene's own)
+  int step = -1;          // Replay: gp's VE at this committed nominal step; Branch: from it
+  std::int32_t gp2 = -1;  // Replay: a second point (the compared one), replayed beside gp
   std::vector<std::string> set{};  // Branch: "key=value" changes (macro.newton.*)
   std::string path{};              // Open: a run folder or a scene (open_source.hpp)
 };
@@ -57,6 +58,8 @@ class SimDriver {
   void on_replay_progress(std::function<void()> f) { progress_ = std::move(f); }
   // Any thread (SimThread's destructor): the source's step in progress gives up.
   void request_stop();
+  // Any thread (the GUI's Cancel): the replays in progress give up.
+  void cancel_replay();
   // Something a snapshot shows changed since the last snapshot().
   bool changed() const { return changed_; }
   // A snapshot of the source (versions count up), built without any lock.

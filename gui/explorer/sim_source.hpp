@@ -42,6 +42,16 @@ class SimulationSource {
   virtual void replay(std::int32_t gp, int step, const std::function<void()>& progress) {
     (void)gp, (void)step, (void)progress;
   }
+  // Replays of several points to the same step asked for together (the
+  // selected and the compared point). Default: one after the other; a
+  // source may run them at once (RunDirSource: one thread each).
+  virtual void replay_points(const std::vector<std::int32_t>& gps, int step,
+                             const std::function<void()>& progress) {
+    for (std::int32_t gp : gps) replay(gp, step, progress);
+  }
+  // Any thread: the replays in progress give up between two VE calls and
+  // say "cancelled" (the Cancel button of the VE panel). Default: nothing.
+  virtual void cancel_replay() {}
   // Continues the run from committed nominal step `step` (≤ the run's)
   // with the scene changed by `set` ("key=value" as femxdem run --set; a
   // branch may change only the Newton settings, run/branch.hpp); the curve

@@ -22,6 +22,7 @@ class SimThread final : public SimControl {
   void post(const Request& r) override;
   bool latest(SimSnapshot& out) override;
   bool playing() const override { return playing_; }
+  void cancel_replay() override { driver_.cancel_replay(); }
 
  private:
   void run();

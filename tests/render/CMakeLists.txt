@@ -97,6 +97,10 @@ if(TARGET femxdem-explorer)
                      $<TARGET_FILE:femxdem_image_compare>)
     # Issue 35: the localisation indicator's fields and band onset on the timeline.
     femxdem_gui_test(gui_onset 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35 item 2: a run folder's replays show progress, cancel, run side
+    # by side and start from keyframes (a copy of docs/runs/cgm2).
+    femxdem_gui_test(gui_replay_progress 900 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
+                     ${PROJECT_SOURCE_DIR})
   else()
     message(STATUS "tests/render: xvfb-run or xdotool missing, GUI end-to-end test skipped")
   endif()

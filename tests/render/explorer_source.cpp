@@ -330,6 +330,28 @@ TEST_CASE("explorer: a replay reports its progress, and a stop request ends it",
   CHECK(s.message == "stopped");
 }
 
+TEST_CASE("explorer: Cancel ends a replay, which can be asked for again", "[explorer][slow]") {
+  auto src = MacroSource::from_name("femxdem-tiny");
+  src->start();
+  for (int k = 0; k < 3; ++k) REQUIRE(src->step());
+  // The GUI thread's Cancel, here from the "started" progress call: the
+  // replay ends before its first VE call, says "cancelled", keeps no VE.
+  src->replay(21, 3, [&] { src->cancel_replay(); });
+  SimSnapshot s;
+  src->snapshot(s);
+  CHECK(s.replayed.empty());
+  CHECK(s.replay.gp == 21);
+  CHECK(s.replay.error == "cancelled");
+  CHECK(s.message != "stopped");  // not closing: the run goes on
+  // A Cancel pressed between replays is not carried into the next one.
+  src->cancel_replay();
+  src->replay(21, 3, {});
+  src->snapshot(s);
+  REQUIRE(s.replayed.size() == 1);
+  CHECK(s.replay.error.empty());
+  CHECK(ve_bytes(*s.replayed[0].ve) == ve_bytes(src->macro_run()->dem()->committed(21)));
+}
+
 namespace {
 
 // The rows of a run's history that bear on the physics (not the wall time), as text to compare.
