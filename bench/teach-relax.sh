@@ -5,7 +5,8 @@
 # docs/performance.md, "Relaxation: a count or rest". Resumable: a finished
 # run is kept. Usage: bash bench/teach-relax.sh OUT [N]
 # RULES="..." picks the rules (default: fixed400 fixed1000 rest1e-2; rest1e-3
-# is the tighter rest, unbalanced <= 1e-3, |dsigma|/sigma3 <= 1e-4), each with
+# is the tighter rest, unbalanced <= 1e-3, |dsigma|/sigma3 <= 1e-4, rest1e-4
+# the tight one, 1e-4 / 1e-5, capped at 30 000 steps), each with
 # optional suffixes (below: -it60, -t400, -twin).
 set -u
 out=${1:?usage: bench/teach-relax.sh OUT [N]}
@@ -34,6 +35,8 @@ for seed in $(seq 1 "$n"); do
                       --set driver.max_stress_change=0.001) ;;
       rest1e-3) sets=(--set driver.fixed_relax_steps=0 --set driver.max_unbalanced=0.001
                       --set driver.max_stress_change=0.0001) ;;
+      rest1e-4) sets=(--set driver.fixed_relax_steps=0 --set driver.max_unbalanced=0.0001
+                      --set driver.max_stress_change=0.00001 --set driver.max_relax_steps=30000) ;;
       *) echo "teach-relax: unknown rule $rule" >&2; exit 2 ;;
     esac
     sets+=("${extra[@]}")

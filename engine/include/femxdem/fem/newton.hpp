@@ -126,7 +126,7 @@ bool stalled_window(std::span<const double> force_ratios, StallTest test);
 //     for a true softening slope: there a CTO diverges where the stiff
 //     frozen operator still contracts, so a refreshed CTO whose corrections
 //     raise FNORM/RNORM fifty-fold, trip the divergence test, invert an
-//     element or give non-finite norms is dropped, the attempt goes back to
+//     element, give non-finite norms or make a VE call fail is dropped, the attempt goes back to
 //     the iterate it was computed at, VEs included (Material::return_to_mark),
 //     and goes on with the frozen operator alone (unit tests on the softening
 //     toy).
@@ -189,8 +189,10 @@ bool stalled_window(std::span<const double> force_ratios, StallTest test);
     "where the band slides at its residual strength "                                            \
     "([solver.md](solver.md#stalls-after-the-peak-a-cto-where-the-aeo-stalls)); on a true "      \
     "softening slope (negative tangent) a CTO diverges, which the stiff AEO does not: a "        \
-    "refreshed CTO whose corrections raise FNORM/RNORM fifty-fold or trip the divergence "       \
-    "test (`divergence_factor`) is dropped and its iterates taken back, VEs included "           \
+    "refreshed CTO whose corrections raise FNORM/RNORM fifty-fold, trip the divergence test "    \
+    "(`divergence_factor`), invert an element or ask a VE for a strain it cannot take (a "       \
+    "runaway overlap: `material_error` on the `taken_back` row) is dropped and its iterates "    \
+    "taken back, VEs included "                                                                  \
     "(`taken_back` in the log), and the attempt goes on from the iterate it was computed at "    \
     "with the frozen operator alone. Shipped: 5 in every preset and the paper-fidelity "         \
     "scenes (cgm1, cgm2, cgm3, cgm2-fine); `teaching` too, without which cgm2-teaching "         \
