@@ -49,6 +49,8 @@ add_library(femxdem_engine STATIC
   src/fem/output_vtk.cpp
   src/fem/problem.cpp
   src/fem/q8.cpp
+  src/fem/second_gradient.cpp
+  src/fem/second_gradient_solver.cpp
   src/fem/step_control.cpp
   src/fem/tangent.cpp
   src/frame/analysis_views.cpp

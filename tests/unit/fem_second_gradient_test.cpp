@@ -1,0 +1,443 @@
+// The local second-gradient element (fem/second_gradient*.hpp) against
+// references that do not come from it: the exact affine field of a patch
+// test and the production first-gradient Newton on the same problem; the
+// divergence theorem for the multiplier constraint; and the closed-form
+// width of a localised zone in a softening shear layer
+// (docs/second-gradient.md §4), which the classical element cannot keep.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "fem_shear_softening_toy.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/fem/linear_elastic.hpp"
+#include "femxdem/fem/newton.hpp"
+#include "femxdem/fem/second_gradient.hpp"
+#include "femxdem/fem/second_gradient_solver.hpp"
+
+using namespace femxdem;
+using namespace femxdem::fem;
+
+namespace {
+
+// 3 × 3 elements on the unit square with the 4 interior corner nodes moved
+// (straight edges, midside nodes at the middle).
+Mesh distorted_patch() {
+  Mesh m = make_structured_mesh(1.0, 1.0, 3, 3);
+  const Vec2 shift[4] = {Vec2(0.07, -0.05), Vec2(-0.06, 0.04), Vec2(0.05, 0.08),
+                         Vec2(-0.04, -0.07)};
+  int k = 0;
+  for (int r : {2, 4})
+    for (int i : {2, 4}) m.x0[mesh_node_index(m, r, i)] += shift[k++];
+  const int edges[4][3] = {{0, 4, 1}, {1, 5, 2}, {2, 6, 3}, {3, 7, 0}};
+  for (const Element& el : m.elements)
+    for (const auto& e : edges) m.x0[el[e[1]]] = 0.5 * (m.x0[el[e[0]]] + m.x0[el[e[2]]]);
+  return m;
+}
+
+// The patch with every boundary DOF fixed.
+Problem boundary_fixed_problem() {
+  Problem pb;
+  pb.mesh = distorted_patch();
+  std::vector<int> boundary;
+  for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right})
+    boundary.insert(boundary.end(), set->begin(), set->end());
+  std::sort(boundary.begin(), boundary.end());
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  for (int n : boundary) {
+    pb.fixed_dofs.push_back(2 * n);
+    pb.fixed_dofs.push_back(2 * n + 1);
+  }
+  return pb;
+}
+
+template <class Field>
+Eigen::VectorXd fixed_values(const Problem& pb, Field u) {
+  Eigen::VectorXd d(pb.fixed_dofs.size());
+  for (std::size_t k = 0; k < pb.fixed_dofs.size(); ++k) {
+    const int dof = pb.fixed_dofs[k];
+    d(k) = u(pb.mesh.x0[dof / 2])(dof % 2);
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("second gradient: a homogeneous deformation passes the patch test",
+          "[fem][second_gradient]") {
+  Mat2 G;
+  G << 1e-3, 4e-4, -2e-4, -6e-4;
+  const auto affine = [&](const Vec2& x) -> Vec2 { return G * x; };
+  const LinearElasticParams lp{100.0, 0.3, 0.0, 1.0};
+
+  SECTION("the second-gradient and constraint residual of u = G·x, v = G, λ = 0 is zero") {
+    const Mesh mesh = distorted_patch();
+    const SgLayout L = make_sg_layout(mesh);
+    const double D = 7.0;
+    const Eigen::SparseMatrix<double> K = second_gradient_matrix(mesh, L, D);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(L.dof_count());
+    for (int n = 0; n < mesh.node_count(); ++n) q.segment<2>(2 * n) = G * mesh.x0[n];
+    for (int c = 0; c < L.corners; ++c)
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) q(L.v_dof(c, i, j)) = G(i, j);
+    const Eigen::VectorXd r = K * q;
+    // Scale: the size of each term before they cancel.
+    const double scale = (K.cwiseAbs() * q.cwiseAbs()).maxCoeff();
+    CAPTURE(r.cwiseAbs().maxCoeff(), scale);
+    CHECK(r.cwiseAbs().maxCoeff() <= 1e-13 * scale);
+    // Not a trivial zero: a v that is not ∇u leaves a residual.
+    q(L.v_dof(0, 0, 1)) += 1e-4;
+    CHECK((K * q).cwiseAbs().maxCoeff() > 1e-3 * scale);
+  }
+
+  SECTION("the solved fields are the affine ones and the first-gradient solution, for D > 0") {
+    for (const double D : {1e-3, 1.0, 1e3}) {
+      CAPTURE(D);
+      SecondGradientProblem sp;
+      sp.base = boundary_fixed_problem();
+      sp.modulus = D;
+      LinearElastic mat(lp);
+      SecondGradientSolver solver(sp, mat);
+      const SgStepReport rep = solver.step(fixed_values(sp.base, affine));
+      CAPTURE(rep.failure, rep.iterations);
+      REQUIRE(rep.converged);
+      const SecondGradientState& s = solver.state();
+
+      // The production first-gradient Newton on the same problem.
+      LinearElastic mat_fg(lp);
+      FemState fg = make_fem_state(sp.base, mat_fg);
+      NewtonSettings ns;
+      ns.tol_force = 1e-12;
+      ns.tol_disp = 1e-12;
+      TangentSettings ts;
+      ts.strategy = TangentStrategy::Analytic;
+      TangentState t = make_tangent_state(sp.base.mesh.gauss_count());
+      StepSolution sol;
+      REQUIRE(newton_solve_step(sp.base, make_dof_map(sp.base), ns, ts, t, mat_fg, fg,
+                                fixed_values(sp.base, affine), sol)
+                  .converged);
+      commit_step(sp.base, mat_fg, fg, sol);
+
+      const double uscale = (G * Vec2(1, 1)).norm();
+      double err_exact = 0, err_fg = 0;
+      for (int n = 0; n < sp.base.mesh.node_count(); ++n) {
+        const Vec2 u(s.fem.u(2 * n), s.fem.u(2 * n + 1));
+        err_exact = std::max(err_exact, (u - G * sp.base.mesh.x0[n]).norm());
+        err_fg = std::max(err_fg, (u - Vec2(fg.u(2 * n), fg.u(2 * n + 1))).norm());
+      }
+      CHECK(err_exact <= 1e-10 * uscale);
+      CHECK(err_fg <= 1e-10 * uscale);
+      double smax = 0, sdiff = 0, vdiff = 0, lmax = 0;
+      for (int p = 0; p < sp.base.mesh.gauss_count(); ++p) {
+        smax = std::max(smax, fg.sigma[p].norm());
+        sdiff = std::max(sdiff, (s.fem.sigma[p] - fg.sigma[p]).norm());
+      }
+      for (int c = 0; c < solver.layout().corners; ++c)
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j)
+            vdiff = std::max(vdiff, std::abs(s.v(4 * c + 2 * i + j) - G(i, j)));
+      lmax = s.lambda.cwiseAbs().maxCoeff();
+      CAPTURE(err_exact, err_fg, sdiff, smax, vdiff, lmax);
+      CHECK(sdiff <= 1e-10 * smax);
+      CHECK(vdiff <= 1e-10 * G.norm());
+      CHECK(lmax <= 1e-10 * smax);  // λ is a stress: the second gradient carries nothing
+    }
+  }
+}
+
+TEST_CASE("second gradient: the multipliers make v equal ∇u in the mean of every element",
+          "[fem][second_gradient]") {
+  // A non-homogeneous boundary displacement, so that v varies and differs
+  // from ∇u pointwise; the means are compared with the divergence theorem,
+  // ∫_e ∂u_i/∂x_j dV = ∮_∂e u_i n_j ds (3-point rule per quadratic edge),
+  // and ∫_e v dV by a 3×3 rule: neither is the element's 2×2 rule.
+  SecondGradientProblem sp;
+  sp.base = boundary_fixed_problem();
+  sp.modulus = 0.05;
+  const auto field = [](const Vec2& x) -> Vec2 {
+    return 1e-3 * Vec2(x.x() * x.y() + 0.3 * x.y() * x.y(), -0.5 * x.x() * x.x() + 0.2 * x.x());
+  };
+  LinearElastic mat(LinearElasticParams{100.0, 0.3, 0.0, 1.0});
+  SecondGradientSolver solver(sp, mat);
+  const SgStepReport rep = solver.step(fixed_values(sp.base, field));
+  CAPTURE(rep.failure);
+  REQUIRE(rep.converged);
+  const Mesh& mesh = sp.base.mesh;
+  const SgLayout& L = solver.layout();
+  const SecondGradientState& s = solver.state();
+
+  double worst = 0, scale = 0, v_spread = 0;
+  const int edges[4][3] = {{0, 4, 1}, {1, 5, 2}, {2, 6, 3}, {3, 7, 0}};  // counter-clockwise
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const Element& el = mesh.elements[e];
+    Mat2 grad_u = Mat2::Zero();
+    for (const auto& edge : edges)
+      for (const auto& [sg, w] : kGaussLine3) {
+        const auto N = edge3_shape(sg);
+        const auto dN = edge3_shape_grads(sg);
+        Vec2 u = Vec2::Zero(), t = Vec2::Zero();
+        for (int k = 0; k < 3; ++k) {
+          const int node = el[edge[k]];
+          u += N[k] * Vec2(s.fem.u(2 * node), s.fem.u(2 * node + 1));
+          t += dN[k] * mesh.x0[node];
+        }
+        grad_u += w * u * Vec2(t.y(), -t.x()).transpose();  // outward n·ds = (dy, −dx)
+      }
+    Mat2 v_int = Mat2::Zero();
+    const NodeCoords xe = element_coordinates(mesh.x0, el);
+    for (const GaussPoint& gp : kGauss3x3) {
+      const PointGeometry g = q8_geometry(xe, gp.xi, gp.eta);
+      const Eigen::Vector4d M = bilinear_shape(gp.xi, gp.eta);
+      for (int b = 0; b < 4; ++b) {
+        const int c = L.corner_of_node[el[b]];
+        Mat2 vb;
+        vb << s.v(4 * c), s.v(4 * c + 1), s.v(4 * c + 2), s.v(4 * c + 3);
+        v_int += gp.weight * g.detJ * M(b) * vb;
+      }
+    }
+    worst = std::max(worst, (v_int - grad_u).norm());
+    scale = std::max(scale, grad_u.norm());
+  }
+  for (int c = 1; c < L.corners; ++c)
+    v_spread = std::max(v_spread, (s.v.segment<4>(4 * c) - s.v.segment<4>(0)).norm());
+  CAPTURE(worst, scale, v_spread);
+  CHECK(worst <= 1e-10 * scale);
+  CHECK(v_spread > 1e-4);  // v is far from uniform: the check is not of a homogeneous field
+}
+
+namespace {
+
+// The softening shear layer of docs/second-gradient.md §4: a strip W × L
+// (x across, y through the layer) on nx = 1 × ny elements, u_y = 0 at every
+// node, u_x = 0 at the base and u_x = U at the top, so the solution is the
+// one-dimensional u_x(y) of an infinite layer; the weak Gauss points of the
+// element row ny/2 (τ_p lowered by 1 %) start the localisation.
+constexpr double kL = 1.0, kW = 0.05;
+
+Problem layer_problem(int ny) {
+  Problem pb;
+  pb.mesh = make_structured_mesh(kW, kL, 1, ny);
+  std::vector<char> fix_x(pb.mesh.node_count(), 0);
+  for (int n : pb.mesh.base) fix_x[n] = 1;
+  for (int n : pb.mesh.top) fix_x[n] = 1;
+  for (int n = 0; n < pb.mesh.node_count(); ++n) {
+    if (fix_x[n]) pb.fixed_dofs.push_back(2 * n);
+    pb.fixed_dofs.push_back(2 * n + 1);
+  }
+  pb.weak_points.assign(pb.mesh.gauss_count(), 0);
+  for (int g = 0; g < 4; ++g) pb.weak_points[4 * mesh_element_index(pb.mesh, 0, ny / 2) + g] = 1;
+  return pb;
+}
+
+// The prescribed increments: ΔU at the top's u_x, 0 elsewhere.
+Eigen::VectorXd layer_increment(const Problem& pb, double dU) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(pb.fixed_dofs.size());
+  for (std::size_t k = 0; k < pb.fixed_dofs.size(); ++k) {
+    const int dof = pb.fixed_dofs[k];
+    if (dof % 2 == 0 && pb.mesh.x0[dof / 2].y() == kL) d(k) = dU;
+  }
+  return d;
+}
+
+// The shear traction the top carries, T = Σ reactions_x / W.
+double top_traction(const Problem& pb, const Eigen::VectorXd& residual) {
+  double f = 0;
+  for (int n : pb.mesh.top) f += residual(2 * n);
+  return f / kW;
+}
+
+// Width of the loading zone of the last step from a profile (y, Δγ) of the
+// shear-strain increment through the layer: the distance between the zero
+// crossings either side of its maximum (linear interpolation between
+// samples). In the closed-form solution the increment is positive inside
+// the zone, negative (elastic unloading) outside, and crosses zero with a
+// continuous slope at the zone's edges.
+double loading_zone_width(std::vector<std::pair<double, double>> prof) {
+  std::sort(prof.begin(), prof.end());
+  std::size_t m = 0;
+  for (std::size_t i = 1; i < prof.size(); ++i)
+    if (prof[i].second > prof[m].second) m = i;
+  const auto crossing = [&](std::size_t a, std::size_t b) {  // a inside (> 0), b outside (≤ 0)
+    const double ya = prof[a].first, yb = prof[b].first, fa = prof[a].second, fb = prof[b].second;
+    return ya + (yb - ya) * fa / (fa - fb);
+  };
+  std::size_t hi = m, lo = m;
+  while (hi + 1 < prof.size() && prof[hi + 1].second > 0) ++hi;
+  while (lo > 0 && prof[lo - 1].second > 0) --lo;
+  REQUIRE(hi + 1 < prof.size());  // the zone is inside the layer
+  REQUIRE(lo > 0);
+  return crossing(hi, hi + 1) - crossing(lo, lo - 1);
+}
+
+// The classical element's profile: Δγ = ΔF_xy + ΔF_yx at the Gauss points,
+// the two of one level averaged.
+std::vector<std::pair<double, double>> gauss_profile(const Problem& pb,
+                                                     const std::vector<Mat2>& dF_last) {
+  const PointGeometrySet g0 = point_geometry(pb.mesh, pb.mesh.x0);
+  std::vector<std::pair<double, double>> prof;
+  for (int e = 0; e < pb.mesh.element_count(); ++e)
+    for (int level = 0; level < 2; ++level) {
+      double y = 0, dg = 0;
+      for (int k = 0; k < 2; ++k) {
+        const int p = 4 * e + 2 * level + k;
+        y += 0.5 * g0.x[p].y();
+        dg += 0.5 * (dF_last[p](0, 1) + dF_last[p](1, 0));
+      }
+      prof.emplace_back(y, dg);
+    }
+  return prof;
+}
+
+// The second-gradient element's profile: the increment of v_xy (the
+// continuous microkinematic gradient, = ∂u_x/∂y in the mean of every
+// element) at the corners, the two of one level averaged. Its Gauss-point
+// ΔF is constant per element here (u_x quadratic, the midside slope mode
+// balanced by τ alone), a staircase that would blur the edges by h.
+std::vector<std::pair<double, double>> v_profile(const Problem& pb, const SgLayout& L,
+                                                 const Eigen::VectorXd& dv) {
+  std::vector<std::pair<double, double>> prof;
+  for (int r = 0; r <= 2 * pb.mesh.ny; r += 2) {
+    const int left = L.corner_of_node[mesh_node_index(pb.mesh, r, 0)];
+    const int right = L.corner_of_node[mesh_node_index(pb.mesh, r, 2)];
+    prof.emplace_back(pb.mesh.x0[mesh_node_index(pb.mesh, r, 0)].y(),
+                      0.5 * (dv(4 * left + 1) + dv(4 * right + 1)));
+  }
+  return prof;
+}
+
+// Loading: one elastic step to 0.9 of the peak displacement U_p = γ_p·L,
+// steps of 0.005·U_p until the top's traction T has fallen 1 % of τ_p below
+// its maximum (the
+// weak row peaks, the zone forms and the rest starts unloading: a larger
+// step would take the whole layer past its peak at once, onto the
+// homogeneous softening branch), then steps of 0.1·U_p until it has fallen
+// 12 % (or kMaxSteps, a failure).
+constexpr double kDropTarget = 0.12;
+constexpr int kMaxSteps = 600;
+double next_increment(double Up, double drop) {
+  return (drop < 0.01 ? 0.005 : 0.1) * Up;
+}
+
+struct LayerResult {
+  double width = 0;  // loading-zone width of the last step [m]
+  double drop = 0;   // (max T − T)/τ_p at the end
+  int steps = 0;
+};
+
+LayerResult run_layer_second_gradient(int ny, const fem_test::ShearSofteningParams& mp, double D) {
+  SecondGradientProblem sp;
+  sp.base = layer_problem(ny);
+  sp.modulus = D;
+  fem_test::ShearSofteningToy mat(mp);
+  SecondGradientSolver solver(sp, mat);
+  const double Up = mp.tau_p / mp.G * kL;
+  LayerResult r;
+  double dU = 0.9 * Up, T_max = 0;
+  Eigen::VectorXd v_before;
+  for (r.steps = 1; r.steps <= kMaxSteps; ++r.steps) {
+    v_before = solver.state().v;
+    const SgStepReport rep = solver.step(layer_increment(sp.base, dU));
+    INFO("ny = " << ny << ", step " << r.steps << ": " << rep.failure);
+    REQUIRE(rep.converged);
+    const double T = top_traction(sp.base, solver.state().fem.residual);
+    T_max = std::max(T_max, T);
+    r.drop = (T_max - T) / mp.tau_p;
+    if (r.drop >= kDropTarget) break;
+    dU = next_increment(Up, r.drop);
+  }
+  REQUIRE(r.drop >= kDropTarget);
+  r.width = loading_zone_width(v_profile(sp.base, solver.layout(), solver.state().v - v_before));
+  return r;
+}
+
+LayerResult run_layer_classical(int ny, const fem_test::ShearSofteningParams& mp) {
+  const Problem pb = layer_problem(ny);
+  fem_test::ShearSofteningToy mat(mp);
+  FemState st = make_fem_state(pb, mat);
+  const DofMap dofs = make_dof_map(pb);
+  NewtonSettings ns;
+  ns.tol_force = 1e-10;
+  ns.tol_disp = 1e-10;
+  ns.max_iterations = 40;
+  ns.divergence_factor = 0;
+  TangentSettings ts;
+  ts.strategy = TangentStrategy::Analytic;
+  TangentState t = make_tangent_state(pb.mesh.gauss_count());
+  const double Up = mp.tau_p / mp.G * kL;
+  LayerResult r;
+  double dU = 0.9 * Up, T_max = 0;
+  for (r.steps = 1; r.steps <= kMaxSteps; ++r.steps) {
+    StepSolution sol;
+    const StepReport rep =
+        newton_solve_step(pb, dofs, ns, ts, t, mat, st, layer_increment(pb, dU), sol);
+    INFO("classical ny = " << ny << ", step " << r.steps << ": " << rep.failure);
+    REQUIRE(rep.converged);
+    commit_step(pb, mat, st, sol);
+    const double T = top_traction(pb, st.residual);
+    T_max = std::max(T_max, T);
+    r.drop = (T_max - T) / mp.tau_p;
+    if (r.drop >= kDropTarget) break;
+    dU = next_increment(Up, r.drop);
+  }
+  REQUIRE(r.drop >= kDropTarget);
+  r.width = loading_zone_width(gauss_profile(pb, st.dF_last));
+  return r;
+}
+
+// The closed form (docs/second-gradient.md §4): w = 2 √(D/|H|) (π − arctan √(|H|/G)).
+double closed_form_width(double D, double G, double H) {
+  const double a = std::abs(H);
+  return 2 * std::sqrt(D / a) * (M_PI - std::atan(std::sqrt(a / G)));
+}
+
+}  // namespace
+
+TEST_CASE(
+    "second gradient: a softening shear layer localises in the closed-form width, whatever the "
+    "mesh",
+    "[fem][second_gradient]") {
+  fem_test::ShearSofteningParams mp;
+  mp.G = 1e6;
+  mp.lame = 1e6;
+  mp.tau_p = 1e3;
+  const double H = -0.01 * mp.G;   // softening slope of the τ–γ curve
+  mp.H_p = mp.G * H / (mp.G - H);  // the plastic modulus that gives it
+  mp.weak_factor = 0.99;
+  const double D = 33.0;  // [N]: w ≈ 0.35 m, 35 % of the layer
+  const double w = closed_form_width(D, mp.G, H);
+  REQUIRE(fem_test::ShearSofteningToy(mp).softening_modulus() == Approx(H).epsilon(1e-12));
+
+  std::vector<double> sg, cl;
+  for (const int ny : {10, 20, 40}) {
+    const LayerResult r = run_layer_second_gradient(ny, mp, D);
+    const LayerResult c = run_layer_classical(ny, mp);
+    sg.push_back(r.width);
+    cl.push_back(c.width);
+  }
+  // `femxdem_unit_tests "[second_gradient]" -s` prints the widths.
+  CAPTURE(w, sg[0], sg[1], sg[2], cl[0], cl[1], cl[2]);
+  // With the second gradient the zone is the material's: its width tends
+  // to the closed form as the mesh is refined (the error falls) and is
+  // within 5 % of it on the fine mesh, where it spans ~14 elements.
+  CHECK(std::abs(sg[2] - w) <= 0.05 * w);
+  CHECK(std::abs(sg[1] - w) < std::abs(sg[0] - w));
+  CHECK(std::abs(sg[2] - w) < std::abs(sg[1] - w));
+  // In elements it grows with the refinement (×2 per halving, within 25 %).
+  CHECK(sg[1] / sg[0] * 2 == Approx(2.0).epsilon(0.25));
+  CHECK(sg[2] / sg[1] * 2 == Approx(2.0).epsilon(0.25));
+  // Without it the zone is the element's: its width halves with the element.
+  CHECK(cl[0] / cl[1] == Approx(2.0).epsilon(0.25));
+  CHECK(cl[1] / cl[2] == Approx(2.0).epsilon(0.25));
+  CHECK(cl[2] < 0.25 * w);
+
+  // The width is set by D and H: twice the softening modulus, a narrower
+  // zone, again within 5 % of its closed form on the 40-element mesh.
+  fem_test::ShearSofteningParams mp2 = mp;
+  const double H2 = 2 * H;
+  mp2.H_p = mp2.G * H2 / (mp2.G - H2);
+  const double w2 = closed_form_width(D, mp2.G, H2);
+  const LayerResult r2 = run_layer_second_gradient(40, mp2, D);
+  CAPTURE(w2, r2.width);
+  CHECK(std::abs(r2.width - w2) <= 0.05 * w2);
+  CHECK(w2 < 0.8 * w);
+}
