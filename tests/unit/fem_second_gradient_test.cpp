@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 
 #include "fem_shear_softening_toy.hpp"
 #include "femxdem/error.hpp"
@@ -324,6 +325,19 @@ struct LayerResult {
   int steps = 0;
 };
 
+// One load step of the layer with the second-gradient driver, halved (up to
+// 6 times) where Newton does not converge: with a bilinear law a point at
+// the zone's edge can switch between loading and unloading from one iterate
+// to the next, and a smaller step moves the edge less. Returns the failure
+// of the smallest step, or "".
+std::string layer_step(SecondGradientSolver& solver, double dU, int cuts_left = 6) {
+  const SgStepReport rep = solver.step(layer_increment(solver.problem().base, dU));
+  if (rep.converged) return "";
+  if (cuts_left == 0) return rep.failure;
+  const std::string first = layer_step(solver, 0.5 * dU, cuts_left - 1);
+  return first.empty() ? layer_step(solver, 0.5 * dU, cuts_left - 1) : first;
+}
+
 LayerResult run_layer_second_gradient(int ny, const fem_test::ShearSofteningParams& mp, double D) {
   SecondGradientProblem sp;
   sp.base = layer_problem(ny);
@@ -336,9 +350,9 @@ LayerResult run_layer_second_gradient(int ny, const fem_test::ShearSofteningPara
   Eigen::VectorXd v_before;
   for (r.steps = 1; r.steps <= kMaxSteps; ++r.steps) {
     v_before = solver.state().v;
-    const SgStepReport rep = solver.step(layer_increment(sp.base, dU));
-    INFO("ny = " << ny << ", step " << r.steps << ": " << rep.failure);
-    REQUIRE(rep.converged);
+    const std::string failure = layer_step(solver, dU);
+    INFO("ny = " << ny << ", step " << r.steps << ": " << failure);
+    REQUIRE(failure.empty());
     const double T = top_traction(sp.base, solver.state().fem.residual);
     T_max = std::max(T_max, T);
     r.drop = (T_max - T) / mp.tau_p;
