@@ -4,6 +4,8 @@
 // divergence theorem for the multiplier constraint; and the closed-form
 // width of a localised zone in a softening shear layer
 // (docs/second-gradient.md §4), which the classical element cannot keep.
+#include <omp.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include "fem_shear_softening_toy.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/linear_elastic.hpp"
+#include "femxdem/fem/neo_hookean.hpp"
 #include "femxdem/fem/newton.hpp"
 #include "femxdem/fem/second_gradient.hpp"
 #include "femxdem/fem/second_gradient_solver.hpp"
@@ -61,6 +64,23 @@ Eigen::VectorXd fixed_values(const Problem& pb, Field u) {
   }
   return d;
 }
+
+// A material seen without its analytic tangent, so that the driver takes
+// its perturbation-CTO path (the one a DEM Volume Element needs).
+class WithoutAnalyticTangent final : public Material {
+ public:
+  explicit WithoutAnalyticTangent(Material& m) : m_(m) {}
+  std::string name() const override { return m_.name(); }
+  void allocate(const std::vector<PointInfo>& points) override { m_.allocate(points); }
+  void trial(std::span<const TrialRequest> r, std::span<Mat2> sigma) override {
+    m_.trial(r, sigma);
+  }
+  void commit(std::span<const Mat2> dF) override { m_.commit(dF); }
+  void committed_stress(std::span<Mat2> sigma) const override { m_.committed_stress(sigma); }
+
+ private:
+  Material& m_;
+};
 
 }  // namespace
 
@@ -146,6 +166,61 @@ TEST_CASE("second gradient: a homogeneous deformation passes the patch test",
   }
 }
 
+TEST_CASE(
+    "second gradient: a uniform finite strain with the perturbation CTO passes the patch test",
+    "[fem][second_gradient]") {
+  // A material without an analytic tangent takes the driver's CTO path. The
+  // second-gradient terms are on x0 in the total displacement, so a uniform
+  // F = I + G still has v = G, Σ = 0 and λ = 0 exactly, whatever the size of G.
+  Mat2 G;
+  G << 0.08, 0.05, -0.03, -0.10;
+  SecondGradientProblem sp;
+  sp.base = boundary_fixed_problem();
+  sp.modulus = 2.0;
+  NeoHookean neo(NeoHookeanParams{100.0, 0.3, 1.0});
+  WithoutAnalyticTangent mat(neo);
+  SgNewtonSettings ns;
+  ns.cto_epsilon = 1e-7;
+  SecondGradientSolver solver(sp, mat, ns);
+  REQUIRE_FALSE(mat.has_analytic_tangent());
+  const SgStepReport rep =
+      solver.step(fixed_values(sp.base, [&](const Vec2& x) -> Vec2 { return G * x; }));
+  CAPTURE(rep.failure, rep.iterations);
+  REQUIRE(rep.converged);
+  const SecondGradientState& s = solver.state();
+  double err = 0, vdiff = 0, smax = 0, sdev = 0;
+  for (int n = 0; n < sp.base.mesh.node_count(); ++n)
+    err = std::max(err, (Vec2(s.fem.u(2 * n), s.fem.u(2 * n + 1)) - G * sp.base.mesh.x0[n]).norm());
+  for (int c = 0; c < solver.layout().corners; ++c)
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        vdiff = std::max(vdiff, std::abs(s.v(4 * c + 2 * i + j) - G(i, j)));
+  for (const Mat2& sig : s.fem.sigma) {
+    smax = std::max(smax, sig.norm());
+    sdev = std::max(sdev, (sig - s.fem.sigma[0]).norm());
+  }
+  CAPTURE(err, vdiff, sdev, smax);
+  CHECK(err <= 1e-10 * G.norm());
+  CHECK(vdiff <= 1e-10 * G.norm());
+  CHECK(sdev <= 1e-10 * smax);
+  CHECK(s.lambda.cwiseAbs().maxCoeff() <= 1e-10 * smax);
+}
+
+TEST_CASE("second gradient: bad input is refused with the key and its range",
+          "[fem][second_gradient]") {
+  LinearElastic mat(LinearElasticParams{100.0, 0.3, 0.0, 1.0});
+  SecondGradientProblem sp;
+  sp.base = boundary_fixed_problem();
+  for (const double D : {0.0, -1.0, std::nan("")}) {
+    sp.modulus = D;
+    CHECK_THROWS_WITH(SecondGradientSolver(sp, mat),
+                      Catch::Contains("second_gradient.modulus must be > 0"));
+  }
+  sp.modulus = 1.0;
+  sp.fixed_v_dofs = {0};  // a u DOF, not a v one
+  CHECK_THROWS_AS(SecondGradientSolver(sp, mat), InputError);
+}
+
 TEST_CASE("second gradient: the multipliers make v equal ∇u in the mean of every element",
           "[fem][second_gradient]") {
   // A non-homogeneous boundary displacement, so that v varies and differs
@@ -215,9 +290,9 @@ namespace {
 // element row ny/2 (τ_p lowered by 1 %) start the localisation.
 constexpr double kL = 1.0, kW = 0.05;
 
-Problem layer_problem(int ny) {
+Problem layer_problem(int ny, int nx = 1) {
   Problem pb;
-  pb.mesh = make_structured_mesh(kW, kL, 1, ny);
+  pb.mesh = make_structured_mesh(kW, kL, nx, ny);
   std::vector<char> fix_x(pb.mesh.node_count(), 0);
   for (int n : pb.mesh.base) fix_x[n] = 1;
   for (int n : pb.mesh.top) fix_x[n] = 1;
@@ -226,7 +301,8 @@ Problem layer_problem(int ny) {
     pb.fixed_dofs.push_back(2 * n + 1);
   }
   pb.weak_points.assign(pb.mesh.gauss_count(), 0);
-  for (int g = 0; g < 4; ++g) pb.weak_points[4 * mesh_element_index(pb.mesh, 0, ny / 2) + g] = 1;
+  for (int i = 0; i < nx; ++i)
+    for (int g = 0; g < 4; ++g) pb.weak_points[4 * mesh_element_index(pb.mesh, i, ny / 2) + g] = 1;
   return pb;
 }
 
@@ -454,4 +530,29 @@ TEST_CASE(
   CAPTURE(w2, r2.width);
   CHECK(std::abs(r2.width - w2) <= 0.05 * w2);
   CHECK(w2 < 0.8 * w);
+}
+
+TEST_CASE("second gradient: the layer's solution is bit-identical for 1 and 2 threads",
+          "[fem][second_gradient]") {
+  // 2 × 40 elements: above the 64 elements from which the first-gradient
+  // kernels run in parallel (assembly.cpp).
+  const auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    fem_test::ShearSofteningParams mp;
+    mp.H_p = mp.G * (-0.01 * mp.G) / (1.01 * mp.G);
+    mp.weak_factor = 0.99;
+    SecondGradientProblem sp;
+    sp.base = layer_problem(40, 2);
+    sp.modulus = 33.0;
+    fem_test::ShearSofteningToy mat(mp);
+    SecondGradientSolver solver(sp, mat);
+    const double Up = mp.tau_p / mp.G * kL;
+    for (const double dU : {0.9 * Up, 0.095 * Up, 0.01 * Up, 0.01 * Up}) REQUIRE(layer_step(solver, dU).empty());
+    omp_set_num_threads(saved);
+    return solver.committed_unknowns();
+  };
+  const Eigen::VectorXd one = run(1), two = run(2);
+  REQUIRE(one.size() == two.size());
+  CHECK(one.cwiseNotEqual(two).count() == 0);
 }
