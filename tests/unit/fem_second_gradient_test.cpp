@@ -548,11 +548,60 @@ TEST_CASE("second gradient: the layer's solution is bit-identical for 1 and 2 th
     fem_test::ShearSofteningToy mat(mp);
     SecondGradientSolver solver(sp, mat);
     const double Up = mp.tau_p / mp.G * kL;
-    for (const double dU : {0.9 * Up, 0.095 * Up, 0.01 * Up, 0.01 * Up}) REQUIRE(layer_step(solver, dU).empty());
+    for (const double dU : {0.9 * Up, 0.095 * Up, 0.01 * Up, 0.01 * Up})
+      REQUIRE(layer_step(solver, dU).empty());
     omp_set_num_threads(saved);
     return solver.committed_unknowns();
   };
   const Eigen::VectorXd one = run(1), two = run(2);
   REQUIRE(one.size() == two.size());
   CHECK(one.cwiseNotEqual(two).count() == 0);
+}
+
+TEST_CASE(
+    "second gradient: an elastic layer with v = 0 at its base has the closed-form boundary layer",
+    "[fem][second_gradient]") {
+  // The shear layer of the softening test, linear elastic, with v_xy = 0
+  // prescribed at the base (a double-stress "clamp"; the top is free: Σn = 0).
+  // G γ − D γ'' = T with γ(0) = 0, γ'(L) = 0:
+  //   γ(y) = (T/G) (1 − cosh((L − y)/ℓ) / cosh(L/ℓ)),   ℓ = √(D/G),
+  //   U = ∫ γ dy = (T/G) (L − ℓ tanh(L/ℓ)),
+  // a boundary layer of length ℓ and a layer stiffer than G/L by L/(L − ℓ tanh(L/ℓ)).
+  const double E = 2.5e6, nu = 0.25, G = E / (2 * (1 + nu)), ell = 0.05, D = G * ell * ell;
+  const double U = 1e-3;
+  const double T_exact = G * U / (kL - ell * std::tanh(kL / ell));
+  const auto gamma_exact = [&](double y) {
+    return T_exact / G * (1 - std::cosh((kL - y) / ell) / std::cosh(kL / ell));
+  };
+  std::vector<double> err;
+  for (const int ny : {20, 40, 80}) {
+    SecondGradientProblem sp;
+    sp.base = layer_problem(ny);
+    sp.base.weak_points.clear();
+    sp.modulus = D;
+    const SgLayout L = make_sg_layout(sp.base.mesh);
+    for (int n : sp.base.mesh.base)
+      if (L.corner_of_node[n] >= 0) sp.fixed_v_dofs.push_back(L.v_dof(L.corner_of_node[n], 0, 1));
+    std::sort(sp.fixed_v_dofs.begin(), sp.fixed_v_dofs.end());
+    LinearElastic mat(LinearElasticParams{E, nu, 0.0, 1.0});
+    SecondGradientSolver solver(sp, mat);
+    const SgStepReport rep = solver.step(layer_increment(sp.base, U));
+    CAPTURE(ny, rep.failure);
+    REQUIRE(rep.converged);
+    const auto prof = v_profile(sp.base, solver.layout(), solver.state().v);
+    double e = 0;
+    for (const auto& [y, g] : prof) e = std::max(e, std::abs(g - gamma_exact(y)));
+    err.push_back(e / (T_exact / G));
+    const double T = top_traction(sp.base, solver.state().fem.residual);
+    CAPTURE(T, T_exact, err.back());
+    CHECK(T == Approx(T_exact).epsilon(1e-5));
+    CHECK(T > 1.04 * G * U / kL);  // the boundary layer stiffens the layer (by 5.3 % here)
+  }
+  CAPTURE(err[0], err[1], err[2]);
+  // v at the corners converges to the closed form at second order (the
+  // error falls ~4-fold per halving of h), within 0.5 % of γ∞ with 4
+  // elements per ℓ.
+  CHECK(err[1] < 0.3 * err[0]);
+  CHECK(err[2] < 0.3 * err[1]);
+  CHECK(err[2] < 0.005);
 }
