@@ -605,3 +605,84 @@ TEST_CASE(
   CHECK(err[2] < 0.3 * err[1]);
   CHECK(err[2] < 0.005);
 }
+
+TEST_CASE("second gradient: the production Newton solves the [u | v | λ] system as the driver does",
+          "[fem][second_gradient]") {
+  // The softening layer on 20 elements, past its peak, once with the
+  // verification driver and once with newton_solve_step and an SgCoupling
+  // (the same equations, tangent and tests: divergence stop off, as the
+  // driver has none).
+  fem_test::ShearSofteningParams mp;
+  const double H = -0.01 * mp.G;
+  mp.H_p = mp.G * H / (mp.G - H);
+  mp.weak_factor = 0.99;
+  const double D = 33.0, Up = mp.tau_p / mp.G * kL;
+  constexpr int ny = 20;
+  std::vector<double> increments{0.9 * Up};
+  for (int k = 0; k < 30; ++k) increments.push_back(0.005 * Up);
+  for (int k = 0; k < 10; ++k) increments.push_back(0.1 * Up);
+
+  SecondGradientProblem sp;
+  sp.base = layer_problem(ny);
+  sp.modulus = D;
+  fem_test::ShearSofteningToy mat_driver(mp);
+  SecondGradientSolver solver(sp, mat_driver);
+  int iterations_driver = 0, iterations = 0;
+  for (const double dU : increments) {
+    const SgStepReport rep = solver.step(layer_increment(sp.base, dU));
+    REQUIRE(rep.converged);
+    iterations_driver += rep.iterations;
+  }
+
+  const Problem& pb = sp.base;
+  const SgLayout L = make_sg_layout(pb.mesh);
+  const Eigen::SparseMatrix<double> K = second_gradient_matrix(pb.mesh, L, D);
+  fem_test::ShearSofteningToy mat(mp);
+  FemState st = make_fem_state(pb, mat);
+  const DofMap dofs = make_dof_map(pb);
+  NewtonSettings ns;
+  ns.tol_force = 1e-10;
+  ns.tol_disp = 1e-10;
+  ns.max_iterations = 25;
+  ns.divergence_factor = 0;
+  TangentSettings ts;
+  ts.strategy = TangentStrategy::Analytic;
+  TangentState t = make_tangent_state(pb.mesh.gauss_count());
+  Eigen::VectorXd v_lambda = Eigen::VectorXd::Zero(L.dof_count() - L.v_offset());
+  const auto production_step = [&](double dU) {
+    SgCoupling c;
+    c.layout = &L;
+    c.K = &K;
+    c.committed.resize(L.dof_count());
+    c.committed << st.u, v_lambda;
+    StepSolution sol;
+    const StepReport rep =
+        newton_solve_step(pb, dofs, ns, ts, t, mat, st, layer_increment(pb, dU), sol, &c);
+    REQUIRE(rep.converged);
+    iterations += rep.iterations;
+    commit_step(pb, mat, st, sol);
+    v_lambda += sol.dsg;
+  };
+  for (const double dU : increments) production_step(dU);
+
+  Eigen::VectorXd q(L.dof_count());
+  q << st.u, v_lambda;
+  const Eigen::VectorXd q_driver = solver.committed_unknowns();
+  const double du = (q.head(L.v_offset()) - q_driver.head(L.v_offset())).cwiseAbs().maxCoeff();
+  const double dv =
+      (q.segment(L.v_offset(), 4 * L.corners) - q_driver.segment(L.v_offset(), 4 * L.corners))
+          .cwiseAbs()
+          .maxCoeff();
+  const double dl = (q.tail(4 * L.elements) - q_driver.tail(4 * L.elements)).cwiseAbs().maxCoeff();
+  const double u_scale = q_driver.head(L.v_offset()).cwiseAbs().maxCoeff();
+  const double v_scale = q_driver.segment(L.v_offset(), 4 * L.corners).cwiseAbs().maxCoeff();
+  const double l_scale = q_driver.tail(4 * L.elements).cwiseAbs().maxCoeff();
+  CAPTURE(iterations, iterations_driver, du, u_scale, dv, v_scale, dl, l_scale);
+  // The same path, iteration by iteration (a first linearisation without
+  // the second gradient's committed u rows, say, would take more).
+  CHECK(iterations == iterations_driver);
+  CHECK(l_scale > 0);  // past the peak the second gradient carries stress
+  CHECK(du <= 1e-8 * u_scale);
+  CHECK(dv <= 1e-8 * v_scale);
+  CHECK(dl <= 1e-6 * l_scale);
+}

@@ -77,6 +77,30 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol).run();
 }
 
+StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                             const TangentSettings& ts, TangentState& tangent, Material& material,
+                             const FemState& state, const Eigen::VectorXd& du_fixed,
+                             StepSolution& sol, const SgCoupling* sg) {
+  if (sg) {
+    if (!sg->layout || !sg->K || sg->committed.size() != sg->layout->dof_count() ||
+        sg->layout->nodes != pb.mesh.node_count())
+      throw InputError("newton: the second-gradient coupling does not match the problem");
+    // The refresh's take-back and the hand-back of an accepted unconverged
+    // iterate are not verified with a second gradient yet.
+    if (ns.refresh_on_stall > 0 || ns.accept_unconverged)
+      throw InputError(
+          "newton.refresh_on_stall and newton.accept_unconverged are not supported with "
+          "macro.regularisation = second_gradient yet");
+  }
+  return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol, sg).run();
+}
+
+Eigen::VectorXd SgCoupling::residual(const Eigen::VectorXd& du, const Eigen::VectorXd& dsg) const {
+  Eigen::VectorXd dq(committed.size());
+  dq << du, dsg;
+  return *K * (committed + dq);
+}
+
 void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol) {
   for (int n = 0; n < pb.mesh.node_count(); ++n)
     state.x[n] += Vec2(sol.du(2 * n), sol.du(2 * n + 1));

@@ -12,7 +12,8 @@ namespace femxdem::fem::newton {
 
 Attempt::Attempt(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                  const TangentSettings& ts, TangentState& tangent, Material& material,
-                 const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol)
+                 const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol,
+                 const SgCoupling* sg)
     : pb_(pb),
       dofs_(dofs),
       ns_(ns),
@@ -21,6 +22,7 @@ Attempt::Attempt(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns
       material_(material),
       state_(state),
       du_fixed_(du_fixed),
+      sg_(sg),
       sol_(sol),
       continuing_(material.continues_trials()),
       system_(pb.mesh.gauss_count()) {
@@ -30,6 +32,12 @@ Attempt::Attempt(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns
   sol_.dF.assign(pb.mesh.gauss_count(), Mat2::Zero());
   sol_.sigma = state.sigma;
   sol_.residual = state.residual;
+  const int nsg = sg ? sg->layout->dof_count() - sg->layout->v_offset() : 0;
+  sol_.dsg = Eigen::VectorXd::Zero(nsg);
+  delta_sg_ = Eigen::VectorXd::Zero(nsg);
+  // The committed residual of commit_step is the first-gradient one: the
+  // first linearisation also needs the second gradient's u rows at q_n.
+  if (sg) sol_.residual += sg->residual(sol_.du, sol_.dsg).head(pb.mesh.dof_count());
   predicted_ = predicted_increment(ns, pb, state, du_fixed);
 }
 
@@ -100,6 +108,7 @@ IterationNorms Attempt::open_iteration() {
 // increment as the first iterate, else the linearised system's solution.
 // False if the system is singular.
 bool Attempt::correct(int k, IterationNorms& it, Eigen::VectorXd& delta) {
+  delta_sg_.setZero();  // the predictor and a re-run move u only
   if (it.restart) {
     delta.setZero();
     restart_descent(it);
@@ -110,7 +119,7 @@ bool Attempt::correct(int k, IterationNorms& it, Eigen::VectorXd& delta) {
     return true;
   }
   return system_.solve(pb_, dofs_, state_, sol_, operator_at_iterate(),
-                       k == 1 ? &du_fixed_ : nullptr, delta);
+                       k == 1 ? &du_fixed_ : nullptr, delta, sg_, delta_sg_);
 }
 
 // The operator at the current iterate: the refreshed CTO in use, or the
@@ -148,13 +157,17 @@ void Attempt::limit_correction(int k, const IterationNorms& it, Eigen::VectorXd&
     first_norm_ = delta.norm();
   } else if (ns_.max_correction_ratio > 0 && !it.restart) {
     const double limit = ns_.max_correction_ratio * first_norm_, size = delta.norm();
-    if (size > limit && size > 0) delta *= limit / size;
+    if (size > limit && size > 0) {
+      delta *= limit / size;
+      delta_sg_ *= limit / size;
+    }
   }
 }
 
 // Δu += δu and ΔF at the new iterate (not evaluated yet).
 void Attempt::move(int k, const IterationNorms& it, const Eigen::VectorXd& delta) {
   sol_.du += delta;
+  if (sg_) sol_.dsg += delta_sg_;
   rep_.iterations = k;
   rep_.op = it.op;
   rep_.usable = false;
@@ -166,8 +179,8 @@ void Attempt::move(int k, const IterationNorms& it, const Eigen::VectorXd& delta
 void Attempt::evaluate(IterationNorms& it, const Eigen::VectorXd& delta) {
   material_.advance(sol_.dF, sol_.sigma);
   evaluated_ = true;
-  const Eigen::VectorXd fext = external_force(pb_, state_.x, sol_.du);
-  sol_.residual = internal_force(pb_, state_.geometry, sol_.dF, sol_.sigma) - fext;
+  Eigen::VectorXd fext;
+  sol_.residual = u_residual(sol_.sigma, fext);
   measure(dofs_, sol_.residual, fext, delta, sol_.du, it);
   if (it.restart) corrections_.clear();  // a new descent from the re-run
   if (ns_.disp_test == DispTest::EstimatedError && !it.restart) {
@@ -237,11 +250,20 @@ void Attempt::check_restart() {
   } catch (const SimulationError&) {
     return;
   }
-  const Eigen::VectorXd fext = external_force(pb_, state_.x, sol_.du);
-  const Eigen::VectorXd residual = internal_force(pb_, state_.geometry, sol_.dF, sigma) - fext;
+  Eigen::VectorXd fext;
+  const Eigen::VectorXd residual = u_residual(sigma, fext);
   IterationNorms norms;
   measure(dofs_, residual, fext, Eigen::VectorXd::Zero(residual.size()), sol_.du, norms);
   rep_.restart_force_ratio = norms.force_ratio;
+}
+
+// f_int − f_ext at the iterate's Δu for the stresses sigma, plus the u rows
+// of the second-gradient residual if there is one; fext is set to f_ext.
+Eigen::VectorXd Attempt::u_residual(const std::vector<Mat2>& sigma, Eigen::VectorXd& fext) const {
+  fext = external_force(pb_, state_.x, sol_.du);
+  Eigen::VectorXd r = internal_force(pb_, state_.geometry, sol_.dF, sigma) - fext;
+  if (sg_) r += sg_->residual(sol_.du, sol_.dsg).head(pb_.mesh.dof_count());
+  return r;
 }
 
 void Attempt::record_best(int k, const IterationNorms& it) {

@@ -30,7 +30,8 @@ class Attempt {
   // not have one entry per fixed DOF.
   Attempt(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
           const TangentSettings& ts, TangentState& tangent, Material& material,
-          const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol);
+          const FemState& state, const Eigen::VectorXd& du_fixed, StepSolution& sol,
+          const SgCoupling* sg = nullptr);
 
   StepReport run();
 
@@ -64,6 +65,7 @@ class Attempt {
   Material& material_;
   const FemState& state_;
   const Eigen::VectorXd& du_fixed_;  // [fixed DOFs] the prescribed increment
+  const SgCoupling* sg_;             // the second-gradient part, or null
 
   // The attempt's state.
   StepSolution& sol_;       // the current iterate
@@ -82,7 +84,9 @@ class Attempt {
   std::optional<Eigen::VectorXd> predicted_;  // NewtonSettings::predictor: the first iterate
   StallRefresh refresh_;
   LinearizedSystem system_;
-  std::vector<Tangent4> C_;  // [points] this iteration's operator
+  std::vector<Tangent4> C_;   // [points] this iteration's operator
+  Eigen::VectorXd delta_sg_;  // this iteration's correction of [v | λ] (second gradient)
+  Eigen::VectorXd u_residual(const std::vector<Mat2>& sigma, Eigen::VectorXd& fext) const;
 };
 
 }  // namespace femxdem::fem::newton

@@ -56,11 +56,13 @@ std::optional<Eigen::VectorXd> predicted_increment(const NewtonSettings& ns, con
 
 bool LinearizedSystem::solve(const Problem& pb, const DofMap& dofs, const FemState& state,
                              const StepSolution& sol, const std::vector<Tangent4>& C,
-                             const Eigen::VectorXd* du_fixed, Eigen::VectorXd& delta) {
+                             const Eigen::VectorXd* du_fixed, Eigen::VectorXd& delta,
+                             const SgCoupling* sg, Eigen::VectorXd& delta_sg) {
   const int ndof = pb.mesh.dof_count(), np = pb.mesh.gauss_count();
   const int nfixed = static_cast<int>(pb.fixed_dofs.size());
   for (int p = 0; p < np; ++p)
     A_[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
+  if (sg) return solve_second_gradient(pb, dofs, state, sol, du_fixed, delta, *sg, delta_sg);
   split_tangent(tangent_triplets(pb, state.geometry, A_), dofs, nfixed, Kff_, Kfd_);
 
   Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
@@ -79,6 +81,55 @@ bool LinearizedSystem::solve(const Problem& pb, const DofMap& dofs, const FemSta
   const Eigen::VectorXd delta_f = lu.solve(rhs);
   for (int d = 0; d < ndof; ++d)
     delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  return true;
+}
+
+// The [u | v | λ] system: the extended DOF map (free u DOFs as dofs numbers
+// them, then every v and λ DOF), the first-gradient triplets plus K_sg's,
+// the same free/fixed split, and the v and λ rows of the second-gradient
+// residual on the right-hand side (the u rows are in sol.residual already).
+bool LinearizedSystem::solve_second_gradient(const Problem& pb, const DofMap& dofs,
+                                             const FemState& state, const StepSolution& sol,
+                                             const Eigen::VectorXd* du_fixed,
+                                             Eigen::VectorXd& delta, const SgCoupling& sg,
+                                             Eigen::VectorXd& delta_sg) {
+  const int ndof = pb.mesh.dof_count(), nfixed = static_cast<int>(pb.fixed_dofs.size());
+  const int n = sg.layout->dof_count(), nsg = n - ndof;
+  DofMap ext;
+  ext.free_index.assign(n, -1);
+  ext.fixed_index.assign(n, -1);
+  for (int d = 0; d < ndof; ++d) {
+    ext.free_index[d] = dofs.free_index[d];
+    ext.fixed_index[d] = dofs.fixed_index[d];
+  }
+  for (int d = ndof; d < n; ++d) ext.free_index[d] = dofs.free_count + (d - ndof);
+  ext.free_count = dofs.free_count + nsg;
+
+  std::vector<Triplet> t = tangent_triplets(pb, state.geometry, A_);
+  for (int k = 0; k < sg.K->outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator x(*sg.K, k); x; ++x)
+      t.emplace_back(x.row(), x.col(), x.value());
+  split_tangent(t, ext, nfixed, Kff_, Kfd_);
+
+  const Eigen::VectorXd r_sg = sg.residual(sol.du, sol.dsg);
+  Eigen::VectorXd rhs(ext.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
+  for (int d = 0; d < ndof; ++d)
+    if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
+  for (int d = ndof; d < n; ++d) rhs(ext.free_index[d]) = -r_sg(d);
+  if (du_fixed) {
+    delta_d = *du_fixed;
+    rhs -= Kfd_ * delta_d;
+  }
+  Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
+  lu.compute(Kff_);
+  if (lu.info() != Eigen::Success) {
+    error_ = lu.lastErrorMessage();
+    return false;
+  }
+  const Eigen::VectorXd delta_f = lu.solve(rhs);
+  for (int d = 0; d < ndof; ++d)
+    delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  delta_sg = delta_f.tail(nsg);
   return true;
 }
 

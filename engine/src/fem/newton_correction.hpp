@@ -36,12 +36,20 @@ class LinearizedSystem {
   explicit LinearizedSystem(int points) : A_(points) {}
   // Fills delta [dofs] and returns true, or returns false if K_ff is
   // singular (error() says why). du_fixed: null after the first iteration.
+  // With a second-gradient part (sg not null): the system over the free u
+  // DOFs and all of v and λ (numbered after the free u DOFs), with K_sg added
+  // to the tangent and the v and λ rows of its residual on the right-hand
+  // side; delta_sg receives the correction of [v | λ].
   bool solve(const Problem& pb, const DofMap& dofs, const FemState& state, const StepSolution& sol,
              const std::vector<Tangent4>& C, const Eigen::VectorXd* du_fixed,
-             Eigen::VectorXd& delta);
+             Eigen::VectorXd& delta, const SgCoupling* sg, Eigen::VectorXd& delta_sg);
   const std::string& error() const { return error_; }
 
  private:
+  bool solve_second_gradient(const Problem& pb, const DofMap& dofs, const FemState& state,
+                             const StepSolution& sol, const Eigen::VectorXd* du_fixed,
+                             Eigen::VectorXd& delta, const SgCoupling& sg,
+                             Eigen::VectorXd& delta_sg);
   std::vector<Tangent4> A_;  // [points] ∂P/∂F
   Eigen::SparseMatrix<double> Kff_, Kfd_;
   std::string error_;

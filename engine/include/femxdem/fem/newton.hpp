@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "femxdem/fem/problem.hpp"
+#include "femxdem/fem/second_gradient.hpp"
 #include "femxdem/fem/tangent.hpp"
 
 namespace femxdem::fem {
@@ -213,7 +214,25 @@ struct StepSolution {
   Eigen::VectorXd du;        // [dofs] Δu since x_n [m]
   std::vector<Mat2> dF;      // [points] ΔF = ∂Δu/∂x_n
   std::vector<Mat2> sigma;   // [points] trial Cauchy stress at dF [Pa]
-  Eigen::VectorXd residual;  // [dofs] f_int − f_ext
+  Eigen::VectorXd residual;  // [dofs] f_int − f_ext (+ the second gradient's u rows, if any)
+  // With a second-gradient part (SgCoupling): [Δv | Δλ] since x_n, in the
+  // order of SgLayout without its u block; empty otherwise.
+  Eigen::VectorXd dsg;
+};
+
+// The local second-gradient part of a problem (second_gradient.hpp,
+// docs/second-gradient.md) as the Newton sees it: K_sg over the [u | v | λ]
+// numbering of layout, and the committed [u | v | λ]. v and λ are all
+// free. Its residual K_sg·(q_n + Δq) adds to the u rows of the
+// first-gradient residual and makes the v and λ rows, which are linear:
+// every correction solves them to round-off, so FNORM/RNORM and the
+// displacement test stay on the u rows.
+struct SgCoupling {
+  const SgLayout* layout = nullptr;
+  const Eigen::SparseMatrix<double>* K = nullptr;
+  Eigen::VectorXd committed;  // [layout.dof_count()] q_n
+  // The full second-gradient residual K_sg·(q_n + [Δu | dsg]).
+  Eigen::VectorXd residual(const Eigen::VectorXd& du, const Eigen::VectorXd& dsg) const;
 };
 
 // du_fixed: the prescribed increment of each fixed DOF, in the order of
@@ -224,6 +243,14 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
                              const TangentSettings& ts, TangentState& tangent, Material& material,
                              const FemState& state, const Eigen::VectorXd& du_fixed,
                              StepSolution& sol);
+
+// The same with a second-gradient part (sg not null): sol.dsg carries the
+// increments of v and λ. The caller commits with commit_step and adds
+// sol.dsg to its committed v and λ.
+StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                             const TangentSettings& ts, TangentState& tangent, Material& material,
+                             const FemState& state, const Eigen::VectorXd& du_fixed,
+                             StepSolution& sol, const SgCoupling* sg);
 
 // Accepts a solved step: x_{n+1} = x_n + Δu, u += Δu, material commit,
 // committed stresses and residual/reactions refreshed, step counter + 1.

@@ -1,10 +1,10 @@
 #pragma once
 // A quasi-static Newton solve of the local second-gradient problem with any
 // Material for the first-gradient stress (docs/second-gradient.md): the
-// verification driver of the element of second_gradient.hpp. It is kept
-// apart from the production Newton (newton.hpp: step cutting, operator
-// strategies, the DEM's continued trials) on purpose; wiring the element
-// into that Newton is the next step.
+// verification driver of the element of second_gradient.hpp: a plain Newton,
+// apart from the production one on purpose (newton.hpp: operator
+// strategies, predictors, restarts), which takes the same part through
+// SgCoupling and is checked against this driver.
 //
 // One load step, from the committed state:
 //   unknowns  Δq = [Δu | Δv | Δλ] (second_gradient.hpp numbering);
