@@ -219,6 +219,35 @@ TEST_CASE("second gradient: bad input is refused with the key and its range",
   sp.modulus = 1.0;
   sp.fixed_v_dofs = {0};  // a u DOF, not a v one
   CHECK_THROWS_AS(SecondGradientSolver(sp, mat), InputError);
+
+  // The production Newton: a coupling of another mesh, and the options not
+  // verified with a second gradient, are refused before any iteration.
+  const Problem& pb = sp.base;
+  const SgLayout L = make_sg_layout(pb.mesh);
+  const Eigen::SparseMatrix<double> K = second_gradient_matrix(pb.mesh, L, 1.0);
+  FemState st = make_fem_state(pb, mat);
+  TangentSettings ts;
+  ts.strategy = TangentStrategy::Analytic;
+  TangentState t = make_tangent_state(pb.mesh.gauss_count());
+  const Eigen::VectorXd du = Eigen::VectorXd::Zero(pb.fixed_dofs.size());
+  SgCoupling c;
+  c.layout = &L;
+  c.K = &K;
+  c.committed = Eigen::VectorXd::Zero(L.dof_count() - 1);
+  StepSolution sol;
+  NewtonSettings ns;
+  CHECK_THROWS_WITH(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c),
+                    Catch::Contains("does not match the problem"));
+  c.committed = Eigen::VectorXd::Zero(L.dof_count());
+  ns.refresh_on_stall = 2;
+  CHECK_THROWS_WITH(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c),
+                    Catch::Contains("refresh_on_stall"));
+  ns.refresh_on_stall = 0;
+  ns.accept_unconverged = true;
+  CHECK_THROWS_AS(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c),
+                  InputError);
+  ns.accept_unconverged = false;
+  CHECK(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c).converged);
 }
 
 TEST_CASE("second gradient: the multipliers make v equal ∇u in the mean of every element",

@@ -89,8 +89,8 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
     // iterate are not verified with a second gradient yet.
     if (ns.refresh_on_stall > 0 || ns.accept_unconverged)
       throw InputError(
-          "newton.refresh_on_stall and newton.accept_unconverged are not supported with "
-          "macro.regularisation = second_gradient yet");
+          "newton.refresh_on_stall and newton.accept_unconverged are not supported with a "
+          "second-gradient part yet");
   }
   return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol, sg).run();
 }
