@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "femxdem/error.hpp"
@@ -46,6 +47,16 @@ void validate(const BiaxialConfig& c) {
                      std::to_string(c.nx * c.ny) + "], got " + std::to_string(c.weak_element));
   if (c.output_every < 1)
     throw InputError("output_every must be >= 1, got " + std::to_string(c.output_every));
+  if (c.second_gradient) {
+    if (!(c.second_gradient_modulus > 0 && c.second_gradient_modulus <= 1e12))
+      throw InputError("second_gradient.modulus must be in (0, 1e12] [N], got " +
+                       std::to_string(c.second_gradient_modulus));
+    // Not verified with a second gradient yet (newton_solve_step refuses them too).
+    if (c.newton.refresh_on_stall > 0 || c.newton.accept_unconverged)
+      throw InputError(
+          "regularisation \"second_gradient\" does not support newton.refresh_on_stall > 0 or "
+          "newton.accept_unconverged yet: set them to 0 and false");
+  }
   validate(c.newton);
   validate(c.tangent);
 }
@@ -70,6 +81,9 @@ Problem make_biaxial_problem(const BiaxialConfig& c) {
   pb.weak_points.assign(m.gauss_count(), 0);
   if (c.weak_element > 0)
     for (int g = 0; g < 4; ++g) pb.weak_points[4 * (c.weak_element - 1) + g] = 1;
+  if (c.second_gradient)
+    pb.second_gradient = std::make_shared<const SecondGradientPart>(
+        make_second_gradient_part(pb.mesh, c.second_gradient_modulus));
   return pb;
 }
 

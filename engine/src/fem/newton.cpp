@@ -95,6 +95,16 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol, sg).run();
 }
 
+SgCoupling sg_coupling(const Problem& pb, const FemState& state) {
+  if (!pb.second_gradient) throw SimulationError("sg_coupling: the problem has no second gradient");
+  SgCoupling c;
+  c.layout = &pb.second_gradient->layout;
+  c.K = &pb.second_gradient->K;
+  c.committed.resize(c.layout->dof_count());
+  c.committed << state.u, state.sg;
+  return c;
+}
+
 Eigen::VectorXd SgCoupling::residual(const Eigen::VectorXd& du, const Eigen::VectorXd& dsg) const {
   Eigen::VectorXd dq(committed.size());
   dq << du, dsg;
@@ -114,6 +124,15 @@ void commit_step(const Problem& pb, Material& material, FemState& state, const S
   state.sigma = std::move(sigma);
   state.geometry = point_geometry(pb.mesh, state.x);
   state.residual = residual_at_committed(pb, state);
+  if (pb.second_gradient) {
+    if (sol.dsg.size() != state.sg.size())
+      throw SimulationError("commit_step: the step was solved without the second-gradient part");
+    state.sg += sol.dsg;
+    const SgCoupling c = sg_coupling(pb, state);
+    state.residual +=
+        c.residual(Eigen::VectorXd::Zero(state.u.size()), Eigen::VectorXd::Zero(state.sg.size()))
+            .head(pb.mesh.dof_count());
+  }
   ++state.step;
 }
 

@@ -35,9 +35,11 @@ Attempt::Attempt(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns
   const int nsg = sg ? sg->layout->dof_count() - sg->layout->v_offset() : 0;
   sol_.dsg = Eigen::VectorXd::Zero(nsg);
   delta_sg_ = Eigen::VectorXd::Zero(nsg);
-  // The committed residual of commit_step is the first-gradient one: the
-  // first linearisation also needs the second gradient's u rows at q_n.
-  if (sg) sol_.residual += sg->residual(sol_.du, sol_.dsg).head(pb.mesh.dof_count());
+  // The first linearisation needs the second gradient's u rows at q_n:
+  // commit_step puts them in state.residual for a problem with the part;
+  // a caller that keeps v and λ itself has the first-gradient one only.
+  if (sg && !pb.second_gradient)
+    sol_.residual += sg->residual(sol_.du, sol_.dsg).head(pb.mesh.dof_count());
   predicted_ = predicted_increment(ns, pb, state, du_fixed);
 }
 

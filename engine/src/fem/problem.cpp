@@ -51,7 +51,22 @@ FemState make_fem_state(const Problem& problem, Material& material) {
   s.dsigma_last.assign(np, Mat2::Zero());
   s.geometry = point_geometry(problem.mesh, s.x);
   s.residual = residual_at_committed(problem, s);
+  // v = 0 and λ = 0: the second gradient's share of the residual is zero.
+  if (problem.second_gradient) {
+    const SgLayout& l = problem.second_gradient->layout;
+    s.sg = Eigen::VectorXd::Zero(l.dof_count() - l.v_offset());
+  }
   return s;
+}
+
+SecondGradientPart make_second_gradient_part(const Mesh& mesh, double modulus) {
+  if (!(modulus > 0))
+    throw InputError("macro.second_gradient.modulus must be > 0, got " + std::to_string(modulus));
+  SecondGradientPart part;
+  part.modulus = modulus;
+  part.layout = make_sg_layout(mesh);
+  part.K = second_gradient_matrix(mesh, part.layout, modulus);
+  return part;
 }
 
 }  // namespace femxdem::fem

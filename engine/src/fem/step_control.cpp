@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 
 #include "femxdem/error.hpp"
@@ -52,8 +53,12 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     const double fraction = static_cast<double>(size) / static_cast<double>(total);
     begin_attempt(tangent);
     const Eigen::VectorXd du = du_fixed * fraction;
+    // The second-gradient coupling at the committed state, rebuilt per
+    // attempt (a committed sub-step moves q_n).
+    std::optional<SgCoupling> sg;
+    if (pb.second_gradient) sg = sg_coupling(pb, state);
     StepReport rep = newton_solve_step(pb, dofs, ns, elastic_retry ? elastic_ts : ts, tangent,
-                                       material, state, du, sol);
+                                       material, state, du, sol, sg ? &*sg : nullptr);
     if (!rep.converged && rep.op == Operator::Cto && freeze_aeo_after_cto_failure(ts, tangent)) {
       if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToAeo);
       continue;  // the same sub-step again, with the AEO (TangentSettings::aeo_on_cto_failure)

@@ -130,6 +130,13 @@ std::string checkpoint_payload(const std::string& scene_name, const fem::Biaxial
   w.matrices(f.geometry.dNdX);
   w.pod_vector(f.geometry.dV);
   w.matrices(f.geometry.x);
+  // macro.regularisation "second_gradient": the committed [v | λ]. Only when
+  // there is a second gradient, so a classical run writes the same bytes
+  // (and checkpoints without the section still load).
+  if (f.sg.size() > 0) {
+    w.section("SGRD");
+    w.vector(f.sg);
+  }
 
   const fem::TangentState& t = run.tangent;
   w.section("TANG");
@@ -278,6 +285,12 @@ void restore_checkpoint(const CheckpointFile& file, fem::BiaxialRun& run, fem::M
       f.dsigma_last.size() != points || f.geometry.dNdX.size() != points ||
       f.geometry.dV.size() != points || f.geometry.x.size() != points)
     r.fail("does not match the scene's mesh (array sizes differ)");
+  if (r.optional_section("SGRD")) r.vector(f.sg);
+  if (f.sg.size() != run.fem.sg.size())
+    r.fail(run.fem.sg.size() > 0
+               ? "has no second-gradient state, the scene sets macro.regularisation "
+                 "\"second_gradient\" (or its mesh differs)"
+               : "holds a second-gradient state, the scene's macro.regularisation is \"none\"");
 
   fem::TangentState t;
   r.section("TANG");

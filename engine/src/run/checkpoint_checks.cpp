@@ -157,6 +157,7 @@ void check_restored_run(const fem::BiaxialRun& run, const CheckpointReader& r) {
     if (!x.allFinite()) bad("a node coordinate is not finite");
   if (!f.u.allFinite() || !f.du_last.allFinite() || !f.residual.allFinite())
     bad("a displacement or reaction is not finite");
+  if (!f.sg.allFinite()) bad("a second-gradient value (v or λ) is not finite");
   if (!finite(f.sigma) || !finite(f.dF_last) || !finite(f.dsigma_last) ||
       !finite(f.geometry.dNdX) || !finite(f.geometry.x))
     bad("a Gauss-point value is not finite");

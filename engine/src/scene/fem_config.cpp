@@ -28,6 +28,16 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
       parse_top_platen(r.choice("top_platen", top_platen_name(c.top_platen), {"smooth", "rough"}));
   c.weak_element = r.integer("weak_element", c.weak_element, 0, 1000000);
   c.output_every = r.integer("output_every", c.output_every, 1, 1000000);
+  c.second_gradient =
+      r.choice("regularisation", "none", {"none", "second_gradient"}) == "second_gradient";
+  {
+    SceneReader g = r.object("second_gradient");
+    c.second_gradient_modulus =
+        g.number("modulus", c.second_gradient_modulus, 0, 1e12, true);  // D [N], (0, 1e12]
+    g.finish();
+  }
+  if (r.has("second_gradient") && !c.second_gradient)
+    r.fail("second_gradient", "is read only with regularisation \"second_gradient\"");
 
   SceneReader n = r.object("newton");
   c.newton.tol_force = n.number("tol_force", c.newton.tol_force, 0, 1, true);

@@ -53,6 +53,11 @@ struct BiaxialConfig {
   TopPlaten top_platen = TopPlaten::Smooth;
   int weak_element = 0;  // imperfection element id in [1, nx·ny], 0 = none
   int output_every = 1;  // Gauss/VTK output every this many steps, ≥ 1
+  // macro.regularisation "second_gradient": the local second-gradient part
+  // (docs/second-gradient.md) with modulus D [N], in (0, 1e12]; it sets the
+  // length √(D/M) for a first-gradient modulus M. Off: the classical model.
+  bool second_gradient = false;
+  double second_gradient_modulus = 1e3;
   NewtonSettings newton;
   TangentSettings tangent;
 };

@@ -235,6 +235,10 @@ struct SgCoupling {
   Eigen::VectorXd residual(const Eigen::VectorXd& du, const Eigen::VectorXd& dsg) const;
 };
 
+// The coupling of a problem with a second-gradient part at its committed
+// state (q_n = [state.u | state.sg]); the problem must have that part.
+SgCoupling sg_coupling(const Problem& pb, const FemState& state);
+
 // du_fixed: the prescribed increment of each fixed DOF, in the order of
 // problem.fixed_dofs. Numerical trouble (material SimulationError, inverted
 // Gauss point, singular tangent, non-finite norms) ends the attempt with
@@ -245,8 +249,10 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
                              StepSolution& sol);
 
 // The same with a second-gradient part (sg not null): sol.dsg carries the
-// increments of v and λ. The caller commits with commit_step and adds
-// sol.dsg to its committed v and λ.
+// increments of v and λ. With Problem::second_gradient set, sg must be
+// sg_coupling(pb, state) (state.residual then holds the second gradient's u
+// rows already, and commit_step adds sol.dsg to state.sg); without it the
+// caller keeps v and λ and commits them itself (the verification tests).
 StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                              const TangentSettings& ts, TangentState& tangent, Material& material,
                              const FemState& state, const Eigen::VectorXd& du_fixed,
@@ -254,6 +260,9 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
 
 // Accepts a solved step: x_{n+1} = x_n + Δu, u += Δu, material commit,
 // committed stresses and residual/reactions refreshed, step counter + 1.
+// With Problem::second_gradient: also [v | λ] += sol.dsg, and the residual
+// includes the second gradient's u rows at the new committed state (so the
+// reactions, and macro.csv's axial force, are the whole model's).
 void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol);
 
 }  // namespace femxdem::fem

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# macro.regularisation "second_gradient" (docs/second-gradient.md) in the
+# FEM×DEM run: femxdem-tiny converges every step with it at two moduli, is
+# bit-identical at 1 and 2 threads, "none" is the classical run byte for byte,
+# and a bad modulus is refused naming the key and its range.
+set -eu
+. "$(dirname "$0")/lib/harness.sh"
+sg="--set macro.regularisation=second_gradient"
+for D in 1e3 1e8; do
+  "$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=$D --out "$work/sg$D" --threads 1 \
+    >"$work/sg$D.log" 2>&1 || { cat "$work/sg$D.log"; die "regularised run, D = $D"; }
+  rows=$(tail -n +2 "$work/sg$D/macro.csv" | wc -l)
+  [ "$rows" -eq 4 ] && ok "D = $D: 4 macro rows" || fail "D = $D: expected 4 macro rows, got $rows"
+  awk -F, 'NR>1 && ($7 != 1 || $12 != 0) { print "step " $1 " not converged or cut"; bad=1 } END { exit bad }' \
+    "$work/sg$D/macro.csv" && ok "D = $D: every step converged uncut" || fail "D = $D: a step did not converge"
+done
+"$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e8 --out "$work/sg2" --threads 2 \
+  >"$work/sg2.log" 2>&1 || { cat "$work/sg2.log"; die "regularised run at 2 threads"; }
+cut -d, -f1-8,10- "$work/sg1e8/macro.csv" >"$work/m1"
+cut -d, -f1-8,10- "$work/sg2/macro.csv" >"$work/m2"
+cmp "$work/m1" "$work/m2" && cmp "$work/sg1e8/gauss.csv" "$work/sg2/gauss.csv" &&
+  ok "regularised: 1 and 2 threads bit-identical" || fail "regularised: 1 and 2 threads differ"
+# "none" (the default) is the classical model.
+"$bin" run femxdem-tiny --out "$work/fg" >"$work/fg.log" 2>&1 || die "classical run"
+"$bin" run femxdem-tiny --set macro.regularisation=none --out "$work/none" >"$work/none.log" 2>&1 ||
+  die "run with regularisation none"
+cut -d, -f1-8,10- "$work/fg/macro.csv" >"$work/mf"
+cut -d, -f1-8,10- "$work/none/macro.csv" >"$work/mn"
+cmp "$work/mf" "$work/mn" && cmp "$work/fg/gauss.csv" "$work/none/gauss.csv" &&
+  ok "regularisation none: the classical outputs" || fail "regularisation none changes the outputs"
+if "$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=0 --out "$work/bad" >"$work/bad.log" 2>&1; then
+  fail "modulus 0 accepted"
+else
+  grep -q 'macro.second_gradient.modulus.*(0, 1e+12]' "$work/bad.log" && ok "modulus 0 refused with key and range" ||
+    { cat "$work/bad.log"; fail "modulus 0: message lacks the key or range"; }
+fi
+if "$bin" run femxdem-tiny $sg --set macro.newton.refresh_on_stall=5 --out "$work/bad2" >"$work/bad2.log" 2>&1; then
+  fail "refresh_on_stall accepted with the second gradient"
+else
+  grep -q 'refresh_on_stall' "$work/bad2.log" && ok "refresh_on_stall refused with the second gradient" ||
+    { cat "$work/bad2.log"; fail "refresh_on_stall: message lacks the key"; }
+fi
+summary
