@@ -1,0 +1,149 @@
+// The second gradient in the biaxial run (macro.regularisation
+// "second_gradient", docs/second-gradient.md): the run-level patch test, the
+// committed reactions with the second gradient's share, and checkpoint/resume
+// with v and λ.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "fem_test_helpers.hpp"
+#include "femxdem/error.hpp"
+#include "femxdem/fem/biaxial.hpp"
+#include "femxdem/fem/linear_elastic.hpp"
+#include "femxdem/run/checkpoint.hpp"
+
+using namespace femxdem;
+using namespace femxdem::fem;
+
+namespace {
+
+// √(D/E) = 0.2 m against elements of 0.33–0.5 m: the second gradient is
+// far from negligible wherever ∇u varies.
+constexpr double kE = 100.0, kD = 4.0;
+
+BiaxialConfig regularised(BiaxialConfig c) {
+  c.second_gradient = true;
+  c.second_gradient_modulus = kD;
+  return c;
+}
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+double max_abs(const Eigen::VectorXd& v) {
+  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
+}
+
+// FNORM/RNORM of the committed residual: free rows against fixed rows.
+double committed_force_ratio(const BiaxialRun& run) {
+  double f = 0, r = 0;
+  for (int d = 0; d < run.problem.mesh.dof_count(); ++d) {
+    const double x = run.fem.residual(d);
+    (run.dofs.free_index[d] >= 0 ? f : r) += x * x;
+  }
+  return std::sqrt(f) / std::sqrt(r);
+}
+
+}  // namespace
+
+TEST_CASE("second gradient in the run: a homogeneous biaxial test is the classical one",
+          "[second_gradient][second_gradient_run]") {
+  // Smooth platens, uniform lateral pressure, linear elastic: ∇u is uniform,
+  // so v = ∇u, ∇v = 0, the double stress and λ vanish and the regularised run
+  // must reproduce the classical one (the patch test of §5 at the run level).
+  const BiaxialConfig c = fem_test::tight_config(3, 6, 0.03, 0.01);
+  LinearElastic a(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  LinearElastic b(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  BiaxialRun fg = biaxial_start(c, a);
+  BiaxialRun sg = biaxial_start(regularised(c), b);
+  REQUIRE(fg.fem.sg.size() == 0);
+  REQUIRE(sg.problem.second_gradient);
+  REQUIRE(sg.fem.sg.size() == sg.problem.second_gradient->layout.dof_count() -
+                                  sg.problem.second_gradient->layout.v_offset());
+  CHECK(fem_test::run_to_end(fg, a).empty());
+  CHECK(fem_test::run_to_end(sg, b).empty());
+  REQUIRE(fg.history.size() == sg.history.size());
+  for (std::size_t k = 1; k < fg.history.size(); ++k) {
+    CHECK(sg.history[k].converged);
+    CHECK(sg.history[k].axial_force == Approx(fg.history[k].axial_force).epsilon(1e-8));
+    CHECK(sg.history[k].eps_v == Approx(fg.history[k].eps_v).epsilon(1e-8));
+  }
+  CHECK(max_abs(sg.fem.u - fg.fem.u) <= 1e-9 * max_abs(fg.fem.u));
+  // v is the uniform displacement gradient, λ is zero (to the tolerances).
+  const SgLayout& l = sg.problem.second_gradient->layout;
+  const Eigen::VectorXd v = sg.fem.sg.head(4 * l.corners);
+  const Eigen::VectorXd lambda = sg.fem.sg.tail(4 * l.elements);
+  const Mesh& m = sg.problem.mesh;
+  // ∂u_y/∂y from the top displacement: the axial strain, compression negative.
+  const double duy_dy = sg.fem.u(2 * m.top.front() + 1) / m.height;
+  for (int corner = 0; corner < l.corners; ++corner)
+    CHECK(v(4 * corner + 3) == Approx(duy_dy).epsilon(1e-8));
+  CHECK(max_abs(lambda) <= 1e-8 * c.sigma3);
+}
+
+TEST_CASE("second gradient in the run: the committed reactions include its share",
+          "[second_gradient][second_gradient_run]") {
+  // A rough platen makes ∇u vary, so λ ≠ 0 and the second gradient's u rows
+  // carry force: the committed residual must balance on the free DOFs with
+  // them (it would not with the first-gradient part alone).
+  BiaxialConfig c = regularised(fem_test::tight_config(3, 6, 0.02, 0.01));
+  c.top_platen = TopPlaten::Rough;
+  LinearElastic mat(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  BiaxialRun run = biaxial_start(c, mat);
+  CHECK(fem_test::run_to_end(run, mat).empty());
+  const SgLayout& l = run.problem.second_gradient->layout;
+  REQUIRE(max_abs(run.fem.sg.tail(4 * l.elements)) > 1e-3 * c.sigma3);
+  CHECK(committed_force_ratio(run) <= c.newton.tol_force);
+}
+
+TEST_CASE("second gradient in the run: checkpoint and resume are bit-identical",
+          "[second_gradient][second_gradient_run][checkpoint]") {
+  BiaxialConfig c = regularised(fem_test::tight_config(2, 4, 0.04, 0.01));
+  c.top_platen = TopPlaten::Rough;
+  c.weak_element = 3;
+  LinearElastic a(LinearElasticParams{kE, 0.3, 1.0, 0.5});
+  BiaxialRun ra = biaxial_start(c, a);
+  biaxial_advance(ra, a);
+  biaxial_advance(ra, a);
+  REQUIRE(max_abs(ra.fem.sg) > 0);
+  const std::string payload = checkpoint_payload("sg", ra, a);
+  LinearElastic b(LinearElasticParams{kE, 0.3, 1.0, 0.5});
+  BiaxialRun rb = biaxial_start(c, b);
+  restore_checkpoint(CheckpointFile{"memory", 0, payload, "sg", 0}, rb, b);
+  CHECK(same_bits(rb.fem.sg, ra.fem.sg));
+  CHECK(checkpoint_payload("sg", rb, b) == payload);
+  while (!biaxial_finished(ra)) biaxial_advance(ra, a);
+  while (!biaxial_finished(rb)) biaxial_advance(rb, b);
+  REQUIRE(ra.history.size() == rb.history.size());
+  for (std::size_t k = 0; k < ra.history.size(); ++k) {
+    CHECK(std::memcmp(&ra.history[k].axial_force, &rb.history[k].axial_force, sizeof(double)) == 0);
+    CHECK(ra.history[k].newton_iterations == rb.history[k].newton_iterations);
+  }
+  CHECK(same_bits(ra.fem.u, rb.fem.u));
+  CHECK(same_bits(ra.fem.sg, rb.fem.sg));
+  CHECK(same_bits(ra.fem.residual, rb.fem.residual));
+
+  // A classical run's checkpoint does not load into a regularised one.
+  BiaxialConfig classical = c;
+  classical.second_gradient = false;
+  LinearElastic d(LinearElasticParams{kE, 0.3, 1.0, 0.5});
+  BiaxialRun rd = biaxial_start(classical, d);
+  biaxial_advance(rd, d);
+  LinearElastic e(LinearElasticParams{kE, 0.3, 1.0, 0.5});
+  BiaxialRun re = biaxial_start(c, e);
+  CHECK_THROWS_WITH(
+      restore_checkpoint(CheckpointFile{"memory", 0, checkpoint_payload("sg", rd, d), "sg", 0}, re,
+                         e),
+      Catch::Contains("second-gradient"));
+}
+
+TEST_CASE("second gradient in the run: bad settings are refused naming the key",
+          "[second_gradient][second_gradient_run]") {
+  BiaxialConfig c = regularised(fem_test::tight_config(2, 4, 0.02, 0.01));
+  c.second_gradient_modulus = 0;
+  CHECK_THROWS_WITH(validate(c), Catch::Contains("second_gradient.modulus"));
+  c.second_gradient_modulus = kD;
+  c.newton.refresh_on_stall = 5;
+  CHECK_THROWS_WITH(validate(c), Catch::Contains("refresh_on_stall"));
+}
