@@ -147,3 +147,35 @@ TEST_CASE("second gradient in the run: bad settings are refused naming the key",
   c.newton.refresh_on_stall = 5;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("refresh_on_stall"));
 }
+
+TEST_CASE("second gradient in the run: a cut load step ends where the uncut one does",
+          "[second_gradient][second_gradient_run]") {
+  // Neo-Hookean and the (linear) second gradient have no history: the
+  // equilibrium at the end of a load step does not depend on how the step was
+  // cut. Too few iterations for the whole step force cuts, whose sub-steps
+  // must each start from the [u | v | λ] the previous one committed.
+  BiaxialConfig c = regularised(fem_test::tight_config(3, 6, 0.15, 0.15));
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.strategy = TangentStrategy::Analytic;
+  NeoHookean a(NeoHookeanParams{100.0, 0.3, 1.0});
+  NeoHookean b(NeoHookeanParams{100.0, 0.3, 1.0});
+  BiaxialRun whole = biaxial_start(c, a);
+  CHECK(fem_test::run_to_end(whole, a).empty());
+  REQUIRE(whole.history.size() == 2);
+  // Three iterations to these tolerances are too few for the whole step: it must be
+  // cut, and the sub-steps converge quadratically from where the last ended.
+  BiaxialConfig cut = c;
+  cut.newton.tol_force = 1e-8;
+  cut.newton.tol_disp = 1e-5;
+  cut.newton.max_iterations = 3;
+  cut.newton.max_cuts = 6;
+  BiaxialRun parts = biaxial_start(cut, b);
+  const std::string failure = fem_test::run_to_end(parts, b);
+  INFO("whole step: " << whole.history[1].newton_iterations << " iterations; " << failure);
+  CHECK(failure.empty());
+  REQUIRE(parts.history.size() > 2);
+  CHECK(parts.history[1].cuts > 0);
+  CHECK(max_abs(parts.fem.u - whole.fem.u) <= 1e-7 * max_abs(whole.fem.u));
+  CHECK(max_abs(parts.fem.sg - whole.fem.sg) <= 1e-7 * max_abs(whole.fem.sg));
+  CHECK(parts.history.back().axial_force == Approx(whole.history.back().axial_force).epsilon(1e-7));
+}
