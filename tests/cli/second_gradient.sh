@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # macro.regularisation "second_gradient" (docs/second-gradient.md) in the
 # FEM×DEM run: femxdem-tiny converges every step with it at two moduli, is
-# bit-identical at 1 and 2 threads, "none" is the classical run byte for byte,
+# bit-identical at 1 and 2 threads and after a checkpoint, stop and resume,
+# "none" is the classical run byte for byte,
 # and a bad modulus is refused naming the key and its range.
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
@@ -40,4 +41,14 @@ else
   grep -q 'refresh_on_stall' "$work/bad2.log" && ok "refresh_on_stall refused with the second gradient" ||
     { cat "$work/bad2.log"; fail "refresh_on_stall: message lacks the key"; }
 fi
+# Checkpoint after one step, stop, resume: the files of the uninterrupted run.
+"$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e8 --out "$work/ck" --threads 1 \
+  --checkpoint-every 1 --stop-after-steps 1 >"$work/ck.log" 2>&1 || : # it stops as abruptly as a kill
+[ -s "$work/ck/checkpoint.bin" ] || { cat "$work/ck.log"; die "no checkpoint after one step"; }
+"$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e8 --resume "$work/ck/checkpoint.bin" \
+  --out "$work/ck" --threads 1 >"$work/ck2.log" 2>&1 || { cat "$work/ck2.log"; die "resume"; }
+cut -d, -f1-8,10- "$work/ck/macro.csv" >"$work/mc"
+cmp "$work/m1" "$work/mc" && cmp "$work/sg1e8/gauss.csv" "$work/ck/gauss.csv" &&
+  ok "regularised: checkpoint, stop and resume give the uninterrupted outputs" ||
+  fail "regularised: the resumed run differs"
 summary
