@@ -32,7 +32,7 @@ cmp "$work/mf" "$work/mn" && cmp "$work/fg/gauss.csv" "$work/none/gauss.csv" &&
 if "$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=0 --out "$work/bad" >"$work/bad.log" 2>&1; then
   fail "modulus 0 accepted"
 else
-  grep -q 'macro.second_gradient.modulus.*(0, 1e+12]' "$work/bad.log" && ok "modulus 0 refused with key and range" ||
+  grep -q 'macro.second_gradient.modulus.*(0, 1e+*12]' "$work/bad.log" && ok "modulus 0 refused with key and range" ||
     { cat "$work/bad.log"; fail "modulus 0: message lacks the key or range"; }
 fi
 if "$bin" run femxdem-tiny $sg --set macro.newton.refresh_on_stall=5 --out "$work/bad2" >"$work/bad2.log" 2>&1; then

@@ -77,7 +77,7 @@ TEST_CASE(
   const DofMap dofs = make_dof_map(sp.base);
   NewtonSettings nfg = c.newton;
   TangentSettings ts = c.tangent;
-  ts.strategy = TangentStrategy::Cto;
+  ts.operator_ = TangentStrategy::Cto;
   nfg.predictor = Predictor::Tangent;
   TangentState t = make_tangent_state(sp.base.mesh.gauss_count());
   for (int s = 0; s < kSteps; ++s) {

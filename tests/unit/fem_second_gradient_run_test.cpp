@@ -22,8 +22,8 @@ namespace {
 constexpr double kE = 100.0, kD = 4.0;
 
 BiaxialConfig regularised(BiaxialConfig c) {
-  c.second_gradient = true;
-  c.second_gradient_modulus = kD;
+  c.regularisation = Regularisation::SecondGradient;
+  c.second_gradient.modulus = kD;
   return c;
 }
 
@@ -126,7 +126,7 @@ TEST_CASE("second gradient in the run: checkpoint and resume are bit-identical",
 
   // A classical run's checkpoint does not load into a regularised one.
   BiaxialConfig classical = c;
-  classical.second_gradient = false;
+  classical.regularisation = Regularisation::None;
   LinearElastic d(LinearElasticParams{kE, 0.3, 1.0, 0.5});
   BiaxialRun rd = biaxial_start(classical, d);
   biaxial_advance(rd, d);
@@ -141,9 +141,9 @@ TEST_CASE("second gradient in the run: checkpoint and resume are bit-identical",
 TEST_CASE("second gradient in the run: bad settings are refused naming the key",
           "[second_gradient][second_gradient_run]") {
   BiaxialConfig c = regularised(fem_test::tight_config(2, 4, 0.02, 0.01));
-  c.second_gradient_modulus = 0;
+  c.second_gradient.modulus = 0;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("second_gradient.modulus"));
-  c.second_gradient_modulus = kD;
+  c.second_gradient.modulus = kD;
   c.newton.refresh_on_stall = 5;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("refresh_on_stall"));
 }
@@ -156,7 +156,7 @@ TEST_CASE("second gradient in the run: a cut load step ends where the uncut one 
   // must each start from the [u | v | λ] the previous one committed.
   BiaxialConfig c = regularised(fem_test::tight_config(3, 6, 0.15, 0.15));
   c.top_platen = TopPlaten::Rough;
-  c.tangent.strategy = TangentStrategy::Analytic;
+  c.tangent.operator_ = TangentStrategy::Analytic;
   NeoHookean a(NeoHookeanParams{100.0, 0.3, 1.0});
   NeoHookean b(NeoHookeanParams{100.0, 0.3, 1.0});
   BiaxialRun whole = biaxial_start(c, a);

@@ -131,7 +131,7 @@ TEST_CASE("second gradient: a homogeneous deformation passes the patch test",
       ns.tol_force = 1e-12;
       ns.tol_disp = 1e-12;
       TangentSettings ts;
-      ts.strategy = TangentStrategy::Analytic;
+      ts.operator_ = TangentStrategy::Analytic;
       TangentState t = make_tangent_state(sp.base.mesh.gauss_count());
       StepSolution sol;
       REQUIRE(newton_solve_step(sp.base, make_dof_map(sp.base), ns, ts, t, mat_fg, fg,
@@ -227,7 +227,7 @@ TEST_CASE("second gradient: bad input is refused with the key and its range",
   const Eigen::SparseMatrix<double> K = second_gradient_matrix(pb.mesh, L, 1.0);
   FemState st = make_fem_state(pb, mat);
   TangentSettings ts;
-  ts.strategy = TangentStrategy::Analytic;
+  ts.operator_ = TangentStrategy::Analytic;
   TangentState t = make_tangent_state(pb.mesh.gauss_count());
   const Eigen::VectorXd du = Eigen::VectorXd::Zero(pb.fixed_dofs.size());
   SgCoupling c;
@@ -480,7 +480,7 @@ LayerResult run_layer_classical(int ny, const fem_test::ShearSofteningParams& mp
   ns.max_iterations = 40;
   ns.divergence_factor = 0;
   TangentSettings ts;
-  ts.strategy = TangentStrategy::Analytic;
+  ts.operator_ = TangentStrategy::Analytic;
   TangentState t = make_tangent_state(pb.mesh.gauss_count());
   const double Up = mp.tau_p / mp.G * kL;
   LayerResult r;
@@ -675,7 +675,7 @@ TEST_CASE("second gradient: the production Newton solves the [u | v | λ] system
   ns.max_iterations = 25;
   ns.divergence_factor = 0;
   TangentSettings ts;
-  ts.strategy = TangentStrategy::Analytic;
+  ts.operator_ = TangentStrategy::Analytic;
   TangentState t = make_tangent_state(pb.mesh.gauss_count());
   Eigen::VectorXd v_lambda = Eigen::VectorXd::Zero(L.dof_count() - L.v_offset());
   const auto production_step = [&](double dU) {

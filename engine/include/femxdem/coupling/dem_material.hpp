@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "femxdem/coupling/elastic_skip_settings.hpp"
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_elastic.hpp"
 #include "femxdem/coupling/ve_path.hpp"
@@ -29,24 +30,6 @@ struct DemMaterialStats {
   std::int64_t dem_steps = 0;     // DEM steps in those calls
   std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
   std::int64_t skipped = 0;       // trials answered by the elastic operator (elastic skip)
-};
-
-// material.elastic_skip (docs/performance.md, "Elastic skip"): a trial whose
-// increment the VE's relaxed elastic response (coupling/ve_elastic.hpp)
-// predicts to stay elastic at every contact and bond gets its stress from
-// that response instead of a DEM run.
-struct ElasticSkipSettings {
-  bool enabled = false;
-  // A point answered elastically for this many commits in a row gets a
-  // DEM call at its next trial, whatever the prediction says.
-  int check_every = 10;
-  // The predicted contact force increments are multiplied by this before
-  // they are compared with the law's thresholds (the prediction is linear,
-  // the VE's relaxation is not exact).
-  double safety = 2.0;
-  // The stress error (relative to σ3) that contacts predicted to slide,
-  // roll, open or close may cause in an answer (elastic_increment); 0: none.
-  double tolerance = 0.0;
 };
 
 class DemMaterial final : public fem::Material, public dem::VeSource {
@@ -221,6 +204,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   dem::VeState prepared_;
   std::optional<dem::VeState> weak_prepared_;  // set_weak_packing
   dem::DriverSettings driver_;
+  dem::DriverSettings tangent_driver_;  // driver_ with tangent_relax_steps as its fixed length
   double weak_factor_;
   // Mutable: reading a point whose committed VE lives in another process
   // (away_[p], after a commit) fetches it into committed_[p] (a cache fill:
@@ -254,11 +238,17 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
                     std::vector<TrialResult>& results, bool advance, bool count = true);
   // The local requests of a batch (OpenMP over them); the others are
   // skipped. Never throws a request's failure: errors[k] holds it.
-  // from_committed: every request starts from the committed VE, even when
-  // the attempt has an iterate (evaluate_from_committed).
+  // advance: the batch is an iterate (kept), not trials (differenced by a
+  // perturbation tangent, or looked in by the next commit). from_committed:
+  // every request starts from the committed VE, even when the attempt has an
+  // iterate (evaluate_from_committed).
   void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                      std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                     std::vector<TrialResult>& results, bool from_committed = false);
+                     std::vector<TrialResult>& results, bool advance, bool from_committed);
+  // The relaxation a batch gets: driver.tangent_relax_steps (a fixed length)
+  // for the trials of a continuing material, which only a perturbation
+  // tangent asks for; the scene's rule for everything that can be kept.
+  const dem::DriverSettings& driver_for(bool advance, bool from_committed) const;
   // Keeps a batch's end states: the iterate (advance of a continuing
   // material) or the trials the next commit looks in.
   void keep(std::span<const fem::TrialRequest> requests, std::vector<TrialResult>& results,
