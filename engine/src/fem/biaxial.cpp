@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -36,6 +37,16 @@ void validate(const BiaxialConfig& c) {
     throw InputError("macro.weak_element = " + std::to_string(c.weak_element) +
                      " is out of range: 0 (none) or an element id in [1, nx*ny = " +
                      std::to_string(c.nx * c.ny) + "]");
+  if (c.regularisation == Regularisation::SecondGradient) {
+    FEMXDEM_CHECK_SETTINGS("macro.second_gradient", c.second_gradient,
+                           FEMXDEM_SECOND_GRADIENT_SETTINGS);
+    // Not verified with a second gradient yet (newton_solve_step refuses them too).
+    if (c.newton.refresh_on_stall > 0 || c.newton.accept_unconverged)
+      throw InputError(
+          "macro.regularisation \"second_gradient\" does not support "
+          "macro.newton.refresh_on_stall > 0 or macro.newton.accept_unconverged yet: set them "
+          "to 0 and false");
+  }
   validate(c.newton);
   validate(c.tangent);
 }
@@ -60,6 +71,9 @@ Problem make_biaxial_problem(const BiaxialConfig& c) {
   pb.weak_points.assign(m.gauss_count(), 0);
   if (c.weak_element > 0)
     for (int g = 0; g < 4; ++g) pb.weak_points[4 * (c.weak_element - 1) + g] = 1;
+  if (c.regularisation == Regularisation::SecondGradient)
+    pb.second_gradient = std::make_shared<const SecondGradientPart>(
+        make_second_gradient_part(pb.mesh, c.second_gradient.modulus));
   return pb;
 }
 

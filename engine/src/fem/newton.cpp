@@ -42,6 +42,40 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
   return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol).run();
 }
 
+StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                             const TangentSettings& ts, TangentState& tangent, Material& material,
+                             const FemState& state, const Eigen::VectorXd& du_fixed,
+                             StepSolution& sol, const SgCoupling* sg) {
+  if (sg) {
+    if (!sg->layout || !sg->K || sg->committed.size() != sg->layout->dof_count() ||
+        sg->layout->nodes != pb.mesh.node_count())
+      throw InputError("newton: the second-gradient coupling does not match the problem");
+    // The refresh's take-back and the hand-back of an accepted unconverged
+    // iterate are not verified with a second gradient yet.
+    if (ns.refresh_on_stall > 0 || ns.accept_unconverged)
+      throw InputError(
+          "newton.refresh_on_stall and newton.accept_unconverged are not supported with a "
+          "second-gradient part yet");
+  }
+  return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol, sg).run();
+}
+
+SgCoupling sg_coupling(const Problem& pb, const FemState& state) {
+  if (!pb.second_gradient) throw SimulationError("sg_coupling: the problem has no second gradient");
+  SgCoupling c;
+  c.layout = &pb.second_gradient->layout;
+  c.K = &pb.second_gradient->K;
+  c.committed.resize(c.layout->dof_count());
+  c.committed << state.u, state.sg;
+  return c;
+}
+
+Eigen::VectorXd SgCoupling::residual(const Eigen::VectorXd& du, const Eigen::VectorXd& dsg) const {
+  Eigen::VectorXd dq(committed.size());
+  dq << du, dsg;
+  return *K * (committed + dq);
+}
+
 void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol) {
   for (int n = 0; n < pb.mesh.node_count(); ++n)
     state.x[n] += Vec2(sol.du(2 * n), sol.du(2 * n + 1));
@@ -55,6 +89,15 @@ void commit_step(const Problem& pb, Material& material, FemState& state, const S
   state.sigma = std::move(sigma);
   state.geometry = point_geometry(pb.mesh, state.x);
   state.residual = residual_at_committed(pb, state);
+  if (pb.second_gradient) {
+    if (sol.dsg.size() != state.sg.size())
+      throw SimulationError("commit_step: the step was solved without the second-gradient part");
+    state.sg += sol.dsg;
+    const SgCoupling c = sg_coupling(pb, state);
+    state.residual +=
+        c.residual(Eigen::VectorXd::Zero(state.u.size()), Eigen::VectorXd::Zero(state.sg.size()))
+            .head(pb.mesh.dof_count());
+  }
   ++state.step;
 }
 

@@ -17,6 +17,13 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   BiaxialConfig c;
   FEMXDEM_READ_SETTINGS(r, c, FEMXDEM_BIAXIAL_SETTINGS);
   c.sigma3 = r.number("sigma3", c.sigma3, kSigma3Min, kSigma3Max);
+  {
+    SceneReader g = r.object("second_gradient");
+    FEMXDEM_READ_SETTINGS(g, c.second_gradient, FEMXDEM_SECOND_GRADIENT_SETTINGS);
+    g.finish();
+  }
+  if (r.has("second_gradient") && c.regularisation != Regularisation::SecondGradient)
+    r.fail("second_gradient", "is read only with regularisation \"second_gradient\"");
   SceneReader newton = r.object("newton");
   FEMXDEM_READ_SETTINGS(newton, c.newton, FEMXDEM_NEWTON_SETTINGS);
   newton.finish();
@@ -35,9 +42,11 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
 }
 
 std::vector<SettingInfo> biaxial_settings_table() {
-  return join_settings({FEMXDEM_SETTING_INFOS("macro", FEMXDEM_BIAXIAL_SETTINGS),
-                        FEMXDEM_SETTING_INFOS("macro.newton", FEMXDEM_NEWTON_SETTINGS),
-                        FEMXDEM_SETTING_INFOS("macro.tangent", FEMXDEM_TANGENT_SETTINGS)});
+  return join_settings(
+      {FEMXDEM_SETTING_INFOS("macro", FEMXDEM_BIAXIAL_SETTINGS),
+       FEMXDEM_SETTING_INFOS("macro.newton", FEMXDEM_NEWTON_SETTINGS),
+       FEMXDEM_SETTING_INFOS("macro.tangent", FEMXDEM_TANGENT_SETTINGS),
+       FEMXDEM_SETTING_INFOS("macro.second_gradient", FEMXDEM_SECOND_GRADIENT_SETTINGS)});
 }
 
 std::unique_ptr<Material> closed_form_material_from_json(const nlohmann::json& j,

@@ -38,6 +38,28 @@ namespace femxdem::fem {
 enum class TopPlaten { Smooth, Rough };
 FEMXDEM_SETTING_CHOICES(TopPlaten, {TopPlaten::Smooth, "smooth"}, {TopPlaten::Rough, "rough"})
 
+// macro.regularisation: none (the classical first-gradient model) or the
+// local second-gradient model on top of it (docs/second-gradient.md).
+enum class Regularisation { None, SecondGradient };
+FEMXDEM_SETTING_CHOICES(Regularisation, {Regularisation::None, "none"},
+                        {Regularisation::SecondGradient, "second_gradient"})
+
+// The scene keys macro.second_gradient.* (femxdem/settings_table.hpp).
+#define FEMXDEM_SECOND_GRADIENT_SETTINGS(X)                                                        \
+  X(double, modulus, 1e3, 0, 1e12, true, "N",                                                      \
+    "D, the second-gradient modulus (read with `macro.regularisation` `second_gradient` only). "   \
+    "It sets the length ℓ = √(D/M) for a first-gradient modulus M [Pa]: the elastic boundary " \
+    "layer √(D/G) and, for a material softening with modulus H < 0, a band width of about "      \
+    "2π√(D/\\|H\\|), so D ≈ \\|H\\| (w/2π)²; the mesh must resolve the band with several "  \
+    "elements "                                                                                    \
+    "across w ([second-gradient.md §3](second-gradient.md#3-the-length-scale))")
+
+struct SecondGradientSettings {
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_SECOND_GRADIENT_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
+};
+
 // At most this many nominal load steps (axial_strain_target / load_step):
 // counted in an int, and each keeps a macro.csv row in memory.
 inline constexpr int kMaxLoadSteps = 1000000;
@@ -66,7 +88,15 @@ inline constexpr int kMaxLoadSteps = 1000000;
   X(int, weak_element, 0, 0, 1000000, false, "",                                               \
     "imperfection element id (0 = none), at most nx·ny")                                       \
   X(int, output_every, 1, 1, 1000000, false, "",                                               \
-    "steps between gauss.csv / VTK outputs (macro.csv has every step)")
+    "steps between gauss.csv / VTK outputs (macro.csv has every step)")                        \
+  X(Regularisation, regularisation, Regularisation::None, 0, 0, false, "",                     \
+    "`second_gradient`: the local second-gradient model "                                      \
+    "([second-gradient.md](second-gradient.md)) on top of the material's first-gradient "      \
+    "stress: a gradient field v (4 components at the corner nodes) tied to ∇u by Lagrange "  \
+    "multipliers (4 per element), so a band's width becomes a material length instead of an "  \
+    "element. Not with `macro.newton.refresh_on_stall` > 0 or "                                \
+    "`macro.newton.accept_unconverged` yet (InputError). Checkpoints hold v and λ (an "       \
+    "optional section). `none`: the classical model, outputs unchanged")
 
 struct BiaxialConfig {
 #define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
@@ -75,6 +105,8 @@ struct BiaxialConfig {
   // Confining pressure [Pa], compression positive: a scene's top-level
   // sigma3 (fem_config.hpp's range), not a macro key.
   double sigma3 = 1.0;
+  // macro.second_gradient.*, read with macro.regularisation "second_gradient".
+  SecondGradientSettings second_gradient;
   NewtonSettings newton;
   TangentSettings tangent;
 };

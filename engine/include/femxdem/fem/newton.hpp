@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "femxdem/fem/problem.hpp"
+#include "femxdem/fem/second_gradient.hpp"
 #include "femxdem/fem/tangent.hpp"
 #include "femxdem/settings_table.hpp"
 
@@ -276,8 +277,30 @@ struct StepSolution {
   Eigen::VectorXd du;        // [dofs] Δu since x_n [m]
   std::vector<Mat2> dF;      // [points] ΔF = ∂Δu/∂x_n
   std::vector<Mat2> sigma;   // [points] trial Cauchy stress at dF [Pa]
-  Eigen::VectorXd residual;  // [dofs] f_int − f_ext
+  Eigen::VectorXd residual;  // [dofs] f_int − f_ext (+ the second gradient's u rows, if any)
+  // With a second-gradient part (SgCoupling): [Δv | Δλ] since x_n, in the
+  // order of SgLayout without its u block; empty otherwise.
+  Eigen::VectorXd dsg;
 };
+
+// The local second-gradient part of a problem (second_gradient.hpp,
+// docs/second-gradient.md) as the Newton sees it: K_sg over the [u | v | λ]
+// numbering of layout, and the committed [u | v | λ]. v and λ are all
+// free. Its residual K_sg·(q_n + Δq) adds to the u rows of the
+// first-gradient residual and makes the v and λ rows, which are linear:
+// every correction solves them to round-off, so FNORM/RNORM and the
+// displacement test stay on the u rows.
+struct SgCoupling {
+  const SgLayout* layout = nullptr;
+  const Eigen::SparseMatrix<double>* K = nullptr;
+  Eigen::VectorXd committed;  // [layout.dof_count()] q_n
+  // The full second-gradient residual K_sg·(q_n + [Δu | dsg]).
+  Eigen::VectorXd residual(const Eigen::VectorXd& du, const Eigen::VectorXd& dsg) const;
+};
+
+// The coupling of a problem with a second-gradient part at its committed
+// state (q_n = [state.u | state.sg]); the problem must have that part.
+SgCoupling sg_coupling(const Problem& pb, const FemState& state);
 
 // du_fixed: the prescribed increment of each fixed DOF, in the order of
 // problem.fixed_dofs. Numerical trouble (material SimulationError, inverted
@@ -288,8 +311,21 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
                              const FemState& state, const Eigen::VectorXd& du_fixed,
                              StepSolution& sol);
 
+// The same with a second-gradient part (sg not null): sol.dsg carries the
+// increments of v and λ. With Problem::second_gradient set, sg must be
+// sg_coupling(pb, state) (state.residual then holds the second gradient's u
+// rows already, and commit_step adds sol.dsg to state.sg); without it the
+// caller keeps v and λ and commits them itself (the verification tests).
+StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
+                             const TangentSettings& ts, TangentState& tangent, Material& material,
+                             const FemState& state, const Eigen::VectorXd& du_fixed,
+                             StepSolution& sol, const SgCoupling* sg);
+
 // Accepts a solved step: x_{n+1} = x_n + Δu, u += Δu, material commit,
 // committed stresses and residual/reactions refreshed, step counter + 1.
+// With Problem::second_gradient: also [v | λ] += sol.dsg, and the residual
+// includes the second gradient's u rows at the new committed state (so the
+// reactions, and macro.csv's axial force, are the whole model's).
 void commit_step(const Problem& pb, Material& material, FemState& state, const StepSolution& sol);
 
 }  // namespace femxdem::fem
