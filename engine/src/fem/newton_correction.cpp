@@ -72,15 +72,23 @@ bool LinearizedSystem::solve(const Problem& pb, const DofMap& dofs, const FemSta
     delta_d = *du_fixed;
     rhs -= Kfd_ * delta_d;
   }
+  Eigen::VectorXd delta_f;
+  if (!solve_free(rhs, delta_f)) return false;
+  for (int d = 0; d < ndof; ++d)
+    delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  return true;
+}
+
+// K_ff x = rhs by SparseLU (COLAMD; the operator is not symmetric, newton.hpp);
+// false with error() set if K_ff is singular.
+bool LinearizedSystem::solve_free(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
   lu.compute(Kff_);
   if (lu.info() != Eigen::Success) {
     error_ = lu.lastErrorMessage();
     return false;
   }
-  const Eigen::VectorXd delta_f = lu.solve(rhs);
-  for (int d = 0; d < ndof; ++d)
-    delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  x = lu.solve(rhs);
   return true;
 }
 
@@ -120,13 +128,8 @@ bool LinearizedSystem::solve_second_gradient(const Problem& pb, const DofMap& do
     delta_d = *du_fixed;
     rhs -= Kfd_ * delta_d;
   }
-  Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
-  lu.compute(Kff_);
-  if (lu.info() != Eigen::Success) {
-    error_ = lu.lastErrorMessage();
-    return false;
-  }
-  const Eigen::VectorXd delta_f = lu.solve(rhs);
+  Eigen::VectorXd delta_f;
+  if (!solve_free(rhs, delta_f)) return false;
   for (int d = 0; d < ndof; ++d)
     delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
   delta_sg = delta_f.tail(nsg);

@@ -46,6 +46,7 @@ class LinearizedSystem {
   const std::string& error() const { return error_; }
 
  private:
+  bool solve_free(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
   bool solve_second_gradient(const Problem& pb, const DofMap& dofs, const FemState& state,
                              const StepSolution& sol, const Eigen::VectorXd* du_fixed,
                              Eigen::VectorXd& delta, const SgCoupling& sg,
