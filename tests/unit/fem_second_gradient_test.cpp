@@ -12,6 +12,7 @@
 #include <string>
 
 #include "fem_shear_softening_toy.hpp"
+#include "fem_test_helpers.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/linear_elastic.hpp"
 #include "femxdem/fem/neo_hookean.hpp"
@@ -24,25 +25,10 @@ using namespace femxdem::fem;
 
 namespace {
 
-// 3 × 3 elements on the unit square with the 4 interior corner nodes moved
-// (straight edges, midside nodes at the middle).
-Mesh distorted_patch() {
-  Mesh m = make_structured_mesh(1.0, 1.0, 3, 3);
-  const Vec2 shift[4] = {Vec2(0.07, -0.05), Vec2(-0.06, 0.04), Vec2(0.05, 0.08),
-                         Vec2(-0.04, -0.07)};
-  int k = 0;
-  for (int r : {2, 4})
-    for (int i : {2, 4}) m.x0[mesh_node_index(m, r, i)] += shift[k++];
-  const int edges[4][3] = {{0, 4, 1}, {1, 5, 2}, {2, 6, 3}, {3, 7, 0}};
-  for (const Element& el : m.elements)
-    for (const auto& e : edges) m.x0[el[e[1]]] = 0.5 * (m.x0[el[e[0]]] + m.x0[el[e[2]]]);
-  return m;
-}
-
 // The patch with every boundary DOF fixed.
 Problem boundary_fixed_problem() {
   Problem pb;
-  pb.mesh = distorted_patch();
+  pb.mesh = fem_test::distorted_patch();
   std::vector<int> boundary;
   for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right})
     boundary.insert(boundary.end(), set->begin(), set->end());
@@ -92,7 +78,7 @@ TEST_CASE("second gradient: a homogeneous deformation passes the patch test",
   const LinearElasticParams lp{100.0, 0.3, 0.0, 1.0};
 
   SECTION("the second-gradient and constraint residual of u = G·x, v = G, λ = 0 is zero") {
-    const Mesh mesh = distorted_patch();
+    const Mesh mesh = fem_test::distorted_patch();
     const SgLayout L = make_sg_layout(mesh);
     const double D = 7.0;
     const Eigen::SparseMatrix<double> K = second_gradient_matrix(mesh, L, D);

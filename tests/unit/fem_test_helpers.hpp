@@ -116,4 +116,20 @@ class SofteningToy final : public AxialLawToy {
   double ep_, k_;
 };
 
+// 3 × 3 elements on the unit square with the 4 interior corner nodes moved
+// (straight edges, midside nodes at the middle): the patch tests' mesh.
+inline fem::Mesh distorted_patch() {
+  using femxdem::Vec2;
+  fem::Mesh m = fem::make_structured_mesh(1.0, 1.0, 3, 3);
+  const Vec2 shift[4] = {Vec2(0.07, -0.05), Vec2(-0.06, 0.04), Vec2(0.05, 0.08),
+                         Vec2(-0.04, -0.07)};
+  int k = 0;
+  for (int r : {2, 4})
+    for (int i : {2, 4}) m.x0[fem::mesh_node_index(m, r, i)] += shift[k++];
+  const int edges[4][3] = {{0, 4, 1}, {1, 5, 2}, {2, 6, 3}, {3, 7, 0}};
+  for (const fem::Element& el : m.elements)
+    for (const auto& e : edges) m.x0[el[e[1]]] = 0.5 * (m.x0[el[e[0]]] + m.x0[el[e[2]]]);
+  return m;
+}
+
 }  // namespace fem_test
