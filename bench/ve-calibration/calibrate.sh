@@ -4,7 +4,9 @@
 # Resumable: a run whose ve.csv exists is skipped. One run at a time, 1 thread, nice 5.
 #
 # usage:  bash bench/ve-calibration/calibrate.sh OUT [stage ...]
-#         stages: base paper alpha rolling lambda kappa mu damping kt combo diag (none = all);
+#         stages: base paper alpha rolling lambda kappa mu damping kt combo diag (none = all),
+#         identify (the runs identify.py adds: geometry grid, contact set around kappa 400;
+#         not in "all": run it by name, after the others or with their results.csv);
 #         then: python3 bench/ve-calibration/analyze.py OUT   (OUT/results.csv, OUT/tables.md)
 # About 30 min of runs on one core (444 runs); docs/calibration.md is its write-up.
 set -u
@@ -88,6 +90,46 @@ diag() {  # diag NAME [--set ...]
   done
 }
 stage_diag() { diag default; source "$here/diags.sh"; }
+
+# The runs the identification adds (identify.py, docs/calibration.md "Fitting procedure"), around
+# the best contact set of the runs above (k400: kappa 400, the rest the defaults):
+# - the meso-grain geometry, CGM2 only, since it sets only CGM2's bonds (CGM1 and CGM3 of the same
+#   contact set and seed are the combo runs): the share of the 200 discs in meso-grains
+#   30 / 45 / 60 % by grains of 10 / 15 / 30 discs (clusters = share * 200 / size) at 2 weak links
+#   per grain at most, for k400 and for the runner-up k500_lam1; then 0 and 4 weak links at
+#   grains of 15 for k400 (the shipped 6 x 15 / 2 is in results.csv already);
+# - the contact set around k400, all three cases: alpha 0.7 / 1.5, rolling length factor
+#   0.05 / 0.2 (mu_r = mu * l), lambda 1.
+# Ordered most-informative first; 148 runs.
+geom() {  # geom CONTACT_NAME "--set ..." CLUSTERS SIZE MAX_WEAK
+  local name=$1 sets=$2 cl=$3 sz=$4 mw=$5
+  [ "$cl/$sz/$mw" = 6/15/2 ] && return 0
+  for s in $SEEDS_STD; do
+    # shellcheck disable=SC2086
+    run cgm2 standard "$s" geom "$name" "c${cl}s${sz}w${mw}" $sets \
+        --set bonds.clusters="$cl" --set bonds.cluster_size="$sz" --set bonds.max_weak_in_cluster="$mw"
+  done
+}
+geom_grid() {  # geom_grid CONTACT_NAME "--set ..." "MAX_WEAK ..." "CLUSTERS:SIZE ..."
+  local mw pair
+  for mw in $3; do
+    for pair in $4; do
+      geom "$1" "$2" "${pair%%:*}" "${pair##*:}" "$mw"
+    done
+  done
+}
+GRID9="6:10 4:15 2:30 9:10 6:15 3:30 12:10 8:15 4:30"
+stage_identify() {
+  local k400="--set contact.stiffness_level=400"
+  geom_grid k400 "$k400" "2" "$GRID9"
+  combo "k400_a0.7"  "$k400 --set contact.alpha=0.7"
+  combo "k400_a1.5"  "$k400 --set contact.alpha=1.5"
+  combo "k400_l0.05" "$k400 --set contact.rolling_length_factor=0.05"
+  combo "k400_l0.2"  "$k400 --set contact.rolling_length_factor=0.2"
+  combo "k400_lam1"  "$k400 --set contact.lambda=1"
+  geom_grid k500_lam1 "--set contact.stiffness_level=500 --set contact.lambda=1" "2" "$GRID9"
+  geom_grid k400 "$k400" "0 4" "4:15 6:15 8:15"
+}
 
 stages=${*:-base paper alpha rolling lambda kappa mu damping kt combo diag}
 for st in $stages; do echo "== stage $st"; "stage_$st"; done
