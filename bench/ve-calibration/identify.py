@@ -158,13 +158,14 @@ def proxies(r1, r2, r3, scale5=1.15, agg5="mean"):
     s = (max(q) - min(q)) / st.mean(q)
     e2, e3 = float(r2["eps_peak"]), float(r3["eps_peak"])
     w = 100.0 - float(r2["broken_weak_pct_peak"])
-    ew = num(r2["eps_weak10"]) or EPS_END
-    es = num(r2["eps_strong10"]) or EPS_END
+    ew, es = num(r2["eps_weak10"]), num(r2["eps_strong10"])
+    ew = EPS_END if ew is None else ew                  # never reached 10 %: the run's end
+    es = EPS_END if es is None else es
     d = dict(d1=max(0.0, s - 0.10) / 0.10,
              d5=(max if agg5 == "max" else st.mean)(
                  (band_distance(e2, 0.95, 1.35), band_distance(e3, 0.95, 1.35))) / scale5,
              d29=max(0.0, w - 50.0) / 50.0,
-             d30=max(0.0, ew - es) / es)
+             d30=max(0.0, ew - es) / max(es, 0.01))        # 0.01 %: one strain increment
     nw, ns = float(r2["n_weak0"]), float(r2["n_strong0"])
     v = dict(s=100 * s, e2=e2, e3=e3, w=w, ew=ew, es=es, strong=100 * ns / (nw + ns))
     return v, d
