@@ -7,14 +7,15 @@
 # RULES="..." picks the rules (default: fixed400 fixed1000 rest1e-2; rest1e-3
 # is the tighter rest, unbalanced <= 1e-3, |dsigma|/sigma3 <= 1e-4, rest1e-4
 # the tight one, 1e-4 / 1e-5, capped at 30 000 steps), each with
-# optional suffixes (below: -it60, -t400, -twin).
+# optional suffixes (below: -it60, -t400, -twin). FIRST=K starts at packing K
+# (two queues on packings 1..10 and 11..N do not touch each other's runs).
 set -u
 out=${1:?usage: bench/teach-relax.sh OUT [N]}
 n=${2:-3}
 bin=${FEMXDEM_BIN:-$(cd "$(dirname "$0")/.." && pwd)/build/headless/femxdem}
 mkdir -p "$out"
 cd "$out" || exit 2
-for seed in $(seq 1 "$n"); do
+for seed in $(seq "${FIRST:-1}" "$n"); do
   for rule in ${RULES:-fixed400 fixed1000 rest1e-2}; do
     # The suffixes, last first: -twin (the two-run floor: tol_force 0.0499
     # for 0.05, a solver detail far below any physical scale), -t400
