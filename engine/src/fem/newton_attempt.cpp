@@ -138,15 +138,32 @@ bool Attempt::correct(int k, IterationNorms& it, Eigen::VectorXd& delta) {
 // evaluation runs beside the perturbed ones (a zero correction from the
 // iterate), so that the further relaxation every continued trial gets is
 // not read as stiffness, unless TangentSettings::reuse_base.
+// TangentSettings::cto_update: after the attempt's first CTO, the same
+// operator again (per_attempt) or its Broyden update from the last solve's
+// iterate to this one (broyden), instead of a new perturbation.
 const std::vector<Tangent4>& Attempt::operator_at_iterate() {
-  if (refresh_.active())
+  if (refresh_.active()) {
     C_ = refresh_.cto();
-  else
+    cto_held_ = false;
+    return C_;
+  }
+  const bool cto = current_operator(ts_, tangent_) == Operator::Cto;
+  if (cto && cto_held_ && ts_.cto_update != CtoUpdate::EveryIteration) {
+    if (ts_.cto_update == CtoUpdate::Broyden && evaluated_)
+      for (std::size_t p = 0; p < C_.size(); ++p)
+        broyden_update(C_[p], secant_dF_[p], secant_sigma_[p], sol_.dF[p], sol_.sigma[p]);
+  } else {
     compute_operator(ts_, tangent_, material_, sol_.dF,
                      evaluated_ && (!continuing_ || ts_.reuse_base)
                          ? std::span<const Mat2>(sol_.sigma)
                          : std::span<const Mat2>(),
                      C_);
+    cto_held_ = cto;
+  }
+  if (ts_.cto_update == CtoUpdate::Broyden) {
+    secant_dF_ = sol_.dF;
+    secant_sigma_ = sol_.sigma;
+  }
   return C_;
 }
 
@@ -155,6 +172,7 @@ const std::vector<Tangent4>& Attempt::operator_at_iterate() {
 void Attempt::restart_descent(IterationNorms& it) {
   material_.begin_attempt();
   restart_next_ = false;
+  cto_held_ = false;  // the held CTO belonged to the forgotten VEs too
   refresh_.restart(rep_.history.size());
   it.op = current_operator(ts_, tangent_);
 }

@@ -86,6 +86,11 @@ class Attempt {
   StallRefresh refresh_;
   LinearizedSystem system_;
   std::vector<Tangent4> C_;   // [points] this iteration's operator
+  // TangentSettings::cto_update: C_ holds a CTO of this attempt to reuse or
+  // update, and the iterate the Broyden secant runs from (the committed
+  // state, ΔF = 0, before the first evaluation).
+  bool cto_held_ = false;
+  std::vector<Mat2> secant_dF_, secant_sigma_;
   Eigen::VectorXd delta_sg_;  // this iteration's correction of [v | λ] (second gradient)
   Eigen::VectorXd u_residual(const std::vector<Mat2>& sigma, Eigen::VectorXd& fext) const;
 };

@@ -121,6 +121,19 @@ void compute_operator(const TangentSettings& s, TangentState& t, Material& m,
   }
 }
 
+void broyden_update(Tangent4& C, const Mat2& dF_old, const Mat2& sigma_old, const Mat2& dF_new,
+                    const Mat2& sigma_new) {
+  Eigen::Vector4d s, y;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      s(pair_index(i, j)) = dF_new(i, j) - dF_old(i, j);
+      y(pair_index(i, j)) = sigma_new(i, j) - sigma_old(i, j);
+    }
+  const double ss = s.squaredNorm();
+  if (!(ss > 0)) return;
+  C += (y - C * s) * s.transpose() / ss;
+}
+
 bool below_peak(std::span<const double> q_before, double q, double peak_drop) {
   if (q_before.empty()) return false;
   const double q_max = *std::max_element(q_before.begin(), q_before.end());

@@ -55,6 +55,20 @@ enum class Operator { Cto, Aeo, Elastic, Analytic };
 enum class FreezeRule { FirstDrop, Confirmed };
 FEMXDEM_SETTING_CHOICES(FreezeRule, {FreezeRule::FirstDrop, "first_drop"},
                         {FreezeRule::Confirmed, "confirmed"})
+// How often the perturbation CTO is computed within a Newton attempt (scene
+// key tangent.cto_update):
+//   every_iteration  at every iteration (the paper's eq. 3 at each iterate);
+//   per_attempt      once, at the attempt's first solve, then reused (a
+//                    modified Newton: no perturbation calls after it);
+//   broyden          once, then updated at every later iterate by the good
+//                    Broyden rank-one update of each point's own tangent from
+//                    the change of its ΔF and σ between iterates
+//                    (C += (Δσ − CΔF)ΔFᵀ/|ΔF|², a secant at no VE cost).
+// Only the computed CTOs are averaged into the AEO. A cheaper operator is
+// paid for in iterations: docs/performance.md measures both.
+enum class CtoUpdate { EveryIteration, PerAttempt, Broyden };
+FEMXDEM_SETTING_CHOICES(CtoUpdate, {CtoUpdate::EveryIteration, "every_iteration"},
+                        {CtoUpdate::PerAttempt, "per_attempt"}, {CtoUpdate::Broyden, "broyden"})
 enum class TangentStrategy { CtoThenAeo, Cto, Aeo, Elastic, Analytic };
 FEMXDEM_SETTING_CHOICES(TangentStrategy, {TangentStrategy::CtoThenAeo, "cto_aeo"},
                         {TangentStrategy::Cto, "cto"}, {TangentStrategy::Aeo, "aeo"},
@@ -126,7 +140,16 @@ const char* operator_name(Operator op);  // "cto", "aeo", "elastic", "analytic"
     "`refresh_on_stall` keeps its base call). The base then lacks the further relaxation "                   \
     "each perturbed call gets, which the CTO reads as stiffness: measured in "                               \
     "[performance.md](performance.md#cheaper-tangents-the-cto-without-its-base-call); off in "               \
-    "every shipped scene and preset")
+    "every shipped scene and preset")                                                                       \
+  X(CtoUpdate, cto_update, CtoUpdate::EveryIteration, 0, 0, false, "",                                       \
+    "how often a Newton attempt computes the perturbation CTO: `every_iteration` (eq. 3 at "                 \
+    "every iterate); `per_attempt` (once, at the attempt's first solve, then reused: no "                     \
+    "perturbation calls after it); `broyden` (once, then each point's tangent updated at "                   \
+    "every later iterate by the good Broyden rank-one update from its own change of ΔF and σ, at "          \
+    "no VE cost). Only computed CTOs enter the AEO; the refreshed CTO of `refresh_on_stall` is "             \
+    "unaffected. Measured in "                                                                               \
+    "[performance.md](performance.md#cheaper-tangents-one-cto-per-attempt-or-a-broyden-update); "           \
+    "`every_iteration` in every shipped scene and preset")
 
 struct TangentSettings {
 #define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
@@ -143,6 +166,13 @@ void validate(const TangentSettings& s);
 // peak_drop = 0 this is any drop below the previous step; with peak_drop > 0
 // a dip smaller than it does not count, and a slow decline adds up.
 bool below_peak(std::span<const double> q_before, double q, double peak_drop);
+
+// The good Broyden update of one point's tangent: C += (Δσ − C·ΔF)ΔFᵀ/|ΔF|²
+// with ΔF = dF_new − dF_old, Δσ = σ_new − σ_old (both in pair_index order), so
+// that C·ΔF = Δσ afterwards and C is unchanged on directions normal to ΔF.
+// No change when ΔF = 0 (a point the iterate did not move).
+void broyden_update(Tangent4& C, const Mat2& dF_old, const Mat2& sigma_old, const Mat2& dF_new,
+                    const Mat2& sigma_new);
 
 // Checks that the material provides what the strategy needs (InputError).
 void check_material_supports(const TangentSettings& s, const Material& m);
