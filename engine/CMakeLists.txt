@@ -79,6 +79,7 @@ add_library(femxdem_engine STATIC
   src/run/memory_budget.cpp
   src/run/ve_keyframes.cpp
   src/run/ve_keyframes_replay.cpp
+  src/run/ve_keyframes_output.cpp
   src/run/ve_paths.cpp
   src/run/ve_paths_output.cpp
   src/run/ve_replay.cpp

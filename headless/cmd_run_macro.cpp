@@ -20,6 +20,7 @@
 #include "femxdem/run/macro_output.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/run/memory_budget.hpp"
+#include "femxdem/run/ve_keyframes_output.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "frames.hpp"
@@ -204,11 +205,15 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   // ve_paths.bin, ve_start.bin: any point's VE replayable (docs/replay.md)
   VePathsRecorder paths(scene.output.ve_paths, macro.dem(), out_dir, scene.name,
                         macro.fingerprint());
+  // ve_keyframes/: the recorded points' VEs every K load steps (macro.output.keyframes_every)
+  VeKeyframeRecorder keyframes(scene.output.keyframes_every, macro.dem(), scene.output.gauss_csv,
+                               out_dir, macro.fingerprint());
   if (checkpoint) {
     earlier_vtk(run.output, out, ckpt_dir, false);
     recorder.resume(run, material, ckpt_dir.string());
     if (o.branch) paths.set_parent_fingerprint(checkpoint->fingerprint);
     paths.resume(run, ckpt_dir.string());
+    keyframes.resume(ckpt_dir.string(), o.branch ? checkpoint->fingerprint : 0);
     steps_rec.seed_step_zero(
         steps.resume(ckpt_dir.string(), checkpoint->fingerprint, run.nominal_steps_done));
     if (!steps.note().empty()) std::fprintf(stderr, "femxdem: warning: %s\n", steps.note().c_str());
@@ -240,6 +245,13 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     else if (checkpoint)
       copy_branch_record(ckpt_dir, out);
     paths.start(run);
+    // Keyframes hash the paths ve_paths.bin holds: none where it records none.
+    const bool keyframing = keyframes.recording() && paths.recording();
+    if (keyframes.recording() && !keyframing)
+      std::fprintf(stderr,
+                   "femxdem: warning: macro.output.keyframes_every: this run records no VE paths, "
+                   "so it writes no keyframes\n");
+    if (keyframing) keyframes.start(run);
     {
       AtomicFile scene_copy((out / "scene.json").string());
       scene_copy.stream() << loaded.json.dump(2) << '\n';
@@ -287,7 +299,9 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
       progress.update(static_cast<double>(r.nominal_steps_done) / r.nominal_steps_total, detail);
       frames.after_step(r, material);
       recorder.after_step(r, material);
-      paths.after_step(r);  // before the step's checkpoint: a resume finds its record
+      // Before the step's checkpoint: a resume finds its record and keyframe.
+      const std::vector<std::vector<VePath>> step_paths = paths.after_step(r);
+      if (keyframing) keyframes.after_step(r, step_paths);
       record_step(r, false);
       if (!checkpoint_due(r)) maybe_stop(r);
     };

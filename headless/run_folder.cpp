@@ -32,6 +32,9 @@ const OwnedNames kOwned[] = {
     {"ve", R"(index\.csv|ve_eps[0-9.]+_e[0-9]+_gp[0-9]\.txt)"},
     {"snapshots", R"(ve_eps[0-9.]+\.txt)"},
     {"frames", R"(frame_eps[0-9.]+\.png)"},
+    // macro.output.keyframes_every, or `femxdem keyframes` after an earlier
+    // run into the folder (whose keyframes a fresh run's paths would not match)
+    {"ve_keyframes", R"(gp[0-9]+\.bin)"},
 };
 
 bool writable_folder(const fs::path& p) {

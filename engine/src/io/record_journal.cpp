@@ -145,8 +145,14 @@ JournalWriter::~JournalWriter() {
 }
 
 void JournalWriter::append(const std::string& payload) {
+  if (!f_) f_ = open_or_throw(path_, "ab");  // after close()
   write_or_throw(f_, framed(payload), path_);
   ++records_;
+}
+
+void JournalWriter::close() {
+  if (f_) std::fclose(f_);
+  f_ = nullptr;
 }
 
 }  // namespace femxdem

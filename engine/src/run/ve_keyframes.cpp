@@ -18,7 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string header_record(std::size_t point, std::uint64_t start_hash, int every) {
+}  // namespace
+
+std::string ve_keyframes_header_record(std::size_t point, std::uint64_t start_hash, int every) {
   CheckpointWriter w;
   w.section("VKHD");
   w.u32(kVeKeyframesLayout);
@@ -28,7 +30,31 @@ std::string header_record(std::size_t point, std::uint64_t start_hash, int every
   return w.bytes();
 }
 
-}  // namespace
+std::string ve_keyframe_record(int step, std::uint64_t path_hash, const dem::VeState& ve) {
+  CheckpointWriter w;
+  w.section("VKFR");
+  w.i64(step);
+  w.u64(path_hash);
+  dem::save_ve_state(w, ve);
+  return w.bytes();
+}
+
+std::int64_t ve_keyframe_record_step(const std::string& record, const std::string& where) {
+  CheckpointReader r(record.data(), record.size(), where);
+  r.section("VKFR");
+  return r.i64();
+}
+
+std::uint64_t ve_path_hash_start() {
+  return fnv1a64(nullptr, 0);
+}
+
+std::uint64_t ve_path_hash_step(std::uint64_t h, std::span<const Mat2> path) {
+  const auto m = static_cast<std::uint32_t>(path.size());
+  h = fnv1a64(&m, sizeof m, h);
+  for (const Mat2& dF : path) h = fnv1a64(dF.data(), 4 * sizeof(double), h);
+  return h;
+}
 
 std::string ve_keyframes_file(const std::string& dir, std::size_t point) {
   char name[32];
@@ -37,13 +63,9 @@ std::string ve_keyframes_file(const std::string& dir, std::size_t point) {
 }
 
 std::uint64_t ve_path_hash(const VePathsLog& log, std::size_t point, std::size_t substeps) {
-  std::uint64_t h = fnv1a64(nullptr, 0);
-  for (std::size_t k = 0; k < substeps && k < log.substeps.size(); ++k) {
-    const auto path = log.substeps[k].path(point);
-    const auto m = static_cast<std::uint32_t>(path.size());
-    h = fnv1a64(&m, sizeof m, h);
-    for (const Mat2& dF : path) h = fnv1a64(dF.data(), 4 * sizeof(double), h);
-  }
+  std::uint64_t h = ve_path_hash_start();
+  for (std::size_t k = 0; k < substeps && k < log.substeps.size(); ++k)
+    h = ve_path_hash_step(h, log.substeps[k].path(point));
   return h;
 }
 
@@ -66,7 +88,7 @@ VeKeyframeWriter::VeKeyframeWriter(const std::string& dir, std::uint64_t fingerp
     : path_(ve_keyframes_file(dir, point)),
       tmp_(path_ + ".tmp" + std::to_string(::getpid())),
       fingerprint_(fingerprint),
-      header_(header_record(point, start_hash, every)) {
+      header_(ve_keyframes_header_record(point, start_hash, every)) {
   refuse_non_regular_output(path_);
 }
 
@@ -77,13 +99,8 @@ VeKeyframeWriter::~VeKeyframeWriter() {
 }
 
 void VeKeyframeWriter::add(int step, std::uint64_t path_hash, const dem::VeState& ve) {
-  CheckpointWriter w;
-  w.section("VKFR");
-  w.i64(step);
-  w.u64(path_hash);
-  dem::save_ve_state(w, ve);
-  bytes_ += w.bytes().size();
-  records_.push_back(w.bytes());
+  records_.push_back(ve_keyframe_record(step, path_hash, ve));
+  bytes_ += records_.back().size();
 }
 
 void VeKeyframeWriter::commit() {

@@ -131,9 +131,11 @@ void VePathsRecorder::start(const fem::BiaxialRun& run) {
   journal_ = std::make_unique<JournalWriter>(path, kVePathsKind, fingerprint_, keep);
 }
 
-void VePathsRecorder::after_step(const fem::BiaxialRun& run) {
-  if (!journal_) return;
-  journal_->append(ve_paths_run_record(run, run.nominal_steps_done, dem_->take_committed_paths()));
+std::vector<std::vector<VePath>> VePathsRecorder::after_step(const fem::BiaxialRun& run) {
+  if (!journal_) return {};
+  std::vector<std::vector<VePath>> paths = dem_->take_committed_paths();
+  journal_->append(ve_paths_run_record(run, run.nominal_steps_done, paths));
+  return paths;
 }
 
 void VePathsRecorder::after_failure(const fem::BiaxialRun& run) {

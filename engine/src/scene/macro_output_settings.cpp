@@ -75,6 +75,13 @@ MacroOutputSettings read_macro_output(SceneReader& r, int elements) {
     s.gauss_csv = gauss_point_list(r, "gauss_points", rows, elements, rows_shapes);
   else if (!rows.is_null() && !(rows.is_string() && rows.get<std::string>() == "all"))
     r.fail("gauss_points", rows_shapes + ", got " + rows.dump());
+  // The keyframes' path hashes are checked against ve_paths.bin: no
+  // keyframe is usable without it.
+  if (s.keyframes_every > 0 && !s.ve_paths)
+    r.fail("keyframes_every",
+           "needs ve_paths: true (a keyframe is used only where ve_paths.bin holds the paths "
+           "that led to it), got " +
+               std::to_string(s.keyframes_every) + " with ve_paths: false");
   return s;
 }
 

@@ -77,6 +77,10 @@ class JournalWriter {
   JournalWriter& operator=(const JournalWriter&) = delete;
 
   void append(const std::string& payload);
+  // Closes the file until the next append() (which reopens it to append):
+  // a run that keeps one journal per Gauss point (the run's keyframes,
+  // run/ve_keyframes_output.hpp) holds no descriptor per point between steps.
+  void close();
   std::size_t records() const { return records_; }
   const std::string& path() const { return path_; }
 

@@ -22,6 +22,7 @@
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,18 @@ std::string ve_keyframes_file(const std::string& dir, std::size_t point);
 // Path hash of `point` after the first `substeps` sub-steps of `log`: per
 // sub-step the u32 increment count, then each increment's 4 doubles.
 std::uint64_t ve_path_hash(const VePathsLog& log, std::size_t point, std::size_t substeps);
+// The hash `h` continued by one sub-step's `path` of a point (what
+// ve_path_hash does per sub-step; the run's own keyframes keep it per point).
+std::uint64_t ve_path_hash_step(std::uint64_t h, std::span<const Mat2> path);
+// The hash of no path at all (step 0).
+std::uint64_t ve_path_hash_start();
+
+// The records of a keyframe file, for the writer after the run
+// (VeKeyframeWriter) and the run's own (run/ve_keyframes_output.hpp) alike.
+std::string ve_keyframes_header_record(std::size_t point, std::uint64_t start_hash, int every);
+std::string ve_keyframe_record(int step, std::uint64_t path_hash, const dem::VeState& ve);
+// The committed step of a keyframe record (InputError if it is not one).
+std::int64_t ve_keyframe_record_step(const std::string& record, const std::string& where);
 
 // Indices into log.substeps after which keyframes are taken every `every`
 // nominal load steps: the last sub-step of nominal steps every, 2·every, …

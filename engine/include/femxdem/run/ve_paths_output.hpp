@@ -69,8 +69,10 @@ class VePathsRecorder {
   // from the checkpoint's folder if it is another one and cut to the
   // checkpoint's step. OutputError if it cannot.
   void start(const fem::BiaxialRun& run);
-  // After each committed nominal step (biaxial_run's after_step).
-  void after_step(const fem::BiaxialRun& run);
+  // After each committed nominal step (biaxial_run's after_step). Returns
+  // the sub-steps' paths it recorded (empty when not recording), for the
+  // run's keyframes (run/ve_keyframes_output.hpp).
+  std::vector<std::vector<VePath>> after_step(const fem::BiaxialRun& run);
   // After a step failed: the sub-steps it committed before failing, if any.
   void after_failure(const fem::BiaxialRun& run);
 

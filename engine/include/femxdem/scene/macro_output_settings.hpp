@@ -28,7 +28,15 @@ class SceneReader;
     "VTK point fields; `femxdem report` then compares the predicted band with the measured "   \
     "one ([analysis.md](analysis.md#localisation-indicator)). Costs 5 material calls per "     \
     "point and output step (not counted in macro.csv's `ve_calls`); changes nothing else the " \
-    "run writes. Works with MPI ranks (the probes are spread as the solver's calls are)")
+    "run writes. Works with MPI ranks (the probes are spread as the solver's calls are)")      \
+  X(int, keyframes_every, 0, 0, 1000000, false, "",                                            \
+    "DEM material: if K > 0, the run writes keyframes every K load steps (needs `ve_paths`): " \
+    "each recorded point's committed VE (the points of `gauss_points`, all by default) "       \
+    "appended to `ve_keyframes/gpNNNNN.bin` after load steps K, 2K, …, the files `femxdem "  \
+    "keyframes DIR --every K` writes after the run, from which a replay starts near its step " \
+    "([replay.md](replay.md#keyframes)). Per point and keyframe one VE: 20 kB for "            \
+    "femxdem-tiny's 60 discs, 125 kB for a 400-disc VE (cgm2: 25 MB per keyframe for its 200 " \
+    "points); 0 = none")
 
 #define FEMXDEM_VE_SNAPSHOT_SETTINGS(X)                                                      \
   X(double, band_k, 1.0, 0, 10, false, "",                                                   \
