@@ -96,7 +96,8 @@ TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]
                                          "material.weak_factor",
                                          "macro.output.ve_snapshots.gauss",
                                          "macro.output.ve_snapshots.eps11",
-                                         "macro.output.gauss_points"};
+                                         "macro.output.gauss_points",
+                                         "macro.load_schedule"};
   for (const auto& [key, line] : doc_rows)
     if (sections.count(section_of(key)) && !by_hand.count(key)) {
       INFO("documented but in no settings table: " << line);

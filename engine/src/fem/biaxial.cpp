@@ -12,6 +12,74 @@
 
 namespace femxdem::fem {
 
+namespace {
+
+// Steps of `size` from `from` to `to`, the last one ending on `to`.
+double steps_between(double from, double to, double size) {
+  return std::max(0.0, std::ceil((to - from) / size - 1e-9));
+}
+
+void validate_schedule(const BiaxialConfig& c) {
+  double before = 0, steps = 0;
+  for (std::size_t i = 0; i < c.load_schedule.size(); ++i) {
+    const BiaxialConfig::ScheduleSegment& g = c.load_schedule[i];
+    std::ostringstream msg;
+    msg << "macro.load_schedule[" << i << "] = [" << g.until << ", " << g.load_step << "]: ";
+    if (!(g.until > before) || !(g.until <= c.axial_strain_target)) {
+      msg << "eps11_until must increase along the list, within (" << before << ", "
+          << c.axial_strain_target << "] (above the entry before it, at most "
+          << "macro.axial_strain_target)";
+      throw InputError(msg.str());
+    }
+    if (!(g.load_step > 0) || !(g.load_step <= 0.5)) {
+      msg << "load_step must be in (0, 0.5]";
+      throw InputError(msg.str());
+    }
+    steps += steps_between(before, g.until, g.load_step);
+    before = g.until;
+  }
+  steps += steps_between(before, c.axial_strain_target, c.load_step);
+  if (!(steps <= kMaxLoadSteps)) {
+    std::ostringstream msg;
+    msg << "macro.load_schedule gives " << steps << " load steps, more than " << kMaxLoadSteps
+        << "; make its load_steps larger";
+    throw InputError(msg.str());
+  }
+}
+
+}  // namespace
+
+int nominal_step_count(const BiaxialConfig& c) {
+  if (c.load_schedule.empty())
+    return static_cast<int>(std::ceil(c.axial_strain_target / c.load_step - 1e-9));
+  double before = 0, steps = 0;
+  for (const BiaxialConfig::ScheduleSegment& g : c.load_schedule) {
+    steps += steps_between(before, g.until, g.load_step);
+    before = g.until;
+  }
+  return static_cast<int>(steps + steps_between(before, c.axial_strain_target, c.load_step));
+}
+
+NominalStep nominal_step(const BiaxialConfig& c, int n) {
+  // Without a schedule, as before it existed (the shipped scenes' bits).
+  if (c.load_schedule.empty()) {
+    const double start = c.load_step * n;
+    return {start, std::min(c.load_step, c.axial_strain_target - start)};
+  }
+  double before = 0;
+  for (const BiaxialConfig::ScheduleSegment& g : c.load_schedule) {
+    const int k = static_cast<int>(steps_between(before, g.until, g.load_step));
+    if (n < k) {
+      const double start = before + g.load_step * n;
+      return {start, std::min(g.load_step, g.until - start)};
+    }
+    n -= k;
+    before = g.until;
+  }
+  const double start = before + c.load_step * n;
+  return {start, std::min(c.load_step, c.axial_strain_target - start)};
+}
+
 void validate(const BiaxialConfig& c) {
   FEMXDEM_CHECK_SETTINGS("macro", c, FEMXDEM_BIAXIAL_SETTINGS);
   require_setting_range("sigma3", c.sigma3, 0, 1e12, true);
@@ -33,6 +101,7 @@ void validate(const BiaxialConfig& c) {
         << c.axial_strain_target << "]";
     throw InputError(msg.str());
   }
+  validate_schedule(c);
   if (c.weak_element > c.nx * c.ny)
     throw InputError("macro.weak_element = " + std::to_string(c.weak_element) +
                      " is out of range: 0 (none) or an element id in [1, nx*ny = " +
@@ -103,7 +172,7 @@ BiaxialRun biaxial_start(const BiaxialConfig& c, Material& material) {
   run.tangent = make_tangent_state(run.problem.mesh.gauss_count());
   run.initial_geometry = point_geometry(run.problem.mesh, run.problem.mesh.x0);
   run.area0 = mesh_area(run.problem.mesh, run.problem.mesh.x0);
-  run.nominal_steps_total = static_cast<int>(std::ceil(c.axial_strain_target / c.load_step - 1e-9));
+  run.nominal_steps_total = nominal_step_count(c);
   run.history.push_back(biaxial_observe(run));
   return run;
 }
@@ -115,9 +184,9 @@ bool biaxial_finished(const BiaxialRun& run) {
 void biaxial_advance(BiaxialRun& run, Material& material) {
   if (biaxial_finished(run)) return;
   const BiaxialConfig& c = run.config;
-  // The last nominal step ends exactly on the target.
-  const double start = c.load_step * run.nominal_steps_done;
-  const double deps = std::min(c.load_step, c.axial_strain_target - start);
+  // The last nominal step ends exactly on the target (and each schedule
+  // segment's on its eps11_until).
+  const double deps = nominal_step(c, run.nominal_steps_done).size;
   Eigen::VectorXd du_fixed =
       Eigen::VectorXd::Zero(static_cast<Eigen::Index>(run.problem.fixed_dofs.size()));
   for (std::size_t k = 0; k < run.problem.fixed_dofs.size(); ++k) {

@@ -35,7 +35,7 @@ std::uint64_t macro_memory_estimate(const MacroScene& scene) {
   const double elements = static_cast<double>(c.nx) * c.ny, points = 4 * elements;
   double bytes = kBaseBytes + kBytesPerElement * elements;
   if (scene.uses_dem()) bytes += kBytesPerDiscAndPoint * discs_per_ve(scene) * points;
-  const double steps = std::ceil(c.axial_strain_target / c.load_step);
+  const double steps = fem::nominal_step_count(c);
   const double rows =
       scene.output.gauss_csv.empty() ? points : static_cast<double>(scene.output.gauss_csv.size());
   bytes += kBytesPerGaussRow * rows * (steps / c.output_every + 1);

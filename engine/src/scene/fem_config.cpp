@@ -18,6 +18,20 @@ BiaxialConfig biaxial_config_from_json(const nlohmann::json& j, const std::strin
   FEMXDEM_READ_SETTINGS(r, c, FEMXDEM_BIAXIAL_SETTINGS);
   c.sigma3 = r.number("sigma3", c.sigma3, kSigma3Min, kSigma3Max);
   {
+    // A list of [eps11_until, load_step] pairs; the order and ranges are
+    // validate()'s (the rules a config made in code meets too).
+    const nlohmann::json sched = r.raw("load_schedule");
+    const char* shape =
+        "must be a list of [eps11_until, load_step] pairs of numbers, eps11_until increasing "
+        "(e.g. [[0.006, 2.5e-4], [0.012, 1e-3]])";
+    if (!sched.is_null() && !sched.is_array()) r.fail("load_schedule", shape);
+    for (const auto& e : sched) {
+      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
+        r.fail("load_schedule", std::string(shape) + ", got the entry " + e.dump());
+      c.load_schedule.push_back({e[0].get<double>(), e[1].get<double>()});
+    }
+  }
+  {
     SceneReader g = r.object("second_gradient");
     FEMXDEM_READ_SETTINGS(g, c.second_gradient, FEMXDEM_SECOND_GRADIENT_SETTINGS);
     g.finish();

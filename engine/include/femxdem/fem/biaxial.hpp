@@ -109,6 +109,16 @@ struct BiaxialConfig {
   SecondGradientSettings second_gradient;
   NewtonSettings newton;
   TangentSettings tangent;
+  // macro.load_schedule: pairs [eps11_until, load_step], eps11_until
+  // increasing: the nominal steps up to the first eps11_until are of its
+  // load_step (the last one ending on it), then up to the next of the
+  // next's, …; after the last, macro.load_step up to axial_strain_target.
+  // Empty (the default): macro.load_step all the way.
+  struct ScheduleSegment {
+    double until = 0;
+    double load_step = 0;
+  };
+  std::vector<ScheduleSegment> load_schedule;
 };
 
 // Every key's range (the tables of this file, newton.hpp and tangent.hpp) and
@@ -219,6 +229,15 @@ struct BiaxialRun {
   // Observer of every Newton attempt (not part of the state: never checkpointed).
   AttemptCallback on_attempt;
 };
+
+// The nominal load steps of `c` (macro.load_step, macro.load_schedule).
+int nominal_step_count(const BiaxialConfig& c);
+// Where nominal step `n` (0 = the first) starts (ε11) and the ε11 it adds.
+struct NominalStep {
+  double start = 0;
+  double size = 0;
+};
+NominalStep nominal_step(const BiaxialConfig& c, int n);
 
 // Problem of the biaxial test (mesh, fixed DOFs, loads, weak points).
 Problem make_biaxial_problem(const BiaxialConfig& c);
