@@ -60,12 +60,14 @@ add_library(femxdem_engine STATIC
   src/frame/plot.cpp
   src/frame/plot_legend.cpp
   src/frame/plot_log.cpp
+  src/frame/point_history.cpp
   src/frame/q8.cpp
   src/frame/run_view.cpp
   src/frame/step_journal.cpp
   src/frame/types.cpp
   src/frame/ve.cpp
   src/frame/ve_legend.cpp
+  src/frame/ve_pick.cpp
   src/io/atomic_file.cpp
   src/io/checkpoint_format.cpp
   src/io/json_text.cpp

@@ -235,6 +235,18 @@ std::string unused_shot_name(long long step) {
   return name;
 }
 
+// The Export CSV button's file for load step `step`: explorer-stepNNNNN-plots.csv,
+// or -plots-2.csv, ... (never over a file).
+std::string unused_csv_name(long long step) {
+  char base[64];
+  std::snprintf(base, sizeof base, "explorer-step%05lld-plots", step);
+  std::error_code ec;
+  std::string name = std::string(base) + ".csv";
+  for (int k = 2; std::filesystem::exists(name, ec); ++k)
+    name = std::string(base) + "-" + std::to_string(k) + ".csv";
+  return name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -362,6 +374,15 @@ int main(int argc, char** argv) {
         panels.set_status(ok ? std::string("saved ") + name + ".png and " + name + "-macro.png"
                              : "screenshot failed");
         log.write("screenshot %s %s", name.c_str(), ok ? "ok" : "failed");
+      }
+      if (const auto csv = panels.take_csv_request()) {
+        const std::string name = unused_csv_name(panels.shown_step());
+        std::ofstream out(name, std::ios::binary);
+        out << *csv;
+        out.close();
+        const bool ok = static_cast<bool>(out);
+        panels.set_status(ok ? "saved " + name : "could not write " + name);
+        log.write("export csv %s %s", name.c_str(), ok ? "ok" : "failed");
       }
       glfwSwapBuffers(win);
       if (const auto scale = panels.take_ui_scale_request()) {  // between frames: new fonts

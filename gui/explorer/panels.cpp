@@ -10,7 +10,9 @@
 
 #include "analysis_controls.hpp"
 #include "femxdem/frame/pick.hpp"
+#include "femxdem/frame/point_history.hpp"
 #include "femxdem/frame/run_view.hpp"
+#include "femxdem/frame/ve_pick.hpp"
 #include "plot_fit.hpp"
 #include "preset_selector.hpp"
 #include "ui_font.hpp"
@@ -85,6 +87,10 @@ std::optional<float> ExplorerPanels::take_ui_scale_request() {
   const std::optional<float> r = ui_scale_request_;
   ui_scale_request_.reset();
   return r;
+}
+
+std::optional<std::string> ExplorerPanels::take_csv_request() {
+  return std::exchange(csv_request_, std::nullopt);
 }
 
 bool ExplorerPanels::take_screenshot_request() {
@@ -265,6 +271,18 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     shot_logged_ = at;
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip("the window and the macro view at the step shown, in the working folder");
+    ImGui::SameLine();
+    // The data of the plots shown, as drawn (the history of the field on the
+    // mesh at the selected and compared points among them).
+    if (ImGui::Button("Export CSV")) csv_request_ = frame::plots_csv(plots_);
+    const ImVec2 c = ImGui::GetItemRectMin(), d = ImGui::GetItemRectMax();
+    const std::array<int, 2> csv_at{static_cast<int>(0.5f * (c.x + d.x)),
+                                    static_cast<int>(0.5f * (c.y + d.y))};
+    if (csv_at != csv_logged_) log_.write("export csv button at %d %d", csv_at[0], csv_at[1]);
+    csv_logged_ = csv_at;
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "the data of the plots shown (every series, x and y), in the working folder");
   }
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
@@ -458,7 +476,9 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
         render_view(*vf_, ve_t_);
         ve_k_ = key;
       }
+      const ImVec2 origin = ImGui::GetCursorScreenPos();
       show_target(ve_t_);
+      ve_hover(*vf_, snap.ve_of(selected_), gp, key.w, key.h, origin, snap.step);
       if (ve_logged_ != selected_) {
         log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_, e, g,
                    snap.ve_of(selected_).discs.size(), vf_->counts.active);
@@ -483,7 +503,9 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
         log_.write("ve compare step %lld point %d dem step %lld contacts %d", k, compare_,
                    static_cast<long long>(snap.ve_of(compare_).step), f2.counts.active);
       }
+      const ImVec2 origin = ImGui::GetCursorScreenPos();
       show_target(ve2_t_);
+      if (vf2_) ve_hover(*vf2_, snap.ve_of(compare_), gp, key.w, key.h, origin, snap.step);
     }
     log_ve_state(slot, gp, snap.step, snap.shown < 0 ? "shown live" : "shown");
     return true;
@@ -550,6 +572,37 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
   return drawable;
 }
 
+void ExplorerPanels::ve_hover(const frame::VeFrame& f, const dem::VeState& s, std::int32_t gp,
+                              int w, int h, ImVec2 origin, std::int64_t step) {
+  const frame::VeLayout layout = frame::ve_layout(f, w, h);
+  // Where a few discs are drawn, once per point and step shown: the GUI
+  // tests hover them (as the macro view logs its Gauss points).
+  const std::array<std::int64_t, 2> at{gp, step};
+  if (ve_discs_logged_[static_cast<std::size_t>(gp == selected_ ? 0 : 1)] != at) {
+    int n = 0;
+    for (const frame::Disc& d : f.discs) {
+      if (d.image || n >= 6) continue;
+      const frame::V2 p = layout.xf.to_pixel(d.c);
+      log_.write("ve disc point %d disc %d at %d %d", gp, d.index, static_cast<int>(origin.x + p.x),
+                 static_cast<int>(origin.y + p.y));
+      ++n;
+    }
+    ve_discs_logged_[static_cast<std::size_t>(gp == selected_ ? 0 : 1)] = at;
+  }
+  if (!ImGui::IsItemHovered()) return;
+  const ImVec2 m = ImGui::GetMousePos();
+  double wx, wy;
+  layout.xf.to_world(m.x - origin.x, m.y - origin.y, wx, wy);
+  const frame::VeReadout r =
+      frame::ve_readout(f, s, frame::V2{static_cast<float>(wx), static_cast<float>(wy)});
+  if (!r.hit) return;
+  const std::string text = frame::ve_readout_text(r);
+  ImGui::SetTooltip("%s (point %d)\n%s", frame::gauss_point_label(gp).c_str(), gp, text.c_str());
+  const std::string line = "hover ve point " + std::to_string(gp) + " " + text;
+  if (line != ve_hover_logged_) log_.write("%s", line.c_str());
+  ve_hover_logged_ = line;
+}
+
 void ExplorerPanels::log_button_at(const char* name, int slot) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
@@ -580,20 +633,33 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Plots", nullptr, kFixed);
   if (!snap.gauss_points.empty()) {
-    const ViewKey fkey{snap.version, selected_, analysis_.key(), compare_drawn_, 0, snap.shown};
+    ViewKey fkey{snap.version, selected_, analysis_.key(), compare_drawn_, 0, snap.shown};
+    fkey.range = field_;  // the history plot draws the mesh's field
     if (!(fkey == plot_fk_)) {
       plots_.clear();
       plots_.push_back(frame::run_global_plot(snap));
       plots_.push_back(frame::run_solver_plot(snap));
       for (auto& p : frame::run_point_plots(snap, selected_, compare_drawn_))
         plots_.push_back(std::move(p));
+      // The field the mesh shows, at the selected (and compared) point:
+      // any recorded quantity, the localisation indicator included. A node
+      // field (the out-of-balance force) has no value at a point: no plot.
+      const bool gauss_field =
+          field_ >= 0 && static_cast<std::size_t>(field_) < snap.fields.size() &&
+          snap.fields[static_cast<std::size_t>(field_)].location == frame::FieldLocation::Gauss;
+      std::string history = "none";
+      if (selected_ >= 0 && gauss_field) {
+        plots_.push_back(frame::run_field_history_plot(snap, field_, selected_, compare_drawn_));
+        history = snap.fields[static_cast<std::size_t>(field_)].name;
+      }
       const auto polar = analysis_.polar(snap, selected_);
       if (polar) plots_.push_back(*polar);
       plot_fk_ = fkey;
       // What the plots draw, for the GUI tests (a polar plot that vanished).
-      char what[96];
-      std::snprintf(what, sizeof what, "plots %zu point %d compared %d polar %s", plots_.size(),
-                    selected_, compare_drawn_, polar ? "yes" : "no");
+      char what[192];
+      std::snprintf(what, sizeof what, "plots %zu point %d compared %d polar %s history %s",
+                    plots_.size(), selected_, compare_drawn_, polar ? "yes" : "no",
+                    history.c_str());
       if (what != plots_logged_) log_.write("%s", what);
       plots_logged_ = what;
       plot_k_ = {};

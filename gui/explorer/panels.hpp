@@ -52,6 +52,9 @@ class ExplorerPanels {
   std::optional<float> take_ui_scale_request();
   // The Screenshot button was pressed since the last call.
   bool take_screenshot_request();
+  // The "Export CSV" button was pressed since the last call: the plots'
+  // data then (frame::plots_csv), for the shell to write.
+  std::optional<std::string> take_csv_request();
   void set_status(std::string s) { status_ = std::move(s); }
 
   render::Renderer& renderer() { return renderer_; }
@@ -86,6 +89,12 @@ class ExplorerPanels {
   // cannot replay: why), for the GUI tests.
   void log_ve_state(int slot, std::int32_t gp, std::int64_t step, const std::string& state);
   void plots_view(const SimSnapshot& snap, float x, float y, float w, float h);
+  // The read-out of the disc and contact under the cursor in a VE drawn
+  // w × h at `origin` (frame/ve_pick.hpp): a tooltip, and "hover ve point P
+  // disc D ..." in the event log; "ve disc point P disc D at X Y" for a few
+  // discs once per point and step, for the GUI tests.
+  void ve_hover(const frame::VeFrame& f, const dem::VeState& s, std::int32_t gp, int w, int h,
+                ImVec2 origin, std::int64_t step);
   void log_snapshot(const SimSnapshot& snap);
   template <class Frame>
   void render_view(const Frame& f, render::Target& t);
@@ -105,7 +114,11 @@ class ExplorerPanels {
   std::vector<std::array<int, 2>> field_logged_;  // where each field's button was logged
   int mode_logged_ = -1;                    // 1 live, 0 an opened run folder: the controls shown
   std::array<int, 2> shot_logged_{-1, -1};  // where the Screenshot button was logged
-  int mouse_logged_[2] = {-1, -1};          // log_input()'s last "mouse at"
+  std::array<int, 2> csv_logged_{-1, -1};   // where the Export CSV button was logged
+  std::optional<std::string> csv_request_;
+  std::array<std::array<std::int64_t, 2>, 2> ve_discs_logged_{{{-1, -1}, {-1, -1}}};
+  std::string ve_hover_logged_;
+  int mouse_logged_[2] = {-1, -1};                        // log_input()'s last "mouse at"
   std::array<std::int32_t, 3> hover_logged_{-1, -1, -1};  // the tooltip's point, field, index
   render::Renderer renderer_;
   render::Target macro_t_, ve_t_, ve2_t_;  // ve2_t_: the compared point's VE

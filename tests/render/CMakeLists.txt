@@ -95,6 +95,10 @@ if(TARGET femxdem-explorer)
     # Issue 35, legibility: --ui-scale 2 and the UI-scale button scale the text.
     femxdem_gui_test(gui_ui_scale 300 $<TARGET_FILE:femxdem-explorer>
                      $<TARGET_FILE:femxdem_image_compare>)
+    # Issue 35 item 4: the mesh field's history at both points, Export CSV = gauss.csv.
+    femxdem_gui_test(gui_history_csv 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35 item 4: the disc and contact under the cursor in the VE view = the VE snapshot's.
+    femxdem_gui_test(gui_ve_readout 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35: the localisation indicator's fields and band onset on the timeline.
     femxdem_gui_test(gui_onset 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 2: a run folder's replays show progress, cancel, run side

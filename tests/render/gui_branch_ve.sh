@@ -40,7 +40,7 @@ wait_for "$log" "^ve selected point $point step 1: shown live\$" 100 ||
   { echo "the VE of point $point is not shown after the branch"; exit 1; }
 plots=$(grep '^plots ' "$log" | tail -1)
 echo "last plots line: $plots"
-[[ "$plots" == *"point $point compared -1 polar yes" ]] ||
+[[ "$plots" == *"point $point compared -1 polar yes"* ]] ||
   { echo "no polar plot of point $point after the branch"; cat "$log"; exit 1; }
 kill -TERM $pid
 wait $pid || true
