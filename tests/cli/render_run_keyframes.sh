@@ -75,6 +75,20 @@ frame "$work/elsewhere" resumed_frame &&
   cmp -s "$work/live_frame.png" "$work/resumed_frame.png" &&
   ok "the resumed run's keyframes draw the same frame" || fail "the resumed run's frame differs"
 
+# A branch from that checkpoint (another tol_force: another scene) keeps the
+# parent's keyframe of step 1 (the paths up to it are the parent's) and
+# writes its own after; render uses both.
+"$bin" run femxdem-tiny --set "$kf" --set macro.newton.tol_force=0.01 \
+  --resume "$work/killed_copy/checkpoint.bin" --branch --out "$work/branch" >"$work/branch.log" 2>&1 ||
+  die "branch from the checkpoint"
+for s in 1 3; do
+  "$bin" render "$work/branch" --step $s --frame-gauss 3:2 --frame-views ve --out "$work/branch_$s" \
+    >"$work/branch_$s.log" 2>&1 || fail "render the branch at step $s"
+  grep -q "element 3, gp 2 replayed from its keyframe at step $s" "$work/branch_$s.log" &&
+    ok "the branch's step $s replays from its keyframe" ||
+    { fail "the branch's step $s did not start from a keyframe"; cat "$work/branch_$s.log"; }
+done
+
 # 4. Off by default; a fresh run clears an earlier run's keyframes.
 "$bin" run femxdem-tiny --out "$work/live" >"$work/off.log" 2>&1 || die "run without the key"
 [ ! -e "$work/live/ve_keyframes" ] && ok "without the key no keyframes (an earlier run's removed)" ||
