@@ -16,6 +16,7 @@ add_library(femxdem_engine STATIC
   src/coupling/ve_elastic.cpp
   src/coupling/ve_path.cpp
   src/dem/biaxial.cpp
+  src/dem/disc_incidence.cpp
   src/dem/driver.cpp
   src/dem/forces.cpp
   src/dem/forces_batched.cpp

@@ -4,9 +4,13 @@
 // covers, a VE whose bonds break while it is sheared, a VE in tension (bonds
 // pulled apart) and a runaway overlap. An exponent the batched pass does not
 // cover runs the reference, so it is identical by construction; it is run too.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "dem/disc_incidence.hpp"
 #include "dem_test_helpers.hpp"
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/kernel.hpp"
@@ -152,4 +156,68 @@ TEST_CASE("the batched kernel reports a runaway overlap like the scalar one", "[
   }
   CHECK(messages[0].find("runaway overlap") != std::string::npos);
   CHECK(messages[0] == messages[1]);
+}
+
+TEST_CASE("the batched kernel follows VEs that alternate on one thread", "[dem][kernel]") {
+  // The batched scatter keeps each thread's per-disc pair lists between
+  // steps and rebuilds them when the neighbour list differs; two VEs with
+  // different lists stepped in turn on one thread must each get the states
+  // they get alone from the scalar kernel.
+  KernelGuard guard;
+  const Prepared& p = prepared_ve();
+  const dem::VeModel model = dem::make_ve_model(p.dem, p.state.discs);
+  const dem::CellMotion m = shear(2e-5);
+  // The second VE: the first sheared on until its list was rebuilt.
+  const dem::VeState other = run_steps(dem::ForceKernel::Scalar, model, p.state, m, 1500);
+  REQUIRE(other.rebuilds > p.state.rebuilds);
+  REQUIRE((other.contacts.i != p.state.contacts.i || other.contacts.j != p.state.contacts.j));
+  const int steps = 400;
+  const dem::VeState alone_a = run_steps(dem::ForceKernel::Scalar, model, p.state, m, steps);
+  const dem::VeState alone_b = run_steps(dem::ForceKernel::Scalar, model, other, m, steps);
+  dem::set_force_kernel(dem::ForceKernel::Batched);
+  dem::VeState a = p.state, b = other;
+  dem::VeWorkspace wa, wb;
+  for (int k = 0; k < steps; ++k) {
+    dem::ve_step(model, a, wa, m);
+    dem::ve_step(model, b, wb, m);
+  }
+  const std::string diff_a = state_differences(alone_a, a);
+  const std::string diff_b = state_differences(alone_b, b);
+  INFO("differing fields: " << diff_a << "| " << diff_b);
+  CHECK(diff_a.empty());
+  CHECK(diff_b.empty());
+}
+
+TEST_CASE("per-disc pair lists hold each disc's pairs in pair order", "[dem][kernel]") {
+  // Checked against a brute-force walk of the list, the order in which the
+  // reference kernel adds forces to a disc: pair k's i side before its j side.
+  const std::vector<std::int32_t> ci = {0, 0, 1, 1, 1, 3, 4, 4, 5, 2};
+  const std::vector<std::int32_t> cj = {1, 4, 2, 3, 5, 4, 5, 6, 6, 2};  // last: a disc with itself
+  const std::size_t n = 8, nc = ci.size();                              // disc 7 has no pair
+  dem::DiscIncidence cache;
+  const dem::DiscIncidence& inc = dem::update_disc_incidence(cache, ci.data(), cj.data(), nc, n);
+  REQUIRE(inc.disc.size() == n);
+  REQUIRE(inc.offset.size() == n + 1);
+  std::vector<int> seen(n, 0);
+  for (std::size_t m = 0; m < n; ++m) {
+    const auto d = static_cast<std::size_t>(inc.disc[m]);
+    ++seen[d];
+    std::vector<std::int32_t> expected;
+    for (std::size_t k = 0; k < nc; ++k) {
+      if (static_cast<std::size_t>(ci[k]) == d) expected.push_back(static_cast<std::int32_t>(k));
+      if (static_cast<std::size_t>(cj[k]) == d)
+        expected.push_back(static_cast<std::int32_t>(nc + k));
+    }
+    const std::vector<std::int32_t> got(inc.entry.begin() + inc.offset[m],
+                                        inc.entry.begin() + inc.offset[m + 1]);
+    INFO("disc " << d);
+    CHECK(got == expected);
+    if (m > 0) CHECK(inc.offset[m] - inc.offset[m - 1] <= inc.offset[m + 1] - inc.offset[m]);
+  }
+  CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
+  // A different list of the same size is noticed and rebuilt from.
+  std::vector<std::int32_t> cj2 = cj;
+  std::swap(cj2[0], cj2[1]);
+  const dem::DiscIncidence& again = dem::update_disc_incidence(cache, ci.data(), cj2.data(), nc, n);
+  CHECK(again.built_j == cj2);
 }

@@ -1,12 +1,13 @@
 // The pair-force loop in three passes, bit-identical to the one-pass
 // reference (forces.cpp) and several times faster:
-//   1. gather  (scalar): each pair's disc data into contiguous per-pair rows;
+//   1. rows    (scalar): each pair's bond strength and active flag as rows;
 //   2. law     (vector): geometry, contact law and failure criterion for every
 //              pair at once, branch-free (a switched-off pair is a select, not
 //              a jump), so the compiler vectorises it, square root and
 //              division included;
-//   3. scatter (scalar): forces to discs and the stress sums in pair order,
-//              exactly as the reference adds them.
+//   3. sums    (scalar): each disc's resultant gathered over its own pairs
+//              (dem/disc_incidence.hpp) and the stress sums, both in pair
+//              order, exactly as the reference adds them; broken bonds.
 // Only the order of additions can change a floating-point result; the
 // additions that meet across pairs all happen in pass 3, in the reference's
 // order, and every per-pair operation is the reference's expression. This file
@@ -21,6 +22,7 @@
 #include <sstream>
 #include <vector>
 
+#include "dem/disc_incidence.hpp"
 #include "dem/forces.hpp"
 #include "femxdem/error.hpp"
 
@@ -44,11 +46,14 @@ enum Row : int {
   kStrength,  // p*·ā·σ3 of an intact bond, −1 without one
   kBonded,    // 1 if the pair has an intact bond (the touch test's "bond ≥ 0")
   kActive,    // the pair's active flag before this step
-  // produced (pass 2)
-  kFix,
+  // produced (pass 2); each disc-side pair of rows is adjacent, so that one
+  // index in [0, 2C) reaches either side (dem/disc_incidence.hpp)
+  kFix,  // force on i
+  kFjx,  // force on j, −kFix
   kFiy,
-  kTi,
-  kTj,
+  kFjy,
+  kTi,  // torque on i
+  kTj,  // torque on j
   kSxx,
   kSxy,
   kSyx,
@@ -122,7 +127,9 @@ FEMXDEM_INLINE void law_pass(const LawPassArgs& a) {
   const double* __restrict bonded_row = R + kBonded * nc;
   const double* __restrict active_row = R + kActive * nc;
   double* __restrict ofix = R + kFix * nc;
+  double* __restrict ofjx = R + kFjx * nc;
   double* __restrict ofiy = R + kFiy * nc;
+  double* __restrict ofjy = R + kFjy * nc;
   double* __restrict oti = R + kTi * nc;
   double* __restrict otj = R + kTj * nc;
   double* __restrict osxx = R + kSxx * nc;
@@ -228,7 +235,9 @@ FEMXDEM_INLINE void law_pass(const LawPassArgs& a) {
     const double sxx = fix * bx, sxy = fix * by, syx = fiy * bx, syy = fiy * by;
     const double kxx = nx * nx * bx * bx, kyy = ny * ny * by * by, kxy = nx * nx * by * by;
     ofix[k] = dead ? 0.0 : fix;
+    ofjx[k] = dead ? 0.0 : -fix;
     ofiy[k] = dead ? 0.0 : fiy;
+    ofjy[k] = dead ? 0.0 : -fiy;
     oti[k] = dead ? 0.0 : ti;
     otj[k] = dead ? 0.0 : tj;
     osxx[k] = dead ? 0.0 : sxx;
@@ -275,6 +284,117 @@ FEMXDEM_CLONES void law_pass_dispatch(const LawPassArgs& a, int variant) {
   }
 }
 
+// Pass 1: each pair's bond strength, bonded flag and active flag as rows of
+// doubles, branch-free (the bond read through an index valid in every lane,
+// a lane without a bond reading entry 0 and discarding it). A negative
+// scale stands for a law without bonds: no pair is bonded.
+FEMXDEM_CLONES void pair_rows_in(const std::int32_t* __restrict cbond,
+                                 const std::uint8_t* __restrict active,
+                                 const double* __restrict pstar, double strength_scale,
+                                 double* __restrict R, std::size_t nc) {
+  double* __restrict gstrength = R + kStrength * nc;
+  double* __restrict gbonded = R + kBonded * nc;
+  double* __restrict gactive = R + kActive * nc;
+  // omp simd: at -O2 GCC vectorises only loops it is told to.
+  if (strength_scale >= 0) {
+#pragma omp simd
+    for (std::size_t k = 0; k < nc; ++k) {
+      const std::int32_t bond = cbond[k];
+      const std::int32_t read = bond >= 0 ? bond : 0;
+      const double strength = pstar[read] * strength_scale;
+      gstrength[k] = bond >= 0 ? strength : -1.0;
+      gbonded[k] = bond >= 0 ? 1.0 : 0.0;
+    }
+  } else {
+#pragma omp simd
+    for (std::size_t k = 0; k < nc; ++k) {
+      gstrength[k] = -1.0;
+      gbonded[k] = 0.0;
+    }
+  }
+#pragma omp simd
+  for (std::size_t k = 0; k < nc; ++k) gactive[k] = static_cast<double>(active[k]);
+}
+
+// The active flags from the pair codes; returns the codes' union (whether
+// any bond broke, any overlap ran away).
+FEMXDEM_CLONES int apply_codes(const double* __restrict code, std::uint8_t* __restrict active,
+                               std::size_t nc) {
+#pragma omp simd
+  for (std::size_t k = 0; k < nc; ++k)
+    active[k] = static_cast<std::uint8_t>(static_cast<std::int32_t>(code[k]) & kContributes);
+  int all = 0;
+#pragma omp simd reduction(| : all)
+  for (std::size_t k = 0; k < nc; ++k) all |= static_cast<std::int32_t>(code[k]);
+  return all;
+}
+
+// Each disc's resultant summed over its pairs in pair order (the rows hold
+// the i side at k and the j side at C + k): the reference's additions for
+// that disc, in its order. A pair that carries nothing adds zeros, which
+// leaves a sum's bits as they are (a sum that starts at +0 is never −0, and
+// x + 0 = x for every other x); x − y is x + (−y) in IEEE arithmetic, so the
+// j side's negated rows give the reference's subtractions.
+FEMXDEM_CLONES void gather_disc_sums(const DiscIncidence& inc, const double* __restrict rfx,
+                                     const double* __restrict rfy, const double* __restrict rt,
+                                     double* __restrict fx, double* __restrict fy,
+                                     double* __restrict torque, std::size_t n) {
+  const std::int32_t* __restrict disc = inc.disc.data();
+  const std::int32_t* __restrict offset = inc.offset.data();
+  const std::int32_t* __restrict entry = inc.entry.data();
+  // The slots are sorted by their count of pairs, so the inner loop's trip
+  // count changes a few times per pass and its exit is predicted. (Four
+  // discs at a time, twelve sums in flight, measured no faster: the loop is
+  // bound by its loads and additions, not by their latency.)
+  for (std::size_t m = 0; m < n; ++m) {
+    double ax = 0.0, ay = 0.0, at = 0.0;
+    for (std::int32_t e = offset[m]; e < offset[m + 1]; ++e) {
+      const std::int32_t q = entry[e];
+      ax += rfx[q];
+      ay += rfy[q];
+      at += rt[q];
+    }
+    const std::int32_t d = disc[m];
+    fx[d] = ax;
+    fy[d] = ay;
+    torque[d] = at;
+  }
+}
+
+// The stress and stiffness sums over the pairs, in pair order (seven rows
+// from `rows`, stride nc).
+FEMXDEM_CLONES void pair_sums(const double* __restrict rows, std::size_t nc, double out[7]) {
+  const double* __restrict a = rows;
+  const double* __restrict b = rows + nc;
+  const double* __restrict c = rows + 2 * nc;
+  const double* __restrict d = rows + 3 * nc;
+  const double* __restrict e = rows + 4 * nc;
+  const double* __restrict f = rows + 5 * nc;
+  const double* __restrict g = rows + 6 * nc;
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0;
+  for (std::size_t k = 0; k < nc; ++k) {
+    s0 += a[k];
+    s1 += b[k];
+    s2 += c[k];
+    s3 += d[k];
+    s4 += e[k];
+    s5 += f[k];
+    s6 += g[k];
+  }
+  out[0] = s0;
+  out[1] = s1;
+  out[2] = s2;
+  out[3] = s3;
+  out[4] = s4;
+  out[5] = s5;
+  out[6] = s6;
+}
+
+DiscIncidence& incidence_cache() {
+  thread_local DiscIncidence cache;
+  return cache;
+}
+
 }  // namespace
 
 bool batched_law_covers(const ContactParams& p) {
@@ -290,23 +410,10 @@ void compute_forces_batched(const VeModel& model, VeState& st, bool with_increme
   std::vector<double>& buffer = scratch_rows(nc);
   double* __restrict R = buffer.data();
 
-  // Pass 1: gather.
-  {
-    const double* __restrict pstar = b.pstar.data();
-    const std::int32_t* __restrict cbond = c.bond.data();
-    const std::uint8_t* __restrict active = c.active.data();
-    double* __restrict gstrength = R + kStrength * nc;
-    double* __restrict gbonded = R + kBonded * nc;
-    double* __restrict gactive = R + kActive * nc;
-    const double strength_scale = p.strength_scale;
-    const bool bonds = p.bonds;
-    for (std::size_t k = 0; k < nc; ++k) {
-      const std::int32_t bond = bonds ? cbond[k] : -1;
-      gstrength[k] = bond >= 0 ? pstar[bond] * strength_scale : -1.0;
-      gbonded[k] = bond >= 0 ? 1.0 : 0.0;
-      gactive[k] = active[k] ? 1.0 : 0.0;
-    }
-  }
+  // Pass 1: the pairs' bond data and active flags as rows.
+  static const double no_bonds = 0.0;
+  pair_rows_in(c.bond.data(), c.active.data(), b.pstar.empty() ? &no_bonds : b.pstar.data(),
+               p.bonds ? p.strength_scale : -1.0, R, nc);
 
   // Pass 2: the law, vectorised.
   LawPassArgs args{nc,
@@ -334,84 +441,37 @@ void compute_forces_batched(const VeModel& model, VeState& st, bool with_increme
   const int lambda_code = p.bonds ? static_cast<int>(p.lambda) - 1 : 0;
   law_pass_dispatch(args, (p.rolling ? 8 : 0) + (p.bonds ? 4 : 0) + lambda_code);
 
-  // Pass 3: scatter and sums, in pair order as the reference adds them.
-  double* __restrict fx = d.fx.data();
-  double* __restrict fy = d.fy.data();
-  double* __restrict torque = d.torque.data();
-  for (std::size_t i = 0; i < n; ++i) fx[i] = fy[i] = torque[i] = 0.0;
-  const std::int32_t* __restrict ci = c.i.data();
-  const std::int32_t* __restrict cj = c.j.data();
+  // Pass 3: the pair flags, the forces gathered disc by disc and the sums,
+  // each in the reference's order.
   std::int32_t* __restrict cbond = c.bond.data();
-  std::uint8_t* __restrict active = c.active.data();
-  const double* __restrict rfix = R + kFix * nc;
-  const double* __restrict rfiy = R + kFiy * nc;
-  const double* __restrict rti = R + kTi * nc;
-  const double* __restrict rtj = R + kTj * nc;
-  const double* __restrict rsxx = R + kSxx * nc;
-  const double* __restrict rsxy = R + kSxy * nc;
-  const double* __restrict rsyx = R + kSyx * nc;
-  const double* __restrict rsyy = R + kSyy * nc;
-  const double* __restrict rkxx = R + kKxx * nc;
-  const double* __restrict rkyy = R + kKyy * nc;
-  const double* __restrict rkxy = R + kKxy * nc;
   const double* __restrict rcode = R + kCode * nc;
-  double sxx = 0, sxy = 0, syx = 0, syy = 0, kxx = 0, kyy = 0, kxy = 0;
+  const int events = apply_codes(rcode, c.active.data(), nc);
   std::int64_t runaway = -1;
-  // The list is sorted by i, so disc i's resultant is carried in registers
-  // over its run of pairs and stored once: the same additions in the same
-  // order as the reference's, without a store-to-load chain through memory
-  // per pair. A pair that carries nothing adds zeros (pass 2 zeroes them),
-  // which leaves every sum's bits as they are: a sum that starts at +0 is
-  // never −0, and x + 0 = x for every other x.
-  std::int32_t cur = -1;
-  double ax = 0, ay = 0, at = 0;
-  for (std::size_t k = 0; k < nc; ++k) {
-    const int code = static_cast<int>(rcode[k]);
-    if (code & kRunaway) runaway = static_cast<std::int64_t>(k);
-    if (code & kBroke) [[unlikely]] {
+  if (events & kBroke) [[unlikely]] {
+    for (std::size_t k = 0; k < nc; ++k) {
+      if (!(static_cast<int>(rcode[k]) & kBroke)) continue;
       const auto bond = static_cast<std::size_t>(cbond[k]);
       b.broken[bond] = 1;
       b.broken_step[bond] = static_cast<std::int32_t>(st.step);
       cbond[k] = -1;
     }
-    active[k] = static_cast<std::uint8_t>(code & kContributes);
-    const std::int32_t i = ci[k], j = cj[k];
-    if (i != cur) {
-      if (cur >= 0) {
-        fx[cur] = ax;
-        fy[cur] = ay;
-        torque[cur] = at;
+  }
+  if (events & kRunaway) [[unlikely]] {
+    for (std::size_t k = nc; k-- > 0;) {  // the reference reports the last one
+      if (static_cast<int>(rcode[k]) & kRunaway) {
+        runaway = static_cast<std::int64_t>(k);
+        break;
       }
-      cur = i;
-      ax = fx[i];
-      ay = fy[i];
-      at = torque[i];
     }
-    ax += rfix[k];
-    ay += rfiy[k];
-    at += rti[k];
-    if (j != cur) [[likely]] {
-      fx[j] -= rfix[k];
-      fy[j] -= rfiy[k];
-      torque[j] += rtj[k];
-    } else {  // not in a list with i < j; kept exact all the same
-      ax -= rfix[k];
-      ay -= rfiy[k];
-      at += rtj[k];
-    }
-    sxx += rsxx[k];
-    sxy += rsxy[k];
-    syx += rsyx[k];
-    syy += rsyy[k];
-    kxx += rkxx[k];
-    kyy += rkyy[k];
-    kxy += rkxy[k];
   }
-  if (cur >= 0) {
-    fx[cur] = ax;
-    fy[cur] = ay;
-    torque[cur] = at;
-  }
+  const DiscIncidence& incidence =
+      update_disc_incidence(incidence_cache(), c.i.data(), c.j.data(), nc, n);
+  gather_disc_sums(incidence, R + kFix * nc, R + kFiy * nc, R + kTi * nc, d.fx.data(), d.fy.data(),
+                   d.torque.data(), n);
+  double sums[7];
+  pair_sums(R + kSxx * nc, nc, sums);
+  const double sxx = sums[0], sxy = sums[1], syx = sums[2], syy = sums[3];
+  const double kxx = sums[4], kyy = sums[5], kxy = sums[6];
 
   if (runaway >= 0) {
     const auto k = static_cast<std::size_t>(runaway);
