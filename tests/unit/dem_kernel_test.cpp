@@ -188,14 +188,14 @@ TEST_CASE("the batched kernel follows VEs that alternate on one thread", "[dem][
   CHECK(diff_b.empty());
 }
 
-TEST_CASE("per-disc pair lists hold each disc's pairs in pair order", "[dem][kernel]") {
-  // Checked against a brute-force walk of the list, the order in which the
-  // reference kernel adds forces to a disc: pair k's i side before its j side.
-  const std::vector<std::int32_t> ci = {0, 0, 1, 1, 1, 3, 4, 4, 5, 2};
-  const std::vector<std::int32_t> cj = {1, 4, 2, 3, 5, 4, 5, 6, 6, 2};  // last: a disc with itself
-  const std::size_t n = 8, nc = ci.size();                              // disc 7 has no pair
-  dem::DiscIncidence cache;
-  const dem::DiscIncidence& inc = dem::update_disc_incidence(cache, ci.data(), cj.data(), nc, n);
+namespace {
+
+// The per-disc lists against a brute-force walk of the list, the order in
+// which the reference kernel adds forces to a disc: pair k's i side before
+// its j side; every disc in one slot; slots by non-decreasing count.
+void check_incidence(const dem::DiscIncidence& inc, const std::vector<std::int32_t>& ci,
+                     const std::vector<std::int32_t>& cj, std::size_t n) {
+  const std::size_t nc = ci.size();
   REQUIRE(inc.disc.size() == n);
   REQUIRE(inc.offset.size() == n + 1);
   std::vector<int> seen(n, 0);
@@ -215,9 +215,19 @@ TEST_CASE("per-disc pair lists hold each disc's pairs in pair order", "[dem][ker
     if (m > 0) CHECK(inc.offset[m] - inc.offset[m - 1] <= inc.offset[m + 1] - inc.offset[m]);
   }
   CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
+}
+
+}  // namespace
+
+TEST_CASE("per-disc pair lists hold each disc's pairs in pair order", "[dem][kernel]") {
+  const std::vector<std::int32_t> ci = {0, 0, 1, 1, 1, 3, 4, 4, 5, 2};
+  const std::vector<std::int32_t> cj = {1, 4, 2, 3, 5, 4, 5, 6, 6, 2};  // last: a disc with itself
+  const std::size_t n = 8;                                              // disc 7 has no pair
+  dem::DiscIncidence cache;
+  check_incidence(dem::update_disc_incidence(cache, ci.data(), cj.data(), ci.size(), n), ci, cj, n);
   // A different list of the same size is noticed and rebuilt from.
   std::vector<std::int32_t> cj2 = cj;
   std::swap(cj2[0], cj2[1]);
-  const dem::DiscIncidence& again = dem::update_disc_incidence(cache, ci.data(), cj2.data(), nc, n);
-  CHECK(again.built_j == cj2);
+  check_incidence(dem::update_disc_incidence(cache, ci.data(), cj2.data(), ci.size(), n), ci, cj2,
+                  n);
 }
