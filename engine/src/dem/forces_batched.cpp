@@ -43,9 +43,10 @@ namespace {
 // Per-pair rows of the batched passes, one contiguous array each.
 enum Row : int {
   // gathered (pass 1)
-  kStrength,  // p*·ā·σ3 of an intact bond, −1 without one
-  kBonded,    // 1 if the pair has an intact bond (the touch test's "bond ≥ 0")
-  kActive,    // the pair's active flag before this step
+  kStrength,      // p*·ā·σ3 of an intact bond, −1 without one
+  kStrengthRead,  // p*·ā·σ3 as read in every lane (see pair_rows_in)
+  kBonded,        // 1 if the pair has an intact bond (the touch test's "bond ≥ 0")
+  kActive,        // the pair's active flag before this step
   // produced (pass 2); each disc-side pair of rows is adjacent, so that one
   // index in [0, 2C) reaches either side (dem/disc_incidence.hpp)
   kFix,  // force on i
@@ -295,21 +296,20 @@ FEMXDEM_CLONES void pair_rows_in(const std::int32_t* __restrict cbond,
   double* __restrict gstrength = R + kStrength * nc;
   double* __restrict gbonded = R + kBonded * nc;
   double* __restrict gactive = R + kActive * nc;
-  // omp simd: at -O2 GCC vectorises only loops it is told to.
+  // omp simd: at -O2 GCC vectorises only loops it is told to. The strength
+  // is read in every lane and stored as read too: read only where a select
+  // keeps it, it would be a masked load, which keeps the loop scalar. A law
+  // without bonds reads neither row.
+  double* __restrict gread = R + kStrengthRead * nc;
   if (strength_scale >= 0) {
 #pragma omp simd
     for (std::size_t k = 0; k < nc; ++k) {
       const std::int32_t bond = cbond[k];
       const std::int32_t read = bond >= 0 ? bond : 0;
       const double strength = pstar[read] * strength_scale;
+      gread[k] = strength;
       gstrength[k] = bond >= 0 ? strength : -1.0;
       gbonded[k] = bond >= 0 ? 1.0 : 0.0;
-    }
-  } else {
-#pragma omp simd
-    for (std::size_t k = 0; k < nc; ++k) {
-      gstrength[k] = -1.0;
-      gbonded[k] = 0.0;
     }
   }
 #pragma omp simd
