@@ -6,10 +6,12 @@
 // speed only, never of answer (tests/unit/dem_kernel_test.cpp holds them to
 // it). docs/performance.md, "The DEM kernel", measures the two.
 //
-//   batched  the default: the pair loop in three passes (gather, a
-//            branch-free law over all pairs that the compiler vectorises,
-//            scatter), compiled for AVX-512, AVX2 and baseline x86-64 and
-//            picked at run time by the processor (GCC function clones).
+//   batched  the default: the pair loop in three passes (the pairs' bond
+//            data as rows, a branch-free law over all pairs that the
+//            compiler vectorises, each disc's forces gathered over its own
+//            pairs in pair order and the stress sums), compiled for AVX-512,
+//            AVX2 and baseline x86-64 and picked at run time by the
+//            processor (GCC function clones).
 //   scalar   the reference: one pass, one pair at a time, with branches.
 //
 // The batched pair pass covers the failure criterion's exponents λ = 1, 2
