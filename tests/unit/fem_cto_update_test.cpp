@@ -35,6 +35,7 @@ class CountingNeoHookean : public Material {
 
 struct Solved {
   StepReport report;
+  int ctos = 0;  // CTOs averaged into the attempt's sum (TangentState::attempt_count)
   StepSolution sol;
   std::size_t evaluations = 0;
   std::size_t points = 0;
@@ -58,6 +59,7 @@ Solved solve(CtoUpdate update) {
   s.report = newton_solve_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat,
                                run.fem, du, s.sol);
   s.evaluations = mat.evaluations;
+  s.ctos = run.tangent.attempt_count;
   s.points = s.sol.dF.size();
   return s;
 }
@@ -83,17 +85,22 @@ TEST_CASE("broyden_update: the secant condition, and no change normal to the ste
   const Tangent4 C0 = C;
   const Mat2 dF0 = mat2(1e-3, 2e-4, -1e-4, -5e-4), dF1 = mat2(1.5e-3, 1e-4, 3e-4, -9e-4);
   const Mat2 s0 = mat2(10, 2, 2, -3), s1 = mat2(12, 1.5, 3.1, -4.4);
-  broyden_update(C, dF0, s0, dF1, s1);
+  broyden_update(C, dF0, s0, dF1, s1, 0);
   const Eigen::Vector4d s = vec(dF1 - dF0), y = vec(s1 - s0);
   CHECK((C * s - y).norm() < 1e-12 * y.norm());  // C·ΔF = Δσ
   // A direction normal to ΔF sees the old operator.
   Eigen::Vector4d v(1, -2, 0.5, 3);
   v -= v.dot(s) / s.squaredNorm() * s;
   CHECK((C * v - C0 * v).norm() < 1e-12 * (C0 * v).norm());
-  // A point that did not move keeps its tangent.
+  // A point that did not move, or moved less than min_step (where a DEM
+  // VE's relaxation noise would be divided by |ΔF|), keeps its tangent.
   Tangent4 D = C0;
-  broyden_update(D, dF1, s0, dF1, s1);
+  broyden_update(D, dF1, s0, dF1, s1, 0);
   CHECK(D == C0);
+  broyden_update(D, dF0, s0, dF1, s1, 1.01 * s.norm());
+  CHECK(D == C0);
+  broyden_update(D, dF0, s0, dF1, s1, 0.99 * s.norm());
+  CHECK((D * s - y).norm() < 1e-12 * y.norm());
 }
 
 TEST_CASE("tangent.cto_update: one CTO per attempt, the same solution, Broyden faster", "[fem]") {
@@ -114,6 +121,10 @@ TEST_CASE("tangent.cto_update: one CTO per attempt, the same solution, Broyden f
   CHECK(cto_calls(once) == 5 * n);
   CHECK(cto_calls(broyden) == 5 * n);
   CHECK(cto_calls(every) > 5 * n);
+  // Only computed CTOs enter the AEO's sums.
+  CHECK(once.ctos == 1);
+  CHECK(broyden.ctos == 1);
+  CHECK(every.ctos == every.report.iterations);
   // The same converged displacement (all to FNORM/RNORM 1e-10).
   const double scale = every.sol.du.norm();
   CHECK((once.sol.du - every.sol.du).norm() < 1e-7 * scale);
@@ -121,4 +132,38 @@ TEST_CASE("tangent.cto_update: one CTO per attempt, the same solution, Broyden f
   // A frozen operator converges linearly, the secant superlinearly.
   CHECK(once.report.iterations > every.report.iterations);
   CHECK(broyden.report.iterations < once.report.iterations);
+}
+
+TEST_CASE(
+    "tangent.cto_update: an attempt that fails on a held CTO is retried with a CTO every "
+    "iteration, not frozen to the AEO",
+    "[fem]") {
+  // per_attempt needs 11 iterations on this step, every_iteration 5 or so:
+  // with 8, the held CTO's attempt fails and the full CTO's converges.
+  BiaxialConfig c = fem_test::tight_config(3, 6, 0.04, 0.04);
+  c.sigma3 = 5.0;
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.operator_ = TangentStrategy::CtoThenAeo;
+  c.tangent.aeo_on_cto_failure = true;
+  c.tangent.epsilon = 1e-8;
+  c.tangent.cto_update = CtoUpdate::PerAttempt;
+  c.newton.tol_force = 1e-10;
+  c.newton.tol_disp = 1e-10;
+  c.newton.max_iterations = 8;
+  c.newton.max_cuts = 0;
+  CountingNeoHookean mat;
+  BiaxialRun run = biaxial_start(c, mat);
+  const Eigen::VectorXd du = fem_test::first_step_increment(run, c);
+  std::vector<AttemptOutcome> outcomes;
+  std::vector<int> committed_rows;
+  advance_load_step(
+      run.problem, run.dofs, c.newton, c.tangent, run.tangent, mat, run.fem, du,
+      [&](const StepReport& rep, const SubstepInfo&) { committed_rows.push_back(rep.iterations); },
+      [&](const StepReport&, double, AttemptOutcome o) { outcomes.push_back(o); });
+  REQUIRE(outcomes.size() == 2);
+  CHECK(outcomes[0] == AttemptOutcome::ToFullCto);
+  CHECK(outcomes[1] == AttemptOutcome::Committed);
+  CHECK_FALSE(run.tangent.frozen);  // the AEO was not frozen by the held CTO's failure
+  REQUIRE(committed_rows.size() == 1);
+  CHECK(committed_rows[0] <= 8);
 }

@@ -151,7 +151,8 @@ const std::vector<Tangent4>& Attempt::operator_at_iterate() {
   if (cto && cto_held_ && ts_.cto_update != CtoUpdate::EveryIteration) {
     if (ts_.cto_update == CtoUpdate::Broyden && evaluated_)
       for (std::size_t p = 0; p < C_.size(); ++p)
-        broyden_update(C_[p], secant_dF_[p], secant_sigma_[p], sol_.dF[p], sol_.sigma[p]);
+        broyden_update(C_[p], secant_dF_[p], secant_sigma_[p], sol_.dF[p], sol_.sigma[p],
+                       ts_.epsilon);
   } else {
     compute_operator(ts_, tangent_, material_, sol_.dF,
                      evaluated_ && (!continuing_ || ts_.reuse_base)

@@ -17,6 +17,8 @@ const char* attempt_outcome_name(AttemptOutcome o, bool converged) {
       return "to_aeo";
     case AttemptOutcome::ToElastic:
       return "to_elastic";
+    case AttemptOutcome::ToFullCto:
+      return "to_full_cto";
     case AttemptOutcome::Failed:
       return "failed";
     case AttemptOutcome::Committed:
@@ -46,6 +48,14 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
   TangentSettings elastic_ts = ts;
   elastic_ts.operator_ = TangentStrategy::Elastic;
   bool elastic_retry = false;
+  // TangentSettings::cto_update: a hardening attempt that fails on a held
+  // (per_attempt) or Broyden-updated CTO is retried, same size, with a CTO at
+  // every iteration, which then serves the rest of this load step: a stale
+  // operator's failure is not the CTO's, and must neither freeze the AEO
+  // (aeo_on_cto_failure) nor cut the step.
+  TangentSettings full_cto_ts = ts;
+  full_cto_ts.cto_update = CtoUpdate::EveryIteration;
+  bool full_cto_retry = false;
   while (done < total) {
     while (size > total - done) size /= 2;  // the largest power of 2 that fits
     cuts = 0;  // halvings in effect: size = total / 2^cuts (sizes stay powers of 2)
@@ -57,8 +67,16 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
     // attempt (a committed sub-step moves q_n).
     std::optional<SgCoupling> sg;
     if (pb.second_gradient) sg = sg_coupling(pb, state);
-    StepReport rep = newton_solve_step(pb, dofs, ns, elastic_retry ? elastic_ts : ts, tangent,
-                                       material, state, du, sol, sg ? &*sg : nullptr);
+    const TangentSettings& attempt_ts =
+        elastic_retry ? elastic_ts : (full_cto_retry ? full_cto_ts : ts);
+    StepReport rep = newton_solve_step(pb, dofs, ns, attempt_ts, tangent, material, state, du, sol,
+                                       sg ? &*sg : nullptr);
+    if (!rep.converged && rep.op == Operator::Cto && !elastic_retry && !full_cto_retry &&
+        ts.cto_update != CtoUpdate::EveryIteration) {
+      if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToFullCto);
+      full_cto_retry = true;
+      continue;  // the same sub-step again, a CTO at every iteration
+    }
     if (!rep.converged && rep.op == Operator::Cto && freeze_aeo_after_cto_failure(ts, tangent)) {
       if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::ToAeo);
       continue;  // the same sub-step again, with the AEO (TangentSettings::aeo_on_cto_failure)

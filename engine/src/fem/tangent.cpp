@@ -122,7 +122,7 @@ void compute_operator(const TangentSettings& s, TangentState& t, Material& m,
 }
 
 void broyden_update(Tangent4& C, const Mat2& dF_old, const Mat2& sigma_old, const Mat2& dF_new,
-                    const Mat2& sigma_new) {
+                    const Mat2& sigma_new, double min_step) {
   Eigen::Vector4d s, y;
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
@@ -130,8 +130,9 @@ void broyden_update(Tangent4& C, const Mat2& dF_old, const Mat2& sigma_old, cons
       y(pair_index(i, j)) = sigma_new(i, j) - sigma_old(i, j);
     }
   const double ss = s.squaredNorm();
-  if (!(ss > 0)) return;
-  C += (y - C * s) * s.transpose() / ss;
+  if (!(ss > 0) || !(std::sqrt(ss) >= min_step)) return;
+  const Tangent4 updated = C + (y - C * s) * s.transpose() / ss;
+  if (updated.allFinite()) C = updated;
 }
 
 bool below_peak(std::span<const double> q_before, double q, double peak_drop) {

@@ -27,10 +27,10 @@ using SubstepCallback = std::function<void(const StepReport&, const SubstepInfo&
 
 // Called after every Newton attempt, committed or not (diagnostics: the
 // iteration norms of cut attempts appear nowhere else).
-enum class AttemptOutcome { Committed, Cut, ToAeo, ToElastic, Failed };
+enum class AttemptOutcome { Committed, Cut, ToAeo, ToElastic, ToFullCto, Failed };
 using AttemptCallback = std::function<void(const StepReport&, double fraction, AttemptOutcome)>;
 // How an attempt ended, as the newton log and the explorer name it: "cut",
-// "to_aeo", "to_elastic", "failed", and for a committed one "converged" or "flagged"
+// "to_aeo", "to_elastic", "to_full_cto", "failed", and for a committed one "converged" or "flagged"
 // (accepted unconverged, newton.accept_unconverged).
 const char* attempt_outcome_name(AttemptOutcome o, bool converged);
 

@@ -64,8 +64,13 @@ FEMXDEM_SETTING_CHOICES(FreezeRule, {FreezeRule::FirstDrop, "first_drop"},
 //                    Broyden rank-one update of each point's own tangent from
 //                    the change of its ΔF and σ between iterates
 //                    (C += (Δσ − CΔF)ΔFᵀ/|ΔF|², a secant at no VE cost).
-// Only the computed CTOs are averaged into the AEO. A cheaper operator is
-// paid for in iterations: docs/performance.md measures both.
+// Once per descent: a final_restarts re-run computes its own. Only the
+// computed CTOs are averaged into the AEO. A hardening attempt that fails
+// on such an operator is retried with every_iteration for the rest of the
+// load step (advance_load_step, "to_full_cto" in the Newton log) before any
+// AEO freeze or cut. A held CTO is not a frozen operator to refresh_on_stall
+// (the stall refresh serves the AEO and the elastic operator). A cheaper
+// operator is paid for in iterations: docs/performance.md measures both.
 enum class CtoUpdate { EveryIteration, PerAttempt, Broyden };
 FEMXDEM_SETTING_CHOICES(CtoUpdate, {CtoUpdate::EveryIteration, "every_iteration"},
                         {CtoUpdate::PerAttempt, "per_attempt"}, {CtoUpdate::Broyden, "broyden"})
@@ -143,11 +148,12 @@ const char* operator_name(Operator op);  // "cto", "aeo", "elastic", "analytic"
     "every shipped scene and preset")                                                                       \
   X(CtoUpdate, cto_update, CtoUpdate::EveryIteration, 0, 0, false, "",                                       \
     "how often a Newton attempt computes the perturbation CTO: `every_iteration` (eq. 3 at "                 \
-    "every iterate); `per_attempt` (once, at the attempt's first solve, then reused: no "                     \
-    "perturbation calls after it); `broyden` (once, then each point's tangent updated at "                   \
-    "every later iterate by the good Broyden rank-one update from its own change of ΔF and σ, at "          \
-    "no VE cost). Only computed CTOs enter the AEO; the refreshed CTO of `refresh_on_stall` is "             \
-    "unaffected. Measured in "                                                                               \
+    "every iterate); `per_attempt` (once per descent, at its first solve, then reused); "                     \
+    "`broyden` (once, then each point's tangent updated at every later iterate by the good "                 \
+    "Broyden rank-one update from its own change of ΔF and σ, skipped where |ΔF| < `epsilon`, at "         \
+    "no VE cost). Only computed CTOs enter the AEO; an attempt that fails on a held or updated "             \
+    "CTO is retried with `every_iteration` for the rest of the load step (`to_full_cto` in the "             \
+    "Newton log) before any AEO freeze or cut; `refresh_on_stall` is unaffected. Measured in "               \
     "[performance.md](performance.md#cheaper-tangents-one-cto-per-attempt-or-a-broyden-update); "           \
     "`every_iteration` in every shipped scene and preset")
 
@@ -170,9 +176,12 @@ bool below_peak(std::span<const double> q_before, double q, double peak_drop);
 // The good Broyden update of one point's tangent: C += (Δσ − C·ΔF)ΔFᵀ/|ΔF|²
 // with ΔF = dF_new − dF_old, Δσ = σ_new − σ_old (both in pair_index order), so
 // that C·ΔF = Δσ afterwards and C is unchanged on directions normal to ΔF.
-// No change when ΔF = 0 (a point the iterate did not move).
+// No change when |ΔF| < min_step (a point the iterate barely moved: a DEM
+// VE's stress carries a relaxation noise that does not shrink with ΔF, and
+// Δσ/|ΔF| would blow it up; the CTO's own ε is the resolution), nor when
+// the update would leave C non-finite.
 void broyden_update(Tangent4& C, const Mat2& dF_old, const Mat2& sigma_old, const Mat2& dF_new,
-                    const Mat2& sigma_new);
+                    const Mat2& sigma_new, double min_step);
 
 // Checks that the material provides what the strategy needs (InputError).
 void check_material_supports(const TangentSettings& s, const Material& m);
