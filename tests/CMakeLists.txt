@@ -47,7 +47,19 @@ add_test(NAME engine.no_omp_calls
 add_test(NAME engine.no_omp_calls_detected
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/data/omp_rule
           -P ${PROJECT_SOURCE_DIR}/engine/check_no_omp_calls.cmake)
+# Every relative link to a docs page (and its #anchor) resolves, in the docs
+# and in the settings tables' doc strings that become docs/scenes.md rows; the
+# second test runs the check on a fixture with a broken link and a moved
+# anchor and passes only if it names both.
+add_test(NAME architecture.doc_links
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/arch/doc_links.py ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.doc_links_detected
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/arch/doc_links.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/doc_links)
+set_tests_properties(architecture.doc_links_detected PROPERTIES
+  PASS_REGULAR_EXPRESSION "other\\.md#moved-away: no such heading.*missing\\.md: no such page")
 set_tests_properties(architecture.module_graph engine.no_omp_calls engine.no_omp_calls_detected
+                     architecture.doc_links architecture.doc_links_detected
                      PROPERTIES LABELS arch)
 set_tests_properties(engine.no_omp_calls_detected PROPERTIES
   PASS_REGULAR_EXPRESSION "calls_omp\\.cpp:5: #include <omp\\.h>.*calls_omp\\.cpp:8: omp_set_num_threads")
