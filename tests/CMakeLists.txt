@@ -15,10 +15,23 @@ target_compile_definitions(femxdem_unit_tests PRIVATE FEMXDEM_TEST_DATA="${CMAKE
 # A test name with ";" is split by ctest into names that match nothing: such
 # a test would pass without running. "No test cases matched" fails it.
 # Labels (ctest -L NAME): unit, cli, mpi, gl (a GL context: frames, the
-# explorer), arch (the module rules), fuzz. `ctest -L unit` is the quick
-# edit-test loop (under a minute on 2 cores).
-catch_discover_tests(femxdem_unit_tests PROPERTIES TIMEOUT 600
+# explorer), arch (the module rules, the docs' links), fuzz, slow. The cases
+# Catch tags [slow] (whole femxdem-tiny runs) are discovered apart and get
+# the labels unit and slow, so that `ctest --preset quick` (-L unit -LE slow)
+# is the edit-test loop and `ctest -L unit` still runs every case.
+catch_discover_tests(femxdem_unit_tests TEST_SPEC "~[slow]" PROPERTIES TIMEOUT 600
                      FAIL_REGULAR_EXPRESSION "No test cases matched" LABELS unit)
+catch_discover_tests(femxdem_unit_tests TEST_SPEC "[slow]" TEST_LIST femxdem_unit_slow_tests
+                     PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No test cases matched")
+# Catch's discovery splits a list-valued property ("unit;slow" would become
+# LABELS unit and a property named slow), so the two labels are set by a
+# script ctest reads after the discovered tests, on the list discovery made.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/femxdem_unit_slow_labels.cmake
+     "if(DEFINED femxdem_unit_slow_tests)\n"
+     "  set_tests_properties(\${femxdem_unit_slow_tests} PROPERTIES LABELS \"unit;slow\")\n"
+     "endif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/femxdem_unit_slow_labels.cmake)
 
 # Command-line tests drive the real binary: exit codes, messages, files left behind.
 file(GLOB FEMXDEM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
