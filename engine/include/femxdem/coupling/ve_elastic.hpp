@@ -16,7 +16,9 @@
 // The elastic skip (DemMaterial, docs/performance.md "Elastic skip") answers
 // a trial with σ_ref + C:ΔF instead of a DEM run when elastic_increment()
 // predicts that no contact crosses a threshold of the law.
-#include <Eigen/Dense>
+// Types only here (<Eigen/Core>): the factorisation is ve_elastic.cpp's, and
+// this header reaches every unit that includes coupling/dem_material.hpp.
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
