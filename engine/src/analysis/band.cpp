@@ -201,9 +201,9 @@ std::vector<std::array<std::int32_t, 3>> outline_sides(
       throw InputError("band outline: element " + std::to_string(e + 1) + " is not in the mesh");
     const auto& el = elements[static_cast<std::size_t>(e)];
     for (int s = 0; s < 4; ++s) {
-      auto& entry = sides[el[static_cast<std::size_t>(s + 4)]];
+      auto& entry = sides[el[static_cast<std::size_t>(s) + 4]];
       ++entry.first;
-      entry.second = {el[static_cast<std::size_t>(s)], el[static_cast<std::size_t>(s + 4)],
+      entry.second = {el[static_cast<std::size_t>(s)], el[static_cast<std::size_t>(s) + 4],
                       el[static_cast<std::size_t>((s + 1) % 4)]};
     }
   }

@@ -32,7 +32,8 @@ std::vector<double> elements_sum(const RunData& r, const std::string& column,
     const auto& v = r.at(column, s);
     double sum = 0;
     for (int e : els)
-      for (int q = 0; q < 4; ++q) sum += v[static_cast<std::size_t>(4 * e + q)];
+      for (int q = 0; q < 4; ++q)
+        sum += v[4 * static_cast<std::size_t>(e) + static_cast<std::size_t>(q)];
     out.push_back(sum);
   }
   return out;

@@ -321,7 +321,7 @@ double peak_width(const std::vector<double>& x, const std::vector<double>& y, in
   };
   int lo = peak, hi = peak;
   while (lo > 0 && y[static_cast<std::size_t>(lo - 1)] >= level) --lo;
-  while (hi + 1 < n && y[static_cast<std::size_t>(hi + 1)] >= level) ++hi;
+  while (hi + 1 < n && y[static_cast<std::size_t>(hi) + 1] >= level) ++hi;
   const double left = lo > 0 ? cross(lo, lo - 1) : x[static_cast<std::size_t>(lo)];
   const double right = hi + 1 < n ? cross(hi, hi + 1) : x[static_cast<std::size_t>(hi)];
   return right - left;

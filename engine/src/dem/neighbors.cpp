@@ -89,7 +89,8 @@ void rebuild_neighbors(const VeModel& model, VeState& st, VeWorkspace& ws) {
   }
   const int nb0 = std::max(1, static_cast<int>(width0 / cutoff));
   const int nb1 = std::max(1, static_cast<int>(width1 / cutoff));
-  ws.bin_head.assign(static_cast<std::size_t>(nb0 * nb1), -1);
+  // Widened before multiplying: nb0·nb1 could overflow an int for a tiny cutoff.
+  ws.bin_head.assign(static_cast<std::size_t>(nb0) * static_cast<std::size_t>(nb1), -1);
   ws.bin_next.resize(n);
   auto bin_of = [&](std::size_t i, int& a, int& b) {
     a = std::min(nb0 - 1, static_cast<int>(d.sx[i] * nb0));
@@ -98,7 +99,8 @@ void rebuild_neighbors(const VeModel& model, VeState& st, VeWorkspace& ws) {
   for (std::size_t i = n; i-- > 0;) {
     int a, b;
     bin_of(i, a, b);
-    const std::size_t cell = static_cast<std::size_t>(a * nb1 + b);
+    const std::size_t cell =
+        static_cast<std::size_t>(a) * static_cast<std::size_t>(nb1) + static_cast<std::size_t>(b);
     ws.bin_next[i] = ws.bin_head[cell];
     ws.bin_head[cell] = static_cast<std::int32_t>(i);
   }
@@ -114,8 +116,10 @@ void rebuild_neighbors(const VeModel& model, VeState& st, VeWorkspace& ws) {
     for (int p = 0; p < no0; ++p) {
       for (int q = 0; q < no1; ++q) {
         const int na = (a + off0[p] + nb0) % nb0, nbb = (b + off1[q] + nb1) % nb1;
-        for (std::int32_t j = ws.bin_head[static_cast<std::size_t>(na * nb1 + nbb)]; j >= 0;
-             j = ws.bin_next[static_cast<std::size_t>(j)]) {
+        for (std::int32_t j =
+                 ws.bin_head[static_cast<std::size_t>(na) * static_cast<std::size_t>(nb1) +
+                             static_cast<std::size_t>(nbb)];
+             j >= 0; j = ws.bin_next[static_cast<std::size_t>(j)]) {
           if (static_cast<std::size_t>(j) <= i) continue;
           std::int32_t shx, shy;
           double dist2;
