@@ -2,8 +2,9 @@
 # macro.regularisation "second_gradient" (docs/second-gradient.md) in the
 # FEM×DEM run: femxdem-tiny converges every step with it at two moduli, is
 # bit-identical at 1 and 2 threads and after a checkpoint, stop and resume,
-# "none" is the classical run byte for byte,
-# and a bad modulus is refused naming the key and its range.
+# "none" is the classical run byte for byte, the presets' refresh_on_stall
+# runs with it, and a bad modulus and accept_unconverged are refused naming
+# the key.
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
 sg="--set macro.regularisation=second_gradient"
@@ -35,11 +36,17 @@ else
   grep -q 'macro.second_gradient.modulus.*(0, 1e+*12]' "$work/bad.log" && ok "modulus 0 refused with key and range" ||
     { cat "$work/bad.log"; fail "modulus 0: message lacks the key or range"; }
 fi
-if "$bin" run femxdem-tiny $sg --set macro.newton.refresh_on_stall=5 --out "$work/bad2" >"$work/bad2.log" 2>&1; then
-  fail "refresh_on_stall accepted with the second gradient"
+# The presets' stall refresh runs with it; accept_unconverged is refused.
+"$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e3 --set macro.newton.refresh_on_stall=5 \
+  --out "$work/rs" >"$work/rs.log" 2>&1 || { cat "$work/rs.log"; die "regularised run with refresh_on_stall"; }
+awk -F, 'NR>1 && $7 != 1 { print "step " $1 " not converged"; bad=1 } END { exit bad }' "$work/rs/macro.csv" &&
+  ok "refresh_on_stall with the second gradient: every step converged" ||
+  fail "refresh_on_stall with the second gradient: a step did not converge"
+if "$bin" run femxdem-tiny $sg --set macro.newton.accept_unconverged=true --out "$work/bad2" >"$work/bad2.log" 2>&1; then
+  fail "accept_unconverged accepted with the second gradient"
 else
-  grep -q 'refresh_on_stall' "$work/bad2.log" && ok "refresh_on_stall refused with the second gradient" ||
-    { cat "$work/bad2.log"; fail "refresh_on_stall: message lacks the key"; }
+  grep -q 'accept_unconverged' "$work/bad2.log" && ok "accept_unconverged refused with the second gradient" ||
+    { cat "$work/bad2.log"; fail "accept_unconverged: message lacks the key"; }
 fi
 # Checkpoint after one step, stop, resume: the files of the uninterrupted run.
 "$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e8 --out "$work/ck" --threads 1 \

@@ -144,8 +144,11 @@ TEST_CASE("second gradient in the run: bad settings are refused naming the key",
   c.second_gradient.modulus = 0;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("second_gradient.modulus"));
   c.second_gradient.modulus = kD;
+  // The presets' refresh_on_stall is supported; accept_unconverged is not yet.
   c.newton.refresh_on_stall = 5;
-  CHECK_THROWS_WITH(validate(c), Catch::Contains("refresh_on_stall"));
+  CHECK_NOTHROW(validate(c));
+  c.newton.accept_unconverged = true;
+  CHECK_THROWS_WITH(validate(c), Catch::Contains("accept_unconverged"));
 }
 
 TEST_CASE("second gradient in the run: a cut load step ends where the uncut one does",

@@ -50,12 +50,13 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
     if (!sg->layout || !sg->K || sg->committed.size() != sg->layout->dof_count() ||
         sg->layout->nodes != pb.mesh.node_count())
       throw InputError("newton: the second-gradient coupling does not match the problem");
-    // The refresh's take-back and the hand-back of an accepted unconverged
-    // iterate are not verified with a second gradient yet.
-    if (ns.refresh_on_stall > 0 || ns.accept_unconverged)
+    // The hand-back of an accepted unconverged iterate is not verified with
+    // a second gradient yet. (The stall refresh is: its CTO takes the
+    // frozen operator's place in the [u | v | λ] system, and its mark and
+    // the best iterate are StepSolutions, [Δv | Δλ] included.)
+    if (ns.accept_unconverged)
       throw InputError(
-          "newton.refresh_on_stall and newton.accept_unconverged are not supported with a "
-          "second-gradient part yet");
+          "newton.accept_unconverged is not supported with a second-gradient part yet");
   }
   return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol, sg).run();
 }
