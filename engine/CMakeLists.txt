@@ -5,6 +5,7 @@
 # its module's block).
 add_library(femxdem_engine STATIC
   src/analysis/band.cpp
+  src/analysis/band_width.cpp
   src/analysis/element_series.cpp
   src/analysis/ensemble.cpp
   src/analysis/fragments.cpp

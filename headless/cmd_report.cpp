@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -60,17 +61,20 @@ bool draw(const Figure& f, const std::string& path, std::string* error) {
 #endif
 }
 
-// Per output step: the band's element count, angle and width (band.csv).
+// Per output step: the band's element count, angle and widths (band.csv).
+// Columns are only ever added at the end: readers of older files index
+// them by name or position.
 void write_band_csv(const analysis::RunData& r, const fs::path& path) {
   AtomicFile f(path.string());
   f.stream().precision(10);
-  f.stream()
-      << "step,eps11,band_elements,angle_deg,width,length,threshold,segments,segment_elements\n";
+  f.stream() << "step,eps11,band_elements,angle_deg,width,length,threshold,segments,segment_"
+                "elements,width_fwhm,fwhm_lines\n";
   for (std::size_t s = 0; s < r.steps.size(); ++s) {
     const analysis::Band b = analysis::band_at(r, s);
+    const analysis::FwhmWidth w = analysis::width_fwhm_at(r, s, b);
     f.stream() << r.steps[s] << ',' << r.step_eps11[s] << ',' << b.elements.size() << ','
                << b.angle_deg << ',' << b.width << ',' << b.length << ',' << b.threshold << ','
-               << b.segments << ',' << b.segment.size() << '\n';
+               << b.segments << ',' << b.segment.size() << ',' << w.width << ',' << w.lines << '\n';
   }
   f.commit();
 }
@@ -110,6 +114,17 @@ std::string localisation_rows(const analysis::RunData& r, const RunNumbers& n) {
                      analysis::inclination_gap_deg(180 - o.angle_deg, n.band.angle_deg)))
      << " (measured " << num(n.band.angle_deg) << ") |\n";
   return md.str();
+}
+
+// width_fwhm for report.md: metres, elements (cell = the main segment's mean
+// element area, square-rooted) and the lines it is the median of, or why
+// there is none.
+std::string fwhm_cell(const analysis::FwhmWidth& w, const analysis::Band& b) {
+  if (!w.reason.empty()) return "none: " + w.reason;
+  const double cell = b.segment.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                        : std::sqrt(b.area / static_cast<double>(b.segment.size()));
+  return num(w.width) + " (" + num(w.width / cell) + " elements; median of " +
+         std::to_string(w.lines) + " of " + std::to_string(w.tried) + " lines)";
 }
 
 std::string element_list(const std::vector<int>& els) {
@@ -245,6 +260,9 @@ int report_command(const ReportOptions& o) {
        << "; elements " << element_list(n.band.segment) << " |\n";
     md << "| band angle from horizontal [deg] (main segment) | " << num(n.band.angle_deg) << " |\n";
     md << "| band width [m] (main segment: area / length) | " << num(n.band.width) << " |\n";
+    md << "| band width_fwhm [m] (full width at half maximum of the strain-increment invariant "
+          "along lines normal to the main segment, median) | "
+       << fwhm_cell(n.band_fwhm, n.band) << " |\n";
     md << "| beta range in the band before / after the peak [deg] | " << num(n.beta_pre_min)
        << " … " << num(n.beta_pre_max) << " / " << num(n.beta_post_min) << " … "
        << num(n.beta_post_max) << " |\n";

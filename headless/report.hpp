@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "femxdem/analysis/band_width.hpp"
 #include "femxdem/analysis/run_data.hpp"
 #include "femxdem/analysis/series.hpp"
 #include "femxdem/frame/macro.hpp"
@@ -46,6 +47,7 @@ struct RunNumbers {
   double plateau = 0;
   double max_dilatancy_deg = 0, dilatancy_eps11 = 0;  // ψ max and the ε11 there
   analysis::Band band;                                // at the last output step
+  analysis::FwhmWidth band_fwhm;  // its width from the strain-increment profile (band_width.hpp)
   double band_eps11 = 0;
   int in_element = -1, out_element = -1;  // 0-based representative elements
   double beta_pre_min = 0, beta_pre_max = 0, beta_post_min = 0, beta_post_max = 0;  // band elements

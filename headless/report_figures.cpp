@@ -123,6 +123,7 @@ RunNumbers compute_numbers(const RunData& r) {
   n.has_dem = r.has("void_ratio") && r.has("strong_bonds");
   const std::size_t last = r.steps.size() - 1;
   n.band = analysis::band_at(r, last);
+  n.band_fwhm = analysis::width_fwhm_at(r, last, n.band);
   n.band_eps11 = r.step_eps11[last];
   const std::vector<double> inv = r.element_mean("eps_invariant", last);
   n.in_element = static_cast<int>(std::max_element(inv.begin(), inv.end()) - inv.begin());

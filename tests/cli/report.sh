@@ -44,6 +44,15 @@ smoothed=$(sed -n 's/^| peak of the mean q\/sigma3 over e11 +\/- 0.1 % .* | \([-
 awk -v s="$smoothed" -v p="$peak" 'BEGIN { exit !(s <= p + 1e-12) }' ||
   die "smoothed peak $smoothed above the peak $peak"
 ok "report.md: peak $peak, flagged steps $flagged, smoothed peak $smoothed as macro.csv says"
+# band.csv gains columns only at the end (readers of older files keep
+# theirs): width_fwhm and fwhm_lines after segment_elements, one row per
+# output step; report.md has the width_fwhm row (a value or why there is none).
+head -1 "$work/run/band.csv" | grep -q '^step,eps11,band_elements,angle_deg,width,length,threshold,segments,segment_elements,width_fwhm,fwhm_lines$' ||
+  { head -1 "$work/run/band.csv"; die "band.csv header"; }
+awk -F, 'NR > 1 && NF != 11 { bad = 1 } END { exit bad }' "$work/run/band.csv" || die "band.csv: a row without 11 fields"
+grep -q '^| band width_fwhm \[m\] .* | \(none: .*\|[0-9.e+-]* (.* elements; median of [0-9]* of [0-9]* lines)\) |$' "$md" ||
+  { grep width "$md"; die "report.md: no width_fwhm row"; }
+ok "band.csv ends with width_fwhm, fwhm_lines; report.md has width_fwhm"
 figures="fig05_response fig06_strain_invariant fig07_ve fig09_principal_stress fig10_beta_in_out
          fig11_beta_band fig12_void_ratio fig13_fabric fig14_contacts fig16_cracking fig17_fragments"
 if grep -q "built without the renderer" "$md"; then
