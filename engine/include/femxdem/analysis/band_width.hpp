@@ -44,9 +44,9 @@ namespace femxdem::analysis {
 struct RunData;
 
 struct FwhmWidth {
-  double width = std::numeric_limits<double>::quiet_NaN();  // [m] median FWHM over the valid lines,
-                                                            // NaN when not measured
-  int lines = 0;                                            // valid lines (both crossings found)
+  // [m] the median FWHM over the valid lines; NaN when not measured.
+  double width = std::numeric_limits<double>::quiet_NaN();
+  int lines = 0;       // valid lines (both crossings found)
   int tried = 0;       // lines drawn (one per main-segment element)
   std::string reason;  // why width is NaN; empty when it is measured
 };
