@@ -27,7 +27,8 @@ paper's bound or target is met and otherwise the miss relative to the paper's nu
   row 29  intact weak bonds of the CGM2 VE at its peak, % of the initial; bound < 50 %:
           d29 = max(0, w_k - 50) / 50
   row 30  CGM2: eps_weak10 (10 % of the weak bonds broken) before eps_strong10 (10 % of the strong);
-          a kind that never reaches 10 % counts at the run's end (3 %): d30 = max(0, ew - es) / es
+          a kind that never reaches 10 % counts at the run's end (3 %): d30 = max(0, ew - es) / max(es, 0.01 %)
+          (0.01 %: one strain increment, so a strong kind broken at once divides by no zero)
 misfit M_k = d1 + d5 + d29 + d30; a candidate's misfit M = mean_k M_k, its scatter the standard
 error sd(M_k)/sqrt(n) (the packings' spread carried into the ranking), and against the winner the
 paired difference M_k - M_k(winner) with its standard error: a runner-up within two of them is

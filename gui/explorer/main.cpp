@@ -376,11 +376,12 @@ int main(int argc, char** argv) {
         log.write("screenshot %s %s", name.c_str(), ok ? "ok" : "failed");
       }
       if (const auto csv = panels.take_csv_request()) {
+        // Created exclusively ("wx": never over a file or through a link
+        // that appeared since the name was chosen).
         const std::string name = unused_csv_name(panels.shown_step());
-        std::ofstream out(name, std::ios::binary);
-        out << *csv;
-        out.close();
-        const bool ok = static_cast<bool>(out);
+        std::FILE* out = std::fopen(name.c_str(), "wx");
+        bool ok = out && std::fwrite(csv->data(), 1, csv->size(), out) == csv->size();
+        if (out) ok = std::fclose(out) == 0 && ok;
         panels.set_status(ok ? "saved " + name : "could not write " + name);
         log.write("export csv %s %s", name.c_str(), ok ? "ok" : "failed");
       }

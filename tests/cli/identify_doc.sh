@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # docs/calibration.md's "Fitting procedure" table is what
 # bench/ve-calibration/identify.py makes of the committed single-VE runs
-# (docs/data/calibration/results.csv and geometry.csv): regenerating it gives
+# (docs/data/calibration/results.csv and identify.csv): regenerating it gives
 # the page again, byte for byte. A misfit, a proxy or a data row changed
 # without regenerating the page fails here; so does a page whose winner line
 # names a point other than the first of its table.

@@ -97,3 +97,17 @@ TEST_CASE("load schedule: bad schedules are refused naming the key", "[fem][load
   refused("{\"until\": 0.001}", "pairs of numbers");
   CHECK(refusal(nlohmann::json::parse("[[0.001, 2.5e-4], [0.002, 5e-4]]")).empty());
 }
+
+TEST_CASE("load schedule: the VE ramp-length check takes the largest step, a schedule's included",
+          "[fem][load_schedule]") {
+  LoadedScene s = load_scene("femxdem-tiny");  // a DEM scene: its VE ramp is checked
+  s.json["macro"]["axial_strain_target"] = 0.004;
+  s.json["macro"]["load_step"] = 5e-4;
+  const MacroScene plain = parse_macro_scene(s);
+  CHECK(plain.ve.increment == 5e-4);
+  CHECK(plain.ve.increment_key == "macro.load_step");
+  s.json["macro"]["load_schedule"] = nlohmann::json::parse("[[0.001, 2.5e-4], [0.003, 1e-3]]");
+  const MacroScene scheduled = parse_macro_scene(s);
+  CHECK(scheduled.ve.increment == 1e-3);
+  CHECK(scheduled.ve.increment_key == "macro.load_schedule[1]");
+}

@@ -20,6 +20,9 @@ bool built_from(const DiscIncidence& c, const std::int32_t* ci, const std::int32
 const DiscIncidence& update_disc_incidence(DiscIncidence& c, const std::int32_t* ci,
                                            const std::int32_t* cj, std::size_t nc, std::size_t n) {
   if (built_from(c, ci, cj, nc, n)) return c;
+  // Invalid until rebuilt whole: an allocation that throws below must not
+  // leave half-built lists that the next call would take as current.
+  c.built_discs = static_cast<std::size_t>(-1);
   // Each disc's entries in pair order: for pair k, its i side before its j
   // side (the order the reference adds them in, which matters only for a
   // pair of a disc with itself, never listed).

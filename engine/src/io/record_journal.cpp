@@ -145,7 +145,10 @@ JournalWriter::~JournalWriter() {
 }
 
 void JournalWriter::append(const std::string& payload) {
-  if (!f_) f_ = open_or_throw(path_, "ab");  // after close()
+  if (!f_) {  // after close(): the file may have been replaced since
+    refuse_non_regular_output(path_);
+    f_ = open_or_throw(path_, "ab");
+  }
   write_or_throw(f_, framed(payload), path_);
   ++records_;
 }

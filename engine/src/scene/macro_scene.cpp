@@ -70,8 +70,15 @@ MacroScene parse_macro_scene(const LoadedScene& given) {
     r.fail("material.weak_packing_seed",
            "= " + std::to_string(s.weak_packing_seed) +
                " needs an imperfection element: set macro.weak_element in [1, nx*ny]");
-  s.ve.increment = s.config.load_step;  // a VE call's strain is of a load step's order
+  // A VE call's strain is of a load step's order: the ramp-length check
+  // takes the largest step the run will make, a schedule's included.
+  s.ve.increment = s.config.load_step;
   s.ve.increment_key = "macro.load_step";
+  for (std::size_t i = 0; i < s.config.load_schedule.size(); ++i)
+    if (s.config.load_schedule[i].load_step > s.ve.increment) {
+      s.ve.increment = s.config.load_schedule[i].load_step;
+      s.ve.increment_key = "macro.load_schedule[" + std::to_string(i) + "]";
+    }
   if (s.uses_dem()) check_ve_sections(r, s.ve);
   return s;
 }

@@ -4,7 +4,8 @@
 // is appended to DIR/ve_keyframes/gpNNNNN.bin — the files `femxdem keyframes
 // DIR --every K` writes after the run (run/ve_keyframes.hpp), record for
 // record, so a replay (render DIR --step N, the explorer) starts near N
-// without the hour of replays `femxdem keyframes` costs for a whole run.
+// without the replays `femxdem keyframes` costs for a whole run (about 15 min
+// for docs/runs/cgm2, docs/replay.md).
 //
 // The path hash of each keyframe (ve_path_hash) is kept per point as the run
 // goes, from the same increments the run appends to ve_paths.bin, so it is
