@@ -1,6 +1,8 @@
 // The run's own keyframes (run/ve_keyframes_output.hpp).
 #include "femxdem/run/ve_keyframes_output.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <stdexcept>
 
@@ -85,9 +87,23 @@ void VeKeyframeRecorder::start(const fem::BiaxialRun& run) {
     if (resumed_)
       keep = kept_records(ve_keyframes_file(from_dir_, p), old_fingerprint, header, run.fem.step);
     if (keep.empty()) keep.push_back(header);
-    files_.push_back(std::make_unique<JournalWriter>(ve_keyframes_file(dir_, p), kVeKeyframesKind,
-                                                     fingerprint_));
-    for (const std::string& r : keep) files_.back()->append(r);
+    // Written whole beside the file, then renamed over it: a kill or a full
+    // disk while the kept keyframes are rewritten leaves the old file, never
+    // a truncated one (they cost a replay to make again).
+    const std::string path = ve_keyframes_file(dir_, p);
+    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+    {
+      JournalWriter w(tmp, kVeKeyframesKind, fingerprint_);
+      for (const std::string& r : keep) w.append(r);
+    }
+    fs::rename(tmp, path, ec);
+    if (ec) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw OutputError(path + ": cannot replace (" + ec.message() + ")");
+    }
+    files_.push_back(
+        std::make_unique<JournalWriter>(path, kVeKeyframesKind, fingerprint_, keep.size()));
     files_.back()->close();
   }
 }
