@@ -14,17 +14,7 @@ using namespace femxdem::fem;
 namespace {
 
 void run_patch(Material& material, const Mat2& G, const TangentSettings& ts) {
-  Problem pb;
-  pb.mesh = fem_test::distorted_patch();
-  std::vector<int> boundary;
-  for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right})
-    boundary.insert(boundary.end(), set->begin(), set->end());
-  std::sort(boundary.begin(), boundary.end());
-  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
-  for (int n : boundary) {
-    pb.fixed_dofs.push_back(2 * n);
-    pb.fixed_dofs.push_back(2 * n + 1);
-  }
+  Problem pb = fem_test::boundary_fixed_patch();
   const DofMap dofs = make_dof_map(pb);
   FemState st = make_fem_state(pb, material);
   Eigen::VectorXd du_fixed(pb.fixed_dofs.size());

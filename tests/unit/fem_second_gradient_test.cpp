@@ -27,18 +27,7 @@ namespace {
 
 // The patch with every boundary DOF fixed.
 Problem boundary_fixed_problem() {
-  Problem pb;
-  pb.mesh = fem_test::distorted_patch();
-  std::vector<int> boundary;
-  for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right})
-    boundary.insert(boundary.end(), set->begin(), set->end());
-  std::sort(boundary.begin(), boundary.end());
-  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
-  for (int n : boundary) {
-    pb.fixed_dofs.push_back(2 * n);
-    pb.fixed_dofs.push_back(2 * n + 1);
-  }
-  return pb;
+  return fem_test::boundary_fixed_patch();
 }
 
 template <class Field>

@@ -1,6 +1,7 @@
 #pragma once
 // Shared inputs for the [fem] tests: a biaxial configuration for the
 // closed-form materials, and a toy softening material to exercise the AEO.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -130,6 +131,23 @@ inline fem::Mesh distorted_patch() {
   for (const fem::Element& el : m.elements)
     for (const auto& e : edges) m.x0[el[e[1]]] = 0.5 * (m.x0[el[e[0]]] + m.x0[el[e[2]]]);
   return m;
+}
+
+// The distorted patch with both DOFs of every boundary node fixed (in node
+// order): the first- and second-gradient patch tests' problem.
+inline fem::Problem boundary_fixed_patch() {
+  fem::Problem pb;
+  pb.mesh = distorted_patch();
+  std::vector<int> boundary;
+  for (const auto* set : {&pb.mesh.base, &pb.mesh.top, &pb.mesh.left, &pb.mesh.right})
+    boundary.insert(boundary.end(), set->begin(), set->end());
+  std::sort(boundary.begin(), boundary.end());
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  for (int n : boundary) {
+    pb.fixed_dofs.push_back(2 * n);
+    pb.fixed_dofs.push_back(2 * n + 1);
+  }
+  return pb;
 }
 
 }  // namespace fem_test
