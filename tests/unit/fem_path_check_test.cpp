@@ -7,6 +7,7 @@
 // and a scripted law with a dip before a higher peak freezes the AEO at the
 // dip (first_drop) or after the true peak (confirmed), refreshing it where q
 // climbs past the level it froze at.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -231,7 +232,8 @@ struct FreezeRun {
 // Loaded to `target`: a frozen operator on a homogeneous softening branch
 // (a negative tangent) lets the element-to-element differences grow, so the
 // runs stop a step or two after the freeze they test.
-FreezeRun run_freeze(FreezeRule rule, int confirm_steps, double target) {
+FreezeRun run_freeze(FreezeRule rule, int confirm_steps, double target,
+                     std::vector<AttemptOutcome>* outcomes = nullptr) {
   BiaxialConfig c = fem_test::tight_config(1, 2, target, 1e-3);
   c.tangent.operator_ = TangentStrategy::CtoThenAeo;
   c.tangent.freeze = rule;
@@ -241,6 +243,10 @@ FreezeRun run_freeze(FreezeRule rule, int confirm_steps, double target) {
   c.newton.tol_disp = 1e-8;
   DipThenPeakToy mat;
   BiaxialRun run = biaxial_start(c, mat);
+  if (outcomes)
+    run.on_attempt = [outcomes](const StepReport&, double, AttemptOutcome o) {
+      outcomes->push_back(o);
+    };
   const std::string failure = fem_test::run_to_end(run, mat);
   INFO(failure);
   REQUIRE(failure.empty());
@@ -292,17 +298,23 @@ TEST_CASE("tangent.freeze: first_drop freezes at the dip, confirmed after the tr
   CHECK(max_q(conf.rows, 0, 34) == Approx(2.6).epsilon(1e-3));
 }
 
-TEST_CASE("tangent.freeze confirmed: a climb past the frozen level refreshes and freezes again",
+TEST_CASE("tangent.freeze confirmed: a climb past the frozen level is redone on the CTO",
           "[fem][path]") {
   // One row below the floor confirms (confirm_steps 1): frozen at the dip
-  // (row 11, level 2.0); row 12 (2.05) climbs past 2.0·1.01 on the AEO, so
-  // the operator is refreshed (the CTO from row 13 on) and freezes again once
-  // the true peak is confirmed, at row 32.
-  const FreezeRun r = run_freeze(FreezeRule::Confirmed, 1, 0.033);
+  // (row 11, level 2.0). Row 12 (2.05) climbs past 2.0·1.01 when solved on
+  // the AEO, so it is solved again on the CTO before it is committed (one
+  // "unfrozen" attempt): no committed row climbs on the operator frozen at
+  // the dip. The CTO serves on, and the operator freezes again once the true
+  // peak is confirmed, at row 32 (the run ends there: run_freeze).
+  std::vector<AttemptOutcome> outcomes;
+  const FreezeRun r = run_freeze(FreezeRule::Confirmed, 1, 0.032, &outcomes);
+  REQUIRE(r.rows.size() == 33);
   CHECK(r.freezes == std::vector<int>{11, 32});
   CHECK(r.refreshes == std::vector<int>{12});
-  CHECK(r.rows[12].op == "aeo");
-  for (int k = 13; k <= 32; ++k) CHECK(r.rows[static_cast<std::size_t>(k)].op == "cto");
-  CHECK(r.rows[33].op == "aeo");
-  CHECK(max_q(r.rows, 33, r.rows.size()) <= 1.01 * max_q(r.rows, 0, 33));
+  CHECK(std::count(outcomes.begin(), outcomes.end(), AttemptOutcome::Unfrozen) == 1);
+  for (int k = 12; k <= 32; ++k) CHECK(r.rows[static_cast<std::size_t>(k)].op == "cto");
+  // The redone row is the script's (the trial q/σ3 the climb test read is
+  // the one committed).
+  CHECK(r.rows[12].q_over_sigma3 == Approx(DipThenPeakToy::g(0.012)).epsilon(1e-3));
+  CHECK(max_q(r.rows, 0, 33) == Approx(2.6).epsilon(1e-3));
 }

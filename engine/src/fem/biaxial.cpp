@@ -145,6 +145,17 @@ Problem make_biaxial_problem(const BiaxialConfig& c) {
   return pb;
 }
 
+namespace {
+// q/σ3 from the top's reaction (the residual's rows there) over the top's
+// width, and the lateral pressure.
+double q_over_sigma3(const Mesh& m, const Eigen::VectorXd& residual, double width_top,
+                     double sigma3) {
+  double fy = 0;
+  for (int n : m.top) fy += residual(2 * n + 1);
+  return (-fy / width_top - sigma3) / sigma3;
+}
+}  // namespace
+
 MacroRecord biaxial_observe(const BiaxialRun& run) {
   const Mesh& m = run.problem.mesh;
   const FemState& s = run.fem;
@@ -155,10 +166,17 @@ MacroRecord biaxial_observe(const BiaxialRun& run) {
   for (int n : m.top) fy += s.residual(2 * n + 1);
   r.axial_force = 0.0 - fy;
   r.width_top = s.x[m.top.back()].x() - s.x[m.top.front()].x();
-  const double sigma3 = run.config.sigma3;
-  r.q_over_sigma3 = (r.axial_force / r.width_top - sigma3) / sigma3;
+  r.q_over_sigma3 = q_over_sigma3(m, s.residual, r.width_top, run.config.sigma3);
   r.eps_v = (run.area0 - mesh_area(m, s.x)) / run.area0;
   return r;
+}
+
+double biaxial_trial_q(const BiaxialRun& run, const StepSolution& sol) {
+  const Mesh& m = run.problem.mesh;
+  const FemState& s = run.fem;
+  const int a = m.top.front(), b = m.top.back();
+  const double width = (s.x[b].x() + sol.du(2 * b)) - (s.x[a].x() + sol.du(2 * a));
+  return q_over_sigma3(m, sol.residual, width, run.config.sigma3);
 }
 
 BiaxialRun biaxial_start(const BiaxialConfig& c, Material& material) {
@@ -233,8 +251,14 @@ void biaxial_advance(BiaxialRun& run, Material& material) {
     r.restart_dem_steps = rep.restart_cost.dem_steps;
     run.history.push_back(r);
   };
+  // freeze "confirmed": a sub-step that climbs past the frozen level is
+  // solved again on the CTO before it is committed (unfreeze_on_climb).
+  auto redo = [&](const StepReport&, const StepSolution& sol) {
+    return c.tangent.freeze == FreezeRule::Confirmed && run.tangent.frozen &&
+           unfreeze_on_climb(c.tangent, run.tangent, biaxial_trial_q(run, sol));
+  };
   advance_load_step(run.problem, run.dofs, c.newton, c.tangent, run.tangent, material, run.fem,
-                    du_fixed, on_substep, run.on_attempt);
+                    du_fixed, on_substep, run.on_attempt, redo);
   ++run.nominal_steps_done;
 }
 

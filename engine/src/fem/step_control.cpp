@@ -19,6 +19,8 @@ const char* attempt_outcome_name(AttemptOutcome o, bool converged) {
       return "to_elastic";
     case AttemptOutcome::ToFullCto:
       return "to_full_cto";
+    case AttemptOutcome::Unfrozen:
+      return "unfrozen";
     case AttemptOutcome::Failed:
       return "failed";
     case AttemptOutcome::Committed:
@@ -30,7 +32,8 @@ const char* attempt_outcome_name(AttemptOutcome o, bool converged) {
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                        const TangentSettings& ts, TangentState& tangent, Material& material,
                        FemState& state, const Eigen::VectorXd& du_fixed,
-                       const SubstepCallback& on_substep, const AttemptCallback& on_attempt) {
+                       const SubstepCallback& on_substep, const AttemptCallback& on_attempt,
+                       const RedoCheck& redo) {
   using Clock = std::chrono::steady_clock;
   // Integer bookkeeping in units of 2^−max_cuts of the nominal step, so the
   // sub-steps add up to exactly one nominal step. Sizes are powers of 2 and
@@ -56,6 +59,9 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
   TangentSettings full_cto_ts = ts;
   full_cto_ts.cto_update = CtoUpdate::EveryIteration;
   bool full_cto_retry = false;
+  // RedoCheck: a sub-step is redone at most once (a CTO that then fails may
+  // freeze the AEO again, aeo_on_cto_failure; that result is committed).
+  bool redone = false;
   while (done < total) {
     while (size > total - done) size /= 2;  // the largest power of 2 that fits
     cuts = 0;  // halvings in effect: size = total / 2^cuts (sizes stay powers of 2)
@@ -129,8 +135,15 @@ void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettin
                     "only: such a step is not a solution).");
       throw SimulationError(msg.str());
     }
+    if (!redone && redo && redo(rep, sol)) {
+      if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Unfrozen);
+      redone = true;
+      elastic_retry = false;  // the redo is the CTO's
+      continue;               // the same sub-step again
+    }
     if (on_attempt) on_attempt(rep, fraction, AttemptOutcome::Committed);
     commit_step(pb, material, state, sol);
+    redone = false;
     const auto t1 = Clock::now();
     SubstepInfo info{fraction, cuts, std::chrono::duration<double>(t1 - t0).count()};
     t0 = t1;

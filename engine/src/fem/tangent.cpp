@@ -181,17 +181,11 @@ void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, boo
   if (s.operator_ != TangentStrategy::CtoThenAeo) return;
   const double floor = s.confirm_drop * std::fabs(t.q_max);
   if (t.frozen) {
-    // Frozen: a climb past the level it froze at was no peak. The CTO serves
-    // again; this step's q is the new running maximum (its own operator was
-    // the AEO: no CTO to add).
-    if (q > t.frozen_level + s.confirm_drop * std::fabs(t.frozen_level)) {
-      t.frozen = false;
-      t.aeo.clear();
-      t.q_max = q;
-      t.steps_below = 0;
-      for (auto& c : t.pending_sum) c.setZero();
-      t.pending_count = 0;
-    }
+    // Frozen: a climb past the level it froze at was no peak. Normally the
+    // step was redone on the CTO (unfreeze_on_climb); where it could not be,
+    // the CTO serves from the next step on, and this step's q is the new
+    // running maximum (its own operator was the AEO: no CTO to add).
+    if (unfreeze_on_climb(s, t, q)) t.q_max = q;
     return;
   }
   if (q >= t.q_max) {
@@ -214,6 +208,22 @@ void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, boo
   else if (t.pending_count > 0)
     freeze_mean(t, t.pending_sum, t.pending_count);
   t.steps_below = 0;
+}
+
+bool unfreeze_on_climb(const TangentSettings& s, TangentState& t, double q) {
+  if (s.operator_ != TangentStrategy::CtoThenAeo || s.freeze != FreezeRule::Confirmed ||
+      !t.frozen || !(q > t.frozen_level + s.confirm_drop * std::fabs(t.frozen_level)))
+    return false;
+  t.frozen = false;
+  t.aeo.clear();
+  // The dip before the climb was hardening after all (as a new running
+  // maximum does unfrozen); q_max stays the level it froze at until a
+  // committed step passes it.
+  add_into(t.hardening_sum, t.hardening_count, t.pending_sum, t.pending_count);
+  for (auto& c : t.pending_sum) c.setZero();
+  t.pending_count = 0;
+  t.steps_below = 0;
+  return true;
 }
 
 bool freeze_aeo_after_cto_failure(const TangentSettings& s, TangentState& t) {

@@ -250,6 +250,11 @@ bool biaxial_finished(const BiaxialRun& run);
 void biaxial_advance(BiaxialRun& run, Material& material);
 // Observables of the committed state (used for every history row).
 MacroRecord biaxial_observe(const BiaxialRun& run);
+
+// q/σ3 of a solved, not yet committed sub-step (the reaction in its
+// residual over the top's width at its displacement), as biaxial_observe
+// will record it once committed.
+double biaxial_trial_q(const BiaxialRun& run, const StepSolution& sol);
 std::vector<GaussRecord> biaxial_gauss_records(const BiaxialRun& run, const Material& material);
 
 struct BiaxialRunOptions {

@@ -27,16 +27,23 @@ using SubstepCallback = std::function<void(const StepReport&, const SubstepInfo&
 
 // Called after every Newton attempt, committed or not (diagnostics: the
 // iteration norms of cut attempts appear nowhere else).
-enum class AttemptOutcome { Committed, Cut, ToAeo, ToElastic, ToFullCto, Failed };
+enum class AttemptOutcome { Committed, Cut, ToAeo, ToElastic, ToFullCto, Unfrozen, Failed };
 using AttemptCallback = std::function<void(const StepReport&, double fraction, AttemptOutcome)>;
 // How an attempt ended, as the newton log and the explorer name it: "cut",
-// "to_aeo", "to_elastic", "to_full_cto", "failed", and for a committed one "converged" or "flagged"
-// (accepted unconverged, newton.accept_unconverged).
+// "to_aeo", "to_elastic", "to_full_cto", "unfrozen", "failed", and for a committed one "converged"
+// or "flagged" (accepted unconverged, newton.accept_unconverged).
 const char* attempt_outcome_name(AttemptOutcome o, bool converged);
+
+// Called with a solved sub-step before it is committed; returning true
+// solves the same sub-step again instead (at most once per sub-step; the
+// callback changes what the next attempt does, e.g. unfreeze_on_climb, and
+// the attempt is logged as AttemptOutcome::Unfrozen).
+using RedoCheck = std::function<bool(const StepReport&, const StepSolution&)>;
 
 void advance_load_step(const Problem& pb, const DofMap& dofs, const NewtonSettings& ns,
                        const TangentSettings& ts, TangentState& tangent, Material& material,
                        FemState& state, const Eigen::VectorXd& du_fixed,
-                       const SubstepCallback& on_substep, const AttemptCallback& on_attempt = {});
+                       const SubstepCallback& on_substep, const AttemptCallback& on_attempt = {},
+                       const RedoCheck& redo = {});
 
 }  // namespace femxdem::fem

@@ -45,9 +45,11 @@ enum class Operator { Cto, Aeo, Elastic, Analytic };
 //               (the CTO serves until then); the AEO is the mean of the CTOs
 //               up to the step of that maximum (those of the dip after it
 //               are not averaged in, unless q climbs past it again). Frozen,
-//               a step whose q/σ3 rises above the level it froze at (the
-//               running maximum then) by more than confirm_drop of it
-//               unfreezes the operator: the CTO serves again, and the AEO
+//               a sub-step whose q/σ3 rises above the level it froze at
+//               (the running maximum then) by more than confirm_drop of it
+//               unfreezes the operator and is solved again on the CTO
+//               before it is committed (unfreeze_on_climb), so no committed
+//               step climbs on an operator frozen below its peak; the AEO
 //               freezes anew once the new peak is confirmed.
 // A DEM run's q dips and recovers before its true peak (a bond breaking in
 // one VE): first_drop freezes at the dip and the true peak is then climbed
@@ -115,8 +117,9 @@ const char* operator_name(Operator op);  // "cto", "aeo", "elastic", "analytic"
     "drop, `peak_drop`); `confirmed`: only once q/σ3 has stayed below its running maximum by "              \
     "more than `confirm_drop` of it for `confirm_steps` steps in a row (the CTO serves until "               \
     "then; the AEO is the mean of the CTOs up to the maximum's step), and a frozen operator "                \
-    "whose q/σ3 climbs above the level it froze at by more than `confirm_drop` is unfrozen "                \
-    "(the CTO again, frozen anew at the confirmed new peak); `aeo_frozen` in macro.csv "                     \
+    "whose q/σ3 climbs above the level it froze at by more than `confirm_drop` is unfrozen and "            \
+    "that sub-step solved again on the CTO before it is committed (`unfrozen` in the Newton "                \
+    "log; frozen anew at the confirmed new peak); `aeo_frozen` in macro.csv "                                \
     "records it ([solver.md](solver.md#the-frozen-operator-at-the-true-peak))")                              \
   X(double, confirm_drop, 0.01, 0, 0.5, false, "",                                                           \
     "`freeze: \"confirmed\"`: the relative drop below the running maximum of q/σ3 that "                    \
@@ -145,16 +148,16 @@ const char* operator_name(Operator op);  // "cto", "aeo", "elastic", "analytic"
     "`refresh_on_stall` keeps its base call). The base then lacks the further relaxation "                   \
     "each perturbed call gets, which the CTO reads as stiffness: measured in "                               \
     "[performance.md](performance.md#cheaper-tangents-the-cto-without-its-base-call); off in "               \
-    "every shipped scene and preset")                                                                       \
+    "every shipped scene and preset")                                                                        \
   X(CtoUpdate, cto_update, CtoUpdate::EveryIteration, 0, 0, false, "",                                       \
     "how often a Newton attempt computes the perturbation CTO: `every_iteration` (eq. 3 at "                 \
-    "every iterate); `per_attempt` (once per descent, at its first solve, then reused); "                     \
+    "every iterate); `per_attempt` (once per descent, at its first solve, then reused); "                    \
     "`broyden` (once, then each point's tangent updated at every later iterate by the good "                 \
-    "Broyden rank-one update from its own change of ΔF and σ, skipped where |ΔF| < `epsilon`, at "         \
+    "Broyden rank-one update from its own change of ΔF and σ, skipped where |ΔF| < `epsilon`, at "        \
     "no VE cost). Only computed CTOs enter the AEO; an attempt that fails on a held or updated "             \
     "CTO is retried with `every_iteration` for the rest of the load step (`to_full_cto` in the "             \
     "Newton log) before any AEO freeze or cut; `refresh_on_stall` is unaffected. Measured in "               \
-    "[performance.md](performance.md#cheaper-tangents-one-cto-per-attempt-or-a-broyden-update); "           \
+    "[performance.md](performance.md#cheaper-tangents-one-cto-per-attempt-or-a-broyden-update); "            \
     "`every_iteration` in every shipped scene and preset")
 
 struct TangentSettings {
@@ -233,8 +236,17 @@ void end_step(const TangentSettings& s, TangentState& t, bool peak_passed, bool 
 // FreezeRule::Confirmed, in place of end_step: a sub-step was committed with
 // q/σ3 = q. Updates the running maximum and the CTO sums, freezes the AEO
 // once the peak is confirmed, and unfreezes it if q climbs past the level it
-// froze at (see FreezeRule).
+// froze at (see FreezeRule; reached only where the step could not be redone,
+// unfreeze_on_climb).
 void end_step_confirmed(const TangentSettings& s, TangentState& t, double q, bool converged);
+
+// FreezeRule::Confirmed, before a sub-step solved on the frozen operator is
+// committed with q/σ3 = q: if q climbs above the level the AEO froze at by
+// more than confirm_drop of it, that level was no peak. Unfreezes (the CTO
+// serves again; the CTOs of the dip count as hardening) and returns true: the
+// caller solves the sub-step again on the CTO instead of committing it, so no
+// committed step climbs on an operator frozen below its peak.
+bool unfreeze_on_climb(const TangentSettings& s, TangentState& t, double q);
 
 // aeo_on_cto_failure: freezes the AEO now if the strategy is cto_aeo, it is
 // not frozen yet and there are hardening CTOs to average. Returns whether it
