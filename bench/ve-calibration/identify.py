@@ -114,16 +114,25 @@ def num(x):
     return None if x in ("", None) else float(x)
 
 
+FAILED = {}  # {(contact, geometry): ["case seed N (rc R)", ...]}: runs that did not finish (load)
+
+
 def load(paths):
-    """{(contact, geometry): {case: {seed: row}}}; the same run twice must be the same numbers."""
+    """{(contact, geometry): {case: {seed: row}}}; the same run twice must be the same numbers.
+    A run that did not finish (rc not 0) is no row, and is recorded in FAILED so that the table
+    names the points it leaves unranked."""
     runs = {}
+    FAILED.clear()
     for path in paths:
         with open(path, newline="") as fh:
             for r in csv.DictReader(fh):
-                if r["preset"] != "standard" or r["rc"] not in ("0", ""):
+                if r["preset"] != "standard":
                     continue
                 key = contact_point(r)
                 if key is None:
+                    continue
+                if r["rc"] not in ("0", ""):
+                    FAILED.setdefault(key, []).append(f"{r['case']} seed {r['seed']} (rc {r['rc']})")
                     continue
                 seed = int(r["seed"])
                 cell = runs.setdefault(key, {}).setdefault(r["case"], {})
@@ -176,15 +185,40 @@ def se(x):
     return st.stdev(x) / math.sqrt(len(x)) if len(x) > 1 else float("nan")
 
 
+def missing_runs(runs, contact, geom):
+    """The case/seed runs a point lacks to be ranked (CGM1 and CGM3 from its contact set's
+    shipped geometry, CGM2 its own), for the table's "not ranked" line."""
+    cases = runs.get((contact, geom), {})
+    base = runs.get((contact, SHIPPED_GEOMETRY), {})
+    need = [("cgm1", base.get("cgm1", {})), ("cgm2", cases.get("cgm2", {})),
+            ("cgm3", base.get("cgm3", {}))]
+    return [f"{c} seed {k}" for c, have in need for k in SEEDS if k not in have]
+
+
+def unranked(runs):
+    """[(label, why)] of every point with a CGM2 run or a failed run that evaluate leaves out."""
+    out = []
+    for key in sorted(set(runs) | set(FAILED), key=lambda k: label(dict(contact=dict(k[0]), geom=k[1]))):
+        contact, geom = key
+        if "cgm2" not in runs.get(key, {}) and key not in FAILED:
+            continue                  # a CGM1/CGM3-only contact set: its CGM2 is another geometry's
+        miss = missing_runs(runs, contact, geom)
+        if not miss:
+            continue
+        why = "missing " + ", ".join(miss)
+        if key in FAILED:
+            why += "; failed: " + ", ".join(FAILED[key])
+        out.append((label(dict(contact=dict(contact), geom=geom)), why))
+    return out
+
+
 def evaluate(runs, how=MAIN):
     cands = []
     for (contact, geom), cases in runs.items():
-        if "cgm2" not in cases:
+        if "cgm2" not in cases or missing_runs(runs, contact, geom):
             continue
-        base = runs.get((contact, SHIPPED_GEOMETRY), {})
-        c1, c3 = base.get("cgm1", {}), base.get("cgm3", {})
-        if not all(k in cases["cgm2"] and k in c1 and k in c3 for k in SEEDS):
-            continue
+        base = runs[(contact, SHIPPED_GEOMETRY)]
+        c1, c3 = base["cgm1"], base["cgm3"]
         per = [proxies(c1[k], cases["cgm2"][k], c3[k], **how) for k in SEEDS]
         M = [sum(d.values()) for _, d in per]
         cands.append(dict(contact=dict(contact), geom=geom, per=per, M=M, mean=st.mean(M), se=se(M)))
@@ -238,6 +272,10 @@ def table(runs, sources):
             f"{len(tied)} point{'s' if len(tied) != 1 else ''}"
             + (": " + "; ".join(f"{label(c)} (ΔM {c['dM']:+.3f} ± {c['dse']:.3f})" for c in tied[:6])
                + (" …" if len(tied) > 6 else "") if tied else "") + ".", ""]
+    left = unranked(runs)
+    out += [f"Not ranked (a run missing or failed for seeds {', '.join(map(str, SEEDS))}): "
+            + (f"{len(left)} point{'s' if len(left) != 1 else ''}: "
+               + "; ".join(f"{lab} ({why})" for lab, why in left) if left else "none") + ".", ""]
     out += ["| rank | point: κ, α, λ, μ, f (rolling length factor); clusters × size / max weak | "
             "share % (strong bonds %) | row 1 spread % (d1) | row 5 ε_peak CGM2 / CGM3 % (d5) | "
             "row 29 intact weak % (d29) | row 30 ε_w10 / ε_s10 % (d30) | M ± SE | ΔM vs winner (paired) |",

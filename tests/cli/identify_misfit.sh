@@ -45,6 +45,19 @@ sed -i 's/^cgm2,standard,4,kappa,kappa,300,2.0,1.15,40,/cgm2,standard,4,kappa,ka
 python3 "$id" "$csv" >"$work/out2.md" || die "identify.py on synthetic rows (2)"
 grep -E '^\| 3 \| ' "$work/out2.md" | grep -q '| 2.000 ± 0.200 |' && ok "scatter: M = 2.0 ± 0.2" ||
   fail "scatter: $(grep -E '^\| 3 \| ' "$work/out2.md")"
+# A point with a failed run (rc 3) is not ranked, and the table says why.
+for s in 1 2 3 4; do
+  rc=0; [ $s = 2 ] && rc=3
+  for c in cgm1 cgm2 cgm3; do
+    echo "$c,standard,$s,kappa,kappa,700,2.0,1.15,40,0.20,0.50,300,100,$rc,kappa__kappa=700__${c}__standard__s$s" >>"$csv"
+  done
+done
+python3 "$id" "$csv" >"$work/out3.md" || die "identify.py with a failed run"
+grep -q "3 candidate points" "$work/out3.md" && ok "a point with a failed run is no candidate" ||
+  fail "candidates: $(grep -o '[0-9]* candidate points' "$work/out3.md")"
+grep -q '^Not ranked .*1 point: κ 700, α 1, λ 2, μ 0.5, f 0.1; 6 × 15 / w 2 (missing cgm1 seed 2, cgm2 seed 2, cgm3 seed 2; failed: cgm1 seed 2 (rc 3), cgm2 seed 2 (rc 3), cgm3 seed 2 (rc 3))' "$work/out3.md" &&
+  ok "the unranked point and its failed runs are named" || fail "not ranked: $(grep '^Not ranked' "$work/out3.md")"
+grep -q '^Not ranked .*: none\.' "$work/out2.md" && ok "none unranked without failures" || fail "out2: $(grep '^Not ranked' "$work/out2.md")"
 # Same point and seed twice with different numbers: refused.
 echo "cgm2,standard,1,combo,k300,1,2.5,1.15,40,0.60,0.40,300,100,0,combo__k300=1__cgm2__standard__s1" >>"$csv"
 if python3 "$id" "$csv" >/dev/null 2>"$work/err.txt"; then fail "a conflicting duplicate accepted"; else
