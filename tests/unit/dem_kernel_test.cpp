@@ -120,6 +120,42 @@ TEST_CASE("batched and scalar DEM kernels give bit-identical states", "[dem][ker
   }
 }
 
+TEST_CASE("batched and scalar kernels agree with fewer pairs than discs, or none",
+          "[dem][kernel]") {
+  // The batched kernel gathers each disc's resultant over its own pairs
+  // (forces_batched.cpp): a cell dilated until most discs touch nothing has
+  // fewer listed pairs than discs, so that many discs have no pair to sum,
+  // and one dilated further no pair at all; the pairs that do touch fly
+  // apart, so that most terms are the zeros of dead pairs.
+  KernelGuard guard;
+  const Prepared& p = prepared_ve();
+  dem::DemSettings settings = p.dem;
+  settings.bonds = false;
+  const dem::VeModel model = dem::make_ve_model(settings, p.state.discs);
+  const double dilation = GENERATE(1.16, 3.0);
+  dem::VeState dilated = p.state;
+  dilated.h *= dilation;
+  // No bonds (intact ones stay listed however far apart) and a list for the
+  // dilated cell made at the first step.
+  dilated.bonds = dem::BondArrays{};
+  dilated.contacts = dem::ContactArrays{};
+  dilated.neighbor_ref.sx.clear();
+  const dem::CellMotion m = shear(2e-5);
+  const dem::VeState a = run_steps(dem::ForceKernel::Scalar, model, dilated, m, 300);
+  const dem::VeState b = run_steps(dem::ForceKernel::Batched, model, dilated, m, 300);
+  INFO("dilation " << dilation << ": " << a.contacts.size() << " pairs, " << a.discs.size()
+                   << " discs");
+  if (dilation > 2.0)
+    CHECK(a.contacts.size() == 0);
+  else
+    CHECK(a.contacts.size() < a.discs.size());
+  const std::string diff = state_differences(a, b);
+  INFO("differing fields: " << diff);
+  CHECK(diff.empty());
+  CHECK(same_bits(a.stress, b.stress));
+  CHECK(same_bits(a.affine_stiffness, b.affine_stiffness));
+}
+
 TEST_CASE("the batched kernel observes forces as the scalar one does", "[dem][kernel]") {
   KernelGuard guard;
   const Prepared& p = prepared_ve();
