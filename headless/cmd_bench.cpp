@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include "commands.hpp"
@@ -18,6 +19,9 @@ namespace {
 
 struct BenchResult {
   double steps_per_second = 0;
+  // Per second of the process's CPU time: on a shared machine, less
+  // stretched by other work than per second of wall time.
+  double cpu_steps_per_second = 0;
   double pairs_per_second = 0;
   double contacts_per_second = 0;
 };
@@ -36,6 +40,7 @@ BenchResult time_shearing(const dem::VeModel& model, dem::VeState state,
   for (int k = 0; k < 200; ++k) dem::ve_step(model, state, ws, motion);  // warm caches
   double pairs = 0, contacts = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   for (int k = 0; k < steps; ++k) {
     dem::ve_step(model, state, ws, motion);
     if ((k & 63) == 0) {
@@ -47,7 +52,8 @@ BenchResult time_shearing(const dem::VeModel& model, dem::VeState state,
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {steps / seconds, pairs / seconds, contacts / seconds};
+  const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  return {steps / seconds, steps / cpu_seconds, pairs / seconds, contacts / seconds};
 }
 
 }  // namespace
@@ -100,6 +106,7 @@ int bench_dem_command(const BenchDemOptions& o) {
   dem::set_force_kernel(saved);
   std::printf("contact_updates_per_second %.0f\n", full.contacts_per_second);
   std::printf("scalar_dem_steps_per_second %.0f\n", full_scalar.steps_per_second);
+  std::printf("dem_cpu_steps_per_second %.0f\n", full.cpu_steps_per_second);
   std::printf("dem_steps_per_second %.0f\n", full.steps_per_second);
   return 0;
 }

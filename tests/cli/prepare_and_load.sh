@@ -19,4 +19,7 @@ awk -F, -v b="$bonds" 'NR==2 { if ($11 + $12 != b) { print "intact bonds " $11+$
 "$bin" bench dem --discs 100 --steps 500 2>/dev/null >"$work/bench.out" || fail "bench dem: exit $?"
 tail -1 "$work/bench.out" | grep -Eq '^dem_steps_per_second [0-9]+$' && ok "bench dem ends with its figure" ||
   fail "bench dem's last line: $(tail -1 "$work/bench.out")"
+grep -Eq '^dem_cpu_steps_per_second [1-9][0-9]*$' "$work/bench.out" &&
+  ok "bench dem gives its figure per second of CPU time too" ||
+  fail "bench dem has no dem_cpu_steps_per_second line"
 summary
