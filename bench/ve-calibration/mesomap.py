@@ -157,6 +157,12 @@ class Map:
     def verdict(self, g, ratio):
         return V.bound(self.delta(g, ratio), lo=0.0, strict_lo=True)
 
+    def verdict1(self, g, ratio):
+        """CGM2 > CGM1 (the meso-grains strengthen the weak cement), paired by seed."""
+        a = self.case2(g, ratio)
+        return V.bound([num(a[s]["peak"]) - num(self.cgm1[s]["peak"]) for s in sorted(a)
+                        if s in self.cgm1], lo=0.0, strict_lo=True)
+
 
 def mean_se(values):
     v = V.finite(values)
@@ -228,6 +234,10 @@ def section(m, source, figure):
                + ("Reproduced at: " + "; ".join(
                    f"share {share_label(m, g)}, ratio {r} (met in {vs[(g, r)].met} of {vs[(g, r)].n})"
                    for g, r in held) + "." if held else "Reproduced nowhere."))
+    v1 = {c: m.verdict1(*c) for c in cells}
+    count1 = {k: sum(1 for c in cells if v1[c].verdict == k) for k in V.ORDER}
+    out.append(f"For comparison, CGM2 > CGM1 (paired likewise): {count1[V.REPRODUCED]} reproduced, "
+               f"{count1[V.SCATTER]} within scatter, {count1[V.NOT]} not reproduced.")
     out.append("")
     out.append(f"![The meso-grain map: mean peak q/σ3 (left) and CGM2 − CGM3 (right)]({figure})")
     out.append("")

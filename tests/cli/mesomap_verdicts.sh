@@ -10,6 +10,7 @@
 #     12 grains 4.2 x 5 with seed 5 failed (rc 3) -> 4/4: reproduced, the
 #     failed run named.
 # Shares (discs in grains / 200): 40 -> 20.0 %; 110..118 -> 57.0 ± 0.7 %.
+# CGM1 peaks 2.0, below every CGM2: CGM2 > CGM1 reproduced in all 6 cells.
 # Strong bonds 100 of 400 -> 25.0 %. Onset: the earlier kind (0.4 < 0.6).
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
@@ -47,6 +48,8 @@ grep -q '^\*\*CGM2 > CGM3 over 6 cells (share > 0, ratio > 1): 3 reproduced, 1 w
 grep -q 'Reproduced at: share 20 %, ratio 2 (met in 5 of 5); share 40 %, ratio 2 (met in 4 of 5); share 60 %, ratio 4 (met in 4 of 4)\.' "$work/out.md" &&
   ok "the reproduced cells and their packings" || fail "reproduced cells: $(grep -o 'Reproduced at.*' "$work/out.md")"
 # The delta table is the second table with ratio rows 2 and 4 (the peak table is the first).
+grep -q '^For comparison, CGM2 > CGM1 (paired likewise): 6 reproduced, 0 within scatter, 0 not reproduced\.' "$work/out.md" &&
+  ok "CGM2 > CGM1 in every cell (CGM1 peaks 2.0)" || fail "CGM2 > CGM1: $(grep '^For comparison' "$work/out.md")"
 delta=$(awk '/^CGM2 − CGM3/{f=1} f && /^\| 2 \|/{print; exit}' "$work/out.md")
 delta4=$(awk '/^CGM2 − CGM3/{f=1} f && /^\| 4 \|/{print; exit}' "$work/out.md")
 case "$delta" in *"(5/5) ✓ | "*"(4/5) ✓ | "*"(3/5) ~ |") ok "ratio 2: ✓ ✓ ~" ;; *) fail "ratio 2 row: $delta" ;; esac
