@@ -16,10 +16,10 @@
 # Packings outermost, so an interrupted map has whole packings.
 #
 # usage:  bash bench/ve-calibration/mesomap.sh OUT [stage ...]   stages: check map share (none = all)
-#         MESOMAP_SEEDS="1 2 3 4" (default) sets the packings.
+#         MESOMAP_SEEDS="1 2 3 4 5 6 7 8" (default, the committed map) sets the packings.
 #         then: python3 bench/ve-calibration/analyze.py OUT      (OUT/results.csv)
 #               python3 bench/ve-calibration/mesomap.py OUT      (tables, OUT/mesomap.svg)
-# About 100 runs of ~4 s each on an idle core for 4 packings.
+# 202 runs of 4-10 s each for 8 packings (about 35 min on a shared core), 40 prepares.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 BIN=${FEMXDEM_BIN:-$here/../../build/headless/femxdem}
@@ -34,7 +34,7 @@ SIZE=10                        # discs per meso-grain (fixed: the cluster count 
 GRAINS="4 8 12 16 20"          # x 10 / 200 discs = 20 ... 100 % of the discs asked for
 RATIOS="2 4 8 16"              # strong / weak p*; ratio 1 is CGM1 (see the check stage)
 WEAK=0.5
-SEEDS=${MESOMAP_SEEDS:-1 2 3 4}
+SEEDS=${MESOMAP_SEEDS:-1 2 3 4 5 6 7 8}
 mkdir -p runs
 : >> runs.log
 
