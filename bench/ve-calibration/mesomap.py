@@ -349,7 +349,9 @@ def svg(m):
                 V.SCATTER: 'stroke="#000" stroke-width="1.5" stroke-dasharray="3,2"'}.get(
                     border, 'stroke="#888" stroke-width="0.5"')
         s.append(f'<rect x="{x}" y="{y}" width="{cw}" height="{ch}" fill="{fill}" {edge}/>')
-        s.append(f'<text x="{x + cw / 2:g}" y="{y + ch / 2 + 3.5:g}" text-anchor="middle">{label}</text>')
+        rgb = [int(fill[i:i + 2], 16) for i in (1, 3, 5)]
+        ink = ' fill="white"' if 0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2] < 120 else ""
+        s.append(f'<text x="{x + cw / 2:g}" y="{y + ch / 2 + 3.5:g}" text-anchor="middle"{ink}>{label}</text>')
 
     def shade(p):                     # log scale: the strongest CGM3 would wash the rest out
         t = 0.0 if hi <= lo else math.log(p / lo) / math.log(hi / lo)
