@@ -186,10 +186,10 @@ def col(runs, key):
 
 
 def onsets(runs):
-    return [onset(r) if onset(r) is not None else None for r in runs.values()]
+    return [onset(r) for r in runs.values()]
 
 
-def share_label(m, g):
+def share_label(g):
     return f"{100 * g * SIZE // DISCS} %"
 
 
@@ -232,7 +232,7 @@ def section(m, source, figure):
                f"{count[V.NOT]} not reproduced"
                + (f", {count[V.NA]} without runs" if count[V.NA] else "") + ".** "
                + ("Reproduced at: " + "; ".join(
-                   f"share {share_label(m, g)}, ratio {r} (met in {vs[(g, r)].met} of {vs[(g, r)].n})"
+                   f"share {share_label(g)}, ratio {r} (met in {vs[(g, r)].met} of {vs[(g, r)].n})"
                    for g, r in held) + "." if held else "Reproduced nowhere."))
     v1 = {c: m.verdict1(*c) for c in cells}
     count1 = {k: sum(1 for c in cells if v1[c].verdict == k) for k in V.ORDER}
@@ -241,7 +241,7 @@ def section(m, source, figure):
     out.append("")
     out.append(f"![The meso-grain map: mean peak q/σ3 (left) and CGM2 − CGM3 (right)]({figure})")
     out.append("")
-    head = "| ratio | " + " | ".join(f"{share_label(m, g)}" for g in g_all) + " | CGM3 |"
+    head = "| ratio | " + " | ".join(f"{share_label(g)}" for g in g_all) + " | CGM3 |"
     sep = "|---" * (len(g_all) + 2) + "|"
     # peak
     out += ["Peak q/σ3 (smoothed) of the CGM2 VE by share of discs asked for in meso-grains (0 % is "
@@ -252,7 +252,7 @@ def section(m, source, figure):
     out.append("")
     out += ["CGM2 − CGM3, peak q/σ3 paired by packing (packings where CGM2 > CGM3), and the strict "
             "verdict on CGM2 > CGM3 (✓ reproduced, ~ within scatter, ✗ not reproduced):", "",
-            "| ratio | " + " | ".join(f"{share_label(m, g)}" for g in m.grains) + " |",
+            "| ratio | " + " | ".join(f"{share_label(g)}" for g in m.grains) + " |",
             "|---" * (len(m.grains) + 1) + "|"]
     for r in ratios:
         if r == 1:
@@ -295,11 +295,11 @@ def section(m, source, figure):
             for seed, run in m.cgm2.get((g, r), {}).items():
                 by_seed.setdefault(seed, strong_fraction({seed: run}))
         sf = [x for seed in sorted(by_seed) for x in by_seed[seed]]
-        out.append(f"| {g} | {share_label(m, g)} | {reach} | {formed} | {fmt(sf, 1, pct=True)} |")
+        out.append(f"| {g} | {share_label(g)} | {reach} | {formed} | {fmt(sf, 1, pct=True)} |")
     out.append("")
     # the micro-analysis
     out += ["Bonds broken at the peak, % of their kind: CGM2 weak / strong, and CGM3 (all strong):",
-            "", "| ratio | " + " | ".join(f"{share_label(m, g)}" for g in m.grains) + " | CGM3 |",
+            "", "| ratio | " + " | ".join(f"{share_label(g)}" for g in m.grains) + " | CGM3 |",
             "|---" * (len(m.grains) + 2) + "|"]
     for r in ratios:
         if r == 1:
@@ -381,11 +381,11 @@ def svg(m):
             cell(x, y, fill, f"{d:+.2f}{SYMBOL[v]}", v)
     yb = y0 + ch * len(ratios)
     for j, g in enumerate(g_all + ["cgm3"]):
-        lab = "CGM3" if g == "cgm3" else share_label(m, g)
+        lab = "CGM3" if g == "cgm3" else share_label(g)
         s.append(f'<text x="{x0 + j * cw + cw / 2:g}" y="{yb + 13}" text-anchor="middle">{lab}</text>')
     for j, g in enumerate(m.grains):
         s.append(f'<text x="{x0 + w1 + gap + j * cw + cw / 2:g}" y="{yb + 13}" '
-                 f'text-anchor="middle">{share_label(m, g)}</text>')
+                 f'text-anchor="middle">{share_label(g)}</text>')
     s.append(f'<text x="{x0 + w1 / 2:g}" y="{yb + 28}" text-anchor="middle">share of discs in '
              'meso-grains (asked for)</text>')
     s.append(f'<text x="{x0 + w1 + gap + w2 / 2:g}" y="{yb + 28}" text-anchor="middle">share (asked for)'
