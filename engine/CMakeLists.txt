@@ -72,6 +72,7 @@ add_library(femxdem_engine STATIC
   src/frame/ve_pick.cpp
   src/io/atomic_file.cpp
   src/io/checkpoint_format.cpp
+  src/io/format_version.cpp
   src/io/json_text.cpp
   src/io/record_journal.cpp
   src/run/branch.cpp

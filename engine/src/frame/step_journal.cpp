@@ -5,6 +5,7 @@
 #include "femxdem/error.hpp"
 #include "femxdem/io/checkpoint_format.hpp"
 #include "femxdem/io/checkpoint_values.hpp"
+#include "femxdem/io/format_version.hpp"
 #include "femxdem/io/record_journal.hpp"
 
 namespace femxdem::frame {
@@ -16,8 +17,8 @@ namespace fs = std::filesystem;
 // and a run resumed from one goes on writing layout 1, so that its records
 // all read alike. Layout 3 adds each step's restart_force_ratio
 // (newton.restart_check); older records read it as NaN.
-constexpr std::uint32_t kLayout = 3;
-constexpr std::uint32_t kOldestLayout = 1;
+constexpr FormatVersions kLayouts{"steps.bin record layout", 1, 3};
+constexpr std::uint32_t kLayout = kLayouts.newest;
 
 std::string path_in(const std::string& dir) {
   return (fs::path(dir) / kStepsFile).string();
@@ -94,10 +95,7 @@ Header read_header(const std::string& bytes, const std::string& path, RunSnapsho
   CheckpointReader r(bytes.data(), bytes.size(), path);
   r.section("STPH");
   const std::uint32_t layout = r.u32();
-  if (layout < kOldestLayout || layout > kLayout)
-    r.fail("layout " + std::to_string(layout) + " of steps.bin (this femxdem reads layouts " +
-           std::to_string(kOldestLayout) + " to " + std::to_string(kLayout) +
-           "): written by another femxdem version");
+  if (!kLayouts.reads(layout)) r.fail(format_version_problem(kLayouts, layout));
   s.scene = r.str();
   s.elements.resize(r.count(kMinElement));
   for (auto& e : s.elements)

@@ -64,9 +64,7 @@ JournalContents read_journal(const std::string& path, const std::string& kind) {
     throw InputError(path + ": not a femxdem journal (no FXDMJRNL magic)");
   r.raw(magic, sizeof magic);
   const std::uint32_t version = r.u32();
-  if (version != kJournalVersion)
-    throw InputError(path + ": journal format version " + std::to_string(version) +
-                     ", this build reads version " + std::to_string(kJournalVersion));
+  check_format_version(path, kJournalFormat, version);
   const std::string got_kind = r.str();
   if (got_kind != kind)
     throw InputError(path + ": a \"" + got_kind + "\" journal, not \"" + kind + "\"");

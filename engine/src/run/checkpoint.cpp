@@ -12,6 +12,7 @@
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/checkpoint_values.hpp"
+#include "femxdem/io/format_version.hpp"
 #include "run/checkpoint_checks.hpp"
 
 namespace femxdem {
@@ -160,6 +161,11 @@ void write_checkpoint(const std::string& path, std::uint64_t fingerprint,
   file.commit();
 }
 
+// No reader of versions 1 and 2 is kept: a checkpoint resumes a run, it is
+// not the run's record (io/checkpoint_format.hpp says what each added).
+constexpr FormatVersions kCheckpointFormat{"checkpoint format", kCheckpointVersion,
+                                           kCheckpointVersion};
+
 CheckpointFile read_checkpoint(const std::string& path, std::uint64_t expected_fingerprint,
                                const std::string& expected_scene_name) {
   const std::string where = "checkpoint " + path;
@@ -184,9 +190,8 @@ CheckpointFile read_checkpoint(const std::string& path, std::uint64_t expected_f
   const std::uint32_t version = head.u32();
   const std::uint64_t fingerprint = head.u64();
   const std::uint64_t payload_size = head.u64();
-  if (version != kCheckpointVersion)
-    throw refuse("format version " + std::to_string(version) + ", this femxdem reads version " +
-                 std::to_string(kCheckpointVersion));
+  if (!kCheckpointFormat.reads(version))
+    throw refuse(format_version_problem(kCheckpointFormat, version));
   // Compared without adding to payload_size: a forged 2^64 − 16 would wrap.
   const std::uint64_t room = bytes.size() - kHeaderSize - kTrailerSize;
   if (payload_size != room) {

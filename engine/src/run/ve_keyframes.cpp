@@ -137,9 +137,8 @@ std::optional<VeKeyframe> find_ve_keyframe(const std::string& dir, std::uint64_t
       CheckpointReader r(j.records[0].data(), j.records[0].size(), path + " (header)");
       r.section("VKHD");
       const std::uint32_t layout = r.u32();
-      if (layout != kVeKeyframesLayout)
-        return refuse("record layout " + std::to_string(layout) + ", this femxdem reads layout " +
-                      std::to_string(kVeKeyframesLayout));
+      if (!kVeKeyframesLayouts.reads(layout))
+        return refuse(format_version_problem(kVeKeyframesLayouts, layout));
       if (r.u64() != point) return refuse("the keyframes of another point");
       if (r.u64() != log.header.start_hash) return refuse("recorded from another prepared VE");
     }

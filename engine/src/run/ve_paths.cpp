@@ -46,9 +46,7 @@ VePathsHeader decode_header(const std::string& bytes, const std::string& where) 
   CheckpointReader r(bytes.data(), bytes.size(), where);
   r.section("VPHD");
   const std::uint32_t layout = r.u32();
-  if (layout != kVePathsLayout)
-    r.fail("record layout " + std::to_string(layout) + ", this femxdem reads layout " +
-           std::to_string(kVePathsLayout));
+  if (!kVePathsLayouts.reads(layout)) r.fail(format_version_problem(kVePathsLayouts, layout));
   VePathsHeader h;
   h.scene = r.str();
   r.pod_vector(h.weak);
@@ -181,6 +179,8 @@ void write_ve_start(const std::string& dir, std::uint64_t fingerprint,
   std::error_code ec;
   try {
     CheckpointWriter w;
+    w.section("VSHD");
+    w.u32(kVeStartLayouts.newest);
     dem::save_ve_state(w, prepared);
     JournalWriter out(tmp, kVeStartKind, fingerprint);
     out.append(w.bytes());
@@ -204,6 +204,9 @@ bool read_ve_start(const std::string& dir, std::uint64_t fingerprint, dem::VeSta
     throw InputError(path + ": holds " + std::to_string(j.records.size()) +
                      " whole records, not the one prepared VE");
   CheckpointReader r(j.records[0].data(), j.records[0].size(), path);
+  // Layout 1 has no header: its record starts with the VE's own "VEST".
+  const std::uint32_t layout = r.optional_section("VSHD") ? r.u32() : 1;
+  if (!kVeStartLayouts.reads(layout)) r.fail(format_version_problem(kVeStartLayouts, layout));
   dem::load_ve_state(r, prepared);
   if (!r.at_end()) r.fail("trailing bytes after the prepared VE");
   return true;

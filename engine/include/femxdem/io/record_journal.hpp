@@ -26,10 +26,15 @@
 #include <string>
 #include <vector>
 
+#include "femxdem/io/format_version.hpp"
+
 namespace femxdem {
 
 inline constexpr char kJournalMagic[8] = {'F', 'X', 'D', 'M', 'J', 'R', 'N', 'L'};
-inline constexpr std::uint32_t kJournalVersion = 1;
+// The container's versions; what a record holds has a layout version of its
+// kind's (its first record says which).
+inline constexpr FormatVersions kJournalFormat{"journal format", 1, 1};
+inline constexpr std::uint32_t kJournalVersion = kJournalFormat.newest;
 
 struct JournalContents {
   std::uint64_t fingerprint = 0;

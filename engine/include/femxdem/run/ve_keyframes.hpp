@@ -33,7 +33,8 @@ namespace femxdem {
 
 inline constexpr const char* kVeKeyframesDir = "ve_keyframes";
 inline constexpr const char* kVeKeyframesKind = "ve_keyframes";
-inline constexpr std::uint32_t kVeKeyframesLayout = 1;
+inline constexpr FormatVersions kVeKeyframesLayouts{"keyframe record layout", 1, 1};
+inline constexpr std::uint32_t kVeKeyframesLayout = kVeKeyframesLayouts.newest;
 
 // DIR/ve_keyframes/gpNNNNN.bin of `point` (global index 4·element + gp).
 std::string ve_keyframes_file(const std::string& dir, std::size_t point);

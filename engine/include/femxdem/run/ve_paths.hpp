@@ -28,6 +28,7 @@
 
 #include "femxdem/coupling/ve_path.hpp"
 #include "femxdem/dem/state.hpp"
+#include "femxdem/io/format_version.hpp"
 
 namespace femxdem {
 
@@ -35,7 +36,11 @@ inline constexpr const char* kVePathsFile = "ve_paths.bin";
 inline constexpr const char* kVeStartFile = "ve_start.bin";
 inline constexpr const char* kVePathsKind = "ve_paths";
 inline constexpr const char* kVeStartKind = "ve_start";
-inline constexpr std::uint32_t kVePathsLayout = 1;
+inline constexpr FormatVersions kVePathsLayouts{"ve_paths.bin record layout", 1, 1};
+inline constexpr std::uint32_t kVePathsLayout = kVePathsLayouts.newest;
+// ve_start.bin's record: layout 1 (the committed docs/runs/cgm2 one) is the
+// VE's bytes alone; from layout 2 on they follow "VSHD" and a u32 layout.
+inline constexpr FormatVersions kVeStartLayouts{"ve_start.bin record layout", 1, 2};
 
 struct VePathsHeader {
   std::string scene;
