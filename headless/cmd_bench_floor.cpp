@@ -110,7 +110,7 @@ int macro_floor(const LoadedScene& loaded, const BenchFloorOptions& o) {
     throw InputError("bench floor: the macro scene needs material.type dem_ve");
   std::fprintf(stderr, "bench floor: preparing %s\n", scene.name.c_str());
   MacroRun macro(loaded, scene);
-  DemMaterial& material = *macro.dem();
+  DemMaterial& material = *macro.dem_material();
   fem::BiaxialRun& run = macro.run();
   const int np = run.problem.mesh.gauss_count();
   std::printf(

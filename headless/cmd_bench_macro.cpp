@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/scene/macro_scene.hpp"
@@ -45,7 +45,7 @@ MacroTiming time_steps(const LoadedScene& loaded, const MacroScene& scene,
     t.iterations += macro.run().history.back().newton_iterations;
   }
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  t.stats = macro.dem()->stats();
+  t.stats = macro.dem_view()->stats();
   if (ranks) t.ranks_summary = ranks->summary();
   return t;
 }

@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/frame/step_journal.hpp"
 #include "femxdem/io/atomic_file.hpp"
@@ -203,11 +203,11 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
   frame::RunRecorder steps_rec;
   frame::StepJournalWriter steps(out_dir, macro.fingerprint());
   // ve_paths.bin, ve_start.bin: any point's VE replayable (docs/replay.md)
-  VePathsRecorder paths(scene.output.ve_paths, macro.dem(), out_dir, scene.name,
+  VePathsRecorder paths(scene.output.ve_paths, macro.dem_view(), out_dir, scene.name,
                         macro.fingerprint());
   // ve_keyframes/: the recorded points' VEs every K load steps (macro.output.keyframes_every)
-  VeKeyframeRecorder keyframes(scene.output.keyframes_every, macro.dem(), scene.output.gauss_csv,
-                               out_dir, macro.fingerprint());
+  VeKeyframeRecorder keyframes(scene.output.keyframes_every, macro.dem_view(),
+                               scene.output.gauss_csv, out_dir, macro.fingerprint());
   if (checkpoint) {
     earlier_vtk(run.output, out, ckpt_dir, false);
     recorder.resume(run, material, ckpt_dir.string());
@@ -333,7 +333,7 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("femxdem: %s done in %.1f s (%d steps)\n", scene.name.c_str(), wall, run.fem.step);
-    if (const DemMaterial* dem = macro.dem()) {
+    if (const DemRunView* dem = macro.dem_view()) {
       const DemMaterialStats st = dem->stats();
       std::printf("femxdem: %lld VE calls, %lld DEM steps, %lld capped relaxations\n",
                   static_cast<long long>(st.ve_calls), static_cast<long long>(st.dem_steps),

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/run/branch.hpp"
 #include "femxdem/run/checkpoint.hpp"
@@ -60,9 +60,9 @@ void MacroSource::reset() {
   paths_error_.clear();
   replayed_.clear();
   replay_ = frame::ReplayProgress();
-  if (DemMaterial* dem = macro_->dem()) {
+  if (DemRunView* dem = macro_->dem_view()) {
     // From step 0 on, drained after each step (drain_paths): any point can be replayed.
-    dem->record_committed_paths(true);
+    dem->committed_paths().record(true);
     paths_ = ve_paths_log(
         ve_paths_header(*dem, macro_->name(), static_cast<std::size_t>(gauss_count())));
   }
@@ -88,7 +88,7 @@ void MacroSource::reopen(const std::string& payload, int step, const LoadedScene
                          MacroScene parsed) {
   // The VE every point started from, prepared once for the run (not again).
   std::optional<dem::VeState> prepared;
-  if (const DemMaterial* dem = macro_->dem()) prepared = dem->prepared();
+  if (const DemRunView* dem = macro_->dem_view()) prepared = dem->prepared();
   CheckpointFile file;
   file.path = "(kept in memory at step " + std::to_string(step) + ")";
   file.payload = payload;
@@ -104,7 +104,7 @@ void MacroSource::reopen(const std::string& payload, int step, const LoadedScene
   scene_ = macro_->scene();
   recorder_.attach(macro_->run());
   recorder_.rebase_ve_calls(macro_->material());
-  if (DemMaterial* dem = macro_->dem()) dem->record_committed_paths(true);
+  if (DemRunView* dem = macro_->dem_view()) dem->committed_paths().record(true);
   if (paths_.nominal_steps >= step) {  // else it stopped growing earlier (paths_error_ says why)
     truncate_ve_paths(paths_, step);
     paths_error_.clear();
@@ -207,9 +207,9 @@ bool MacroSource::step() {
 }
 
 void MacroSource::drain_paths(int nominal_step, bool always) {
-  DemMaterial* dem = macro_->dem();
+  DemRunView* dem = macro_->dem_view();
   if (!dem) return;
-  std::vector<std::vector<VePath>> paths = dem->take_committed_paths();
+  std::vector<std::vector<VePath>> paths = dem->committed_paths().take();
   if (!paths_error_.empty() || (paths.empty() && !always)) return;
   try {
     append_ve_paths_step(paths_, macro_->run(), nominal_step, paths);
@@ -221,7 +221,7 @@ void MacroSource::drain_paths(int nominal_step, bool always) {
 }
 
 void MacroSource::replay(std::int32_t gp, int step, const std::function<void()>& progress) {
-  if (!macro_ || !macro_->dem() || gp < 0 || gp >= gauss_count() || step < 0) return;
+  if (!macro_ || !macro_->dem_view() || gp < 0 || gp >= gauss_count() || step < 0) return;
   for (const frame::ReplayedVe& r : replayed_)
     if (r.gp == gp && r.step == step) return;  // in the snapshots already
   replay_ = frame::ReplayProgress();
@@ -243,7 +243,7 @@ void MacroSource::replay(std::int32_t gp, int step, const std::function<void()>&
       throw InputError(paths_error_.empty() ? "no VE paths kept for step " + std::to_string(step)
                                             : paths_error_);
     }
-    const VeReplay replayer(macro_->scene(), paths_, macro_->dem()->prepared());
+    const VeReplay replayer(macro_->scene(), paths_, macro_->dem_view()->prepared());
     cancel_.store(stop_->load());  // a Cancel before this replay began was for another
     using clock = std::chrono::steady_clock;
     auto shown = clock::now();

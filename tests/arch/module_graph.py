@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The engine's module graph (docs/architecture.md): every #include between
 modules must go down the layers, so the graph has no cycle, and the front
-ends must not include the engine's private headers.
+ends must not include the engine's private headers, nor the whole DEM
+material where its narrow view will do.
 
     python3 tests/arch/module_graph.py SOURCE_DIR
 """
@@ -21,6 +22,11 @@ LAYERS = {
     "run": 5,
     "frame": 5,
 }
+# Front ends reach the DEM material through its front-end view
+# (MacroRun::dem_view(), coupling/dem_run_view.hpp). The whole class only
+# where it is spread over processes or measured as a material.
+WHOLE_DEM_MATERIAL = "femxdem/coupling/dem_material.hpp"
+WHOLE_DEM_MATERIAL_USERS = ("headless/parallel/", "headless/cmd_bench_floor.cpp")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 
@@ -72,8 +78,12 @@ def main(root):
                     continue
                 path = os.path.join(dirpath, f)
                 for inc in INCLUDE.findall(open(path, encoding="utf-8").read()):
+                    rel = os.path.relpath(path, root)
                     if inc.startswith(private) and os.path.exists(os.path.join(engine, "src", inc)):
-                        errors.append(f"{os.path.relpath(path, root)}: includes the engine's private {inc}")
+                        errors.append(f"{rel}: includes the engine's private {inc}")
+                    if inc == WHOLE_DEM_MATERIAL and not rel.startswith(WHOLE_DEM_MATERIAL_USERS):
+                        errors.append(f"{rel}: includes {inc}; a front end uses "
+                                      "femxdem/coupling/dem_run_view.hpp (MacroRun::dem_view())")
     for e in errors:
         print("FAIL:", e)
     print(f"{len(edges)} module dependencies, {len(errors)} violations")

@@ -225,7 +225,7 @@ TEST_CASE("explorer: a point selected late is watched at once and keeps its init
           "[explorer][slow]") {
   auto src = MacroSource::from_name("femxdem-tiny");
   src->start();
-  const DemMaterial& dem = *src->macro_run()->dem();
+  const DemMaterial& dem = *src->macro_run()->dem_material();
   const frame::ContactRose r0 = frame::contact_rose(dem.committed(20));  // at step 0
   CHECK(src->step());
   CHECK(src->step());
@@ -320,7 +320,7 @@ TEST_CASE("explorer: a replay reports its progress, and a stop request ends it",
   src->snapshot(s);
   REQUIRE(s.replayed.size() == 1);
   // The live step's VE, replayed: equal to the material's committed one.
-  CHECK(ve_bytes(*s.replayed[0].ve) == ve_bytes(src->macro_run()->dem()->committed(21)));
+  CHECK(ve_bytes(*s.replayed[0].ve) == ve_bytes(src->macro_run()->dem_material()->committed(21)));
   // Closing the window stops a replay: no VE, no error, the source says "stopped".
   src->request_stop();
   src->replay(22, 2, {});
@@ -349,7 +349,7 @@ TEST_CASE("explorer: Cancel ends a replay, which can be asked for again", "[expl
   src->snapshot(s);
   REQUIRE(s.replayed.size() == 1);
   CHECK(s.replay.error.empty());
-  CHECK(ve_bytes(*s.replayed[0].ve) == ve_bytes(src->macro_run()->dem()->committed(21)));
+  CHECK(ve_bytes(*s.replayed[0].ve) == ve_bytes(src->macro_run()->dem_material()->committed(21)));
 }
 
 namespace {

@@ -124,13 +124,13 @@ void check_distributed_run(const std::string& trial_start) {
   LoadedScene loaded = load_scene("femxdem-tiny");
   loaded.json["material"]["trial_start"] = trial_start;
   MacroRun serial(loaded);
-  serial.dem()->record_committed_paths(true);
+  serial.dem_material()->committed_paths().record(true);
   MacroRunStart start;
-  start.prepared = &serial.dem()->prepared();
+  start.prepared = &serial.dem_material()->prepared();
   MacroRun spread(loaded, start), worker(loaded, start);
-  Loopback loopback(*worker.dem());
-  spread.dem()->set_distribution(&loopback);
-  spread.dem()->record_committed_paths(true);
+  Loopback loopback(*worker.dem_material());
+  spread.dem_material()->set_distribution(&loopback);
+  spread.dem_material()->committed_paths().record(true);
   for (int k = 0; k < 2; ++k) {
     serial.advance();
     spread.advance();
@@ -138,20 +138,23 @@ void check_distributed_run(const std::string& trial_start) {
   CHECK(loopback.batches > 0);
   CHECK(same_bits(spread.run().fem.u, serial.run().fem.u));
   // What every step reads, from the worker's summaries: no VE came back.
-  check_step_reads(*spread.dem(), *serial.dem());
+  check_step_reads(*spread.dem_material(), *serial.dem_material());
   CHECK(loopback.fetched == 0);
   // Read, a remote VE comes back (once), bit-exact; a checkpoint brings the rest.
-  CHECK(ve_bytes(spread.dem()->committed(1)) == ve_bytes(serial.dem()->committed(1)));
-  CHECK(ve_bytes(spread.dem()->committed(1)) == ve_bytes(serial.dem()->committed(1)));
+  CHECK(ve_bytes(spread.dem_material()->committed(1)) ==
+        ve_bytes(serial.dem_material()->committed(1)));
+  CHECK(ve_bytes(spread.dem_material()->committed(1)) ==
+        ve_bytes(serial.dem_material()->committed(1)));
   CHECK(loopback.fetched == 1);
-  CHECK(material_bytes(*spread.dem()) == material_bytes(*serial.dem()));
-  CHECK(loopback.fetched == spread.dem()->point_count() / 2);
-  CHECK(spread.dem()->take_committed_paths() == serial.dem()->take_committed_paths());
+  CHECK(material_bytes(*spread.dem_material()) == material_bytes(*serial.dem_material()));
+  CHECK(loopback.fetched == spread.dem_material()->point_count() / 2);
+  CHECK(spread.dem_material()->committed_paths().take() ==
+        serial.dem_material()->committed_paths().take());
   // Unset, the material goes on alone from its copy of every committed VE.
-  spread.dem()->set_distribution(nullptr);
+  spread.dem_material()->set_distribution(nullptr);
   serial.advance();
   spread.advance();
-  CHECK(material_bytes(*spread.dem()) == material_bytes(*serial.dem()));
+  CHECK(material_bytes(*spread.dem_material()) == material_bytes(*serial.dem_material()));
 }
 
 }  // namespace
@@ -178,15 +181,15 @@ void check_return_to_mark(bool distributed) {
   loaded.json["material"]["trial_start"] = "last_iterate";
   MacroRun straight(loaded);
   MacroRunStart start;
-  start.prepared = &straight.dem()->prepared();
+  start.prepared = &straight.dem_material()->prepared();
   MacroRun detour(loaded, start), worker(loaded, start);
-  Loopback loopback(*worker.dem());
-  if (distributed) detour.dem()->set_distribution(&loopback);
-  DemMaterial& a = *straight.dem();
-  DemMaterial& b = *detour.dem();
+  Loopback loopback(*worker.dem_material());
+  if (distributed) detour.dem_material()->set_distribution(&loopback);
+  DemMaterial& a = *straight.dem_material();
+  DemMaterial& b = *detour.dem_material();
   REQUIRE(a.continues_trials());
-  a.record_committed_paths(true);
-  b.record_committed_paths(true);
+  a.committed_paths().record(true);
+  b.committed_paths().record(true);
   const auto n = static_cast<std::size_t>(a.point_count());
   auto field = [n](double axial, double shear) {
     std::vector<Mat2> dF(n);
@@ -223,7 +226,7 @@ void check_return_to_mark(bool distributed) {
     CAPTURE(p);
     CHECK(ve_bytes(a.committed(static_cast<int>(p))) == ve_bytes(b.committed(static_cast<int>(p))));
   }
-  CHECK(a.take_committed_paths() == b.take_committed_paths());
+  CHECK(a.committed_paths().take() == b.committed_paths().take());
   // A mark belongs to its attempt: after the commit, and in the next attempt
   // before a mark, there is none to return to.
   CHECK_THROWS_AS(b.return_to_mark(), std::logic_error);

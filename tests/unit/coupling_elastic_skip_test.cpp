@@ -224,7 +224,7 @@ TEST_CASE("elastic skip: a spared point, its pending increment, and the DEM fall
   std::unique_ptr<DemMaterial> m = make_dem_material(scene);
   REQUIRE(m->elastic_skip().enabled);
   m->allocate(std::vector<fem::PointInfo>(2));
-  m->record_committed_paths(true);
+  m->committed_paths().record(true);
   const dem::VeState start = m->committed(0);
   const VeElasticResponse resp = relaxed_elastic_response(m->model(), start);
 
@@ -264,7 +264,7 @@ TEST_CASE("elastic skip: a spared point, its pending increment, and the DEM fall
 
   // The paths: nothing for a spared commit, the composed increment for the
   // DEM call that applied it (what a replay needs).
-  const auto paths = m->take_committed_paths();
+  const auto paths = m->committed_paths().take();
   REQUIRE(paths.size() == 2);
   CHECK(paths[0][0].empty());
   REQUIRE(paths[1][0].size() == 1);
@@ -300,12 +300,13 @@ using Committed = std::map<int, std::vector<dem::VeState>>;
 Committed run_recorded(const LoadedScene& l, const std::string& dir, std::int64_t& skipped,
                        int stop_after = -1, int checkpoint_at = -1) {
   MacroRun m(l);
-  VePathsRecorder paths(true, m.dem(), dir, m.name(), m.fingerprint());
+  VePathsRecorder paths(true, m.dem_material(), dir, m.name(), m.fingerprint());
   paths.start(m.run());
   Committed out;
   auto keep = [&] {
     auto& v = out[m.run().fem.step];
-    for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p) v.push_back(m.dem()->committed(p));
+    for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p)
+      v.push_back(m.dem_material()->committed(p));
   };
   keep();
   while (!m.finished() && m.run().nominal_steps_done != stop_after) {
@@ -314,7 +315,7 @@ Committed run_recorded(const LoadedScene& l, const std::string& dir, std::int64_
     keep();
     if (m.run().nominal_steps_done == checkpoint_at) m.write_checkpoint(dir + "/checkpoint.bin");
   }
-  skipped = m.dem()->stats().skipped;
+  skipped = m.dem_material()->stats().skipped;
   return out;
 }
 
@@ -349,11 +350,11 @@ TEST_CASE("elastic skip: a run replays and resumes bit for bit", "[coupling][ela
   start.checkpoint = &ck;
   MacroRun m(l, start);
   while (!m.finished()) m.advance();
-  CHECK(m.dem()->stats().skipped == skipped);
+  CHECK(m.dem_material()->stats().skipped == skipped);
   const auto& last = committed.rbegin()->second;
   for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p) {
     INFO("point " << p);
-    CHECK(dem_test::state_differences(m.dem()->committed(p), last[static_cast<std::size_t>(p)]) ==
-          "");
+    CHECK(dem_test::state_differences(m.dem_material()->committed(p),
+                                      last[static_cast<std::size_t>(p)]) == "");
   }
 }

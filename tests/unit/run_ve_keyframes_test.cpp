@@ -52,12 +52,13 @@ using Committed = std::map<int, std::vector<dem::VeState>>;
 
 Committed run_recorded(const LoadedScene& loaded, const std::string& dir) {
   MacroRun m(loaded);
-  VePathsRecorder paths(true, m.dem(), dir, m.name(), m.fingerprint());
+  VePathsRecorder paths(true, m.dem_material(), dir, m.name(), m.fingerprint());
   paths.start(m.run());
   Committed out;
   const auto keep = [&] {
     auto& v = out[m.run().fem.step];
-    for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p) v.push_back(m.dem()->committed(p));
+    for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p)
+      v.push_back(m.dem_material()->committed(p));
   };
   keep();
   while (!m.finished()) {

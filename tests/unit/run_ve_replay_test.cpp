@@ -61,7 +61,8 @@ using Committed = std::map<int, std::vector<dem::VeState>>;
 void keep(const MacroRun& m, Committed& out) {
   std::vector<dem::VeState>& v = out[m.run().fem.step];
   v.clear();
-  for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p) v.push_back(m.dem()->committed(p));
+  for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p)
+    v.push_back(m.dem_material()->committed(p));
 }
 
 // Runs `loaded` to its end (or `stop_after` nominal steps, writing
@@ -69,7 +70,7 @@ void keep(const MacroRun& m, Committed& out) {
 Committed run_recorded(const LoadedScene& loaded, const std::string& dir, int stop_after = -1,
                        int checkpoint_at = -1) {
   MacroRun m(loaded);
-  VePathsRecorder paths(true, m.dem(), dir, m.name(), m.fingerprint());
+  VePathsRecorder paths(true, m.dem_material(), dir, m.name(), m.fingerprint());
   paths.start(m.run());
   Committed out;
   keep(m, out);
@@ -224,7 +225,7 @@ TEST_CASE("replay: a run resumed from a checkpoint, its journal cut and continue
     MacroRunStart start;
     start.checkpoint = &ck;
     MacroRun m(l, start);
-    VePathsRecorder paths(true, m.dem(), resumed, m.name(), m.fingerprint());
+    VePathsRecorder paths(true, m.dem_material(), resumed, m.name(), m.fingerprint());
     paths.resume(m.run(), resumed);
     CHECK(paths.note().empty());
     paths.start(m.run());
@@ -325,7 +326,7 @@ TEST_CASE("replay: a step that fails after committing sub-steps leaves them in t
         {{"axial_strain_target", 0.001},
          {"newton", {{"max_iterations", 2}, {"max_cuts", 1}, {"accept_unconverged", true}}}}}});
   MacroRun m(l);
-  VePathsRecorder paths(true, m.dem(), dir, m.name(), m.fingerprint());
+  VePathsRecorder paths(true, m.dem_material(), dir, m.name(), m.fingerprint());
   paths.start(m.run());
   m.advance();
   paths.after_step(m.run());
@@ -341,7 +342,7 @@ TEST_CASE("replay: a step that fails after committing sub-steps leaves them in t
   CHECK(replay.last_step() == 3);
   CHECK(replay.log().substeps.back().nominal == 2);
   for (int p : {0, 12, 31})
-    CHECK(dem_test::state_differences(replay.replay(p, 3), m.dem()->committed(p)) == "");
+    CHECK(dem_test::state_differences(replay.replay(p, 3), m.dem_material()->committed(p)) == "");
 }
 
 TEST_CASE("replay: from the paths kept in memory, as from the file", "[run][replay]") {
@@ -349,20 +350,21 @@ TEST_CASE("replay: from the paths kept in memory, as from the file", "[run][repl
   // decoded by the same code, give the same VEs bit for bit at every step.
   const LoadedScene l = tiny();
   MacroRun m(l);
-  m.dem()->record_committed_paths(true);
+  m.dem_material()->committed_paths().record(true);
   const auto points = static_cast<std::size_t>(m.run().problem.mesh.gauss_count());
-  VePathsLog log = ve_paths_log(ve_paths_header(*m.dem(), m.name(), points));
+  VePathsLog log = ve_paths_log(ve_paths_header(*m.dem_material(), m.name(), points));
   CHECK(log.points() == 32);
   CHECK(log.nominal_steps == 0);
   Committed committed;
   keep(m, committed);
   while (!m.finished()) {
     m.advance();
-    append_ve_paths_step(log, m.run(), m.run().nominal_steps_done, m.dem()->take_committed_paths());
+    append_ve_paths_step(log, m.run(), m.run().nominal_steps_done,
+                         m.dem_material()->committed_paths().take());
     keep(m, committed);
   }
   CHECK(log.nominal_steps == 3);
-  const VeReplay replay(m.scene(), log, m.dem()->prepared());
+  const VeReplay replay(m.scene(), log, m.dem_material()->prepared());
   CHECK(replay.steps() == std::vector<int>{0, 1, 2, 3});
   CHECK(check_replay(replay, committed) == 32 * 4);
 
@@ -381,7 +383,7 @@ TEST_CASE("replay: from the paths kept in memory, as from the file", "[run][repl
   VePathsLog copy = log;
   CHECK_THROWS_WITH(append_ve_paths_record(copy, ve_paths_step_record(7, {}, {}, {})),
                     Catch::Contains("VE paths (in memory)") && Catch::Contains("nominal step 7"));
-  dem::VeState other = m.dem()->prepared();
+  dem::VeState other = m.dem_material()->prepared();
   other.discs.r[0] *= 1.0 + 1e-12;
   CHECK_THROWS_WITH(VeReplay(m.scene(), log, other), Catch::Contains("another prepared VE"));
 }

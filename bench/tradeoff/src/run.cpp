@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "femxdem/analysis/band.hpp"
-#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/scene/macro_scene.hpp"
@@ -123,7 +123,7 @@ Metrics run_macro_point(const Parsed& p, dem::VeState state) {
     m.failure = e.what();
   }
   m.wall_s = since(t0);
-  const DemMaterialStats st = macro.dem()->stats();
+  const DemMaterialStats st = macro.dem_view()->stats();
   m.capped = st.capped_calls;
   m.dem_steps = st.dem_steps;
   const double target = p.macro.config.axial_strain_target;

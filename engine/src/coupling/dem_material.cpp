@@ -82,7 +82,7 @@ void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
   }
   last_trials_.assign(points.size(), {});
   iterate_.clear();
-  committed_paths_.clear();
+  paths_.forget();
   local_.assign(points.size(), 1);
   away_.assign(points.size(), 0);
   summaries_.assign(points.size(), VeSummary{});
@@ -501,14 +501,15 @@ void DemMaterial::commit(std::span<const Mat2> dF) {
   if (dist_) {
     // The remote points' new VEs stay where they were computed; here only
     // what every step reads of them (and their paths, if recorded).
-    dist_->commit(dF, summaries_, record_paths_ ? std::span<VePath>(paths) : std::span<VePath>());
+    dist_->commit(dF, summaries_,
+                  paths_.recording() ? std::span<VePath>(paths) : std::span<VePath>());
     for (std::size_t p = 0; p < committed_.size(); ++p) {
       if (local_[p]) continue;
       committed_[p] = dem::VeState{};
       away_[p] = 1;
     }
   }
-  if (record_paths_) committed_paths_.push_back(std::move(paths));
+  paths_.push(std::move(paths));
   last_step_cost_.swap(step_cost_);
   std::fill(step_cost_.begin(), step_cost_.end(), 0);
   if (dist_ && dist_->rebalance(last_step_cost_, committed_, away_)) refresh_local();
@@ -624,7 +625,7 @@ void DemMaterial::load(CheckpointReader& r) {
   }
   forget_trials();
   if (dist_) dist_->push(committed_);
-  committed_paths_.clear();  // the loaded VEs' paths are recorded with the run that made them
+  paths_.forget();  // the loaded VEs' paths are recorded with the run that made them
   stats_.clear();
   total_ = total;
 }

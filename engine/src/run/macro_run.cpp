@@ -41,6 +41,13 @@ MacroRun::MacroRun(const LoadedScene& loaded, MacroScene parsed, const MacroRunS
   if (run_.bifurcation) fem::update_bifurcation(run_, *material_);
 }
 
+DemRunView* MacroRun::dem_view() {
+  return dem_;
+}
+const DemRunView* MacroRun::dem_view() const {
+  return dem_;
+}
+
 void MacroRun::advance() {
   // A closed-form material never looks at the flag: check between steps too.
   if (stop_requested()) throw RunStopped();

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/record_journal.hpp"
@@ -41,7 +41,7 @@ std::vector<std::string> kept_records(const std::string& path, std::uint64_t fin
 
 }  // namespace
 
-VeKeyframeRecorder::VeKeyframeRecorder(int every, const DemMaterial* dem, std::vector<int> points,
+VeKeyframeRecorder::VeKeyframeRecorder(int every, const DemRunView* dem, std::vector<int> points,
                                        std::string out_dir, std::uint64_t fingerprint)
     : every_(every),
       dem_(every > 0 ? dem : nullptr),
@@ -119,7 +119,8 @@ void VeKeyframeRecorder::after_step(const fem::BiaxialRun& run,
   }
   if (run.nominal_steps_done % every_ != 0) return;
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    const std::string r = ve_keyframe_record(run.fem.step, hash_[i], dem_->committed(points_[i]));
+    const std::string r =
+        ve_keyframe_record(run.fem.step, hash_[i], dem_->ves().committed(points_[i]));
     files_[i]->append(r);
     files_[i]->close();
     bytes_ += r.size();

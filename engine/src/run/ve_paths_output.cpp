@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "femxdem/coupling/dem_material.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/record_journal.hpp"
 #include "femxdem/run/ve_paths.hpp"
@@ -25,7 +25,7 @@ std::size_t gauss_points(const fem::BiaxialRun& run) {
 
 }  // namespace
 
-VePathsHeader ve_paths_header(const DemMaterial& dem, const std::string& scene_name,
+VePathsHeader ve_paths_header(const DemRunView& dem, const std::string& scene_name,
                               std::size_t points) {
   VePathsHeader h;
   h.scene = scene_name;
@@ -57,17 +57,17 @@ void append_ve_paths_step(VePathsLog& log, const fem::BiaxialRun& run, int nomin
   append_ve_paths_record(log, ve_paths_run_record(run, nominal_step, paths));
 }
 
-VePathsRecorder::VePathsRecorder(bool on, DemMaterial* dem, std::string out_dir,
+VePathsRecorder::VePathsRecorder(bool on, DemRunView* dem, std::string out_dir,
                                  std::string scene_name, std::uint64_t fingerprint)
     : dem_(on ? dem : nullptr),
       dir_(std::move(out_dir)),
       scene_(std::move(scene_name)),
       fingerprint_(fingerprint) {
-  if (dem_) dem_->record_committed_paths(true);
+  if (dem_) dem_->committed_paths().record(true);
 }
 
 VePathsRecorder::~VePathsRecorder() {
-  if (dem_) dem_->record_committed_paths(false);
+  if (dem_) dem_->committed_paths().record(false);
 }
 
 void VePathsRecorder::resume(const fem::BiaxialRun& run, const std::string& from_dir) {
@@ -80,7 +80,7 @@ void VePathsRecorder::resume(const fem::BiaxialRun& run, const std::string& from
     note_ = path +
             " is missing (a run of an earlier femxdem, or one killed as it started): "
             "this run records no VE paths, its VEs cannot be replayed (docs/replay.md)";
-    dem_->record_committed_paths(false);
+    dem_->committed_paths().record(false);
     dem_ = nullptr;
     return;
   }
@@ -133,7 +133,7 @@ void VePathsRecorder::start(const fem::BiaxialRun& run) {
 
 std::vector<std::vector<VePath>> VePathsRecorder::after_step(const fem::BiaxialRun& run) {
   if (!journal_) return {};
-  std::vector<std::vector<VePath>> paths = dem_->take_committed_paths();
+  std::vector<std::vector<VePath>> paths = dem_->committed_paths().take();
   journal_->append(ve_paths_run_record(run, run.nominal_steps_done, paths));
   return paths;
 }
@@ -142,7 +142,7 @@ void VePathsRecorder::after_failure(const fem::BiaxialRun& run) {
   if (!journal_) return;
   // The step that failed was not counted in nominal_steps_done; a record
   // is written only if it committed sub-steps before failing.
-  const std::vector<std::vector<VePath>> paths = dem_->take_committed_paths();
+  const std::vector<std::vector<VePath>> paths = dem_->committed_paths().take();
   if (!paths.empty()) journal_->append(ve_paths_run_record(run, run.nominal_steps_done + 1, paths));
 }
 

@@ -41,7 +41,7 @@ double seconds_since(Clock::time_point t) {
 class MpiDistribution final : public VeDistribution, public Distribution {
  public:
   MpiDistribution(MacroRun& run, int ranks, Balance balance)
-      : dem_(*run.dem()),
+      : dem_(*run.dem_material()),
         ranks_(ranks),
         points_(dem_.point_count()),
         owners_(std::min(ranks, points_)),
@@ -452,7 +452,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
         points << c + 1 << ',' << p << ',' << cost_owners_[c][p] << ',' << cost_rows_[c][p] << '\n';
   }
 
-  DemMaterial& dem_;
+  VeDistributionClient& dem_;    // the material, as the Newton's process distributes it
   int ranks_, points_, owners_;  // owners_: ranks 0 … owners_ − 1 have points
   Balance balance_;
   bool rotate_;
@@ -489,7 +489,7 @@ int rank_count() {
 
 std::unique_ptr<Distribution> distribute(MacroRun& run, Balance balance) {
   const int ranks = rank_count();
-  if (ranks < 2 || !run.dem()) return nullptr;
+  if (ranks < 2 || !run.dem_material()) return nullptr;
   return std::make_unique<MpiDistribution>(run, ranks, balance);
 }
 

@@ -121,7 +121,7 @@ class Worker {
     MacroRunStart start;
     start.prepared = &prepared;
     run_ = std::make_unique<MacroRun>(loaded, start);
-    dem_ = run_->dem();
+    dem_ = run_->dem_material();
     if (!dem_) throw std::runtime_error("MPI Open of a scene without VEs");
     const auto n = static_cast<std::size_t>(dem_->point_count());
     std::vector<std::uint8_t> local(n, 0);
@@ -236,8 +236,8 @@ class Worker {
   int rank_, ranks_;
   int fail_point_, kill_rank_;
   std::unique_ptr<MacroRun> run_;
-  DemMaterial* dem_ = nullptr;
-  std::vector<std::uint8_t> mine_;  // [point] this rank's
+  VeDistributionWorker* dem_ = nullptr;  // the material, as a worker computes its points
+  std::vector<std::uint8_t> mine_;       // [point] this rank's
 };
 
 }  // namespace

@@ -7,6 +7,12 @@
 // It can also hand out, for each commit, the exact chain of VE increments
 // that produced every point's committed VE (coupling/ve_path.hpp), which a
 // run records so that any point can be replayed (docs/replay.md).
+//
+// Its roles, each an interface of its own so that each user sees one:
+// fem::Material (the Newton), dem::VeSource (views, recorders, checkpoint
+// checks), DemRunView (the front ends, through MacroRun::dem_view()), and
+// the two ends of a distribution over processes, VeDistributionClient and
+// VeDistributionWorker (coupling/distributed_material.hpp, the MPI code).
 #include <array>
 #include <cstdint>
 #include <exception>
@@ -14,6 +20,10 @@
 #include <utility>
 #include <vector>
 
+#include "femxdem/coupling/committed_paths.hpp"
+#include "femxdem/coupling/dem_material_stats.hpp"
+#include "femxdem/coupling/dem_run_view.hpp"
+#include "femxdem/coupling/distributed_material.hpp"
 #include "femxdem/coupling/elastic_skip_settings.hpp"
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_elastic.hpp"
@@ -25,14 +35,11 @@
 
 namespace femxdem {
 
-struct DemMaterialStats {
-  std::int64_t ve_calls = 0;      // VE increments computed (trials)
-  std::int64_t dem_steps = 0;     // DEM steps in those calls
-  std::int64_t capped_calls = 0;  // increments whose relaxation hit max_relax_steps
-  std::int64_t skipped = 0;       // trials answered by the elastic operator (elastic skip)
-};
-
-class DemMaterial final : public fem::Material, public dem::VeSource {
+class DemMaterial final : public fem::Material,
+                          public dem::VeSource,
+                          public DemRunView,
+                          public VeDistributionClient,
+                          public VeDistributionWorker {
  public:
   // `weak_pstar_factor` scales every bond's p* in the imperfection element
   // (the documented trigger for localisation; 1 = no imperfection).
@@ -69,7 +76,7 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void commit(std::span<const Mat2> dF) override;
   bool continues_trials() const override { return continue_; }
   // Between attempts only (bench floor measures both ways on one state).
-  void set_continue_trials(bool on);
+  void set_continue_trials(bool on) override;
   void begin_attempt() override;
   void advance(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
   // Copies of each point's iterate VE (fem::Material::mark_iterate); where
@@ -105,8 +112,9 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   void prefetch(std::span<const int> points) const override;
   const dem::VeModel& model() const override { return model_; }
   std::int64_t ve_calls() const override { return total_.ve_calls; }
-  int point_count() const { return static_cast<int>(committed_.size()); }
-  DemMaterialStats stats() const;
+  int point_count() const override { return static_cast<int>(committed_.size()); }
+  DemMaterialStats stats() const override;
+  const dem::VeSource& ves() const override { return *this; }
   WorkCounters work_counters() const override;
 
   // What a point's VE starts from and runs with, for a point inside the
@@ -117,56 +125,29 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
     return weak && weak_model_ ? *weak_model_ : model_;
   }
   const dem::DriverSettings& driver() const { return driver_; }
-  const dem::VeState& prepared() const { return prepared_; }
+  const dem::VeState& prepared() const override { return prepared_; }
   // Whether point p is in the imperfection element (after allocate()).
-  bool weak(int point) const { return weak_[static_cast<std::size_t>(point)] != 0; }
+  bool weak(int point) const override { return weak_[static_cast<std::size_t>(point)] != 0; }
 
-  // Committed paths (coupling/ve_path.hpp). Off by default; once on, every
-  // commit() queues one entry per point, [commit][point], the increments
-  // that produced its new committed VE, until take_committed_paths() hands
-  // them out (every commit since the last call, in order, and clears the
-  // queue): a caller that turns recording on drains it after each step.
-  void record_committed_paths(bool on) {
-    record_paths_ = on;
-    committed_paths_.clear();
-  }
-  std::vector<std::vector<VePath>> take_committed_paths() {
-    return std::exchange(committed_paths_, {});
-  }
+  // Committed paths (coupling/committed_paths.hpp): while recording is on,
+  // every commit() queues one entry per point, the increments that produced
+  // its new committed VE; a caller that turns recording on drains it after
+  // each step.
+  CommittedPaths& committed_paths() override { return paths_; }
 
-  // Spread over processes (coupling/ve_distribution.hpp), after allocate():
-  // the points that are not dist->local() are computed where the
-  // distribution puts them, and their committed VEs are pushed there now
-  // (and again on load()); from their first commit on they live there, and
-  // come back when read (committed(), save()) or when the distribution is
-  // replaced. Null: every point here. Not owned; it must outlive the
-  // material or be unset first.
-  void set_distribution(VeDistribution* dist);
-
-  // The other side, in a process that computes some points for a material
-  // elsewhere (a distribution's worker), after allocate(): only the points
-  // with local[p] != 0 are computed here, and the others' committed VEs are
-  // dropped (the material elsewhere holds them; set_committed brings one back).
-  void set_local_points(std::vector<std::uint8_t> local);
-  // Runs the local `requests` as trial() (advance = false) or advance()
-  // would, but hands each request's failure back in errors[k] instead of
-  // throwing it; the results are kept only if none failed.
+  // The distribution's two ends (coupling/distributed_material.hpp, which
+  // documents them): here, the Newton's process ...
+  void set_distribution(VeDistribution* dist) override;
+  // ... and a worker computing the local points for a material elsewhere.
+  void set_local_points(std::vector<std::uint8_t> local) override;
   void run_local(std::span<const fem::TrialRequest> requests, bool advance, std::span<Mat2> sigma,
-                 std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors);
-  // evaluate_from_committed() of the local `requests` (a worker's share),
-  // failures handed back in errors[k]; nothing is kept.
+                 std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors) override;
   void run_local_from_committed(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                                 std::span<DemMaterialStats> stats,
-                                std::span<std::exception_ptr> errors);
-  // commit() of the local points only; returns their paths ([points], empty
-  // for the others).
-  std::vector<VePath> commit_local(std::span<const Mat2> dF);
-  // Replaces point p's committed VE (a distribution's push); trials and
-  // iterates are forgotten.
-  void set_committed(int point, dem::VeState state);
-  // What a distribution hands back for the committed VE of a local point
-  // instead of the VE (coupling/ve_distribution.hpp).
-  VeSummary summary(int point) const;
+                                std::span<std::exception_ptr> errors) override;
+  std::vector<VePath> commit_local(std::span<const Mat2> dF) override;
+  void set_committed(int point, dem::VeState state) override;
+  VeSummary summary(int point) const override;
   // What each point's VE calls cost in the last committed step: DEM steps,
   // summed over its trials and iterates (the same in every run: what a
   // distribution balances on).
@@ -260,9 +241,8 @@ class DemMaterial final : public fem::Material, public dem::VeSource {
   // [points] DEM steps of the VE calls since the last commit, and of the
   // step that commit closed.
   std::vector<std::int64_t> step_cost_, last_step_cost_;
-  bool record_paths_ = false;
-  std::vector<std::vector<VePath>> committed_paths_;  // [commit][point], see take_committed_paths
-  std::vector<DemMaterialStats> stats_;               // per request slot of the last batch
+  CommittedPaths paths_;
+  std::vector<DemMaterialStats> stats_;  // per request slot of the last batch
   DemMaterialStats total_;
 };
 

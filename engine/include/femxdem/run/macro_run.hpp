@@ -29,6 +29,7 @@
 namespace femxdem {
 
 class DemMaterial;
+class DemRunView;
 struct CheckpointFile;
 
 struct MacroRunStart {
@@ -70,9 +71,16 @@ class MacroRun {
   const fem::BiaxialRun& run() const { return run_; }
   fem::Material& material() { return *material_; }
   const fem::Material& material() const { return *material_; }
-  // The DEM material, or null for a closed-form one: no cast needed.
-  DemMaterial* dem() { return dem_; }
-  const DemMaterial* dem() const { return dem_; }
+  // What a front end reads of the DEM material (its counters, the prepared
+  // VE, the committed VEs, the paths queue: coupling/dem_run_view.hpp), or
+  // null for a closed-form material.
+  DemRunView* dem_view();
+  const DemRunView* dem_view() const;
+  // The whole DEM material (or null): for the code that spreads it over
+  // processes (headless/parallel) and the benchmarks of the material itself
+  // (bench floor); a front end uses dem_view().
+  DemMaterial* dem_material() { return dem_; }
+  const DemMaterial* dem_material() const { return dem_; }
 
   bool finished() const { return fem::biaxial_finished(run_); }
   // One nominal load step (fem::biaxial_advance). SimulationError if it

@@ -25,15 +25,15 @@
 
 namespace femxdem {
 
-class DemMaterial;
+class DemRunView;
 class JournalWriter;
 
 class VeKeyframeRecorder {
  public:
   // `every` = 0 or a null `dem` (a closed-form material): records nothing.
   // `points`: the global indices recorded (empty = every point).
-  VeKeyframeRecorder(int every, const DemMaterial* dem, std::vector<int> points,
-                     std::string out_dir, std::uint64_t fingerprint);
+  VeKeyframeRecorder(int every, const DemRunView* dem, std::vector<int> points, std::string out_dir,
+                     std::uint64_t fingerprint);
   ~VeKeyframeRecorder();
   VeKeyframeRecorder(const VeKeyframeRecorder&) = delete;
   VeKeyframeRecorder& operator=(const VeKeyframeRecorder&) = delete;
@@ -53,7 +53,7 @@ class VeKeyframeRecorder {
 
  private:
   int every_;
-  const DemMaterial* dem_;
+  const DemRunView* dem_;
   std::vector<int> points_;
   std::string dir_;
   std::uint64_t fingerprint_;

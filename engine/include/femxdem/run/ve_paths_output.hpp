@@ -21,16 +21,16 @@
 
 namespace femxdem {
 
-class DemMaterial;
+class DemRunView;
 class JournalWriter;
 
 // The records of a run's journal, for the file (VePathsRecorder) and for a
 // log kept in memory (the explorer) alike. The header of `dem`'s run of
 // scene `scene_name` with `points` Gauss points (after allocate()):
-VePathsHeader ve_paths_header(const DemMaterial& dem, const std::string& scene_name,
+VePathsHeader ve_paths_header(const DemRunView& dem, const std::string& scene_name,
                               std::size_t points);
 // The record of nominal step `nominal_step` of `run` holding `paths`, the
-// sub-steps `dem.take_committed_paths()` handed out after it: each commit
+// sub-steps `dem.committed_paths().take()` handed out after it: each commit
 // added one history row (fem::biaxial_advance), so the sub-steps' committed
 // steps and strains are the last rows of run.history.
 std::string ve_paths_run_record(const fem::BiaxialRun& run, int nominal_step,
@@ -47,7 +47,7 @@ class VePathsRecorder {
  public:
   // Records `dem`'s paths (turning its recording on); does nothing if `dem`
   // is null (a closed-form material) or `on` is false (macro.output.ve_paths).
-  VePathsRecorder(bool on, DemMaterial* dem, std::string out_dir, std::string scene_name,
+  VePathsRecorder(bool on, DemRunView* dem, std::string out_dir, std::string scene_name,
                   std::uint64_t fingerprint);
   ~VePathsRecorder();
   VePathsRecorder(const VePathsRecorder&) = delete;
@@ -81,7 +81,7 @@ class VePathsRecorder {
   const std::string& note() const { return note_; }
 
  private:
-  DemMaterial* dem_;
+  DemRunView* dem_;
   std::string dir_, scene_;
   std::uint64_t fingerprint_;
   std::uint64_t parent_fingerprint_ = 0;  // 0: the checkpoint's scene is this one
