@@ -119,7 +119,7 @@ head -c $((size - 100)) "$ck" >"$work/truncated.bin"
 expect_refusal truncated "checkpoint .*truncated\.bin: truncated" run femxdem-tiny --resume "$work/truncated.bin"
 cp "$ck" "$work/version.bin"
 printf '\x63' | dd of="$work/version.bin" bs=1 seek=8 conv=notrunc status=none
-expect_refusal other_version "version\.bin: format version 99, this femxdem reads version 3" \
+expect_refusal other_version "version\.bin: checkpoint format version 99 is newer than this femxdem reads \(version 3\)" \
   run femxdem-tiny --resume "$work/version.bin"
 expect_refusal not_a_checkpoint "bad magic" run femxdem-tiny --resume "$work/ref/macro.csv"
 expect_refusal missing_file "cannot open" run femxdem-tiny --resume "$work/nothing.bin"
