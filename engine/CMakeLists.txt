@@ -14,6 +14,7 @@ add_library(femxdem_engine STATIC
   src/analysis/run_data.cpp
   src/analysis/series.cpp
   src/coupling/dem_material.cpp
+  src/coupling/ve_attempt_store.cpp
   src/coupling/ve_elastic.cpp
   src/coupling/ve_path.cpp
   src/dem/biaxial.cpp

@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <cstring>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -17,10 +16,6 @@ namespace {
 
 Mat2 symmetric(const Mat2& s) {
   return 0.5 * (s + s.transpose());
-}
-
-bool same_bits(const Mat2& a, const Mat2& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
 }
 
 std::string lost_message(int point) {
@@ -80,8 +75,7 @@ void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
     weak_[p] = points[p].weak ? 1 : 0;
     committed_.push_back(start_state(points[p].weak));
   }
-  last_trials_.assign(points.size(), {});
-  iterate_.clear();
+  attempt_.reset(points.size());
   paths_.forget();
   local_.assign(points.size(), 1);
   away_.assign(points.size(), 0);
@@ -111,7 +105,7 @@ Mat2 DemMaterial::whole_increment(std::size_t point, const Mat2& dF) const {
   return (Mat2::Identity() + dF) * (Mat2::Identity() + pending_[point]) - Mat2::Identity();
 }
 
-bool DemMaterial::try_skip(const fem::TrialRequest& req, TrialResult& result) const {
+bool DemMaterial::try_skip(const fem::TrialRequest& req, VeTrial& result) const {
   const auto p = static_cast<std::size_t>(req.point);
   if (!skip_.enabled || skipped_commits_[p] >= skip_.check_every) return false;
   const Mat2 total = whole_increment(p, req.dF);
@@ -125,7 +119,7 @@ bool DemMaterial::try_skip(const fem::TrialRequest& req, TrialResult& result) co
   sigma(0, 1) += ds(1);
   sigma(1, 0) += ds(2);
   sigma(1, 1) += ds(3);
-  result = TrialResult{req.dF, dem::VeState{}, VePath{}, true, total, sigma};
+  result = VeTrial{req.dF, dem::VeState{}, VePath{}, true, total, sigma};
   return true;
 }
 
@@ -144,7 +138,7 @@ void DemMaterial::set_distribution(VeDistribution* dist) {
   }
   dist_ = dist;
   refresh_local();
-  forget_trials();
+  attempt_.forget();
   if (failed) std::rethrow_exception(failed);
   if (dist_) dist_->push(committed_);
 }
@@ -163,7 +157,7 @@ void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
   local_ = std::move(local);
   for (std::size_t p = 0; p < local_.size(); ++p)
     if (!local_[p]) committed_[p] = dem::VeState{};  // a worker holds only its own points
-  forget_trials();
+  attempt_.forget();
 }
 
 void DemMaterial::set_committed(int point, dem::VeState state) {
@@ -174,7 +168,7 @@ void DemMaterial::set_committed(int point, dem::VeState state) {
   pending_[p] = Mat2::Zero();
   skipped_commits_[p] = 0;
   if (skip_.enabled) rebuild_elastic(p);
-  forget_trials();
+  attempt_.forget();
 }
 
 const dem::VeState& DemMaterial::committed(int point) const {
@@ -217,13 +211,6 @@ VeSummary DemMaterial::summary(int point) const {
                    dem::contact_normal_histogram(st)};
 }
 
-void DemMaterial::forget_trials() {
-  for (auto& v : last_trials_) v.clear();
-  iterate_.clear();
-  marked_.clear();  // a copy of every VE: not kept past the attempt
-  has_mark_ = false;
-}
-
 void DemMaterial::set_continue_trials(bool on) {
   continue_ = on;
   if (dist_) dist_->set_continue_trials(on);
@@ -232,13 +219,12 @@ void DemMaterial::set_continue_trials(bool on) {
 
 void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                                 std::span<DemMaterialStats> stats,
-                                std::span<std::exception_ptr> errors,
-                                std::vector<TrialResult>& results, bool advance,
-                                bool from_committed) {
+                                std::span<std::exception_ptr> errors, std::vector<VeTrial>& results,
+                                bool advance, bool from_committed) {
   const auto n = static_cast<std::int64_t>(requests.size());
   const dem::DriverSettings& driver = driver_for(advance, from_committed);
-  results.assign(requests.size(), TrialResult{});
-  const bool from_iterate = continue_ && !iterate_.empty() && !from_committed;
+  results.assign(requests.size(), VeTrial{});
+  const bool from_iterate = continue_ && attempt_.has_iterate() && !from_committed;
   // Each request computes its own VE from its point's start state and
   // writes only its own slots: the result does not depend on the threads.
   // Exceptions may not leave an OpenMP region: each slot keeps its own.
@@ -259,7 +245,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       if (dist_) dist_->before_local_call(req.point);
       // An iterate that ran the DEM goes on with the DEM; otherwise the
       // elastic response may answer the whole increment from the committed VE.
-      const bool dem_iterate = from_iterate && !iterate_[p].skipped;
+      const bool dem_iterate = from_iterate && !attempt_.iterate(p).skipped;
       if (!dem_iterate && try_skip(req, results[k])) {
         sigma[k] = results[k].sigma;
         stats[k].skipped = 1;
@@ -270,10 +256,10 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       Mat2 dF = whole_increment(p, req.dF);
       if (dem_iterate) {
         // Only the correction from the last iterate: (I + ΔF)(I + ΔF_last)⁻¹ − I.
-        st = iterate_[p].state;
-        path = iterate_[p].path;
-        dF = (Mat2::Identity() + req.dF) * (Mat2::Identity() + iterate_[p].dF).inverse() -
-             Mat2::Identity();
+        const VeTrial& it = attempt_.iterate(p);
+        st = it.state;
+        path = it.path;
+        dF = (Mat2::Identity() + req.dF) * (Mat2::Identity() + it.dF).inverse() - Mat2::Identity();
       } else {
         st = committed_[p];
       }
@@ -283,7 +269,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
       stats[k].ve_calls = 1;
       stats[k].dem_steps = rep.ramp_steps + rep.relax_steps;
       stats[k].capped_calls = rep.capped ? 1 : 0;
-      results[k] = TrialResult{req.dF, std::move(st), std::move(path)};
+      results[k] = VeTrial{req.dF, std::move(st), std::move(path)};
     } catch (...) {
       errors[k] = std::current_exception();
     }
@@ -292,7 +278,7 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
 
 void DemMaterial::run_batch(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                             std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                            std::vector<TrialResult>& results, bool advance, bool from_committed) {
+                            std::vector<VeTrial>& results, bool advance, bool from_committed) {
   // The remote requests go out first, so that they are computed while the
   // local ones are; the answers come back into the same slots.
   std::vector<fem::TrialRequest> remote;
@@ -328,7 +314,7 @@ void DemMaterial::run_batch(std::span<const fem::TrialRequest> requests, std::sp
 }
 
 void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                               std::vector<TrialResult>& results, bool advance, bool count) {
+                               std::vector<VeTrial>& results, bool advance, bool count) {
   stats_.assign(requests.size(), DemMaterialStats{});
   std::vector<std::exception_ptr> errors(requests.size());
   run_batch(requests, sigma, stats_, errors, results, advance, false);
@@ -348,23 +334,10 @@ void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std:
   }
 }
 
-void DemMaterial::keep(std::span<const fem::TrialRequest> requests,
-                       std::vector<TrialResult>& results, bool advance) {
-  for (auto& v : last_trials_) v.clear();
-  if (advance && continue_) {
-    iterate_.assign(committed_.size(), TrialResult{});
-    for (std::size_t k = 0; k < requests.size(); ++k)
-      iterate_[static_cast<std::size_t>(requests[k].point)] = std::move(results[k]);
-    return;
-  }
-  for (std::size_t k = 0; k < requests.size(); ++k)
-    last_trials_[static_cast<std::size_t>(requests[k].point)].push_back(std::move(results[k]));
-}
-
 void DemMaterial::run_local(std::span<const fem::TrialRequest> requests, bool advance,
                             std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
                             std::span<std::exception_ptr> errors) {
-  std::vector<TrialResult> results;
+  std::vector<VeTrial> results;
   compute_local(requests, sigma, stats, errors, results, advance, false);
   for (const auto& e : errors)
     if (e) return;  // as trial() and advance(): a failed batch keeps nothing
@@ -372,7 +345,7 @@ void DemMaterial::run_local(std::span<const fem::TrialRequest> requests, bool ad
 }
 
 void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
-  std::vector<TrialResult> results;
+  std::vector<VeTrial> results;
   run_requests(requests, sigma, results, false);
   keep(requests, results, false);
 }
@@ -380,33 +353,24 @@ void DemMaterial::trial(std::span<const fem::TrialRequest> requests, std::span<M
 void DemMaterial::probe(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma) {
   // Between steps (after commit(), which forgets the iterates): every call
   // starts from its committed VE.
-  std::vector<TrialResult> results;
+  std::vector<VeTrial> results;
   run_requests(requests, sigma, results, false, false);
 }
 
 void DemMaterial::begin_attempt() {
-  iterate_.clear();
-  marked_.clear();
-  has_mark_ = false;
+  attempt_.begin_attempt();
   if (dist_) dist_->begin_attempt();
 }
 
 void DemMaterial::mark_iterate() {
   if (!continue_) return;  // every evaluation starts from the committed VE
-  marked_ = iterate_;      // empty before the attempt's first advance: the committed VEs
-  has_mark_ = true;
+  attempt_.mark();
   if (dist_) dist_->mark_iterate();
 }
 
 void DemMaterial::return_to_mark() {
   if (!continue_) return;
-  // A mark belongs to one attempt: without one, the "mark" would silently be
-  // the committed VEs.
-  if (!has_mark_)
-    throw std::logic_error("DemMaterial::return_to_mark without a mark in this attempt");
-  iterate_ = marked_;
-  // The trials since were of the iterates taken back: none may be committed.
-  for (auto& v : last_trials_) v.clear();
+  attempt_.return_to_mark();  // the trials since were of the iterates taken back
   if (dist_) dist_->return_to_mark();
 }
 
@@ -416,7 +380,7 @@ void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
     return;
   }
   const std::vector<fem::TrialRequest> requests = fem::point_requests(dF);
-  std::vector<TrialResult> results;
+  std::vector<VeTrial> results;
   run_requests(requests, sigma, results, true);  // throws before anything changes
   keep(requests, results, true);
 }
@@ -428,7 +392,7 @@ fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const
   std::vector<std::exception_ptr> errors(requests.size());
   // As run_requests, but nothing of this re-run is kept or counted (a
   // diagnostic beside the attempt).
-  std::vector<TrialResult> results;
+  std::vector<VeTrial> results;
   run_batch(requests, sigma, stats, errors, results, false, true);
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
@@ -444,7 +408,7 @@ fem::Material::WorkCounters DemMaterial::evaluate_from_committed(std::span<const
 void DemMaterial::run_local_from_committed(std::span<const fem::TrialRequest> requests,
                                            std::span<Mat2> sigma, std::span<DemMaterialStats> stats,
                                            std::span<std::exception_ptr> errors) {
-  std::vector<TrialResult> results;  // dropped
+  std::vector<VeTrial> results;  // dropped
   compute_local(requests, sigma, stats, errors, results, false, true);
 }
 
@@ -455,14 +419,7 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
     if (!local_[k]) continue;
-    TrialResult* match = nullptr;
-    if (!iterate_.empty() && same_bits(iterate_[k].dF, dF[k])) match = &iterate_[k];
-    for (auto& t : last_trials_[k]) {
-      if (!match && same_bits(t.dF, dF[k])) {
-        match = &t;
-        break;
-      }
-    }
+    VeTrial* match = attempt_.match(k, dF[k]);
     if (match && match->skipped) {
       // Answered elastically: the committed VE stays the last one the DEM
       // computed, and nothing is recorded for it (its path is empty); the
@@ -489,10 +446,7 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
     skipped_commits_[k] = 0;
     if (skip_.enabled) rebuild_elastic(k);
   }
-  for (auto& v : last_trials_) v.clear();
-  iterate_.clear();
-  marked_.clear();
-  has_mark_ = false;
+  attempt_.forget();
   return paths;
 }
 
@@ -623,7 +577,7 @@ void DemMaterial::load(CheckpointReader& r) {
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::int64_t p = 0; p < points; ++p) rebuild_elastic(static_cast<std::size_t>(p));
   }
-  forget_trials();
+  attempt_.forget();
   if (dist_) dist_->push(committed_);
   paths_.forget();  // the loaded VEs' paths are recorded with the run that made them
   stats_.clear();

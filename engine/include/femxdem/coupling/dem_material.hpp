@@ -25,6 +25,7 @@
 #include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/coupling/distributed_material.hpp"
 #include "femxdem/coupling/elastic_skip_settings.hpp"
+#include "femxdem/coupling/ve_attempt_store.hpp"
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_elastic.hpp"
 #include "femxdem/coupling/ve_path.hpp"
@@ -154,17 +155,6 @@ class DemMaterial final : public fem::Material,
   std::span<const std::int64_t> step_dem_steps() const { return last_step_cost_; }
 
  private:
-  struct TrialResult {
-    Mat2 dF = Mat2::Zero();
-    dem::VeState state;
-    VePath path;  // the increments that took the committed VE to `state`
-    // Answered by the elastic response (no state): `total` is the whole
-    // increment from the committed VE (pending one included), `sigma` the
-    // stress it was given.
-    bool skipped = false;
-    Mat2 total = Mat2::Zero();
-    Mat2 sigma = Mat2::Zero();
-  };
   ElasticSkipSettings skip_;
   // [points], with the skip on: the relaxed response of each committed VE,
   // the increment not yet applied to it and the stress of the committed
@@ -175,7 +165,7 @@ class DemMaterial final : public fem::Material,
   std::vector<std::int32_t> skipped_commits_;
   void rebuild_elastic(std::size_t point);
   // The elastic answer to `req` at point p, if the skip may give one.
-  bool try_skip(const fem::TrialRequest& req, TrialResult& result) const;
+  bool try_skip(const fem::TrialRequest& req, VeTrial& result) const;
   // The whole increment from the committed VE for a request's ΔF.
   Mat2 whole_increment(std::size_t point, const Mat2& dF) const;
   dem::VeModel model_;
@@ -196,27 +186,24 @@ class DemMaterial final : public fem::Material,
   std::vector<VeSummary> summaries_;
   void fetch(std::span<const int> points) const;
   void fetch_all() const;
-  std::vector<std::vector<TrialResult>> last_trials_;  // per point, the last batch's end states
-  // Continuing trials: each point's VE at the attempt's last iterate (empty
-  // before the attempt's first advance).
+  // The last batch's trial ends, the attempt's iterate (continuing trials)
+  // and its mark.
+  VeAttemptStore attempt_;
   bool continue_ = false;
-  std::vector<TrialResult> iterate_;
-  std::vector<TrialResult> marked_;  // mark_iterate's copy of iterate_
-  bool has_mark_ = false;            // mark_iterate was called in this attempt
   // A batch here and where the distribution puts its points: the remote
   // requests go out first and are computed while the local ones are; the
   // answers come back into their slots. stats and errors per request (never
   // throws a request's failure). run_requests and evaluate_from_committed.
   void run_batch(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                  std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                 std::vector<TrialResult>& results, bool advance, bool from_committed);
+                 std::vector<VeTrial>& results, bool advance, bool from_committed);
   // Runs every request from its start state (the iterate or the committed
   // VE) into results (end state and path; none for a remote point); sigma
   // and the stats as trial() documents. results[k].dF is requests[k].dF.
   // Throws the first failure in request order. `count`: add the calls to
   // stats() and the step costs (not for probe()).
   void run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
-                    std::vector<TrialResult>& results, bool advance, bool count = true);
+                    std::vector<VeTrial>& results, bool advance, bool count = true);
   // The local requests of a batch (OpenMP over them); the others are
   // skipped. Never throws a request's failure: errors[k] holds it.
   // advance: the batch is an iterate (kept), not trials (differenced by a
@@ -225,16 +212,17 @@ class DemMaterial final : public fem::Material,
   // iterate (evaluate_from_committed).
   void compute_local(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
                      std::span<DemMaterialStats> stats, std::span<std::exception_ptr> errors,
-                     std::vector<TrialResult>& results, bool advance, bool from_committed);
+                     std::vector<VeTrial>& results, bool advance, bool from_committed);
   // The relaxation a batch gets: driver.tangent_relax_steps (a fixed length)
   // for the trials of a continuing material, which only a perturbation
   // tangent asks for; the scene's rule for everything that can be kept.
   const dem::DriverSettings& driver_for(bool advance, bool from_committed) const;
   // Keeps a batch's end states: the iterate (advance of a continuing
   // material) or the trials the next commit looks in.
-  void keep(std::span<const fem::TrialRequest> requests, std::vector<TrialResult>& results,
-            bool advance);
-  void forget_trials();
+  void keep(std::span<const fem::TrialRequest> requests, std::vector<VeTrial>& results,
+            bool advance) {
+    attempt_.keep(requests, results, advance && continue_);
+  }
   VeDistribution* dist_ = nullptr;
   std::vector<std::uint8_t> local_;  // [points] computed in this process
   void refresh_local();
