@@ -4,7 +4,6 @@
 // inelastic increment to the DEM, a spared point's stress, the pending
 // increment a later DEM call applies, the DEM check interval, and a run with
 // the skip that replays and resumes like any other.
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -25,6 +24,7 @@
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "femxdem/scene/ve_scene.hpp"
+#include "scratch_dir.hpp"
 
 using namespace femxdem;
 namespace fs = std::filesystem;
@@ -82,11 +82,7 @@ Ve rested_tiny_ve() {
 }
 
 std::string scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("femxdem_skip_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return femxdem_test::scratch_dir("femxdem_skip", name);
 }
 
 // femxdem-tiny in steps small enough to stay elastic at first (ε = 1e-5),

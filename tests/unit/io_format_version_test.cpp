@@ -3,7 +3,6 @@
 // committed docs/runs/cgm2 journals open as they are, and a file of a
 // version newer than this build reads is refused with the file and the
 // version named.
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -20,6 +19,7 @@
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_keyframes.hpp"
 #include "femxdem/run/ve_paths.hpp"
+#include "scratch_dir.hpp"
 
 using namespace femxdem;
 using Catch::Matchers::Contains;
@@ -31,11 +31,7 @@ namespace fs = std::filesystem;
 const std::string kCommittedRun = std::string(FEMXDEM_TEST_DATA) + "/../../docs/runs/cgm2";
 
 std::string scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("femxdem_format_version_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
+  return femxdem_test::scratch_dir("femxdem_format_version", name);
 }
 
 // The last row of a CSV file, split at commas.

@@ -4,8 +4,6 @@
 // replay from step 0 — and does fewer sub-steps. A keyframe that does not
 // belong to the folder's journal (another point's, another scene's, other
 // paths) is not used: the replay goes the long way and says why.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <map>
@@ -21,6 +19,7 @@
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "scratch_dir.hpp"
 
 using namespace femxdem;
 namespace fs = std::filesystem;
@@ -28,11 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("femxdem_keyframes_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return femxdem_test::scratch_dir("femxdem_keyframes", name);
 }
 
 LoadedScene tiny(const nlohmann::json& changes = nlohmann::json::object()) {

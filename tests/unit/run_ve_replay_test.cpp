@@ -6,7 +6,6 @@
 // committed VE, with cut steps and final restarts, and across a resume from
 // a checkpoint. A replay that drops one increment does differ, a torn last
 // record is dropped, and a journal of another scene is refused.
-#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -28,6 +27,7 @@
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "scratch_dir.hpp"
 
 using namespace femxdem;
 namespace fs = std::filesystem;
@@ -35,11 +35,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("femxdem_replay_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return femxdem_test::scratch_dir("femxdem_replay", name);
 }
 
 std::string slurp(const std::string& path) {

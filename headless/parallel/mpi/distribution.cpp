@@ -43,7 +43,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
   MpiDistribution(MacroRun& run, int ranks, Balance balance)
       : dem_(*run.dem_material()),
         ranks_(ranks),
-        points_(dem_.point_count()),
+        points_(run.dem_view()->point_count()),
         owners_(std::min(ranks, points_)),
         balance_(balance),
         rotate_(test_rotate()),
@@ -63,7 +63,7 @@ class MpiDistribution final : public VeDistribution, public Distribution {
       w.str(loaded.where);
       w.str(loaded.folder);
       w.u32(static_cast<std::uint32_t>(omp_get_max_threads()));
-      dem::save_ve_state(w, dem_.prepared());
+      dem::save_ve_state(w, run.dem_view()->prepared());  // each worker opens the run with it
       return w.bytes();
     });
     const mpi::Traffic before = mpi::traffic();

@@ -123,7 +123,7 @@ class Worker {
     run_ = std::make_unique<MacroRun>(loaded, start);
     dem_ = run_->dem_material();
     if (!dem_) throw std::runtime_error("MPI Open of a scene without VEs");
-    const auto n = static_cast<std::size_t>(dem_->point_count());
+    const auto n = static_cast<std::size_t>(run_->dem_view()->point_count());
     std::vector<std::uint8_t> local(n, 0);
     for (std::size_t p = 0; p < n; ++p)
       local[p] = mpi::cyclic_owner(static_cast<int>(p), ranks_) == rank_ ? 1 : 0;
@@ -144,7 +144,7 @@ class Worker {
   // A new partition: the points this rank owns from now on, then (as Push)
   // the committed VEs of those it did not own before.
   void own(CheckpointReader& r) {
-    std::vector<std::uint8_t> local(static_cast<std::size_t>(dem_->point_count()), 0);
+    std::vector<std::uint8_t> local(static_cast<std::size_t>(run_->dem_view()->point_count()), 0);
     const std::uint64_t n = r.u64();
     for (std::uint64_t i = 0; i < n; ++i) local[static_cast<std::size_t>(r.i32())] = 1;
     mine_ = local;
@@ -196,7 +196,7 @@ class Worker {
   void commit(CheckpointReader& r) {
     const bool want_paths = r.boolean();
     const std::uint64_t n = r.u64();
-    std::vector<Mat2> dF(static_cast<std::size_t>(dem_->point_count()), Mat2::Zero());
+    std::vector<Mat2> dF(static_cast<std::size_t>(run_->dem_view()->point_count()), Mat2::Zero());
     std::vector<int> points(n);
     for (std::uint64_t i = 0; i < n; ++i) {
       points[i] = r.i32();
@@ -225,7 +225,7 @@ class Worker {
     w.u64(n);
     for (std::uint64_t i = 0; i < n; ++i) {
       const int p = r.i32();
-      if (p < 0 || p >= dem_->point_count() || !mine_[static_cast<std::size_t>(p)])
+      if (p < 0 || p >= run_->dem_view()->point_count() || !mine_[static_cast<std::size_t>(p)])
         throw std::runtime_error("MPI Fetch of point " + std::to_string(p) + ", not this rank's");
       w.i32(p);
       dem::save_ve_state(w, dem_->committed(p));

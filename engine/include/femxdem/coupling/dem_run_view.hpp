@@ -26,11 +26,6 @@ class DemRunView {
   virtual const dem::VeSource& ves() const = 0;
   // The one thing a front end changes: the paths queue it turns on and drains.
   virtual CommittedPaths& committed_paths() = 0;
-
- protected:
-  DemRunView() = default;
-  DemRunView(const DemRunView&) = default;
-  DemRunView& operator=(const DemRunView&) = default;
 };
 
 }  // namespace femxdem

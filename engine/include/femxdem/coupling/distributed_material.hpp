@@ -3,8 +3,10 @@
 // (coupling/ve_distribution.hpp), as the DEM material offers them: what the
 // process that runs the Newton hands the distribution (VeDistributionClient),
 // and what a process that computes some points for it does with them
-// (VeDistributionWorker). The MPI code (headless/parallel/mpi/) sees only
-// these, not the material the Newton sees.
+// (VeDistributionWorker). The MPI code (headless/parallel/mpi/) holds the
+// material as these, not as the material the Newton sees; what it reads of
+// the run (the number of points, the prepared VE) comes from
+// MacroRun::dem_view().
 #include <cstdint>
 #include <exception>
 #include <span>
@@ -22,9 +24,6 @@ namespace femxdem {
 class VeDistributionClient {
  public:
   virtual ~VeDistributionClient() = default;
-  virtual int point_count() const = 0;
-  // The VE every point starts from (each worker opens the run with it).
-  virtual const dem::VeState& prepared() const = 0;
   // After allocate(): the points that are not dist->local() are computed
   // where the distribution puts them, and their committed VEs are pushed
   // there now (and again on load()); from their first commit on they live
@@ -32,18 +31,12 @@ class VeDistributionClient {
   // distribution is replaced. Null: every point here. Not owned; it must
   // outlive the material or be unset first.
   virtual void set_distribution(VeDistribution* dist) = 0;
-
- protected:
-  VeDistributionClient() = default;
-  VeDistributionClient(const VeDistributionClient&) = default;
-  VeDistributionClient& operator=(const VeDistributionClient&) = default;
 };
 
 // A process that computes some points for a material elsewhere.
 class VeDistributionWorker {
  public:
   virtual ~VeDistributionWorker() = default;
-  virtual int point_count() const = 0;
   virtual const dem::VeState& committed(int point) const = 0;
   // After allocate(): only the points with local[p] != 0 are computed here,
   // and the others' committed VEs are dropped (the material elsewhere holds
@@ -74,11 +67,6 @@ class VeDistributionWorker {
   virtual void begin_attempt() = 0;
   virtual void mark_iterate() = 0;
   virtual void return_to_mark() = 0;
-
- protected:
-  VeDistributionWorker() = default;
-  VeDistributionWorker(const VeDistributionWorker&) = default;
-  VeDistributionWorker& operator=(const VeDistributionWorker&) = default;
 };
 
 }  // namespace femxdem
