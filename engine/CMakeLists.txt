@@ -76,7 +76,6 @@ add_library(femxdem_engine STATIC
   src/io/format_version.cpp
   src/io/json_text.cpp
   src/io/record_journal.cpp
-  src/run/branch.cpp
   src/run/checkpoint.cpp
   src/run/checkpoint_checks.cpp
   src/run/macro_memory.cpp
@@ -89,7 +88,9 @@ add_library(femxdem_engine STATIC
   src/run/ve_paths.cpp
   src/run/ve_paths_output.cpp
   src/run/ve_replay.cpp
+  src/scene/branch.cpp
   src/scene/fem_config.cpp
+  src/scene/fingerprint.cpp
   src/scene/kind.cpp
   src/scene/macro_output_settings.cpp
   src/scene/macro_scene.cpp

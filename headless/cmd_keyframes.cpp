@@ -20,6 +20,7 @@
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_keyframes.hpp"
 #include "femxdem/run/ve_replay.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "frames.hpp"

@@ -27,6 +27,7 @@
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/run/ve_paths.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"

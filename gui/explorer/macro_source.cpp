@@ -6,7 +6,7 @@
 
 #include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/run/branch.hpp"
+#include "femxdem/scene/branch.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"

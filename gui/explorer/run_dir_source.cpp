@@ -9,6 +9,7 @@
 #include "femxdem/frame/step_journal.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_paths.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/registry.hpp"
 
 namespace femxdem::explorer {

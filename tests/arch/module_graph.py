@@ -2,7 +2,8 @@
 """The engine's module graph (docs/architecture.md): every #include between
 modules must go down the layers, so the graph has no cycle, and the front
 ends must not include the engine's private headers, nor the whole DEM
-material where its narrow view will do.
+material where its narrow view will do; and JSON stays in the scene layer
+(and io's text parsing): no other module's public header includes nlohmann.
 
     python3 tests/arch/module_graph.py SOURCE_DIR
 """
@@ -27,6 +28,10 @@ LAYERS = {
 # where it is spread over processes or measured as a material.
 WHOLE_DEM_MATERIAL = "femxdem/coupling/dem_material.hpp"
 WHOLE_DEM_MATERIAL_USERS = ("headless/parallel/", "headless/cmd_bench_floor.cpp")
+# The run API (MacroRun, checkpoints, replay files) and the layers below the
+# scene know no JSON: a scene is parsed into settings structs in scene/.
+JSON_HEADER_MODULES = ("io", "scene")
+JSON_INCLUDE = re.compile(r'^\s*#\s*include\s+<nlohmann/', re.M)
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
 
@@ -52,7 +57,11 @@ def main(root):
                 if mod not in LAYERS:
                     errors.append(f"engine/{top}/{rel}: module '{mod}' has no layer in {__file__}")
                     continue
-                for inc in INCLUDE.findall(open(path, encoding="utf-8").read()):
+                text = open(path, encoding="utf-8").read()
+                if top == "include/femxdem" and mod not in JSON_HEADER_MODULES and JSON_INCLUDE.search(text):
+                    errors.append(f"engine/{top}/{rel}: a public header of '{mod}' includes nlohmann "
+                                  f"(JSON belongs to {', '.join(JSON_HEADER_MODULES)})")
+                for inc in INCLUDE.findall(text):
                     if inc.startswith("femxdem/"):
                         target = module_of(inc[len("femxdem/"):])
                     elif "/" in inc and inc.split("/")[0] in LAYERS:

@@ -475,7 +475,7 @@ TEST_CASE("explorer: a branch changes the Newton settings from its step on, noth
   std::snprintf(set, sizeof set, "macro.newton.tol_force=%.17g", tol);
   src->branch(1, {set});
   CHECK(src->macro_run()->scene().config.newton.tol_force == tol);
-  CHECK(src->macro_run()->scene_json()["macro"]["newton"]["tol_force"] == tol);
+  CHECK(src->macro_run()->loaded().json["macro"]["newton"]["tol_force"] == tol);
   src->snapshot(s);
   CHECK(s.newton.tol_force == tol);
   CHECK(s.message.find("macro.newton.tol_force") != std::string::npos);

@@ -21,6 +21,7 @@
 #include "femxdem/run/macro_run.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "femxdem/scene/ve_scene.hpp"

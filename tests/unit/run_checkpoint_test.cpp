@@ -19,6 +19,7 @@
 #include "femxdem/fem/biaxial.hpp"
 #include "femxdem/fem/neo_hookean.hpp"
 #include "femxdem/run/checkpoint.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/macro_scene.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "run/checkpoint_checks.hpp"

@@ -10,6 +10,7 @@
 #include "femxdem/error.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/macro_run.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/registry.hpp"
 
 using namespace femxdem;
@@ -29,7 +30,7 @@ TEST_CASE("MacroRun: a DEM scene gives its DEM material, a closed-form one none"
   CHECK(static_cast<const fem::Material*>(tiny.dem_material()) == &tiny.material());
   CHECK(tiny.material().ve_source() != nullptr);
   CHECK(tiny.run().fem.step == 0);
-  CHECK(tiny.fingerprint() == scene_fingerprint(tiny.scene_json()));
+  CHECK(tiny.fingerprint() == scene_fingerprint(tiny.loaded().json));
   const MacroRun elastic(load_scene("elastic-biaxial"));
   CHECK(elastic.dem_material() == nullptr);
   CHECK(elastic.material().ve_source() == nullptr);

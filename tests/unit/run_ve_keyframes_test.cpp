@@ -18,6 +18,7 @@
 #include "femxdem/run/ve_keyframes.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "scratch_dir.hpp"
 

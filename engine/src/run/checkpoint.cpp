@@ -30,11 +30,6 @@ std::string hex(std::uint64_t v) {
 
 }  // namespace
 
-std::uint64_t scene_fingerprint(const nlohmann::json& scene) {
-  const std::string text = scene.dump();
-  return fnv1a64(text.data(), text.size());
-}
-
 // ---------------------------------------------------------------- the run
 
 namespace {

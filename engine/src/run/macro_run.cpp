@@ -5,6 +5,7 @@
 #include "femxdem/fem/bifurcation.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/memory_budget.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 
 namespace femxdem {
 

@@ -10,7 +10,6 @@
 // initial geometry, the prepared VE's model) is rebuilt from the scene on
 // resume; the scene fingerprint makes sure it is the same scene.
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "femxdem/io/checkpoint_format.hpp"
@@ -21,10 +20,6 @@ namespace fem {
 class Material;
 struct BiaxialRun;
 }  // namespace fem
-
-// The fingerprint of a scene: FNV-1a 64 of scene.dump() (the resolved JSON,
-// --set overrides applied; keys sorted, so the text is canonical).
-std::uint64_t scene_fingerprint(const nlohmann::json& scene);
 
 // What a checkpoint file holds once its header and checksum are verified.
 struct CheckpointFile {

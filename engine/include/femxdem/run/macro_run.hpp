@@ -18,7 +18,6 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "femxdem/fem/biaxial.hpp"
@@ -60,10 +59,9 @@ class MacroRun {
 
   const MacroScene& scene() const { return scene_; }
   const std::string& name() const { return scene_.name; }
-  // The resolved scene JSON (presets and --set applied) and its fingerprint
-  // (run/checkpoint.hpp: checkpoints of this run carry it).
-  const nlohmann::json& scene_json() const { return loaded_.json; }
-  // The scene as loaded (another process opening the same run: MPI ranks).
+  // The scene as loaded (its resolved JSON, presets and --set applied:
+  // another process opening the same run, MPI ranks) and its fingerprint
+  // (scene/fingerprint.hpp: checkpoints and journals of this run carry it).
   const LoadedScene& loaded() const { return loaded_; }
   std::uint64_t fingerprint() const { return fingerprint_; }
 

@@ -59,7 +59,7 @@ class VePathsRecorder {
   // If from_dir has no ve_paths.bin (a run of a femxdem before it, or with
   // it turned off), the resumed run records none: note() says so.
   void resume(const fem::BiaxialRun& run, const std::string& from_dir);
-  // A branch (run/branch.hpp), before resume(): the checkpoint's folder was
+  // A branch (scene/branch.hpp), before resume(): the checkpoint's folder was
   // written with another scene (its Newton settings differ), whose
   // fingerprint its journal carries. start() then writes a new journal of
   // this scene holding the parent's records up to the checkpoint.

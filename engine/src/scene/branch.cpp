@@ -1,4 +1,4 @@
-#include "femxdem/run/branch.hpp"
+#include "femxdem/scene/branch.hpp"
 
 #include <map>
 
