@@ -6,10 +6,10 @@
 
 #include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/error.hpp"
-#include "femxdem/scene/branch.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
+#include "femxdem/scene/branch.hpp"
 #include "femxdem/scene/kind.hpp"
 #include "femxdem/scene/presets.hpp"
 #include "femxdem/scene/reader.hpp"
