@@ -14,6 +14,7 @@ add_library(femxdem_engine STATIC
   src/analysis/run_data.cpp
   src/analysis/series.cpp
   src/coupling/dem_material.cpp
+  src/coupling/ve_attempt_store.cpp
   src/coupling/ve_elastic.cpp
   src/coupling/ve_path.cpp
   src/dem/biaxial.cpp
@@ -72,9 +73,9 @@ add_library(femxdem_engine STATIC
   src/frame/ve_pick.cpp
   src/io/atomic_file.cpp
   src/io/checkpoint_format.cpp
+  src/io/format_version.cpp
   src/io/json_text.cpp
   src/io/record_journal.cpp
-  src/run/branch.cpp
   src/run/checkpoint.cpp
   src/run/checkpoint_checks.cpp
   src/run/macro_memory.cpp
@@ -87,7 +88,9 @@ add_library(femxdem_engine STATIC
   src/run/ve_paths.cpp
   src/run/ve_paths_output.cpp
   src/run/ve_replay.cpp
+  src/scene/branch.cpp
   src/scene/fem_config.cpp
+  src/scene/fingerprint.cpp
   src/scene/kind.cpp
   src/scene/macro_output_settings.cpp
   src/scene/macro_scene.cpp

@@ -4,8 +4,6 @@
 // replay from step 0 — and does fewer sub-steps. A keyframe that does not
 // belong to the folder's journal (another point's, another scene's, other
 // paths) is not used: the replay goes the long way and says why.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <map>
@@ -20,7 +18,9 @@
 #include "femxdem/run/ve_keyframes.hpp"
 #include "femxdem/run/ve_paths_output.hpp"
 #include "femxdem/run/ve_replay.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "scratch_dir.hpp"
 
 using namespace femxdem;
 namespace fs = std::filesystem;
@@ -28,11 +28,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("femxdem_keyframes_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
+  return femxdem_test::scratch_dir("femxdem_keyframes", name);
 }
 
 LoadedScene tiny(const nlohmann::json& changes = nlohmann::json::object()) {
@@ -52,12 +48,13 @@ using Committed = std::map<int, std::vector<dem::VeState>>;
 
 Committed run_recorded(const LoadedScene& loaded, const std::string& dir) {
   MacroRun m(loaded);
-  VePathsRecorder paths(true, m.dem(), dir, m.name(), m.fingerprint());
+  VePathsRecorder paths(true, m.dem_material(), dir, m.name(), m.fingerprint());
   paths.start(m.run());
   Committed out;
   const auto keep = [&] {
     auto& v = out[m.run().fem.step];
-    for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p) v.push_back(m.dem()->committed(p));
+    for (int p = 0; p < m.run().problem.mesh.gauss_count(); ++p)
+      v.push_back(m.dem_material()->committed(p));
   };
   keep();
   while (!m.finished()) {

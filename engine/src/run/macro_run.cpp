@@ -5,6 +5,7 @@
 #include "femxdem/fem/bifurcation.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/memory_budget.hpp"
+#include "femxdem/scene/fingerprint.hpp"
 
 namespace femxdem {
 
@@ -39,6 +40,13 @@ MacroRun::MacroRun(const LoadedScene& loaded, MacroScene parsed, const MacroRunS
   // The step the run starts at, before anything records it (steps.bin, the
   // explorer): biaxial_run finds it done.
   if (run_.bifurcation) fem::update_bifurcation(run_, *material_);
+}
+
+DemRunView* MacroRun::dem_view() {
+  return dem_;
+}
+const DemRunView* MacroRun::dem_view() const {
+  return dem_;
 }
 
 void MacroRun::advance() {
