@@ -62,6 +62,7 @@ add_library(femxdem_engine STATIC
   src/frame/plot.cpp
   src/frame/plot_legend.cpp
   src/frame/plot_log.cpp
+  src/frame/plot_pick.cpp
   src/frame/point_history.cpp
   src/frame/q8.cpp
   src/frame/run_view.cpp
@@ -70,6 +71,7 @@ add_library(femxdem_engine STATIC
   src/frame/ve.cpp
   src/frame/ve_legend.cpp
   src/frame/ve_pick.cpp
+  src/frame/view_zoom.cpp
   src/io/atomic_file.cpp
   src/io/checkpoint_format.cpp
   src/io/json_text.cpp

@@ -228,7 +228,8 @@ MacroLayout macro_layout(const MacroFrame& f, int width, int height) {
   l.title = {0, 0, w, title_h};
   l.colorbar = {w - label_w - bar_w - margin, title_h + 16, w - label_w - margin, h - 16};
   l.mesh = {margin, title_h + margin, l.colorbar.x0 - 2 * margin, h - margin};
-  l.xf = fit_bounds(f.bounds, l.mesh);
+  l.base = fit_bounds(f.bounds, l.mesh);
+  l.xf = apply_zoom(l.base, l.mesh, f.zoom);
   return l;
 }
 

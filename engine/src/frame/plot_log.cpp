@@ -56,6 +56,8 @@ PlotFrame make_log_plot(std::string title, std::string xlabel, std::string ylabe
       make_plot(std::move(title), std::move(xlabel), std::move(ylabel), std::move(series));
   if (log_x) log_axis(p.series, true, p.xmin, p.xmax, p.xticks);
   if (log_y) log_axis(p.series, false, p.ymin, p.ymax, p.yticks);
+  p.log_x = log_x;
+  p.log_y = log_y;
   return p;
 }
 

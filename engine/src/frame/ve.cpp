@@ -199,6 +199,8 @@ VeLayout ve_layout(const VeFrame& f, int width, int height) {
     l.xf.sx = s;
     l.xf.sy = -s;
   }
+  l.base = l.xf;
+  l.xf = apply_zoom(l.base, l.area, f.zoom);
   return l;
 }
 

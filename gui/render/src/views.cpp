@@ -40,6 +40,14 @@ float px(float v) {
   return std::floor(v) + 0.5f;
 }
 
+// GL's scissor box from a rectangle in image pixels (y down; GL's y up).
+void scissor(const Target& t, const frame::Rect& r) {
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(static_cast<GLint>(std::floor(r.x0)), t.height() - static_cast<GLint>(std::ceil(r.y1)),
+            static_cast<GLsizei>(std::ceil(r.x1) - std::floor(r.x0)),
+            static_cast<GLsizei>(std::ceil(r.y1) - std::floor(r.y0)));
+}
+
 constexpr Rgba kGrid{225, 225, 225, 255};
 // Semi-opaque: curves under a legend that had nowhere empty to go show through.
 constexpr Rgba kLegendBackground{255, 255, 255, 205};
@@ -117,6 +125,10 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
   text_enabled_ = s.text;
   begin(t);
   const auto l = frame::macro_layout(f, t.width(), t.height());
+  // Zoomed in (the explorer), the mesh stays inside its area: off the title
+  // and the colour bar.
+  const bool clip = !f.zoom.identity();
+  if (clip) scissor(t, l.mesh);
   // Field.
   std::vector<V2> pos(f.field.pos.size());
   for (std::size_t k = 0; k < pos.size(); ++k) pos[k] = l.xf.to_pixel(f.field.pos[k]);
@@ -144,6 +156,7 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
       add_marker(v, p, g.size_px, g.shape, g.color);
     }
   triangles(v);
+  if (clip) glDisable(GL_SCISSOR_TEST);
   draw_colorbar(*this, f.colorbar, l.colorbar);
   text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
   end();
@@ -154,6 +167,8 @@ void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
   begin(t);
   const auto l = frame::ve_layout(f, t.width(), t.height());
   const auto scale = static_cast<float>(l.xf.pixels_per_unit());
+  const bool clip = !f.zoom.identity();  // zoomed: the VE stays inside its area
+  if (clip) scissor(t, l.area);
   std::vector<DiscInstance> d;
   d.reserve(f.discs.size());
   for (const auto& disc : f.discs) {
@@ -172,6 +187,7 @@ void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
     add_polyline(v, p, f.cell.closed, f.cell.width_px, f.cell.color, f.cell.dash_px);
   }
   triangles(v);
+  if (clip) glDisable(GL_SCISSOR_TEST);
   text(0.5f * t.width(), 3, fitted(f.title, static_cast<float>(t.width()) - 4), colors::ink,
        Align::Center);
   // The colour legend with counts (ve_legend.hpp), in rows from the bottom

@@ -7,6 +7,7 @@
 
 #include "femxdem/frame/q8.hpp"
 #include "femxdem/frame/types.hpp"
+#include "femxdem/frame/view_zoom.hpp"
 #include "femxdem/linalg.hpp"
 
 namespace femxdem::frame {
@@ -84,6 +85,8 @@ struct MacroFrame {
   std::vector<Arrow> arrows;
   std::vector<LineStrip> overlay;  // world polylines over the edges (MacroInput::overlay)
   std::string title;
+  // The explorer's zoom and pan (view_zoom.hpp); the identity fits the mesh.
+  ViewZoom zoom;
 };
 
 // Throws femxdem::InputError on inconsistent sizes or node ids.
@@ -95,10 +98,11 @@ std::vector<Arrow> biaxial_arrows(const std::vector<Vec2>& nodes, int per_side =
 
 // Where the macro view puts things in a width × height image.
 struct MacroLayout {
-  Rect title;     // top strip for the title
-  Rect mesh;      // area the mesh is fitted into
-  Rect colorbar;  // the colour gradient itself (labels to its right)
-  ViewTransform xf;
+  Rect title;          // top strip for the title
+  Rect mesh;           // area the mesh is fitted into
+  Rect colorbar;       // the colour gradient itself (labels to its right)
+  ViewTransform xf;    // world → pixel, zoomed (MacroFrame::zoom)
+  ViewTransform base;  // the fitted transform, before the zoom
 };
 MacroLayout macro_layout(const MacroFrame& f, int width, int height);
 

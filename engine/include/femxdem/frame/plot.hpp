@@ -12,13 +12,13 @@ struct PlotSeries {
   std::string label;
   Rgba color = colors::ink;
   std::vector<double> x, y;
-  int current = -1;   // index of the current step, −1 none
-  bool line = true;   // join the points (false: markers only, a scatter plot)
-  float marker_px = 0;  // > 0: a disc of this diameter [px] at every point
+  int current = -1;                         // index of the current step, −1 none
+  bool line = true;                         // join the points (false: markers only, a scatter plot)
+  float marker_px = 0;                      // > 0: a disc of this diameter [px] at every point
   std::vector<std::string> point_labels{};  // text beside each marker ([points] or empty)
-  float width_px = 2;   // line width
-  float dash_px = 0;    // dashed (envelopes) when > 0
-  bool closed = false;  // closed polygon (polar histograms)
+  float width_px = 2;                       // line width
+  float dash_px = 0;                        // dashed (envelopes) when > 0
+  bool closed = false;                      // closed polygon (polar histograms)
 };
 
 struct PlotFrame {
@@ -27,6 +27,8 @@ struct PlotFrame {
   std::vector<Tick> xticks, yticks;
   std::vector<PlotSeries> series;
   bool equal_aspect = false;  // one data unit is as long in x as in y (polar plots)
+  // Axes of log10 of the data (make_log_plot): the series hold the log10s.
+  bool log_x = false, log_y = false;
 };
 
 // Ranges from the data (NaN and inf skipped), widened to tick multiples.
@@ -40,8 +42,8 @@ PlotFrame make_log_plot(std::string title, std::string xlabel, std::string ylabe
 
 struct PlotLayout {
   Rect title;
-  Rect axes;          // the data rectangle
-  ViewTransform xf;   // data → pixel (non-uniform)
+  Rect axes;         // the data rectangle
+  ViewTransform xf;  // data → pixel (non-uniform)
 };
 PlotLayout plot_layout(const PlotFrame& f, int width, int height);
 

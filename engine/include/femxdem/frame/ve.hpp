@@ -6,6 +6,7 @@
 
 #include "femxdem/dem/state.hpp"
 #include "femxdem/frame/types.hpp"
+#include "femxdem/frame/view_zoom.hpp"
 
 namespace femxdem::frame {
 
@@ -46,6 +47,8 @@ struct VeFrame {
   // view; two VEs side by side share one so their sizes compare.
   double pixels_per_unit = 0;
   std::string title;
+  // The explorer's zoom and pan (view_zoom.hpp), after pixels_per_unit.
+  ViewZoom zoom;
 };
 
 // Throws femxdem::InputError on inconsistent array sizes.
@@ -54,7 +57,8 @@ VeFrame build_ve_frame(const dem::VeState& s, const VeFrameOptions& opt = {});
 struct VeLayout {
   Rect title;
   Rect area;
-  ViewTransform xf;
+  ViewTransform xf;    // world → pixel, zoomed (VeFrame::zoom)
+  ViewTransform base;  // fitted (or at pixels_per_unit), before the zoom
 };
 VeLayout ve_layout(const VeFrame& f, int width, int height);
 
