@@ -98,9 +98,15 @@ int render_command(const RenderOptions& o) {
   // A run folder (it has the replay journal, or --step asks for one) is
   // replayed; any other folder is refused as a checkpoint file below.
   std::error_code ec0;
+  if (!o.steps.empty() && o.step >= 0)
+    throw InputError("--steps " + o.steps + " and --step: give one (a range or a step)");
   if (fs::is_directory(o.checkpoint, ec0) &&
-      (o.step >= 0 || fs::exists(fs::path(o.checkpoint) / kVePathsFile, ec0)))
+      (o.step >= 0 || !o.steps.empty() || fs::exists(fs::path(o.checkpoint) / kVePathsFile, ec0)))
     return render_replay_command(o);
+  if (!o.steps.empty())
+    throw InputError(
+        "--steps: a checkpoint holds one step; --steps is for a run folder "
+        "(femxdem render DIR --steps A:B)");
   if (o.step >= 0)
     throw InputError(
         "--step: a checkpoint holds one step; --step is for a run folder "
@@ -213,6 +219,9 @@ Command add_render_command(CLI::App& app) {
                   "last recorded)")
       // An int's range (NonNegativeNumber's is a double's: a 309-digit bound in the message).
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  cmd->add_option("--steps", o->steps,
+                  "Run folder only: A:B, a frame of every committed load step from A to B as "
+                  "OUT/frames/frame-00001.png, ... (and frames.mp4 when ffmpeg is installed)");
   cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder, or DIR)");
   cmd->add_option("--scene", o->scene,
                   "The run's scene file or embedded name (default: the checkpoint's scene, "

@@ -156,7 +156,7 @@ void check_render_outputs(const fs::path& out) {
   if (!kind.empty() && kind != "a folder")
     throw InputError("--out " + out.string() + ": " + frames.string() + " is " + kind +
                      ", not a folder; render writes its frame there");
-  static const std::regex name(R"(render_step[0-9]+\.png)");
+  static const std::regex name(R"((render_step[0-9]+|frame-[0-9]+)\.png)");
   std::error_code ec;
   for (fs::directory_iterator it(frames, ec), end; !ec && it != end; it.increment(ec))
     if (std::regex_match(it->path().filename().string(), name))
