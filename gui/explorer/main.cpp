@@ -9,6 +9,9 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
@@ -34,6 +37,7 @@
 #include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
+#include "panel_export.hpp"
 #include "panels.hpp"
 #include "sim_thread.hpp"
 #include "ui_font.hpp"
@@ -247,6 +251,26 @@ std::string unused_csv_name(long long step) {
   return name;
 }
 
+// Export frames: the frames in `dir` as frames.mp4 when ffmpeg is on the
+// PATH (run without a shell, waited for); what became of it, for the panel.
+std::string frames_video(const std::string& dir) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
+    return "ffmpeg is not installed, so no video (with it: ffmpeg -framerate 10 -i "
+           "frame-%05d.png -pix_fmt yuv420p frames.mp4)";
+  const std::string pattern = (std::filesystem::path(dir) / "frame-%05d.png").string();
+  const std::string video = (std::filesystem::path(dir) / "frames.mp4").string();
+  const char* args[] = {"ffmpeg",     "-y",      "-loglevel",   "error",
+                        "-framerate", "10",      "-i",          pattern.c_str(),
+                        "-pix_fmt",   "yuv420p", video.c_str(), nullptr};
+  pid_t pid = 0;
+  int status = 0;
+  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, const_cast<char* const*>(args), environ) ==
+          0 &&
+      waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    return "video " + video;
+  return "ffmpeg could not make " + video + " (the frames are kept)";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -315,6 +339,7 @@ int main(int argc, char** argv) {
     if (opt.play) sim.post({explorer::Request::Kind::Play});
     explorer::SimSnapshot snap;
     bool macro_shot_done = false;
+    std::string frames_dir;  // Export frames: the folder of the frames being written
     const auto start = std::chrono::steady_clock::now();
     int frames = 0;
     double fps_t0 = glfwGetTime(), fps = 0;
@@ -384,6 +409,41 @@ int main(int argc, char** argv) {
         if (out) ok = std::fclose(out) == 0 && ok;
         panels.set_status(ok ? "saved " + name : "could not write " + name);
         log.write("export csv %s %s", name.c_str(), ok ? "ok" : "failed");
+      }
+      if (auto panel = panels.take_panel_export()) {
+        std::string name, err;
+        if (panel->frame > 0) {  // Export frames: a folder of numbered frames
+          if (panel->frame == 1) {
+            frames_dir = explorer::unused_frames_dir("", panel->panel, panel->first, panel->last);
+            std::error_code ec;
+            std::filesystem::create_directories(frames_dir, ec);
+          }
+          char file[32];
+          std::snprintf(file, sizeof file, "frame-%05d.png", panel->frame);
+          name = (std::filesystem::path(frames_dir) / file).string();
+        } else {
+          // Drawn off-screen at the size asked for; named by the step shown,
+          // never over a file (panel_export.hpp).
+          name = explorer::unused_panel_png("", panels.shown_step(), panel->panel,
+                                            panel->image.width, panel->image.height);
+        }
+        const bool ok = render::write_png(panel->image, name, &err);
+        if (panel->frame > 0) {
+          log.write("export frame %d/%d %s %s", panel->frame, panel->frames, name.c_str(),
+                    ok ? "ok" : "failed");
+          std::string note = std::to_string(panel->frame) + "/" + std::to_string(panel->frames) +
+                             " frames in " + frames_dir;
+          if (ok && panel->frame == panel->frames) {
+            const std::string video = frames_video(frames_dir);
+            note += "; " + video;
+            log.write("frames done %s %d: %s", frames_dir.c_str(), panel->frames, video.c_str());
+          }
+          panels.set_status(ok ? note : "could not write " + name + ": " + err);
+        } else {
+          panels.set_status(ok ? "saved " + name : "could not write " + name + ": " + err);
+          log.write("export panel %s %s %dx%d %s", panel->panel.c_str(), name.c_str(),
+                    panel->image.width, panel->image.height, ok ? "ok" : "failed");
+        }
       }
       glfwSwapBuffers(win);
       if (const auto scale = panels.take_ui_scale_request()) {  // between frames: new fonts

@@ -6,10 +6,12 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "analysis_controls.hpp"
 #include "femxdem/frame/pick.hpp"
+#include "femxdem/frame/plot_pick.hpp"
 #include "femxdem/frame/point_history.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/frame/ve_pick.hpp"
@@ -47,6 +49,9 @@ constexpr const char* kOpenedNote =
 
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+// The views: the mouse wheel zooms them, it never scrolls their window.
+constexpr ImGuiWindowFlags kView =
+    kFixed | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoScrollbar;
 
 }  // namespace
 
@@ -91,6 +96,95 @@ std::optional<float> ExplorerPanels::take_ui_scale_request() {
 
 std::optional<std::string> ExplorerPanels::take_csv_request() {
   return std::exchange(csv_request_, std::nullopt);
+}
+
+std::optional<ExplorerPanels::PanelImage> ExplorerPanels::take_panel_export() {
+  return std::exchange(export_request_, std::nullopt);
+}
+
+void ExplorerPanels::view_controls() {
+  const double mz = macro_nav_.zoom().zoom, vz = ve_nav_.zoom().zoom;
+  ImGui::Text("View: macro x%.3g, VE x%.3g", mz, vz);
+  ImGui::SameLine();
+  const bool r_key = !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('R', false);
+  if (ImGui::Button("Reset view") || r_key) {
+    macro_nav_.reset();
+    ve_nav_.reset();
+    log_.write("view reset");
+  }
+  log_button_at("reset view", 0);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "wheel: zoom about the cursor; middle drag or Shift + left drag: pan; R: reset");
+}
+
+void ExplorerPanels::frames_step(const SimSnapshot& snap) {
+  const int last = static_cast<int>(snap.history.size()) - 1;
+  std::string error;
+  if (frames_.draw(last, log_, error)) {
+    timeline_.go_to(frames_.step(), last);
+    status_.clear();
+  } else if (!error.empty()) {
+    status_ = error;
+  }
+  if (!frames_.active() || export_request_) return;
+  // The views drew the step last frame (a VE first replayed where the step
+  // kept none): its panel now, then on to the next step.
+  const std::string& panel = export_.panel();
+  const int want = frames_.step();
+  const bool ready = drawn_index_ == want && (panel == "ve"            ? ve_drawn_index_[0] == want
+                                              : panel == "ve-compared" ? ve_drawn_index_[1] == want
+                                                                       : true);
+  if (ready) {
+    auto img = render_panel(panel, export_.width(), export_.height());
+    if (!img) {
+      frames_.cancel();
+      status_ = "Export frames: " + panel + " is not shown at step " + std::to_string(want);
+      log_.write("frames stopped: %s", status_.c_str());
+      return;
+    }
+    export_request_ = PanelImage{panel,           std::move(*img), frames_.done() + 1,
+                                 frames_.total(), frames_.first(), frames_.last()};
+    frames_.advance();
+  }
+  if (frames_.active()) timeline_.go_to(frames_.step(), last);
+}
+
+std::optional<render::Image> ExplorerPanels::render_panel(const std::string& name, int w, int h) {
+  render::Target t;
+  if (name == "macro") {
+    if (mf_.field.pos.empty()) return std::nullopt;
+    t.ensure(w, h, 4);
+    render_view(mf_, t);
+  } else if (name == "ve" || name == "ve-compared") {
+    const std::optional<frame::VeFrame>& src = name == "ve" ? vf_ : vf2_;
+    if (!src) return std::nullopt;
+    frame::VeFrame f = *src;
+    // Side by side, the common scale grows with the picture as the fit would.
+    if (f.pixels_per_unit > 0) {
+      frame::VeFrame fit = f;
+      fit.pixels_per_unit = 0;
+      fit.zoom = {};
+      const double gui = frame::ve_layout(fit, ve_k_.w, ve_k_.h).base.sx;
+      const double out = frame::ve_layout(fit, w, h).base.sx;
+      if (gui > 0) f.pixels_per_unit *= out / gui;
+    }
+    t.ensure(w, h, 4);
+    render_view(f, t);
+  } else if (name.rfind("plot", 0) == 0) {
+    const std::size_t k = static_cast<std::size_t>(std::atoi(name.c_str() + 4)) - 1;
+    if (k >= plots_.size()) return std::nullopt;
+    frame::PlotFrame f = plots_[k];
+    ImFont* font = view_font();
+    if (font) ImGui::PushFont(font);
+    fit_plot_labels(f, w, h);
+    if (font) ImGui::PopFont();
+    t.ensure(w, h, 4);
+    render_view(f, t);
+  } else {
+    return std::nullopt;
+  }
+  return renderer_.read(t);
 }
 
 bool ExplorerPanels::take_screenshot_request() {
@@ -147,7 +241,8 @@ void ExplorerPanels::log_input() {
       {ImGui::GetKeyIndex(ImGuiKey_RightArrow), "Right"},
       {ImGui::GetKeyIndex(ImGuiKey_Space), "space"},
       {ImGui::GetKeyIndex(ImGuiKey_Enter), "Return"},
-      {'B', "b"}};
+      {'B', "b"},
+      {'R', "r"}};
   for (const auto& [key, name] : keys) {
     if (ImGui::IsKeyPressed(key, false)) log_.write("key %s pressed", name);
     if (ImGui::IsKeyReleased(key)) log_.write("key %s released", name);
@@ -174,8 +269,10 @@ void ExplorerPanels::draw(const SimSnapshot& snap, float W, float H, double fps,
   const SimSnapshot& view = timeline_.shown(snap);
   shown_step_ = static_cast<long long>(view.step);
   macro_view(view, ctrl_w, macro_w, H, frame);
+  ve_drawn_index_ = {-1, -1};
   ve_view(view, right_x, right_w, ve_h);
   plots_view(view, right_x, ve_h, right_w, H - ve_h);
+  drawn_index_ = view.gauss_points.empty() ? -1 : view.shown_index();
 }
 
 void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double fps) {
@@ -284,6 +381,29 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
       ImGui::SetTooltip(
           "the data of the plots shown (every series, x and y), in the working folder");
   }
+  if (opt_.screenshot_button) {
+    // What can be exported now: the views shown and every plot.
+    std::vector<PanelExportControls::Choice> choices;
+    if (!mf_.field.pos.empty()) choices.push_back({"macro", "macro view"});
+    if (vf_ && selected_ >= 0) choices.push_back({"ve", "VE view"});
+    if (vf2_ && compare_drawn_ >= 0) choices.push_back({"ve-compared", "VE view (compared)"});
+    for (std::size_t k = 0; k < plots_.size() && k < plot_t_.size(); ++k)
+      choices.push_back({"plot" + std::to_string(k + 1),
+                         "plot " + std::to_string(k + 1) + ": " + plots_[k].title});
+    std::string error;
+    const bool pressed = export_.draw(choices, log_, error);
+    frames_step(snap);
+    if (pressed) {
+      auto img = render_panel(export_.panel(), export_.width(), export_.height());
+      if (img)
+        export_request_ = PanelImage{export_.panel(), std::move(*img)};
+      else
+        status_ = "Export panel: " + export_.panel() + " is not shown now";
+    } else if (!error.empty()) {
+      status_ = error;
+    }
+  }
+  view_controls();
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::Separator();
   if (selected_ >= 0)
@@ -305,7 +425,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
 void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float h, int frame) {
   ImGui::SetNextWindowPos(ImVec2(x, 0));
   ImGui::SetNextWindowSize(ImVec2(w, h));
-  ImGui::Begin("Macro", nullptr, kFixed);
+  ImGui::Begin("Macro", nullptr, kView);
   if (snap.gauss_points.empty()) {
     ImGui::TextWrapped("%s", snap.message.c_str());
     ImGui::End();
@@ -331,8 +451,10 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
     macro_fk_ = fkey;
     macro_k_ = {};  // new frame data: draw again
   }
-  const ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown, color_range_.generation(),
-                    compare_};
+  ViewKey key{snap.version, field_, selected_, vw, vh, snap.shown, color_range_.generation(),
+              compare_};
+  key.zoom = macro_nav_.generation();
+  mf_.zoom = macro_nav_.zoom();
   if (!(key == macro_k_)) {
     macro_t_.ensure(vw, vh, 4);
     render_view(mf_, macro_t_);
@@ -340,6 +462,7 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
   }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   show_target(macro_t_);
+  const bool hovered = ImGui::IsItemHovered();
   const auto layout = frame::macro_layout(mf_, vw, vh);
   if (!layout_logged_ && frame > 3) {
     log_.write("macro view %d %d %d %d", static_cast<int>(origin.x), static_cast<int>(origin.y), vw,
@@ -389,13 +512,22 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
       }
       log_.write("compare point %d", compare_);
     }
-    if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Left)) {
+    // Shift + left press: a pan (view_navigation.hpp), not a pick.
+    if (pr.hit && ImGui::IsItemClicked(ImGuiMouseButton_Left) && !ViewNavigation::pan_modifier()) {
       selected_ = pr.gauss_point;
       sim_.post({K::Select, selected_});
       log_.write("select element %d gp %d point %d", selected_ / 4 + 1, selected_ % 4 + 1,
                  selected_);
     }
   }
+  // After the picking: this frame picked on the picture it shows.
+  const bool was_panning = macro_nav_.panning();
+  if (macro_nav_.handle(hovered, layout.base, layout.mesh, origin)) {
+    const frame::ViewZoom& z = macro_nav_.zoom();
+    log_.write("macro zoom %.9g centre %.9g %.9g", z.zoom, z.cx, z.cy);
+  }
+  if (macro_nav_.panning() != was_panning)
+    log_.write("macro pan %s", macro_nav_.panning() ? "on" : "off");
   ImGui::End();
 }
 
@@ -408,7 +540,7 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
 void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h) {
   ImGui::SetNextWindowPos(ImVec2(x, 0));
   ImGui::SetNextWindowSize(ImVec2(w, h));
-  ImGui::Begin("Volume element", nullptr, kFixed);
+  ImGui::Begin("Volume element", nullptr, kView);
   compare_drawn_ = compare_;
   if (snap.gauss_points.empty()) {
     ImGui::TextUnformatted("");
@@ -433,7 +565,7 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
       vf_->pixels_per_unit = vf2_->pixels_per_unit = 0;
       const int sw = static_cast<int>(sz.x), sh = static_cast<int>(sz.y);
       ve_scale_ =
-          std::min(frame::ve_layout(*vf_, sw, sh).xf.sx, frame::ve_layout(*vf2_, sw, sh).xf.sx);
+          std::min(frame::ve_layout(*vf_, sw, sh).base.sx, frame::ve_layout(*vf2_, sw, sh).base.sx);
       if (ve_scale_ != ve_scale_logged_)
         log_.write("ve side by side scale %.6g px per m", ve_scale_);
       ve_scale_logged_ = ve_scale_;
@@ -464,6 +596,7 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
   if (snap.has_ve(gp)) {
     ViewKey key{snap.version, gp, 0, static_cast<int>(sz.x), static_cast<int>(sz.y), snap.shown};
     key.scale = ve_scale_;
+    key.zoom = ve_nav_.generation();
     if (slot == 0) {
       const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
       if (!(fkey == ve_fk_)) {
@@ -471,6 +604,7 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
         ve_fk_ = fkey;
       }
       vf_->pixels_per_unit = ve_scale_;
+      vf_->zoom = ve_nav_.zoom();
       if (!(key == ve_k_)) {
         ve_t_.ensure(key.w, key.h, 4);
         render_view(*vf_, ve_t_);
@@ -478,7 +612,9 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
       }
       const ImVec2 origin = ImGui::GetCursorScreenPos();
       show_target(ve_t_);
+      const bool hovered = ImGui::IsItemHovered();
       ve_hover(*vf_, snap.ve_of(selected_), gp, key.w, key.h, origin, snap.step);
+      ve_navigate(*vf_, hovered, key.w, key.h, origin, 0);
       if (ve_logged_ != selected_) {
         log_.write("ve panel point %d element %d gp %d discs %zu contacts %d", selected_, e, g,
                    snap.ve_of(selected_).discs.size(), vf_->counts.active);
@@ -496,6 +632,7 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
         const ViewKey ckey{snap.version, compare_, 0, 0, 0, snap.shown};
         if (!(ckey == ve2_fk_) || !vf2_) vf2_ = frame::run_ve_frame(snap, compare_), ve2_fk_ = ckey;
         vf2_->pixels_per_unit = ve_scale_;
+        vf2_->zoom = ve_nav_.zoom();
         const frame::VeFrame& f2 = *vf2_;
         ve2_t_.ensure(key.w, key.h, 4);
         render_view(f2, ve2_t_);
@@ -505,9 +642,14 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
       }
       const ImVec2 origin = ImGui::GetCursorScreenPos();
       show_target(ve2_t_);
-      if (vf2_) ve_hover(*vf2_, snap.ve_of(compare_), gp, key.w, key.h, origin, snap.step);
+      const bool hovered = ImGui::IsItemHovered();
+      if (vf2_) {
+        ve_hover(*vf2_, snap.ve_of(compare_), gp, key.w, key.h, origin, snap.step);
+        ve_navigate(*vf2_, hovered, key.w, key.h, origin, 1);
+      }
     }
     log_ve_state(slot, gp, snap.step, snap.shown < 0 ? "shown live" : "shown");
+    ve_drawn_index_[static_cast<std::size_t>(slot)] = snap.shown_index();
     return true;
   }
   // No VE here: a text of the slot's size says why (side by side keeps its halves).
@@ -603,6 +745,25 @@ void ExplorerPanels::ve_hover(const frame::VeFrame& f, const dem::VeState& s, st
   ve_hover_logged_ = line;
 }
 
+void ExplorerPanels::ve_navigate(const frame::VeFrame& f, bool hovered, int w, int h, ImVec2 origin,
+                                 int slot) {
+  const frame::VeLayout l = frame::ve_layout(f, w, h);
+  const bool was_panning = ve_nav_.panning();
+  if (ve_nav_.handle(hovered, l.base, l.area, origin, slot)) {
+    const frame::ViewZoom& z = ve_nav_.zoom();
+    log_.write("ve zoom %.9g centre %.9g %.9g", z.zoom, z.cx, z.cy);
+  }
+  if (ve_nav_.panning() != was_panning) log_.write("ve pan %s", ve_nav_.panning() ? "on" : "off");
+  // Where the slot's image is, for the GUI tests (the area a zoom keeps to).
+  const std::array<int, 5> at{slot, static_cast<int>(origin.x + l.area.x0),
+                              static_cast<int>(origin.y + l.area.y0),
+                              static_cast<int>(l.area.width()), static_cast<int>(l.area.height())};
+  auto& last = ve_area_logged_[static_cast<std::size_t>(slot)];
+  if (at != last)
+    log_.write("ve area slot %d at %d %d size %d %d", at[0], at[1], at[2], at[3], at[4]);
+  last = at;
+}
+
 void ExplorerPanels::log_button_at(const char* name, int slot) {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
@@ -624,6 +785,28 @@ void ExplorerPanels::log_ve_state(int slot, std::int32_t gp, std::int64_t step,
   if (line == last) return;
   log_.write("%s", line.c_str());
   last = line;
+}
+
+void ExplorerPanels::plot_hover(std::size_t k, int w, int h, ImVec2 origin) {
+  if (!ImGui::IsItemHovered() || k >= plots_drawn_.size()) return;
+  const frame::PlotFrame& f = plots_drawn_[k];
+  const ImVec2 m = ImGui::GetMousePos();
+  const frame::PlotReadout r =
+      frame::plot_readout(f, frame::plot_layout(f, w, h), m.x - origin.x, m.y - origin.y);
+  if (!r.hit) return;
+  // A ring on the point read (the window's draw list: over the plot's image).
+  ImGui::GetWindowDrawList()->AddCircle(ImVec2(origin.x + r.px, origin.y + r.py), 5.0f * em(),
+                                        IM_COL32(20, 20, 20, 255), 0, 1.5f);
+  const std::string text = frame::plot_readout_text(f, r);
+  ImGui::SetTooltip("%s\n%s", plots_[k].title.c_str(), text.c_str());
+  // With the mouse position: a test that moves onto the point read sees a line.
+  char line[192];
+  std::snprintf(line, sizeof line,
+                "hover plot %zu series %d index %d x %.9g y %.9g at %d %d mouse %d %d", k, r.series,
+                r.index, r.x, r.y, static_cast<int>(origin.x + r.px),
+                static_cast<int>(origin.y + r.py), static_cast<int>(m.x), static_cast<int>(m.y));
+  if (line != plot_hover_logged_) log_.write("%s", line);
+  plot_hover_logged_ = line;
 }
 
 // The global response, the selected point's history and polar histogram
@@ -677,6 +860,7 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
                       static_cast<int>(cell.y),
                       snap.shown};
     const bool redraw = !(key == plot_k_);
+    if (redraw) plots_drawn_.assign(std::min(plots_.size(), plot_t_.size()), {});
     int fitting = 0;  // plots whose title and y label are drawn uncut
     for (std::size_t k = 0; k < plots_.size() && k < plot_t_.size(); ++k) {
       if (redraw) {
@@ -688,9 +872,23 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
         if (font) ImGui::PopFont();
         plot_t_[k].ensure(key.w, key.h, 4);
         render_view(shown, plot_t_[k]);
+        plots_drawn_[k] = std::move(shown);
       }
       if (k % static_cast<std::size_t>(cols) != 0) ImGui::SameLine();
+      const ImVec2 origin = ImGui::GetCursorScreenPos();
       show_target(plot_t_[k]);
+      plot_hover(k, key.w, key.h, origin);
+      if (k < plots_drawn_.size()) {  // the axes' rectangle, for the GUI tests
+        const frame::Rect a = frame::plot_layout(plots_drawn_[k], key.w, key.h).axes;
+        char at[128];
+        std::snprintf(at, sizeof at, "plot %zu axes at %d %d size %d %d %s", k,
+                      static_cast<int>(origin.x + a.x0), static_cast<int>(origin.y + a.y0),
+                      static_cast<int>(a.width()), static_cast<int>(a.height()),
+                      plots_[k].title.c_str());
+        if (k >= plot_at_logged_.size()) plot_at_logged_.resize(k + 1);
+        if (at != plot_at_logged_[k]) log_.write("%s", at);
+        plot_at_logged_[k] = at;
+      }
     }
     if (redraw) {  // for the GUI tests: no title cut at this size
       char fit[80];

@@ -23,9 +23,12 @@
 #include "femxdem/frame/plot.hpp"
 #include "femxdem/frame/ve.hpp"
 #include "femxdem/render/renderer.hpp"
+#include "frame_range.hpp"
 #include "open_dialog.hpp"
+#include "panel_export.hpp"
 #include "sim_control.hpp"
 #include "timeline.hpp"
+#include "view_navigation.hpp"
 
 namespace femxdem::explorer {
 
@@ -55,6 +58,16 @@ class ExplorerPanels {
   // The "Export CSV" button was pressed since the last call: the plots'
   // data then (frame::plots_csv), for the shell to write.
   std::optional<std::string> take_csv_request();
+  // "Export PNG" was pressed since the last call: the panel drawn again at
+  // the size asked for (panel_export.hpp), for the shell to write.
+  struct PanelImage {
+    std::string panel;  // "macro", "ve", "ve-compared", "plot1", ...
+    render::Image image;
+    // Export frames (frame_range.hpp): frame `frame` (from 1) of `frames`,
+    // of load steps first..last; 0: a single panel.
+    int frame = 0, frames = 0, first = 0, last = 0;
+  };
+  std::optional<PanelImage> take_panel_export();
   void set_status(std::string s) { status_ = std::move(s); }
 
   render::Renderer& renderer() { return renderer_; }
@@ -75,6 +88,7 @@ class ExplorerPanels {
     int range = 0;     // the colour-bar controls' generation (macro view)
     int compare = -1;  // the compared point marked on the mesh (macro view)
     double scale = 0;  // VEs side by side: their common px per m (0: each fitted)
+    int zoom = 0;      // the view's zoom and pan (ViewNavigation::generation)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);
@@ -95,10 +109,20 @@ class ExplorerPanels {
   // discs once per point and step, for the GUI tests.
   void ve_hover(const frame::VeFrame& f, const dem::VeState& s, std::int32_t gp, int w, int h,
                 ImVec2 origin, std::int64_t step);
+  // The VE view's zoom and pan (both VEs of a side-by-side pair share it),
+  // after the slot's image and its read-out.
+  void ve_navigate(const frame::VeFrame& f, bool hovered, int w, int h, ImVec2 origin, int slot);
   void log_snapshot(const SimSnapshot& snap);
   template <class Frame>
   void render_view(const Frame& f, render::Target& t);
   void ui_scale_controls();
+  // "View: macro ×Z, VE ×Z [Reset view]" (and key R): the views' zoom.
+  void view_controls();
+  // The panel `name` (PanelImage::panel) drawn off-screen at w × h from
+  // the frame data shown; nullopt when it is not there now.
+  std::optional<render::Image> render_panel(const std::string& name, int w, int h);
+  // The read-out of plot k under the cursor (drawn w × h at `origin`).
+  void plot_hover(std::size_t k, int w, int h, ImVec2 origin);
   // The keys the GUI tests press as ImGui saw them ("key Right pressed",
   // "key Right released"), and the mouse position once a frame saw it move
   // ("mouse at X Y"): a test waits on these lines, not on fixed sleeps that
@@ -140,6 +164,19 @@ class ExplorerPanels {
   double ve_scale_logged_ = -1;
   double ve_scale_ = 0;  // both VEs' px per m when side by side, else 0
   std::vector<frame::PlotFrame> plots_;
+  std::vector<frame::PlotFrame> plots_drawn_;  // plots_ with the labels fitted, as drawn
+  std::string plot_hover_logged_;
+  std::vector<std::string> plot_at_logged_;
+  std::array<std::array<int, 5>, 2> ve_area_logged_{};
+  ViewNavigation macro_nav_, ve_nav_;  // zoom and pan (view_navigation.hpp); both VEs share one
+  std::string zoom_logged_;
+  PanelExportControls export_;
+  FrameRangeControls frames_;
+  // Export frames: moves the timeline and hands each step's frame over.
+  void frames_step(const SimSnapshot& snap);
+  int drawn_index_ = -1;                       // the load step the views drew last frame
+  std::array<int, 2> ve_drawn_index_{-1, -1};  // the load step of each VE slot drawn, −1 none
+  std::optional<PanelImage> export_request_;
   std::int32_t selected_ = -1;
   std::int32_t compare_ = -1;  // shown beside the selected point (right click), −1 none
   int field_ = 0;

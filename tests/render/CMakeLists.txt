@@ -97,6 +97,18 @@ if(TARGET femxdem-explorer)
                      $<TARGET_FILE:femxdem_image_compare>)
     # Issue 35 item 4: the mesh field's history at both points, Export CSV = gauss.csv.
     femxdem_gui_test(gui_history_csv 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35 item 4: zoom and pan of the macro and VE views; picking and read-outs follow.
+    femxdem_gui_test(gui_zoom_pan 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35 item 4: plot values under the cursor = macro.csv's and newton.csv's.
+    femxdem_gui_test(gui_plot_readout 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
+    # Issue 35 item 4: a panel exported at W x H = the headless frame of that size.
+    femxdem_gui_test(gui_panel_export 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
+                     $<TARGET_FILE:femxdem_image_compare>)
+    # Issue 35 item 4: a step range as numbered frames from the GUI, with Cancel.
+    femxdem_gui_test(gui_frames 600 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
+                     $<TARGET_FILE:femxdem_image_compare> ${PROJECT_SOURCE_DIR})
+    # Issue 35 item 4: a folder browser in Open (down, up, a run folder opened).
+    femxdem_gui_test(gui_open_browse 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: the disc and contact under the cursor in the VE view = the VE snapshot's.
     femxdem_gui_test(gui_ve_readout 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35: the localisation indicator's fields and band onset on the timeline.

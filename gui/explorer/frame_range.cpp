@@ -1,0 +1,73 @@
+#include "frame_range.hpp"
+
+#include <imgui.h>
+
+namespace femxdem::explorer {
+
+namespace {
+
+std::string centre_of_last_item() {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  return std::to_string(static_cast<int>(0.5f * (a.x + b.x))) + " " +
+         std::to_string(static_cast<int>(0.5f * (a.y + b.y)));
+}
+
+}  // namespace
+
+bool FrameRangeControls::draw(int last, EventLog& log, std::string& error) {
+  const float em = ImGui::GetFontSize() / 13.0f;
+  if (active_) {
+    ImGui::Text("frames: %d/%d (step %d)", done_, total(), step());
+    ImGui::ProgressBar(static_cast<float>(done_) / static_cast<float>(total()),
+                       ImVec2(120 * em, 0));
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel##frames");
+    const std::string at = "frames cancel button at " + centre_of_last_item();
+    if (at != logged_) log.write("%s", at.c_str());
+    logged_ = at;
+    if (cancel) {
+      active_ = false;
+      log.write("frames cancelled after %d of %d", done_, total());
+    }
+    return false;
+  }
+  ImGui::TextUnformatted("Frames: steps");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(40 * em);
+  ImGui::InputInt("##frames_a", &a_, 0, 0);
+  const std::string a_at = centre_of_last_item();
+  ImGui::SameLine();
+  ImGui::TextUnformatted("to");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(40 * em);
+  ImGui::InputInt("##frames_b", &b_, 0, 0);
+  const std::string b_at = centre_of_last_item();
+  // On its own line: beside the fields it would leave a 250-em panel.
+  const bool pressed = ImGui::Button("Export frames");
+  const std::string button_at = centre_of_last_item();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "load steps A to B of the panel chosen above, at W x H, as frame-00001.png ...");
+  const std::string at = "frames from at " + a_at + " to at " + b_at + " button at " + button_at +
+                         " steps " + std::to_string(a_) + " " + std::to_string(b_);
+  if (at != logged_) log.write("%s", at.c_str());
+  logged_ = at;
+  if (!pressed) return false;
+  if (a_ < 0 || b_ < a_ || b_ > last) {
+    error = "Export frames: steps " + std::to_string(a_) + " to " + std::to_string(b_) +
+            ": want 0 <= A <= B <= " + std::to_string(last) + " (the timeline's steps)";
+    log.write("frames refused: %s", error.c_str());
+    return false;
+  }
+  active_ = true;
+  done_ = 0;
+  log.write("frames start steps %d to %d", a_, b_);
+  return true;
+}
+
+bool FrameRangeControls::advance() {
+  if (++done_ >= total()) active_ = false;
+  return active_;
+}
+
+}  // namespace femxdem::explorer
