@@ -42,7 +42,9 @@ std::string plot_readout_text(const PlotFrame& f, const PlotReadout& r) {
   std::snprintf(buf, sizeof buf, "x = %.6g, y = %.6g (point %d)", r.x, r.y, r.index);
   std::string s =
       (label.empty() ? std::string("series ") + std::to_string(r.series) : label) + ": " + buf;
-  if (!f.xlabel.empty() || !f.ylabel.empty()) s += "\nx: " + f.xlabel + "\ny: " + f.ylabel;
+  // The axes' names, those the plot has (the global plot's y has none: its series name it).
+  if (!f.xlabel.empty()) s += "\nx: " + f.xlabel;
+  if (!f.ylabel.empty()) s += "\ny: " + f.ylabel;
   return s;
 }
 

@@ -26,7 +26,8 @@ struct PlotReadout {
 // the drawn one.
 PlotReadout plot_readout(const PlotFrame& f, const PlotLayout& l, float px, float py);
 
-// "SERIES: x = X, y = Y (point K)", then the axes' labels on two lines.
+// "SERIES: x = X, y = Y (point K)", then the axes' labels ("x: …", "y: …"),
+// each on its line when the plot has it.
 std::string plot_readout_text(const PlotFrame& f, const PlotReadout& r);
 
 }  // namespace femxdem::frame
