@@ -8,8 +8,9 @@
 # must be the frame `femxdem render RUN --step 1 --frame-views macro
 # --frame-size 640x480 --frame-gauss 3:1` draws headless (the same
 # tolerance as the reference tests): the same renderer, not the screen
-# scaled. A second click writes -2.png and keeps the first; a width of 5
-# is refused, naming W and the range.
+# scaled. A second click writes -2.png and keeps the first; the VE view,
+# chosen in the list, exported at that size is the headless --frame-views
+# ve frame; a width of 5 is refused, naming W and the range.
 #   gui_panel_export.sh EXPLORER FEMXDEM COMPARE WORKDIR
 set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1280x1024x24" bash "$0" --inner "$@"
@@ -64,6 +65,23 @@ echo "$second"
 cmp -s explorer-step00001-macro-640x480.png explorer-step00001-macro-640x480-2.png ||
   { echo "the two exports of one state differ"; exit 1; }
 
+# The VE view chosen in the list: exported at the same size, drawn off-screen.
+read -r x y < <(widgets | awk '{print $5, $6}')
+point_at "$x" "$y"
+xdotool click 1
+wait_for "$log" '^export panel choice ve at ' 100
+read -r x y < <(grep '^export panel choice ve at ' "$log" | tail -1 | awk '{print $6, $7}')
+point_at "$x" "$y"
+xdotool click 1
+wait_for "$log" '^export panel chosen ve$' 100
+n=$(grep -c '^export panel ve ' "$log" || true)
+read -r bx by < <(widgets | awk '{print $17, $18}')
+point_at "$bx" "$by"
+xdotool click 1
+wait_count "$log" '^export panel ve ' $((n + 1)) 100
+grep '^export panel ve ' "$log" | tail -1
+grep -q '^export panel ve explorer-step00001-ve-640x480.png 640x480 ok$' "$log" || { echo "no VE export"; exit 1; }
+
 # Out of range: refused, the field and its range named.
 read -r wx wy < <(widgets | awk '{print $9, $10}')
 type_into "$wx" "$wy" 5 Return
@@ -80,4 +98,8 @@ trap - EXIT
   --out "$work/headless" >"$work/headless.log" 2>&1 || { cat "$work/headless.log"; exit 1; }
 "$compare" "$work/headless/frames/render_step000001.png" explorer-step00001-macro-640x480.png 8 0.005 \
   "$work/diff.png"
-echo "a panel exported at 640x480 is the headless frame of that size"
+"$femxdem" render "$work/run" --step 1 --frame-views ve --frame-size 640x480 --frame-gauss 3:1 \
+  --out "$work/headless-ve" >"$work/headless-ve.log" 2>&1 || { cat "$work/headless-ve.log"; exit 1; }
+"$compare" "$work/headless-ve/frames/render_step000001.png" explorer-step00001-ve-640x480.png 8 0.005 \
+  "$work/diff-ve.png"
+echo "the macro and VE views exported at 640x480 are the headless frames of that size"
