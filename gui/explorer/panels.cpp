@@ -58,6 +58,8 @@ constexpr ImGuiWindowFlags kView =
 ExplorerPanels::ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t selected,
                                PanelOptions opt)
     : sim_(sim), log_(log), opt_(std::move(opt)), open_(opt_.runs_folder), selected_(selected) {
+  macro_nav_.set_wheel_scale(opt_.wheel_scale);
+  ve_nav_.set_wheel_scale(opt_.wheel_scale);
   if (selected_ >= 0) sim_.post({K::Select, selected_});
 }
 

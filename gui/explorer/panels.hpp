@@ -36,6 +36,7 @@ struct PanelOptions {
   bool screenshot_button = true;  // files are the desktop's business
   std::string shell_note;         // a line under the controls (e.g. the web build's limits)
   std::string runs_folder;        // where File → Open looks for run folders ("" = working folder)
+  double wheel_scale = 1;         // ImGui's wheel amount → zoom notches (view_navigation.hpp)
 };
 
 class ExplorerPanels {

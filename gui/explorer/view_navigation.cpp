@@ -13,7 +13,7 @@ bool ViewNavigation::handle(bool hovered, const frame::ViewTransform& base, cons
   // Wheel notches of this frame (several may arrive in one: the factors
   // compose about the same point, so the result does not depend on frames).
   if (hovered && io.MouseWheel != 0) {
-    const double f = std::pow(kWheelZoomStep, static_cast<double>(io.MouseWheel));
+    const double f = std::pow(kWheelZoomStep, static_cast<double>(io.MouseWheel) * wheel_scale_);
     zoom_ =
         frame::zoom_about(zoom_, base, area, f, io.MousePos.x - origin.x, io.MousePos.y - origin.y);
   }

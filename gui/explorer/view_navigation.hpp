@@ -31,6 +31,9 @@ class ViewNavigation {
   bool handle(bool hovered, const frame::ViewTransform& base, const frame::Rect& area,
               ImVec2 origin, int slot = 0);
   void reset();
+  // ImGui's wheel amount per notch of the shell (1 on the desktop's GLFW;
+  // the browser's differs, gui/web/main_web.cpp).
+  void set_wheel_scale(double s) { wheel_scale_ = s; }
   const frame::ViewZoom& zoom() const { return zoom_; }
   // Counts the changes: the views' redraw keys.
   int generation() const { return generation_; }
@@ -40,6 +43,7 @@ class ViewNavigation {
 
  private:
   frame::ViewZoom zoom_;
+  double wheel_scale_ = 1;
   int generation_ = 0;
   int drag_slot_ = -1;  // the slot a pan started on, −1 none
   ImGuiMouseButton drag_button_ = ImGuiMouseButton_Middle;

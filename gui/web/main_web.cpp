@@ -210,6 +210,10 @@ int main(int argc, char** argv) {
   render::imgui_gl3_init();
   explorer::PanelOptions po;
   po.screenshot_button = false;
+  // Emscripten's GLFW hands ImGui the wheel's DOM deltaY in pixels, sign
+  // reversed (Chromium: 100 a notch): one notch is one zoom step, the
+  // wheel turned away zooms in, as on the desktop.
+  po.wheel_scale = -0.01;
   po.runs_folder = kBundledRuns;  // what Open... lists
 #ifdef FEMXDEM_WEB_THREADS
   a.sim = std::make_unique<explorer::SimThread>(std::move(source));

@@ -21,7 +21,10 @@ folder bundled with the page is explored without recomputing it:
   5. a real drag of the timeline slider (pressed at its right end, moved to
      its left end) goes back to step 0, and the VE panel shows point 9's VE
      at step 0 (another DEM step than at step 3);
-  6. a click on point 20 (never selected) at step 0 shows its VE there.
+  6. a click on point 20 (never selected) at step 0 shows its VE there;
+  7. a real wheel notch (away) over point 9 zooms the mesh x1.25 about it, and a click
+     where that zoom puts point 20 selects it; the mouse over the global
+     response plot gives its read-out (zoom_and_readout).
 Writes the screenshots to OUT/explorer-web.png and OUT/explorer-web-open.png,
 Chromium's output to OUT/chromium.log. Exit status 0 = pass.
   web_check.py URL OUT [--bundled URL2] [--chromium PATH] [--timeout S]
@@ -124,6 +127,39 @@ def click(browser, x, y):
     browser.call("Input.dispatchMouseEvent", type="mouseReleased", x=x, y=y, button="left", clickCount=1)
 
 
+def zoom_and_readout(browser, wait_for, failures):
+    """Check 7: the instruments in the browser. A real wheel event over point
+    9 zooms the mesh about it (the factor Z from the page's log, one notch
+    or more as the browser counts them); a real click where the geometry
+    of that zoom puts point 20, p' = c + Z (p - c), selects it; the mouse
+    over the global response plot gives its read-out."""
+    lines = (browser.evaluate("(window.femxdemLog || []).join('\\n')") or "").splitlines()
+    pos = {}
+    for s in lines:
+        t = s.split()
+        if len(t) == 5 and t[0] == "gp" and t[2] == "at" and int(t[1]) not in pos:
+            pos[int(t[1])] = (int(t[3]), int(t[4]))
+    after = len(lines)
+    cx, cy = pos[POINT]
+    browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=cx, y=cy)
+    time.sleep(0.5)
+    # One notch turned away (Chromium's 100 px): one zoom step in, as on the desktop.
+    browser.call("Input.dispatchMouseEvent", type="mouseWheel", x=cx, y=cy, deltaX=0, deltaY=-100)
+    z = float(wait_for(lambda s: s.startswith("macro zoom "), "the wheel to zoom the mesh", after).split()[2])
+    if abs(z - 1.25) > 1e-6:
+        failures.append("one wheel notch away zoomed the mesh x%g, not x1.25" % z)
+    px, py = pos[20]
+    qx, qy = round(cx + z * (px - cx)), round(cy + z * (py - cy))
+    click(browser, qx, qy)
+    wait_for(lambda s: s == "select element 6 gp 1 point 20",
+             "a click at point 20's zoomed position (%d, %d, zoom %g) to select it" % (qx, qy, z), after)
+    axes = [s for s in (browser.evaluate("(window.femxdemLog || []).join('\\n')") or "").splitlines()
+            if s.startswith("plot 0 axes at ")][-1].split()
+    x, y, w, h = int(axes[4]), int(axes[5]), int(axes[7]), int(axes[8])
+    browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=x + w // 2, y=y + h // 2)
+    wait_for(lambda s: s.startswith("hover plot 0 series "), "the global plot's read-out", after)
+
+
 def explore_bundled(browser, a, wait_for, failures):
     """Checks 4-6 on the page that opens the bundled run folder."""
     browser.open(a.bundled)
@@ -163,6 +199,7 @@ def explore_bundled(browser, a, wait_for, failures):
     click(browser, *(int(v) for v in gp.split()[3:5]))
     wait_for(lambda s: s == "select element 6 gp 1 point 20", "the click to select point 20")
     wait_for(lambda s: s.startswith("ve panel step 0 point 20 dem step "), "point 20's VE at step 0")
+    zoom_and_readout(browser, wait_for, failures)
     time.sleep(0.5)
     shot = base64.b64decode(browser.call("Page.captureScreenshot", format="png")["data"])
     path = os.path.join(a.out, "explorer-web-open.png")
