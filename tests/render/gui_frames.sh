@@ -51,10 +51,7 @@ set_range() {  # set_range W H A B
   wait_for "$log" "^frames start steps $3 to $4\$" 100
 }
 
-"$exe" --open "$work/run" --select 3:1 --size 1200x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^snapshot step 3 ' 250
+open_tiny_run 3:1
 wait_for "$log" '^frames from at ' 100
 wait_for "$log" '^export panel combo at ' 100
 focus_explorer
@@ -99,14 +96,7 @@ read -r x y < <(awk '$1 == "gp" && $2 == 92 {print $4, $5; exit}' "$log")
 point_at "$x" "$y"
 xdotool click 1
 wait_for "$log" '^ve selected point 92 step 0: shown' 300
-read -r x y < <(widgets | awk '{print $5, $6}')
-point_at "$x" "$y"
-xdotool click 1
-wait_for "$log" '^export panel choice ve at ' 100
-read -r x y < <(grep '^export panel choice ve at ' "$log" | tail -1 | awk '{print $6, $7}')
-point_at "$x" "$y"
-xdotool click 1
-wait_for "$log" '^export panel chosen ve$' 100
+choose_export_panel ve
 set_range 400 300 0 120
 wait_for "$log" '^frames cancel button at ' 100
 read -r x y < <(grep '^frames cancel button at ' "$log" | tail -1 | awk '{print $5, $6}')

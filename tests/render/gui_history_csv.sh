@@ -22,10 +22,7 @@ tiny_run_folder "$femxdem"
 mkdir -p "$work/out"
 cd "$work/out"
 
-"$exe" --open "$work/run" --select 3:2 --size 1200x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^snapshot step 3 ' 250
+open_tiny_run 3:2
 wait_for "$log" '^gp 20 at ' 100
 wait_for "$log" '^field [0-9]* at .* void ratio$' 100
 wait_for "$log" '^export csv button at ' 100

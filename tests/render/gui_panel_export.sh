@@ -24,10 +24,7 @@ tiny_run_folder "$femxdem"
 mkdir -p "$work/shots"
 cd "$work/shots"
 
-"$exe" --open "$work/run" --select 3:1 --size 1200x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^snapshot step 3 ' 250
+open_tiny_run 3:1
 wait_for "$log" '^export panel combo at ' 100
 focus_explorer
 key Home
@@ -66,14 +63,7 @@ cmp -s explorer-step00001-macro-640x480.png explorer-step00001-macro-640x480-2.p
   { echo "the two exports of one state differ"; exit 1; }
 
 # The VE view chosen in the list: exported at the same size, drawn off-screen.
-read -r x y < <(widgets | awk '{print $5, $6}')
-point_at "$x" "$y"
-xdotool click 1
-wait_for "$log" '^export panel choice ve at ' 100
-read -r x y < <(grep '^export panel choice ve at ' "$log" | tail -1 | awk '{print $6, $7}')
-point_at "$x" "$y"
-xdotool click 1
-wait_for "$log" '^export panel chosen ve$' 100
+choose_export_panel ve
 n=$(grep -c '^export panel ve ' "$log" || true)
 read -r bx by < <(widgets | awk '{print $17, $18}')
 point_at "$bx" "$by"

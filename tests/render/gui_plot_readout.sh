@@ -22,10 +22,7 @@ gui_work "$1" "$3"
 "$femxdem" run femxdem-tiny --out "$work/run" --newton-log "$work/newton.csv" >/dev/null 2>&1 ||
   { echo "femxdem run femxdem-tiny --newton-log failed"; exit 1; }
 
-"$exe" --open "$work/run" --select 3:2 --size 1200x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^snapshot step 3 ' 250
+open_tiny_run 3:2
 # The seven plots (the polar plot comes with the replayed VE): their final cells.
 wait_for "$log" '^plots 7 point 9 ' 300
 wait_for "$log" '^plot 6 axes at ' 200

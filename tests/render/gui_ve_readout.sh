@@ -23,10 +23,7 @@ gui_work "$1" "$3"
 snapshot=$(ls "$work"/run/ve/ve_eps*_e3_gp2.txt | head -1)
 [ -s "$snapshot" ] || { echo "no VE snapshot of element 3, gp 2"; exit 1; }
 
-"$exe" --open "$work/run" --select 3:2 --size 1200x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^snapshot step 3 ' 250
+open_tiny_run 3:2
 wait_count "$log" '^ve disc point 9 disc [0-9]* at ' 6 300
 focus_explorer
 : >"$work/readouts.txt"

@@ -21,10 +21,7 @@ rm -rf "$3"
 gui_work "$1" "$3"
 tiny_run_folder "$femxdem"
 
-"$exe" --open "$work/run" --select 3:2 --size 1200x1000 --event-log "$log" --quit-after 280 &
-pid=$!
-trap 'kill $pid 2>/dev/null || true' EXIT
-wait_for "$log" '^snapshot step 3 ' 250
+open_tiny_run 3:2
 wait_for "$log" '^gp 31 at ' 100
 wait_count "$log" '^ve disc point 9 disc [0-9]* at ' 6 300
 focus_explorer

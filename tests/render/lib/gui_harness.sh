@@ -70,6 +70,27 @@ tiny_run_folder() {
   "$1" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
   [ -s "$work/run/steps.bin" ] || { echo "no steps.bin in the femxdem-tiny run"; exit 1; }
 }
+# The explorer on the femxdem-tiny run folder (tiny_run_folder) with point
+# $1 (element:gp) selected, at 1200x1000 with the event log; returns once
+# step 3 is shown. Sets $pid and a trap that ends the explorer.
+open_tiny_run() {
+  "$exe" --open "$work/run" --select "$1" --size 1200x1000 --event-log "$log" --quit-after 280 &
+  pid=$!
+  trap 'kill $pid 2>/dev/null || true' EXIT
+  wait_for "$log" '^snapshot step 3 ' 250
+}
+# Export panel: opens its list and picks panel $1 (macro, ve, ...).
+choose_export_panel() {
+  local x y
+  read -r x y < <(grep '^export panel combo at ' "$log" | tail -1 | awk '{print $5, $6}')
+  point_at "$x" "$y"
+  xdotool click 1
+  wait_for "$log" "^export panel choice $1 at " 100
+  read -r x y < <(grep "^export panel choice $1 at " "$log" | tail -1 | awk '{print $6, $7}')
+  point_at "$x" "$y"
+  xdotool click 1
+  wait_for "$log" "^export panel chosen $1\$" 100
+}
 # The committed paper-fidelity cgm2 run (source tree $1) opened in the
 # explorer at 1280x1000, with the event log; returns once its 200 points
 # are ready. Sets $pid and a trap that ends the explorer.
