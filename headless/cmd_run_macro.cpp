@@ -341,6 +341,16 @@ int run_macro_scene(const LoadedScene& loaded, const std::string& out_dir, const
                   static_cast<long long>(st.capped_calls));
     }
     if (ranks) std::fprintf(stderr, "femxdem: %s\n", ranks->summary().c_str());
+    // A flagged step is no solution: the run says so where it ends, not only
+    // in macro.csv's converged column (newton.accept_unconverged is opt-in).
+    const auto flagged = std::count_if(run.history.begin() + 1, run.history.end(),
+                                       [](const fem::MacroRecord& h) { return !h.converged; });
+    if (flagged > 0)
+      std::fprintf(stderr,
+                   "femxdem: warning: %lld of %d steps were accepted unconverged "
+                   "(macro.newton.accept_unconverged; converged = 0 in macro.csv): they are not "
+                   "solutions of the model\n",
+                   static_cast<long long>(flagged), run.fem.step);
     std::printf("output: %s\n", (out / "macro.csv").string().c_str());
     if (o.checkpoint_every > 0) std::printf("checkpoint: %s\n", checkpoint_path.c_str());
     return 0;

@@ -3,7 +3,7 @@
 # FEM×DEM run: femxdem-tiny converges every step with it at two moduli, is
 # bit-identical at 1 and 2 threads and after a checkpoint, stop and resume,
 # "none" is the classical run byte for byte, the presets' refresh_on_stall
-# runs with it, and a bad modulus and accept_unconverged are refused naming
+# and accept_unconverged run with it, and a bad modulus is refused naming
 # the key.
 set -eu
 . "$(dirname "$0")/lib/harness.sh"
@@ -36,18 +36,22 @@ else
   grep -q 'macro.second_gradient.modulus.*(0, 1e+*12]' "$work/bad.log" && ok "modulus 0 refused with key and range" ||
     { cat "$work/bad.log"; fail "modulus 0: message lacks the key or range"; }
 fi
-# The presets' stall refresh runs with it; accept_unconverged is refused.
+# The presets' stall refresh runs with it.
 "$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e3 --set macro.newton.refresh_on_stall=5 \
   --out "$work/rs" >"$work/rs.log" 2>&1 || { cat "$work/rs.log"; die "regularised run with refresh_on_stall"; }
 awk -F, 'NR>1 && $7 != 1 { print "step " $1 " not converged"; bad=1 } END { exit bad }' "$work/rs/macro.csv" &&
   ok "refresh_on_stall with the second gradient: every step converged" ||
   fail "refresh_on_stall with the second gradient: a step did not converge"
-if "$bin" run femxdem-tiny $sg --set macro.newton.accept_unconverged=true --out "$work/bad2" >"$work/bad2.log" 2>&1; then
-  fail "accept_unconverged accepted with the second gradient"
-else
-  grep -q 'accept_unconverged' "$work/bad2.log" && ok "accept_unconverged refused with the second gradient" ||
-    { cat "$work/bad2.log"; fail "accept_unconverged: message lacks the key"; }
-fi
+# accept_unconverged takes the steps two iterations cannot converge, flags
+# them in macro.csv and says so when the run ends.
+"$bin" run femxdem-tiny $sg --set macro.newton.accept_unconverged=true --set macro.newton.accept_limit=0 \
+  --set macro.newton.max_iterations=2 --set macro.newton.max_cuts=0 --out "$work/acc" >"$work/acc.log" 2>&1 ||
+  { cat "$work/acc.log"; die "accept_unconverged with the second gradient"; }
+awk -F, 'NR>1 && $1 > 0 && $7 != 0 { bad=1 } NR>1 && $1 > 0 { n++ } END { exit bad || n != 3 }' "$work/acc/macro.csv" &&
+  ok "accept_unconverged with the second gradient: 3 steps, each flagged" ||
+  { cat "$work/acc/macro.csv"; fail "accept_unconverged with the second gradient: expected 3 flagged rows"; }
+grep -q 'warning: 3 of 3 steps were accepted unconverged' "$work/acc.log" &&
+  ok "the flagged steps are named when the run ends" || { cat "$work/acc.log"; fail "no warning for flagged steps"; }
 # Checkpoint after one step, stop, resume: the files of the uninterrupted run.
 "$bin" run femxdem-tiny $sg --set macro.second_gradient.modulus=1e8 --out "$work/ck" --threads 1 \
   --checkpoint-every 1 --stop-after-steps 1 >"$work/ck.log" 2>&1 || : # it stops as abruptly as a kill

@@ -136,31 +136,8 @@ TEST_CASE("a step that still fails after the last cut stops with a clear error",
 
 namespace {
 
-// A neo-Hookean material whose elastic operator is `stiffer` times its true
-// initial stiffness: the situation of an AEO frozen in the hardening regime
-// and used on a material that has since softened.
-class StiffOperatorNeoHookean final : public Material {
- public:
-  explicit StiffOperatorNeoHookean(double stiffer)
-      : law_(NeoHookeanParams{100.0, 0.3, 1.0}), k_(stiffer) {}
-  std::string name() const override { return "stiff-operator neo-Hookean"; }
-  void allocate(const std::vector<PointInfo>& points) override { law_.allocate(points); }
-  void trial(std::span<const TrialRequest> r, std::span<Mat2> s) override { law_.trial(r, s); }
-  void commit(std::span<const Mat2> dF) override { law_.commit(dF); }
-  void committed_stress(std::span<Mat2> s) const override { law_.committed_stress(s); }
-  bool has_elastic_operator() const override { return true; }
-  void elastic_operator(std::span<Tangent4> C) const override {
-    law_.elastic_operator(C);
-    for (Tangent4& c : C) c *= k_;
-  }
-
- private:
-  NeoHookean law_;
-  double k_;
-};
-
 StepReport stiff_operator_report(const BiaxialConfig& c, double stiffer) {
-  StiffOperatorNeoHookean mat(stiffer);
+  fem_test::StiffOperatorNeoHookean mat(stiffer);
   return solve_first_step(c, mat);
 }
 
@@ -200,7 +177,7 @@ TEST_CASE("accept_within takes a stalled step at once instead of cutting it", "[
   auto run_with = [&](double within) {
     BiaxialConfig cc = c;
     cc.newton.accept_within = within;
-    StiffOperatorNeoHookean mat(4.0);
+    fem_test::StiffOperatorNeoHookean mat(4.0);
     BiaxialRun run = biaxial_start(cc, mat);
     biaxial_advance(run, mat);
     return run.history;

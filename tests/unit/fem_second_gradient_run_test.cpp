@@ -144,11 +144,68 @@ TEST_CASE("second gradient in the run: bad settings are refused naming the key",
   c.second_gradient.modulus = 0;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("second_gradient.modulus"));
   c.second_gradient.modulus = kD;
-  // The presets' refresh_on_stall is supported; accept_unconverged is not yet.
+  // The presets' refresh_on_stall and accept_unconverged are supported.
   c.newton.refresh_on_stall = 5;
-  CHECK_NOTHROW(validate(c));
   c.newton.accept_unconverged = true;
-  CHECK_THROWS_WITH(validate(c), Catch::Contains("accept_unconverged"));
+  CHECK_NOTHROW(validate(c));
+}
+
+namespace {
+
+// The v and λ rows of the whole model's residual K_sg·q at the committed
+// state (the first-gradient stress has none): linear in q, so a Newton
+// correction solved with the exact K_sg zeroes them whatever the σ operator.
+double constraint_rows(const BiaxialRun& run) {
+  const SecondGradientPart& part = *run.problem.second_gradient;
+  Eigen::VectorXd q(part.layout.dof_count());
+  q << run.fem.u, run.fem.sg;
+  const Eigen::VectorXd r = part.K * q;
+  return max_abs(r.tail(r.size() - run.problem.mesh.dof_count()));
+}
+
+}  // namespace
+
+TEST_CASE("second gradient in the run: accept_unconverged commits the [u | v | λ] it reports",
+          "[second_gradient][second_gradient_run]") {
+  // An operator 0.4 times the true stiffness overshoots: the out-of-balance
+  // force oscillates and grows, the attempt stops as diverging and hands back
+  // its best iterate, not its last (fem_newton_test.cpp, first gradient).
+  // Accepted, that iterate's whole [u | v | λ] is what must be committed: the
+  // committed residual, rebuilt from the committed state with the second
+  // gradient's u rows (commit_step), has exactly the FNORM/RNORM the step
+  // reports, and the constraint rows stay at round-off. Committing the last
+  // iterate's [Δv | Δλ], or none, breaks the first; a second step from that
+  // state must start where the first ended.
+  BiaxialConfig c = regularised(fem_test::tight_config(3, 6, 0.02, 0.01));
+  c.sigma3 = 5.0;
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.operator_ = TangentStrategy::Elastic;
+  c.newton.tol_force = c.newton.tol_disp = 1e-12;
+  c.newton.max_iterations = 50;
+  c.newton.divergence_factor = 2;
+  c.newton.accept_unconverged = true;
+  c.newton.accept_limit = 0;  // the diverged norms are far out: only the hand-back is under test
+  fem_test::StiffOperatorNeoHookean mat(0.4);
+  BiaxialRun run = biaxial_start(c, mat);
+  std::vector<StepReport> attempts;
+  run.on_attempt = [&](const StepReport& rep, double, AttemptOutcome) { attempts.push_back(rep); };
+  for (int s = 1; s <= 2; ++s) {
+    biaxial_advance(run, mat);
+    REQUIRE(attempts.size() == static_cast<std::size_t>(s));
+    const StepReport& rep = attempts.back();
+    CAPTURE(s, rep.failure);
+    REQUIRE(rep.failure_kind == FailureKind::Diverging);
+    CHECK_FALSE(run.history.back().converged);
+    double best = 1e300;
+    for (const IterationNorms& it : rep.history) best = std::min(best, it.force_ratio);
+    CHECK(rep.force_ratio == best);
+    CHECK(rep.history.back().force_ratio > 2 * best);  // the last iterate is not the best
+    CHECK(committed_force_ratio(run) == Approx(best).epsilon(1e-6));
+    CHECK(constraint_rows(run) < 1e-10 * max_abs(run.fem.residual));
+  }
+  CHECK(biaxial_finished(run));
+  CHECK(max_abs(run.fem.sg) > 0);
+  CHECK(constraint_rows(run) < 1e-10 * max_abs(run.fem.residual));
 }
 
 TEST_CASE("second gradient in the run: a cut load step ends where the uncut one does",

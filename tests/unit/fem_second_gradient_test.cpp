@@ -214,12 +214,6 @@ TEST_CASE("second gradient: bad input is refused with the key and its range",
   CHECK_THROWS_WITH(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c),
                     Catch::Contains("does not match the problem"));
   c.committed = Eigen::VectorXd::Zero(L.dof_count());
-  // The stall refresh is supported (fem_second_gradient_refresh_test.cpp);
-  // the hand-back of an accepted unconverged iterate is not verified yet.
-  ns.accept_unconverged = true;
-  CHECK_THROWS_WITH(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c),
-                    Catch::Contains("accept_unconverged"));
-  ns.accept_unconverged = false;
   CHECK(newton_solve_step(pb, make_dof_map(pb), ns, ts, t, mat, st, du, sol, &c).converged);
 }
 

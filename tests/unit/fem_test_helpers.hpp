@@ -61,6 +61,29 @@ inline std::string run_to_end(fem::BiaxialRun& run, fem::Material& mat) {
   return failure;
 }
 
+// A neo-Hookean material whose elastic operator is `stiffer` times its true
+// initial stiffness: the situation of an AEO frozen in the hardening regime
+// and used on a material that has since softened.
+class StiffOperatorNeoHookean final : public fem::Material {
+ public:
+  explicit StiffOperatorNeoHookean(double stiffer)
+      : law_(fem::NeoHookeanParams{100.0, 0.3, 1.0}), k_(stiffer) {}
+  std::string name() const override { return "stiff-operator neo-Hookean"; }
+  void allocate(const std::vector<fem::PointInfo>& points) override { law_.allocate(points); }
+  void trial(std::span<const fem::TrialRequest> r, std::span<Mat2> s) override { law_.trial(r, s); }
+  void commit(std::span<const Mat2> dF) override { law_.commit(dF); }
+  void committed_stress(std::span<Mat2> s) const override { law_.committed_stress(s); }
+  bool has_elastic_operator() const override { return true; }
+  void elastic_operator(std::span<fem::Tangent4> C) const override {
+    law_.elastic_operator(C);
+    for (fem::Tangent4& c : C) c *= k_;
+  }
+
+ private:
+  fem::NeoHookean law_;
+  double k_;
+};
+
 // Linear elastic in total small strain ε = sym(F − I) (F the total gradient,
 // kept per point), with an axial law on top: σ = −p0·I + D:ε + t(e)·(e_y ⊗ e_y),
 // e = −ε_yy the compressive axial strain, t given by the derived toy. With

@@ -109,11 +109,6 @@ void validate(const BiaxialConfig& c) {
   if (c.regularisation == Regularisation::SecondGradient) {
     FEMXDEM_CHECK_SETTINGS("macro.second_gradient", c.second_gradient,
                            FEMXDEM_SECOND_GRADIENT_SETTINGS);
-    // Not verified with a second gradient yet (newton_solve_step refuses it too).
-    if (c.newton.accept_unconverged)
-      throw InputError(
-          "macro.regularisation \"second_gradient\" does not support "
-          "macro.newton.accept_unconverged yet: set it to false");
   }
   validate(c.newton);
   validate(c.tangent);

@@ -50,13 +50,10 @@ StepReport newton_solve_step(const Problem& pb, const DofMap& dofs, const Newton
     if (!sg->layout || !sg->K || sg->committed.size() != sg->layout->dof_count() ||
         sg->layout->nodes != pb.mesh.node_count())
       throw InputError("newton: the second-gradient coupling does not match the problem");
-    // The hand-back of an accepted unconverged iterate is not verified with
-    // a second gradient yet. (The stall refresh is: its CTO takes the
-    // frozen operator's place in the [u | v | λ] system, and its mark and
-    // the best iterate are StepSolutions, [Δv | Δλ] included.)
-    if (ns.accept_unconverged)
-      throw InputError(
-          "newton.accept_unconverged is not supported with a second-gradient part yet");
+    // The best iterate an unconverged attempt hands back, the stall
+    // refresh's mark and the iterate are StepSolutions, [Δv | Δλ] included,
+    // so accept_unconverged commits the [u | v | λ] it reports
+    // (fem_second_gradient_run_test.cpp).
   }
   return newton::Attempt(pb, dofs, ns, ts, tangent, material, state, du_fixed, sol, sg).run();
 }

@@ -94,8 +94,8 @@ inline constexpr int kMaxLoadSteps = 1000000;
     "([second-gradient.md](second-gradient.md)) on top of the material's first-gradient "      \
     "stress: a gradient field v (4 components at the corner nodes) tied to ∇u by Lagrange "  \
     "multipliers (4 per element), so a band's width becomes a material length instead of an "  \
-    "element. With `macro.newton.refresh_on_stall` (the presets' 5) as in a classical run; "   \
-    "not with `macro.newton.accept_unconverged` yet (InputError). Checkpoints hold v and λ "  \
+    "element. With `macro.newton.refresh_on_stall` (the presets' 5) and "                    \
+    "`macro.newton.accept_unconverged` as in a classical run. Checkpoints hold v and λ "      \
     "(an optional section). `none`: the classical model, outputs unchanged")
 
 struct BiaxialConfig {
