@@ -5,6 +5,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "fem_test_helpers.hpp"
 #include "femxdem/error.hpp"
@@ -14,6 +21,7 @@
 
 using namespace femxdem;
 using namespace femxdem::fem;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -80,6 +88,61 @@ TEST_CASE("second gradient in the run: a homogeneous biaxial test is the classic
   for (int corner = 0; corner < l.corners; ++corner)
     CHECK(v(4 * corner + 3) == Approx(duy_dy).epsilon(1e-8));
   CHECK(max_abs(lambda) <= 1e-8 * c.sigma3);
+}
+
+namespace {
+
+// The values of a VTU DataArray named `name` (ascii), empty if absent.
+std::vector<double> vtu_array(const std::filesystem::path& file, const std::string& name) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const std::size_t at = s.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) return {};
+  const std::size_t begin = s.find('>', at) + 1, end = s.find("</DataArray>", begin);
+  std::istringstream values(s.substr(begin, end - begin));
+  std::vector<double> out;
+  for (double x; values >> x;) out.push_back(x);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("second gradient in the run: the VTK files hold v at the nodes and λ per element",
+          "[second_gradient][second_gradient_run]") {
+  // The homogeneous patch test again, written: v = ∇u at every node (the
+  // midside nodes included), from the displacements of the sides, not from
+  // the solver's v; λ = 0 per element. A classical run writes neither.
+  const fs::path dir =
+      fs::temp_directory_path() / ("femxdem_sg_vtk_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const BiaxialConfig c = fem_test::tight_config(2, 4, 0.02, 0.01);
+  LinearElastic mat(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  BiaxialRun run = biaxial_start(regularised(c), mat);
+  biaxial_run(run, mat, (dir / "sg").string());
+  const Mesh& m = run.problem.mesh;
+  const double dux_dx = (run.fem.u(2 * m.right.front()) - run.fem.u(2 * m.left.front())) / m.width;
+  const double duy_dy = run.fem.u(2 * m.top.front() + 1) / m.height;
+  const std::vector<double> v = vtu_array(dir / "sg" / "vtk" / "mesh_000002.vtu", "microgradient_v");
+  REQUIRE(v.size() == 4u * m.node_count());
+  for (int n = 0; n < m.node_count(); ++n) {
+    CAPTURE(n);
+    CHECK(v[4 * n] == Approx(dux_dx).epsilon(1e-7));
+    CHECK(std::abs(v[4 * n + 1]) < 1e-9);
+    CHECK(std::abs(v[4 * n + 2]) < 1e-9);
+    CHECK(v[4 * n + 3] == Approx(duy_dy).epsilon(1e-7));
+  }
+  const std::vector<double> lambda =
+      vtu_array(dir / "sg" / "vtk" / "mesh_000002.vtu", "multiplier_lambda");
+  REQUIRE(lambda.size() == 4u * m.element_count());
+  for (double x : lambda) CHECK(std::abs(x) <= 1e-8 * c.sigma3);
+  LinearElastic classical(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  BiaxialRun fg = biaxial_start(c, classical);
+  biaxial_run(fg, classical, (dir / "fg").string());
+  CHECK(vtu_array(dir / "fg" / "vtk" / "mesh_000002.vtu", "microgradient_v").empty());
+  CHECK(vtu_array(dir / "fg" / "vtk" / "mesh_000002.vtu", "multiplier_lambda").empty());
+  fs::remove_all(dir);
 }
 
 TEST_CASE("second gradient in the run: the committed reactions include its share",

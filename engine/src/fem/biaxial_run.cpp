@@ -35,6 +35,34 @@ std::string numbered(const char* stem, int step) {
   return buf;
 }
 
+// A regularised run's own unknowns (docs/second-gradient.md): the
+// microkinematic gradient v (v11 v12 v21 v22) at the nodes, and the
+// multipliers λ (λ11 λ12 λ21 λ22, the constraint's force per element). v is
+// bilinear on the corners, so a midside node's value is the mean of its
+// edge's two corners, exactly.
+void add_second_gradient_fields(const BiaxialRun& run, std::vector<VtkField>& nodal,
+                                std::vector<VtkField>& cells) {
+  const Mesh& m = run.problem.mesh;
+  const SgLayout& L = run.problem.second_gradient->layout;
+  const Eigen::VectorXd& sg = run.fem.sg;  // [v | λ], from v_offset() on
+  const auto at = [&](int dof) { return sg(dof - L.v_offset()); };
+  VtkField v{"microgradient_v", 4, std::vector<double>(4 * m.node_count(), 0.0)};
+  for (int n = 0; n < m.node_count(); ++n)
+    if (const int c = L.corner_of_node[n]; c >= 0)
+      for (int k = 0; k < 4; ++k) v.values[4 * n + k] = at(L.v_dof(c, k / 2, k % 2));
+  for (const auto& el : m.elements)
+    for (int side = 0; side < 4; ++side) {
+      const int a = el[side], b = el[(side + 1) % 4], mid = el[4 + side];
+      for (int k = 0; k < 4; ++k)
+        v.values[4 * mid + k] = 0.5 * (v.values[4 * a + k] + v.values[4 * b + k]);
+    }
+  VtkField lambda{"multiplier_lambda", 4, std::vector<double>(4 * m.element_count(), 0.0)};
+  for (int e = 0; e < m.element_count(); ++e)
+    for (int k = 0; k < 4; ++k) lambda.values[4 * e + k] = at(L.lambda_dof(e, k / 2, k % 2));
+  nodal.push_back(std::move(v));
+  cells.push_back(std::move(lambda));
+}
+
 // One output step: the mesh with element averages, and the Gauss points.
 void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g,
                     const std::vector<std::string>& names, bool bifurcation,
@@ -76,7 +104,9 @@ void write_vtk_step(const BiaxialRun& run, const std::vector<GaussRecord>& g,
   points.push_back(gp_local);
   std::vector<Vec2> xg;
   for (const GaussRecord& r : g) xg.emplace_back(r.x, r.y);
-  write_mesh_vtu((dir / "vtk" / numbered("mesh", run.fem.step)).string(), m, run.fem.x, {disp},
+  std::vector<VtkField> nodal{disp};
+  if (run.problem.second_gradient) add_second_gradient_fields(run, nodal, cells);
+  write_mesh_vtu((dir / "vtk" / numbered("mesh", run.fem.step)).string(), m, run.fem.x, nodal,
                  cells);
   write_points_vtu((dir / "vtk" / numbered("gauss", run.fem.step)).string(), xg, points);
 }
