@@ -2,6 +2,8 @@
 // "second_gradient", docs/second-gradient.md): the run-level patch test, the
 // committed reactions with the second gradient's share, and checkpoint/resume
 // with v and λ.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -10,8 +12,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "fem_test_helpers.hpp"
 #include "femxdem/error.hpp"
@@ -114,8 +114,7 @@ TEST_CASE("second gradient in the run: the VTK files hold v at the nodes and λ 
   // The homogeneous patch test again, written: v = ∇u at every node (the
   // midside nodes included), from the displacements of the sides, not from
   // the solver's v; λ = 0 per element. A classical run writes neither.
-  const fs::path dir =
-      fs::temp_directory_path() / ("femxdem_sg_vtk_" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("femxdem_sg_vtk_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const BiaxialConfig c = fem_test::tight_config(2, 4, 0.02, 0.01);
   LinearElastic mat(LinearElasticParams{kE, 0.3, 1.0, 1.0});
@@ -124,7 +123,8 @@ TEST_CASE("second gradient in the run: the VTK files hold v at the nodes and λ 
   const Mesh& m = run.problem.mesh;
   const double dux_dx = (run.fem.u(2 * m.right.front()) - run.fem.u(2 * m.left.front())) / m.width;
   const double duy_dy = run.fem.u(2 * m.top.front() + 1) / m.height;
-  const std::vector<double> v = vtu_array(dir / "sg" / "vtk" / "mesh_000002.vtu", "microgradient_v");
+  const std::vector<double> v =
+      vtu_array(dir / "sg" / "vtk" / "mesh_000002.vtu", "microgradient_v");
   REQUIRE(v.size() == 4u * m.node_count());
   for (int n = 0; n < m.node_count(); ++n) {
     CAPTURE(n);
