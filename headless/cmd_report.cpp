@@ -16,6 +16,8 @@
 #include "femxdem/analysis/run_data.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
+#include "femxdem/scene/macro_scene.hpp"
+#include "femxdem/scene/registry.hpp"
 #include "report.hpp"
 #include "report_ensemble.hpp"
 #include "report_solver.hpp"
@@ -29,6 +31,27 @@ namespace femxdem::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The macro model of the run (its scene.json, the resolved scene it was run
+// with): a classical band's width is the mesh's, a regularised one's is D's.
+std::string macro_model(const std::string& dir) {
+  const fs::path copy = fs::path(dir) / "scene.json";
+  if (!fs::exists(copy)) return "unknown (no scene.json in the run folder)";
+  try {
+    const MacroScene scene = parse_macro_scene(load_scene(copy.string()));
+    const fem::BiaxialConfig& c = scene.config;
+    std::ostringstream s;
+    s << c.nx << " x " << c.ny << " Q8 elements, ";
+    if (c.regularisation == fem::Regularisation::SecondGradient)
+      s << "local second gradient, D = " << c.second_gradient.modulus
+        << " N (docs/second-gradient.md)";
+    else
+      s << "classical (first gradient): a band's width is set by the elements";
+    return s.str();
+  } catch (const std::exception& e) {
+    return std::string("unknown (scene.json: ") + e.what() + ")";
+  }
+}
 
 std::string num(double v, const char* f = "%.4g") {
   return format_number(v, f);
@@ -240,6 +263,7 @@ int report_command(const ReportOptions& o) {
   for (const auto& x : runs) md << " `" << x.dir << "`";
   md << ". Definitions and how to read each figure: docs/analysis.md.\n\n";
   md << "## Numbers (" << labels.front() << ")\n\n| quantity | value |\n|---|---|\n";
+  md << "| macro model | " << macro_model(r.dir) << " |\n";
   md << "| peak q/sigma3 | " << num(n.peak.q_over_sigma3, "%.6g") << " |\n";
   md << "| e11 at peak [%] | " << num(100 * n.peak.eps11) << " |\n";
   md << "| peak of the mean q/sigma3 over e11 +/- " << num(100 * kSmoothedPeakHalfWidth)

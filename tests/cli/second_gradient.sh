@@ -50,6 +50,9 @@ awk -F, 'NR>1 && $7 != 1 { print "step " $1 " not converged"; bad=1 } END { exit
 awk -F, 'NR>1 && $1 > 0 && $7 != 0 { bad=1 } NR>1 && $1 > 0 { n++ } END { exit bad || n != 3 }' "$work/acc/macro.csv" &&
   ok "accept_unconverged with the second gradient: 3 steps, each flagged" ||
   { cat "$work/acc/macro.csv"; fail "accept_unconverged with the second gradient: expected 3 flagged rows"; }
+"$bin" report "$work/sg1e3" >"$work/rep.log" 2>&1 || { cat "$work/rep.log"; die "report of a regularised run"; }
+grep -q '| macro model | 2 x 4 Q8 elements, local second gradient, D = 1000 N' "$work/sg1e3/report.md" &&
+  ok "report.md names the model and D" || { grep macro "$work/sg1e3/report.md"; fail "report.md: no model row"; }
 grep -q 'warning: 3 of 3 steps were accepted unconverged' "$work/acc.log" &&
   ok "the flagged steps are named when the run ends" || { cat "$work/acc.log"; fail "no warning for flagged steps"; }
 # Checkpoint after one step, stop, resume: the files of the uninterrupted run.
