@@ -95,12 +95,14 @@ FrameLayout check_frame_options(const FramesOptions& o) {
   if ((!o.field_range.empty() || o.field_log) && !l.views.macro)
     throw InputError(std::string(o.field_log ? "--field-log" : "--field-range") +
                      ": the frame has no macro view (--frame-views " + o.views + ")");
-  static const char* const kFields[] = {"eps_invariant", "void_ratio", "broken_fraction", "s22",
-                                        "s11",           "s12",        "beta_deg"};
-  if (std::find(std::begin(kFields), std::end(kFields), o.field) == std::end(kFields))
-    throw InputError(
-        "--frame-field: '" + o.field +
-        "' is not one of eps_invariant, void_ratio, broken_fraction, s22, s11, s12, beta_deg");
+  // The run's own list is checked once it is read (field_of); a name no run
+  // can have is refused before anything is read.
+  const std::vector<std::string>& keys = frame::macro_field_keys();
+  if (std::find(keys.begin(), keys.end(), o.field) == keys.end()) {
+    std::string list;
+    for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
+    throw InputError("--frame-field: '" + o.field + "' is not one of " + list);
+  }
   return l;
 }
 

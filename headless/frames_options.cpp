@@ -1,6 +1,9 @@
 #include "frames_options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "femxdem/frame/run_view.hpp"
 
 namespace femxdem::cli {
 
@@ -14,9 +17,11 @@ void add_frame_options(CLI::App& command, FramesOptions& o, FrameCount count) {
                       ", ELEMENT:GP (gauss.csv numbering), comma-separated (default: the most "
                       "strained point)")
       ->delimiter(',');
-  command.add_option(
-      "--frame-field", o.field,
-      "Macro field: eps_invariant (default), void_ratio, broken_fraction, s22, s11, s12, beta_deg");
+  std::string fields;
+  for (const auto& k : frame::macro_field_keys()) fields += (fields.empty() ? "" : ", ") + k;
+  command.add_option("--frame-field", o.field,
+                     "Macro field: " + fields +
+                         " (eps_invariant by default; a run has those its model and outputs make)");
   command.add_option("--field-range", o.field_range,
                      "Colour range of the macro field, MIN:MAX (default: the data's range at "
                      "each frame; the explorer's colour-bar lock)");

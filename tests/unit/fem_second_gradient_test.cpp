@@ -682,3 +682,47 @@ TEST_CASE("second gradient: the production Newton solves the [u | v | λ] system
   CHECK(dv <= 1e-8 * v_scale);
   CHECK(dl <= 1e-6 * l_scale);
 }
+
+TEST_CASE("second gradient: the point fields of linear u and v are their closed forms",
+          "[fem][second_gradient]") {
+  // u = A·x and v = B + G·x (v_ij = B_ij + G_ijk x_k) are reproduced
+  // exactly by the Q8 and bilinear interpolations on any mesh of
+  // parallelograms: at every Gauss point |Σ| = D |G| and
+  // |v − ∇u| = |B + G·x − A| at the point's own position.
+  const Mesh mesh = make_structured_mesh(1.0, 2.0, 2, 3);
+  const SgLayout L = make_sg_layout(mesh);
+  Mat2 A, B;
+  A << 0.01, 0.02, -0.005, -0.03;
+  B << 0.012, 0.018, -0.004, -0.026;
+  double G[2][2][2] = {{{0.003, -0.001}, {0.0, 0.002}}, {{-0.004, 0.0}, {0.001, 0.005}}};
+  const double D = 250.0;
+  Eigen::VectorXd u(mesh.dof_count()), sg = Eigen::VectorXd::Zero(L.dof_count() - L.v_offset());
+  for (int n = 0; n < mesh.node_count(); ++n) u.segment<2>(2 * n) = A * mesh.x0[n];
+  for (int c = 0; c < L.corners; ++c) {
+    const Vec2 x = mesh.x0[L.node_of_corner[c]];
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        sg(L.v_dof(c, i, j) - L.v_offset()) = B(i, j) + G[i][j][0] * x.x() + G[i][j][1] * x.y();
+  }
+  double G2 = 0;
+  for (const auto& gi : G)
+    for (const auto& gij : gi)
+      for (double g : gij) G2 += g * g;
+  const SgPointFields f = second_gradient_point_fields(mesh, L, D, u, sg);
+  const PointGeometrySet geo = point_geometry(mesh, mesh.x0);
+  REQUIRE(f.double_stress.size() == static_cast<std::size_t>(mesh.gauss_count()));
+  for (int p = 0; p < mesh.gauss_count(); ++p) {
+    CAPTURE(p);
+    CHECK(f.double_stress[p] == Approx(D * std::sqrt(G2)).epsilon(1e-12));
+    const Vec2 x = geo.x[p];
+    double gap2 = 0;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        const double d = B(i, j) + G[i][j][0] * x.x() + G[i][j][1] * x.y() - A(i, j);
+        gap2 += d * d;
+      }
+    CHECK(f.gradient_gap[p] == Approx(std::sqrt(gap2)).epsilon(1e-10));
+  }
+  CHECK_THROWS_AS(second_gradient_point_fields(mesh, L, D, u, sg.head(sg.size() - 1)),
+                  SimulationError);
+}

@@ -141,6 +141,38 @@ TEST_CASE("frame: run snapshot of femxdem-tiny is consistent with the run", "[fr
   }
 }
 
+TEST_CASE("frame: a regularised run shows the second gradient's fields", "[frame]") {
+  // Their values are second_gradient_point_fields' (closed-form test in
+  // fem_second_gradient_test.cpp); here: listed after the classical ones,
+  // finite, and only for a regularised run.
+  MacroScene scene = parse_macro_scene(load_scene("elastic-biaxial"));
+  scene.config.regularisation = fem::Regularisation::SecondGradient;
+  scene.config.second_gradient.modulus = 1.0;
+  const std::unique_ptr<fem::Material> material = make_macro_material(scene);
+  fem::BiaxialRun run = fem::biaxial_start(scene.config, *material);
+  RunRecorder rec;
+  rec.record(run, *material);
+  fem::biaxial_advance(run, *material);
+  rec.record(run, *material);
+  RunSnapshot s;
+  rec.fill(run, s);
+  CHECK(s.field_keys == std::vector<std::string>{"eps_invariant", "s22", "s11", "s12", "beta_deg",
+                                                 "deps_invariant", "out_of_balance",
+                                                 "double_stress", "gradient_gap"});
+  // Every key is one macro_field_keys() lists (what --frame-field accepts), in its order.
+  std::size_t at = 0;
+  for (const std::string& key : s.field_keys) {
+    while (at < macro_field_keys().size() && macro_field_keys()[at] != key) ++at;
+    CHECK(at < macro_field_keys().size());
+  }
+  for (const char* key : {"double_stress", "gradient_gap"}) {
+    const int f = run_field_index(s, key);
+    REQUIRE(f >= 0);
+    for (double x : s.fields[static_cast<std::size_t>(f)].values)
+      CHECK((std::isfinite(x) && x >= 0));
+  }
+}
+
 TEST_CASE("frame: run snapshot of an elastic scene has no VE and fewer fields", "[frame]") {
   TinyRun t("elastic-biaxial");
   t.step();

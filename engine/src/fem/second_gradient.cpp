@@ -57,6 +57,41 @@ SgElementMatrix second_gradient_element_matrix(const NodeCoords& xe, double D) {
   return K;
 }
 
+SgPointFields second_gradient_point_fields(const Mesh& mesh, const SgLayout& layout, double D,
+                                           const Eigen::VectorXd& u, const Eigen::VectorXd& sg) {
+  if (u.size() != mesh.dof_count() || sg.size() != layout.dof_count() - layout.v_offset())
+    throw SimulationError("second_gradient_point_fields: u or [v | λ] does not match the mesh");
+  SgPointFields f;
+  f.double_stress.resize(mesh.gauss_count());
+  f.gradient_gap.resize(mesh.gauss_count());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const Element& el = mesh.elements[e];
+    NodeCoords xe;
+    for (int a = 0; a < 8; ++a) xe.row(a) = mesh.x0[el[a]].transpose();
+    Eigen::Matrix<double, 4, 4> ve;  // row b: corner b's v11 v12 v21 v22
+    for (int b = 0; b < 4; ++b)
+      for (int k = 0; k < 4; ++k)
+        ve(b, k) = sg(layout.v_dof(layout.corner_of_node[el[b]], k / 2, k % 2) - layout.v_offset());
+    for (int q = 0; q < 4; ++q) {
+      const GaussPoint& gp = kGauss2x2[q];
+      const PointGeometry g = q8_geometry(xe, gp.xi, gp.eta);
+      const Mat2 J = xe.transpose() * q8_shape_grads(gp.xi, gp.eta);
+      const Eigen::Vector4d M = bilinear_shape(gp.xi, gp.eta);
+      const Eigen::Matrix<double, 4, 2> dM = bilinear_shape_grads(gp.xi, gp.eta) * J.inverse();
+      const Eigen::Matrix<double, 4, 2> grad_v = ve.transpose() * dM;  // row ij, column k
+      const Eigen::Vector4d v = ve.transpose() * M;
+      Mat2 grad_u = Mat2::Zero();
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 2; ++i) grad_u.row(i) += u(2 * el[a] + i) * g.dNdx.row(a);
+      const Eigen::Vector4d gap(v(0) - grad_u(0, 0), v(1) - grad_u(0, 1), v(2) - grad_u(1, 0),
+                                v(3) - grad_u(1, 1));
+      f.double_stress[4 * e + q] = D * grad_v.norm();
+      f.gradient_gap[4 * e + q] = gap.norm();
+    }
+  }
+  return f;
+}
+
 std::array<int, kSgElementDofs> SgLayout::element_dofs(const Mesh& mesh, int e) const {
   std::array<int, kSgElementDofs> d{};
   const Element& el = mesh.elements[e];

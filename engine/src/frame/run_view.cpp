@@ -10,6 +10,7 @@
 #include "femxdem/dem/ve_source.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/fem/non_coaxiality.hpp"
+#include "femxdem/fem/second_gradient.hpp"
 #include "femxdem/fem/strain_measures.hpp"
 #include "femxdem/fem/tangent.hpp"
 
@@ -140,6 +141,16 @@ void step_fields(const StepRecord& now, const StepRecord* before,
   }
   fields.push_back(std::move(oob));
   keys.push_back("out_of_balance");
+  // macro.regularisation "second_gradient" (docs/second-gradient.md): where
+  // the second gradient works, and how far v is from ∇u inside an element.
+  if (const auto& part = run.problem.second_gradient) {
+    const fem::SgPointFields sg = fem::second_gradient_point_fields(
+        run.problem.mesh, part->layout, part->modulus, run.fem.u, run.fem.sg);
+    add("double_stress", "double stress D|grad v| [N/m]", ColorMap::Viridis,
+        [&](std::int32_t p) { return sg.double_stress[static_cast<std::size_t>(p)]; });
+    add("gradient_gap", "|v - grad u| [%] (0 in element means)", ColorMap::Viridis,
+        [&](std::int32_t p) { return 100 * sg.gradient_gap[static_cast<std::size_t>(p)]; });
+  }
   // macro.output.bifurcation (fem/bifurcation.hpp): the localisation
   // indicator, NaN at a step it was not computed for (output_every > 1).
   if (run.bifurcation) {
@@ -154,6 +165,28 @@ void step_fields(const StepRecord& now, const StepRecord* before,
     });
   }
 }
+
+}  // namespace
+
+const std::vector<std::string>& macro_field_keys() {
+  static const std::vector<std::string> keys = {"eps_invariant",
+                                                "void_ratio",
+                                                "broken_fraction",
+                                                "s22",
+                                                "s11",
+                                                "s12",
+                                                "beta_deg",
+                                                "deps_invariant",
+                                                "broken_last_step",
+                                                "out_of_balance",
+                                                "double_stress",
+                                                "gradient_gap",
+                                                "acoustic_det",
+                                                "critical_angle_deg"};
+  return keys;
+}
+
+namespace {
 
 // Bytes of a VE's arrays (what a kept copy costs).
 std::uint64_t ve_bytes(const dem::VeState& ve) {

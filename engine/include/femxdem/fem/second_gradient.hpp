@@ -73,6 +73,19 @@ struct SgLayout {
 
 SgLayout make_sg_layout(const Mesh& mesh);
 
+// What a regularised state looks like at the Gauss points of the 2×2 rule
+// (point 4e + q, as the Gauss records), on x0 as the element matrix:
+//   double_stress  |Σ| = D |∇v| = D (Σ_ijk (∂v_ij/∂x_k)²)^½ [N/m], where the
+//                  second gradient works (across a band's edges);
+//   gradient_gap   |v − ∇u| (Frobenius), zero in each element's mean (the
+//                  multipliers' constraint) but not pointwise.
+// u is the [nodes × 2] displacement, sg the [v | λ] part (FemState::sg).
+struct SgPointFields {
+  std::vector<double> double_stress, gradient_gap;
+};
+SgPointFields second_gradient_point_fields(const Mesh& mesh, const SgLayout& layout, double D,
+                                           const Eigen::VectorXd& u, const Eigen::VectorXd& sg);
+
 // The global matrix of the second-gradient and constraint part (dof_count()
 // square) on x0, assembled in element order (deterministic).
 Eigen::SparseMatrix<double> second_gradient_matrix(const Mesh& mesh, const SgLayout& layout,

@@ -288,6 +288,11 @@ RunSnapshot snapshot_live_at(const RunSnapshot& s, int k);
 // The contact-normal histogram of a VE as a rose (contact_normal_histogram).
 ContactRose contact_rose(const dem::VeState& ve);
 
+// Every key a run's macro fields can have (step_fields), in the order they
+// are listed; a run has a subset (DEM columns, the second gradient, the
+// localisation indicator).
+const std::vector<std::string>& macro_field_keys();
+
 // Index of the field with this key in s.field_keys, −1 if none.
 int run_field_index(const RunSnapshot& s, const std::string& key);
 
