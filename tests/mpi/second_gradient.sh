@@ -9,24 +9,7 @@ set -u
 sg=(--set macro.regularisation=second_gradient --set macro.second_gradient.modulus=1e3)
 "$bin" run femxdem-tiny --out "$work/serial" --threads 1 "${sg[@]}" >"$work/serial.log" 2>&1 ||
   { cat "$work/serial.log"; die "one-process run"; }
-for run in "np2 2 2" "np3-moving 3 3"; do
-  set -- $run
-  name=$1 n=$2 owners=$3
-  hook=
-  [ "$name" = np3-moving ] && hook=rotate
-  if ! FEMXDEM_TEST_REBALANCE=$hook ranks "$n" run femxdem-tiny --out "$work/$name" --threads 1 "${sg[@]}" \
-    >"$work/$name.log" 2>&1; then
-    fail "$name: exit $?: $(grep -m3 femxdem "$work/$name.log")"
-    continue
-  fi
-  spread_over "$work/$name.log" "$n" "$owners" || { fail "$name: not spread over $n ranks"; continue; }
-  if [ "$name" = np3-moving ] && ! grep -q "3 re-partitions (64 VEs moved" "$work/$name.log"; then
-    fail "$name: the VEs did not move"
-    continue
-  fi
-  same_run "$work/serial" "$work/$name" && ok "$name: every file as one process" ||
-    fail "$name: differs from the one-process run"
-done
+over_ranks_as_serial "$work/serial" "v and λ" femxdem-tiny "${sg[@]}"
 # Two ranks stop after one step with a checkpoint; one process resumes it.
 ranks 2 run femxdem-tiny --out "$work/ck" --threads 1 "${sg[@]}" --checkpoint-every 1 \
   --stop-after-steps 1 >"$work/ck.log" 2>&1 || :

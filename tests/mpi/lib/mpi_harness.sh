@@ -49,3 +49,30 @@ same_run() {
 spread_over() {
   grep -q "mpi: $2 ranks ($3 with Gauss points" "$1"
 }
+
+# over_ranks_as_serial SERIAL WHAT ARGS...: `femxdem run ARGS` on 2 ranks, and
+# on 3 ranks with every point moved at every step (FEMXDEM_TEST_REBALANCE=rotate:
+# 3 re-partitions of the 64 VEs of femxdem-tiny), into $work/np2 and
+# $work/np3-moving; each must be spread over its ranks and write SERIAL's files
+# (same_run). WHAT names what the check is about in the ok line.
+over_ranks_as_serial() {
+  local serial=$1 what=$2 run name n hook
+  shift 2
+  for run in "np2 2" "np3-moving 3"; do
+    name=${run% *} n=${run#* }
+    hook=
+    [ "$name" = np3-moving ] && hook=rotate
+    if ! FEMXDEM_TEST_REBALANCE=$hook ranks "$n" run "$@" --out "$work/$name" --threads 1 \
+      >"$work/$name.log" 2>&1; then
+      fail "$name: exit $?: $(grep -m3 femxdem "$work/$name.log")"
+      continue
+    fi
+    spread_over "$work/$name.log" "$n" "$n" || { fail "$name: not spread over $n ranks"; continue; }
+    if [ "$name" = np3-moving ] && ! grep -q "3 re-partitions (64 VEs moved" "$work/$name.log"; then
+      fail "$name: the VEs did not move"
+      continue
+    fi
+    same_run "$serial" "$work/$name" && ok "$name: $what and every file as one process" ||
+      fail "$name: differs from the one-process run"
+  done
+}
