@@ -114,7 +114,8 @@ const char* operator_name(Operator op);  // "cto", "aeo", "elastic", "analytic"
     "([solver.md](solver.md#the-aeo-frozen-at-a-dip))")                                                      \
   X(FreezeRule, freeze, FreezeRule::FirstDrop, 0, 0, false, "",                                              \
     "`cto_aeo`: when the AEO freezes. `first_drop` (the paper's switch read as the first "                   \
-    "drop, `peak_drop`); `confirmed`: only once q/σ3 has stayed below its running maximum by "              \
+    "drop, `peak_drop`; the teaching and standard presets'); `confirmed` (the paper preset's and "           \
+    "cgm1-3's): only once q/σ3 has stayed below its running maximum by "                                    \
     "more than `confirm_drop` of it for `confirm_steps` steps in a row (the CTO serves until "               \
     "then; the AEO is the mean of the CTOs up to the maximum's step), and a frozen operator "                \
     "whose q/σ3 climbs above the level it froze at by more than `confirm_drop` is unfrozen and "            \
