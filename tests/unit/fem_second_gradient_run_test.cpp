@@ -2,9 +2,16 @@
 // "second_gradient", docs/second-gradient.md): the run-level patch test, the
 // committed reactions with the second gradient's share, and checkpoint/resume
 // with v and λ.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "fem_test_helpers.hpp"
 #include "femxdem/error.hpp"
@@ -14,6 +21,7 @@
 
 using namespace femxdem;
 using namespace femxdem::fem;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -82,6 +90,61 @@ TEST_CASE("second gradient in the run: a homogeneous biaxial test is the classic
   CHECK(max_abs(lambda) <= 1e-8 * c.sigma3);
 }
 
+namespace {
+
+// The values of a VTU DataArray named `name` (ascii), empty if absent.
+std::vector<double> vtu_array(const std::filesystem::path& file, const std::string& name) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const std::size_t at = s.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) return {};
+  const std::size_t begin = s.find('>', at) + 1, end = s.find("</DataArray>", begin);
+  std::istringstream values(s.substr(begin, end - begin));
+  std::vector<double> out;
+  for (double x; values >> x;) out.push_back(x);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("second gradient in the run: the VTK files hold v at the nodes and λ per element",
+          "[second_gradient][second_gradient_run]") {
+  // The homogeneous patch test again, written: v = ∇u at every node (the
+  // midside nodes included), from the displacements of the sides, not from
+  // the solver's v; λ = 0 per element. A classical run writes neither.
+  const fs::path dir = fs::temp_directory_path() / ("femxdem_sg_vtk_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const BiaxialConfig c = fem_test::tight_config(2, 4, 0.02, 0.01);
+  LinearElastic mat(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  BiaxialRun run = biaxial_start(regularised(c), mat);
+  biaxial_run(run, mat, (dir / "sg").string());
+  const Mesh& m = run.problem.mesh;
+  const double dux_dx = (run.fem.u(2 * m.right.front()) - run.fem.u(2 * m.left.front())) / m.width;
+  const double duy_dy = run.fem.u(2 * m.top.front() + 1) / m.height;
+  const std::vector<double> v =
+      vtu_array(dir / "sg" / "vtk" / "mesh_000002.vtu", "microgradient_v");
+  REQUIRE(v.size() == 4u * m.node_count());
+  for (int n = 0; n < m.node_count(); ++n) {
+    CAPTURE(n);
+    CHECK(v[4 * n] == Approx(dux_dx).epsilon(1e-7));
+    CHECK(std::abs(v[4 * n + 1]) < 1e-9);
+    CHECK(std::abs(v[4 * n + 2]) < 1e-9);
+    CHECK(v[4 * n + 3] == Approx(duy_dy).epsilon(1e-7));
+  }
+  const std::vector<double> lambda =
+      vtu_array(dir / "sg" / "vtk" / "mesh_000002.vtu", "multiplier_lambda");
+  REQUIRE(lambda.size() == 4u * m.element_count());
+  for (double x : lambda) CHECK(std::abs(x) <= 1e-8 * c.sigma3);
+  LinearElastic classical(LinearElasticParams{kE, 0.3, 1.0, 1.0});
+  BiaxialRun fg = biaxial_start(c, classical);
+  biaxial_run(fg, classical, (dir / "fg").string());
+  CHECK(vtu_array(dir / "fg" / "vtk" / "mesh_000002.vtu", "microgradient_v").empty());
+  CHECK(vtu_array(dir / "fg" / "vtk" / "mesh_000002.vtu", "multiplier_lambda").empty());
+  fs::remove_all(dir);
+}
+
 TEST_CASE("second gradient in the run: the committed reactions include its share",
           "[second_gradient][second_gradient_run]") {
   // A rough platen makes ∇u vary, so λ ≠ 0 and the second gradient's u rows
@@ -144,11 +207,68 @@ TEST_CASE("second gradient in the run: bad settings are refused naming the key",
   c.second_gradient.modulus = 0;
   CHECK_THROWS_WITH(validate(c), Catch::Contains("second_gradient.modulus"));
   c.second_gradient.modulus = kD;
-  // The presets' refresh_on_stall is supported; accept_unconverged is not yet.
+  // The presets' refresh_on_stall and accept_unconverged are supported.
   c.newton.refresh_on_stall = 5;
-  CHECK_NOTHROW(validate(c));
   c.newton.accept_unconverged = true;
-  CHECK_THROWS_WITH(validate(c), Catch::Contains("accept_unconverged"));
+  CHECK_NOTHROW(validate(c));
+}
+
+namespace {
+
+// The v and λ rows of the whole model's residual K_sg·q at the committed
+// state (the first-gradient stress has none): linear in q, so a Newton
+// correction solved with the exact K_sg zeroes them whatever the σ operator.
+double constraint_rows(const BiaxialRun& run) {
+  const SecondGradientPart& part = *run.problem.second_gradient;
+  Eigen::VectorXd q(part.layout.dof_count());
+  q << run.fem.u, run.fem.sg;
+  const Eigen::VectorXd r = part.K * q;
+  return max_abs(r.tail(r.size() - run.problem.mesh.dof_count()));
+}
+
+}  // namespace
+
+TEST_CASE("second gradient in the run: accept_unconverged commits the [u | v | λ] it reports",
+          "[second_gradient][second_gradient_run]") {
+  // An operator 0.4 times the true stiffness overshoots: the out-of-balance
+  // force oscillates and grows, the attempt stops as diverging and hands back
+  // its best iterate, not its last (fem_newton_test.cpp, first gradient).
+  // Accepted, that iterate's whole [u | v | λ] is what must be committed: the
+  // committed residual, rebuilt from the committed state with the second
+  // gradient's u rows (commit_step), has exactly the FNORM/RNORM the step
+  // reports, and the constraint rows stay at round-off. Committing the last
+  // iterate's [Δv | Δλ], or none, breaks the first; a second step from that
+  // state must start where the first ended.
+  BiaxialConfig c = regularised(fem_test::tight_config(3, 6, 0.02, 0.01));
+  c.sigma3 = 5.0;
+  c.top_platen = TopPlaten::Rough;
+  c.tangent.operator_ = TangentStrategy::Elastic;
+  c.newton.tol_force = c.newton.tol_disp = 1e-12;
+  c.newton.max_iterations = 50;
+  c.newton.divergence_factor = 2;
+  c.newton.accept_unconverged = true;
+  c.newton.accept_limit = 0;  // the diverged norms are far out: only the hand-back is under test
+  fem_test::StiffOperatorNeoHookean mat(0.4);
+  BiaxialRun run = biaxial_start(c, mat);
+  std::vector<StepReport> attempts;
+  run.on_attempt = [&](const StepReport& rep, double, AttemptOutcome) { attempts.push_back(rep); };
+  for (int s = 1; s <= 2; ++s) {
+    biaxial_advance(run, mat);
+    REQUIRE(attempts.size() == static_cast<std::size_t>(s));
+    const StepReport& rep = attempts.back();
+    CAPTURE(s, rep.failure);
+    REQUIRE(rep.failure_kind == FailureKind::Diverging);
+    CHECK_FALSE(run.history.back().converged);
+    double best = 1e300;
+    for (const IterationNorms& it : rep.history) best = std::min(best, it.force_ratio);
+    CHECK(rep.force_ratio == best);
+    CHECK(rep.history.back().force_ratio > 2 * best);  // the last iterate is not the best
+    CHECK(committed_force_ratio(run) == Approx(best).epsilon(1e-6));
+    CHECK(constraint_rows(run) < 1e-10 * max_abs(run.fem.residual));
+  }
+  CHECK(biaxial_finished(run));
+  CHECK(max_abs(run.fem.sg) > 0);
+  CHECK(constraint_rows(run) < 1e-10 * max_abs(run.fem.residual));
 }
 
 TEST_CASE("second gradient in the run: a cut load step ends where the uncut one does",
