@@ -15,7 +15,9 @@
 #include "femxdem/frame/point_history.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/frame/ve_pick.hpp"
+#include "femxdem/render/text_check.hpp"
 #include "plot_fit.hpp"
+#include "plot_grid.hpp"
 #include "preset_selector.hpp"
 #include "ui_font.hpp"
 
@@ -36,6 +38,13 @@ void show_target(const render::Target& t) {
 // with it, wider with a larger or proportional font (ui_font.hpp).
 float em() {
   return ImGui::GetFontSize() / 13.0f;
+}
+
+// The height of the views' text, as the renderer draws it (ui_font.hpp):
+// the frames' layouts leave room for it (frame::MacroFrame::text_px).
+float view_text_px() {
+  const ImFont* f = view_font();
+  return f ? f->FontSize : frame::kTextPx;
 }
 
 ImVec2 view_size(ImVec2 avail) {
@@ -64,12 +73,22 @@ ExplorerPanels::ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t sele
 }
 
 template <class Frame>
-void ExplorerPanels::render_view(const Frame& f, render::Target& t) {
+void ExplorerPanels::render_view(const Frame& f, render::Target& t, const std::string& name) {
   // The views' text in their own font (ui_font.hpp): at scale 1 the headless frames' pixels.
   ImFont* font = view_font();
   if (font) ImGui::PushFont(font);
   renderer_.render(f, t);
   if (font) ImGui::PopFont();
+  // For the GUI tests: every string whole, inside its view, clear of the others.
+  const render::TextCheck c = render::check_text(renderer_.text_boxes(), t.width(), t.height());
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "view text %s %dx%d: %d strings, %d cut, %d outside, %d overlapping", name.c_str(),
+                t.width(), t.height(), c.strings, c.cut, c.outside, c.overlapping);
+  std::string s = line;
+  if (!c.first.empty()) s += " (" + c.first + ")";
+  if (s != text_logged_[name]) log_.write("%s", s.c_str());
+  text_logged_[name] = s;
 }
 
 void ExplorerPanels::ui_scale_controls() {
@@ -157,7 +176,7 @@ std::optional<render::Image> ExplorerPanels::render_panel(const std::string& nam
   if (name == "macro") {
     if (mf_.field.pos.empty()) return std::nullopt;
     t.ensure(w, h, 4);
-    render_view(mf_, t);
+    render_view(mf_, t, "export");
   } else if (name == "ve" || name == "ve-compared") {
     const std::optional<frame::VeFrame>& src = name == "ve" ? vf_ : vf2_;
     if (!src) return std::nullopt;
@@ -172,7 +191,7 @@ std::optional<render::Image> ExplorerPanels::render_panel(const std::string& nam
       if (gui > 0) f.pixels_per_unit *= out / gui;
     }
     t.ensure(w, h, 4);
-    render_view(f, t);
+    render_view(f, t, "export");
   } else if (name.rfind("plot", 0) == 0) {
     const std::size_t k = static_cast<std::size_t>(std::atoi(name.c_str() + 4)) - 1;
     if (k >= plots_.size()) return std::nullopt;
@@ -182,7 +201,7 @@ std::optional<render::Image> ExplorerPanels::render_panel(const std::string& nam
     fit_plot_labels(f, w, h);
     if (font) ImGui::PopFont();
     t.ensure(w, h, 4);
-    render_view(f, t);
+    render_view(f, t, "export");
   } else {
     return std::nullopt;
   }
@@ -457,9 +476,10 @@ void ExplorerPanels::macro_view(const SimSnapshot& snap, float x, float w, float
               compare_};
   key.zoom = macro_nav_.generation();
   mf_.zoom = macro_nav_.zoom();
+  mf_.text_px = key.text_px = view_text_px();  // the layout's room for text
   if (!(key == macro_k_)) {
     macro_t_.ensure(vw, vh, 4);
-    render_view(mf_, macro_t_);
+    render_view(mf_, macro_t_, "macro");
     macro_k_ = key;
   }
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -565,6 +585,7 @@ void ExplorerPanels::ve_view(const SimSnapshot& snap, float x, float w, float h)
       const ViewKey ckey{snap.version, compare_, 0, 0, 0, snap.shown};
       if (!(ckey == ve2_fk_)) vf2_ = frame::run_ve_frame(snap, compare_), ve2_fk_ = ckey;
       vf_->pixels_per_unit = vf2_->pixels_per_unit = 0;
+      vf_->text_px = vf2_->text_px = view_text_px();
       const int sw = static_cast<int>(sz.x), sh = static_cast<int>(sz.y);
       ve_scale_ =
           std::min(frame::ve_layout(*vf_, sw, sh).base.sx, frame::ve_layout(*vf2_, sw, sh).base.sx);
@@ -599,6 +620,7 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
     ViewKey key{snap.version, gp, 0, static_cast<int>(sz.x), static_cast<int>(sz.y), snap.shown};
     key.scale = ve_scale_;
     key.zoom = ve_nav_.generation();
+    key.text_px = view_text_px();
     if (slot == 0) {
       const ViewKey fkey{snap.version, selected_, 0, 0, 0, snap.shown};
       if (!(fkey == ve_fk_)) {
@@ -607,9 +629,10 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
       }
       vf_->pixels_per_unit = ve_scale_;
       vf_->zoom = ve_nav_.zoom();
+      vf_->text_px = key.text_px;
       if (!(key == ve_k_)) {
         ve_t_.ensure(key.w, key.h, 4);
-        render_view(*vf_, ve_t_);
+        render_view(*vf_, ve_t_, "ve");
         ve_k_ = key;
       }
       const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -635,9 +658,10 @@ bool ExplorerPanels::ve_slot(const SimSnapshot& snap, int slot, ImVec2 sz) {
         if (!(ckey == ve2_fk_) || !vf2_) vf2_ = frame::run_ve_frame(snap, compare_), ve2_fk_ = ckey;
         vf2_->pixels_per_unit = ve_scale_;
         vf2_->zoom = ve_nav_.zoom();
+        vf2_->text_px = key.text_px;
         const frame::VeFrame& f2 = *vf2_;
         ve2_t_.ensure(key.w, key.h, 4);
-        render_view(f2, ve2_t_);
+        render_view(f2, ve2_t_, "ve-compared");
         ve2_k_ = key;
         log_.write("ve compare step %lld point %d dem step %lld contacts %d", k, compare_,
                    static_cast<long long>(snap.ve_of(compare_).step), f2.counts.active);
@@ -849,18 +873,28 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
       plots_logged_ = what;
       plot_k_ = {};
     }
+    // The layouts' room for text at the views' text size (--ui-scale).
+    const float text_px = view_text_px();
+    for (auto& p : plots_) p.text_px = text_px;
+    // As many columns as the labels allow at this text size, rows at least
+    // a few text lines high (the window scrolls then; plot_grid.hpp).
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float sp = ImGui::GetStyle().ItemSpacing.x;
-    const int cols = plots_.size() > 4 ? 3 : (plots_.size() > 1 ? 2 : 1);
-    const int rows = (static_cast<int>(plots_.size()) + cols - 1) / cols;
-    const ImVec2 cell =
-        view_size(ImVec2((avail.x - (cols - 1) * sp) / cols, (avail.y - (rows - 1) * sp) / rows));
-    const ViewKey key{snap.version,
-                      selected_,
-                      static_cast<int>(plots_.size()),
-                      static_cast<int>(cell.x),
-                      static_cast<int>(cell.y),
-                      snap.shown};
+    ImFont* vfont = view_font();
+    if (vfont) ImGui::PushFont(vfont);
+    const PlotGrid grid = plot_grid(static_cast<int>(plots_.size()), avail.x, avail.y, sp,
+                                    min_plot_height(text_px), [&](int cw, int ch) {
+                                      for (const auto& p : plots_) {
+                                        frame::PlotFrame q = p;
+                                        if (!fit_plot_labels(q, cw, ch)) return false;
+                                      }
+                                      return true;
+                                    });
+    if (vfont) ImGui::PopFont();
+    const int cols = grid.cols;
+    ViewKey key{snap.version, selected_,   static_cast<int>(plots_.size()),
+                grid.cell_w,  grid.cell_h, snap.shown};
+    key.text_px = text_px;
     const bool redraw = !(key == plot_k_);
     if (redraw) plots_drawn_.assign(std::min(plots_.size(), plot_t_.size()), {});
     int fitting = 0;  // plots whose title and y label are drawn uncut
@@ -873,7 +907,7 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
         fitting += fit_plot_labels(shown, key.w, key.h) ? 1 : 0;
         if (font) ImGui::PopFont();
         plot_t_[k].ensure(key.w, key.h, 4);
-        render_view(shown, plot_t_[k]);
+        render_view(shown, plot_t_[k], "plot" + std::to_string(k + 1));
         plots_drawn_[k] = std::move(shown);
       }
       if (k % static_cast<std::size_t>(cols) != 0) ImGui::SameLine();
@@ -893,9 +927,10 @@ void ExplorerPanels::plots_view(const SimSnapshot& snap, float x, float y, float
       }
     }
     if (redraw) {  // for the GUI tests: no title cut at this size
-      char fit[80];
-      std::snprintf(fit, sizeof fit, "plot labels fit %d/%zu at %dx%d", fitting,
-                    std::min(plots_.size(), plot_t_.size()), key.w, key.h);
+      char fit[120];
+      std::snprintf(fit, sizeof fit, "plot labels fit %d/%zu at %dx%d cols %d rows %d%s", fitting,
+                    std::min(plots_.size(), plot_t_.size()), key.w, key.h, grid.cols, grid.rows,
+                    grid.scrolls ? " scrolls" : "");
       if (fit != plot_fit_logged_) log_.write("%s", fit);
       plot_fit_logged_ = fit;
     }

@@ -85,11 +85,12 @@ class ExplorerPanels {
   struct ViewKey {
     std::uint64_t version = 0;
     int a = 0, b = 0, w = 0, h = 0;
-    int shown = -1;    // the timeline's step (−1: live)
-    int range = 0;     // the colour-bar controls' generation (macro view)
-    int compare = -1;  // the compared point marked on the mesh (macro view)
-    double scale = 0;  // VEs side by side: their common px per m (0: each fitted)
-    int zoom = 0;      // the view's zoom and pan (ViewNavigation::generation)
+    int shown = -1;     // the timeline's step (−1: live)
+    int range = 0;      // the colour-bar controls' generation (macro view)
+    int compare = -1;   // the compared point marked on the mesh (macro view)
+    double scale = 0;   // VEs side by side: their common px per m (0: each fitted)
+    int zoom = 0;       // the view's zoom and pan (ViewNavigation::generation)
+    float text_px = 0;  // the views' text height (--ui-scale, the UI-scale buttons)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);
@@ -114,9 +115,12 @@ class ExplorerPanels {
   // after the slot's image and its read-out.
   void ve_navigate(const frame::VeFrame& f, bool hovered, int w, int h, ImVec2 origin, int slot);
   void log_snapshot(const SimSnapshot& snap);
+  // Draws a view in the views' font; "view text NAME WxH: ..." in the event
+  // log when the legibility of what it drew (render/text_check.hpp) changes.
   template <class Frame>
-  void render_view(const Frame& f, render::Target& t);
+  void render_view(const Frame& f, render::Target& t, const std::string& name);
   void ui_scale_controls();
+  std::map<std::string, std::string> text_logged_;  // render_view's last line per view
   // "View: macro ×Z, VE ×Z [Reset view]" (and key R): the views' zoom.
   void view_controls();
   // The panel `name` (PanelImage::panel) drawn off-screen at w × h from

@@ -10,8 +10,8 @@
 
 namespace femxdem::explorer {
 
-// Shortens what does not fit a width × height plot; true if the title and
-// both axis labels fit then, uncut.
+// Shortens what does not fit a width × height plot; true if the title, both
+// axis labels and every legend entry fit then, uncut.
 bool fit_plot_labels(frame::PlotFrame& p, int width, int height);
 
 }  // namespace femxdem::explorer

@@ -50,6 +50,7 @@ add_library(femxdem_render STATIC
   src/image.cpp
   src/imgui_gl3.cpp
   src/renderer.cpp
+  src/text_check.cpp
   src/views.cpp)
 femxdem_warnings(femxdem_render)
 target_include_directories(femxdem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

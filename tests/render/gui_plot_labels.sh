@@ -1,32 +1,54 @@
 #!/usr/bin/env bash
-# Issue 35, legibility: no plot title or axis label cut with ".." at
-# 1280x800 and 1920x1080. femxdem-tiny in the explorer under its own Xvfb
-# with element 3, gp 2 selected (six plots: global, Newton, stress, void
-# ratio, contacts, contact normals), three steps: the event log's "plot
-# labels fit N/M at WxH" (measured in the views' font with the renderer's
-# own widths, gui/explorer/plot_fit.hpp) must have N = M. At 1280x800 the
-# titles "contact normals at element 3, gp 2" and the label "stress / s3
-# (tension +)" used to be cut.
+# Issue 35, legibility: every string of every view whole, inside its view and
+# clear of the others at 1280x800, 1920x1080 and 1920x1080 with --ui-scale 2
+# (a projector). femxdem-tiny in the explorer under its own Xvfb with element
+# 3, gp 2 selected (seven plots: global, Newton, stress, void ratio,
+# contacts, the strain invariant's history, contact normals), three steps.
+# The event log must have:
+#   "plot labels fit N/N at WxH ..."   every plot's title, axis labels and
+#       legend entries uncut in its cell (gui/explorer/plot_fit.hpp), the
+#       cells given room for them (plot_grid.hpp);
+#   "view text NAME WxH: S strings, 0 cut, 0 outside, 0 overlapping" for the
+#       macro view, the VE view and every plot, last drawn: the boxes the
+#       renderer drew each string in, measured in the views' font
+#       (gui/render/include/femxdem/render/text_check.hpp).
+# At --ui-scale 2 the plots were 260 x 150 px cells of 26-px text: titles cut
+# ("Newton iteratio.."), y ticks on top of each other, and the macro title
+# on the colour bar's label.
 #   gui_plot_labels.sh EXPLORER WORKDIR
 set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1920x1080x24" bash "$0" --inner "$@"
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
 gui_work "$1" "$2"
-for size in 1280x800 1920x1080; do
+for conf in "1280x800 1" "1920x1080 1" "1920x1080 2"; do
+  read -r size scale <<<"$conf"
   rm -f "$log"
-  "$exe" --scene femxdem-tiny --size $size --select 3:2 --screenshot-after-steps 3 \
+  "$exe" --scene femxdem-tiny --size "$size" --ui-scale "$scale" --select 3:2 \
+    --screenshot-after-steps 3 --macro-screenshot "$work/macro-$size-$scale.png" \
     --event-log "$log" --quit-after 280 &
   pid=$!
   trap 'kill $pid 2>/dev/null || true' EXIT
   wait_for "$log" '^macro-screenshot .* ok$' 600
+  # The views of the last step drawn (the VE after its snapshot).
+  wait_for "$log" '^ve panel step 3 ' 300
   kill -TERM $pid
   wait $pid || true
   trap - EXIT
   fit=$(grep '^plot labels fit ' "$log" | tail -1)
-  echo "$size: $fit"
+  echo "$size scale $scale: $fit"
   [[ "$fit" =~ ^plot\ labels\ fit\ ([0-9]+)/([0-9]+)\  ]] || { echo "no plot labels line"; exit 1; }
-  [ "${BASH_REMATCH[1]}" = "${BASH_REMATCH[2]}" ] && [ "${BASH_REMATCH[2]}" -ge 6 ] ||
-    { echo "$size: a plot label is cut"; exit 1; }
+  [ "${BASH_REMATCH[1]}" = "${BASH_REMATCH[2]}" ] && [ "${BASH_REMATCH[2]}" -ge 7 ] ||
+    { echo "$size scale $scale: a plot label is cut"; exit 1; }
+  plots=${BASH_REMATCH[2]}
+  # The last line of each view: all of its text legible.
+  views="macro ve $(seq -f 'plot%g' 1 "$plots" | tr '\n' ' ')"
+  for v in $views; do
+    line=$(grep "^view text $v " "$log" | tail -1)
+    [ -n "$line" ] || { echo "$size scale $scale: no text check of $v"; exit 1; }
+    [[ "$line" =~ :\ ([0-9]+)\ strings,\ 0\ cut,\ 0\ outside,\ 0\ overlapping$ ]] &&
+      [ "${BASH_REMATCH[1]}" -ge 3 ] || { echo "$size scale $scale: $line"; exit 1; }
+  done
+  echo "$size scale $scale: text of $views legible"
 done
-echo "no plot label cut at 1280x800 and 1920x1080"
+echo "no view text cut, outside its view or overlapping at 1280x800, 1920x1080 and 1920x1080 x2"

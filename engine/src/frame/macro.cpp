@@ -223,10 +223,12 @@ std::vector<Arrow> biaxial_arrows(const std::vector<Vec2>& nodes, int per_side) 
 MacroLayout macro_layout(const MacroFrame& f, int width, int height) {
   MacroLayout l;
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  const float title_h = f.title.empty() ? 4.0f : 20.0f;
-  const float bar_w = 14, label_w = 64, margin = 8;
+  const float k = f.text_px / kTextPx;  // the room for text grows with it
+  const float title_h = f.title.empty() ? 4.0f : 20.0f * k;
+  const float bar_w = 14, label_w = 64 * k, margin = 8;
   l.title = {0, 0, w, title_h};
-  l.colorbar = {w - label_w - bar_w - margin, title_h + 16, w - label_w - margin, h - 16};
+  // The bar's label sits above it, under the title.
+  l.colorbar = {w - label_w - bar_w - margin, title_h + 16 * k, w - label_w - margin, h - 16 * k};
   l.mesh = {margin, title_h + margin, l.colorbar.x0 - 2 * margin, h - margin};
   l.base = fit_bounds(f.bounds, l.mesh);
   l.xf = apply_zoom(l.base, l.mesh, f.zoom);

@@ -55,11 +55,12 @@ PlotFrame make_plot(std::string title, std::string xlabel, std::string ylabel,
 PlotLayout plot_layout(const PlotFrame& f, int width, int height) {
   PlotLayout l;
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  const float title_h = f.title.empty() ? 6.0f : 20.0f;
+  const float k = f.text_px / kTextPx;  // the room for text grows with it
+  const float title_h = f.title.empty() ? 6.0f : 20.0f * k;
   l.title = {0, 0, w, title_h};
   // Room for the y label above the axes, y tick labels on the left, x tick
   // labels and the x label below.
-  l.axes = {62, title_h + 20, w - 14, h - 40};
+  l.axes = {62 * k, title_h + 20 * k, w - 14 * k, h - 40 * k};
   if (l.axes.x1 <= l.axes.x0 + 1) l.axes.x1 = l.axes.x0 + 1;
   if (l.axes.y1 <= l.axes.y0 + 1) l.axes.y1 = l.axes.y0 + 1;
   const double dx = f.xmax > f.xmin ? f.xmax - f.xmin : 1;

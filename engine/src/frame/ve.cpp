@@ -186,7 +186,7 @@ VeFrame build_ve_frame(const dem::VeState& s, const VeFrameOptions& opt) {
 VeLayout ve_layout(const VeFrame& f, int width, int height) {
   VeLayout l;
   const float w = static_cast<float>(width), h = static_cast<float>(height);
-  const float title_h = f.title.empty() ? 4.0f : 20.0f;
+  const float title_h = f.title.empty() ? 4.0f : 20.0f * f.text_px / kTextPx;
   const float margin = 6;
   l.title = {0, 0, w, title_h};
   l.area = {margin, title_h + margin, w - margin, h - margin};

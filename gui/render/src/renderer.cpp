@@ -293,6 +293,7 @@ Renderer::~Renderer() {
 
 void Renderer::begin(Target& t, Rgba clear) {
   current_ = &t;
+  boxes_.clear();
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &gl_->prev_fbo);
   glGetIntegerv(GL_VIEWPORT, gl_->prev_viewport);
   glBindFramebuffer(GL_FRAMEBUFFER, t.draw_fbo());
@@ -506,6 +507,26 @@ float Renderer::text_width(const std::string& s) {
 void Renderer::text(float x, float y, const std::string& s, Rgba col, Align align) {
   if (!text_enabled_ || s.empty()) return;
   gl_->texts.push_back({x, y, s, col, align});
+  if (!ImGui::GetCurrentContext() || !ImGui::GetFont()) return;
+  // The box flush_text() fills: the same alignment and rounding.
+  const float w = text_width(s);
+  const float x0 = std::round(align == Align::Left     ? x
+                              : align == Align::Center ? x - 0.5f * w
+                                                       : x - w);
+  const float y0 = std::round(y);
+  boxes_.push_back({x0, y0, x0 + w, y0 + text_height(), s, false});
+}
+
+void Renderer::text_fitted(float x, float y, const std::string& s, float max_w, Rgba col,
+                           Align align) {
+  std::string t = s;
+  if (text_width(s) > max_w && s.size() >= 4) {
+    while (t.size() > 1 && text_width(t + "..") > max_w) t.pop_back();
+    t += "..";
+  }
+  const std::size_t before = boxes_.size();
+  text(x, y, t, col, align);
+  if (boxes_.size() > before) boxes_.back().cut = t != s;
 }
 
 void Renderer::flush_text() {

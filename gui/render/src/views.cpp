@@ -17,14 +17,19 @@ namespace femxdem::render {
 
 namespace {
 
-// `s`, cut at the end with ".." until it is at most `max_w` pixels wide: a
-// narrow plot keeps the start of its title ("contacts at element 3, g..")
-// rather than losing both ends to the frame's edges.
-std::string fitted(const std::string& s, float max_w) {
-  if (Renderer::text_width(s) <= max_w || s.size() < 4) return s;
-  std::string t = s;
-  while (t.size() > 1 && Renderer::text_width(t + "..") > max_w) t.pop_back();
-  return t + "..";
+// Every m-th tick labelled, m the smallest that keeps each labelled tick's
+// text clear of the next labelled one by `gap` px: ticks are chosen in data
+// units, so a small view or a large font would pile their labels up. `at`:
+// the ticks' pixel positions along the axis, `half`: half of each label's
+// extent along it.
+std::size_t label_stride(const std::vector<float>& at, const std::vector<float>& half, float gap) {
+  for (std::size_t m = 1; m < at.size(); ++m) {
+    bool clear = true;
+    for (std::size_t i = 0; i + m < at.size() && clear; i += m)
+      clear = std::abs(at[i + m] - at[i]) >= half[i] + half[i + m] + gap;
+    if (clear) return m;
+  }
+  return std::max<std::size_t>(1, at.size());  // one label, the first
 }
 
 }  // namespace
@@ -67,15 +72,26 @@ void draw_colorbar(Renderer& r, const frame::ColorBar& cb, const frame::Rect& ba
                           {x1 + 0.5f, y1 + 0.5f},
                           {x0 - 0.5f, y1 + 0.5f}},
                          true, 1, colors::ink);
-  const float th = Renderer::text_height();
+  const float th = Renderer::text_height(), k = th / frame::kTextPx;
+  std::vector<float> at, half;
   for (const auto& t : cb.ticks) {
     const double u = (t.value - cb.lo) / (cb.hi - cb.lo);
-    const float y = px(y1 - static_cast<float>(u) * (y1 - y0));
-    Renderer::add_segment(v, {x1, y}, {x1 + 4, y}, 1, colors::ink, false);
-    r.text(x1 + 7, y - 0.5f * th, t.label);
+    at.push_back(px(y1 - static_cast<float>(u) * (y1 - y0)));
+    half.push_back(0.5f * th);
+  }
+  const std::size_t m = label_stride(at, half, 0);
+  // The bar's label: above it, under the title (macro_layout leaves the
+  // room), inside the view; a tick label at the bar's very top would run
+  // into it and is left out.
+  const float label_bottom = y0 - 3 * k;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    Renderer::add_segment(v, {x1, at[i]}, {x1 + 4, at[i]}, 1, colors::ink, false);
+    if (i % m == 0 && at[i] - 0.5f * th >= label_bottom - 0.5f)
+      r.text(x1 + 7, at[i] - 0.5f * th, cb.ticks[i].label);
   }
   r.triangles(v);
-  r.text(x1 + 60, y0 - th - 3, cb.label, colors::ink, Renderer::Align::Right);
+  r.text_fitted(x1 + 60 * k, label_bottom - th, cb.label, x1 + 60 * k - 2, colors::ink,
+                Renderer::Align::Right);
 }
 
 void draw_ve_legend(Renderer& r, const std::vector<frame::VeLegendEntry>& legend, float W,
@@ -158,7 +174,8 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
   triangles(v);
   if (clip) glDisable(GL_SCISSOR_TEST);
   draw_colorbar(*this, f.colorbar, l.colorbar);
-  text(0.5f * t.width(), 3, f.title, colors::ink, Align::Center);
+  text_fitted(0.5f * t.width(), 3, f.title, static_cast<float>(t.width()) - 4, colors::ink,
+              Align::Center);
   end();
 }
 
@@ -188,8 +205,8 @@ void Renderer::render(const frame::VeFrame& f, Target& t, const Style& s) {
   }
   triangles(v);
   if (clip) glDisable(GL_SCISSOR_TEST);
-  text(0.5f * t.width(), 3, fitted(f.title, static_cast<float>(t.width()) - 4), colors::ink,
-       Align::Center);
+  text_fitted(0.5f * t.width(), 3, f.title, static_cast<float>(t.width()) - 4, colors::ink,
+              Align::Center);
   // The colour legend with counts (ve_legend.hpp), in rows from the bottom
   // left, on a semi-opaque band over the VE's lower edge.
   if (s.text)
@@ -206,18 +223,38 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
   const float ax0 = px(a.x0), ax1 = px(a.x1), ay0 = px(a.y0), ay1 = px(a.y1);
   const float th = text_height();
   std::vector<ColorVertex> v;
-  // Grid and ticks.
+  // Grid and ticks; labels on every tick, or every m-th where they would
+  // touch (a space's width apart on x).
+  std::vector<float> at, half;
   for (const auto& tk : f.xticks) {
-    const float x = px(l.xf.to_pixel(tk.value, 0).x);
+    at.push_back(px(l.xf.to_pixel(tk.value, 0).x));
+    half.push_back(0.5f * text_width(tk.label));
+  }
+  std::size_t m = label_stride(at, half, 0.3f * th);
+  // Below the lowest y tick label's half line (it may sit at the axes'
+  // corner), and inside the view at its ends.
+  const float xtick_y = ay1 + 0.5f * th + 1;
+  const auto W = static_cast<float>(t.width());
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const float x = at[i];
     add_segment(v, {x, ay0}, {x, ay1}, 1, kGrid, false);
     add_segment(v, {x, ay1}, {x, ay1 + 4}, 1, colors::ink, false);
-    text(x, ay1 + 6, tk.label, colors::ink, Align::Center);
+    if (i % m == 0)
+      text(std::clamp(x, half[i], W - half[i]), xtick_y, f.xticks[i].label, colors::ink,
+           Align::Center);
   }
+  at.clear();
+  half.clear();
   for (const auto& tk : f.yticks) {
-    const float y = px(l.xf.to_pixel(0, tk.value).y);
+    at.push_back(px(l.xf.to_pixel(0, tk.value).y));
+    half.push_back(0.5f * th);
+  }
+  m = label_stride(at, half, 0);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const float y = at[i];
     add_segment(v, {ax0, y}, {ax1, y}, 1, kGrid, false);
     add_segment(v, {ax0 - 4, y}, {ax0, y}, 1, colors::ink, false);
-    text(ax0 - 6, y - 0.5f * th, tk.label, colors::ink, Align::Right);
+    if (i % m == 0) text(ax0 - 6, y - 0.5f * th, f.yticks[i].label, colors::ink, Align::Right);
   }
   add_polyline(v, {{ax0, ay0}, {ax1, ay0}, {ax1, ay1}, {ax0, ay1}}, true, 1, colors::ink);
   triangles(v);
@@ -274,7 +311,7 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
           {{px(b.x0), px(b.y0)}, {px(b.x1), px(b.y0)}, {px(b.x1), px(b.y1)}, {px(b.x0), px(b.y1)}},
           true, 1, kLegendFrame);
     }
-    std::vector<std::pair<V2, std::string>> labels;
+    std::vector<std::pair<V2, std::size_t>> labels;  // where, which entry
     for (const auto& e : lg.entries) {
       const auto& se = f.series[e.series];
       const float y = e.y + 0.5f * th;
@@ -283,17 +320,21 @@ void Renderer::render(const frame::PlotFrame& f, Target& t, const Style& s) {
                      0.5f * se.dash_px);
       else
         add_segment(v, {e.x + 4, y}, {e.x + 22, y}, se.width_px, se.color, false);
-      labels.push_back({{e.x + 26, e.y}, fitted(se.label, e.width - 30)});
+      labels.push_back({{e.x + 26, e.y}, labels.size()});
     }
     triangles(v);  // background and swatches under the labels
     v.clear();
-    for (const auto& [at, label] : labels) text(at.x, at.y, label);
+    for (const auto& [p, i] : labels)
+      text_fitted(p.x, p.y, f.series[lg.entries[i].series].label, lg.entries[i].width - 30);
   }
   triangles(v);
-  const float W = static_cast<float>(t.width());
-  text(0.5f * W, 3, fitted(f.title, W - 4), colors::ink, Align::Center);
-  text(ax0 - 6, ay0 - th - 4, fitted(f.ylabel, W - (ax0 - 6) - 2), colors::ink, Align::Left);
-  text(0.5f * (ax0 + ax1), ay1 + 8 + th, fitted(f.xlabel, W - 4), colors::ink, Align::Center);
+  text_fitted(0.5f * W, 3, f.title, W - 4, colors::ink, Align::Center);
+  text_fitted(ax0 - 6, ay0 - th - 4, f.ylabel, W - (ax0 - 6) - 2, colors::ink, Align::Left);
+  // Centred under the axes, but inside the view (a polar plot's square
+  // axes leave less room on one side).
+  const float xl_half = 0.5f * std::min(text_width(f.xlabel), W - 4);
+  text_fitted(std::clamp(0.5f * (ax0 + ax1), 2 + xl_half, std::max(2 + xl_half, W - 2 - xl_half)),
+              xtick_y + th + 2, f.xlabel, W - 4, colors::ink, Align::Center);
   end();
 }
 

@@ -87,6 +87,10 @@ struct MacroFrame {
   std::string title;
   // The explorer's zoom and pan (view_zoom.hpp); the identity fits the mesh.
   ViewZoom zoom;
+  // The height of the text the renderer draws it with [px]: the layout's
+  // room for the title, colour bar ticks and label grows with it (13, ImGui's
+  // default font, in headless frames; 13 × --ui-scale in the explorer).
+  float text_px = kTextPx;
 };
 
 // Throws femxdem::InputError on inconsistent sizes or node ids.

@@ -29,6 +29,9 @@ struct PlotFrame {
   bool equal_aspect = false;  // one data unit is as long in x as in y (polar plots)
   // Axes of log10 of the data (make_log_plot): the series hold the log10s.
   bool log_x = false, log_y = false;
+  // The renderer's text height [px] (MacroFrame::text_px): the margins for
+  // the title, tick labels and axis labels grow with it.
+  float text_px = kTextPx;
 };
 
 // Ranges from the data (NaN and inf skipped), widened to tick multiples.

@@ -74,6 +74,11 @@ struct Bounds {
   static Bounds none();  // empty, ready for include()
 };
 
+// The views' text height in headless frames [px] (ImGui's default font); the
+// layouts' room for text is given at this height and scales with a frame's
+// text_px (the explorer's --ui-scale).
+constexpr float kTextPx = 13.0f;
+
 // A rectangle in pixels: [x0, x1) × [y0, y1).
 struct Rect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;

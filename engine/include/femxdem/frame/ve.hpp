@@ -49,6 +49,7 @@ struct VeFrame {
   std::string title;
   // The explorer's zoom and pan (view_zoom.hpp), after pixels_per_unit.
   ViewZoom zoom;
+  float text_px = kTextPx;  // the renderer's text height (MacroFrame::text_px)
 };
 
 // Throws femxdem::InputError on inconsistent array sizes.

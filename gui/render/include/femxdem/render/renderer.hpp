@@ -58,6 +58,13 @@ struct ColorVertex {
   float x, y;
   frame::Rgba c;
 };
+// Where a string of a view went: its box in the target's pixels (y down) and
+// whether it was cut with ".." to fit (text_check.hpp checks them).
+struct TextBox {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::string s;
+  bool cut = false;
+};
 struct DiscInstance {
   float cx, cy, r;      // pixels
   frame::Rgba fill, line;
@@ -105,6 +112,14 @@ class Renderer {
   enum class Align { Left, Center, Right };
   void text(float x, float y, const std::string& s, frame::Rgba col = frame::colors::ink,
             Align align = Align::Left);
+  // The same, `s` first cut at the end with ".." until it is at most `max_w`
+  // wide (a narrow plot keeps the start of its title); the box says so.
+  void text_fitted(float x, float y, const std::string& s, float max_w,
+                   frame::Rgba col = frame::colors::ink, Align align = Align::Left);
+  // The boxes of the text drawn since the last begin() (empty without ImGui
+  // or with Style::text off): the explorer checks its views' legibility
+  // with them.
+  const std::vector<TextBox>& text_boxes() const { return boxes_; }
   static float text_width(const std::string& s);  // 0 without ImGui
   static float text_height();
 
@@ -113,6 +128,7 @@ class Renderer {
   Gl* gl_;
   Target* current_ = nullptr;
   bool text_enabled_ = true;
+  std::vector<TextBox> boxes_;
   void flush_text();
 };
 
