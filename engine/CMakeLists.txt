@@ -78,6 +78,7 @@ add_library(femxdem_engine STATIC
   src/io/format_version.cpp
   src/io/json_text.cpp
   src/io/record_journal.cpp
+  src/io/video.cpp
   src/run/checkpoint.cpp
   src/run/checkpoint_checks.cpp
   src/run/macro_memory.cpp

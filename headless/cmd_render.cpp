@@ -101,6 +101,10 @@ int render_command(const RenderOptions& o) {
   std::error_code ec0;
   if (!o.steps.empty() && o.step >= 0)
     throw InputError("--steps " + o.steps + " and --step: give one (a range or a step)");
+  if (!o.video.empty() && o.steps.empty())
+    throw InputError("--video " + o.video +
+                     ": a video is of a step range, give --steps A:B (femxdem render DIR --steps "
+                     "A:B --video FILE.mp4)");
   if (fs::is_directory(o.checkpoint, ec0) &&
       (o.step >= 0 || !o.steps.empty() || fs::exists(fs::path(o.checkpoint) / kVePathsFile, ec0)))
     return render_replay_command(o);
@@ -222,7 +226,10 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--steps", o->steps,
                   "Run folder only: A:B, a frame of every committed load step from A to B as "
-                  "OUT/frames/frame-00001.png, ... (and frames.mp4 when ffmpeg is installed)");
+                  "OUT/frames/frame-00001.png, ...");
+  cmd->add_option("--video", o->video,
+                  "With --steps: the frames as an MP4 video too (H.264, 10 frames/s; needs ffmpeg "
+                  "on the PATH; never over a file)");
   cmd->add_option("--out", o->out, "Output folder (default: the checkpoint's folder, or DIR)");
   cmd->add_option("--scene", o->scene,
                   "The run's scene file or embedded name (default: the checkpoint's scene, "

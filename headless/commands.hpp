@@ -77,6 +77,7 @@ struct RenderOptions {
   std::string checkpoint;         // checkpoint.bin of a fem-biaxial run, or a run folder
   int step = -1;                  // run folder: the committed step (−1: the last recorded)
   std::string steps;              // run folder: "A:B", a frame per load step (frame-00001.png ...)
+  std::string video;              // with steps: the frames as this MP4 too (ffmpeg; io/video.hpp)
   std::string out;                // folder; the PNG is OUT/frames/render_stepNNNNNN.png
                                   // (empty: the checkpoint's folder)
   std::string scene;              // the run's scene (empty: found from the checkpoint)

@@ -6,9 +6,6 @@
 // run had them at that step: the frame `femxdem run --frames` drew there,
 // pixel for pixel (tests/cli/render_replay.sh). A folder without steps.bin
 // (a run of an earlier femxdem) gives the VE view only.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -22,6 +19,7 @@
 #include "femxdem/error.hpp"
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/frame/step_journal.hpp"
+#include "femxdem/io/video.hpp"
 #include "femxdem/run/checkpoint.hpp"
 #include "femxdem/run/ve_replay.hpp"
 #include "femxdem/scene/fingerprint.hpp"
@@ -87,30 +85,42 @@ std::vector<int> render_range_steps(const std::string& text, const VeReplay& rep
   return steps;
 }
 
-// The frames as a video when ffmpeg is on the PATH; else a line saying how.
-void make_video(const fs::path& frames, std::size_t count) {
+// --video FILE, checked before anything is computed: ffmpeg on the PATH,
+// an .mp4 name in an existing folder, no file there. Returns ffmpeg's path.
+std::string check_video_option(const std::string& video) {
+  if (video.empty()) return "";
+  if (fs::path(video).extension() != ".mp4")
+    throw InputError("--video " + video + ": name an .mp4 file (H.264 video)");
+  const fs::path parent = fs::path(video).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw InputError("--video " + video + ": its folder " + parent.string() + " does not exist");
+  if (fs::exists(fs::symlink_status(video, ec)))
+    throw InputError("--video " + video + ": exists; a video never replaces a file");
+  const std::string ffmpeg = io::find_ffmpeg();
+  if (ffmpeg.empty())
+    throw InputError("--video " + video +
+                     ": ffmpeg is not on the PATH (Debian: apt-get install ffmpeg; "
+                     "scripts/setup.sh installs it); without --video the frames alone are written");
+  return ffmpeg;
+}
+
+// The frames as the --video file; without --video a line saying how.
+void make_video(const fs::path& frames, std::size_t count, const std::string& ffmpeg,
+                const std::string& video) {
   const std::string pattern = (frames / "frame-%05d.png").string();
-  const std::string video = (frames / "frames.mp4").string();
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+  if (video.empty()) {
     std::fprintf(stderr,
-                 "femxdem: %zu frames written; ffmpeg is not installed, so no video (with it: "
-                 "ffmpeg -framerate 10 -i %s -pix_fmt yuv420p %s)\n",
-                 count, pattern.c_str(), video.c_str());
+                 "femxdem: %zu frames written (a video of them: --video FILE.mp4, with ffmpeg)\n",
+                 count);
     return;
   }
-  // Arguments passed as they are (no shell): a folder name needs no quoting.
-  const char* argv[] = {"ffmpeg",     "-y",      "-loglevel",   "error",
-                        "-framerate", "10",      "-i",          pattern.c_str(),
-                        "-pix_fmt",   "yuv420p", video.c_str(), nullptr};
-  pid_t pid = 0;
-  int status = 0;
-  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, const_cast<char* const*>(argv), environ) ==
-          0 &&
-      waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-    std::printf("video: %s\n", video.c_str());
-  else
-    std::fprintf(stderr, "femxdem: ffmpeg could not make %s from the frames (they are kept)\n",
-                 video.c_str());
+  const std::string error = io::encode_video(ffmpeg, pattern, video);
+  if (!error.empty())
+    throw OutputError("--video " + video + ": " + error +
+                      " (the frames are kept; by hand: " + io::video_command(pattern, video) + ")");
+  std::fprintf(stderr, "femxdem: video of %zu frames at %d frames/s\n", count, io::kVideoFps);
+  std::printf("video: %s\n", video.c_str());
 }
 
 }  // namespace
@@ -135,6 +145,7 @@ int render_replay_command(const RenderOptions& o) {
   const fs::path out = o.out.empty() ? dir : fs::path(o.out);
   check_output_folder(out);
   check_render_outputs(out);
+  const std::string ffmpeg = check_video_option(o.video);
 
   const LoadedScene loaded = run_scene(dir, o);
   const MacroScene scene = parse_macro_scene(loaded);
@@ -253,7 +264,7 @@ int render_replay_command(const RenderOptions& o) {
     if (range) std::fprintf(stderr, "femxdem: frame %zu/%zu written\n", n + 1, steps.size());
     std::printf("frame: %s\n", path.c_str());
   }
-  if (range) make_video(out / "frames", steps.size());
+  if (range) make_video(out / "frames", steps.size(), ffmpeg, o.video);
   return 0;
 #endif
   }

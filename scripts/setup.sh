@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake make pkg-config libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev libstb-dev
           libimgui-dev libglfw3-dev libosmesa6-dev libegl-dev libgl-dev xvfb xauth xdotool fonts-dejavu-core
           python3  # python3: the module-layer test (tests/arch/module_graph.py)
+          ffmpeg  # videos of a step range (render --steps A:B --video, Export frames) and their tests
           libopenmpi-dev openmpi-bin)  # MPI ranks (mpirun -np N femxdem run) and their tests (tests/mpi)
 
 missing=()

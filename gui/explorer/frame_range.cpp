@@ -14,7 +14,7 @@ std::string centre_of_last_item() {
 
 }  // namespace
 
-bool FrameRangeControls::draw(int last, EventLog& log, std::string& error) {
+bool FrameRangeControls::draw(int last, bool can_video, EventLog& log, std::string& error) {
   const float em = ImGui::GetFontSize() / 13.0f;
   if (active_) {
     ImGui::Text("frames: %d/%d (step %d)", done_, total(), step());
@@ -52,6 +52,24 @@ bool FrameRangeControls::draw(int last, EventLog& log, std::string& error) {
                          " steps " + std::to_string(a_) + " " + std::to_string(b_);
   if (at != logged_) log.write("%s", at.c_str());
   logged_ = at;
+  // The video: a tick box where ffmpeg can make it, else why there is none.
+  std::string video_at;
+  if (can_video) {
+    ImGui::SameLine();
+    ImGui::Checkbox("video (frames.mp4)", &video_);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "the frames as frames.mp4 in their folder too (ffmpeg, H.264, 10 frames/s)");
+    video_at =
+        "frames video " + std::string(video_ ? "on" : "off") + " at " + centre_of_last_item();
+  } else {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("no video: ffmpeg is not installed (apt-get install ffmpeg)");
+    ImGui::PopStyleColor();
+    video_at = "frames video unavailable: ffmpeg is not installed";
+  }
+  if (video_at != video_logged_) log.write("%s", video_at.c_str());
+  video_logged_ = video_at;
   if (!pressed) return false;
   if (a_ < 0 || b_ < a_ || b_ > last) {
     error = "Export frames: steps " + std::to_string(a_) + " to " + std::to_string(b_) +
@@ -61,7 +79,8 @@ bool FrameRangeControls::draw(int last, EventLog& log, std::string& error) {
   }
   active_ = true;
   done_ = 0;
-  log.write("frames start steps %d to %d", a_, b_);
+  video_on_ = can_video && video_;
+  log.write("frames start steps %d to %d%s", a_, b_, video_on_ ? " video" : "");
   return true;
 }
 

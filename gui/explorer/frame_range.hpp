@@ -4,9 +4,11 @@
 // timeline is moved to each step in turn; once the views have drawn it (a
 // VE replayed first where the step kept none), the panel is drawn again
 // off-screen and handed to the shell, which writes
-// explorer-frames-PANEL-stepAAAAA-BBBBB/frame-00001.png, ... and, when
-// ffmpeg is installed, frames.mp4. Progress and Cancel meanwhile. Here: the
-// widgets and the state; panels.cpp drives it.
+// explorer-frames-PANEL-stepAAAAA-BBBBB/frame-00001.png, ... and, with
+// "video" ticked, frames.mp4 in that folder (io/video.hpp). The tick box is
+// there only when ffmpeg is on the PATH; else a greyed line says it is not
+// installed. Progress and Cancel meanwhile. Here: the widgets and the state;
+// panels.cpp drives it.
 #include <string>
 
 #include "event_log.hpp"
@@ -15,11 +17,14 @@ namespace femxdem::explorer {
 
 class FrameRangeControls {
  public:
-  // The widgets: "Frames: steps [A] to [B] [Export frames]", or while
-  // exporting the progress and Cancel. `last`: the last load step shown
-  // on the timeline. True when Export frames was pressed with a valid
-  // range (then active()); else `error` says why.
-  bool draw(int last, EventLog& log, std::string& error);
+  // The widgets: "Frames: steps [A] to [B] [Export frames] [x] video", or
+  // while exporting the progress and Cancel. `last`: the last load step
+  // shown on the timeline; `can_video`: ffmpeg was found. True when Export
+  // frames was pressed with a valid range (then active()); else `error`
+  // says why.
+  bool draw(int last, bool can_video, EventLog& log, std::string& error);
+  // The export under way (or the last) makes a video of its frames.
+  bool video() const { return video_on_; }
   bool active() const { return active_; }
   int first() const { return a_; }
   int last() const { return b_; }
@@ -33,7 +38,9 @@ class FrameRangeControls {
  private:
   int a_ = 0, b_ = 0, done_ = 0;
   bool active_ = false;
-  std::string logged_;
+  bool video_ = true;      // the tick box
+  bool video_on_ = false;  // what the export started with
+  std::string logged_, video_logged_;
 };
 
 }  // namespace femxdem::explorer

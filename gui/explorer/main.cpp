@@ -9,8 +9,6 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -30,6 +28,7 @@
 #include "event_log.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
+#include "femxdem/io/video.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
@@ -251,24 +250,18 @@ std::string unused_csv_name(long long step) {
   return name;
 }
 
-// Export frames: the frames in `dir` as frames.mp4 when ffmpeg is on the
-// PATH (run without a shell, waited for); what became of it, for the panel.
-std::string frames_video(const std::string& dir) {
-  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
-    return "ffmpeg is not installed, so no video (with it: ffmpeg -framerate 10 -i "
-           "frame-%05d.png -pix_fmt yuv420p frames.mp4)";
+// Export frames: the frames in `dir` as frames.mp4 (io/video.hpp: ffmpeg
+// run without a shell, waited for, never over a file) when asked and
+// `ffmpeg` was found; what became of it, for the panel.
+std::string frames_video(const std::string& dir, bool asked, const std::string& ffmpeg) {
   const std::string pattern = (std::filesystem::path(dir) / "frame-%05d.png").string();
   const std::string video = (std::filesystem::path(dir) / "frames.mp4").string();
-  const char* args[] = {"ffmpeg",     "-y",      "-loglevel",   "error",
-                        "-framerate", "10",      "-i",          pattern.c_str(),
-                        "-pix_fmt",   "yuv420p", video.c_str(), nullptr};
-  pid_t pid = 0;
-  int status = 0;
-  if (posix_spawnp(&pid, "ffmpeg", nullptr, nullptr, const_cast<char* const*>(args), environ) ==
-          0 &&
-      waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-    return "video " + video;
-  return "ffmpeg could not make " + video + " (the frames are kept)";
+  if (ffmpeg.empty())
+    return "ffmpeg is not installed, so no video (with it: " + io::video_command(pattern, video) +
+           ")";
+  if (!asked) return "no video (not ticked)";
+  const std::string error = io::encode_video(ffmpeg, pattern, video);
+  return error.empty() ? "video " + video : error + " (the frames are kept)";
 }
 
 }  // namespace
@@ -334,7 +327,11 @@ int main(int argc, char** argv) {
   // program with its message and exit 2, never with an abort.
   try {
     explorer::SimThread sim(std::move(source));
-    explorer::ExplorerPanels panels(sim, log, opt.select);
+    // ffmpeg looked up once: Export frames offers a video only with it.
+    const std::string ffmpeg = io::find_ffmpeg();
+    explorer::PanelOptions panel_options;
+    panel_options.can_video = !ffmpeg.empty();
+    explorer::ExplorerPanels panels(sim, log, opt.select, panel_options);
     for (int k = 0; k < opt.shot_after_steps; ++k) sim.post({explorer::Request::Kind::StepOnce});
     if (opt.play) sim.post({explorer::Request::Kind::Play});
     explorer::SimSnapshot snap;
@@ -434,7 +431,7 @@ int main(int argc, char** argv) {
           std::string note = std::to_string(panel->frame) + "/" + std::to_string(panel->frames) +
                              " frames in " + frames_dir;
           if (ok && panel->frame == panel->frames) {
-            const std::string video = frames_video(frames_dir);
+            const std::string video = frames_video(frames_dir, panel->video, ffmpeg);
             note += "; " + video;
             log.write("frames done %s %d: %s", frames_dir.c_str(), panel->frames, video.c_str());
           }

@@ -142,7 +142,7 @@ void ExplorerPanels::view_controls() {
 void ExplorerPanels::frames_step(const SimSnapshot& snap) {
   const int last = static_cast<int>(snap.history.size()) - 1;
   std::string error;
-  if (frames_.draw(last, log_, error)) {
+  if (frames_.draw(last, opt_.can_video, log_, error)) {
     timeline_.go_to(frames_.step(), last);
     status_.clear();
   } else if (!error.empty()) {
@@ -164,8 +164,9 @@ void ExplorerPanels::frames_step(const SimSnapshot& snap) {
       log_.write("frames stopped: %s", status_.c_str());
       return;
     }
-    export_request_ = PanelImage{panel,           std::move(*img), frames_.done() + 1,
-                                 frames_.total(), frames_.first(), frames_.last()};
+    export_request_ =
+        PanelImage{panel,           std::move(*img), frames_.done() + 1, frames_.total(),
+                   frames_.first(), frames_.last(),  frames_.video()};
     frames_.advance();
   }
   if (frames_.active()) timeline_.go_to(frames_.step(), last);

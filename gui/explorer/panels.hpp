@@ -37,6 +37,7 @@ struct PanelOptions {
   std::string shell_note;         // a line under the controls (e.g. the web build's limits)
   std::string runs_folder;        // where File → Open looks for run folders ("" = working folder)
   double wheel_scale = 1;         // ImGui's wheel amount → zoom notches (view_navigation.hpp)
+  bool can_video = false;         // ffmpeg found: Export frames offers a video (frame_range.hpp)
 };
 
 class ExplorerPanels {
@@ -67,6 +68,7 @@ class ExplorerPanels {
     // Export frames (frame_range.hpp): frame `frame` (from 1) of `frames`,
     // of load steps first..last; 0: a single panel.
     int frame = 0, frames = 0, first = 0, last = 0;
+    bool video = false;  // the last frame written, make frames.mp4 of them
   };
   std::optional<PanelImage> take_panel_export();
   void set_status(std::string s) { status_ = std::move(s); }

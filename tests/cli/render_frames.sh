@@ -3,9 +3,9 @@
 # DIR --steps A:B` writes one PNG per committed load step from A to B,
 # OUT/frames/frame-00001.png, ... in step order; each must be, byte for
 # byte, the frame `femxdem render DIR --step N` writes for its step (the
-# one-step route, an independent run of the same drawing). Without ffmpeg
-# the command says there is no video and how to make one; with it,
-# frames.mp4. Bad ranges, and --steps with --step, are refused (exit 2),
+# one-step route, an independent run of the same drawing). Without --video
+# the command says how to make a video (render_video.sh tests --video).
+# Bad ranges, and --steps with --step, are refused (exit 2),
 # naming --steps and the allowed range.
 set -u
 . "$(dirname "$0")/lib/harness.sh"
@@ -60,13 +60,10 @@ cmp -s "$work/inner/frames/frame-00001.png" "$work/one1/frames/render_step000001
   ok "--steps 1:2: frame 1 is step 1's" || fail "--steps 1:2: frame 1 is not step 1's"
 [ ! -e "$work/inner/frames/frame-00003.png" ] && ok "--steps 1:2: two frames" || fail "--steps 1:2: a third frame"
 
-# 3. The video, or why not.
-if command -v ffmpeg >/dev/null 2>&1; then
-  [ -s "$work/range/frames/frames.mp4" ] && ok "ffmpeg: frames.mp4" || fail "ffmpeg installed, no frames.mp4"
-else
-  grep -q "ffmpeg is not installed, so no video (with it: ffmpeg -framerate 10 -i " "$work/range.log" &&
-    ok "no ffmpeg: said so, with the command" || fail "no ffmpeg, and nothing said"
-fi
+# 3. No video without --video (tests/cli/render_video.sh tests --video), and a line saying how.
+[ -z "$(find "$work/range" -name '*.mp4')" ] && ok "no video without --video" || fail "a video without --video"
+grep -q "frames written (a video of them: --video FILE.mp4, with ffmpeg)" "$work/range.log" &&
+  ok "says how to make a video" || fail "nothing said about a video"
 
 # 4. Refused.
 expect_refusal "reversed range" "--steps '2:1': wants A:B, committed steps with 0 <= A <= B <= $last" \

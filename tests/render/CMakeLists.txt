@@ -107,6 +107,8 @@ if(TARGET femxdem-explorer)
     # Issue 35 item 4: a step range as numbered frames from the GUI, with Cancel.
     femxdem_gui_test(gui_frames 600 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare> ${PROJECT_SOURCE_DIR})
+    # Issue 35 item 4: Export frames as a video through ffmpeg, or why not (no ffmpeg on the PATH).
+    femxdem_gui_test(gui_frames_video 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: a folder browser in Open (down, up, a run folder opened).
     femxdem_gui_test(gui_open_browse 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: the disc and contact under the cursor in the VE view = the VE snapshot's.

@@ -7,7 +7,8 @@
 # explorer-frames-macro-step00000-00003/frame-00001.png ... frame-00004.png,
 # each the frame `femxdem render RUN --step K --frame-views macro
 # --frame-size 320x240 --frame-gauss 3:1` draws (reference tolerance);
-# without ffmpeg the panel says there is no video. Then docs/runs/cgm2
+# with ffmpeg frames.mp4 too, without it the panel says there is no video
+# (gui_frames_video.sh tests the video's tick box). Then docs/runs/cgm2
 # (120 steps), element 24, gp 1 clicked at step 0, the VE panel chosen in
 # the list, Export frames 0..120 (each step's VE replayed before its
 # frame) and a real click on Cancel after the first frames: the export stops ("frames cancelled after N of 121", N <
@@ -48,7 +49,7 @@ set_range() {  # set_range W H A B
   read -r x y < <(fields | awk '{print $12, $13}')
   point_at "$x" "$y"
   xdotool click 1
-  wait_for "$log" "^frames start steps $3 to $4\$" 100
+  wait_for "$log" "^frames start steps $3 to $4\( video\)\?\$" 100
 }
 
 open_tiny_run 3:1
@@ -63,7 +64,7 @@ wait $pid 2>/dev/null || true
 trap - EXIT
 dir=explorer-frames-macro-step00000-00003
 [ "$(ls "$dir" | grep -c '^frame-0000[1-4]\.png$')" = 4 ] || { echo "not 4 frames in $dir"; ls "$dir"; exit 1; }
-if command -v ffmpeg >/dev/null 2>&1; then
+if command -v ffmpeg >/dev/null 2>&1; then  # the video box ticked by default (gui_frames_video.sh)
   [ -s "$dir/frames.mp4" ] || { echo "ffmpeg installed, no frames.mp4"; exit 1; }
 else
   grep -q "^frames done $dir 4: ffmpeg is not installed, so no video" "$log" || { echo "no word on the video"; exit 1; }
