@@ -104,6 +104,8 @@ if(TARGET femxdem-explorer)
     # Issue 35 item 4: a panel exported at W x H = the headless frame of that size.
     femxdem_gui_test(gui_panel_export 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare>)
+    # Issue 35 item 4: a plot exported at W x H: that size, drawn, its curve across it.
+    femxdem_gui_test(gui_plot_export 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: a step range as numbered frames from the GUI, with Cancel.
     femxdem_gui_test(gui_frames 600 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare> ${PROJECT_SOURCE_DIR})
