@@ -35,6 +35,9 @@ bool fit_plot_labels(frame::PlotFrame& p, int width, int height) {
         std::sscanf(p.title.c_str() + at, " at element %d, gp %d", &e, &g) == 2)
       p.title = p.title.substr(0, at) + " " + std::to_string(e) + ":" + std::to_string(g);
   }
+  // "Newton iterations, step 120" (the plot's axis says iteration).
+  if (!fits(p.title, w - 4) && p.title.rfind("Newton iterations, ", 0) == 0)
+    p.title.replace(0, 17, "Newton");
   const float ax0 = std::round(frame::plot_layout(p, width, height).axes.x0);
   const float ylabel_w = w - (ax0 - 6) - 2;
   if (!fits(p.ylabel, ylabel_w)) {

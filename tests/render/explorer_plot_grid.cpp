@@ -65,6 +65,11 @@ TEST_CASE("explorer: a plot's labels fit its cell at the views' text size", "[ex
     q = p;
     CHECK(fit_plot_labels(q, static_cast<int>(150 * scale), static_cast<int>(150 * scale)));
     CHECK(q.series[0].label == "3:2");
+    // A Newton plot at step 120 in a two-column cell of 1920x1080 at scale 2.
+    frame::PlotFrame n = frame::make_plot("Newton iterations, step 120", "iteration", "", {});
+    n.text_px = 13.0f * scale;
+    CHECK(fit_plot_labels(n, static_cast<int>(182 * scale), static_cast<int>(150 * scale)));
+    CHECK(n.title == "Newton, step 120");
     ImGui::PopFont();
     ImGui::EndFrame();
   }

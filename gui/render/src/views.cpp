@@ -142,9 +142,14 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
   begin(t);
   const auto l = frame::macro_layout(f, t.width(), t.height());
   // Zoomed in (the explorer), the mesh stays inside its area: off the title
-  // and the colour bar.
+  // and the colour bar, and below the bar's label (which reaches over the
+  // mesh's area from the right).
   const bool clip = !f.zoom.identity();
-  if (clip) scissor(t, l.mesh);
+  if (clip) {
+    frame::Rect area = l.mesh;
+    area.y0 = std::max(area.y0, l.colorbar.y0 - 3 * f.text_px / frame::kTextPx + 1);
+    scissor(t, area);
+  }
   // Field.
   std::vector<V2> pos(f.field.pos.size());
   for (std::size_t k = 0; k < pos.size(); ++k) pos[k] = l.xf.to_pixel(f.field.pos[k]);
