@@ -5,7 +5,9 @@
 # headless Chromium (WebGL2 on SwiftShader): the engine steps femxdem-tiny in
 # WebAssembly, a real click selects a Gauss point, the screenshot shows the
 # mesh and the VE's force chains; then the run folder bundled with the page
-# is opened, its timeline dragged back and a point clicked at a past step.
+# is opened, its timeline dragged back and a point clicked at a past step,
+# the mesh zoomed, a plot read, and Export PNG clicked: the downloaded PNG
+# (Chromium's download folder, build-web/test-web/downloads/) is checked.
 # Exit status non-zero on any failure.
 # Output (screenshot, Chromium's log): build-web/test-web/.
 set -euo pipefail

@@ -54,7 +54,11 @@ bool PanelExportControls::draw(const std::vector<Choice>& choices, EventLog& log
   ImGui::SetNextItemWidth(60 * em);
   ImGui::InputInt("H##export_h", &h_, 0, 0);
   const std::string h_at = centre_of_last_item();
+  // Beside W and H where it fits whole (a scroll bar narrows the panel), else under them.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float button_w = ImGui::CalcTextSize("Export PNG").x + 2 * style.FramePadding.x;
   ImGui::SameLine();
+  if (ImGui::GetContentRegionAvail().x < button_w) ImGui::NewLine();
   const bool pressed = ImGui::Button("Export PNG");
   const std::string button_at = centre_of_last_item();
   if (ImGui::IsItemHovered())

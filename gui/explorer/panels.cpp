@@ -403,7 +403,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
       ImGui::SetTooltip(
           "the data of the plots shown (every series, x and y), in the working folder");
   }
-  if (opt_.screenshot_button) {
+  if (opt_.panel_export) {
     // What can be exported now: the views shown and every plot.
     std::vector<PanelExportControls::Choice> choices;
     if (!mf_.field.pos.empty()) choices.push_back({"macro", "macro view"});
@@ -414,7 +414,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
                          "plot " + std::to_string(k + 1) + ": " + plots_[k].title});
     std::string error;
     const bool pressed = export_.draw(choices, log_, error);
-    frames_step(snap);
+    if (opt_.screenshot_button) frames_step(snap);  // a folder of frames: the desktop's
     if (pressed) {
       auto img = render_panel(export_.panel(), export_.width(), export_.height());
       if (img)

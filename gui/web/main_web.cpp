@@ -27,16 +27,21 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "event_log.hpp"
 #include "femxdem/render/gl.hpp"
+#include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/scene/registry.hpp"
 #include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
+#include "panel_export.hpp"
 #include "panels.hpp"
 #include "sim_stepper.hpp"
 #include "ui_font.hpp"
@@ -139,6 +144,39 @@ void on_key(GLFWwindow*, int key, int, int action, int) {
   explorer::key_presses().on_key(key, action);
 }
 
+// Export panel's PNG as a download: written to the page's in-memory file
+// system by the same encoder as the desktop's file, read back, and handed
+// to the browser as a Blob (copied out of the wasm heap first: a Blob may
+// not be made from the shared memory of the threaded build).
+bool download_png(const render::Image& img, const std::string& name, std::string& error) {
+  const std::string tmp = "/tmp/" + name;
+  if (!render::write_png(img, tmp, &error)) return false;
+  std::ifstream in(tmp, std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  in.close();
+  std::remove(tmp.c_str());
+  if (bytes.empty()) {
+    error = "nothing encoded";
+    return false;
+  }
+  // JavaScript inside: kept as written (clang-format would split "=>" and the object).
+  // clang-format off
+  EM_ASM({
+    const copy = new Uint8Array($1);
+    copy.set(HEAPU8.subarray($0, $0 + $1));
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(new Blob([copy], {type: 'image/png'}));
+    a.download = UTF8ToString($2);
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(function() { URL.revokeObjectURL(a.href); }, 10000);
+  }, bytes.data(), static_cast<int>(bytes.size()), name.c_str());
+  // clang-format on
+  return true;
+}
+
 void on_frame(void*) {
   App& a = *g_app;
   glfwPollEvents();
@@ -161,6 +199,18 @@ void on_frame(void*) {
   glClearColor(0.94f, 0.94f, 0.94f, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   render::imgui_gl3_render(ImGui::GetDrawData());
+  if (auto panel = a.panels->take_panel_export()) {
+    // Named as on the desktop (by the step shown and the size); the
+    // browser keeps its own copies apart in the downloads folder.
+    const std::string name = explorer::unused_panel_png(
+        "/tmp", a.panels->shown_step(), panel->panel, panel->image.width, panel->image.height);
+    const std::string file = name.substr(name.rfind('/') + 1);
+    std::string error;
+    const bool ok = download_png(panel->image, file, error);
+    a.panels->set_status(ok ? "downloaded " + file : "could not export " + file + ": " + error);
+    a.log.write("export panel %s %s %dx%d %s", panel->panel.c_str(), file.c_str(),
+                panel->image.width, panel->image.height, ok ? "ok (download)" : "failed");
+  }
   if (const auto scale = a.panels->take_ui_scale_request()) {  // between frames: new fonts
     const std::string note = explorer::set_ui_scale(*scale);
     render::imgui_gl3_fonts_changed();

@@ -24,7 +24,11 @@ folder bundled with the page is explored without recomputing it:
   6. a click on point 20 (never selected) at step 0 shows its VE there;
   7. a real wheel notch (away) over point 9 zooms the mesh x1.25 about it, and a click
      where that zoom puts point 20 selects it; the mouse over the global
-     response plot gives its read-out (zoom_and_readout).
+     response plot gives its read-out (zoom_and_readout);
+  8. a real click on Export PNG (the macro view at its default 1600 x 1200)
+     makes the browser download explorer-step00000-macro-1600x1200.png:
+     the file, read from the download folder, is a PNG of that size whose
+     mesh fills at least 20 % of it with colour-map pixels (export_download).
 Writes the screenshots to OUT/explorer-web.png and OUT/explorer-web-open.png,
 Chromium's output to OUT/chromium.log. Exit status 0 = pass.
   web_check.py URL OUT [--bundled URL2] [--chromium PATH] [--timeout S]
@@ -76,7 +80,7 @@ class Chromium:
     def call(self, method, timeout=30, **params):
         self.next_id += 1
         msg = {"id": self.next_id, "method": method, "params": params}
-        if self.session and not method.startswith("Target."):
+        if self.session and not method.startswith(("Target.", "Browser.")):
             msg["sessionId"] = self.session
         os.write(self.to_w, json.dumps(msg).encode() + b"\0")
         deadline = time.time() + timeout
@@ -160,6 +164,62 @@ def zoom_and_readout(browser, wait_for, failures):
     wait_for(lambda s: s.startswith("hover plot 0 series "), "the global plot's read-out", after)
 
 
+def export_download(browser, a, wait_for, failures):
+    """Check 8: Export panel in the browser is a download of the panel drawn
+    at W x H, by the desktop's encoder."""
+    folder = os.path.join(a.out, "downloads")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    browser.call("Browser.setDownloadBehavior", behavior="allow", downloadPath=folder)
+    def button():
+        lines = (browser.evaluate("(window.femxdemLog || []).join('\\n')") or "").splitlines()
+        widgets = [s for s in lines if s.startswith("export panel combo at ")]
+        if not widgets:
+            raise RuntimeError("the page shows no Export panel (no 'export panel combo at' in its log)")
+        w = widgets[-1].split()
+        return int(w[16]), int(w[17]), len(lines)
+
+    bx, by, after = button()
+    # The page's height (the window less the browser's own bars).
+    page = [s for s in (browser.evaluate("(window.femxdemLog || []).join('\\n')") or "").splitlines()
+            if s.startswith("page ")][-1]
+    height = int(page.split()[1].split("x")[1])
+    # Below the page: the Controls panel scrolled down with real wheel
+    # notches (towards the user: Emscripten's GLFW hands ImGui the DOM
+    # deltaY with its sign reversed, zoom_and_readout) until it is in view.
+    for _ in range(10):
+        if by <= height - 12:
+            break
+        browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=20, y=height // 2)
+        time.sleep(0.3)
+        browser.call("Input.dispatchMouseEvent", type="mouseWheel", x=20, y=height // 2, deltaX=0,
+                     deltaY=-100)
+        time.sleep(0.5)
+        bx, by, after = button()
+    print("       Export PNG at %d %d" % (bx, by))
+    name = "explorer-step00000-macro-1600x1200.png"
+    click(browser, bx, by)
+    wait_for(lambda s: s == "export panel macro %s 1600x1200 ok (download)" % name,
+             "the export of the macro view (Export PNG at %d %d)" % (bx, by), after)
+    path = os.path.join(folder, name)
+    for _ in range(100):
+        if os.path.exists(path) and os.path.getsize(path) > 0:
+            break
+        time.sleep(0.2)
+    else:
+        failures.append("no %s in the download folder (%s)" % (name, os.listdir(folder)))
+        return
+    time.sleep(0.5)  # written whole
+    with open(path, "rb") as f:
+        w, h, rows = png_rgb(f.read())
+    frac = sum(1 for row in rows for p in row if max(p) - min(p) > 40) / (w * h)
+    print("       download %s: %dx%d, %.1f %% colour-map pixels" % (name, w, h, 100 * frac))
+    if (w, h) != (1600, 1200):
+        failures.append("the downloaded PNG is %dx%d, not 1600x1200" % (w, h))
+    if frac < 0.20:
+        failures.append("the downloaded macro view shows no mesh (%.1f %% colour-map pixels)" % (100 * frac))
+
+
 def explore_bundled(browser, a, wait_for, failures):
     """Checks 4-6 on the page that opens the bundled run folder."""
     browser.open(a.bundled)
@@ -200,6 +260,7 @@ def explore_bundled(browser, a, wait_for, failures):
     wait_for(lambda s: s == "select element 6 gp 1 point 20", "the click to select point 20")
     wait_for(lambda s: s.startswith("ve panel step 0 point 20 dem step "), "point 20's VE at step 0")
     zoom_and_readout(browser, wait_for, failures)
+    export_download(browser, a, wait_for, failures)
     time.sleep(0.5)
     shot = base64.b64decode(browser.call("Page.captureScreenshot", format="png")["data"])
     path = os.path.join(a.out, "explorer-web-open.png")
