@@ -37,10 +37,10 @@ struct PanelOptions {
   // Export panel (PNG at W x H): on the desktop a file, in the browser a
   // download (the shell's business; a single file, so the browser has it).
   bool panel_export = true;
-  std::string shell_note;         // a line under the controls (e.g. the web build's limits)
-  std::string runs_folder;        // where File → Open looks for run folders ("" = working folder)
-  double wheel_scale = 1;         // ImGui's wheel amount → zoom notches (view_navigation.hpp)
-  bool can_video = false;         // ffmpeg found: Export frames offers a video (frame_range.hpp)
+  std::string shell_note;   // a line under the controls (e.g. the web build's limits)
+  std::string runs_folder;  // where File → Open looks for run folders ("" = working folder)
+  double wheel_scale = 1;   // ImGui's wheel amount → zoom notches (view_navigation.hpp)
+  bool can_video = false;   // ffmpeg found: Export frames offers a video (frame_range.hpp)
 };
 
 class ExplorerPanels {
