@@ -33,10 +33,14 @@
 namespace femxdem::explorer {
 
 struct PanelOptions {
-  bool screenshot_button = true;  // files are the desktop's business
-  std::string shell_note;         // a line under the controls (e.g. the web build's limits)
-  std::string runs_folder;        // where File → Open looks for run folders ("" = working folder)
-  double wheel_scale = 1;         // ImGui's wheel amount → zoom notches (view_navigation.hpp)
+  bool screenshot_button = true;  // Screenshot, Export CSV, Export frames: files in a folder
+  // Export panel (PNG at W x H): on the desktop a file, in the browser a
+  // download (the shell's business; a single file, so the browser has it).
+  bool panel_export = true;
+  std::string shell_note;   // a line under the controls (e.g. the web build's limits)
+  std::string runs_folder;  // where File → Open looks for run folders ("" = working folder)
+  double wheel_scale = 1;   // ImGui's wheel amount → zoom notches (view_navigation.hpp)
+  bool can_video = false;   // ffmpeg found: Export frames offers a video (frame_range.hpp)
 };
 
 class ExplorerPanels {
@@ -67,6 +71,7 @@ class ExplorerPanels {
     // Export frames (frame_range.hpp): frame `frame` (from 1) of `frames`,
     // of load steps first..last; 0: a single panel.
     int frame = 0, frames = 0, first = 0, last = 0;
+    bool video = false;  // the last frame written, make frames.mp4 of them
   };
   std::optional<PanelImage> take_panel_export();
   void set_status(std::string s) { status_ = std::move(s); }
@@ -85,11 +90,12 @@ class ExplorerPanels {
   struct ViewKey {
     std::uint64_t version = 0;
     int a = 0, b = 0, w = 0, h = 0;
-    int shown = -1;    // the timeline's step (−1: live)
-    int range = 0;     // the colour-bar controls' generation (macro view)
-    int compare = -1;  // the compared point marked on the mesh (macro view)
-    double scale = 0;  // VEs side by side: their common px per m (0: each fitted)
-    int zoom = 0;      // the view's zoom and pan (ViewNavigation::generation)
+    int shown = -1;     // the timeline's step (−1: live)
+    int range = 0;      // the colour-bar controls' generation (macro view)
+    int compare = -1;   // the compared point marked on the mesh (macro view)
+    double scale = 0;   // VEs side by side: their common px per m (0: each fitted)
+    int zoom = 0;       // the view's zoom and pan (ViewNavigation::generation)
+    float text_px = 0;  // the views' text height (--ui-scale, the UI-scale buttons)
     bool operator==(const ViewKey&) const = default;
   };
   void controls(const SimSnapshot& snap, float w, float h, double fps);
@@ -114,9 +120,12 @@ class ExplorerPanels {
   // after the slot's image and its read-out.
   void ve_navigate(const frame::VeFrame& f, bool hovered, int w, int h, ImVec2 origin, int slot);
   void log_snapshot(const SimSnapshot& snap);
+  // Draws a view in the views' font; "view text NAME WxH: ..." in the event
+  // log when the legibility of what it drew (render/text_check.hpp) changes.
   template <class Frame>
-  void render_view(const Frame& f, render::Target& t);
+  void render_view(const Frame& f, render::Target& t, const std::string& name);
   void ui_scale_controls();
+  std::map<std::string, std::string> text_logged_;  // render_view's last line per view
   // "View: macro ×Z, VE ×Z [Reset view]" (and key R): the views' zoom.
   void view_controls();
   // The panel `name` (PanelImage::panel) drawn off-screen at w × h from

@@ -32,7 +32,7 @@ endif()
 
 if(TARGET femxdem_explorer_panels)
   # The explorer's text size (ui_font.hpp): fonts and style, no window, no GL.
-  add_executable(femxdem_explorer_ui_tests explorer_ui_font.cpp)
+  add_executable(femxdem_explorer_ui_tests explorer_ui_font.cpp explorer_plot_grid.cpp)
   femxdem_warnings(femxdem_explorer_ui_tests)
   target_link_libraries(femxdem_explorer_ui_tests PRIVATE femxdem_explorer_panels femxdem_catch_main)
   catch_discover_tests(femxdem_explorer_ui_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60 LABELS gl)
@@ -104,9 +104,13 @@ if(TARGET femxdem-explorer)
     # Issue 35 item 4: a panel exported at W x H = the headless frame of that size.
     femxdem_gui_test(gui_panel_export 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare>)
+    # Issue 35 item 4: a plot exported at W x H: that size, drawn, its curve across it.
+    femxdem_gui_test(gui_plot_export 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: a step range as numbered frames from the GUI, with Cancel.
     femxdem_gui_test(gui_frames 600 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>
                      $<TARGET_FILE:femxdem_image_compare> ${PROJECT_SOURCE_DIR})
+    # Issue 35 item 4: Export frames as a video through ffmpeg, or why not (no ffmpeg on the PATH).
+    femxdem_gui_test(gui_frames_video 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: a folder browser in Open (down, up, a run folder opened).
     femxdem_gui_test(gui_open_browse 300 $<TARGET_FILE:femxdem-explorer> $<TARGET_FILE:femxdem>)
     # Issue 35 item 4: the disc and contact under the cursor in the VE view = the VE snapshot's.
