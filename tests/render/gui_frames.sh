@@ -27,16 +27,6 @@ tiny_run_folder "$femxdem"
 mkdir -p "$work/shots"
 cd "$work/shots"
 
-type_into() {  # a click in the field at (X, Y), the text, Return
-  point_at "$1" "$2"
-  xdotool click 1
-  sleep 0.3
-  xdotool key --delay 80 ctrl+a
-  xdotool type --delay 80 "$3"
-  key Return
-}
-fields() { grep '^frames from at ' "$log" | tail -1; }
-widgets() { grep '^export panel combo at ' "$log" | tail -1; }
 set_range() {  # set_range W H A B
   read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
   type_into "$wx" "$wy" "$1"

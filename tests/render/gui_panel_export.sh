@@ -31,15 +31,6 @@ key Home
 wait_for "$log" '^timeline step 0 ' 100
 key Right
 wait_for "$log" '^timeline step 1 ' 100
-widgets() { grep '^export panel combo at ' "$log" | tail -1; }
-type_into() {  # a click in the field at (X, Y), then the text, then KEY
-  point_at "$1" "$2"
-  xdotool click 1
-  sleep 0.3
-  xdotool key --delay 80 ctrl+a
-  xdotool type --delay 80 "$3"
-  key "$4"
-}
 read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
 type_into "$wx" "$wy" 640 Return
 type_into "$hx" "$hy" 480 Return

@@ -25,15 +25,6 @@ cd "$work/shots"
 open_tiny_run 3:1
 wait_for "$log" '^export panel combo at ' 100
 focus_explorer
-widgets() { grep '^export panel combo at ' "$log" | tail -1; }
-type_into() {  # a click in the field at (X, Y), then the text, then Return
-  point_at "$1" "$2"
-  xdotool click 1
-  sleep 0.3
-  xdotool key --delay 80 ctrl+a
-  xdotool type --delay 80 "$3"
-  key Return
-}
 export_plot() {  # export_plot PANEL W H: until the log says it was written
   local n bx by wx wy hx hy
   read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')

@@ -17,6 +17,9 @@
 #                                 ($work/events.log, emptied)
 #   wait_count LOG PATTERN N TENTHS  until LOG has at least N lines matching
 #                                 PATTERN (for a line the log had already)
+#   type_into X Y TEXT            a text field's contents replaced by TEXT, Return
+#   widgets, fields               the event log's last line on the Export panel's
+#                                 widgets and on the Export frames fields
 # The caller re-executes itself under Xvfb first:
 #   [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 # A budget (TENTHS) is an upper bound: a wait ends as soon as its line comes.
@@ -79,6 +82,20 @@ open_tiny_run() {
   trap 'kill $pid 2>/dev/null || true' EXIT
   wait_for "$log" '^snapshot step 3 ' 250
 }
+# A click in the text field at window pixel (X, Y), its text replaced by
+# TEXT (ctrl+a, typed), then Return: type_into X Y TEXT.
+type_into() {
+  point_at "$1" "$2"
+  xdotool click 1
+  sleep 0.3
+  xdotool key --delay 80 ctrl+a
+  xdotool type --delay 80 "$3"
+  key Return
+}
+# The event log's last line on the Export panel's widgets (combo, W, H), and
+# on the Export frames fields.
+widgets() { grep '^export panel combo at ' "$log" | tail -1; }
+fields() { grep '^frames from at ' "$log" | tail -1; }
 # Export panel: opens its list and picks panel $1 (macro, ve, ...).
 choose_export_panel() {
   local x y
