@@ -15,10 +15,7 @@ set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1280x1024x24" bash "$0" --inner "$@"
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
-femxdem=$2
-rm -rf "$3"
-gui_work "$1" "$3"
-tiny_run_folder "$femxdem"
+tiny_gui_work "$1" "$2" "$3"
 mkdir -p "$work/out"
 cd "$work/out"
 

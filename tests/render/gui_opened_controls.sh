@@ -9,10 +9,7 @@ set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1024x768x24" bash "$0" --inner "$@"
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
-femxdem=$2
-rm -rf "$3"
-gui_work "$1" "$3"
-tiny_run_folder "$femxdem"
+tiny_gui_work "$1" "$2" "$3"
 
 "$exe" --open "$work/run" --size 900x600 --event-log "$log" --quit-after 280 &
 pid=$!

@@ -15,10 +15,7 @@ set -euo pipefail
 shift
 . "$(dirname "$0")/lib/gui_harness.sh"
 check=$(cd "$(dirname "$0")" && pwd)/lib/plot_png_check.py
-femxdem=$2
-rm -rf "$3"
-gui_work "$1" "$3"
-tiny_run_folder "$femxdem"
+tiny_gui_work "$1" "$2" "$3"
 mkdir -p "$work/shots"
 cd "$work/shots"
 

@@ -17,6 +17,8 @@
 #                                 ($work/events.log, emptied)
 #   wait_count LOG PATTERN N TENTHS  until LOG has at least N lines matching
 #                                 PATTERN (for a line the log had already)
+#   tiny_gui_work EXE FEMXDEM WORKDIR  gui_work on an emptied WORKDIR and a
+#                                 femxdem-tiny run folder at $work/run
 #   type_into X Y TEXT            a text field's contents replaced by TEXT, Return
 #   widgets, fields               the event log's last line on the Export panel's
 #                                 widgets and on the Export frames fields
@@ -72,6 +74,15 @@ wait_count() {
 tiny_run_folder() {
   "$1" run femxdem-tiny --out "$work/run" >/dev/null 2>&1
   [ -s "$work/run/steps.bin" ] || { echo "no steps.bin in the femxdem-tiny run"; exit 1; }
+}
+# The common start of the tests on a femxdem-tiny run folder:
+# tiny_gui_work EXE FEMXDEM WORKDIR sets $femxdem, empties WORKDIR, then
+# gui_work EXE WORKDIR and tiny_run_folder FEMXDEM.
+tiny_gui_work() {
+  femxdem=$2
+  rm -rf "$3"
+  gui_work "$1" "$3"
+  tiny_run_folder "$femxdem"
 }
 # The explorer on the femxdem-tiny run folder (tiny_run_folder) with point
 # $1 (element:gp) selected, at 1200x1000 with the event log; returns once
