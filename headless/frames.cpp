@@ -98,11 +98,8 @@ FrameLayout check_frame_options(const FramesOptions& o) {
   // The run's own list is checked once it is read (field_of); a name no run
   // can have is refused before anything is read.
   const std::vector<std::string>& keys = frame::macro_field_keys();
-  if (std::find(keys.begin(), keys.end(), o.field) == keys.end()) {
-    std::string list;
-    for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-    throw InputError("--frame-field: '" + o.field + "' is not one of " + list);
-  }
+  if (std::find(keys.begin(), keys.end(), o.field) == keys.end())
+    throw InputError("--frame-field: '" + o.field + "' is not one of " + frame_field_list());
   return l;
 }
 

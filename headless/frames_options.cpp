@@ -7,6 +7,12 @@
 
 namespace femxdem::cli {
 
+std::string frame_field_list() {
+  std::string list;
+  for (const auto& k : frame::macro_field_keys()) list += (list.empty() ? "" : ", ") + k;
+  return list;
+}
+
 void add_frame_options(CLI::App& command, FramesOptions& o, FrameCount count) {
   const bool one = count == FrameCount::One;
   command.add_option("--frame-size", o.size, "Frame size WxH in pixels (default 1600x500)");
@@ -17,10 +23,8 @@ void add_frame_options(CLI::App& command, FramesOptions& o, FrameCount count) {
                       ", ELEMENT:GP (gauss.csv numbering), comma-separated (default: the most "
                       "strained point)")
       ->delimiter(',');
-  std::string fields;
-  for (const auto& k : frame::macro_field_keys()) fields += (fields.empty() ? "" : ", ") + k;
   command.add_option("--frame-field", o.field,
-                     "Macro field: " + fields +
+                     "Macro field: " + frame_field_list() +
                          " (eps_invariant by default; a run has those its model and outputs make)");
   command.add_option("--field-range", o.field_range,
                      "Colour range of the macro field, MIN:MAX (default: the data's range at "

@@ -35,4 +35,8 @@ inline constexpr const char* kNoRenderer =
 enum class FrameCount { Several, One };
 void add_frame_options(CLI::App& command, FramesOptions& o, FrameCount count);
 
+// Every key --frame-field accepts (frame::macro_field_keys), comma-separated:
+// its help and its error name the same list.
+std::string frame_field_list();
+
 }  // namespace femxdem::cli
