@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cgm2-teaching as shipped at load steps 2e-3 (the scene's), 1e-3 and 5e-4,
+# cgm2-teaching at load steps 2e-3, 1e-3 and 5e-4 (the scene ships 2.5e-4),
 # packings 1..N (default 10): issue 32 item 4's load-step study. Resumable (a
 # finished run is kept). Usage: bash bench/load-step.sh OUT [N]
 # STEPS="2e-3 1e-3 5e-4" picks the load steps. Then

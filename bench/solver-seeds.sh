@@ -7,7 +7,9 @@
 # the strategies' mean-curve gap against that scatter.
 #   bash bench/solver-seeds.sh OUT [--scene S] [--seeds 1,2,3,4,5] [--set KEY=V ...] [--b KEY=V ...]
 # --set changes both strategies (e.g. driver.fixed_relax_steps=0: relaxation
-# to rest), --b only B (default: macro.load_step=0.001).
+# to rest), --b only B (default: macro.load_step=0.001). docs/solver.md's table
+# was measured on cgm2-teaching at its earlier step 2e-3 (it ships 2.5e-4 now):
+# add --set macro.load_step=0.002 to reproduce it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ $# -ge 1 ] || { echo "usage: bash bench/solver-seeds.sh OUT [--scene S] [--seeds 1,2,3,4,5] [--set KEY=V ...] [--b KEY=V ...]" >&2; exit 2; }

@@ -9,6 +9,8 @@
 # the tight one, 1e-4 / 1e-5, capped at 30 000 steps), each with
 # optional suffixes (below: -it60, -t400, -twin). FIRST=K starts at packing K
 # (two queues on packings 1..10 and 11..N do not touch each other's runs).
+# LOAD_STEP (default 0.002, the step the docs' tables were measured at; the
+# scene ships 2.5e-4) is the load step of every run.
 set -u
 out=${1:?usage: bench/teach-relax.sh OUT [N]}
 n=${2:-3}
@@ -44,7 +46,8 @@ for seed in $(seq "${FIRST:-1}" "$n"); do
     run=s$seed-$rule
     [ -f "$run/macro.csv" ] && [ ! -f "$run/INCOMPLETE" ] && continue
     rm -rf "$run"
-    nice -n 5 "$bin" run cgm2-teaching --set seed="$seed" "${sets[@]}" --out "$run" \
+    nice -n 5 "$bin" run cgm2-teaching --set seed="$seed" --set macro.load_step="${LOAD_STEP:-0.002}" \
+      "${sets[@]}" --out "$run" \
       --newton-log "$run-newton.csv" >"$run.log" 2>&1
     echo "$run exit $?"
   done

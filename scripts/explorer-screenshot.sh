@@ -3,11 +3,12 @@
 # explorer under its own Xvfb with real input (xdotool), as a user would:
 # cgm2-teaching with element 1, gp 1 selected (the weak element, where the
 # band starts) and element 4, gp 1 compared beside it (a right click at
-# step 0, outside the band), played to 6 % (Space); then back to step 8 (the slider clicked), the
-# Continue-from-this-step section opened, tol force set to 0.02 and the run
-# continued from there (key B, Space) to 6 % again, the first run dashed.
+# step 0, outside the band), played to 6 % (Space, 240 steps); then back to step 64 (Home, then
+# the right arrow 64 times: eps11 = 1.6 %, after the peak), the Continue-from-this-step section
+# opened, tol force set to 0.02 and the run continued from there (key B, Space) to 6 % again,
+# the first run dashed. FEMXDEM_SHOT_BRANCH picks the step branched from.
 #   bash scripts/explorer-screenshot.sh [OUT.png]      (default docs/img/explorer.png)
-# Takes as long as the two runs (about 1.5 min on 2 idle cores).
+# Takes as long as the two runs (about 5 min on 2 idle cores).
 set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1600x900x24" bash "$0" --inner "$@"
 shift
@@ -36,10 +37,12 @@ for _ in 1 2 3; do  # right click: compared beside the selected point (again if 
 done
 grep -q '^compare point 12$' "$log" || echo "explorer-screenshot: the right click was missed; no comparison" >&2
 key space
-wait_for "$log" "^snapshot step ${FEMXDEM_SHOT_LAST:-30} " 3000
-read -r x0 x1 ys < <(grep '^timeline slider at ' "$log" | tail -1 | awk '{print $4, $5, $6}')
-click $(( x0 + (x1 - x0) * 8 / 30 + 2 )) "$ys"
-wait_for "$log" '^timeline step 8 ' 50
+wait_for "$log" "^snapshot step ${FEMXDEM_SHOT_LAST:-240} " 6000
+branch=${FEMXDEM_SHOT_BRANCH:-64}
+key Home
+wait_for "$log" '^timeline step 0 ' 50
+for _ in $(seq "$branch"); do key Right; done  # one step a press
+wait_for "$log" "^timeline step $branch " 50
 sleep 1  # the panel settled at the past step: the header where it was logged last
 read -r x y < <(at "branch header")
 click "$x" "$y"
@@ -50,7 +53,7 @@ xdotool key ctrl+a
 xdotool type --delay 50 "0.02"
 key Return
 key b
-wait_for "$log" '^branch from step 8 macro.newton.tol_force=0.02$' 50
+wait_for "$log" "^branch from step $branch macro.newton.tol_force=0.02\$" 50
 wait_for "$log" '^overlays 1$' 300
 key space
 end="^snapshot step [0-9]* eps11 ${FEMXDEM_SHOT_END:-6.0000}\$"  # fem.step counts cut sub-steps
@@ -63,6 +66,6 @@ kill -TERM $pid
 wait $pid || true
 trap - EXIT
 grep -q "^screenshot $out ok" "$log" || { echo "explorer-screenshot: no screenshot"; cat "$log"; exit 1; }
-grep -E '^(branch|overlays|compare|timeline step 8)' "$log"
+grep -E "^(branch|overlays|compare|timeline step $branch )" "$log"
 rm -rf "$work"
 echo "explorer-screenshot: $out"

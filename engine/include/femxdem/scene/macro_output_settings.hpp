@@ -20,7 +20,7 @@ class SceneReader;
     "DEM material: write `ve_paths.bin` and `ve_start.bin`, from which `femxdem render DIR "   \
     "--step N --frame-gauss E:G` rebuilds the VE of any point at any committed step by "       \
     "replay ([replay.md](replay.md)); per step 32 bytes per VE increment of every point "      \
-    "(femxdem-tiny 3 kB, cgm2-teaching 30 kB, cgm2 14 kB at 2 Newton iterations)")             \
+    "(femxdem-tiny 3 kB, cgm2-teaching 15 kB, cgm2 14 kB at 2 Newton iterations)")             \
   X(bool, bifurcation, false, 0, 0, false, "",                                                 \
     "the localisation indicator: at every Gauss output step (step 0 included), the acoustic "  \
     "tensor of each point's perturbation tangent at its committed state, as two more "         \
