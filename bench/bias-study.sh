@@ -14,9 +14,9 @@
 #   continued-half     continued at half the load step (5e-4)
 #   committed-rest-half  the reference: committed-state trials at rest, half step
 # Then, for the ensemble mean curves (gaps relative to the reference):
-#   python3 bench/relax_table.py OUT committed-rest-half continued continued-twin \
+#   python3 bench/bias_table.py OUT committed-rest-half continued continued-twin \
 #     restart committed-rest continued-half
-# and each run's report.md / observables.json for the band and the damage outside it.
+# (mean curves, band angle, width and overlap, strong bonds intact outside the band).
 set -u
 out=${1:?usage: bench/bias-study.sh OUT [N]}
 n=${2:-10}
