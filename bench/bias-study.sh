@@ -14,7 +14,7 @@
 #   continued-half     continued at half the load step (5e-4)
 #   committed-rest-half  the reference: committed-state trials at rest, half step
 # Then, for the ensemble mean curves (gaps relative to the reference):
-#   python3 bench/bias_table.py OUT committed-rest-half continued continued-twin \
+#   python3 bench/ensemble_table.py OUT committed-rest-half continued continued-twin \
 #     restart committed-rest continued-half
 # (mean curves, band angle, width and overlap, strong bonds intact outside the band).
 set -u

@@ -1,24 +1,32 @@
 #!/usr/bin/env python3
-"""The bias table of docs/solver-studies.md from bench/bias-study.sh's folder (issue 32 item 2).
+"""Variants of a scene compared as ensembles over packings, from a folder of runs named
+sK-VARIANT (packing K): the bias table of docs/solver-studies.md (bench/bias-study.sh) and the
+speed levers' ablation table of docs/speed-accuracy.md (bench/speed-ablation.sh).
 
-    python3 bench/bias_table.py OUT REF VARIANT [VARIANT ...]
+    python3 bench/ensemble_table.py OUT REF VARIANT [VARIANT ...]
 
-REF is the reference variant (the committed-state update at the finest load step), the others
-are compared with it over the packings that every named variant completed (its run folder has
+REF is the reference variant (the bias study: the committed-state update at the finest load
+step; the ablation: the most accurate configuration), the others are compared with it over the packings that every named variant completed (its run folder has
 macro.csv and observables.json, which `femxdem report` writes). Per variant:
 
-- the ensemble mean q/sigma3 curve on the grid every 0.2 % of e11 to 6 %, and its largest gap to
-  REF's mean after REF's peak, relative to REF's mean (what bench/relax_table.py measures);
-- DEM steps against REF, Newton iterations (median of the runs' sums);
+- the ensemble mean q/sigma3 curve on the strains every run has a committed row at (all of a
+  load step's, the coarser one's where two load steps are compared), and its largest gap to REF's
+  mean after REF's peak, relative to REF's mean (what bench/relax_table.py measures); a run that
+  did not reach the largest final strain of the runs is not finished;
+- DEM steps and wall time (macro.csv's wall_s summed) against REF, as the mean of the packings'
+  ratios, and Newton iterations (median of the runs' sums); wall times are only comparable
+  between runs made side by side on a quiet machine;
 - the band at the end, from each run's observables.json: its angle (folded to 0-90), width in
   elements (area / length of the main segment), how many bands hold the weak element, and the
   overlap of its elements with REF's band of the same packing (|A & B| / |A | B|, mean);
 - the damage outside the band: intact strong bonds outside it at the peak and at the end, % of
   the initial ones.
 
-Means are given with their standard error over the packings (n - 1 in the variance). With
-"continued" and "continued-twin" both named, the gap of one's mean curve to the other's is the
-two-run floor of the ensemble: a variant whose gap to REF is below it cannot be told from REF.
+Means are given with their standard error over the packings (n - 1 in the variance). For every
+named X whose twin X-twin (the same runs perturbed by a solver detail far below any physical
+scale, e.g. tol_force 0.0499 for 0.05) is named too, the gap of the twin's mean curve to X's is
+printed: the two-run floor of that ensemble. A variant whose gap to REF is below REF's floor
+cannot be told from REF at this many packings.
 """
 import csv
 import json
@@ -26,7 +34,7 @@ import math
 import os
 import sys
 
-GRID = [round(0.002 * k, 6) for k in range(1, 31)]
+GRID = []  # the strains every finished run has a row at (main sets it)
 
 
 def mean_se(xs):
@@ -49,11 +57,10 @@ def load_run(path):
     rows = list(csv.DictReader(open(macro)))
     o = json.load(open(obs))["runs"][0]
     q = {round(float(r["eps11"]), 6): float(r["q_over_sigma3"]) for r in rows}
-    if any(e not in q for e in GRID):
-        return None  # did not reach 6 %
     return {
-        "curve": [q[e] for e in GRID],
+        "q": q,
         "dem_steps": sum(int(r["dem_steps"]) for r in rows),
+        "wall_s": sum(float(r.get("wall_s") or 0) for r in rows),
         "iterations": sum(int(r["newton_iterations"]) for r in rows),
         "band": set(o.get("band_at_end", {}).get("main_segment") or []),
         "obs": o["observables"],
@@ -62,7 +69,12 @@ def load_run(path):
 
 def gap_after_peak(m, ref):
     peak_at = max(range(len(GRID)), key=lambda i: ref[i])
-    return max(abs(m[i] - ref[i]) / ref[i] for i in range(peak_at + 1, len(GRID)))
+    after = range(peak_at + 1, len(GRID))
+    return max(abs(m[i] - ref[i]) / ref[i] for i in after) if after else None
+
+
+def pct(x):
+    return "— (no strain after the peak)" if x is None else f"{100 * x:.1f} %"
 
 
 def main(out, variants):
@@ -76,28 +88,43 @@ def main(out, variants):
             r = load_run(os.path.join(out, name))
             if r:
                 runs[(int(seed), variant)] = r
+    if not runs:
+        print(f"ensemble_table: no finished run of {variants} in {out}")
+        return 1
+    end = max(max(r["q"]) for r in runs.values())
+    runs = {k: r for k, r in runs.items() if max(r["q"]) >= end - 1e-9}  # reached the end
     seeds = sorted({s for s, _ in runs})
     complete = [s for s in seeds if all((s, v) in runs for v in variants)]
     if not complete:
-        print(f"bias_table: no packing has every variant of {variants} finished in {out}")
+        print(f"ensemble_table: no packing has every variant of {variants} finished in {out}")
         return 1
+    GRID[:] = sorted(set.intersection(*(set(runs[(s, v)]["q"]) for s in complete
+                                         for v in variants)) - {0.0})
+    for r in runs.values():
+        r["curve"] = [r["q"][e] for e in GRID]
     mean = {v: [sum(runs[(s, v)]["curve"][i] for s in complete) / len(complete)
                 for i in range(len(GRID))] for v in variants}
     print(f"{len(complete)} packings with every variant finished: {complete} "
           f"(finished per variant: " +
           ", ".join(f"{v} {sum(1 for s in seeds if (s, v) in runs)}" for v in variants) + ")")
-    if "continued" in variants and "continued-twin" in variants:
-        floor = gap_after_peak(mean["continued-twin"], mean["continued"])
-        print(f"two-run floor (continued-twin against continued): {100 * floor:.1f} %")
+    for v in variants:
+        if v + "-twin" in variants:
+            floor = gap_after_peak(mean[v + "-twin"], mean[v])
+            print(f"two-run floor of {v} ({v}-twin against {v}): {pct(floor)}")
     print()
-    print(f"| variant | mean-curve gap to {ref} after its peak | DEM steps / {ref} | "
-          "Newton iterations (median) | mean peak q/σ3 | mean q/σ3 at 2 / 4 / 6 % | "
+    at = [min(range(len(GRID)), key=lambda i: abs(GRID[i] - f * GRID[-1])) for f in (1 / 3, 2 / 3, 1)]
+    at_text = " / ".join(f"{100 * GRID[i]:.3g}" for i in at) + " %"
+    print(f"| variant | mean-curve gap to {ref} after its peak | DEM steps / {ref} | wall time / {ref} | "
+          f"Newton iterations (median) | mean peak q/σ3 | mean q/σ3 at {at_text} | "
           "band angle [°] | band width [elements] | bands through the weak element | "
           f"band overlap with {ref} | strong bonds intact outside the band at the peak / end [%] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for v in variants:
         m = mean[v]
         ratio = [runs[(s, v)]["dem_steps"] / runs[(s, ref)]["dem_steps"] for s in complete]
+        wall = [runs[(s, v)]["wall_s"] / runs[(s, ref)]["wall_s"] for s in complete
+                if runs[(s, ref)]["wall_s"] > 0]
+        wall_text = f"{sum(wall) / len(wall):.2f}" if wall else "—"
         its = sorted(runs[(s, v)]["iterations"] for s in complete)
         ob = [runs[(s, v)]["obs"] for s in complete]
         overlap = []
@@ -105,9 +132,9 @@ def main(out, variants):
             a, b = runs[(s, v)]["band"], runs[(s, ref)]["band"]
             overlap.append(len(a & b) / len(a | b) if a | b else None)
         through = sum(1 for o in ob if o.get("band_through_weak") == 1)
-        gap = "—" if v == ref else f"{100 * gap_after_peak(m, mean[ref]):.1f} %"
-        print(f"| {v} | {gap} | {sum(ratio) / len(ratio):.2f} | {its[len(its) // 2]} | "
-              f"{max(m):.2f} | {m[9]:.2f} / {m[19]:.2f} / {m[29]:.2f} | "
+        gap = "—" if v == ref else pct(gap_after_peak(m, mean[ref]))
+        print(f"| {v} | {gap} | {sum(ratio) / len(ratio):.2f} | {wall_text} | {its[len(its) // 2]} | "
+              f"{max(m):.2f} | {' / '.join(f'{m[i]:.2f}' for i in at)} | "
               f"{mean_se([o.get('band_angle') for o in ob])} | "
               f"{mean_se([o.get('band_width_cells') for o in ob])} | {through} of {len(ob)} | "
               f"{mean_se(overlap)} | {mean_se([o.get('strong_out_peak_pct') for o in ob])} / "
