@@ -26,8 +26,10 @@ struct BenchResult {
   double contacts_per_second = 0;
 };
 
+// stress_every: the stress summed on every step (1), or as the driver sums
+// it in a relaxation, on every check_every-th (dem/step.hpp, StressSums).
 BenchResult time_shearing(const dem::VeModel& model, dem::VeState state,
-                          const dem::DriverSettings& driver, int steps) {
+                          const dem::DriverSettings& driver, int steps, int stress_every = 1) {
   // Pure shear at the scene's inertial number: the VE deforms, contacts
   // open and close, bonds break, the neighbour list is rebuilt as it must.
   const double strain_per_step = driver.inertial_number * model.dt /
@@ -42,7 +44,8 @@ BenchResult time_shearing(const dem::VeModel& model, dem::VeState state,
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   for (int k = 0; k < steps; ++k) {
-    dem::ve_step(model, state, ws, motion);
+    dem::ve_step(model, state, ws, motion,
+                 (k + 1) % stress_every == 0 ? dem::StressSums::Compute : dem::StressSums::Skip);
     if ((k & 63) == 0) {
       pairs += 64.0 * static_cast<double>(state.contacts.size());
       double active = 0;
@@ -84,7 +87,7 @@ int bench_dem_command(const BenchDemOptions& o) {
                               {"rolling, no bonds", true, false},
                               {"full (rolling + bonds)", true, true}};
   const dem::ForceKernel saved = dem::force_kernel();
-  BenchResult full, full_scalar;
+  BenchResult full, full_scalar, checks;
   for (const auto& v : variants) {
     dem::DemSettings dem = scene.dem;
     dem.rolling = v.rolling;
@@ -103,10 +106,28 @@ int bench_dem_command(const BenchDemOptions& o) {
       full_scalar = s;
     }
   }
+  // The full law as a relaxation steps it: the stress summed at the
+  // driver's checks only (as LAMMPS sums its virial only on output steps).
+  {
+    dem::DemSettings dem = scene.dem;
+    const dem::VeModel model = dem::make_ve_model(dem, prepared.discs);
+    const int every = scene.driver.check_every;
+    dem::set_force_kernel(dem::ForceKernel::Scalar);
+    const BenchResult s = time_shearing(model, prepared, scene.driver, o.steps, every);
+    dem::set_force_kernel(dem::ForceKernel::Batched);
+    checks = time_shearing(model, prepared, scene.driver, o.steps, every);
+    char name[64];
+    std::snprintf(name, sizeof name, "full, stress every %d steps", every);
+    std::printf("%-28s %14.0f %14.0f %8.2f %18.3g %18.3g\n", name, s.steps_per_second,
+                checks.steps_per_second, checks.steps_per_second / s.steps_per_second,
+                checks.pairs_per_second, checks.contacts_per_second);
+  }
   dem::set_force_kernel(saved);
   std::printf("contact_updates_per_second %.0f\n", full.contacts_per_second);
   std::printf("scalar_dem_steps_per_second %.0f\n", full_scalar.steps_per_second);
   std::printf("dem_cpu_steps_per_second %.0f\n", full.cpu_steps_per_second);
+  std::printf("stress_at_checks_cpu_steps_per_second %.0f\n", checks.cpu_steps_per_second);
+  std::printf("stress_at_checks_steps_per_second %.0f\n", checks.steps_per_second);
   std::printf("dem_steps_per_second %.0f\n", full.steps_per_second);
   return 0;
 }

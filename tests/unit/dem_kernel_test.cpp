@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <utility>
 #include <vector>
 
@@ -118,6 +119,94 @@ TEST_CASE("batched and scalar DEM kernels give bit-identical states", "[dem][ker
     INFO("differing fields: " << diff);
     CHECK(diff.empty());
   }
+}
+
+TEST_CASE("a step that skips the stress sums changes nothing but the stress it leaves",
+          "[dem][kernel]") {
+  // StressSums::Skip (dem/step.hpp): the forces, histories and bonds of every
+  // step are those of steps that sum the stress, bit for bit, in both
+  // kernels; the stress and affine stiffness are the last summing step's.
+  KernelGuard guard;
+  const Prepared& p = prepared_ve();
+  const dem::VeModel model = dem::make_ve_model(p.dem, p.state.discs);
+  const dem::CellMotion m = shear(2e-5);
+  const dem::ForceKernel kernel = GENERATE(dem::ForceKernel::Scalar, dem::ForceKernel::Batched);
+  INFO("kernel " << dem::force_kernel_name(kernel));
+  dem::set_force_kernel(kernel);
+  dem::VeState every = p.state, checks = p.state;
+  dem::VeWorkspace ws_every, ws_checks;
+  for (int k = 0; k < 1500; ++k) {
+    dem::ve_step(model, every, ws_every, m);
+    const bool sum = (k + 1) % 50 == 0;
+    const Mat2 before = checks.stress, before_k = checks.affine_stiffness;
+    dem::ve_step(model, checks, ws_checks, m,
+                 sum ? dem::StressSums::Compute : dem::StressSums::Skip);
+    if (!sum) {  // left as the last summing step left them
+      REQUIRE(same_bits(checks.stress, before));
+      REQUIRE(same_bits(checks.affine_stiffness, before_k));
+    }
+  }
+  CHECK(broken_bonds(every) > broken_bonds(p.state));  // the law's branches were taken
+  // The last step summed: the whole state, stress included, is the same.
+  const std::string diff = state_differences(every, checks);
+  INFO("differing fields: " << diff);
+  CHECK(diff.empty());
+  CHECK(same_bits(every.stress, checks.stress));
+  CHECK(same_bits(every.affine_stiffness, checks.affine_stiffness));
+  // And the skipped steps did skip: one more step without the sums leaves
+  // the stress of a state that has moved since.
+  dem::ve_step(model, checks, ws_checks, m, dem::StressSums::Skip);
+  dem::ve_step(model, every, ws_every, m);
+  CHECK_FALSE(same_bits(every.stress, checks.stress));
+}
+
+TEST_CASE("a driver's VE call is the same with the stress summed on every step", "[dem][kernel]") {
+  // The driver sums the stress only where it reads it (dem/driver.cpp): at
+  // the end of the ramp, at each equilibrium check and in an averaging
+  // window. Its VE call against the same ramp and relaxation stepped here
+  // with the stress summed on every step, fixed length and to rest.
+  KernelGuard guard;
+  const Prepared& p = prepared_ve();
+  const dem::VeModel model = dem::make_ve_model(p.dem, p.state.discs);
+  dem::DriverSettings s = p.driver;
+  s.check_every = 50;
+  s.fixed_relax_steps = GENERATE(0, 200);
+  s.average_last_steps = s.fixed_relax_steps > 0 ? 30 : 0;
+  s.max_relax_steps = 3000;
+  INFO("fixed_relax_steps " << s.fixed_relax_steps);
+  Mat2 dF = Mat2::Zero();
+  dF(0, 0) = 2e-4;
+  dF(1, 1) = -2e-4;
+  dem::VeState called = p.state;
+  dem::VeWorkspace ws;
+  const dem::IncrementReport rep = dem::apply_increment(model, called, ws, dF, s);
+  // The same call by hand: the ramp (the driver's motion), then blocks of
+  // check_every steps until the driver's own count, averaging as it does.
+  dem::VeState by_hand = p.state;
+  dem::VeWorkspace ws2;
+  const Mat2 h_start = by_hand.h;
+  const auto n = rep.ramp_steps;
+  const Mat2 log_step = (Mat2::Identity() + dF).log() / static_cast<double>(n);
+  dem::CellMotion ramp;
+  ramp.E = log_step.exp();
+  ramp.spin = 0.5 * (log_step(1, 0) - log_step(0, 1));
+  for (std::int64_t k = 0; k < n; ++k) dem::ve_step(model, by_hand, ws2, ramp);
+  by_hand.h = (Mat2::Identity() + dF) * h_start;
+  Mat2 sum = Mat2::Zero();
+  int averaged = 0;
+  for (std::int64_t k = 0; k < rep.relax_steps; ++k) {
+    dem::ve_step(model, by_hand, ws2, dem::CellMotion{});
+    if (s.average_last_steps > 0 && k >= rep.relax_steps - s.average_last_steps) {
+      sum += by_hand.stress;
+      ++averaged;
+    }
+  }
+  if (averaged > 0) by_hand.stress = sum / static_cast<double>(averaged);
+  const std::string diff = state_differences(called, by_hand);
+  INFO("differing fields: " << diff);
+  CHECK(diff.empty());
+  CHECK(same_bits(called.stress, by_hand.stress));
+  CHECK(same_bits(called.affine_stiffness, by_hand.affine_stiffness));
 }
 
 TEST_CASE("batched and scalar kernels agree with fewer pairs than discs, or none",

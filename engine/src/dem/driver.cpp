@@ -77,7 +77,12 @@ void relax(const VeModel& model, VeState& st, VeWorkspace& ws, const DriverSetti
   std::int64_t averaged = 0;
   while (true) {
     for (int k = 0; k < s.check_every; ++k) {
-      ve_step(model, st, ws, servo_motion(model, st, s, control, CellMotion{}));
+      // The stress is read at the check (the block's last step), in the
+      // averaging window and by the servo.
+      const bool read = control.any() || k + 1 == s.check_every ||
+                        (average_from >= 0 && steps + k >= average_from);
+      ve_step(model, st, ws, servo_motion(model, st, s, control, CellMotion{}),
+              read ? StressSums::Compute : StressSums::Skip);
       if (average_from >= 0 && steps + k >= average_from) {
         stress_sum += st.stress;
         ++averaged;
@@ -134,7 +139,10 @@ IncrementReport apply_increment(const VeModel& model, VeState& st, VeWorkspace& 
   ramp.E = log_step.exp();
   ramp.spin = 0.5 * (log_step(1, 0) - log_step(0, 1));
   for (std::int64_t k = 0; k < n; ++k) {
-    ve_step(model, st, ws, control.any() ? servo_motion(model, st, s, control, ramp) : ramp);
+    // The ramp's stress is read by the servo, and at its end by the relaxation.
+    const bool read = control.any() || k + 1 == n;
+    ve_step(model, st, ws, control.any() ? servo_motion(model, st, s, control, ramp) : ramp,
+            read ? StressSums::Compute : StressSums::Skip);
   }
   // Remove the round-off of n products so the cell ends exactly where asked.
   if (!control.any()) st.h = (Mat2::Identity() + dF) * h_start;

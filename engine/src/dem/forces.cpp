@@ -15,7 +15,7 @@ namespace femxdem::dem {
 namespace {
 
 template <bool Rolling, bool Bonds>
-void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) {
+void accumulate_forces(const VeModel& model, VeState& st, bool with_increments, StressSums sums) {
   DiscArrays& d = st.discs;
   ContactArrays& c = st.contacts;
   BondArrays& b = st.bonds;
@@ -129,6 +129,9 @@ void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) 
         << " of the smaller radius (time step too large or loading too fast)";
     throw SimulationError(msg.str());
   }
+  // The reference sums them always (its speed is not the point); only what it
+  // stores follows `sums`, so both kernels leave the same state.
+  if (sums == StressSums::Skip) return;
   const double inv_area = 1.0 / st.area();
   // Love–Weber: σ = (1/A) Σ F_i ⊗ ℓ with F_i the force on i and ℓ from i to j;
   // compression comes out negative (tension-positive convention).
@@ -138,23 +141,24 @@ void accumulate_forces(const VeModel& model, VeState& st, bool with_increments) 
 
 }  // namespace
 
-void compute_forces(const VeModel& model, VeState& state, bool with_increments) {
+void compute_forces(const VeModel& model, VeState& state, bool with_increments, StressSums sums) {
   if (force_kernel() == ForceKernel::Batched && batched_law_covers(model.contact))
-    compute_forces_batched(model, state, with_increments);
+    compute_forces_batched(model, state, with_increments, sums);
   else
-    compute_forces_scalar(model, state, with_increments);
+    compute_forces_scalar(model, state, with_increments, sums);
 }
 
-void compute_forces_scalar(const VeModel& model, VeState& state, bool with_increments) {
+void compute_forces_scalar(const VeModel& model, VeState& state, bool with_increments,
+                           StressSums sums) {
   const bool rolling = model.contact.rolling, bonds = model.contact.bonds;
   if (rolling && bonds)
-    accumulate_forces<true, true>(model, state, with_increments);
+    accumulate_forces<true, true>(model, state, with_increments, sums);
   else if (rolling)
-    accumulate_forces<true, false>(model, state, with_increments);
+    accumulate_forces<true, false>(model, state, with_increments, sums);
   else if (bonds)
-    accumulate_forces<false, true>(model, state, with_increments);
+    accumulate_forces<false, true>(model, state, with_increments, sums);
   else
-    accumulate_forces<false, false>(model, state, with_increments);
+    accumulate_forces<false, false>(model, state, with_increments, sums);
 }
 
 }  // namespace femxdem::dem

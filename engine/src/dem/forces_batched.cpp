@@ -6,7 +6,8 @@
 //              a jump), so the compiler vectorises it, square root and
 //              division included;
 //   3. sums    (scalar): each disc's resultant gathered over its own pairs
-//              (dem/disc_incidence.hpp) and the stress sums, both in pair
+//              (dem/disc_incidence.hpp) and, on a step that asks for them
+//              (StressSums, dem/step.hpp), the stress sums, both in pair
 //              order, exactly as the reference adds them; broken bonds.
 // Only the order of additions can change a floating-point result; the
 // additions that meet across pairs all happen in pass 3, in the reference's
@@ -114,7 +115,9 @@ struct LawPassArgs {
 // reference's `if`s turned into selects over values computed for every pair
 // (and `&`, `|` for `&&`, `||`: a short circuit is a branch, which keeps the
 // loop from vectorising).
-template <bool Rolling, bool Bonds, int Lambda>
+// Sums: the pair's stress and stiffness terms are written for pass 3's sums
+// (a step that skips them, StressSums::Skip, leaves their rows as they were).
+template <bool Rolling, bool Bonds, int Lambda, bool Sums>
 FEMXDEM_INLINE void law_pass(const LawPassArgs& a) {
   const std::size_t nc = a.nc;
   double* __restrict R = a.rows;
@@ -241,48 +244,58 @@ FEMXDEM_INLINE void law_pass(const LawPassArgs& a) {
     ofjy[k] = dead ? 0.0 : -fiy;
     oti[k] = dead ? 0.0 : ti;
     otj[k] = dead ? 0.0 : tj;
-    osxx[k] = dead ? 0.0 : sxx;
-    osxy[k] = dead ? 0.0 : sxy;
-    osyx[k] = dead ? 0.0 : syx;
-    osyy[k] = dead ? 0.0 : syy;
-    okxx[k] = dead ? 0.0 : kxx;
-    okyy[k] = dead ? 0.0 : kyy;
-    okxy[k] = dead ? 0.0 : kxy;
+    if constexpr (Sums) {
+      osxx[k] = dead ? 0.0 : sxx;
+      osxy[k] = dead ? 0.0 : sxy;
+      osyx[k] = dead ? 0.0 : syx;
+      osyy[k] = dead ? 0.0 : syy;
+      okxx[k] = dead ? 0.0 : kxx;
+      okyy[k] = dead ? 0.0 : kyy;
+      okxy[k] = dead ? 0.0 : kxy;
+    }
     ocode[k] = (dead ? 0.0 : double(kContributes)) + (broke ? double(kBroke) : 0.0) +
                (runaway ? double(kRunaway) : 0.0);
   }
 }
 
 // Variant index: rolling · 8 + bonds · 4 + (λ − 1) (λ only with bonds).
-FEMXDEM_CLONES void law_pass_dispatch(const LawPassArgs& a, int variant) {
+template <bool Sums>
+FEMXDEM_INLINE void law_pass_variant(const LawPassArgs& a, int variant) {
   switch (variant) {
     case 0:
-      law_pass<false, false, 1>(a);
+      law_pass<false, false, 1, Sums>(a);
       return;
     case 4:
-      law_pass<false, true, 1>(a);
+      law_pass<false, true, 1, Sums>(a);
       return;
     case 5:
-      law_pass<false, true, 2>(a);
+      law_pass<false, true, 2, Sums>(a);
       return;
     case 6:
-      law_pass<false, true, 3>(a);
+      law_pass<false, true, 3, Sums>(a);
       return;
     case 8:
-      law_pass<true, false, 1>(a);
+      law_pass<true, false, 1, Sums>(a);
       return;
     case 12:
-      law_pass<true, true, 1>(a);
+      law_pass<true, true, 1, Sums>(a);
       return;
     case 13:
-      law_pass<true, true, 2>(a);
+      law_pass<true, true, 2, Sums>(a);
       return;
     case 14:
-      law_pass<true, true, 3>(a);
+      law_pass<true, true, 3, Sums>(a);
       return;
     default:
       return;
   }
+}
+
+FEMXDEM_CLONES void law_pass_dispatch(const LawPassArgs& a, int variant, bool sums) {
+  if (sums)
+    law_pass_variant<true>(a, variant);
+  else
+    law_pass_variant<false>(a, variant);
 }
 
 // Pass 1: each pair's bond strength, bonded flag and active flag as rows of
@@ -401,7 +414,8 @@ bool batched_law_covers(const ContactParams& p) {
   return !p.bonds || p.lambda == 1.0 || p.lambda == 2.0 || p.lambda == 3.0;
 }
 
-void compute_forces_batched(const VeModel& model, VeState& st, bool with_increments) {
+void compute_forces_batched(const VeModel& model, VeState& st, bool with_increments,
+                            StressSums sums) {
   DiscArrays& d = st.discs;
   ContactArrays& c = st.contacts;
   BondArrays& b = st.bonds;
@@ -439,7 +453,8 @@ void compute_forces_batched(const VeModel& model, VeState& st, bool with_increme
                    model.max_overlap_ratio,
                    with_increments};
   const int lambda_code = p.bonds ? static_cast<int>(p.lambda) - 1 : 0;
-  law_pass_dispatch(args, (p.rolling ? 8 : 0) + (p.bonds ? 4 : 0) + lambda_code);
+  law_pass_dispatch(args, (p.rolling ? 8 : 0) + (p.bonds ? 4 : 0) + lambda_code,
+                    sums == StressSums::Compute);
 
   // Pass 3: the pair flags, the forces gathered disc by disc and the sums,
   // each in the reference's order.
@@ -468,10 +483,6 @@ void compute_forces_batched(const VeModel& model, VeState& st, bool with_increme
       update_disc_incidence(incidence_cache(), c.i.data(), c.j.data(), nc, n);
   gather_disc_sums(incidence, R + kFix * nc, R + kFiy * nc, R + kTi * nc, d.fx.data(), d.fy.data(),
                    d.torque.data(), n);
-  double sums[7];
-  pair_sums(R + kSxx * nc, nc, sums);
-  const double sxx = sums[0], sxy = sums[1], syx = sums[2], syy = sums[3];
-  const double kxx = sums[4], kyy = sums[5], kxy = sums[6];
 
   if (runaway >= 0) {
     const auto k = static_cast<std::size_t>(runaway);
@@ -481,6 +492,11 @@ void compute_forces_batched(const VeModel& model, VeState& st, bool with_increme
         << " of the smaller radius (time step too large or loading too fast)";
     throw SimulationError(msg.str());
   }
+  if (sums == StressSums::Skip) return;
+  double s[7];
+  pair_sums(R + kSxx * nc, nc, s);
+  const double sxx = s[0], sxy = s[1], syx = s[2], syy = s[3];
+  const double kxx = s[4], kyy = s[5], kxy = s[6];
   const double inv_area = 1.0 / st.area();
   st.stress << sxx * inv_area, sxy * inv_area, syx * inv_area, syy * inv_area;
   st.affine_stiffness << p.kn * kxx * inv_area, p.kn * kxy * inv_area, 0.0, p.kn * kyy * inv_area;

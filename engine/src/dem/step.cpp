@@ -129,12 +129,13 @@ void ve_evaluate_forces(const VeModel& model, VeState& state) {
   }
 }
 
-void ve_step(const VeModel& model, VeState& st, VeWorkspace& ws, const CellMotion& motion) {
+void ve_step(const VeModel& model, VeState& st, VeWorkspace& ws, const CellMotion& motion,
+             StressSums sums) {
   // A state that never had a list (new, loaded, resized) gets one; after
   // that the list is checked at the end of each step, in the same pass that
   // moves the discs.
   if (st.neighbor_ref.sx.size() != st.discs.size()) rebuild_neighbors(model, st, ws);
-  compute_forces(model, st, true);
+  compute_forces(model, st, true, sums);
 
   const Mat2 h_new = motion.E * st.h;
   const IntegrationPass pass = force_kernel() == ForceKernel::Batched

@@ -14,11 +14,22 @@ struct CellMotion {
   double spin = 0;  // [rad]
 };
 
+// Whether a step sums the Love–Weber stress and the affine stiffness over its
+// pairs. They feed nothing in the step itself (forces, histories and bonds are
+// the same either way), so a step whose stress no one reads skips them, as
+// LAMMPS computes its virial only on the steps that output it: the driver
+// reads the stress at its equilibrium checks, at the end of a ramp, in an
+// averaging window and, with a stress-controlled servo, at every step
+// (dem/driver.cpp). `Skip` leaves state.stress and state.affine_stiffness as
+// the last step that summed them left them.
+enum class StressSums { Compute, Skip };
+
 // Advances the state by one time step, rebuilding the neighbour list
 // (dem/neighbors.hpp, `ws` its scratch) when it may have expired. Throws
 // SimulationError (naming the disc or contact) on non-finite values or
 // runaway overlap.
-void ve_step(const VeModel& model, VeState& state, VeWorkspace& ws, const CellMotion& motion);
+void ve_step(const VeModel& model, VeState& state, VeWorkspace& ws, const CellMotion& motion,
+             StressSums sums = StressSums::Compute);
 
 // Observes the forces of the current configuration without changing the
 // state's future: fills discs.fx/fy/torque, state.stress and the normal force
