@@ -79,6 +79,7 @@ add_library(femxdem_engine STATIC
   src/io/json_text.cpp
   src/io/record_journal.cpp
   src/io/video.cpp
+  src/io/zip_store.cpp
   src/run/checkpoint.cpp
   src/run/checkpoint_checks.cpp
   src/run/macro_memory.cpp
