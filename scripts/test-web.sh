@@ -6,8 +6,9 @@
 # WebAssembly, a real click selects a Gauss point, the screenshot shows the
 # mesh and the VE's force chains; then the run folder bundled with the page
 # is opened, its timeline dragged back and a point clicked at a past step,
-# the mesh zoomed, a plot read, and Export PNG clicked: the downloaded PNG
-# (Chromium's download folder, build-web/test-web/downloads/) is checked.
+# the mesh zoomed, a plot read, and Export PNG, Screenshot, Export CSV and
+# Export frames clicked: each download (Chromium's download folder,
+# build-web/test-web/downloads/) is checked.
 # Exit status non-zero on any failure.
 # Output (screenshot, Chromium's log): build-web/test-web/.
 set -euo pipefail
@@ -33,7 +34,8 @@ for _ in $(seq 50); do  # until the server answers
 done
 status=0
 python3 tests/web/web_check.py "http://127.0.0.1:$port/femxdem-explorer.html?scene=femxdem-tiny&steps=3" \
-  "$build/test-web" --bundled "http://127.0.0.1:$port/femxdem-explorer.html?open=/runs/femxdem-tiny&select=3:2" ||
+  "$build/test-web" --bundled "http://127.0.0.1:$port/femxdem-explorer.html?open=/runs/femxdem-tiny&select=3:2" \
+  --bundled-run "$build/runs/femxdem-tiny" ||
   status=$?
 echo "test-web: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - t0 )) s (build included)"
 exit $status

@@ -14,7 +14,8 @@ std::string centre_of_last_item() {
 
 }  // namespace
 
-bool FrameRangeControls::draw(int last, bool can_video, EventLog& log, std::string& error) {
+bool FrameRangeControls::draw(int last, bool can_video, const NoVideo& no_video, bool download,
+                              EventLog& log, std::string& error) {
   const float em = ImGui::GetFontSize() / 13.0f;
   if (active_) {
     ImGui::Text("frames: %d/%d (step %d)", done_, total(), step());
@@ -46,8 +47,10 @@ bool FrameRangeControls::draw(int last, bool can_video, EventLog& log, std::stri
   const bool pressed = ImGui::Button("Export frames");
   const std::string button_at = centre_of_last_item();
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "load steps A to B of the panel chosen above, at W x H, as frame-00001.png ...");
+    ImGui::SetTooltip(download ? "load steps A to B of the panel chosen above, at W x H, as "
+                                 "frame-00001.png ... in one .zip download"
+                               : "load steps A to B of the panel chosen above, at W x H, as "
+                                 "frame-00001.png ...");
   const std::string at = "frames from at " + a_at + " to at " + b_at + " button at " + button_at +
                          " steps " + std::to_string(a_) + " " + std::to_string(b_);
   if (at != logged_) log.write("%s", at.c_str());
@@ -64,9 +67,9 @@ bool FrameRangeControls::draw(int last, bool can_video, EventLog& log, std::stri
         "frames video " + std::string(video_ ? "on" : "off") + " at " + centre_of_last_item();
   } else {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-    ImGui::TextWrapped("no video: ffmpeg is not installed (apt-get install ffmpeg)");
+    ImGui::TextWrapped("no video: %s (%s)", no_video.why.c_str(), no_video.hint.c_str());
     ImGui::PopStyleColor();
-    video_at = "frames video unavailable: ffmpeg is not installed";
+    video_at = "frames video unavailable: " + no_video.why;
   }
   if (video_at != video_logged_) log.write("%s", video_at.c_str());
   video_logged_ = video_at;

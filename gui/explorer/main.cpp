@@ -18,7 +18,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -26,6 +25,7 @@
 #include <vector>
 
 #include "event_log.hpp"
+#include "export_names.hpp"
 #include "femxdem/error.hpp"
 #include "femxdem/io/atomic_file.hpp"
 #include "femxdem/io/video.hpp"
@@ -36,10 +36,10 @@
 #include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
-#include "panel_export.hpp"
 #include "panels.hpp"
 #include "sim_thread.hpp"
 #include "ui_font.hpp"
+#include "window_pixels.hpp"
 
 namespace {
 
@@ -210,44 +210,7 @@ void* glfw_proc(const char* name) {
 }
 
 bool save_window_png(int w, int h, const std::string& path) {
-  render::Image img(w, h);
-  std::vector<std::uint8_t> raw(img.rgba.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y)
-    std::memcpy(&img.rgba[row * static_cast<std::size_t>(h - 1 - y)],
-                &raw[row * static_cast<std::size_t>(y)], row);
-  for (std::size_t k = 3; k < img.rgba.size(); k += 4) img.rgba[k] = 255;
-  return render::write_png(img, path);
-}
-
-// The Screenshot button's files for load step `step` in the working folder:
-// explorer-stepNNNNN(.png, -macro.png), or with -2, -3, ... when a file of
-// that name is there already (a screenshot never replaces one).
-std::string unused_shot_name(long long step) {
-  char base[64];
-  std::snprintf(base, sizeof base, "explorer-step%05lld", step);
-  std::error_code ec;
-  const auto taken = [&ec](const std::string& n) {
-    return std::filesystem::exists(n + ".png", ec) || std::filesystem::exists(n + "-macro.png", ec);
-  };
-  std::string name = base;
-  for (int k = 2; taken(name); ++k) name = std::string(base) + "-" + std::to_string(k);
-  return name;
-}
-
-// The Export CSV button's file for load step `step`: explorer-stepNNNNN-plots.csv,
-// or -plots-2.csv, ... (never over a file).
-std::string unused_csv_name(long long step) {
-  char base[64];
-  std::snprintf(base, sizeof base, "explorer-step%05lld-plots", step);
-  std::error_code ec;
-  std::string name = std::string(base) + ".csv";
-  for (int k = 2; std::filesystem::exists(name, ec); ++k)
-    name = std::string(base) + "-" + std::to_string(k) + ".csv";
-  return name;
+  return render::write_png(explorer::read_window(w, h), path);
 }
 
 // Export frames: the frames in `dir` as frames.mp4 (io/video.hpp: ffmpeg
@@ -389,7 +352,7 @@ int main(int argc, char** argv) {
         }
       if (panels.take_screenshot_request()) {
         // Named by the step the views show (the timeline's), never over a file.
-        const std::string name = unused_shot_name(panels.shown_step());
+        const std::string name = explorer::unused_shot_name("", panels.shown_step());
         const bool ok =
             save_window_png(fb_w, fb_h, std::string(name) + ".png") &&
             render::write_png(panels.renderer().read(macro_t), std::string(name) + "-macro.png");
@@ -400,7 +363,7 @@ int main(int argc, char** argv) {
       if (const auto csv = panels.take_csv_request()) {
         // Created exclusively ("wx": never over a file or through a link
         // that appeared since the name was chosen).
-        const std::string name = unused_csv_name(panels.shown_step());
+        const std::string name = explorer::unused_csv_name("", panels.shown_step());
         std::FILE* out = std::fopen(name.c_str(), "wx");
         bool ok = out && std::fwrite(csv->data(), 1, csv->size(), out) == csv->size();
         if (out) ok = std::fclose(out) == 0 && ok;
@@ -415,12 +378,11 @@ int main(int argc, char** argv) {
             std::error_code ec;
             std::filesystem::create_directories(frames_dir, ec);
           }
-          char file[32];
-          std::snprintf(file, sizeof file, "frame-%05d.png", panel->frame);
-          name = (std::filesystem::path(frames_dir) / file).string();
+          name = (std::filesystem::path(frames_dir) / explorer::frame_file_name(panel->frame))
+                     .string();
         } else {
           // Drawn off-screen at the size asked for; named by the step shown,
-          // never over a file (panel_export.hpp).
+          // never over a file (export_names.hpp).
           name = explorer::unused_panel_png("", panels.shown_step(), panel->panel,
                                             panel->image.width, panel->image.height);
         }

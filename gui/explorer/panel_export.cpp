@@ -2,9 +2,6 @@
 
 #include <imgui.h>
 
-#include <cstdio>
-#include <filesystem>
-
 namespace femxdem::explorer {
 
 namespace {
@@ -77,30 +74,6 @@ bool PanelExportControls::draw(const std::vector<Choice>& choices, EventLog& log
     return false;
   }
   return true;
-}
-
-std::string unused_panel_png(const std::string& folder, long long step, const std::string& panel,
-                             int w, int h) {
-  char base[96];
-  std::snprintf(base, sizeof base, "explorer-step%05lld-%s-%dx%d", step, panel.c_str(), w, h);
-  const std::filesystem::path dir = folder.empty() ? "." : folder;
-  std::error_code ec;
-  std::string name = std::string(base) + ".png";
-  for (int k = 2; std::filesystem::exists(dir / name, ec); ++k)
-    name = std::string(base) + "-" + std::to_string(k) + ".png";
-  return (folder.empty() ? std::filesystem::path(name) : dir / name).string();
-}
-
-std::string unused_frames_dir(const std::string& folder, const std::string& panel, int first,
-                              int last) {
-  char base[96];
-  std::snprintf(base, sizeof base, "explorer-frames-%s-step%05d-%05d", panel.c_str(), first, last);
-  const std::filesystem::path dir = folder.empty() ? "." : folder;
-  std::error_code ec;
-  std::string name = base;
-  for (int k = 2; std::filesystem::exists(dir / name, ec); ++k)
-    name = std::string(base) + "-" + std::to_string(k);
-  return (folder.empty() ? std::filesystem::path(name) : dir / name).string();
 }
 
 }  // namespace femxdem::explorer

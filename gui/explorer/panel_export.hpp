@@ -4,7 +4,7 @@
 // user types, through the same renderer from the same frame data (not the
 // screen's pixels scaled), for the shell to write as a PNG named by the step
 // shown: explorer-stepNNNNN-PANEL-WxH.png, or -2, -3, ... (never over a
-// file). Here: the widgets, the sizes' check and the file name.
+// file; export_names.hpp). Here: the widgets and the sizes' check.
 #include <string>
 #include <vector>
 
@@ -35,14 +35,5 @@ class PanelExportControls {
   std::string logged_;           // the widgets' positions last logged
   bool choices_logged_ = false;  // the open list's entries logged
 };
-
-// explorer-stepNNNNN-PANEL-WxH.png in `folder`, or with -2, -3, ... before
-// .png when that file is there.
-std::string unused_panel_png(const std::string& folder, long long step, const std::string& panel,
-                             int w, int h);
-// Export frames' folder: explorer-frames-PANEL-stepAAAAA-BBBBB in `folder`,
-// or with -2, -3, ... when that name is taken.
-std::string unused_frames_dir(const std::string& folder, const std::string& panel, int first,
-                              int last);
 
 }  // namespace femxdem::explorer

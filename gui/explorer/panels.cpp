@@ -142,7 +142,7 @@ void ExplorerPanels::view_controls() {
 void ExplorerPanels::frames_step(const SimSnapshot& snap) {
   const int last = static_cast<int>(snap.history.size()) - 1;
   std::string error;
-  if (frames_.draw(last, opt_.can_video, log_, error)) {
+  if (frames_.draw(last, opt_.can_video, opt_.no_video, opt_.downloads, log_, error)) {
     timeline_.go_to(frames_.step(), last);
     status_.clear();
   } else if (!error.empty()) {
@@ -381,7 +381,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::Separator();
   analysis_controls(analysis_, shown, log_);  // the band of the step shown
   ImGui::Separator();
-  if (opt_.screenshot_button) {
+  {
     if (ImGui::Button("Screenshot")) shot_ = true;
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
@@ -389,7 +389,10 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     if (at != shot_logged_) log_.write("screenshot button at %d %d", at[0], at[1]);
     shot_logged_ = at;
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("the window and the macro view at the step shown, in the working folder");
+      ImGui::SetTooltip(opt_.downloads ? "the page at the step shown, as a PNG download (the "
+                                         "macro view alone: Export panel)"
+                                       : "the window and the macro view at the step shown, in "
+                                         "the working folder");
     ImGui::SameLine();
     // The data of the plots shown, as drawn (the history of the field on the
     // mesh at the selected and compared points among them).
@@ -400,10 +403,12 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     if (csv_at != csv_logged_) log_.write("export csv button at %d %d", csv_at[0], csv_at[1]);
     csv_logged_ = csv_at;
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip(
-          "the data of the plots shown (every series, x and y), in the working folder");
+      ImGui::SetTooltip(opt_.downloads ? "the data of the plots shown (every series, x and y), "
+                                         "as a download"
+                                       : "the data of the plots shown (every series, x and y), "
+                                         "in the working folder");
   }
-  if (opt_.panel_export) {
+  {
     // What can be exported now: the views shown and every plot.
     std::vector<PanelExportControls::Choice> choices;
     if (!mf_.field.pos.empty()) choices.push_back({"macro", "macro view"});
@@ -414,7 +419,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
                          "plot " + std::to_string(k + 1) + ": " + plots_[k].title});
     std::string error;
     const bool pressed = export_.draw(choices, log_, error);
-    if (opt_.screenshot_button) frames_step(snap);  // a folder of frames: the desktop's
+    frames_step(snap);
     if (pressed) {
       auto img = render_panel(export_.panel(), export_.width(), export_.height());
       if (img)

@@ -33,14 +33,15 @@
 namespace femxdem::explorer {
 
 struct PanelOptions {
-  bool screenshot_button = true;  // Screenshot, Export CSV, Export frames: files in a folder
-  // Export panel (PNG at W x H): on the desktop a file, in the browser a
-  // download (the shell's business; a single file, so the browser has it).
-  bool panel_export = true;
+  // Screenshot, Export CSV, Export panel and Export frames: on the desktop
+  // files in the working folder, in the browser downloads (the shell's
+  // business; only the tooltips say which).
+  bool downloads = false;
   std::string shell_note;   // a line under the controls (e.g. the web build's limits)
   std::string runs_folder;  // where File → Open looks for run folders ("" = working folder)
   double wheel_scale = 1;   // ImGui's wheel amount → zoom notches (view_navigation.hpp)
   bool can_video = false;   // ffmpeg found: Export frames offers a video (frame_range.hpp)
+  NoVideo no_video;         // else why not
 };
 
 class ExplorerPanels {
@@ -74,6 +75,9 @@ class ExplorerPanels {
     bool video = false;  // the last frame written, make frames.mp4 of them
   };
   std::optional<PanelImage> take_panel_export();
+  // Export frames is under way (false once its last frame is handed over,
+  // or when it was cancelled or stopped before).
+  bool frames_active() const { return frames_.active(); }
   void set_status(std::string s) { status_ = std::move(s); }
 
   render::Renderer& renderer() { return renderer_; }

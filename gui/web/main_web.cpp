@@ -18,6 +18,10 @@
 //   &play&steps=N&ui-scale=S into --scene NAME --select E:G --play --steps N
 //   --ui-scale S); the
 //   event log goes to standard output, i.e. the browser console.
+// - Screenshot, Export CSV, Export panel and Export frames are downloads,
+//   named as the desktop names its files (export_names.hpp), of the same
+//   pixels, PNG encoder and CSV text; Export frames' numbered PNGs come as
+//   one .zip of them (one download; no ffmpeg, so no video).
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -25,15 +29,20 @@
 #include <emscripten/html5.h>
 #include <imgui.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "event_log.hpp"
+#include "export_names.hpp"
+#include "femxdem/io/zip_store.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
@@ -41,10 +50,10 @@
 #include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
-#include "panel_export.hpp"
 #include "panels.hpp"
 #include "sim_stepper.hpp"
 #include "ui_font.hpp"
+#include "window_pixels.hpp"
 #ifdef FEMXDEM_WEB_THREADS
 #include "sim_thread.hpp"
 #endif
@@ -129,6 +138,12 @@ struct App {
   explorer::SimSnapshot snap;
   int frames = 0;
   double fps_t0 = 0, fps = 0;
+  struct Frames {  // Export frames under way: its .zip so far
+    std::string dir;
+    io::ZipStore zip;
+    int total = 0;
+  };
+  std::optional<Frames> export_frames;
 };
 App* g_app = nullptr;  // lives as long as the page
 
@@ -144,37 +159,88 @@ void on_key(GLFWwindow*, int key, int, int action, int) {
   explorer::key_presses().on_key(key, action);
 }
 
-// Export panel's PNG as a download: written to the page's in-memory file
-// system by the same encoder as the desktop's file, read back, and handed
-// to the browser as a Blob (copied out of the wasm heap first: a Blob may
-// not be made from the shared memory of the threaded build).
-bool download_png(const render::Image& img, const std::string& name, std::string& error) {
-  const std::string tmp = "/tmp/" + name;
-  if (!render::write_png(img, tmp, &error)) return false;
-  std::ifstream in(tmp, std::ios::binary);
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
-  in.close();
-  std::remove(tmp.c_str());
-  if (bytes.empty()) {
-    error = "nothing encoded";
-    return false;
-  }
+// A file handed to the browser as a download: copied out of the wasm heap
+// first (a Blob may not be made from the shared memory of the threaded
+// build), the browser names it `name` (or keeps repeated names apart).
+void download(const std::uint8_t* data, std::size_t size, const std::string& name,
+              const char* mime) {
   // JavaScript inside: kept as written (clang-format would split "=>" and the object).
   // clang-format off
   EM_ASM({
     const copy = new Uint8Array($1);
     copy.set(HEAPU8.subarray($0, $0 + $1));
     const a = document.createElement('a');
-    a.href = URL.createObjectURL(new Blob([copy], {type: 'image/png'}));
+    a.href = URL.createObjectURL(new Blob([copy], {type: UTF8ToString($3)}));
     a.download = UTF8ToString($2);
     document.body.appendChild(a);
     a.click();
     a.remove();
     setTimeout(function() { URL.revokeObjectURL(a.href); }, 10000);
-  }, bytes.data(), static_cast<int>(bytes.size()), name.c_str());
+  }, data, static_cast<int>(size), name.c_str(), mime);
   // clang-format on
+}
+
+// A PNG's bytes, by the same encoder as the desktop's files: written to the
+// page's in-memory file system and read back. Empty (and `error`) on failure.
+std::vector<std::uint8_t> encode_png(const render::Image& img, std::string& error) {
+  const std::string tmp = "/tmp/femxdem-encode.png";
+  if (!render::write_png(img, tmp, &error)) return {};
+  std::ifstream in(tmp, std::ios::binary);
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  in.close();
+  std::remove(tmp.c_str());
+  if (bytes.empty()) error = "nothing encoded";
+  return bytes;
+}
+
+bool download_png(const render::Image& img, const std::string& name, std::string& error) {
+  const std::vector<std::uint8_t> bytes = encode_png(img, error);
+  if (bytes.empty()) return false;
+  download(bytes.data(), bytes.size(), name, "image/png");
   return true;
+}
+
+// The last part of a path the shared naming gave in the page's (empty) /tmp.
+std::string file_part(const std::string& path) {
+  return path.substr(path.rfind('/') + 1);
+}
+
+// Export frames in a browser: the numbered frames as one ZIP of stored PNGs
+// (io/zip_store.hpp), whose folder is the desktop's frames folder.
+void frames_to_zip(App& a, explorer::ExplorerPanels::PanelImage& panel) {
+  if (panel.frame == 1 || !a.export_frames) {
+    a.export_frames.emplace();
+    a.export_frames->dir =
+        file_part(explorer::unused_frames_dir("/tmp", panel.panel, panel.first, panel.last));
+    a.export_frames->zip = io::ZipStore(std::time(nullptr));
+    a.export_frames->total = panel.frames;
+  }
+  const std::string name = a.export_frames->dir + "/" + explorer::frame_file_name(panel.frame);
+  std::string error;
+  const std::vector<std::uint8_t> png = encode_png(panel.image, error);
+  bool ok = !png.empty();
+  if (ok && !a.export_frames->zip.add(name, png)) ok = false, error = "the .zip would pass 4 GiB";
+  a.log.write("export frame %d/%d %s %s", panel.frame, panel.frames, name.c_str(),
+              ok ? "ok" : "failed");
+  a.panels->set_status(ok ? std::to_string(panel.frame) + "/" + std::to_string(panel.frames) +
+                                " frames for " + a.export_frames->dir + ".zip"
+                          : "could not add " + name + ": " + error);
+}
+
+// The frames so far as DIR.zip: all of them, or those handed over before a
+// Cancel (as the desktop keeps the frames written before it).
+void download_frames(App& a) {
+  const std::string file = a.export_frames->dir + ".zip";
+  const std::vector<std::uint8_t> zip = a.export_frames->zip.bytes();
+  download(zip.data(), zip.size(), file, "application/zip");
+  const std::size_t n = a.export_frames->zip.files();
+  const bool all = static_cast<int>(n) == a.export_frames->total;
+  a.panels->set_status("downloaded " + file + " (" + std::to_string(n) + " frames" +
+                       (all ? "" : " of " + std::to_string(a.export_frames->total)) + ")");
+  a.log.write("frames done %s %zu: archive %s%s (download)", a.export_frames->dir.c_str(), n,
+              file.c_str(), all ? "" : (" of " + std::to_string(a.export_frames->total)).c_str());
+  a.export_frames.reset();
 }
 
 void on_frame(void*) {
@@ -199,18 +265,37 @@ void on_frame(void*) {
   glClearColor(0.94f, 0.94f, 0.94f, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   render::imgui_gl3_render(ImGui::GetDrawData());
-  if (auto panel = a.panels->take_panel_export()) {
-    // Named as on the desktop (by the step shown and the size); the
-    // browser keeps its own copies apart in the downloads folder.
-    const std::string name = explorer::unused_panel_png(
-        "/tmp", a.panels->shown_step(), panel->panel, panel->image.width, panel->image.height);
-    const std::string file = name.substr(name.rfind('/') + 1);
+  // The exports as downloads, named as on the desktop (export_names.hpp:
+  // by the step shown; the browser keeps its own copies apart).
+  if (a.panels->take_screenshot_request()) {
+    // The page's canvas as drawn this frame (before the callback returns).
+    const std::string file =
+        file_part(explorer::unused_shot_name("/tmp", a.panels->shown_step())) + ".png";
+    std::string error;
+    const bool ok = download_png(explorer::read_window(fb_w, fb_h), file, error);
+    a.panels->set_status(ok ? "downloaded " + file : "screenshot failed: " + error);
+    a.log.write("screenshot %s %s", file.c_str(), ok ? "ok (download)" : "failed");
+  }
+  if (const auto csv = a.panels->take_csv_request()) {
+    const std::string file = file_part(explorer::unused_csv_name("/tmp", a.panels->shown_step()));
+    download(reinterpret_cast<const std::uint8_t*>(csv->data()), csv->size(), file, "text/csv");
+    a.panels->set_status("downloaded " + file);
+    a.log.write("export csv %s ok (download)", file.c_str());
+  }
+  auto panel = a.panels->take_panel_export();
+  if (panel && panel->frame > 0) {
+    frames_to_zip(a, *panel);
+  } else if (panel) {
+    const std::string file = file_part(explorer::unused_panel_png(
+        "/tmp", a.panels->shown_step(), panel->panel, panel->image.width, panel->image.height));
     std::string error;
     const bool ok = download_png(panel->image, file, error);
     a.panels->set_status(ok ? "downloaded " + file : "could not export " + file + ": " + error);
     a.log.write("export panel %s %s %dx%d %s", panel->panel.c_str(), file.c_str(),
                 panel->image.width, panel->image.height, ok ? "ok (download)" : "failed");
   }
+  if (a.export_frames && !a.panels->frames_active())
+    download_frames(a);                                        // the last frame, or cancelled
   if (const auto scale = a.panels->take_ui_scale_request()) {  // between frames: new fonts
     const std::string note = explorer::set_ui_scale(*scale);
     render::imgui_gl3_fonts_changed();
@@ -259,7 +344,8 @@ int main(int argc, char** argv) {
   ImGui_ImplGlfw_InitForOpenGL(a.win, true);
   render::imgui_gl3_init();
   explorer::PanelOptions po;
-  po.screenshot_button = false;
+  po.downloads = true;
+  po.no_video = {"a browser has no ffmpeg", "the frames come as one .zip of PNGs"};
   // Emscripten's GLFW hands ImGui the wheel's DOM deltaY in pixels, sign
   // reversed (Chromium: 100 a notch): one notch is one zoom step, the
   // wheel turned away zooms in, as on the desktop.

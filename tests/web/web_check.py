@@ -28,13 +28,26 @@ folder bundled with the page is explored without recomputing it:
   8. a real click on Export PNG (the macro view at its default 1600 x 1200)
      makes the browser download explorer-step00000-macro-1600x1200.png:
      the file, read from the download folder, is a PNG of that size whose
-     mesh fills at least 20 % of it with colour-map pixels (export_download).
+     mesh fills at least 20 % of it with colour-map pixels (export_download);
+  9. the other exports are downloads too (exports_download): a real click
+     on Screenshot downloads explorer-step00000.png, the page's canvas
+     (its size, the mesh in its macro view); on Export CSV
+     explorer-step00000-plots.csv, whose header is the desktop's and whose
+     global response is the bundled run's macro.csv; steps 0 to 3 typed in
+     Frames (real keys) and a real click on Export frames download
+     explorer-frames-macro-step00000-00003.zip, holding 4 stored PNGs
+     explorer-frames-macro-step00000-00003/frame-00001.png ... of
+     1600 x 1200, steps 0 and 3 different; the video tick box is not there
+     and the panel says why (--bundled-run DIR: that run's folder).
 Writes the screenshots to OUT/explorer-web.png and OUT/explorer-web-open.png,
 Chromium's output to OUT/chromium.log. Exit status 0 = pass.
-  web_check.py URL OUT [--bundled URL2] [--chromium PATH] [--timeout S]
+  web_check.py URL OUT [--bundled URL2 --bundled-run DIR] [--chromium PATH] [--timeout S]
 """
 import argparse
 import base64
+import csv
+import io
+import math
 import json
 import os
 import shutil
@@ -42,6 +55,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import zipfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
 from png_decode import decode_png  # noqa: E402
@@ -164,6 +178,180 @@ def zoom_and_readout(browser, wait_for, failures):
     wait_for(lambda s: s.startswith("hover plot 0 series "), "the global plot's read-out", after)
 
 
+def page_log(browser):
+    return (browser.evaluate("(window.femxdemLog || []).join('\\n')") or "").splitlines()
+
+
+def page_height(browser):
+    """The page's height (the window less the browser's own bars), as the page logged it."""
+    page = [s for s in page_log(browser) if s.startswith("page ")][-1]
+    return int(page.split()[1].split("x")[1])
+
+
+def into_view(browser, locate):
+    """Scrolls the Controls panel with real wheel notches (Emscripten's GLFW
+    hands ImGui the DOM deltaY with its sign reversed, zoom_and_readout)
+    until the widget `locate()` finds, (x, y, log length), is in the page."""
+    height = page_height(browser)
+    x, y, after = locate()
+    for _ in range(12):
+        if 12 <= y <= height - 12:
+            break
+        browser.call("Input.dispatchMouseEvent", type="mouseMoved", x=20, y=height // 2)
+        time.sleep(0.3)
+        browser.call("Input.dispatchMouseEvent", type="mouseWheel", x=20, y=height // 2, deltaX=0,
+                     deltaY=-100 if y > height - 12 else 100)
+        time.sleep(0.5)
+        x, y, after = locate()
+    return x, y, after
+
+
+def logged_at(browser, prefix, xi, what):
+    """A locate() for into_view: tokens xi, xi + 1 of the last log line that starts with prefix."""
+    def locate():
+        lines = page_log(browser)
+        hits = [s for s in lines if s.startswith(prefix)]
+        if not hits:
+            raise RuntimeError("the page shows no %s (no '%s' in its log)" % (what, prefix))
+        t = hits[-1].split()
+        return int(t[xi]), int(t[xi + 1]), len(lines)
+    return locate
+
+
+def downloaded(folder, name, failures):
+    """The bytes of download `name` once Chromium has written it whole, else None."""
+    path = os.path.join(folder, name)
+    for _ in range(150):
+        if os.path.exists(path) and os.path.getsize(path) > 0:
+            break
+        time.sleep(0.2)
+    else:
+        failures.append("no %s in the download folder (%s)" % (name, os.listdir(folder)))
+        return None
+    time.sleep(0.5)  # written whole
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def key(browser, name, code, text=None):
+    """A real key press: keydown (with its character, if any), keyup."""
+    down = dict(type="keyDown" if text else "rawKeyDown", key=name, code=name, windowsVirtualKeyCode=code,
+                nativeVirtualKeyCode=code)
+    if text:
+        down["text"] = text
+    browser.call("Input.dispatchKeyEvent", **down)
+    time.sleep(0.1)
+    browser.call("Input.dispatchKeyEvent", type="keyUp", key=name, code=name, windowsVirtualKeyCode=code,
+                 nativeVirtualKeyCode=code)
+    time.sleep(0.1)
+
+
+def type_into(browser, x, y, digits):
+    """A number field's contents replaced by `digits` (click, Backspaces, digits, Return)."""
+    click(browser, x, y)
+    time.sleep(0.3)
+    for _ in range(4):
+        key(browser, "Backspace", 8)
+    for d in digits:
+        key(browser, "Digit" + d, ord(d), d)
+    key(browser, "Enter", 13, "\r")
+
+
+def saturated(p):
+    return max(p) - min(p) > 40
+
+
+def exports_download(browser, a, wait_for, failures):
+    """Check 9: Screenshot, Export CSV and Export frames in the browser are
+    downloads, named as on the desktop, of the desktop's pixels, CSV and
+    numbered frames (the frames in one stored .zip)."""
+    folder = os.path.join(a.out, "downloads")
+    lines = page_log(browser)
+    view = [s for s in lines if s.startswith("macro view ")][-1].split()
+    vx, vy, vw, vh = (int(v) for v in view[2:6])
+    page = [s for s in lines if s.startswith("page ")][-1].split()[1]
+    pw, ph = (int(v) for v in page.split("x"))
+
+    # Screenshot: the page's canvas as a PNG named by the step shown (0).
+    x, y, after = into_view(browser, logged_at(browser, "screenshot button at ", 3, "Screenshot button"))
+    click(browser, x, y)
+    name = "explorer-step00000.png"
+    wait_for(lambda s: s == "screenshot %s ok (download)" % name, "the screenshot (at %d %d)" % (x, y), after)
+    data = downloaded(folder, name, failures)
+    if data is not None:
+        w, h, rows = png_rgb(data)
+        macro = [rows[yy][xx] for yy in range(vy, min(h, vy + vh)) for xx in range(vx, min(w, vx + vw))]
+        frac = sum(map(saturated, macro)) / max(1, len(macro))
+        print("       download %s: %dx%d (page %dx%d), macro view %.1f %% colour-map pixels" %
+              (name, w, h, pw, ph, 100 * frac))
+        if (w, h) != (pw, ph):
+            failures.append("the screenshot is %dx%d, the page %dx%d" % (w, h, pw, ph))
+        if frac < 0.20:
+            failures.append("the screenshot's macro view shows no mesh (%.1f %% colour-map pixels)" % (100 * frac))
+
+    # Export CSV: the desktop's columns; the global response is the run's macro.csv.
+    x, y, after = into_view(browser, logged_at(browser, "export csv button at ", 4, "Export CSV button"))
+    click(browser, x, y)
+    name = "explorer-step00000-plots.csv"
+    wait_for(lambda s: s == "export csv %s ok (download)" % name, "the CSV export (at %d %d)" % (x, y), after)
+    data = downloaded(folder, name, failures)
+    if data is not None:
+        text = data.decode()
+        header = text.splitlines()[0]
+        if header != "plot,series,index,x,y":
+            failures.append("the CSV's header is '%s', not the desktop's plot,series,index,x,y" % header)
+        rows = list(csv.DictReader(io.StringIO(text)))
+        with open(os.path.join(a.bundled_run, "macro.csv")) as f:
+            run = list(csv.DictReader(f))
+        for series, col, scale in (("q/s3", "q_over_sigma3", 1), ("ev [%]", "eps_v", 100)):
+            got = [r for r in rows if r["plot"] == "global response" and r["series"] == series]
+            if len(got) != len(run):
+                failures.append("the CSV's global response %s has %d rows, macro.csv %d" %
+                                (series, len(got), len(run)))
+                continue
+            for r, m in zip(got, run):
+                if not (math.isclose(float(r["x"]), 100 * float(m["eps11"]), rel_tol=1e-9, abs_tol=1e-12) and
+                        math.isclose(float(r["y"]), scale * float(m[col]), rel_tol=1e-9, abs_tol=1e-12)):
+                    failures.append("CSV %s row %s (%s, %s) is not macro.csv's step %s" %
+                                    (series, r["index"], r["x"], r["y"], m["step"]))
+                    break
+        print("       download %s: %d rows, plots %s" % (name, len(rows), sorted({r["plot"] for r in rows})))
+
+    # Export frames: steps 0 to 3 of the macro view at Export panel's 1600 x 1200.
+    wait_for(lambda s: s == "frames video unavailable: a browser has no ffmpeg", "the reason for no video")
+    fields = logged_at(browser, "frames from at ", 7, "Export frames fields")
+    x, y, after = into_view(browser, fields)
+    type_into(browser, x, y, "3")
+    line = wait_for(lambda s: s.startswith("frames from at ") and s.endswith(" steps 0 3"),
+                    "steps 0 to 3 typed in Frames", after)
+    x, y, after = into_view(browser, logged_at(browser, "frames from at ", 11, "Export frames button"))
+    click(browser, x, y)
+    wait_for(lambda s: s == "frames start steps 0 to 3", "Export frames to start (at %d %d)" % (x, y), after)
+    folder_name = "explorer-frames-macro-step00000-00003"
+    name = folder_name + ".zip"
+    wait_for(lambda s: s == "frames done %s 4: archive %s (download)" % (folder_name, name),
+             "the frames' archive", after)
+    data = downloaded(folder, name, failures)
+    if data is not None:
+        z = zipfile.ZipFile(io.BytesIO(data))
+        bad = z.testzip()
+        if bad is not None:
+            failures.append("%s: %s fails its CRC" % (name, bad))
+        want = ["%s/frame-%05d.png" % (folder_name, k) for k in range(1, 5)]
+        if z.namelist() != want:
+            failures.append("%s holds %s, not %s" % (name, z.namelist(), want))
+        stored = all(i.compress_type == zipfile.ZIP_STORED for i in z.infolist())
+        if not stored:
+            failures.append("%s has compressed entries (want stored)" % name)
+        pngs = [z.read(n) for n in z.namelist()]
+        sizes = [decode_png(p)[:2] for p in pngs]
+        print("       download %s: %d files, stored %s, sizes %s" % (name, len(pngs), stored, sizes))
+        if any(sz != (1600, 1200) for sz in sizes):
+            failures.append("%s: frames of sizes %s, not 1600x1200" % (name, sizes))
+        if len(pngs) == 4 and pngs[0] == pngs[3]:
+            failures.append("%s: the frames of steps 0 and 3 are the same picture" % name)
+
+
 def export_download(browser, a, wait_for, failures):
     """Check 8: Export panel in the browser is a download of the panel drawn
     at W x H, by the desktop's encoder."""
@@ -267,6 +455,7 @@ def explore_bundled(browser, a, wait_for, failures):
     with open(path, "wb") as f:
         f.write(shot)
     print("screenshot %s" % path)
+    exports_download(browser, a, wait_for, failures)
 
 
 def main():
@@ -276,7 +465,8 @@ def main():
     ap.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
     ap.add_argument("--timeout", type=float, default=120)
     ap.add_argument("--size", default="1280x800")
-    ap.add_argument("--bundled", help="the page on the bundled run folder (checks 4-6)")
+    ap.add_argument("--bundled", help="the page on the bundled run folder (checks 4-9)")
+    ap.add_argument("--bundled-run", help="that run folder on disk (check 9 reads its macro.csv)")
     a = ap.parse_args()
     width, height = (int(v) for v in a.size.split("x"))
     os.makedirs(a.out, exist_ok=True)
