@@ -72,6 +72,18 @@ ExplorerPanels::ExplorerPanels(SimControl& sim, EventLog& log, std::int32_t sele
   if (selected_ >= 0) sim_.post({K::Select, selected_});
 }
 
+void ExplorerPanels::log_text_check(const std::string& name, int w, int h,
+                                    const render::TextCheck& c) {
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "view text %s %dx%d: %d strings, %d cut, %d outside, %d overlapping", name.c_str(),
+                w, h, c.strings, c.cut, c.outside, c.overlapping);
+  std::string s = line;
+  if (!c.first.empty()) s += " (" + c.first + ")";
+  if (s != text_logged_[name]) log_.write("%s", s.c_str());
+  text_logged_[name] = s;
+}
+
 template <class Frame>
 void ExplorerPanels::render_view(const Frame& f, render::Target& t, const std::string& name) {
   // The views' text in their own font (ui_font.hpp): at scale 1 the headless frames' pixels.
@@ -80,15 +92,8 @@ void ExplorerPanels::render_view(const Frame& f, render::Target& t, const std::s
   renderer_.render(f, t);
   if (font) ImGui::PopFont();
   // For the GUI tests: every string whole, inside its view, clear of the others.
-  const render::TextCheck c = render::check_text(renderer_.text_boxes(), t.width(), t.height());
-  char line[160];
-  std::snprintf(line, sizeof line,
-                "view text %s %dx%d: %d strings, %d cut, %d outside, %d overlapping", name.c_str(),
-                t.width(), t.height(), c.strings, c.cut, c.outside, c.overlapping);
-  std::string s = line;
-  if (!c.first.empty()) s += " (" + c.first + ")";
-  if (s != text_logged_[name]) log_.write("%s", s.c_str());
-  text_logged_[name] = s;
+  log_text_check(name, t.width(), t.height(),
+                 render::check_text(renderer_.text_boxes(), t.width(), t.height()));
 }
 
 void ExplorerPanels::ui_scale_controls() {
@@ -301,10 +306,15 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("Controls", nullptr, kFixed);
+  // Each row of widgets named, for the legibility check (widget_rows.hpp).
+  rows_.start();
+  rows_.begin("scene");
   ImGui::Text("scene: %s", snap.scene.c_str());
   // Near the top, so that it stays in view however long the panel grows (a
   // setting of the whole window, not of the run).
+  rows_.begin("ui scale");
   ui_scale_controls();
+  rows_.begin("open, play, step, reset");
   open_.draw(sim_, log_);
   ImGui::SameLine();
   // Space plays and pauses too (not while a number is typed).
@@ -319,6 +329,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   // Presets and Run to compute: a run folder opened (--open, Open...) is
   // read, not computed, so they are not shown then, and a line says why.
   const int mode = snap.gauss_points.empty() ? -1 : (snap.live ? 1 : 0);
+  rows_.begin(mode == 1 ? "preset, run to" : "opened run note");
   if (mode == 1) {
     preset_selector(sim_);  // used from the next Reset
     ImGui::SetNextItemWidth(90 * em());
@@ -334,7 +345,9 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     log_.write(mode == 1 ? "controls live: preset, run to e11, continue from this step"
                          : "controls opened run: preset, run to e11, continue hidden");
   mode_logged_ = mode;
+  rows_.end();
   ImGui::Separator();
+  rows_.begin("step, e11");
   // Load steps (the timeline's entries); fem.step counts a cut step's sub-steps too.
   const long long load_steps = static_cast<long long>(snap.history.size()) - 1;
   if (load_steps >= 0 && load_steps != snap.step)
@@ -344,13 +357,20 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   else
     ImGui::Text("step %lld / %lld   e11 = %.3f %%", static_cast<long long>(snap.step),
                 static_cast<long long>(snap.steps_total), snap.eps11);
+  rows_.begin("last step");
   ImGui::Text("last step %.0f ms, %d iterations", snap.step_ms, snap.iterations);
+  rows_.begin("frames/s");
   ImGui::Text("GUI %.0f frames/s%s", fps, sim_.playing() ? ", running" : "");
+  rows_.begin("run finished");
   if (snap.finished) ImGui::TextUnformatted("run finished");
+  rows_.end();
   ImGui::Separator();
+  rows_.begin("timeline");
   timeline_.controls(snap, log_);
   const SimSnapshot& shown = timeline_.shown(snap);
+  rows_.begin("continue from this step");
   branch_.draw(sim_, snap, shown.shown_index(), log_);  // the load step shown
+  rows_.end();
   // A branch (or a Reset) moves the run back: the timeline follows it.
   if (snap.overlays.size() != overlays_logged_) {
     log_.write("overlays %zu", snap.overlays.size());
@@ -358,13 +378,17 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
     overlays_logged_ = snap.overlays.size();
   }
   const std::string solver = frame::run_solver_summary(shown);
+  rows_.begin("solver");
   if (!solver.empty()) ImGui::TextWrapped("%s", solver.c_str());
   if (solver != solver_logged_) {
     log_.write("solver %s", solver.c_str());
     solver_logged_ = solver;
   }
+  rows_.begin("message");
   if (!snap.message.empty()) ImGui::TextWrapped("%s", snap.message.c_str());
+  rows_.end();
   ImGui::Separator();
+  rows_.begin("fields");
   ImGui::TextUnformatted("Field");
   for (std::size_t k = 0; k < snap.fields.size(); ++k) {
     ImGui::RadioButton(snap.fields[k].name.c_str(), &field_, static_cast<int>(k));
@@ -377,11 +401,16 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
       log_.write("field %zu at %d %d %s", k, at[0], at[1], snap.fields[k].name.c_str());
     field_logged_[k] = at;
   }
+  rows_.begin("colour bar");
   color_range_.draw(field_, mf_.colorbar, log_);
+  rows_.end();
   ImGui::Separator();
+  rows_.begin("analysis");
   analysis_controls(analysis_, shown, log_);  // the band of the step shown
+  rows_.end();
   ImGui::Separator();
   {
+    rows_.begin("screenshot, export csv");
     if (ImGui::Button("Screenshot")) shot_ = true;
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
@@ -418,8 +447,11 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
       choices.push_back({"plot" + std::to_string(k + 1),
                          "plot " + std::to_string(k + 1) + ": " + plots_[k].title});
     std::string error;
+    rows_.begin("export panel");
     const bool pressed = export_.draw(choices, log_, error);
+    rows_.begin("export frames");
     frames_step(snap);
+    rows_.end();
     if (pressed) {
       auto img = render_panel(export_.panel(), export_.width(), export_.height());
       if (img)
@@ -430,9 +462,13 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
       status_ = error;
     }
   }
+  rows_.begin("view");
   view_controls();
+  rows_.begin("status");
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  rows_.end();
   ImGui::Separator();
+  rows_.begin("selection");
   if (selected_ >= 0)
     ImGui::Text("selected: %s", frame::gauss_point_label(selected_).c_str());
   else
@@ -442,10 +478,15 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
                        frame::gauss_point_label(compare_).c_str());
   else
     ImGui::TextWrapped("Right-click another point to compare it side by side.");
+  rows_.end();
   if (!opt_.shell_note.empty()) {
     ImGui::Separator();
+    rows_.begin("shell note");
     ImGui::TextWrapped("%s", opt_.shell_note.c_str());
+    rows_.end();
   }
+  // For the GUI tests: no row of widgets clipped at the panel's edge.
+  log_text_check("controls", rows_.width(), static_cast<int>(h), rows_.check());
   ImGui::End();
 }
 

@@ -29,6 +29,7 @@
 #include "sim_control.hpp"
 #include "timeline.hpp"
 #include "view_navigation.hpp"
+#include "widget_rows.hpp"
 
 namespace femxdem::explorer {
 
@@ -128,6 +129,9 @@ class ExplorerPanels {
   // log when the legibility of what it drew (render/text_check.hpp) changes.
   template <class Frame>
   void render_view(const Frame& f, render::Target& t, const std::string& name);
+  // "view text NAME WxH: ..." when a view's (or the Controls panel's) check changes.
+  void log_text_check(const std::string& name, int w, int h, const render::TextCheck& c);
+  WidgetRows rows_;  // the Controls panel's rows of widgets, checked as the views' text
   void ui_scale_controls();
   std::map<std::string, std::string> text_logged_;  // render_view's last line per view
   // "View: macro ×Z, VE ×Z [Reset view]" (and key R): the views' zoom.

@@ -11,7 +11,11 @@
 #   "view text NAME WxH: S strings, 0 cut, 0 outside, 0 overlapping" for the
 #       macro view, the VE view and every plot, last drawn: the boxes the
 #       renderer drew each string in, measured in the views' font
-#       (gui/render/include/femxdem/render/text_check.hpp).
+#       (gui/render/include/femxdem/render/text_check.hpp);
+#   "view text controls WxH: R strings, 0 cut, 0 outside, 0 overlapping"
+#       for the Controls panel: none of its R rows of widgets reaches past
+#       the panel's visible width, where ImGui clips it
+#       (gui/explorer/widget_rows.hpp).
 # At --ui-scale 2 the plots were 260 x 150 px cells of 26-px text: titles cut
 # ("Newton iteratio.."), y ticks on top of each other, and the macro title
 # on the colour bar's label.
@@ -42,7 +46,7 @@ for conf in "1280x800 1" "1920x1080 1" "1920x1080 2"; do
     { echo "$size scale $scale: a plot label is cut"; exit 1; }
   plots=${BASH_REMATCH[2]}
   # The last line of each view: all of its text legible.
-  views="macro ve $(seq -f 'plot%g' 1 "$plots" | tr '\n' ' ')"
+  views="controls macro ve $(seq -f 'plot%g' 1 "$plots" | tr '\n' ' ')"
   for v in $views; do
     line=$(grep "^view text $v " "$log" | tail -1)
     [ -n "$line" ] || { echo "$size scale $scale: no text check of $v"; exit 1; }
@@ -51,4 +55,4 @@ for conf in "1280x800 1" "1920x1080 1" "1920x1080 2"; do
   done
   echo "$size scale $scale: text of $views legible"
 done
-echo "no view text cut, outside its view or overlapping at 1280x800, 1920x1080 and 1920x1080 x2"
+echo "no view text or Controls row cut, outside its view or overlapping at 1280x800, 1920x1080 and 1920x1080 x2"

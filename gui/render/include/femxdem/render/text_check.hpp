@@ -3,8 +3,9 @@
 // inside the view, and clear of every other string? From the boxes the
 // renderer records (Renderer::text_boxes()), so it measures the font and
 // the placement the picture has. The explorer logs it for every view it
-// draws (its GUI test requires all clear at 1280x800, 1920x1080 and
-// 1920x1080 with --ui-scale 2).
+// draws, and for the rows of its Controls panel's widgets
+// (gui/explorer/widget_rows.hpp); its GUI test requires all clear at
+// 1280x800, 1920x1080 and 1920x1080 with --ui-scale 2.
 #include <string>
 #include <vector>
 
