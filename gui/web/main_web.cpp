@@ -164,8 +164,11 @@ void on_key(GLFWwindow*, int key, int, int action, int) {
 // build), the browser names it `name` (or keeps repeated names apart).
 void download(const std::uint8_t* data, std::size_t size, const std::string& name,
               const char* mime) {
-  // JavaScript inside: kept as written (clang-format would split "=>" and the object).
+  // JavaScript inside: kept as written (clang-format would split "=>" and the object),
+  // its $0..$3 the arguments (not C++ identifiers: -Wpedantic's warning does not apply).
   // clang-format off
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wdollar-in-identifier-extension"
   EM_ASM({
     const copy = new Uint8Array($1);
     copy.set(HEAPU8.subarray($0, $0 + $1));
@@ -177,6 +180,7 @@ void download(const std::uint8_t* data, std::size_t size, const std::string& nam
     a.remove();
     setTimeout(function() { URL.revokeObjectURL(a.href); }, 10000);
   }, data, static_cast<int>(size), name.c_str(), mime);
+#pragma clang diagnostic pop
   // clang-format on
 }
 
