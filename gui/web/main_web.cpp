@@ -212,7 +212,7 @@ std::string file_part(const std::string& path) {
 
 // Export frames in a browser: the numbered frames as one ZIP of stored PNGs
 // (io/zip_store.hpp), whose folder is the desktop's frames folder.
-void frames_to_zip(App& a, explorer::ExplorerPanels::PanelImage& panel) {
+void frames_to_zip(App& a, const explorer::ExplorerPanels::PanelImage& panel) {
   if (panel.frame == 1 || !a.export_frames) {
     a.export_frames.emplace();
     a.export_frames->dir =

@@ -14,7 +14,9 @@ DevTools protocol (--remote-debugging-pipe: no extra packages), and checks:
      that point's VE of 60 discs;
   3. the screenshot shows the mesh: at least 20 % of the macro view's pixels
      are colour-map colours (saturated; the panels are grey, white, black),
-     and the VE view has force-chain colours (red, blue or green segments).
+     and the VE view has force-chain colours (red, blue or green segments);
+     no row of the Controls panel's widgets passes its edge (the page's
+     "view text controls" line, as the desktop's gui_plot_labels.sh reads it).
 Then, with --bundled URL2 (?open=/runs/femxdem-tiny&select=3:2), the run
 folder bundled with the page is explored without recomputing it:
   4. it opens at its last step (3) with point 9's VE replayed;
@@ -547,6 +549,13 @@ def main():
         colours = len({p for row in rows for p in row[::4]})
         if colours < 50:
             failures.append("the page looks blank (%d colours)" % colours)
+        # The Controls panel's rows of widgets within its width (widget_rows.hpp), as on the desktop.
+        controls = [s for s in page_log(browser) if s.startswith("view text controls ")]
+        print("%s" % (controls[-1] if controls else "no Controls text check"))
+        if not controls or not controls[-1].split(": ", 1)[1].split(" (")[0].endswith(
+                "strings, 0 cut, 0 outside, 0 overlapping"):
+            failures.append("the Controls panel's widgets are not all legible: %s" %
+                            (controls[-1] if controls else "no 'view text controls' line"))
         if a.bundled:
             explore_bundled(browser, a, wait_for, failures)
     except Exception as e:  # noqa: BLE001 - any failure is a test failure, reported
