@@ -39,7 +39,8 @@ folder bundled with the page is explored without recomputing it:
      Frames (real keys) and a real click on Export frames download
      explorer-frames-macro-step00000-00003.zip, holding 4 stored PNGs
      explorer-frames-macro-step00000-00003/frame-00001.png ... of
-     1600 x 1200, steps 0 and 3 different; the video tick box is not there
+     1600 x 1200, steps 0 and 3 different, step 0's the bytes Export PNG
+     downloaded at step 0 (check 8); the video tick box is not there
      and the panel says why (--bundled-run DIR: that run's folder).
 Writes the screenshots to OUT/explorer-web.png and OUT/explorer-web-open.png,
 Chromium's output to OUT/chromium.log. Exit status 0 = pass.
@@ -352,6 +353,10 @@ def exports_download(browser, a, wait_for, failures):
             failures.append("%s: frames of sizes %s, not 1600x1200" % (name, sizes))
         if len(pngs) == 4 and pngs[0] == pngs[3]:
             failures.append("%s: the frames of steps 0 and 3 are the same picture" % name)
+        # Step 0's frame is the panel Export PNG drew at step 0 (check 8): the same renderer and encoder.
+        with open(os.path.join(folder, "explorer-step00000-macro-1600x1200.png"), "rb") as f:
+            if pngs and pngs[0] != f.read():
+                failures.append("%s: frame 1 (step 0) is not the Export PNG of step 0" % name)
 
 
 def export_download(browser, a, wait_for, failures):
