@@ -33,20 +33,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <fstream>
-#include <iterator>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "event_log.hpp"
 #include "export_names.hpp"
-#include "femxdem/io/zip_store.hpp"
 #include "femxdem/render/gl.hpp"
 #include "femxdem/render/image.hpp"
 #include "femxdem/render/imgui_gl3.hpp"
 #include "femxdem/scene/registry.hpp"
+#include "frames_archive.hpp"
 #include "key_presses.hpp"
 #include "macro_source.hpp"
 #include "open_source.hpp"
@@ -138,12 +135,7 @@ struct App {
   explorer::SimSnapshot snap;
   int frames = 0;
   double fps_t0 = 0, fps = 0;
-  struct Frames {  // Export frames under way: its .zip so far
-    std::string dir;
-    io::ZipStore zip;
-    int total = 0;
-  };
-  std::optional<Frames> export_frames;
+  explorer::FramesArchive frames_zip;  // Export frames under way: its .zip so far
 };
 App* g_app = nullptr;  // lives as long as the page
 
@@ -184,22 +176,8 @@ void download(const std::uint8_t* data, std::size_t size, const std::string& nam
   // clang-format on
 }
 
-// A PNG's bytes, by the same encoder as the desktop's files: written to the
-// page's in-memory file system and read back. Empty (and `error`) on failure.
-std::vector<std::uint8_t> encode_png(const render::Image& img, std::string& error) {
-  const std::string tmp = "/tmp/femxdem-encode.png";
-  if (!render::write_png(img, tmp, &error)) return {};
-  std::ifstream in(tmp, std::ios::binary);
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                  std::istreambuf_iterator<char>());
-  in.close();
-  std::remove(tmp.c_str());
-  if (bytes.empty()) error = "nothing encoded";
-  return bytes;
-}
-
 bool download_png(const render::Image& img, const std::string& name, std::string& error) {
-  const std::vector<std::uint8_t> bytes = encode_png(img, error);
+  const std::vector<std::uint8_t> bytes = render::encode_png(img, &error);  // write_png's bytes
   if (bytes.empty()) return false;
   download(bytes.data(), bytes.size(), name, "image/png");
   return true;
@@ -210,41 +188,31 @@ std::string file_part(const std::string& path) {
   return path.substr(path.rfind('/') + 1);
 }
 
-// Export frames in a browser: the numbered frames as one ZIP of stored PNGs
-// (io/zip_store.hpp), whose folder is the desktop's frames folder.
+// Export frames in a browser: each frame into one .zip (frames_archive.hpp).
 void frames_to_zip(App& a, const explorer::ExplorerPanels::PanelImage& panel) {
-  if (panel.frame == 1 || !a.export_frames) {
-    a.export_frames.emplace();
-    a.export_frames->dir =
-        file_part(explorer::unused_frames_dir("/tmp", panel.panel, panel.first, panel.last));
-    a.export_frames->zip = io::ZipStore(std::time(nullptr));
-    a.export_frames->total = panel.frames;
-  }
-  const std::string name = a.export_frames->dir + "/" + explorer::frame_file_name(panel.frame);
-  std::string error;
-  const std::vector<std::uint8_t> png = encode_png(panel.image, error);
-  bool ok = !png.empty();
-  if (ok && !a.export_frames->zip.add(name, png)) ok = false, error = "the .zip would pass 4 GiB";
+  std::string name, error;
+  const bool ok = a.frames_zip.add(panel.panel, panel.image, panel.frame, panel.frames, panel.first,
+                                   panel.last, std::time(nullptr), name, error);
   a.log.write("export frame %d/%d %s %s", panel.frame, panel.frames, name.c_str(),
               ok ? "ok" : "failed");
   a.panels->set_status(ok ? std::to_string(panel.frame) + "/" + std::to_string(panel.frames) +
-                                " frames for " + a.export_frames->dir + ".zip"
+                                " frames for " + a.frames_zip.dir() + ".zip"
                           : "could not add " + name + ": " + error);
 }
 
 // The frames so far as DIR.zip: all of them, or those handed over before a
 // Cancel (as the desktop keeps the frames written before it).
 void download_frames(App& a) {
-  const std::string file = a.export_frames->dir + ".zip";
-  const std::vector<std::uint8_t> zip = a.export_frames->zip.bytes();
+  const std::string dir = a.frames_zip.dir(), file = dir + ".zip";
+  const std::size_t n = a.frames_zip.files();
+  const int total = a.frames_zip.total();
+  const std::vector<std::uint8_t> zip = a.frames_zip.take();
   download(zip.data(), zip.size(), file, "application/zip");
-  const std::size_t n = a.export_frames->zip.files();
-  const bool all = static_cast<int>(n) == a.export_frames->total;
-  a.panels->set_status("downloaded " + file + " (" + std::to_string(n) + " frames" +
-                       (all ? "" : " of " + std::to_string(a.export_frames->total)) + ")");
-  a.log.write("frames done %s %zu: archive %s%s (download)", a.export_frames->dir.c_str(), n,
-              file.c_str(), all ? "" : (" of " + std::to_string(a.export_frames->total)).c_str());
-  a.export_frames.reset();
+  const bool all = static_cast<int>(n) == total;
+  const std::string of = all ? "" : " of " + std::to_string(total);
+  a.panels->set_status("downloaded " + file + " (" + std::to_string(n) + " frames" + of + ")");
+  a.log.write("frames done %s %zu: archive %s%s (download)", dir.c_str(), n, file.c_str(),
+              of.c_str());
 }
 
 void on_frame(void*) {
@@ -298,7 +266,7 @@ void on_frame(void*) {
     a.log.write("export panel %s %s %dx%d %s", panel->panel.c_str(), file.c_str(),
                 panel->image.width, panel->image.height, ok ? "ok (download)" : "failed");
   }
-  if (a.export_frames && !a.panels->frames_active())
+  if (a.frames_zip.open() && !a.panels->frames_active())
     download_frames(a);                                        // the last frame, or cancelled
   if (const auto scale = a.panels->take_ui_scale_request()) {  // between frames: new fonts
     const std::string note = explorer::set_ui_scale(*scale);

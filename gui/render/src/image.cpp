@@ -32,13 +32,15 @@ Image::Image(int w, int h, frame::Rgba fill) : width(w), height(h) {
 
 frame::Rgba Image::at(int x, int y) const {
   const std::size_t k = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                         static_cast<std::size_t>(x)) * 4;
+                         static_cast<std::size_t>(x)) *
+                        4;
   return {rgba[k], rgba[k + 1], rgba[k + 2], rgba[k + 3]};
 }
 
 void Image::set(int x, int y, frame::Rgba c) {
   const std::size_t k = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                         static_cast<std::size_t>(x)) * 4;
+                         static_cast<std::size_t>(x)) *
+                        4;
   rgba[k] = c.r;
   rgba[k + 1] = c.g;
   rgba[k + 2] = c.b;
@@ -56,23 +58,34 @@ void Image::blit(const Image& src, int x0, int y0) {
   }
 }
 
-bool write_png(const Image& img, const std::string& path, std::string* error) {
+std::vector<std::uint8_t> encode_png(const Image& img, std::string* error) {
+  std::vector<std::uint8_t> out;
   if (img.width <= 0 || img.height <= 0) {
     if (error) *error = "empty image";
-    return false;
+    return out;
   }
+  const auto put = [](void* to, void* data, int size) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    static_cast<std::vector<std::uint8_t>*>(to)->insert(
+        static_cast<std::vector<std::uint8_t>*>(to)->end(), p, p + size);
+  };
+  if (!stbi_write_png_to_func(put, &out, img.width, img.height, 4, img.rgba.data(),
+                              img.width * 4)) {
+    if (error) *error = "cannot encode the image";
+    out.clear();
+  }
+  return out;
+}
+
+bool write_png(const Image& img, const std::string& path, std::string* error) {
+  const std::vector<std::uint8_t> png = encode_png(img, error);
+  if (png.empty()) return false;
   // Through AtomicFile: a frame appears whole or not at all, and a FIFO,
   // device or symlink in its place is refused rather than replaced.
   try {
     AtomicFile file(path);
-    const auto put = [](void* out, void* data, int size) {
-      static_cast<std::ofstream*>(out)->write(static_cast<const char*>(data), size);
-    };
-    if (!stbi_write_png_to_func(put, &file.stream(), img.width, img.height, 4, img.rgba.data(),
-                                img.width * 4)) {
-      if (error) *error = "cannot encode " + path;
-      return false;
-    }
+    file.stream().write(reinterpret_cast<const char*>(png.data()),
+                        static_cast<std::streamsize>(png.size()));
     file.commit();
   } catch (const std::exception& e) {
     if (error) *error = e.what();
@@ -108,14 +121,14 @@ ImageDiff compare_images(const Image& expected, const Image& actual, int toleran
   for (int y = 0; y < expected.height; ++y)
     for (int x = 0; x < expected.width; ++x) {
       const frame::Rgba a = expected.at(x, y), b = actual.at(x, y);
-      const int m = std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b),
-                              std::abs(a.a - b.a)});
+      const int m = std::max(
+          {std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b), std::abs(a.a - b.a)});
       d.max_channel_diff = std::max(d.max_channel_diff, m);
       const bool differs = m > tolerance;
       d.differing += differs;
       if (diff) {
-        const auto grey = static_cast<std::uint8_t>(
-            255 - (255 - (a.r * 30 + a.g * 59 + a.b * 11) / 100) / 4);
+        const auto grey =
+            static_cast<std::uint8_t>(255 - (255 - (a.r * 30 + a.g * 59 + a.b * 11) / 100) / 4);
         diff->set(x, y, differs ? frame::Rgba{255, 0, 0, 255} : frame::Rgba{grey, grey, grey, 255});
       }
     }

@@ -20,13 +20,17 @@ struct Image {
   void blit(const Image& src, int x, int y);
 };
 
+// The PNG's bytes (empty, and why in *error, when it cannot be encoded):
+// what write_png writes, for a shell that hands them on (the browser's
+// downloads) instead of writing a file.
+std::vector<std::uint8_t> encode_png(const Image& img, std::string* error = nullptr);
 // Returns false (and says why in *error) on I/O failure.
 bool write_png(const Image& img, const std::string& path, std::string* error = nullptr);
 bool read_png(const std::string& path, Image& img, std::string* error = nullptr);
 
 struct ImageDiff {
   bool same_size = false;
-  long differing = 0;      // pixels with any channel differing by more than the tolerance
+  long differing = 0;  // pixels with any channel differing by more than the tolerance
   long total = 0;
   int max_channel_diff = 0;
   double fraction() const { return total > 0 ? static_cast<double>(differing) / total : 1.0; }
