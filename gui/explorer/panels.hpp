@@ -29,18 +29,20 @@
 #include "sim_control.hpp"
 #include "timeline.hpp"
 #include "view_navigation.hpp"
+#include "widget_rows.hpp"
 
 namespace femxdem::explorer {
 
 struct PanelOptions {
-  bool screenshot_button = true;  // Screenshot, Export CSV, Export frames: files in a folder
-  // Export panel (PNG at W x H): on the desktop a file, in the browser a
-  // download (the shell's business; a single file, so the browser has it).
-  bool panel_export = true;
+  // Screenshot, Export CSV, Export panel and Export frames: on the desktop
+  // files in the working folder, in the browser downloads (the shell's
+  // business; only the tooltips say which).
+  bool downloads = false;
   std::string shell_note;   // a line under the controls (e.g. the web build's limits)
   std::string runs_folder;  // where File → Open looks for run folders ("" = working folder)
   double wheel_scale = 1;   // ImGui's wheel amount → zoom notches (view_navigation.hpp)
   bool can_video = false;   // ffmpeg found: Export frames offers a video (frame_range.hpp)
+  NoVideo no_video;         // else why not
 };
 
 class ExplorerPanels {
@@ -74,6 +76,9 @@ class ExplorerPanels {
     bool video = false;  // the last frame written, make frames.mp4 of them
   };
   std::optional<PanelImage> take_panel_export();
+  // Export frames is under way (false once its last frame is handed over,
+  // or when it was cancelled or stopped before).
+  bool frames_active() const { return frames_.active(); }
   void set_status(std::string s) { status_ = std::move(s); }
 
   render::Renderer& renderer() { return renderer_; }
@@ -124,6 +129,9 @@ class ExplorerPanels {
   // log when the legibility of what it drew (render/text_check.hpp) changes.
   template <class Frame>
   void render_view(const Frame& f, render::Target& t, const std::string& name);
+  // "view text NAME WxH: ..." when a view's (or the Controls panel's) check changes.
+  void log_text_check(const std::string& name, int w, int h, const render::TextCheck& c);
+  WidgetRows rows_;  // the Controls panel's rows of widgets, checked as the views' text
   void ui_scale_controls();
   std::map<std::string, std::string> text_logged_;  // render_view's last line per view
   // "View: macro ×Z, VE ×Z [Reset view]" (and key R): the views' zoom.
