@@ -75,6 +75,15 @@ dem::CellMotion shear(double rate) {
   return m;
 }
 
+// Every field of two states bit for bit, the stress and affine stiffness too.
+void check_same_state(const dem::VeState& a, const dem::VeState& b) {
+  const std::string diff = state_differences(a, b);
+  INFO("differing fields: " << diff);
+  CHECK(diff.empty());
+  CHECK(same_bits(a.stress, b.stress));
+  CHECK(same_bits(a.affine_stiffness, b.affine_stiffness));
+}
+
 }  // namespace
 
 TEST_CASE("batched and scalar DEM kernels give bit-identical states", "[dem][kernel]") {
@@ -148,11 +157,7 @@ TEST_CASE("a step that skips the stress sums changes nothing but the stress it l
   }
   CHECK(broken_bonds(every) > broken_bonds(p.state));  // the law's branches were taken
   // The last step summed: the whole state, stress included, is the same.
-  const std::string diff = state_differences(every, checks);
-  INFO("differing fields: " << diff);
-  CHECK(diff.empty());
-  CHECK(same_bits(every.stress, checks.stress));
-  CHECK(same_bits(every.affine_stiffness, checks.affine_stiffness));
+  check_same_state(every, checks);
   // And the skipped steps did skip: one more step without the sums leaves
   // the stress of a state that has moved since.
   dem::ve_step(model, checks, ws_checks, m, dem::StressSums::Skip);
@@ -202,11 +207,7 @@ TEST_CASE("a driver's VE call is the same with the stress summed on every step",
     }
   }
   if (averaged > 0) by_hand.stress = sum / static_cast<double>(averaged);
-  const std::string diff = state_differences(called, by_hand);
-  INFO("differing fields: " << diff);
-  CHECK(diff.empty());
-  CHECK(same_bits(called.stress, by_hand.stress));
-  CHECK(same_bits(called.affine_stiffness, by_hand.affine_stiffness));
+  check_same_state(called, by_hand);
 }
 
 TEST_CASE("batched and scalar kernels agree with fewer pairs than discs, or none",
