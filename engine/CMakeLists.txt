@@ -13,10 +13,14 @@ add_library(femxdem_engine STATIC
   src/analysis/observables.cpp
   src/analysis/run_data.cpp
   src/analysis/series.cpp
+  src/coupling/committed_ve_store.cpp
   src/coupling/dem_material.cpp
+  src/coupling/elastic_skip.cpp
+  src/coupling/point_models.cpp
   src/coupling/ve_attempt_store.cpp
   src/coupling/ve_elastic.cpp
   src/coupling/ve_path.cpp
+  src/coupling/ve_work_ledger.cpp
   src/dem/biaxial.cpp
   src/dem/disc_incidence.cpp
   src/dem/driver.cpp

@@ -58,6 +58,25 @@ bool spring_active(const dem::VeState& st, std::size_t k) {
 
 }  // namespace
 
+fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& st) {
+  fem::Tangent4 C = fem::Tangent4::Zero();
+  const dem::ContactArrays& c = st.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.active[k]) continue;
+    const Vec2 l(c.bx[k], c.by[k]);
+    const Vec2 n = l.normalized();
+    const Vec2 t(-n.y(), n.x());
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j)
+        for (int kk = 0; kk < 2; ++kk)
+          for (int ll = 0; ll < 2; ++ll) {
+            C(fem::pair_index(i, j), fem::pair_index(kk, ll)) +=
+                (model.contact.kn * n[i] * n[kk] + model.contact.kt * t[i] * t[kk]) * l[j] * l[ll];
+          }
+  }
+  return C / st.area();
+}
+
 VeElasticResponse relaxed_elastic_response(const dem::VeModel& model, const dem::VeState& st) {
   const dem::ContactParams& p = model.contact;
   const dem::ContactArrays& c = st.contacts;

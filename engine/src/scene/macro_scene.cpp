@@ -126,12 +126,11 @@ std::unique_ptr<DemMaterial> make_dem_material(const MacroScene& scene, dem::VeS
     weak.friction *= scene.weak_friction_factor;
     weak_model = dem::make_ve_model(weak, weak_packing ? weak_packing->discs : prepared.discs);
   }
-  auto material = std::make_unique<DemMaterial>(model, std::move(prepared), scene.ve.driver,
-                                                scene.weak_pstar_factor, scene.continue_trials());
-  material->set_elastic_skip(scene.elastic_skip);
-  if (weak_model) material->set_weak_model(*weak_model);
-  if (weak_packing) material->set_weak_packing(std::move(*weak_packing));
-  return material;
+  PointModels points(model, std::move(prepared), scene.weak_pstar_factor);
+  if (weak_model) points.set_weak_model(*weak_model);
+  if (weak_packing) points.set_weak_packing(std::move(*weak_packing));
+  return std::make_unique<DemMaterial>(std::move(points), scene.ve.driver, scene.continue_trials(),
+                                       scene.elastic_skip);
 }
 
 }  // namespace femxdem

@@ -13,22 +13,34 @@
 // checks), DemRunView (the front ends, through MacroRun::dem_view()), and
 // the two ends of a distribution over processes, VeDistributionClient and
 // VeDistributionWorker (coupling/distributed_material.hpp, the MPI code).
+//
+// Inside, it is the composition that routes those calls, each part with one
+// job: PointModels (what each point's VE starts from and runs with),
+// CommittedVeStore (the committed VEs, wherever they live), VeAttemptStore
+// (the trials, iterates and marks of an attempt), ElasticSkip (the skip's
+// responses and pending increments), VeWorkLedger (what the VE calls cost)
+// and CommittedPaths (the paths a recorder drains). What stays here is how
+// a batch runs: which VE a request starts from, with which driver, here or
+// where the distribution puts it.
 #include <array>
 #include <cstdint>
 #include <exception>
-#include <optional>
 #include <utility>
 #include <vector>
 
 #include "femxdem/coupling/committed_paths.hpp"
+#include "femxdem/coupling/committed_ve_store.hpp"
 #include "femxdem/coupling/dem_material_stats.hpp"
 #include "femxdem/coupling/dem_run_view.hpp"
 #include "femxdem/coupling/distributed_material.hpp"
+#include "femxdem/coupling/elastic_skip.hpp"
 #include "femxdem/coupling/elastic_skip_settings.hpp"
+#include "femxdem/coupling/point_models.hpp"
 #include "femxdem/coupling/ve_attempt_store.hpp"
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_elastic.hpp"
 #include "femxdem/coupling/ve_path.hpp"
+#include "femxdem/coupling/ve_work_ledger.hpp"
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
 #include "femxdem/dem/ve_source.hpp"
@@ -42,30 +54,22 @@ class DemMaterial final : public fem::Material,
                           public VeDistributionClient,
                           public VeDistributionWorker {
  public:
-  // `weak_pstar_factor` scales every bond's p* in the imperfection element
-  // (the documented trigger for localisation; 1 = no imperfection).
-  // `continue_trials`: Newton iterates continue from the previous iterate's
-  // VE (fem::Material::continues_trials, docs/solver.md) instead of re-running
-  // the whole increment from the committed VE.
-  DemMaterial(dem::VeModel model, dem::VeState prepared, dem::DriverSettings driver,
-              double weak_pstar_factor, bool continue_trials = false);
-
-  // The model of the imperfection element's VEs, if it differs from the
-  // others' (material.weak_friction_factor: a lower μ); before allocate().
-  void set_weak_model(dem::VeModel weak) { weak_model_ = std::move(weak); }
-  // The imperfection element's own packing (material.weak_packing_seed), with
-  // as many discs as the scene's; its model comes with set_weak_model.
-  // Before allocate().
-  void set_weak_packing(dem::VeState prepared);
-  // The elastic skip; before allocate(). Not with a distribution (a point's
-  // pending increment lives with the material): set_distribution and
+  // `points`: what each point's VE starts from and runs with (the
+  // imperfection element's p* factor, packing and model included: the
+  // documented trigger for localisation). `continue_trials`: Newton iterates
+  // continue from the previous iterate's VE (fem::Material::continues_trials,
+  // docs/solver.md) instead of re-running the whole increment from the
+  // committed VE. `skip`: the elastic skip; not with a distribution (a
+  // point's pending increment lives with the material): set_distribution and
   // set_local_points refuse it.
-  void set_elastic_skip(const ElasticSkipSettings& s) { skip_ = s; }
-  const ElasticSkipSettings& elastic_skip() const { return skip_; }
+  DemMaterial(PointModels points, dem::DriverSettings driver, bool continue_trials = false,
+              const ElasticSkipSettings& skip = {});
+
+  const ElasticSkipSettings& elastic_skip() const { return skip_.settings(); }
   // The increment point p's committed VE has not been given yet (the
   // composition of the ΔF of the commits answered elastically since its
   // last DEM call; zero if none): its next DEM call applies it first.
-  Mat2 pending_increment(int point) const { return pending_[static_cast<std::size_t>(point)]; }
+  Mat2 pending_increment(int point) const { return skip_.pending(static_cast<std::size_t>(point)); }
 
   std::string name() const override { return "dem_ve"; }
   void allocate(const std::vector<fem::PointInfo>& points) override;
@@ -92,9 +96,8 @@ class DemMaterial final : public fem::Material,
   // they live (VeDistribution::start_from_committed).
   WorkCounters evaluate_from_committed(std::span<const Mat2> dF, std::span<Mat2> sigma) override;
 
-  // Contact-stiffness operator of the committed VE: the affine (Voigt)
-  // stiffness (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying
-  // contacts, C_ijkl = ∂σ_ij/∂ΔF_kl if every contact followed the mean field.
+  // The committed VEs' contact-stiffness operators
+  // (contact_stiffness_operator, coupling/ve_elastic.hpp).
   bool has_elastic_operator() const override { return true; }
   void elastic_operator(std::span<fem::Tangent4> C) const override;
 
@@ -111,8 +114,8 @@ class DemMaterial final : public fem::Material,
   const dem::VeState& committed(int point) const override;
   std::array<int, 36> committed_normals(int point) const override;
   void prefetch(std::span<const int> points) const override;
-  const dem::VeModel& model() const override { return model_; }
-  std::int64_t ve_calls() const override { return total_.ve_calls; }
+  const dem::VeModel& model() const override { return points_.model(); }
+  std::int64_t ve_calls() const override { return ledger_.total().ve_calls; }
   int point_count() const override { return static_cast<int>(committed_.size()); }
   DemMaterialStats stats() const override;
   const dem::VeSource& ves() const override { return *this; }
@@ -121,14 +124,12 @@ class DemMaterial final : public fem::Material,
   // What a point's VE starts from and runs with, for a point inside the
   // imperfection element (`weak`) or not: allocate() and every VE call use
   // these, and so does a replay (run/ve_replay.hpp).
-  dem::VeState start_state(bool weak) const;
-  const dem::VeModel& model_for(bool weak) const {
-    return weak && weak_model_ ? *weak_model_ : model_;
-  }
+  dem::VeState start_state(bool weak) const { return points_.start_state(weak); }
+  const dem::VeModel& model_for(bool weak) const { return points_.model_for(weak); }
   const dem::DriverSettings& driver() const { return driver_; }
-  const dem::VeState& prepared() const override { return prepared_; }
+  const dem::VeState& prepared() const override { return points_.prepared(); }
   // Whether point p is in the imperfection element (after allocate()).
-  bool weak(int point) const override { return weak_[static_cast<std::size_t>(point)] != 0; }
+  bool weak(int point) const override { return points_.weak(static_cast<std::size_t>(point)); }
 
   // Committed paths (coupling/committed_paths.hpp): while recording is on,
   // every commit() queues one entry per point, the increments that produced
@@ -149,47 +150,21 @@ class DemMaterial final : public fem::Material,
   std::vector<VePath> commit_local(std::span<const Mat2> dF) override;
   void set_committed(int point, dem::VeState state) override;
   VeSummary summary(int point) const override;
-  // What each point's VE calls cost in the last committed step: DEM steps,
-  // summed over its trials and iterates (the same in every run: what a
-  // distribution balances on).
-  std::span<const std::int64_t> step_dem_steps() const { return last_step_cost_; }
 
  private:
-  ElasticSkipSettings skip_;
-  // [points], with the skip on: the relaxed response of each committed VE,
-  // the increment not yet applied to it and the stress of the committed
-  // point meanwhile, and how many commits in a row were answered elastically.
-  std::vector<VeElasticResponse> elastic_;
-  std::vector<Mat2> pending_, pending_sigma_;
-  std::vector<std::uint8_t> has_pending_;
-  std::vector<std::int32_t> skipped_commits_;
-  void rebuild_elastic(std::size_t point);
-  // The elastic answer to `req` at point p, if the skip may give one.
-  bool try_skip(const fem::TrialRequest& req, VeTrial& result) const;
-  // The whole increment from the committed VE for a request's ΔF.
-  Mat2 whole_increment(std::size_t point, const Mat2& dF) const;
-  dem::VeModel model_;
-  std::optional<dem::VeModel> weak_model_;
-  std::vector<std::uint8_t> weak_;  // [points] in the imperfection element
-  const dem::VeModel& model_of(std::size_t point) const { return model_for(weak_[point] != 0); }
-  dem::VeState prepared_;
-  std::optional<dem::VeState> weak_prepared_;  // set_weak_packing
+  PointModels points_;
   dem::DriverSettings driver_;
   dem::DriverSettings tangent_driver_;  // driver_ with tangent_relax_steps as its fixed length
-  double weak_factor_;
-  // Mutable: reading a point whose committed VE lives in another process
-  // (away_[p], after a commit) fetches it into committed_[p] (a cache fill:
-  // the committed VE itself does not change); summaries_[p] is what every
-  // step reads of it meanwhile.
-  mutable std::vector<dem::VeState> committed_;
-  mutable std::vector<std::uint8_t> away_;
-  std::vector<VeSummary> summaries_;
-  void fetch(std::span<const int> points) const;
-  void fetch_all() const;
-  // The last batch's trial ends, the attempt's iterate (continuing trials)
-  // and its mark.
+  CommittedVeStore committed_;
   VeAttemptStore attempt_;
   bool continue_ = false;
+  ElasticSkip skip_;
+  VeWorkLedger ledger_;
+  CommittedPaths paths_;
+  VeDistribution* dist_ = nullptr;
+  std::vector<std::uint8_t> local_;  // [points] computed in this process
+  void refresh_local();
+
   // A batch here and where the distribution puts its points: the remote
   // requests go out first and are computed while the local ones are; the
   // answers come back into their slots. stats and errors per request (never
@@ -223,18 +198,8 @@ class DemMaterial final : public fem::Material,
             bool advance) {
     attempt_.keep(requests, results, advance && continue_);
   }
-  VeDistribution* dist_ = nullptr;
-  std::vector<std::uint8_t> local_;  // [points] computed in this process
-  void refresh_local();
-  // [points] DEM steps of the VE calls since the last commit, and of the
-  // step that commit closed.
-  std::vector<std::int64_t> step_cost_, last_step_cost_;
-  CommittedPaths paths_;
-  std::vector<DemMaterialStats> stats_;  // per request slot of the last batch
-  DemMaterialStats total_;
+  // Every point's elastic-skip response from its committed VE (the skip on).
+  void rebuild_elastic();
 };
-
-// The contact-stiffness operator of one VE (see DemMaterial::elastic_operator).
-fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& state);
 
 }  // namespace femxdem

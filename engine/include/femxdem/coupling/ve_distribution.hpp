@@ -33,10 +33,11 @@ struct RemoteAnswer {
 };
 
 // What the material reads of a point's committed VE between commits, computed
-// where the VE lives by the same code as here (DemMaterial::summary), so the
-// bits are the same: its stress (committed_stress), its output scalars
-// (committed_scalars), its contact-stiffness operator (elastic_operator) and
-// its contact normals (committed_normals, fabric.csv).
+// where the VE lives by the same code as here (summary_of,
+// coupling/committed_ve_store.hpp), so the bits are the same: its stress
+// (committed_stress), its output scalars (committed_scalars), its
+// contact-stiffness operator (elastic_operator) and its contact normals
+// (committed_normals, fabric.csv).
 struct VeSummary {
   Mat2 stress = Mat2::Zero();
   std::array<double, 9> scalars{};  // in DemMaterial::scalar_names() order

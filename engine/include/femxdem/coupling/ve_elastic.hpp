@@ -47,6 +47,12 @@ struct VeElasticResponse {
   int springs = 0;  // active contacts in the network
 };
 
+// The contact-stiffness operator of one VE: the affine (Voigt) stiffness
+// (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying contacts,
+// C_ijkl = ∂σ_ij/∂ΔF_kl if every contact followed the mean field (the DEM
+// material's elastic_operator).
+fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& state);
+
 // Builds the response of `state` (its contacts as the last force evaluation
 // left them). Deterministic: the same state gives the same bits.
 VeElasticResponse relaxed_elastic_response(const dem::VeModel& model, const dem::VeState& state);
