@@ -3,9 +3,9 @@
 // material's calls: the end states of the last batch of trials, the
 // attempt's iterate (a material that continues trials from it,
 // fem::Material::continues_trials) and the copy mark_iterate took of it,
-// and which of them a commit takes. The committed VEs themselves are the
-// material's (coupling/dem_material.hpp), as they also live where a
-// distribution puts them; this store never holds a point's only copy.
+// and which of them a commit takes. The committed VEs themselves are in a
+// store of their own (coupling/committed_ve_store.hpp), as they also live
+// where a distribution puts them; this store never holds a point's only copy.
 #include <cstddef>
 #include <span>
 #include <vector>

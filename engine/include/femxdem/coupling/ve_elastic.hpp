@@ -13,9 +13,10 @@
 // (kn, kt, kr; a bond is the same springs, also in tension). Much softer than
 // the affine (Voigt) contact_stiffness_operator, which lets no disc move.
 //
-// The elastic skip (DemMaterial, docs/performance.md "Elastic skip") answers
-// a trial with σ_ref + C:ΔF instead of a DEM run when elastic_increment()
-// predicts that no contact crosses a threshold of the law.
+// The elastic skip (coupling/elastic_skip.hpp, docs/performance.md
+// "Elastic skip") answers a trial with σ_ref + C:ΔF instead of a DEM run
+// when elastic_increment() predicts that no contact crosses a threshold of
+// the law.
 // Types only here (<Eigen/Core>): the factorisation is ve_elastic.cpp's, and
 // this header reaches every unit that includes coupling/dem_material.hpp.
 #include <Eigen/Core>
