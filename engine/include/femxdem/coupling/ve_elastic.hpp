@@ -13,9 +13,10 @@
 // (kn, kt, kr; a bond is the same springs, also in tension). Much softer than
 // the affine (Voigt) contact_stiffness_operator, which lets no disc move.
 //
-// The elastic skip (DemMaterial, docs/performance.md "Elastic skip") answers
-// a trial with σ_ref + C:ΔF instead of a DEM run when elastic_increment()
-// predicts that no contact crosses a threshold of the law.
+// The elastic skip (coupling/elastic_skip.hpp, docs/performance.md
+// "Elastic skip") answers a trial with σ_ref + C:ΔF instead of a DEM run
+// when elastic_increment() predicts that no contact crosses a threshold of
+// the law.
 // Types only here (<Eigen/Core>): the factorisation is ve_elastic.cpp's, and
 // this header reaches every unit that includes coupling/dem_material.hpp.
 #include <Eigen/Core>
@@ -46,6 +47,12 @@ struct VeElasticResponse {
   std::vector<Eigen::Matrix<double, 2, 4>> disc_u;
   int springs = 0;  // active contacts in the network
 };
+
+// The contact-stiffness operator of one VE: the affine (Voigt) stiffness
+// (1/A)·Σ_c (kn·n_i·n_k + kt·t_i·t_k)·ℓ_j·ℓ_l over force-carrying contacts,
+// C_ijkl = ∂σ_ij/∂ΔF_kl if every contact followed the mean field (the DEM
+// material's elastic_operator).
+fem::Tangent4 contact_stiffness_operator(const dem::VeModel& model, const dem::VeState& state);
 
 // Builds the response of `state` (its contacts as the last force evaluation
 // left them). Deterministic: the same state gives the same bits.
