@@ -1,4 +1,5 @@
-# The engine: DEM volume element, FEM, coupling, analysis and frame data.
+# The engine: DEM volume element, FEM, coupling, analysis, frame data and the
+# report's figures.
 # No GL, no GUI: everything here is testable headless.
 # Sources listed by module, so that what the library is made of is read here
 # and a stray file in src/ is not compiled in (a new file is added here, in
@@ -80,6 +81,7 @@ add_library(femxdem_engine STATIC
   src/io/record_journal.cpp
   src/io/video.cpp
   src/io/zip_store.cpp
+  src/report/figures.cpp
   src/run/checkpoint.cpp
   src/run/checkpoint_checks.cpp
   src/run/macro_memory.cpp

@@ -22,7 +22,6 @@ add_executable(femxdem
   render_replay.cpp
   cmd_keyframes.cpp
   report_ensemble.cpp
-  report_figures.cpp
   report_solver.cpp
   run_folder.cpp
   scene_input.cpp)

@@ -22,6 +22,7 @@ LAYERS = {
     "analysis": 4,
     "run": 5,
     "frame": 5,
+    "report": 6,  # the report's figures: analysis and frame data of finished runs
 }
 # Front ends reach the DEM material through its front-end view
 # (MacroRun::dem_view(), coupling/dem_run_view.hpp). The whole class only

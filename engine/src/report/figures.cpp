@@ -1,4 +1,7 @@
-// The figures and numbers of `femxdem report` as frame data (no GL here).
+// The figures and numbers of `femxdem report` as frame data (no GL here):
+// femxdem/report/figures.hpp.
+#include "femxdem/report/figures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,9 +13,8 @@
 #include "femxdem/analysis/fragments.hpp"
 #include "femxdem/dem/packing_io.hpp"
 #include "femxdem/frame/analysis_views.hpp"
-#include "report.hpp"
 
-namespace femxdem::cli {
+namespace femxdem::report {
 
 namespace {
 
@@ -596,4 +598,4 @@ std::vector<Figure> build_figures(const std::vector<RunData>& runs,
   return figs;
 }
 
-}  // namespace femxdem::cli
+}  // namespace femxdem::report
