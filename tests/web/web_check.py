@@ -396,17 +396,10 @@ def export_download(browser, a, wait_for, failures):
     click(browser, bx, by)
     wait_for(lambda s: s == "export panel macro %s 1600x1200 ok (download)" % name,
              "the export of the macro view (Export PNG at %d %d)" % (bx, by), after)
-    path = os.path.join(folder, name)
-    for _ in range(100):
-        if os.path.exists(path) and os.path.getsize(path) > 0:
-            break
-        time.sleep(0.2)
-    else:
-        failures.append("no %s in the download folder (%s)" % (name, os.listdir(folder)))
+    data = downloaded(folder, name, failures)
+    if data is None:
         return
-    time.sleep(0.5)  # written whole
-    with open(path, "rb") as f:
-        w, h, rows = png_rgb(f.read())
+    w, h, rows = png_rgb(data)
     frac = sum(1 for row in rows for p in row if max(p) - min(p) > 40) / (w * h)
     print("       download %s: %dx%d, %.1f %% colour-map pixels" % (name, w, h, 100 * frac))
     if (w, h) != (1600, 1200):
