@@ -13,21 +13,30 @@ imgui=$(FEMXDEM_WEB_DEPS="$PWD/$build/deps" bash scripts/setup-web.sh | tail -1)
 source scripts/web-env.sh "$build"
 jobs=$(nproc 2>/dev/null || echo 2)
 [ "$jobs" -gt 2 ] || jobs=2
-# The run folder bundled with the page (/runs/femxdem-tiny): femxdem-tiny run
-# by the native build's femxdem (scripts/setup.sh builds it), again whenever
-# that binary is newer than the folder; only what --open reads is kept (70 KB).
+# The run folders bundled with the page (/runs/femxdem-tiny, /runs/femxdem-tiny-sg):
+# femxdem-tiny runs by the native build's femxdem (scripts/setup.sh builds it),
+# again whenever that binary is newer than the folder; only what --open reads
+# is kept (about 70 KB each).
 native=${FEMXDEM_BIN:-build/headless/femxdem}
 [ -x "$native" ] || { echo "build-web: $native missing (the bundled run is made with it): run bash scripts/setup.sh first" >&2; exit 2; }
 runs="$PWD/$build/runs"
-tiny="$runs/femxdem-tiny"
-if [ ! -s "$tiny/steps.bin" ] || [ "$native" -nt "$tiny/steps.bin" ]; then
-  rm -rf "$tiny" "$build/runs-work"
-  "$native" run femxdem-tiny --out "$build/runs-work" >/dev/null 2>&1 ||
-    { echo "build-web: $native run femxdem-tiny failed" >&2; exit 1; }
-  mkdir -p "$tiny"
-  for f in scene.json steps.bin ve_paths.bin ve_start.bin macro.csv; do cp "$build/runs-work/$f" "$tiny/"; done
-  rm -rf "$build/runs-work"
-fi
+bundle() {  # FOLDER [--set KEY=V ...]: a femxdem-tiny run as /runs/FOLDER
+  local dir=$runs/$1
+  shift
+  if [ ! -s "$dir/steps.bin" ] || [ "$native" -nt "$dir/steps.bin" ]; then
+    rm -rf "$dir" "$build/runs-work"
+    "$native" run femxdem-tiny "$@" --out "$build/runs-work" >/dev/null 2>&1 ||
+      { echo "build-web: $native run femxdem-tiny $* failed" >&2; exit 1; }
+    mkdir -p "$dir"
+    for f in scene.json steps.bin ve_paths.bin ve_start.bin macro.csv; do cp "$build/runs-work/$f" "$dir/"; done
+    rm -rf "$build/runs-work"
+  fi
+}
+bundle femxdem-tiny
+# ... and the same run regularised (the second gradient, docs/second-gradient.md):
+# the browser opens a regularised run folder too (its double stress and
+# gradient-gap fields, its VEs replayed).
+bundle femxdem-tiny-sg --set macro.regularisation=second_gradient --set macro.second_gradient.modulus=1e3
 # FEMXDEM_WEB_THREADS=OFF: the build without an engine thread (gui/web/CMakeLists.txt).
 emcmake cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DFEMXDEM_IMGUI_SOURCE_DIR="$imgui" \
   -DFEMXDEM_WEB_THREADS="${FEMXDEM_WEB_THREADS:-ON}" -DFEMXDEM_WEB_RUNS_DIR="$runs" >/dev/null

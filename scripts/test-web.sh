@@ -35,7 +35,8 @@ done
 status=0
 python3 tests/web/web_check.py "http://127.0.0.1:$port/femxdem-explorer.html?scene=femxdem-tiny&steps=3" \
   "$build/test-web" --bundled "http://127.0.0.1:$port/femxdem-explorer.html?open=/runs/femxdem-tiny&select=3:2" \
-  --bundled-run "$build/runs/femxdem-tiny" ||
+  --bundled-run "$build/runs/femxdem-tiny" \
+  --bundled-sg "http://127.0.0.1:$port/femxdem-explorer.html?open=/runs/femxdem-tiny-sg&select=3:2" ||
   status=$?
 echo "test-web: $([ $status -eq 0 ] && echo passed || echo FAILED) in $(( $(date +%s) - t0 )) s (build included)"
 exit $status

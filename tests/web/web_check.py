@@ -42,9 +42,13 @@ folder bundled with the page is explored without recomputing it:
      1600 x 1200, steps 0 and 3 different, step 0's the bytes Export PNG
      downloaded at step 0 (check 8); the video tick box is not there
      and the panel says why (--bundled-run DIR: that run's folder).
+Then, with --bundled-sg URL3 (?open=/runs/femxdem-tiny-sg&select=3:2), the
+same run regularised by the second gradient, bundled too:
+  10. it opens at its last step with point 9's VE replayed, and offers the
+      double-stress and gradient-gap fields (explore_regularised).
 Writes the screenshots to OUT/explorer-web.png and OUT/explorer-web-open.png,
 Chromium's output to OUT/chromium.log. Exit status 0 = pass.
-  web_check.py URL OUT [--bundled URL2 --bundled-run DIR] [--chromium PATH] [--timeout S]
+  web_check.py URL OUT [--bundled URL2 --bundled-run DIR] [--bundled-sg URL3] [--chromium PATH] [--timeout S]
 """
 import argparse
 import base64
@@ -458,6 +462,22 @@ def explore_bundled(browser, a, wait_for, failures):
     exports_download(browser, a, wait_for, failures)
 
 
+def explore_regularised(browser, url, wait_for, failures):
+    """Check 10: the page opens a regularised run folder (the second gradient):
+    its double-stress and gradient-gap fields are offered, and the selected
+    point's VE is replayed at the last step."""
+    browser.open(url)
+    wait_for(lambda s: s == "ready scene=femxdem-tiny gauss=32", "the regularised run to open")
+    wait_for(lambda s: s == "snapshot step 3 eps11 %.4f" % (300 * LOAD_STEP),
+             "the regularised run's last step")
+    wait_for(lambda s: s.startswith("ve panel step 3 point %d dem step " % POINT),
+             "point %d's VE at step 3 of the regularised run (replayed)" % POINT)
+    for name in ("double stress D|grad v| [N/m]", "|v - grad u| [%] (0 in element means)"):
+        line = wait_for(lambda s, n=name: s.startswith("field ") and s.endswith(" " + n),
+                        "the field '%s' offered" % name)
+        print("       %s" % line)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("url")
@@ -467,6 +487,7 @@ def main():
     ap.add_argument("--size", default="1280x800")
     ap.add_argument("--bundled", help="the page on the bundled run folder (checks 4-9)")
     ap.add_argument("--bundled-run", help="that run folder on disk (check 9 reads its macro.csv)")
+    ap.add_argument("--bundled-sg", help="the page on the bundled regularised run folder (check 10)")
     a = ap.parse_args()
     width, height = (int(v) for v in a.size.split("x"))
     os.makedirs(a.out, exist_ok=True)
@@ -556,6 +577,8 @@ def main():
                             (controls[-1] if controls else "no 'view text controls' line"))
         if a.bundled:
             explore_bundled(browser, a, wait_for, failures)
+        if a.bundled_sg:
+            explore_regularised(browser, a.bundled_sg, wait_for, failures)
     except Exception as e:  # noqa: BLE001 - any failure is a test failure, reported
         failures.append(str(e))
     finally:
