@@ -7,7 +7,8 @@ speed levers' ablation table of docs/speed-accuracy.md (bench/speed-ablation.sh)
 
 REF is the reference variant (the bias study: the committed-state update at the finest load
 step; the ablation: the most accurate configuration), the others are compared with it over the packings that every named variant completed (its run folder has
-macro.csv and observables.json, which `femxdem report` writes). Per variant:
+macro.csv and observables.json, which `femxdem report` writes; a run that stopped, its outputs in
+failed/, is listed as such and left out). Per variant:
 
 - the ensemble mean q/sigma3 curve on the strains every run has a committed row at (all of a
   load step's, the coarser one's where two load steps are compared), and its largest gap to REF's
@@ -80,14 +81,20 @@ def pct(x):
 def main(out, variants):
     ref = variants[0]
     runs = {}
+    stopped = {}  # variant -> packings whose run stopped (failed/FAILED: a step that cannot converge)
     for name in sorted(os.listdir(out)):
         if not name.startswith("s") or "-" not in name:
             continue
         seed, variant = name[1:name.index("-")], name[name.index("-") + 1:]
         if seed.isdigit() and variant in variants and os.path.isdir(os.path.join(out, name)):
+            if os.path.exists(os.path.join(out, name, "failed", "FAILED")):
+                stopped.setdefault(variant, []).append(int(seed))
             r = load_run(os.path.join(out, name))
             if r:
                 runs[(int(seed), variant)] = r
+    if stopped:
+        print("stopped before the end (a step that did not converge; not in the table): " +
+              ", ".join(f"{v} on packings {sorted(p)}" for v, p in sorted(stopped.items())))
     if not runs:
         print(f"ensemble_table: no finished run of {variants} in {out}")
         return 1

@@ -31,7 +31,11 @@ mk s2-var 2.0 200 1,2,3,4 50 30 1 3
 # ref's twin: 2.1 after the peak on both packings, 5.0 % from ref: the floor.
 mk s1-ref-twin 2.1 100 1,2,3,4 60 40 1
 mk s2-ref-twin 2.1 100 1,2,3,4 60 40 1
+# A run that stopped (its outputs in failed/) is named, and left out.
+mkdir -p "$work/out/s3-var/failed" && echo "macro step 7: no convergence" >"$work/out/s3-var/failed/FAILED"
 python3 "$src/bench/ensemble_table.py" "$work/out" ref var >"$work/table.md" || die "ensemble_table.py"
+grep -q '^stopped before the end (a step that did not converge; not in the table): var on packings \[3\]$' \
+  "$work/table.md" && ok "a stopped run is named" || fail "stopped: $(head -2 "$work/table.md")"
 python3 "$src/bench/ensemble_table.py" "$work/out" ref ref-twin >"$work/floor.md" || die "ensemble_table.py (floor)"
 grep -q "^two-run floor of ref (ref-twin against ref): 5.0 %$" "$work/floor.md" && ok "the twin floor" || fail "floor: $(cat "$work/floor.md")"
 cat "$work/table.md"
