@@ -240,6 +240,16 @@ def downloaded(folder, name, failures):
         return f.read()
 
 
+def click_download(browser, wait_for, failures, folder, button, line, name):
+    """A real click on a logged button ((log prefix, fields, what) for
+    logged_at), the page's log line that the export is done, then the
+    download's bytes (None, and a failure, if it never came)."""
+    x, y, after = into_view(browser, logged_at(browser, *button))
+    click(browser, x, y)
+    wait_for(lambda s: s == line, "'%s' after the click at %d %d" % (line, x, y), after)
+    return downloaded(folder, name, failures)
+
+
 def key(browser, name, code, text=None):
     """A real key press: keydown (with its character, if any), keyup."""
     down = dict(type="keyDown" if text else "rawKeyDown", key=name, code=name, windowsVirtualKeyCode=code,
@@ -280,11 +290,9 @@ def exports_download(browser, a, wait_for, failures):
     pw, ph = (int(v) for v in page.split("x"))
 
     # Screenshot: the page's canvas as a PNG named by the step shown (0).
-    x, y, after = into_view(browser, logged_at(browser, "screenshot button at ", 3, "Screenshot button"))
-    click(browser, x, y)
     name = "explorer-step00000.png"
-    wait_for(lambda s: s == "screenshot %s ok (download)" % name, "the screenshot (at %d %d)" % (x, y), after)
-    data = downloaded(folder, name, failures)
+    data = click_download(browser, wait_for, failures, folder, ("screenshot button at ", 3, "Screenshot button"),
+                          "screenshot %s ok (download)" % name, name)
     if data is not None:
         w, h, rows = png_rgb(data)
         macro = [rows[yy][xx] for yy in range(vy, min(h, vy + vh)) for xx in range(vx, min(w, vx + vw))]
@@ -297,11 +305,9 @@ def exports_download(browser, a, wait_for, failures):
             failures.append("the screenshot's macro view shows no mesh (%.1f %% colour-map pixels)" % (100 * frac))
 
     # Export CSV: the desktop's columns; the global response is the run's macro.csv.
-    x, y, after = into_view(browser, logged_at(browser, "export csv button at ", 4, "Export CSV button"))
-    click(browser, x, y)
     name = "explorer-step00000-plots.csv"
-    wait_for(lambda s: s == "export csv %s ok (download)" % name, "the CSV export (at %d %d)" % (x, y), after)
-    data = downloaded(folder, name, failures)
+    data = click_download(browser, wait_for, failures, folder, ("export csv button at ", 4, "Export CSV button"),
+                          "export csv %s ok (download)" % name, name)
     if data is not None:
         text = data.decode()
         header = text.splitlines()[0]
