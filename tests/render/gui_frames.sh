@@ -28,17 +28,8 @@ mkdir -p "$work/shots"
 cd "$work/shots"
 
 set_range() {  # set_range W H A B
-  read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
-  type_into "$wx" "$wy" "$1"
-  type_into "$hx" "$hy" "$2"
-  wait_for "$log" "^export panel combo at .* size $1 $2\$" 100
-  read -r ax ay bx by < <(fields | awk '{print $4, $5, $8, $9}')
-  type_into "$ax" "$ay" "$3"
-  type_into "$bx" "$by" "$4"
-  wait_for "$log" "^frames from at .* steps $3 $4\$" 100
-  read -r x y < <(fields | awk '{print $12, $13}')
-  point_at "$x" "$y"
-  xdotool click 1
+  export_size "$1" "$2"
+  start_frames "$3" "$4"
   wait_for "$log" "^frames start steps $3 to $4\( video\)\?\$" 100
 }
 

@@ -21,21 +21,12 @@ mkdir -p "$work/shots"
 cd "$work/shots"
 
 set_size() {  # set_size W H
-  read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
-  type_into "$wx" "$wy" "$1"
-  type_into "$hx" "$hy" "$2"
-  wait_for "$log" "^export panel combo at .* size $1 $2\$" 100
+  export_size "$1" "$2"
 }
 export_steps() {  # export_steps A B WORD: WORD " video" or ""; until "frames done"
   local done_before
   done_before=$(grep -c '^frames done ' "$log" || true)
-  read -r ax ay bx by < <(fields | awk '{print $4, $5, $8, $9}')
-  type_into "$ax" "$ay" "$1"
-  type_into "$bx" "$by" "$2"
-  wait_for "$log" "^frames from at .* steps $1 $2\$" 100
-  read -r x y < <(fields | awk '{print $12, $13}')
-  point_at "$x" "$y"
-  xdotool click 1
+  start_frames "$1" "$2"
   wait_for "$log" "^frames start steps $1 to $2$3\$" 100
   wait_count "$log" '^frames done ' $((done_before + 1)) 600
 }

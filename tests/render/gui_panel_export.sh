@@ -35,17 +35,8 @@ read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
 type_into "$wx" "$wy" 640 Return
 type_into "$hx" "$hy" 480 Return
 wait_for "$log" '^export panel combo at .* size 640 480$' 100 || { echo "W x H not 640 x 480"; widgets; exit 1; }
-export_click() {
-  local n
-  n=$(grep -c '^export panel macro ' "$log" || true)
-  read -r bx by < <(widgets | awk '{print $17, $18}')
-  point_at "$bx" "$by"
-  xdotool click 1
-  wait_count "$log" '^export panel macro ' $((n + 1)) 100 >/dev/null
-  grep '^export panel macro ' "$log" | tail -1
-}
-first=$(export_click)
-second=$(export_click)
+first=$(export_png macro)
+second=$(export_png macro)
 echo "$first"
 echo "$second"
 [ "$first" = "export panel macro explorer-step00001-macro-640x480.png 640x480 ok" ] || { echo "first: $first"; exit 1; }
@@ -55,12 +46,7 @@ cmp -s explorer-step00001-macro-640x480.png explorer-step00001-macro-640x480-2.p
 
 # The VE view chosen in the list: exported at the same size, drawn off-screen.
 choose_export_panel ve
-n=$(grep -c '^export panel ve ' "$log" || true)
-read -r bx by < <(widgets | awk '{print $17, $18}')
-point_at "$bx" "$by"
-xdotool click 1
-wait_count "$log" '^export panel ve ' $((n + 1)) 100
-grep '^export panel ve ' "$log" | tail -1
+export_png ve
 grep -q '^export panel ve explorer-step00001-ve-640x480.png 640x480 ok$' "$log" || { echo "no VE export"; exit 1; }
 
 # Out of range: refused, the field and its range named.

@@ -23,17 +23,8 @@ open_tiny_run 3:1
 wait_for "$log" '^export panel combo at ' 100
 focus_explorer
 export_plot() {  # export_plot PANEL W H: until the log says it was written
-  local n bx by wx wy hx hy
-  read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
-  type_into "$wx" "$wy" "$2"
-  type_into "$hx" "$hy" "$3"
-  wait_for "$log" "^export panel combo at .* size $2 $3\$" 100
-  n=$(grep -c "^export panel $1 " "$log" || true)
-  read -r bx by < <(widgets | awk '{print $17, $18}')
-  point_at "$bx" "$by"
-  xdotool click 1
-  wait_count "$log" "^export panel $1 " $((n + 1)) 100
-  grep "^export panel $1 " "$log" | tail -1
+  export_size "$2" "$3"
+  export_png "$1"
 }
 choose_export_panel plot1
 line=$(export_plot plot1 500 360)

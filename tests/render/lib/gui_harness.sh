@@ -107,6 +107,36 @@ type_into() {
 # on the Export frames fields.
 widgets() { grep '^export panel combo at ' "$log" | tail -1; }
 fields() { grep '^frames from at ' "$log" | tail -1; }
+# Export panel: W $1 and H $2 typed in, until the panel shows them.
+export_size() {
+  local wx wy hx hy
+  read -r wx wy hx hy < <(widgets | awk '{print $9, $10, $13, $14}')
+  type_into "$wx" "$wy" "$1"
+  type_into "$hx" "$hy" "$2"
+  wait_for "$log" "^export panel combo at .* size $1 $2\$" 100
+}
+# Export panel: a click on Export PNG of panel $1 (the one chosen), until the
+# log says it was written; prints that line.
+export_png() {
+  local n bx by
+  n=$(grep -c "^export panel $1 " "$log" || true)
+  read -r bx by < <(widgets | awk '{print $17, $18}')
+  point_at "$bx" "$by"
+  xdotool click 1
+  wait_count "$log" "^export panel $1 " $((n + 1)) 100 >/dev/null
+  grep "^export panel $1 " "$log" | tail -1
+}
+# Export frames: steps $1 to $2 typed in, then a click on Export frames.
+start_frames() {
+  local ax ay bx by x y
+  read -r ax ay bx by < <(fields | awk '{print $4, $5, $8, $9}')
+  type_into "$ax" "$ay" "$1"
+  type_into "$bx" "$by" "$2"
+  wait_for "$log" "^frames from at .* steps $1 $2\$" 100
+  read -r x y < <(fields | awk '{print $12, $13}')
+  point_at "$x" "$y"
+  xdotool click 1
+}
 # Export panel: opens its list and picks panel $1 (macro, ve, ...).
 choose_export_panel() {
   local x y
