@@ -16,13 +16,16 @@
 #   committed-rest-it60, committed-rest-half-it60  the same with up to 60 Newton
 #                      iterations (30 in the preset): on packing 1 both committed
 #                      variants stop after the peak (e11 = 3.1-3.2 %, FNORM/RNORM
-#                      0.03-0.07 after 3 cuts), so the reference is
-#                      committed-rest-half-it60
+#                      0.03-0.07 after 3 cuts), and committed-rest-it60 at 4.04 %
+#                      (docs/solver-studies.md), so the reference is
+#                      committed-rest-half-it60, up to where it stops
 # Any variant takes the suffix -it60 (max_iterations 60).
 # Then, for the ensemble mean curves (gaps relative to the reference):
 #   python3 bench/ensemble_table.py OUT committed-rest-half-it60 continued continued-twin \
 #     restart committed-rest-it60 continued-half
-# (mean curves, band angle, width and overlap, strong bonds intact outside the band).
+# (mean curves, band angle, width and overlap, strong bonds intact outside the band);
+# with --upto-stop before OUT, a stopped run counts too, every figure on the strains
+# every run reached.
 set -u
 out=${1:?usage: bench/bias-study.sh OUT [N]}
 n=${2:-10}

@@ -3,7 +3,7 @@
 sK-VARIANT (packing K): the bias table of docs/solver-studies.md (bench/bias-study.sh) and the
 speed levers' ablation table of docs/speed-accuracy.md (bench/speed-ablation.sh).
 
-    python3 bench/ensemble_table.py OUT REF VARIANT [VARIANT ...]
+    python3 bench/ensemble_table.py [--upto-stop] OUT REF VARIANT [VARIANT ...]
 
 REF is the reference variant (the bias study: the committed-state update at the finest load
 step; the ablation: the most accurate configuration), the others are compared with it over the packings that every named variant completed (its run folder has
@@ -28,6 +28,12 @@ named X whose twin X-twin (the same runs perturbed by a solver detail far below 
 scale, e.g. tol_force 0.0499 for 0.05) is named too, the gap of the twin's mean curve to X's is
 printed: the two-run floor of that ensemble. A variant whose gap to REF is below REF's floor
 cannot be told from REF at this many packings.
+
+--upto-stop: a run that stopped (failed/macro.csv) counts too, with the rows it committed, and
+every figure (costs included) is taken on the strains every run reached: the comparison with a reference that
+cannot be solved past some strain (the committed-state update after the peak,
+docs/solver-studies.md), up to that strain. A stopped run has no report, so its band columns
+are empty.
 """
 import csv
 import json
@@ -49,22 +55,27 @@ def mean_se(xs):
     return f"{m:.3g} ± {se:.2g}"
 
 
-def load_run(path):
+def load_run(path, upto_stop=False):
     macro = os.path.join(path, "macro.csv")
     obs = os.path.join(path, "observables.json")
-    if not (os.path.exists(macro) and os.path.exists(obs)) or os.path.exists(
-            os.path.join(path, "INCOMPLETE")):
-        return None
-    rows = list(csv.DictReader(open(macro)))
-    o = json.load(open(obs))["runs"][0]
+    if upto_stop and os.path.exists(os.path.join(path, "failed", "FAILED")):
+        macro = os.path.join(path, "failed", "macro.csv")
+        if not os.path.exists(macro):
+            return None
+        rows = list(csv.DictReader(open(macro)))
+        o = {"observables": {}}  # no report: no band
+    else:
+        if not (os.path.exists(macro) and os.path.exists(obs)) or os.path.exists(
+                os.path.join(path, "INCOMPLETE")):
+            return None
+        rows = list(csv.DictReader(open(macro)))
+        o = json.load(open(obs))["runs"][0]
     q = {round(float(r["eps11"]), 6): float(r["q_over_sigma3"]) for r in rows}
     return {
         "q": q,
-        "dem_steps": sum(int(r["dem_steps"]) for r in rows),
-        "wall_s": sum(float(r.get("wall_s") or 0) for r in rows),
-        "iterations": sum(int(r["newton_iterations"]) for r in rows),
+        "rows": rows,
         "band": set(o.get("band_at_end", {}).get("main_segment") or []),
-        "obs": o["observables"],
+        "obs": o["observables"],  # {} for a stopped run
     }
 
 
@@ -78,7 +89,7 @@ def pct(x):
     return "— (no strain after the peak)" if x is None else f"{100 * x:.1f} %"
 
 
-def main(out, variants):
+def main(out, variants, upto_stop=False):
     ref = variants[0]
     runs = {}
     stopped = {}  # variant -> packings whose run stopped (failed/FAILED: a step that cannot converge)
@@ -89,17 +100,21 @@ def main(out, variants):
         if seed.isdigit() and variant in variants and os.path.isdir(os.path.join(out, name)):
             if os.path.exists(os.path.join(out, name, "failed", "FAILED")):
                 stopped.setdefault(variant, []).append(int(seed))
-            r = load_run(os.path.join(out, name))
+            r = load_run(os.path.join(out, name), upto_stop)
             if r:
                 runs[(int(seed), variant)] = r
-    if stopped:
+    if stopped and upto_stop:
+        print("stopped before the end (in the table up to the strain every run reached): " +
+              ", ".join(f"{v} on packings {sorted(p)}" for v, p in sorted(stopped.items())))
+    elif stopped:
         print("stopped before the end (a step that did not converge; not in the table): " +
               ", ".join(f"{v} on packings {sorted(p)}" for v, p in sorted(stopped.items())))
     if not runs:
         print(f"ensemble_table: no finished run of {variants} in {out}")
         return 1
     end = max(max(r["q"]) for r in runs.values())
-    runs = {k: r for k, r in runs.items() if max(r["q"]) >= end - 1e-9}  # reached the end
+    if not upto_stop:
+        runs = {k: r for k, r in runs.items() if max(r["q"]) >= end - 1e-9}  # reached the end
     seeds = sorted({s for s, _ in runs})
     complete = [s for s in seeds if all((s, v) in runs for v in variants)]
     if not complete:
@@ -109,8 +124,15 @@ def main(out, variants):
                                          for v in variants)) - {0.0})
     for r in runs.values():
         r["curve"] = [r["q"][e] for e in GRID]
+        # the cost of the rows in the table's window (--upto-stop: up to the common strain)
+        rows = [x for x in r["rows"] if not upto_stop or float(x["eps11"]) <= GRID[-1] + 1e-9]
+        r["dem_steps"] = sum(int(x["dem_steps"]) for x in rows)
+        r["wall_s"] = sum(float(x.get("wall_s") or 0) for x in rows)
+        r["iterations"] = sum(int(x["newton_iterations"]) for x in rows)
     mean = {v: [sum(runs[(s, v)]["curve"][i] for s in complete) / len(complete)
                 for i in range(len(GRID))] for v in variants}
+    if upto_stop:
+        print(f"up to eps11 = {100 * GRID[-1]:.4g} % (the largest strain every run reached)")
     print(f"{len(complete)} packings with every variant finished: {complete} "
           f"(finished per variant: " +
           ", ".join(f"{v} {sum(1 for s in seeds if (s, v) in runs)}" for v in variants) + ")")
@@ -133,9 +155,11 @@ def main(out, variants):
                 if runs[(s, ref)]["wall_s"] > 0]
         wall_text = f"{sum(wall) / len(wall):.2f}" if wall else "—"
         its = sorted(runs[(s, v)]["iterations"] for s in complete)
-        ob = [runs[(s, v)]["obs"] for s in complete]
+        ob = [runs[(s, v)]["obs"] for s in complete if runs[(s, v)]["obs"]]  # a stopped run has none
         overlap = []
         for s in complete:
+            if not (runs[(s, v)]["obs"] and runs[(s, ref)]["obs"]):
+                continue
             a, b = runs[(s, v)]["band"], runs[(s, ref)]["band"]
             overlap.append(len(a & b) / len(a | b) if a | b else None)
         through = sum(1 for o in ob if o.get("band_through_weak") == 1)
@@ -150,7 +174,10 @@ def main(out, variants):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 4:
+    args = sys.argv[1:]
+    upto = "--upto-stop" in args
+    args = [a for a in args if a != "--upto-stop"]
+    if len(args) < 3:
         print(__doc__)
         sys.exit(2)
-    sys.exit(main(sys.argv[1], sys.argv[2:]))
+    sys.exit(main(args[0], args[1:], upto))

@@ -47,6 +47,24 @@ row var | grep -q '^| var | 5.0 % | 2.00 | 3.00 | 90 | 3.00 | 2.10 / 2.10 / 2.10
 row var | grep -q '| 45 ± 5 | 1 ± 0 | 1 of 2 | 0.667 ± 0.33 | 50 ± 0 / 25 ± 5 |$' &&
   ok "var: band angle, width, weak element, overlap, damage outside the band" || fail "var: $(row var)"
 row ref | grep -q '^| ref | — | 1.00 | 1.00 |.*| 2 of 2 | 1 ± 0 |' && ok "ref against itself" || fail "ref: $(row ref)"
+# --upto-stop: the stopped run counts with the rows it committed (q/s3 2.3 after
+# the peak, to e11 = 2 %), every figure on the strains every run reached: 3
+# packings to 2 %, var's mean (2.2 + 2.0 + 2.3) / 3 = 2.1667, 8.3 % from ref's 2;
+# the stopped run has no report, so the band figures are packings 1-2's.
+{
+  echo "step,eps11,q_over_sigma3,newton_iterations,dem_steps,wall_s"
+  echo "0,0,0,0,0"
+  for k in $(seq 1 10); do
+    q=2.3; [ "$k" -eq 1 ] && q=3
+    echo "$k,$(awk -v k="$k" 'BEGIN { printf "%.3f", 0.002 * k }'),$q,3,200,3"
+  done
+} >"$work/out/s3-var/failed/macro.csv"
+python3 "$src/bench/ensemble_table.py" --upto-stop "$work/out" ref var >"$work/upto.md" || die "ensemble_table.py --upto-stop"
+grep -q '^up to eps11 = 2 % (the largest strain every run reached)$' "$work/upto.md" &&
+  grep -q '^3 packings with every variant finished: \[1, 2, 3\]' "$work/upto.md" &&
+  ok "--upto-stop: the stopped run counts, to the strain it reached" || fail "upto: $(cat "$work/upto.md")"
+grep -E '^\| var \| 8.3 % \|' "$work/upto.md" | grep -q '| 2.17 / 2.17 / 2.17 | 45 ± 5 | 1 ± 0 | 1 of 2 | 0.667 ± 0.33 |' &&
+  ok "--upto-stop: the gap over that window; bands from the finished runs only" || fail "upto var: $(cat "$work/upto.md")"
 # A packing with a run that did not reach 6 % is left out.
 sed -i '$d' "$work/out/s2-var/macro.csv"
 python3 "$src/bench/ensemble_table.py" "$work/out" ref var >"$work/table2.md" || die "ensemble_table.py (2)"
