@@ -1,6 +1,6 @@
 // The pair-force loop in three passes, bit-identical to the one-pass
 // reference (forces.cpp) and several times faster:
-//   1. rows    (scalar): each pair's bond strength and active flag as rows;
+//   1. rows    (vector): each pair's bond strength and active flag as rows;
 //   2. law     (vector): geometry, contact law and failure criterion for every
 //              pair at once, branch-free (a switched-off pair is a select, not
 //              a jump), so the compiler vectorises it, square root and
@@ -44,10 +44,11 @@ namespace {
 // Per-pair rows of the batched passes, one contiguous array each.
 enum Row : int {
   // gathered (pass 1)
-  kStrength,      // p*·ā·σ3 of an intact bond, −1 without one
+  kStrength,      // p*·ā·σ3 ≥ 0 of an intact bond, −1 without one (so "bond ≥ 0" is
+                  // "strength ≥ 0": p* ≥ 0 is validated wherever it is read)
   kStrengthRead,  // p*·ā·σ3 as read in every lane (see pair_rows_in)
-  kBonded,        // 1 if the pair has an intact bond (the touch test's "bond ≥ 0")
-  kActive,        // the pair's active flag before this step
+  kActive,        // the pair's active flag before this step (a row of doubles: read as
+                  // bytes, it keeps the law pass from vectorising beyond 16-byte vectors)
   // produced (pass 2); each disc-side pair of rows is adjacent, so that one
   // index in [0, 2C) reaches either side (dem/disc_incidence.hpp)
   kFix,  // force on i
@@ -128,7 +129,6 @@ FEMXDEM_INLINE void law_pass(const LawPassArgs& a) {
   const std::int32_t* __restrict ci = a.ci;
   const std::int32_t* __restrict cj = a.cj;
   const double* __restrict strength_row = R + kStrength * nc;
-  const double* __restrict bonded_row = R + kBonded * nc;
   const double* __restrict active_row = R + kActive * nc;
   double* __restrict ofix = R + kFix * nc;
   double* __restrict ofjx = R + kFjx * nc;
@@ -172,7 +172,7 @@ FEMXDEM_INLINE void law_pass(const LawPassArgs& a) {
     const double dist2 = bx * bx + by * by;
     const bool was_active = active_row[k] != 0.0;
     // The reference's `continue` for an unbonded pair out of touch.
-    const bool unbonded = Bonds ? bonded_row[k] == 0.0 : true;
+    const bool unbonded = Bonds ? strength_row[k] < 0 : true;
     const bool apart = unbonded & (dist2 >= rsum * rsum);
     const double dist = std::sqrt(dist2);
     const double inv = 1.0 / dist;
@@ -298,16 +298,15 @@ FEMXDEM_CLONES void law_pass_dispatch(const LawPassArgs& a, int variant, bool su
     law_pass_variant<false>(a, variant);
 }
 
-// Pass 1: each pair's bond strength, bonded flag and active flag as rows of
-// doubles, branch-free (the bond read through an index valid in every lane,
-// a lane without a bond reading entry 0 and discarding it). A negative
-// scale stands for a law without bonds: no pair is bonded.
+// Pass 1: each pair's bond strength and active flag as rows of doubles,
+// branch-free (the bond read through an index valid in every lane, a lane
+// without a bond reading entry 0 and discarding it). A negative scale stands
+// for a law without bonds, which reads no strength.
 FEMXDEM_CLONES void pair_rows_in(const std::int32_t* __restrict cbond,
                                  const std::uint8_t* __restrict active,
                                  const double* __restrict pstar, double strength_scale,
                                  double* __restrict R, std::size_t nc) {
   double* __restrict gstrength = R + kStrength * nc;
-  double* __restrict gbonded = R + kBonded * nc;
   double* __restrict gactive = R + kActive * nc;
   // omp simd: at -O2 GCC vectorises only loops it is told to. The strength
   // is read in every lane and stored as read too: read only where a select
@@ -322,7 +321,6 @@ FEMXDEM_CLONES void pair_rows_in(const std::int32_t* __restrict cbond,
       const double strength = pstar[read] * strength_scale;
       gread[k] = strength;
       gstrength[k] = bond >= 0 ? strength : -1.0;
-      gbonded[k] = bond >= 0 ? 1.0 : 0.0;
     }
   }
 #pragma omp simd
@@ -424,7 +422,7 @@ void compute_forces_batched(const VeModel& model, VeState& st, bool with_increme
   std::vector<double>& buffer = scratch_rows(nc);
   double* __restrict R = buffer.data();
 
-  // Pass 1: the pairs' bond data and active flags as rows.
+  // Pass 1: the pairs' bond strengths and active flags as rows.
   static const double no_bonds = 0.0;
   pair_rows_in(c.bond.data(), c.active.data(), b.pstar.empty() ? &no_bonds : b.pstar.data(),
                p.bonds ? p.strength_scale : -1.0, R, nc);
