@@ -21,6 +21,7 @@ add_library(femxdem_engine STATIC
   src/coupling/ve_attempt_store.cpp
   src/coupling/ve_elastic.cpp
   src/coupling/ve_path.cpp
+  src/coupling/ve_placement.cpp
   src/coupling/ve_work_ledger.cpp
   src/dem/biaxial.cpp
   src/dem/disc_incidence.cpp

@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <exception>
-#include <stdexcept>
 #include <string>
 
 #include "femxdem/dem/state_io.hpp"
@@ -49,11 +48,11 @@ void DemMaterial::allocate(const std::vector<fem::PointInfo>& points) {
   committed_.assign(std::move(start));
   attempt_.reset(points.size());
   paths_.forget();
-  local_.assign(points.size(), 1);
+  placement_.reset(points.size());
   ledger_.reset(points.size());
   skip_.reset(points.size());
   rebuild_elastic();
-  if (dist_) set_distribution(dist_);
+  if (VeDistribution* dist = placement_.distribution()) set_distribution(dist);
 }
 
 void DemMaterial::rebuild_elastic() {
@@ -75,31 +74,23 @@ void DemMaterial::set_distribution(VeDistribution* dist) {
   // read as lost, never as a stale copy).
   std::exception_ptr failed;
   try {
-    committed_.fetch_all(dist_);
+    committed_.fetch_all(placement_.distribution());
   } catch (...) {
     failed = std::current_exception();
   }
-  dist_ = dist;
-  refresh_local();
+  placement_.set_distribution(dist);
   attempt_.forget();
   if (failed) std::rethrow_exception(failed);
-  if (dist_) dist_->push(committed_.states());
-}
-
-void DemMaterial::refresh_local() {
-  for (std::size_t p = 0; p < local_.size(); ++p)
-    local_[p] = !dist_ || dist_->local(static_cast<int>(p)) ? 1 : 0;
+  placement_.push(committed_.states());
 }
 
 void DemMaterial::set_local_points(std::vector<std::uint8_t> local) {
-  if (local.size() != committed_.size())
-    throw std::invalid_argument("DemMaterial::set_local_points: one flag per point");
   if (skip_.enabled())
     throw InputError(
         "material.elastic_skip.enabled: the elastic skip runs in one process only (no ranks)");
-  local_ = std::move(local);
-  for (std::size_t p = 0; p < local_.size(); ++p)
-    if (!local_[p]) committed_.drop(p);  // a worker holds only its own points
+  placement_.set_worker_points(std::move(local));
+  for (std::size_t p = 0; p < committed_.size(); ++p)
+    if (!placement_.here(p)) committed_.drop(p);  // a worker holds only its own points
   attempt_.forget();
 }
 
@@ -111,7 +102,7 @@ void DemMaterial::set_committed(int point, dem::VeState state) {
 }
 
 const dem::VeState& DemMaterial::committed(int point) const {
-  return committed_.get(static_cast<std::size_t>(point), dist_);
+  return committed_.get(static_cast<std::size_t>(point), placement_.distribution());
 }
 
 std::array<int, 36> DemMaterial::committed_normals(int point) const {
@@ -119,7 +110,7 @@ std::array<int, 36> DemMaterial::committed_normals(int point) const {
 }
 
 void DemMaterial::prefetch(std::span<const int> points) const {
-  committed_.fetch(points, dist_);
+  committed_.fetch(points, placement_.distribution());
 }
 
 VeSummary DemMaterial::summary(int point) const {
@@ -129,7 +120,7 @@ VeSummary DemMaterial::summary(int point) const {
 
 void DemMaterial::set_continue_trials(bool on) {
   continue_ = on;
-  if (dist_) dist_->set_continue_trials(on);
+  placement_.set_continue_trials(on);
   begin_attempt();
 }
 
@@ -152,13 +143,13 @@ void DemMaterial::compute_local(std::span<const fem::TrialRequest> requests, std
     const auto& req = requests[k];
     const auto p = static_cast<std::size_t>(req.point);
     results[k].dF = req.dF;
-    if (!local_[p]) continue;  // computed where the distribution put it
+    if (!placement_.here(p)) continue;  // computed where the distribution put it
     try {
       // Between VE calls, the run may be asked to stop: the calls not begun
       // are skipped and the batch ends in RunStopped (committed_ untouched).
       if (stop_requested()) throw RunStopped();
       committed_.require_here(p);
-      if (dist_) dist_->before_local_call(req.point);
+      placement_.before_local_call(req.point);
       // An iterate that ran the DEM goes on with the DEM; otherwise the
       // elastic response may answer the whole increment from the committed VE.
       const bool dem_iterate = from_iterate && !attempt_.iterate(p).skipped;
@@ -201,36 +192,9 @@ void DemMaterial::run_batch(std::span<const fem::TrialRequest> requests, std::sp
                             std::vector<VeTrial>& results, bool advance, bool from_committed) {
   // The remote requests go out first, so that they are computed while the
   // local ones are; the answers come back into the same slots.
-  std::vector<fem::TrialRequest> remote;
-  std::vector<std::size_t> slots;
-  if (dist_) {
-    for (std::size_t k = 0; k < requests.size(); ++k) {
-      if (local_[static_cast<std::size_t>(requests[k].point)]) continue;
-      remote.push_back(requests[k]);
-      slots.push_back(k);
-    }
-  }
-  if (!remote.empty()) {
-    if (from_committed)
-      dist_->start_from_committed(remote);
-    else
-      dist_->start(remote, advance);
-  }
+  const VePlacement::RemoteShare remote = placement_.start(requests, advance, from_committed);
   compute_local(requests, sigma, stats, errors, results, advance, from_committed);
-  if (dist_) {
-    for (std::size_t k = 0; k < requests.size(); ++k)
-      if (errors[k]) errors[k] = dist_->local_failure(requests[k].point, errors[k]);
-  }
-  if (!remote.empty()) {
-    std::vector<RemoteAnswer> answers(remote.size());
-    dist_->finish(answers);
-    for (std::size_t i = 0; i < slots.size(); ++i) {
-      const std::size_t k = slots[i];
-      sigma[k] = answers[i].sigma;
-      stats[k] = DemMaterialStats{1, answers[i].dem_steps, answers[i].capped ? 1 : 0};
-      errors[k] = answers[i].error;
-    }
-  }
+  placement_.finish(remote, requests, sigma, stats, errors);
 }
 
 void DemMaterial::run_requests(std::span<const fem::TrialRequest> requests, std::span<Mat2> sigma,
@@ -271,19 +235,19 @@ void DemMaterial::probe(std::span<const fem::TrialRequest> requests, std::span<M
 
 void DemMaterial::begin_attempt() {
   attempt_.begin_attempt();
-  if (dist_) dist_->begin_attempt();
+  placement_.begin_attempt();
 }
 
 void DemMaterial::mark_iterate() {
   if (!continue_) return;  // every evaluation starts from the committed VE
   attempt_.mark();
-  if (dist_) dist_->mark_iterate();
+  placement_.mark_iterate();
 }
 
 void DemMaterial::return_to_mark() {
   if (!continue_) return;
   attempt_.return_to_mark();  // the trials since were of the iterates taken back
-  if (dist_) dist_->return_to_mark();
+  placement_.return_to_mark();
 }
 
 void DemMaterial::advance(std::span<const Mat2> dF, std::span<Mat2> sigma) {
@@ -330,7 +294,7 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
-    if (!local_[k]) continue;
+    if (!placement_.here(k)) continue;
     VeTrial* match = attempt_.match(k, dF[k]);
     if (match && match->skipped) {
       // Answered elastically: the committed VE stays the last one the DEM
@@ -359,16 +323,13 @@ std::vector<VePath> DemMaterial::commit_local(std::span<const Mat2> dF) {
 
 void DemMaterial::commit(std::span<const Mat2> dF) {
   std::vector<VePath> paths = commit_local(dF);
-  if (dist_) {
-    // The remote points' new VEs stay where they were computed; here only
-    // what every step reads of them (and their paths, if recorded).
-    dist_->commit(dF, committed_.summaries(),
-                  paths_.recording() ? std::span<VePath>(paths) : std::span<VePath>());
-    committed_.move_away(local_);
-  }
+  // The remote points' new VEs stay where they were computed; here only
+  // what every step reads of them (and their paths, if recorded).
+  placement_.commit(dF, committed_,
+                    paths_.recording() ? std::span<VePath>(paths) : std::span<VePath>());
   paths_.push(std::move(paths));
   ledger_.close_step();
-  if (dist_ && committed_.rebalance(*dist_, ledger_.last_step())) refresh_local();
+  placement_.rebalance(committed_, ledger_.last_step());
 }
 
 void DemMaterial::committed_stress(std::span<Mat2> sigma) const {
@@ -401,7 +362,8 @@ fem::Material::WorkCounters DemMaterial::work_counters() const {
 }
 
 void DemMaterial::save(CheckpointWriter& w) const {
-  committed_.fetch_all(dist_);  // a checkpoint holds every committed VE, wherever it lives
+  committed_.fetch_all(
+      placement_.distribution());  // a checkpoint holds every committed VE, wherever it lives
   const DemMaterialStats& total = ledger_.total();
   w.section("DEMM");
   w.i64(total.ve_calls);
@@ -440,7 +402,7 @@ void DemMaterial::load(CheckpointReader& r) {
     rebuild_elastic();  // the responses are functions of the committed VEs: the same bits
   }
   attempt_.forget();
-  if (dist_) dist_->push(committed_.states());
+  placement_.push(committed_.states());
   paths_.forget();  // the loaded VEs' paths are recorded with the run that made them
   ledger_.set_total(total);
 }

@@ -19,9 +19,9 @@
 // CommittedVeStore (the committed VEs, wherever they live), VeAttemptStore
 // (the trials, iterates and marks of an attempt), ElasticSkip (the skip's
 // responses and pending increments), VeWorkLedger (what the VE calls cost)
-// and CommittedPaths (the paths a recorder drains). What stays here is how
-// a batch runs: which VE a request starts from, with which driver, here or
-// where the distribution puts it.
+// CommittedPaths (the paths a recorder drains) and VePlacement (which points
+// run here, and the distribution the others go through). What stays here is
+// how a batch runs: which VE a request starts from, with which driver.
 #include <array>
 #include <cstdint>
 #include <exception>
@@ -40,6 +40,7 @@
 #include "femxdem/coupling/ve_distribution.hpp"
 #include "femxdem/coupling/ve_elastic.hpp"
 #include "femxdem/coupling/ve_path.hpp"
+#include "femxdem/coupling/ve_placement.hpp"
 #include "femxdem/coupling/ve_work_ledger.hpp"
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
@@ -161,9 +162,7 @@ class DemMaterial final : public fem::Material,
   ElasticSkip skip_;
   VeWorkLedger ledger_;
   CommittedPaths paths_;
-  VeDistribution* dist_ = nullptr;
-  std::vector<std::uint8_t> local_;  // [points] computed in this process
-  void refresh_local();
+  VePlacement placement_;
 
   // A batch here and where the distribution puts its points: the remote
   // requests go out first and are computed while the local ones are; the
