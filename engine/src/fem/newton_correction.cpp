@@ -32,6 +32,12 @@ void split_tangent(const std::vector<Triplet>& t, const DofMap& dofs, int nfixed
   Kfd.setFromTriplets(fd.begin(), fd.end());
 }
 
+// −R at the free u DOFs (rhs sized by the caller: any rows after them are its own).
+void fill_free_rhs(const DofMap& dofs, const Eigen::VectorXd& residual, Eigen::VectorXd& rhs) {
+  for (std::size_t d = 0; d < dofs.free_index.size(); ++d)
+    if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -residual(static_cast<Eigen::Index>(d));
+}
+
 }  // namespace
 
 std::optional<Eigen::VectorXd> predicted_increment(const NewtonSettings& ns, const Problem& pb,
@@ -58,37 +64,39 @@ bool LinearizedSystem::solve(const Problem& pb, const DofMap& dofs, const FemSta
                              const StepSolution& sol, const std::vector<Tangent4>& C,
                              const Eigen::VectorXd* du_fixed, Eigen::VectorXd& delta,
                              const SgCoupling* sg, Eigen::VectorXd& delta_sg) {
-  const int ndof = pb.mesh.dof_count(), np = pb.mesh.gauss_count();
+  const int np = pb.mesh.gauss_count();
   const int nfixed = static_cast<int>(pb.fixed_dofs.size());
   for (int p = 0; p < np; ++p)
     A_[p] = first_piola_tangent(Mat2::Identity() + sol.dF[p], sol.sigma[p], C[p]);
   if (sg) return solve_second_gradient(pb, dofs, state, sol, du_fixed, delta, *sg, delta_sg);
   split_tangent(tangent_triplets(pb, state.geometry, A_), dofs, nfixed, Kff_, Kfd_);
+  Eigen::VectorXd rhs(dofs.free_count), delta_f;
+  fill_free_rhs(dofs, sol.residual, rhs);
+  return solve_free(dofs, du_fixed, rhs, delta, delta_f);
+}
 
-  Eigen::VectorXd rhs(dofs.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
-  for (int d = 0; d < ndof; ++d)
-    if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
+// K_ff δ_f = rhs − K_fd δ_d by SparseLU (COLAMD; the operator is not
+// symmetric, newton.hpp), δ_d the prescribed du_fixed (zero without); δ's u
+// DOFs from δ_f and δ_d. False with error() set if K_ff is singular.
+bool LinearizedSystem::solve_free(const DofMap& dofs, const Eigen::VectorXd* du_fixed,
+                                  Eigen::VectorXd& rhs, Eigen::VectorXd& delta,
+                                  Eigen::VectorXd& delta_f) {
+  Eigen::VectorXd delta_d = Eigen::VectorXd::Zero(Kfd_.cols());
   if (du_fixed) {
     delta_d = *du_fixed;
     rhs -= Kfd_ * delta_d;
   }
-  Eigen::VectorXd delta_f;
-  if (!solve_free(rhs, delta_f)) return false;
-  for (int d = 0; d < ndof; ++d)
-    delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
-  return true;
-}
-
-// K_ff x = rhs by SparseLU (COLAMD; the operator is not symmetric, newton.hpp);
-// false with error() set if K_ff is singular.
-bool LinearizedSystem::solve_free(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
   lu.compute(Kff_);
   if (lu.info() != Eigen::Success) {
     error_ = lu.lastErrorMessage();
     return false;
   }
-  x = lu.solve(rhs);
+  delta_f = lu.solve(rhs);
+  for (std::size_t d = 0; d < dofs.free_index.size(); ++d) {
+    const auto i = static_cast<Eigen::Index>(d);
+    delta(i) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  }
   return true;
 }
 
@@ -120,18 +128,10 @@ bool LinearizedSystem::solve_second_gradient(const Problem& pb, const DofMap& do
   split_tangent(t, ext, nfixed, Kff_, Kfd_);
 
   const Eigen::VectorXd r_sg = sg.residual(sol.du, sol.dsg);
-  Eigen::VectorXd rhs(ext.free_count), delta_d = Eigen::VectorXd::Zero(nfixed);
-  for (int d = 0; d < ndof; ++d)
-    if (dofs.free_index[d] >= 0) rhs(dofs.free_index[d]) = -sol.residual(d);
+  Eigen::VectorXd rhs(ext.free_count), delta_f;
+  fill_free_rhs(dofs, sol.residual, rhs);
   for (int d = ndof; d < n; ++d) rhs(ext.free_index[d]) = -r_sg(d);
-  if (du_fixed) {
-    delta_d = *du_fixed;
-    rhs -= Kfd_ * delta_d;
-  }
-  Eigen::VectorXd delta_f;
-  if (!solve_free(rhs, delta_f)) return false;
-  for (int d = 0; d < ndof; ++d)
-    delta(d) = dofs.free_index[d] >= 0 ? delta_f(dofs.free_index[d]) : delta_d(dofs.fixed_index[d]);
+  if (!solve_free(dofs, du_fixed, rhs, delta, delta_f)) return false;
   delta_sg = delta_f.tail(nsg);
   return true;
 }

@@ -46,7 +46,8 @@ class LinearizedSystem {
   const std::string& error() const { return error_; }
 
  private:
-  bool solve_free(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  bool solve_free(const DofMap& dofs, const Eigen::VectorXd* du_fixed, Eigen::VectorXd& rhs,
+                  Eigen::VectorXd& delta, Eigen::VectorXd& delta_f);
   bool solve_second_gradient(const Problem& pb, const DofMap& dofs, const FemState& state,
                              const StepSolution& sol, const Eigen::VectorXd* du_fixed,
                              Eigen::VectorXd& delta, const SgCoupling& sg,
