@@ -4,11 +4,14 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "femxdem/error.hpp"
 #include "femxdem/fem/assembly.hpp"
 #include "femxdem/fem/strain_measures.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem::fem {
 
@@ -19,7 +22,19 @@ double steps_between(double from, double to, double size) {
   return std::max(0.0, std::ceil((to - from) / size - 1e-9));
 }
 
+// macro.load_step's row of the table: a schedule's load_steps are held to its
+// range, which is open below (a step of 0 never ends).
+const SettingInfo& load_step_row() {
+  static const std::vector<SettingInfo> rows =
+      FEMXDEM_SETTING_INFOS("macro", FEMXDEM_BIAXIAL_SETTINGS);
+  const auto row = std::find_if(rows.begin(), rows.end(),
+                                [](const SettingInfo& s) { return s.key == "macro.load_step"; });
+  if (row == rows.end()) throw std::logic_error("FEMXDEM_BIAXIAL_SETTINGS has no load_step row");
+  return *row;
+}
+
 void validate_schedule(const BiaxialConfig& c) {
+  const SettingInfo& step_range = load_step_row();
   double before = 0, steps = 0;
   for (std::size_t i = 0; i < c.load_schedule.size(); ++i) {
     const BiaxialConfig::ScheduleSegment& g = c.load_schedule[i];
@@ -31,8 +46,8 @@ void validate_schedule(const BiaxialConfig& c) {
           << "macro.axial_strain_target)";
       throw InputError(msg.str());
     }
-    if (!(g.load_step > 0) || !(g.load_step <= 0.5)) {
-      msg << "load_step must be in (0, 0.5]";
+    if (!(g.load_step > step_range.lo) || !(g.load_step <= step_range.hi)) {
+      msg << "load_step must be in " << setting_range_text(step_range);
       throw InputError(msg.str());
     }
     steps += steps_between(before, g.until, g.load_step);
