@@ -83,8 +83,8 @@ TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]
   }
   // Every section's tables are there: contact, dem, driver and the macro ones.
   for (const char* section :
-       {"contact", "dem", "driver", "material", "material.elastic_skip", "macro", "macro.newton",
-        "macro.tangent", "macro.output", "macro.output.ve_snapshots"})
+       {"bonds", "contact", "dem", "driver", "test", "material", "material.elastic_skip", "macro",
+        "macro.newton", "macro.tangent", "macro.output", "macro.output.ve_snapshots"})
     CHECK(sections.count(section) == 1);
   // And no documented key of those sections that the tables do not have,
   // but for the keys whose values no table row can hold, read by hand: a
@@ -97,7 +97,8 @@ TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]
                                          "macro.output.ve_snapshots.gauss",
                                          "macro.output.ve_snapshots.eps11",
                                          "macro.output.gauss_points",
-                                         "macro.load_schedule"};
+                                         "macro.load_schedule",
+                                         "test.snapshots"};
   for (const auto& [key, line] : doc_rows)
     if (sections.count(section_of(key)) && !by_hand.count(key)) {
       INFO("documented but in no settings table: " << line);
@@ -120,7 +121,7 @@ TEST_CASE("the settings tables give the defaults and the ranges", "[scene][setti
   // The scene reader refuses a value just outside every numeric row's range,
   // naming the key and the table's range, and takes the bounds themselves.
   for (const SettingInfo& s : rows) {
-    if (s.type == SettingType::Boolean) continue;
+    if (s.type == SettingType::Boolean || s.type == SettingType::Choice) continue;
     const std::string section = s.key.substr(0, s.key.find('.'));
     const std::string name = s.key.substr(s.key.find('.') + 1);
     const double above = s.type == SettingType::Integer ? s.hi + 1 : s.hi * (1 + 1e-9) + 1e-12;
@@ -137,6 +138,16 @@ TEST_CASE("the settings tables give the defaults and the ranges", "[scene][setti
     CHECK(msg.find(s.key) != std::string::npos);
     CHECK(msg.find("out of range") != std::string::npos);
   }
+  // An enum row: the paper's bond layouts (CGM1 to CGM3 and none), by name.
+  CHECK(by_key.at("bonds.layout").choices ==
+        std::vector<std::string>{"none", "uniform-weak", "uniform-strong", "meso-grains"});
+  CHECK(by_key.at("bonds.layout").fallback_choice == "meso-grains");
+  const std::string bad_layout =
+      message_of(R"({"kind": "ve-biaxial", "bonds": {"layout": "uniform"}})");
+  CHECK(bad_layout.find("bonds.layout") != std::string::npos);
+  CHECK(bad_layout.find("uniform-weak") != std::string::npos);
+  CHECK(by_key.at("test.strain_increment").fallback == dem::BiaxialSettings{}.strain_increment);
+  CHECK(by_key.at("bonds.clusters").type == SettingType::Integer);
   // make_ve_model checks the same ranges for settings made in code.
   dem::DemSettings bad;
   bad.friction = -0.1;

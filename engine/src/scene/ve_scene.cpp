@@ -44,18 +44,7 @@ void read_packing(SceneReader r, VeScene& s, const LoadedScene& scene) {
 }
 
 void read_bonds(SceneReader r, VeScene& s) {
-  dem::BondSettings& b = s.bonds;
-  const std::string layout =
-      r.choice("layout", "meso-grains", {"none", "uniform-weak", "uniform-strong", "meso-grains"});
-  b.layout = layout == "none"             ? dem::BondLayout::none
-             : layout == "uniform-weak"   ? dem::BondLayout::uniform_weak
-             : layout == "uniform-strong" ? dem::BondLayout::uniform_strong
-                                          : dem::BondLayout::meso_grains;
-  b.weak_pstar = r.number("weak_pstar", b.weak_pstar, 0, 1e9);
-  b.strong_pstar = r.number("strong_pstar", b.strong_pstar, 0, 1e9);
-  b.clusters = r.integer("clusters", b.clusters, 0, 100000);
-  b.cluster_size = r.integer("cluster_size", b.cluster_size, 1, 100000);
-  b.max_weak_in_cluster = r.integer("max_weak_in_cluster", b.max_weak_in_cluster, 0, 1000);
+  FEMXDEM_READ_SETTINGS(r, s.bonds, FEMXDEM_BOND_SETTINGS);
   r.finish();
 }
 
@@ -88,9 +77,7 @@ void read_driver(SceneReader r, VeScene& s) {
 
 void read_test(SceneReader r, VeScene& s) {
   dem::BiaxialSettings& t = s.test;
-  t.axial_strain = r.number("axial_strain", t.axial_strain, 0, 0.5, true);
-  t.strain_increment = r.number("strain_increment", t.strain_increment, 0, 0.05, true);
-  t.output_every = r.integer("output_every", t.output_every, 1, 1000000);
+  FEMXDEM_READ_SETTINGS(r, t, FEMXDEM_VE_TEST_SETTINGS);
   t.snapshot_strains = r.number_list("snapshots", {0.003, 0.0115, 0.06}, 0, 0.5);
   // Each snapshot is a copy of the VE held until the end.
   if (t.snapshot_strains.size() > 1000)
@@ -102,9 +89,11 @@ void read_test(SceneReader r, VeScene& s) {
 }  // namespace
 
 std::vector<SettingInfo> ve_settings_table() {
-  return join_settings({FEMXDEM_SETTING_INFOS("contact", FEMXDEM_CONTACT_SETTINGS),
+  return join_settings({FEMXDEM_SETTING_INFOS("bonds", FEMXDEM_BOND_SETTINGS),
+                        FEMXDEM_SETTING_INFOS("contact", FEMXDEM_CONTACT_SETTINGS),
                         FEMXDEM_SETTING_INFOS("dem", FEMXDEM_DEM_SETTINGS),
-                        FEMXDEM_SETTING_INFOS("driver", FEMXDEM_DRIVER_SETTINGS)});
+                        FEMXDEM_SETTING_INFOS("driver", FEMXDEM_DRIVER_SETTINGS),
+                        FEMXDEM_SETTING_INFOS("test", FEMXDEM_VE_TEST_SETTINGS)});
 }
 
 void read_ve_sections(SceneReader& r, const LoadedScene& scene, VeScene& s) {

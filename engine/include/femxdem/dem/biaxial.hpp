@@ -16,10 +16,21 @@ namespace femxdem::dem {
 // an int, each a DEM relaxation; scenes are refused beyond it.
 inline constexpr int kMaxIncrements = 1000000;
 
+// The scene keys test.* of a single-VE biaxial scene, one table
+// (femxdem/settings_table.hpp), but for test.snapshots, a list:
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+#define FEMXDEM_VE_TEST_SETTINGS(X)                                                            \
+  X(double, axial_strain, 0.06, 0, 0.5, true, "", "final axial strain (fraction)")             \
+  X(double, strain_increment, 1e-4, 0, 0.05, true, "",                                         \
+    "axial strain per increment (≤ `test.axial_strain`, ≥ `test.axial_strain` / 10^6: at " \
+    "most a million increments)")                                                              \
+  X(int, output_every, 1, 1, 1000000, false, "",                                               \
+    "increments between rows of `ve.csv` (the last is always written)")
+
 struct BiaxialSettings {
-  double axial_strain = 0.06;            // target ε_axial
-  double strain_increment = 1e-4;        // Δε_axial per increment
-  int output_every = 1;                  // increments between rows
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_VE_TEST_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
   std::vector<double> snapshot_strains;  // ε_axial at which to save VE snapshots
 };
 

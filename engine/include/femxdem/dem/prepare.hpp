@@ -9,6 +9,7 @@
 #include "femxdem/dem/driver.hpp"
 #include "femxdem/dem/model.hpp"
 #include "femxdem/rng.hpp"
+#include "femxdem/settings_table.hpp"
 
 namespace femxdem::dem {
 
@@ -22,14 +23,31 @@ struct PackingSettings {
 };
 
 enum class BondLayout { none, uniform_weak, uniform_strong, meso_grains };
+FEMXDEM_SETTING_CHOICES(BondLayout, {BondLayout::none, "none"},
+                        {BondLayout::uniform_weak, "uniform-weak"},
+                        {BondLayout::uniform_strong, "uniform-strong"},
+                        {BondLayout::meso_grains, "meso-grains"})
+
+// The scene keys bonds.* (paper §3.1), one table (femxdem/settings_table.hpp):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+#define FEMXDEM_BOND_SETTINGS(X)                                                                  \
+  X(::femxdem::dem::BondLayout, layout, ::femxdem::dem::BondLayout::meso_grains, 0, 0, false, "", \
+    "how bonds are assigned to the contacts present after the first compression: `uniform-weak` " \
+    "is CGM1, `meso-grains` CGM2, `uniform-strong` CGM3")                                         \
+  X(double, weak_pstar, 0.5, 0, 1e9, false, "", "p* of weak bonds")                               \
+  X(double, strong_pstar, 2.0, 0, 1e9, false, "", "p* of strong bonds")                           \
+  X(int, clusters, 12, 0, 100000, false, "",                                                      \
+    "meso-grains grown from random seeds (CGM2); with `bonds.cluster_size` it sets the share of " \
+    "discs in meso-grains, `clusters` × `cluster_size` / `ve.discs` "                            \
+    "([meso-grain geometry](#meso-grain-geometry))")                                              \
+  X(int, cluster_size, 15, 1, 100000, false, "", "target (and largest) discs per meso-grain")     \
+  X(int, max_weak_in_cluster, 2, 0, 1000, false, "",                                              \
+    "each meso-grain gets 0..this many random weak links (never one that splits it)")
 
 struct BondSettings {
-  BondLayout layout = BondLayout::meso_grains;
-  double weak_pstar = 0.5;
-  double strong_pstar = 2.0;
-  int clusters = 12;            // meso-grains (CGM2)
-  int cluster_size = 15;        // target discs per meso-grain
-  int max_weak_in_cluster = 2;  // 0..this many random weak bonds inside each meso-grain
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_BOND_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
 };
 
 struct PreparationReport {
