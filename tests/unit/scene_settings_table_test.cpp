@@ -83,8 +83,8 @@ TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]
   }
   // Every section's tables are there: contact, dem, driver and the macro ones.
   for (const char* section :
-       {"bonds", "contact", "dem", "driver", "test", "material", "material.elastic_skip", "macro",
-        "macro.newton", "macro.tangent", "macro.output", "macro.output.ve_snapshots"})
+       {"ve", "bonds", "contact", "dem", "driver", "test", "material", "material.elastic_skip",
+        "macro", "macro.newton", "macro.tangent", "macro.output", "macro.output.ve_snapshots"})
     CHECK(sections.count(section) == 1);
   // And no documented key of those sections that the tables do not have,
   // but for the keys whose values no table row can hold, read by hand: a
@@ -98,7 +98,8 @@ TEST_CASE("scene settings tables match docs/scenes.md", "[scene][settings_table]
                                          "macro.output.ve_snapshots.eps11",
                                          "macro.output.gauss_points",
                                          "macro.load_schedule",
-                                         "test.snapshots"};
+                                         "test.snapshots",
+                                         "ve.packing_file"};
   for (const auto& [key, line] : doc_rows)
     if (sections.count(section_of(key)) && !by_hand.count(key)) {
       INFO("documented but in no settings table: " << line);
@@ -148,6 +149,8 @@ TEST_CASE("the settings tables give the defaults and the ranges", "[scene][setti
   CHECK(bad_layout.find("uniform-weak") != std::string::npos);
   CHECK(by_key.at("test.strain_increment").fallback == dem::BiaxialSettings{}.strain_increment);
   CHECK(by_key.at("bonds.clusters").type == SettingType::Integer);
+  CHECK(by_key.at("ve.radius_ratio").fallback == dem::PackingSettings{}.radius_ratio);
+  CHECK(by_key.at("ve.discs").lo == 16);  // the narrowest periodic cell that holds (docs/scenes.md)
   // make_ve_model checks the same ranges for settings made in code.
   dem::DemSettings bad;
   bad.friction = -0.1;

@@ -21,19 +21,7 @@ namespace femxdem {
 namespace {
 
 void read_packing(SceneReader r, VeScene& s, const LoadedScene& scene) {
-  dem::PackingSettings& p = s.packing;
-  // Fewer discs make a periodic cell narrower than twice the contact cut-off
-  // (about two of the largest diameters) and every run stops with exit 3
-  // ("periodic cell too thin"): 8 failed by 6 % strain in the shipped VE
-  // scenes, 10 passed by a margin of 10 %; 16 holds from radius ratio 1 to 10
-  // and to 20 % strain (docs/scenes.md).
-  p.discs = r.integer("discs", p.discs, 16, 100000);
-  p.radius_ratio = r.number("radius_ratio", p.radius_ratio, 1.0, 10.0);
-  p.mean_diameter = r.number("mean_diameter", p.mean_diameter, 0, 1e3, true);
-  p.initial_packing_fraction =
-      r.number("initial_packing_fraction", p.initial_packing_fraction, 0.01, 0.5, true);
-  p.max_compression_steps = r.integer("max_compression_steps",
-                                      static_cast<int>(p.max_compression_steps), 1000, 100000000);
+  FEMXDEM_READ_SETTINGS(r, s.packing, FEMXDEM_PACKING_SETTINGS);
   const std::string file = r.text("packing_file", "");
   if (!file.empty()) {
     std::filesystem::path path(file);
@@ -89,7 +77,8 @@ void read_test(SceneReader r, VeScene& s) {
 }  // namespace
 
 std::vector<SettingInfo> ve_settings_table() {
-  return join_settings({FEMXDEM_SETTING_INFOS("bonds", FEMXDEM_BOND_SETTINGS),
+  return join_settings({FEMXDEM_SETTING_INFOS("ve", FEMXDEM_PACKING_SETTINGS),
+                        FEMXDEM_SETTING_INFOS("bonds", FEMXDEM_BOND_SETTINGS),
                         FEMXDEM_SETTING_INFOS("contact", FEMXDEM_CONTACT_SETTINGS),
                         FEMXDEM_SETTING_INFOS("dem", FEMXDEM_DEM_SETTINGS),
                         FEMXDEM_SETTING_INFOS("driver", FEMXDEM_DRIVER_SETTINGS),

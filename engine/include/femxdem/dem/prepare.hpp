@@ -13,13 +13,32 @@
 
 namespace femxdem::dem {
 
+// The scene keys ve.* of the packing, one table (femxdem/settings_table.hpp),
+// but for ve.packing_file (a path) and the seed (the scene's top-level key):
+//   X(type, name, default, lo, hi, lo_open, unit, doc)
+// Fewer than 16 discs make a periodic cell narrower than twice the contact
+// cut-off: 8 failed by 6 % strain in the shipped VE scenes, 10 passed by a
+// margin of 10 %; 16 holds from radius ratio 1 to 10 and to 20 % strain.
+#define FEMXDEM_PACKING_SETTINGS(X)                                                             \
+  X(int, discs, 400, 16, 100000, false, "",                                                     \
+    "number of discs. Below 16 the periodic cell is narrower than twice the contact cut-off "   \
+    "(about two of the largest diameters) by the end of a test and the run stops (exit 3, "     \
+    "\"periodic cell too thin\"); 16 holds for the whole `ve.radius_ratio` range and to 20 % "  \
+    "axial strain. A larger strain, or a packing file of few large discs, may still need more") \
+  X(double, radius_ratio, 5.0 / 3.0, 1, 10, false, "",                                          \
+    "r_max/r_min (5/3 by default); radii uniform in between")                                   \
+  X(double, mean_diameter, 1e-3, 0, 1e3, true, "",                                              \
+    "ā [m] (nominal; the model uses the packing's actual 2·mean(r))")                           \
+  X(double, initial_packing_fraction, 0.35, 0.01, 0.5, true, "",                                \
+    "solid fraction of the random placement")                                                   \
+  X(int, max_compression_steps, 400000, 1000, 100000000, false, "",                             \
+    "cap per isotropic compression (hitting it is reported)")
+
 struct PackingSettings {
-  int discs = 400;
-  double radius_ratio = 5.0 / 3.0;         // r_max / r_min, radii uniform in between
-  double mean_diameter = 1e-3;             // ā [m]
-  double initial_packing_fraction = 0.35;  // of the random placement
+#define FEMXDEM_SETTING_MEMBER(type, name, def, lo, hi, lo_open, unit, doc) type name = def;
+  FEMXDEM_PACKING_SETTINGS(FEMXDEM_SETTING_MEMBER)
+#undef FEMXDEM_SETTING_MEMBER
   std::uint64_t seed = 1;
-  std::int64_t max_compression_steps = 400000;  // per isotropic compression
 };
 
 enum class BondLayout { none, uniform_weak, uniform_strong, meso_grains };
