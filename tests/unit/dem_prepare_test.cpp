@@ -292,3 +292,21 @@ TEST_CASE("meso-grain geometry: the share of discs in meso-grains sets the stron
     CHECK(st.bonds.strong[k] == 1);
   }
 }
+
+TEST_CASE("prepare_ve holds settings made in code to the scene keys' ranges", "[dem][prepare]") {
+  // Below 16 discs the periodic cell grows too thin during a test
+  // (docs/scenes.md): a packing made in code is refused there too, naming
+  // the scene key and its range, before anything is placed.
+  dem::PackingSettings few = small_packing(1);
+  few.discs = 15;
+  Rng rng(1);
+  CHECK_THROWS_WITH(dem::place_discs(few, rng),
+                    Catch::Contains("ve.discs") && Catch::Contains("[16, 100000]"));
+  dem::PackingSettings wide = small_packing(1);
+  wide.mean_diameter = 2e3;  // beyond the documented (0, 1000] m
+  CHECK_THROWS_WITH(dem::place_discs(wide, rng), Catch::Contains("ve.mean_diameter"));
+  // A meso-grain of no disc.
+  dem::VeState st;
+  CHECK_THROWS_WITH(dem::assign_bonds(st, grains(4, 0, 2), rng),
+                    Catch::Contains("bonds.cluster_size") && Catch::Contains("[1, 100000]"));
+}

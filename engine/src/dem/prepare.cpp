@@ -13,21 +13,10 @@
 namespace femxdem::dem {
 namespace {
 
+// The ranges of the packing's table (prepare.hpp), for settings made in code
+// as for a scene's.
 void check_packing_settings(const PackingSettings& p) {
-  auto fail = [](const std::string& what) { throw InputError(what); };
-  if (p.discs < 2 || p.discs > 100000) {
-    fail("ve.discs = " + std::to_string(p.discs) + " is out of range [2, 100000]");
-  }
-  if (!(p.radius_ratio >= 1.0 && p.radius_ratio <= 10.0)) {
-    fail("ve.radius_ratio = " + std::to_string(p.radius_ratio) + " is out of range [1, 10]");
-  }
-  if (!(p.mean_diameter > 0 && std::isfinite(p.mean_diameter))) {
-    fail("ve.mean_diameter = " + std::to_string(p.mean_diameter) + " is out of range (0, inf)");
-  }
-  if (!(p.initial_packing_fraction > 0.01 && p.initial_packing_fraction <= 0.5)) {
-    fail("ve.initial_packing_fraction = " + std::to_string(p.initial_packing_fraction) +
-         " is out of range (0.01, 0.5]");
-  }
+  FEMXDEM_CHECK_SETTINGS("ve", p, FEMXDEM_PACKING_SETTINGS);
 }
 
 // Contacts as an adjacency list (force-carrying pairs only).
@@ -173,6 +162,7 @@ VeState place_discs(const PackingSettings& p, Rng& rng) {
 }
 
 void assign_bonds(VeState& st, const BondSettings& b, Rng& rng) {
+  FEMXDEM_CHECK_SETTINGS("bonds", b, FEMXDEM_BOND_SETTINGS);  // as a scene's, for code's
   st.bonds = BondArrays{};
   std::fill(st.discs.cluster.begin(), st.discs.cluster.end(), -1);
   if (b.layout == BondLayout::none) return;
