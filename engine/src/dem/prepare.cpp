@@ -13,12 +13,6 @@
 namespace femxdem::dem {
 namespace {
 
-// The ranges of the packing's table (prepare.hpp), for settings made in code
-// as for a scene's.
-void check_packing_settings(const PackingSettings& p) {
-  FEMXDEM_CHECK_SETTINGS("ve", p, FEMXDEM_PACKING_SETTINGS);
-}
-
 // Contacts as an adjacency list (force-carrying pairs only).
 std::vector<std::vector<std::int32_t>> contact_graph(const VeState& st) {
   std::vector<std::vector<std::int32_t>> adj(st.discs.size());
@@ -111,7 +105,7 @@ bool grain_connected_without(const VeState& st, std::int32_t grain, std::size_t 
 }  // namespace
 
 VeState place_discs(const PackingSettings& p, Rng& rng) {
-  check_packing_settings(p);
+  FEMXDEM_CHECK_SETTINGS("ve", p, FEMXDEM_PACKING_SETTINGS);  // as a scene's, for code's
   VeState st;
   const auto n = static_cast<std::size_t>(p.discs);
   st.discs.resize(n);
