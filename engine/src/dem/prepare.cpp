@@ -13,23 +13,6 @@
 namespace femxdem::dem {
 namespace {
 
-void check_packing_settings(const PackingSettings& p) {
-  auto fail = [](const std::string& what) { throw InputError(what); };
-  if (p.discs < 2 || p.discs > 100000) {
-    fail("ve.discs = " + std::to_string(p.discs) + " is out of range [2, 100000]");
-  }
-  if (!(p.radius_ratio >= 1.0 && p.radius_ratio <= 10.0)) {
-    fail("ve.radius_ratio = " + std::to_string(p.radius_ratio) + " is out of range [1, 10]");
-  }
-  if (!(p.mean_diameter > 0 && std::isfinite(p.mean_diameter))) {
-    fail("ve.mean_diameter = " + std::to_string(p.mean_diameter) + " is out of range (0, inf)");
-  }
-  if (!(p.initial_packing_fraction > 0.01 && p.initial_packing_fraction <= 0.5)) {
-    fail("ve.initial_packing_fraction = " + std::to_string(p.initial_packing_fraction) +
-         " is out of range (0.01, 0.5]");
-  }
-}
-
 // Contacts as an adjacency list (force-carrying pairs only).
 std::vector<std::vector<std::int32_t>> contact_graph(const VeState& st) {
   std::vector<std::vector<std::int32_t>> adj(st.discs.size());
@@ -122,7 +105,7 @@ bool grain_connected_without(const VeState& st, std::int32_t grain, std::size_t 
 }  // namespace
 
 VeState place_discs(const PackingSettings& p, Rng& rng) {
-  check_packing_settings(p);
+  FEMXDEM_CHECK_SETTINGS("ve", p, FEMXDEM_PACKING_SETTINGS);  // as a scene's, for code's
   VeState st;
   const auto n = static_cast<std::size_t>(p.discs);
   st.discs.resize(n);
@@ -173,6 +156,7 @@ VeState place_discs(const PackingSettings& p, Rng& rng) {
 }
 
 void assign_bonds(VeState& st, const BondSettings& b, Rng& rng) {
+  FEMXDEM_CHECK_SETTINGS("bonds", b, FEMXDEM_BOND_SETTINGS);  // as a scene's, for code's
   st.bonds = BondArrays{};
   std::fill(st.discs.cluster.begin(), st.discs.cluster.end(), -1);
   if (b.layout == BondLayout::none) return;
