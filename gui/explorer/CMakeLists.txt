@@ -20,7 +20,7 @@ elseif(FEMXDEM_WEB_THREADS)  # -pthread is set for the whole browser build (gui/
 endif()
 
 # The four windows, over any SimControl.
-add_library(femxdem_explorer_panels STATIC panels.cpp branch_controls.cpp open_dialog.cpp preset_selector.cpp analysis_controls.cpp timeline.cpp key_presses.cpp ui_font.cpp plot_fit.cpp plot_grid.cpp color_range.cpp view_navigation.cpp panel_export.cpp export_names.cpp window_pixels.cpp widget_rows.cpp frames_archive.cpp folder_browser.cpp frame_range.cpp)
+add_library(femxdem_explorer_panels STATIC panels.cpp branch_controls.cpp open_dialog.cpp preset_selector.cpp analysis_controls.cpp timeline.cpp key_presses.cpp ui_font.cpp plot_fit.cpp plot_grid.cpp color_range.cpp view_navigation.cpp panel_export.cpp export_names.cpp window_pixels.cpp widget_rows.cpp flow_row.cpp frames_archive.cpp folder_browser.cpp frame_range.cpp)
 femxdem_warnings(femxdem_explorer_panels)
 target_link_libraries(femxdem_explorer_panels PUBLIC femxdem_explorer_core femxdem_render)
 

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <string>
 
+#include "flow_row.hpp"
+
 namespace femxdem::explorer {
 
 void analysis_controls(AnalysisOverlay& o, const frame::RunSnapshot& s, EventLog& log) {
   ImGui::TextUnformatted("Analysis");
-  ImGui::Checkbox("shear band outline", &o.show_band);
+  ImGui::Checkbox(flow::fitted_check_label("shear band outline").c_str(), &o.show_band);
   {
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),
@@ -18,7 +20,7 @@ void analysis_controls(AnalysisOverlay& o, const frame::RunSnapshot& s, EventLog
     if (at != o.band_box_logged) log.write("band checkbox at %d %d", at[0], at[1]);
     o.band_box_logged = at;
   }
-  ImGui::Checkbox("polar histogram of the point", &o.show_polar);
+  ImGui::Checkbox(flow::fitted_check_label("polar histogram of the point").c_str(), &o.show_polar);
   if (!o.show_band || s.gauss_points.empty()) {
     o.band_logged.clear();
     return;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "flow_row.hpp"
+
 namespace femxdem::explorer {
 
 namespace {
@@ -110,26 +112,40 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
     if (at != logged) log.write("%s at %d %d", what, at[0], at[1]);
     logged = at;
   };
-  const bool open = ImGui::CollapsingHeader("Continue from this step");
+  // The header's text begins after its arrow (a font size and three paddings).
+  const bool open = ImGui::CollapsingHeader(
+      flow::fitted_label("Continue from this step",
+                         ImGui::GetFontSize() + 4 * ImGui::GetStyle().FramePadding.x)
+          .c_str());
   where("branch header", header_at_);
   if (open) {
-    ImGui::PushItemWidth(110 * ImGui::GetFontSize() / 13);  // 110 px in ImGui's 13-px font
+    // 110 px in ImGui's 13-px font, narrower where the panel has no room for it and its label.
+    const auto width = [](const char* label) {
+      ImGui::SetNextItemWidth(flow::fitted_item_width(110 * ImGui::GetFontSize() / 13, label));
+    };
+    width("tol force");
     ImGui::InputFloat("tol force", &tol_force_, 0, 0, "%.4g");
     where("branch tol force", field_at_);
+    width("tol disp");
     ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");
+    width("iterations");
     ImGui::InputInt("iterations", &max_iterations_);
+    width("cuts");
     ImGui::InputInt("cuts", &max_cuts_);
+    width("predictor");
     ImGui::Combo("predictor", &predictor_, choice_labels<fem::Predictor>().data(),
                  static_cast<int>(choice_labels<fem::Predictor>().size()));
+    width("disp test");
     ImGui::Combo("disp test", &disp_test_, choice_labels<fem::DispTest>().data(),
                  static_cast<int>(choice_labels<fem::DispTest>().size()));
-    ImGui::PopItemWidth();
     char label[64];
     std::snprintf(label, sizeof label, "Continue from load step %d", shown_step);
     go = ImGui::Button(label);
-    ImGui::SameLine();
+    flow::same_line_if_fits(flow::button_width("Undo edits"));
     if (ImGui::Button("Undo edits")) take(live.newton);
-    ImGui::TextDisabled("(the run goes on from there; key B)");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("(the run goes on from there; key B)");
+    ImGui::PopStyleColor();
   }
   // ImGui 1.86 indexes keys by the back end's codes: GLFW's (desktop and
   // browser alike) are ASCII for letters.

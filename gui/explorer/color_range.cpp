@@ -3,12 +3,16 @@
 
 #include <imgui.h>
 
+#include "flow_row.hpp"
+
 namespace femxdem::explorer {
 
 namespace {
-std::array<int, 2> item_centre_left() {  // the checkbox square of the last item
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-  return {static_cast<int>(a.x + 0.5f * (b.y - a.y)), static_cast<int>(0.5f * (a.y + b.y))};
+std::array<int, 2>
+item_centre_left() {  // the checkbox square of the last item (a wrapped label's top line)
+  const ImVec2 a = ImGui::GetItemRectMin();
+  const float r = 0.5f * ImGui::GetFrameHeight();
+  return {static_cast<int>(a.x + r), static_cast<int>(a.y + r)};
 }
 }  // namespace
 
@@ -19,8 +23,9 @@ void ColorRangeControls::draw(int field, const frame::ColorBar& shown, EventLog&
     field_ = field, lock_ = false, log_ = false;
   }
   ImGui::TextUnformatted("Colour bar");
-  ImGui::SameLine();  // one row for both: the Controls panel is full at 800 px
-  if (ImGui::Checkbox("lock range", &lock_)) {
+  // One row for both where they fit (the Controls panel is full at 800 px).
+  flow::same_line_if_fits(flow::check_width("lock range"));
+  if (ImGui::Checkbox(flow::fitted_check_label("lock range").c_str(), &lock_)) {
     // Keep what is shown now, in field units (a log bar's lo/hi are log10).
     lo_ = shown.value_lo(), hi_ = shown.value_hi();
     changed = true;
@@ -32,13 +37,14 @@ void ColorRangeControls::draw(int field, const frame::ColorBar& shown, EventLog&
   lock_at_ = lock_at;
   // Min and max: editing either locks the range to the typed values.
   double lo = lock_ ? lo_ : shown.value_lo(), hi = lock_ ? hi_ : shown.value_hi();
-  ImGui::PushItemWidth(ImGui::GetFontSize() * 6);
+  const float field_w = ImGui::GetFontSize() * 6;
+  ImGui::SetNextItemWidth(flow::fitted_item_width(field_w, "min"));
   const bool e_lo =
       ImGui::InputDouble("min", &lo, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::SameLine();
+  flow::same_line_if_fits(flow::labelled_width(field_w, "max"));
+  ImGui::SetNextItemWidth(flow::fitted_item_width(field_w, "max"));
   const bool e_hi =
       ImGui::InputDouble("max", &hi, 0, 0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::PopItemWidth();
   if ((e_lo || e_hi) && hi > lo) {
     lock_ = true, lo_ = lo, hi_ = hi;
     changed = true;
@@ -47,7 +53,7 @@ void ColorRangeControls::draw(int field, const frame::ColorBar& shown, EventLog&
   const bool can_log = min_now > 0;
   if (!can_log && log_) log_ = false, changed = true;
   ImGui::BeginDisabled(!can_log);
-  if (ImGui::Checkbox("log scale", &log_)) {
+  if (ImGui::Checkbox(flow::fitted_check_label("log scale").c_str(), &log_)) {
     // A log bar keeps its (positive) range: a later step's data reaching
     // zero would have no logarithm.
     if (log_ && !lock_) lock_ = true, lo_ = shown.value_lo(), hi_ = shown.value_hi();

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "flow_row.hpp"
+
 namespace femxdem::explorer {
 
 namespace {
@@ -18,10 +20,10 @@ bool FrameRangeControls::draw(int last, bool can_video, const NoVideo& no_video,
                               EventLog& log, std::string& error) {
   const float em = ImGui::GetFontSize() / 13.0f;
   if (active_) {
-    ImGui::Text("frames: %d/%d (step %d)", done_, total(), step());
+    ImGui::TextWrapped("frames: %d/%d (step %d)", done_, total(), step());
     ImGui::ProgressBar(static_cast<float>(done_) / static_cast<float>(total()),
-                       ImVec2(120 * em, 0));
-    ImGui::SameLine();
+                       ImVec2(flow::fitted_item_width(120 * em, ""), 0));
+    flow::same_line_if_fits(flow::button_width("Cancel##frames"));
     const bool cancel = ImGui::Button("Cancel##frames");
     const std::string at = "frames cancel button at " + centre_of_last_item();
     if (at != logged_) log.write("%s", at.c_str());
@@ -32,14 +34,16 @@ bool FrameRangeControls::draw(int last, bool can_video, const NoVideo& no_video,
     }
     return false;
   }
+  // Each widget beside the previous one where it fits (flow_row.hpp).
   ImGui::TextUnformatted("Frames: steps");
-  ImGui::SameLine();
+  flow::same_line_if_fits(40 * em);
   ImGui::SetNextItemWidth(40 * em);
   ImGui::InputInt("##frames_a", &a_, 0, 0);
   const std::string a_at = centre_of_last_item();
-  ImGui::SameLine();
+  // "to B" wraps as one: a "to" at a line's end would read as the next line's.
+  flow::same_line_if_fits(flow::text_width("to") + ImGui::GetStyle().ItemSpacing.x + 40 * em);
   ImGui::TextUnformatted("to");
-  ImGui::SameLine();
+  flow::same_line_if_fits(40 * em);
   ImGui::SetNextItemWidth(40 * em);
   ImGui::InputInt("##frames_b", &b_, 0, 0);
   const std::string b_at = centre_of_last_item();
@@ -58,8 +62,8 @@ bool FrameRangeControls::draw(int last, bool can_video, const NoVideo& no_video,
   // The video: a tick box where ffmpeg can make it, else why there is none.
   std::string video_at;
   if (can_video) {
-    ImGui::SameLine();
-    ImGui::Checkbox("video (frames.mp4)", &video_);
+    flow::same_line_if_fits(flow::check_width("video (frames.mp4)"));
+    ImGui::Checkbox(flow::fitted_check_label("video (frames.mp4)").c_str(), &video_);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
           "the frames as frames.mp4 in their folder too (ffmpeg, H.264, 10 frames/s)");

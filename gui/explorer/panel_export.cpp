@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "flow_row.hpp"
+
 namespace femxdem::explorer {
 
 namespace {
@@ -24,8 +26,9 @@ bool PanelExportControls::draw(const std::vector<Choice>& choices, EventLog& log
   if (!now) now = &choices.front(), panel_ = now->name;  // the compared VE or a plot went away
   const float em = ImGui::GetFontSize() / 13.0f;
   ImGui::TextUnformatted("Export panel");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(110 * em);
+  // Each widget beside the previous one where it fits (flow_row.hpp).
+  flow::same_line_if_fits(110 * em);
+  ImGui::SetNextItemWidth(flow::fitted_item_width(110 * em, ""));
   if (ImGui::BeginCombo("##export_panel", now->label.c_str())) {
     // The list's first frame measures it (hidden, elsewhere): its entries
     // are logged once it is shown, for the GUI tests' clicks.
@@ -44,18 +47,15 @@ bool PanelExportControls::draw(const std::vector<Choice>& choices, EventLog& log
     choices_logged_ = false;
   }
   const std::string combo_at = centre_of_last_item();
-  ImGui::SetNextItemWidth(60 * em);
+  ImGui::SetNextItemWidth(flow::fitted_item_width(60 * em, "W##export_w"));
   ImGui::InputInt("W##export_w", &w_, 0, 0);
   const std::string w_at = centre_of_last_item();
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(60 * em);
+  flow::same_line_if_fits(flow::labelled_width(60 * em, "H##export_h"));
+  ImGui::SetNextItemWidth(flow::fitted_item_width(60 * em, "H##export_h"));
   ImGui::InputInt("H##export_h", &h_, 0, 0);
   const std::string h_at = centre_of_last_item();
   // Beside W and H where it fits whole (a scroll bar narrows the panel), else under them.
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float button_w = ImGui::CalcTextSize("Export PNG").x + 2 * style.FramePadding.x;
-  ImGui::SameLine();
-  if (ImGui::GetContentRegionAvail().x < button_w) ImGui::NewLine();
+  flow::same_line_if_fits(flow::button_width("Export PNG"));
   const bool pressed = ImGui::Button("Export PNG");
   const std::string button_at = centre_of_last_item();
   if (ImGui::IsItemHovered())

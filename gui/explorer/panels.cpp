@@ -16,6 +16,7 @@
 #include "femxdem/frame/run_view.hpp"
 #include "femxdem/frame/ve_pick.hpp"
 #include "femxdem/render/text_check.hpp"
+#include "flow_row.hpp"
 #include "plot_fit.hpp"
 #include "plot_grid.hpp"
 #include "preset_selector.hpp"
@@ -100,10 +101,10 @@ void ExplorerPanels::ui_scale_controls() {
   // Steps of a quarter; applied by the shell between two frames (the fonts are rebuilt).
   const float now = ui_scale();
   ImGui::Text("UI scale %.2f", static_cast<double>(now));
-  ImGui::SameLine();
+  flow::same_line_if_fits(flow::button_width(" - "));
   if (ImGui::Button(" - ") && now > kUiScaleMin)
     ui_scale_request_ = std::max(kUiScaleMin, now - 0.25f);
-  ImGui::SameLine();
+  flow::same_line_if_fits(flow::button_width(" + "));
   if (ImGui::Button(" + ") && now < kUiScaleMax)
     ui_scale_request_ = std::min(kUiScaleMax, now + 0.25f);
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -130,8 +131,8 @@ std::optional<ExplorerPanels::PanelImage> ExplorerPanels::take_panel_export() {
 
 void ExplorerPanels::view_controls() {
   const double mz = macro_nav_.zoom().zoom, vz = ve_nav_.zoom().zoom;
-  ImGui::Text("View: macro x%.3g, VE x%.3g", mz, vz);
-  ImGui::SameLine();
+  ImGui::TextWrapped("View: macro x%.3g, VE x%.3g", mz, vz);
+  flow::same_line_if_fits(flow::button_width("Reset view"));
   const bool r_key = !ImGui::GetIO().WantTextInput && ImGui::IsKeyPressed('R', false);
   if (ImGui::Button("Reset view") || r_key) {
     macro_nav_.reset();
@@ -309,22 +310,23 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   // Each row of widgets named, for the legibility check (widget_rows.hpp).
   rows_.start();
   rows_.begin("scene");
-  ImGui::Text("scene: %s", snap.scene.c_str());
+  ImGui::TextWrapped("scene: %s", snap.scene.c_str());
   // Near the top, so that it stays in view however long the panel grows (a
   // setting of the whole window, not of the run).
   rows_.begin("ui scale");
   ui_scale_controls();
   rows_.begin("open, play, step, reset");
+  // The buttons wrap where the panel is narrow (flow_row.hpp), as every row below.
   open_.draw(sim_, log_);
-  ImGui::SameLine();
   // Space plays and pauses too (not while a number is typed).
   const bool space = !ImGui::GetIO().WantTextInput &&
                      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false);
-  if (ImGui::Button(sim_.playing() ? "Pause" : "Play") || space)
-    sim_.post({sim_.playing() ? K::Pause : K::Play});
-  ImGui::SameLine();
+  const char* play = sim_.playing() ? "Pause" : "Play";
+  flow::same_line_if_fits(flow::button_width(play));
+  if (ImGui::Button(play) || space) sim_.post({sim_.playing() ? K::Pause : K::Play});
+  flow::same_line_if_fits(flow::button_width("Step"));
   if (ImGui::Button("Step")) sim_.post({K::StepOnce});
-  ImGui::SameLine();
+  flow::same_line_if_fits(flow::button_width("Reset"));
   if (ImGui::Button("Reset")) sim_.post({K::Reset});
   // Presets and Run to compute: a run folder opened (--open, Open...) is
   // read, not computed, so they are not shown then, and a line says why.
@@ -332,9 +334,9 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   rows_.begin(mode == 1 ? "preset, run to" : "opened run note");
   if (mode == 1) {
     preset_selector(sim_);  // used from the next Reset
-    ImGui::SetNextItemWidth(90 * em());
+    ImGui::SetNextItemWidth(flow::fitted_item_width(90 * em(), ""));
     ImGui::InputFloat("##runto", &run_to_, 0, 0, "%.2f");
-    ImGui::SameLine();
+    flow::same_line_if_fits(flow::button_width("Run to e11 %"));
     if (ImGui::Button("Run to e11 %")) sim_.post({K::RunTo, -1, run_to_});
   } else if (mode == 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
@@ -351,16 +353,16 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   // Load steps (the timeline's entries); fem.step counts a cut step's sub-steps too.
   const long long load_steps = static_cast<long long>(snap.history.size()) - 1;
   if (load_steps >= 0 && load_steps != snap.step)
-    ImGui::Text("load step %lld / %lld (%lld committed)   e11 = %.3f %%", load_steps,
-                static_cast<long long>(snap.steps_total), static_cast<long long>(snap.step),
-                snap.eps11);
+    ImGui::TextWrapped("load step %lld / %lld (%lld committed)   e11 = %.3f %%", load_steps,
+                       static_cast<long long>(snap.steps_total), static_cast<long long>(snap.step),
+                       snap.eps11);
   else
-    ImGui::Text("step %lld / %lld   e11 = %.3f %%", static_cast<long long>(snap.step),
-                static_cast<long long>(snap.steps_total), snap.eps11);
+    ImGui::TextWrapped("step %lld / %lld   e11 = %.3f %%", static_cast<long long>(snap.step),
+                       static_cast<long long>(snap.steps_total), snap.eps11);
   rows_.begin("last step");
-  ImGui::Text("last step %.0f ms, %d iterations", snap.step_ms, snap.iterations);
+  ImGui::TextWrapped("last step %.0f ms, %d iterations", snap.step_ms, snap.iterations);
   rows_.begin("frames/s");
-  ImGui::Text("GUI %.0f frames/s%s", fps, sim_.playing() ? ", running" : "");
+  ImGui::TextWrapped("GUI %.0f frames/s%s", fps, sim_.playing() ? ", running" : "");
   rows_.begin("run finished");
   if (snap.finished) ImGui::TextUnformatted("run finished");
   rows_.end();
@@ -391,11 +393,14 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   rows_.begin("fields");
   ImGui::TextUnformatted("Field");
   for (std::size_t k = 0; k < snap.fields.size(); ++k) {
-    ImGui::RadioButton(snap.fields[k].name.c_str(), &field_, static_cast<int>(k));
-    // Where each field's button is (when it moves), for the GUI tests.
-    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    const std::array<int, 2> at{static_cast<int>(a.x + 0.5f * (b.y - a.y)),
-                                static_cast<int>(0.5f * (a.y + b.y))};
+    // A long name on two lines (flow_row.hpp), the whole of it the button.
+    ImGui::RadioButton(flow::fitted_check_label(snap.fields[k].name.c_str()).c_str(), &field_,
+                       static_cast<int>(k));
+    // Where each field's button is (when it moves), for the GUI tests: the
+    // circle's centre (of the first line of a wrapped name).
+    const ImVec2 a = ImGui::GetItemRectMin();
+    const float r = 0.5f * ImGui::GetFrameHeight();
+    const std::array<int, 2> at{static_cast<int>(a.x + r), static_cast<int>(a.y + r)};
     if (k >= field_logged_.size()) field_logged_.resize(k + 1, {-1, -1});
     if (at != field_logged_[k])
       log_.write("field %zu at %d %d %s", k, at[0], at[1], snap.fields[k].name.c_str());
@@ -422,9 +427,9 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
                                          "macro view alone: Export panel)"
                                        : "the window and the macro view at the step shown, in "
                                          "the working folder");
-    ImGui::SameLine();
     // The data of the plots shown, as drawn (the history of the field on the
     // mesh at the selected and compared points among them).
+    flow::same_line_if_fits(flow::button_width("Export CSV"));
     if (ImGui::Button("Export CSV")) csv_request_ = frame::plots_csv(plots_);
     const ImVec2 c = ImGui::GetItemRectMin(), d = ImGui::GetItemRectMax();
     const std::array<int, 2> csv_at{static_cast<int>(0.5f * (c.x + d.x)),
@@ -470,7 +475,7 @@ void ExplorerPanels::controls(const SimSnapshot& snap, float w, float h, double 
   ImGui::Separator();
   rows_.begin("selection");
   if (selected_ >= 0)
-    ImGui::Text("selected: %s", frame::gauss_point_label(selected_).c_str());
+    ImGui::TextWrapped("selected: %s", frame::gauss_point_label(selected_).c_str());
   else
     ImGui::TextWrapped("Click a Gauss point in the macro view to see its VE.");
   if (compare_ >= 0)

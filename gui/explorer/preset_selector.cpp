@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "femxdem/scene/presets.hpp"
+#include "flow_row.hpp"
 
 namespace femxdem::explorer {
 
@@ -17,7 +18,8 @@ void preset_selector(SimControl& sim) {
     for (const auto& p : preset_names()) n.push_back(p);
     return n;
   }();
-  ImGui::SetNextItemWidth(140 * ImGui::GetFontSize() / 13);  // 140 px in ImGui's 13-px font
+  // 140 px in ImGui's 13-px font, narrower where the panel has no room for it and its label.
+  ImGui::SetNextItemWidth(flow::fitted_item_width(140 * ImGui::GetFontSize() / 13, "preset"));
   if (ImGui::BeginCombo("preset", names[static_cast<std::size_t>(chosen)].c_str())) {
     for (int k = 0; k < static_cast<int>(names.size()); ++k) {
       if (ImGui::Selectable(names[static_cast<std::size_t>(k)].c_str(), k == chosen) &&
@@ -32,7 +34,9 @@ void preset_selector(SimControl& sim) {
     }
     ImGui::EndCombo();
   }
-  ImGui::TextDisabled("(a preset applies on Reset)");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("(a preset applies on Reset)");
+  ImGui::PopStyleColor();
 }
 
 }  // namespace femxdem::explorer

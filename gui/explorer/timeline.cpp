@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 
+#include "flow_row.hpp"
 #include "key_presses.hpp"
 
 namespace femxdem::explorer {
@@ -61,20 +62,20 @@ void Timeline::controls(const frame::RunSnapshot& live, EventLog& log) {
     if (at != slider_logged_) log.write("timeline slider at %d %d %d", at[0], at[1], at[2]);
     slider_logged_ = at;
   }
+  // One row of buttons, wrapped where the panel is narrow (flow_row.hpp).
   const auto button = [](const char* text) {
-    const bool hit = ImGui::Button(text);
-    ImGui::SameLine();
-    return hit;
+    flow::same_line_if_fits(flow::button_width(text));
+    return ImGui::Button(text);
   };
-  if (button("|<")) go_to(0, last);
+  if (ImGui::Button("|<")) go_to(0, last);
   if (button("<")) go_to(k - 1, last);
   if (button(">")) go_to(k + 1, last);
-  if (ImGui::Button(">| live")) go_to(last, last);
+  if (button(">| live")) go_to(last, last);
   if (onset >= 0) {
     char onset_label[64];
     std::snprintf(onset_label, sizeof onset_label, "band onset: step %d",
                   live.history[static_cast<std::size_t>(onset)]->step);
-    if (ImGui::Button(onset_label)) go_to(onset, last);
+    if (button(onset_label)) go_to(onset, last);
     {  // where it is (when it moves), for the GUI tests' clicks
       const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
       const std::array<int, 2> at{static_cast<int>(0.5f * (a.x + b.x)),

@@ -32,7 +32,7 @@ endif()
 
 if(TARGET femxdem_explorer_panels)
   # The explorer's text size (ui_font.hpp): fonts and style, no window, no GL.
-  add_executable(femxdem_explorer_ui_tests explorer_ui_font.cpp explorer_plot_grid.cpp explorer_widget_rows.cpp explorer_frames_archive.cpp)
+  add_executable(femxdem_explorer_ui_tests explorer_ui_font.cpp explorer_plot_grid.cpp explorer_widget_rows.cpp explorer_flow_row.cpp explorer_frames_archive.cpp)
   femxdem_warnings(femxdem_explorer_ui_tests)
   target_link_libraries(femxdem_explorer_ui_tests PRIVATE femxdem_explorer_panels femxdem_catch_main)
   catch_discover_tests(femxdem_explorer_ui_tests TEST_PREFIX "render." PROPERTIES TIMEOUT 60 LABELS gl)
