@@ -6,7 +6,8 @@
 // panel names its rows (begin(NAME) before a row's widgets, end() after
 // them); each row's box is the extent of the items it submitted, and the
 // check counts the rows, those reaching past the visible width ("outside")
-// and any two that share pixels ("overlapping"). ImGui internals: the
+// and any two that share pixels ("overlapping"). A row that flows onto more
+// lines (flow_row.hpp) is one box over all of them. ImGui internals: the
 // window's running item extent (DC.CursorMaxPos), kept as ImGui had it.
 #include <cmath>
 #include <string>
