@@ -119,28 +119,34 @@ void BranchControls::draw(SimControl& sim, const SimSnapshot& live, int shown_st
           .c_str());
   where("branch header", header_at_);
   if (open) {
-    // 110 px in ImGui's 13-px font, narrower where the panel has no room for it and its label.
-    const auto width = [](const char* label) {
-      ImGui::SetNextItemWidth(flow::fitted_item_width(110 * ImGui::GetFontSize() / 13, label));
-    };
-    width("tol force");
-    ImGui::InputFloat("tol force", &tol_force_, 0, 0, "%.4g");
+    // 110 px in ImGui's 13-px font, a combo wide enough for its longest
+    // choice; the labels above the fields where the panel is too narrow for
+    // them beside (flow_row.hpp).
+    const float field_w = 110 * ImGui::GetFontSize() / 13;
+    const auto& predictors = choice_labels<fem::Predictor>();
+    const auto& tests = choice_labels<fem::DispTest>();
+    const int n_predictors = static_cast<int>(predictors.size());
+    const int n_tests = static_cast<int>(tests.size());
+    const float predictor_w = flow::combo_width(field_w, predictors.data(), n_predictors);
+    const float test_w = flow::combo_width(field_w, tests.data(), n_tests);
+    const bool beside = flow::labels_beside(
+        {flow::labelled_width(field_w, "tol force"), flow::labelled_width(field_w, "tol disp"),
+         flow::labelled_width(field_w, "iterations"), flow::labelled_width(field_w, "cuts"),
+         flow::labelled_width(predictor_w, "predictor"),
+         flow::labelled_width(test_w, "disp test")});
+    using flow::field_label;
+    ImGui::InputFloat(field_label("tol force", field_w, beside).c_str(), &tol_force_, 0, 0, "%.4g");
     where("branch tol force", field_at_);
-    width("tol disp");
-    ImGui::InputFloat("tol disp", &tol_disp_, 0, 0, "%.4g");
-    width("iterations");
-    ImGui::InputInt("iterations", &max_iterations_);
-    width("cuts");
-    ImGui::InputInt("cuts", &max_cuts_);
-    width("predictor");
-    ImGui::Combo("predictor", &predictor_, choice_labels<fem::Predictor>().data(),
-                 static_cast<int>(choice_labels<fem::Predictor>().size()));
-    width("disp test");
-    ImGui::Combo("disp test", &disp_test_, choice_labels<fem::DispTest>().data(),
-                 static_cast<int>(choice_labels<fem::DispTest>().size()));
+    ImGui::InputFloat(field_label("tol disp", field_w, beside).c_str(), &tol_disp_, 0, 0, "%.4g");
+    ImGui::InputInt(field_label("iterations", field_w, beside).c_str(), &max_iterations_);
+    ImGui::InputInt(field_label("cuts", field_w, beside).c_str(), &max_cuts_);
+    ImGui::Combo(field_label("predictor", predictor_w, beside).c_str(), &predictor_,
+                 predictors.data(), n_predictors);
+    ImGui::Combo(field_label("disp test", test_w, beside).c_str(), &disp_test_, tests.data(),
+                 n_tests);
     char label[64];
     std::snprintf(label, sizeof label, "Continue from load step %d", shown_step);
-    go = ImGui::Button(label);
+    go = ImGui::Button(flow::fitted_label(label, 2 * ImGui::GetStyle().FramePadding.x).c_str());
     flow::same_line_if_fits(flow::button_width("Undo edits"));
     if (ImGui::Button("Undo edits")) take(live.newton);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);

@@ -96,4 +96,28 @@ float fitted_item_width(float want, const char* label) {
   return std::max(std::min(want, room() - beside), 4 * ImGui::GetFontSize());
 }
 
+float combo_width(float want, const char* const* choices, int n) {
+  // The choice shown from the frame's left padding to the arrow (a frame height wide).
+  float text = 0;
+  for (int k = 0; k < n; ++k) text = std::max(text, label_width(choices[k]));
+  return std::max(want, text + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetFrameHeight());
+}
+
+bool labels_beside(std::initializer_list<float> labelled_widths) {
+  const float line = line_width();
+  for (float w : labelled_widths)
+    if (w > line + 0.5f) return false;
+  return true;
+}
+
+std::string field_label(const char* label, float w, bool beside) {
+  const char* hash = std::strstr(label, "##");
+  const std::string shown(label,
+                          hash ? static_cast<std::size_t>(hash - label) : std::strlen(label));
+  const std::string id = std::string("###") + label;
+  if (!beside) ImGui::TextUnformatted(shown.c_str());
+  ImGui::SetNextItemWidth(std::min(w, line_width()));
+  return beside ? shown + id : id;
+}
+
 }  // namespace femxdem::explorer::flow

@@ -8,6 +8,7 @@
 // The widths are ImGui 1.86's own layout of each widget (imgui_widgets.cpp),
 // known before the widget is drawn, in the current font; the desktop and the
 // browser shells share them (public ImGui API only).
+#include <initializer_list>
 #include <string>
 
 namespace femxdem::explorer::flow {
@@ -38,5 +39,19 @@ std::string fitted_check_label(const char* label);  // for a Checkbox or RadioBu
 // An item width of at most `want` for a field whose label goes beside it,
 // so that the two fit one line (at least a few characters wide).
 float fitted_item_width(float want, const char* label);
+
+// A combo at least `want` wide and wide enough to show the longest of its
+// n choices whole (ImGui clips the choice shown at the arrow).
+float combo_width(float want, const char* const* choices, int n);
+
+// A form's fields or combos: where every one of them fits a line with its
+// label on its right (ImGui's way; labelled_width), true; else each label
+// goes on a line of its own above its field, as a form on a narrow screen,
+// the same for all of them so that they line up.
+bool labels_beside(std::initializer_list<float> labelled_widths);
+// Before a field or combo of width w (at most a line): its item width set,
+// and, where its label is not beside it, the label drawn above it. The
+// label to give the widget (hidden then), its ID the same either way.
+std::string field_label(const char* label, float w, bool beside);
 
 }  // namespace femxdem::explorer::flow

@@ -18,9 +18,18 @@ void preset_selector(SimControl& sim) {
     for (const auto& p : preset_names()) n.push_back(p);
     return n;
   }();
-  // 140 px in ImGui's 13-px font, narrower where the panel has no room for it and its label.
-  ImGui::SetNextItemWidth(flow::fitted_item_width(140 * ImGui::GetFontSize() / 13, "preset"));
-  if (ImGui::BeginCombo("preset", names[static_cast<std::size_t>(chosen)].c_str())) {
+  // 140 px in ImGui's 13-px font, wide enough for the longest name; its
+  // label above it where the panel has no room for it beside (flow_row.hpp).
+  static const std::vector<const char*> choices = [] {
+    std::vector<const char*> c;
+    for (const auto& n : names) c.push_back(n.c_str());
+    return c;
+  }();
+  const float w = flow::combo_width(140 * ImGui::GetFontSize() / 13, choices.data(),
+                                    static_cast<int>(choices.size()));
+  const std::string label =
+      flow::field_label("preset", w, flow::labels_beside({flow::labelled_width(w, "preset")}));
+  if (ImGui::BeginCombo(label.c_str(), names[static_cast<std::size_t>(chosen)].c_str())) {
     for (int k = 0; k < static_cast<int>(names.size()); ++k) {
       if (ImGui::Selectable(names[static_cast<std::size_t>(k)].c_str(), k == chosen) &&
           k != chosen) {

@@ -4,7 +4,9 @@
 // same buttons side by side (ImGui::SameLine) reach past its edge; the widths
 // it predicts are those ImGui then gives the widgets; a check box's label too
 // long for a line is wrapped at its spaces, the box inside the panel, its ID
-// the same wrapped or not; a field's width leaves room for its label.
+// the same wrapped or not; a field's width leaves room for its label; a
+// form's labels go above its fields, all or none, where one does not fit
+// beside, and a combo is wide enough for its longest choice.
 #include <imgui.h>
 #include <imgui_internal.h>
 
@@ -112,5 +114,37 @@ TEST_CASE("explorer: a long check box label is wrapped at its spaces, its ID kep
     CHECK(w < 500);
     CHECK(flow::labelled_width(w, "a label") <= flow::line_width() + 0.5f);
     CHECK(flow::fitted_item_width(80, "min") == 80);  // room for both: as asked
+  });
+}
+
+TEST_CASE("explorer: a form's labels go above its fields where the panel is narrow", "[explorer]") {
+  in_panel([] {
+    // A combo as wide as its longest choice shown whole (text, padding, arrow).
+    const char* choices[] = {"short", "a much longer choice"};
+    const float cw = flow::combo_width(10, choices, 2);
+    CHECK(cw >= ImGui::CalcTextSize(choices[1]).x + ImGui::GetFrameHeight());
+    CHECK(flow::combo_width(cw + 40, choices, 2) == cw + 40);
+    // Beside where every field fits with its label, else none is.
+    CHECK(flow::labels_beside({flow::labelled_width(60, "tol"), flow::labelled_width(80, "cuts")}));
+    CHECK_FALSE(flow::labels_beside(
+        {flow::labelled_width(60, "tol"), flow::labelled_width(300, "predictor")}));
+    WidgetRows rows;
+    rows.start();
+    rows.begin("above");
+    float value = 0;
+    const std::string above = flow::field_label("predictor", 150, false);
+    const float field_top = ImGui::GetCursorScreenPos().y;
+    ImGui::InputFloat(above.c_str(), &value);
+    const float label_line = ImGui::GetItemRectMin().y;
+    rows.end();
+    const std::string beside = flow::field_label("predictor", 60, true);
+    CHECK(above == "###predictor");            // hidden: drawn above the field
+    CHECK(beside == "predictor###predictor");  // shown on its right, the same ID
+    CHECK(ImGui::GetID(above.c_str()) == ImGui::GetID(beside.c_str()));
+    CHECK(label_line == field_top);
+    CHECK(label_line >
+          ImGui::GetWindowPos().y + ImGui::GetFrameHeight());  // a line under the label
+    const auto c = rows.check();
+    CHECK(c.outside == 0);
   });
 }
