@@ -24,9 +24,11 @@
 # 468- and 365-px width once cut rows at its edge ("Open... Play Step Res",
 # the preset combo's label, "Run to e1", long field names): its rows wrap
 # (gui/explorer/flow_row.hpp). There the views are checked where they fit:
-# at 1280x800 x2 all but the macro view (its 326-px wide title line is cut:
-# "femxdem-tiny   e11 = .."), at 1024x768 x2 none (the plots' 267 x 208 px
-# cells of 26-px text fit no plot's labels, the VE's title is cut).
+# at 1280x800 x2 all of them (the macro view's 326-px wide title line was cut,
+# "femxdem-tiny   e11 = ..": where the title does not fit it says only
+# "e11 = 0.15 %", frame::MacroInput::title_short), at 1024x768 x2 none (the
+# plots' 267 x 208 px cells of 26-px text fit no plot's labels, the VE's
+# title is cut).
 #   gui_plot_labels.sh EXPLORER WORKDIR
 set -euo pipefail
 [ "${1:-}" != "--inner" ] && exec xvfb-run -a -s "-screen 0 1920x1080x24" bash "$0" --inner "$@"
@@ -36,7 +38,7 @@ gui_work "$1" "$2"
 # SIZE SCALE CHECKED: the Controls and those of the macro view, the VE view
 # and the plots ("plots": their labels fit and their text) checked.
 for conf in "1280x800 1 macro,ve,plots" "1920x1080 1 macro,ve,plots" \
-  "1920x1080 2 macro,ve,plots" "1024x768 1 macro,ve,plots" "1280x800 2 ve,plots" \
+  "1920x1080 2 macro,ve,plots" "1024x768 1 macro,ve,plots" "1280x800 2 macro,ve,plots" \
   "1024x768 2 -"; do
   read -r size scale checked <<<"$conf"
   rm -f "$log"

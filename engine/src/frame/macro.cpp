@@ -116,6 +116,7 @@ MacroFrame build_macro_frame(const MacroInput& in) {
   check_input(in);
   MacroFrame out;
   out.title = in.title;
+  out.title_short = in.title_short;
   out.bounds = Bounds::none();
   for (const auto& p : in.nodes) out.bounds.include(to_v2(p));
 

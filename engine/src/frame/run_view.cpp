@@ -533,6 +533,9 @@ MacroInput run_macro_input(const RunSnapshot& s, int field, std::int32_t selecte
   char title[96];
   std::snprintf(title, sizeof title, "%s   e11 = %.2f %%", s.scene.c_str(), s.eps11);
   in.title = title;
+  // The strain is what a narrow view keeps (the scene's name is in Controls).
+  std::snprintf(title, sizeof title, "e11 = %.2f %%", s.eps11);
+  in.title_short = title;
   return in;
 }
 

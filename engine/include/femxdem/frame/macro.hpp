@@ -55,6 +55,9 @@ struct MacroInput {
   std::int32_t selected_gp = -1;   // global Gauss-point index, −1 none
   std::int32_t compared_gp = -1;   // the point whose VE is shown beside (cyan square), −1 none
   std::string title;
+  // What the title says where it does not fit the view's width (a narrow
+  // view at a large UI scale): its essential part; empty: the title, elided.
+  std::string title_short;
 };
 
 // Unindexed triangles, 3 vertices each, with a scalar per vertex.
@@ -85,6 +88,7 @@ struct MacroFrame {
   std::vector<Arrow> arrows;
   std::vector<LineStrip> overlay;  // world polylines over the edges (MacroInput::overlay)
   std::string title;
+  std::string title_short;  // MacroInput::title_short
   // The explorer's zoom and pan (view_zoom.hpp); the identity fits the mesh.
   ViewZoom zoom;
   // The height of the text the renderer draws it with [px]: the layout's
