@@ -170,7 +170,9 @@ void RunDirSource::replay_points(const std::vector<std::int32_t>& gps, int step,
   // One thread per point (two at most: the selected and the compared one);
   // this thread publishes their progress a few times a second.
 #ifdef __EMSCRIPTEN__
-  // The browser build has no threads: one after the other, in this call.
+  // The browser build has no threads: one after the other, in this call
+  // (its progress is published by the call's caller, between frames).
+  (void)progress;
   for (std::size_t i = 0; i < todo.size(); ++i) work(i);
 #else
   std::vector<std::thread> threads;
