@@ -171,7 +171,7 @@ void RunDirSource::replay_points(const std::vector<std::int32_t>& gps, int step,
   // this thread publishes their progress a few times a second.
 #ifdef __EMSCRIPTEN__
   // The browser build has no threads: one after the other, in this call
-  // (its progress is published by the call's caller, between frames).
+  // (no second thread to call progress while it runs).
   (void)progress;
   for (std::size_t i = 0; i < todo.size(); ++i) work(i);
 #else
