@@ -15,6 +15,7 @@
 #include <string>
 
 #include "flow_row.hpp"
+#include "imgui_panel_frame.hpp"
 #include "widget_rows.hpp"
 
 namespace flow = femxdem::explorer::flow;
@@ -25,22 +26,7 @@ namespace {
 // One frame of a 200 x 600 px panel, `body` drawn in it.
 template <class Body>
 void in_panel(Body body) {
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(800, 600);
-  io.DeltaTime = 1.0f / 60;
-  io.IniFilename = nullptr;  // no imgui.ini written
-  unsigned char* pixels = nullptr;
-  int w = 0, h = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // the font atlas, on the CPU
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(200, 600));
-  ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoSavedSettings);
-  body();
-  ImGui::End();
-  ImGui::EndFrame();
-  ImGui::DestroyContext();
+  femxdem::test::in_imgui_panel(200, 600, body);
 }
 
 const char* const kButtons[] = {"Open...", "Play", "Step", "Reset", "Run to e11 %", "Export CSV"};

@@ -9,44 +9,34 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "imgui_panel_frame.hpp"
 #include "widget_rows.hpp"
 
 using femxdem::explorer::WidgetRows;
 
 TEST_CASE("explorer: widget rows wider than the panel are named as cut at its edge", "[explorer]") {
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(800, 600);
-  io.DeltaTime = 1.0f / 60;
-  io.IniFilename = nullptr;  // no imgui.ini written
-  unsigned char* pixels = nullptr;
-  int w = 0, h = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // the font atlas, on the CPU
-  ImGui::NewFrame();
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(200, 400));
-  ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoSavedSettings);
   const std::string long_text(80, 'w');
   WidgetRows rows;
-  rows.start();
-  rows.begin("short");
-  ImGui::TextUnformatted("ok");
-  rows.begin("long");
-  ImGui::TextUnformatted(long_text.c_str());
-  rows.begin("wrapped");
-  ImGui::TextWrapped("%s", (long_text + " " + long_text).c_str());
-  rows.begin("buttons");
-  ImGui::Button("a");
-  ImGui::SameLine();
-  ImGui::Button("b");
-  rows.begin("empty");
-  rows.end();
-  const auto c = rows.check();
-  const float extent = ImGui::GetCurrentWindow()->DC.CursorMaxPos.x;
-  const float text_w = ImGui::CalcTextSize(long_text.c_str()).x;
-  ImGui::End();
-  ImGui::EndFrame();
-  ImGui::DestroyContext();
+  femxdem::render::TextCheck c;
+  float extent = 0, text_w = 0;
+  femxdem::test::in_imgui_panel(200, 400, [&] {
+    rows.start();
+    rows.begin("short");
+    ImGui::TextUnformatted("ok");
+    rows.begin("long");
+    ImGui::TextUnformatted(long_text.c_str());
+    rows.begin("wrapped");
+    ImGui::TextWrapped("%s", (long_text + " " + long_text).c_str());
+    rows.begin("buttons");
+    ImGui::Button("a");
+    ImGui::SameLine();
+    ImGui::Button("b");
+    rows.begin("empty");
+    rows.end();
+    c = rows.check();
+    extent = ImGui::GetCurrentWindow()->DC.CursorMaxPos.x;
+    text_w = ImGui::CalcTextSize(long_text.c_str()).x;
+  });
   CHECK(rows.width() > 150);
   CHECK(rows.width() <= 200);
   CHECK(c.strings == 4);
