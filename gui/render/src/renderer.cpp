@@ -517,8 +517,9 @@ void Renderer::text(float x, float y, const std::string& s, Rgba col, Align alig
   boxes_.push_back({x0, y0, x0 + w, y0 + text_height(), s, false});
 }
 
-void Renderer::text_fitted(float x, float y, const std::string& s, float max_w, Rgba col,
-                           Align align) {
+void Renderer::text_fitted(float x, float y, const std::string& whole, float max_w, Rgba col,
+                           Align align, const std::string& shorter) {
+  const std::string& s = shorter.empty() || text_width(whole) <= max_w ? whole : shorter;
   std::string t = s;
   if (text_width(s) > max_w && s.size() >= 4) {
     while (t.size() > 1 && text_width(t + "..") > max_w) t.pop_back();

@@ -179,10 +179,8 @@ void Renderer::render(const frame::MacroFrame& f, Target& t, const Style& s) {
   triangles(v);
   if (clip) glDisable(GL_SCISSOR_TEST);
   draw_colorbar(*this, f.colorbar, l.colorbar);
-  const float title_w = static_cast<float>(t.width()) - 4;
-  const bool title_fits = f.title_short.empty() || text_width(f.title) <= title_w;
-  text_fitted(0.5f * t.width(), 3, title_fits ? f.title : f.title_short, title_w, colors::ink,
-              Align::Center);
+  text_fitted(0.5f * t.width(), 3, f.title, static_cast<float>(t.width()) - 4, colors::ink,
+              Align::Center, f.title_short);
   end();
 }
 

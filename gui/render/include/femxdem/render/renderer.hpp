@@ -113,9 +113,12 @@ class Renderer {
   void text(float x, float y, const std::string& s, frame::Rgba col = frame::colors::ink,
             Align align = Align::Left);
   // The same, `s` first cut at the end with ".." until it is at most `max_w`
-  // wide (a narrow plot keeps the start of its title); the box says so.
+  // wide (a narrow plot keeps the start of its title); the box says so. A
+  // non-empty `shorter` is drawn (and cut if need be) instead of a `s` that
+  // does not fit: the essential part of a title, where the whole line is lost.
   void text_fitted(float x, float y, const std::string& s, float max_w,
-                   frame::Rgba col = frame::colors::ink, Align align = Align::Left);
+                   frame::Rgba col = frame::colors::ink, Align align = Align::Left,
+                   const std::string& shorter = {});
   // The boxes of the text drawn since the last begin() (empty without ImGui
   // or with Style::text off): the explorer checks its views' legibility
   // with them.
